@@ -1,0 +1,36 @@
+# vfsim: a simulation testbed for cooperative surgical robots guided by virtual
+# fixtures (Castillo-Cruces & Wahrburg, Robotica 2009). Debian 12 packages only.
+cmake_minimum_required(VERSION 3.18)
+project(vfsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VFSIM_WERROR "Treat compiler warnings as errors" OFF)
+option(VFSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VFSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(VFSIM_UNIT_TESTS_ONLY "Build only the fast unit tests (label 'unit')" OFF)
+
+# Every target of ours gets the same warnings; -Werror where CI asks for it.
+add_library(vfsim_warnings INTERFACE)
+target_compile_options(vfsim_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${VFSIM_WERROR}>:-Werror>)
+
+if(VFSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(controller)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,10 @@
+# The virtual-fixture control laws: pure Eigen, no MuJoCo, no I/O.
+add_library(vfsim_controller
+  admittance_controller.cc
+  admittance_laws.cc
+  compensation_supervisor.cc
+  deviation_error.cc
+  virtual_fixture.cc
+)
+target_include_directories(vfsim_controller PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vfsim_controller PUBLIC Eigen3::Eigen PRIVATE vfsim_warnings)

@@ -1,0 +1,132 @@
+// One controller tick: fixture -> error -> law -> checks -> saturation.
+#include "controller/admittance_controller.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace vfsim {
+
+const char* ToString(CompensationMode mode) {
+  switch (mode) {
+    case CompensationMode::kNone: return "none";
+    case CompensationMode::kManual: return "manual";
+    case CompensationMode::kAutonomous: return "autonomous";
+    case CompensationMode::kCombined: return "combined";
+  }
+  return "?";
+}
+
+Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated) {
+  const double v = twist.head<3>().norm();
+  const double w = twist.tail<3>().norm();
+  double scale = 1.0;
+  if (v > limits.linear_mps) scale = limits.linear_mps / v;
+  if (w * scale > limits.angular_radps) scale = limits.angular_radps / w;
+  *saturated = scale < 1.0;
+  return scale * twist;
+}
+
+namespace {
+
+[[noreturn]] void Refuse(const std::string& key, double value, const std::string& allowed) {
+  std::ostringstream os;
+  os << key << " = " << value << " (allowed: " << allowed << ")";
+  throw std::invalid_argument(os.str());
+}
+
+void CheckDiagonal(const char* key, const Vec6& diagonal, double max) {
+  for (int i = 0; i < 6; ++i) {
+    const double c = diagonal[i];
+    if (!std::isfinite(c) || c < 0 || c > max) {
+      std::ostringstream k;
+      k << key << "[" << i << "]";
+      std::ostringstream allowed;
+      allowed << "finite, 0 <= value";
+      if (std::isfinite(max)) allowed << " <= " << max;
+      Refuse(k.str(), c, allowed.str());
+    }
+  }
+}
+
+bool QuaternionUsable(const Quat& q) { return std::abs(q.squaredNorm() - 1.0) < 1e-3; }
+
+}  // namespace
+
+void Validate(const ControllerConfig& c) {
+  CheckDiagonal("gains.c_U", c.gains.c_U, INFINITY);
+  CheckDiagonal("gains.c_V", c.gains.c_V, 1.0);
+  if (!(c.k_d >= 0 && c.k_d <= 1)) Refuse("gains.k_d", c.k_d, "0 <= k_d <= 1");
+  if (!(std::isfinite(c.k_V_per_s) && c.k_V_per_s >= 0))
+    Refuse("gains.k_V", c.k_V_per_s, "finite, k_V >= 0 (1/s)");
+  if (!(std::isfinite(c.limits.linear_mps) && c.limits.linear_mps > 0))
+    Refuse("limits.linear_mps", c.limits.linear_mps, "finite, > 0 (m/s)");
+  if (!(std::isfinite(c.limits.angular_radps) && c.limits.angular_radps > 0))
+    Refuse("limits.angular_radps", c.limits.angular_radps, "finite, > 0 (rad/s)");
+  Validate(c.thresholds);
+}
+
+AdmittanceController::AdmittanceController(VirtualFixture fixture, const ControllerConfig& config)
+    : fixture_(std::move(fixture)), config_(config), supervisor_(config.thresholds) {
+  Validate(config_);
+}
+
+TickOutput AdmittanceController::Tick(const TickInput& in) {
+  TickOutput out;
+  if (!in.wrench_C.allFinite() || !in.tcp.p_B.allFinite() || !in.target.p_B.allFinite() ||
+      !in.tcp.q_B.coeffs().allFinite() || !in.target.q_B.coeffs().allFinite()) {
+    out.faults |= kFaultNonFiniteInput;
+    return out;
+  }
+  if (!QuaternionUsable(in.tcp.q_B) || !QuaternionUsable(in.target.q_B)) {
+    out.faults |= kFaultBadQuaternion;
+    return out;
+  }
+  const Pose tcp{in.tcp.p_B, in.tcp.q_B.normalized()};
+  const Pose target{in.target.p_B, in.target.q_B.normalized()};
+
+  ProjectionPair P;  // Eq. (3)-(4), rotated into C this tick (Sec. 3)
+  if (!fixture_.Projections(tcp.q_B, target.q_B, &P)) {
+    out.faults |= kFaultDegenerateFixture;
+    return out;
+  }
+  std::array<Vec3, VirtualFixture::kMaxUnitsPerKind> axes_C;
+  const int k = fixture_.FixtureAxes_C(tcp.q_B, target.q_B, &axes_C);
+  out.error = ComputeDeviationError(tcp, target, axes_C, k, P);
+
+  const Vec6& gamma = in.wrench_C;
+  switch (config_.mode) {
+    case CompensationMode::kNone: out.law = ActiveLaw::kNone; break;
+    case CompensationMode::kManual: out.law = ActiveLaw::kManual; break;
+    case CompensationMode::kAutonomous: out.law = ActiveLaw::kAutonomous; break;
+    case CompensationMode::kCombined:
+      out.law = supervisor_.Update(out.error.pos_m, out.error.ori_rad);
+      break;
+  }
+  out.gamma_e_C = gamma;
+  switch (out.law) {
+    case ActiveLaw::kNone:
+      out.twist_law_C = GuidanceAdmittance(P, config_.gains, gamma);  // Eq. (6)
+      break;
+    case ActiveLaw::kManual: {
+      const ManualCompensationStep step =
+          ManualCompensation(P, config_.gains, config_.k_d, gamma, out.error.e_V_C);  // Eq. (16)
+      out.twist_law_C = step.twist;
+      out.gamma_e_C = step.gamma_e;
+      break;
+    }
+    case ActiveLaw::kAutonomous:
+      out.twist_law_C = AutonomousCompensation(P, config_.gains, config_.k_V_per_s, gamma,
+                                               out.error.e_V_C);  // Eq. (18)
+      break;
+  }
+  if (!out.twist_law_C.allFinite()) {
+    out.faults |= kFaultNonFiniteOutput;
+    return out;
+  }
+  out.twist_cmd_C = SaturateTwist(out.twist_law_C, config_.limits, &out.saturated);
+  return out;
+}
+
+}  // namespace vfsim

@@ -1,0 +1,95 @@
+// One 200 Hz tick of the virtual-fixture admittance controller (Fig. 3's outer
+// loop): rotate the fixture into the control frame, measure the deviation
+// error, run the configured law, check and saturate the commanded twist.
+// The simulator feeds it poses and the sensed wrench; it knows nothing else.
+#pragma once
+
+#include <cstdint>
+
+#include "controller/admittance_laws.h"
+#include "controller/compensation_supervisor.h"
+#include "controller/deviation_error.h"
+#include "controller/spatial.h"
+#include "controller/virtual_fixture.h"
+
+namespace vfsim {
+
+// How deviation error is handled (Sec. 4.1-4.2, 6).
+enum class CompensationMode {
+  kNone,        // Eq. (6): guidance only
+  kManual,      // Eq. (15)-(17), Bettini et al.
+  kAutonomous,  // Eq. (18)
+  kCombined,    // Sec. 6: manual above a threshold, autonomous below
+};
+const char* ToString(CompensationMode mode);
+
+// Safety limits on the commanded twist. The whole twist is scaled by one
+// factor so that neither part exceeds its limit: the direction is kept, and
+// with it the instantaneous preferred direction (D_e couples both parts).
+struct TwistLimits {
+  double linear_mps = 0.1;     // |p_dot| limit (m/s)
+  double angular_radps = 0.5;  // |omega| limit (rad/s)
+};
+
+// Returns the twist scaled into the limits; *saturated says whether it was.
+Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated);
+
+struct ControllerConfig {
+  CompensationMode mode = CompensationMode::kNone;
+  AdmittanceGains gains;            // Eq. (6)-(7)
+  double k_d = 0.9;                 // Eq. (15), in [0, 1]
+  double k_V_per_s = 5.0;           // Eq. (18), >= 0 (1/s)
+  SupervisorThresholds thresholds;  // kCombined only
+  TwistLimits limits;
+};
+
+// Throws std::invalid_argument naming the field and the allowed values.
+void Validate(const ControllerConfig& config);
+
+// Faults of one tick, as bits. Any fault gives a zero commanded twist.
+enum TickFault : std::uint32_t {
+  kFaultNone = 0,
+  kFaultNonFiniteInput = 1u << 0,      // a NaN or Inf in the wrench or the poses
+  kFaultBadQuaternion = 1u << 1,       // an orientation far from unit length
+  kFaultDegenerateFixture = 1u << 2,   // units in different frames became dependent
+  kFaultNonFiniteOutput = 1u << 3,     // the law produced a NaN or Inf
+};
+
+struct TickInput {
+  Pose tcp;                       // T_B_tcp (Eq. 9)
+  Pose target;                    // T_B_tar
+  Vec6 wrench_C = Vec6::Zero();   // gamma at the TCP, in C: [f (N); tau (N m)]
+};
+
+struct TickOutput {
+  ActiveLaw law = ActiveLaw::kNone;        // the law that ran this tick
+  DeviationError error;                    // Eq. (10)-(14), (19)
+  Vec6 gamma_e_C = Vec6::Zero();           // the wrench the law used: Eq. (17)'s gamma_e under manual, else gamma
+  Vec6 twist_law_C = Vec6::Zero();         // the law's twist, before saturation (m/s, rad/s)
+  Vec6 twist_cmd_C = Vec6::Zero();         // the commanded twist, saturated; zero on a fault
+  bool saturated = false;
+  std::uint32_t faults = kFaultNone;       // TickFault bits
+};
+
+class AdmittanceController {
+ public:
+  // Validates config (throws std::invalid_argument).
+  AdmittanceController(VirtualFixture fixture, const ControllerConfig& config);
+
+  // One controller tick. Does not allocate and does not throw: a fault becomes
+  // a flag in the output, with a zero commanded twist.
+  TickOutput Tick(const TickInput& in);
+
+  // Back to the state at construction (the supervisor's law).
+  void Reset() { supervisor_.Reset(); }
+
+  const VirtualFixture& fixture() const { return fixture_; }
+  const ControllerConfig& config() const { return config_; }
+
+ private:
+  VirtualFixture fixture_;
+  ControllerConfig config_;
+  CompensationSupervisor supervisor_;
+};
+
+}  // namespace vfsim

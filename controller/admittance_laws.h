@@ -1,0 +1,59 @@
+// The admittance laws of Sec. 4: isotropic (Eq. 5), guidance (Eq. 6-7), manual
+// error compensation after Bettini et al. (Eq. 15-17) and autonomous error
+// compensation (Eq. 18). Pure functions of their arguments, all 6-vectors in C
+// (see spatial.h); none allocates.
+#pragma once
+
+#include "controller/spatial.h"
+#include "controller/virtual_fixture.h"
+
+namespace vfsim {
+
+// The gains of Eq. (6) as the diagonals of Eq. (7)'s C_U and C_V. A scalar
+// gain is the same value on every diagonal entry.
+//   c_U: admittance, (m/s)/N on the linear entries, (rad/s)/(N m) on the
+//        angular ones; >= 0. (The paper normalises it to [0, 1].)
+//   c_V: dimensionless fraction of c_U left in V, in [0, 1]; 0 is hard
+//        guidance, 1 no guidance.
+struct AdmittanceGains {
+  Vec6 c_U = Vec6::Ones();
+  Vec6 c_V = Vec6::Zero();
+
+  static AdmittanceGains Scalar(double c_U, double c_V);
+  // Scalar c_V with separate linear and angular admittance: the common case,
+  // since force and torque have different units.
+  static AdmittanceGains LinearAngular(double c_U_linear, double c_U_angular, double c_V);
+};
+
+// Eq. (5): x_dot = c gamma.
+Vec6 IsotropicAdmittance(double c, const Vec6& gamma);
+
+// Eq. (6)-(7): x_dot = C_U (P_U gamma + C_V P_V gamma).
+Vec6 GuidanceAdmittance(const ProjectionPair& P, const AdmittanceGains& gains,
+                        const Vec6& gamma);
+
+struct ManualCompensationStep {
+  Vec6 twist = Vec6::Zero();    // Eq. (16) with gamma_e
+  Vec6 D_e = Vec6::Zero();      // Eq. (15)
+  Vec6 gamma_e = Vec6::Zero();  // Eq. (17)
+  bool filtered = false;        // Eq. (17) dropped the off-fixture force
+};
+
+// Eq. (15)-(17):
+//   D_e     = (1 - k_d) P_U gamma + k_d |gamma| e_V                  (15)
+//   gamma_e = P_U gamma if e_V . gamma < 0, else gamma               (17)
+//   x_dot   = C_U (P_Ue gamma_e + C_V P_Ve gamma_e)                  (16)
+// with P_Ue = D_e D_e^T / |D_e|^2, the projection onto the single direction
+// D_e, and P_Ve = I - P_Ue. When D_e is zero (no force, or a force wholly in
+// V with no error) the range of D_e is {0}: P_Ue = 0, P_Ve = I and the twist
+// is C_U C_V gamma_e, which is zero under hard guidance and never NaN.
+// k_d in [0, 1]; e_V in C as from ComputeDeviationError (pointing to the
+// fixture, so e_V . gamma < 0 is a force that would increase the error).
+ManualCompensationStep ManualCompensation(const ProjectionPair& P, const AdmittanceGains& gains,
+                                          double k_d, const Vec6& gamma, const Vec6& e_V);
+
+// Eq. (18): x_dot = C_U (P_U + C_V P_V) gamma + k_V e_V. k_V in 1/s.
+Vec6 AutonomousCompensation(const ProjectionPair& P, const AdmittanceGains& gains,
+                            double k_V, const Vec6& gamma, const Vec6& e_V);
+
+}  // namespace vfsim

@@ -1,0 +1,98 @@
+// Virtual units, the preferred-direction matrix D and the projections P_U, P_V
+// (Castillo-Cruces & Wahrburg 2009, Sec. 3, Eq. 1-4).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "controller/spatial.h"
+
+namespace vfsim {
+
+enum class UnitKind { kLinear, kAngular };
+
+// The frame a unit's direction is given in. Every tick it is rotated into the
+// control frame C: u_C = R_B_tcp^T R_B_F u_F. A base or target unit stays fixed
+// in space while the tool turns (the paper's R_TAR^T l); a TCP unit turns with
+// the tool (the paper's R_TCP alternative).
+enum class UnitFrame { kBase, kTarget, kTcp };
+
+const char* ToString(UnitKind kind);
+const char* ToString(UnitFrame frame);
+
+// One virtual unit (Sec. 3): a linear unit l allows translation along its
+// direction, an angular unit a allows rotation about its axis.
+struct VirtualUnit {
+  UnitKind kind = UnitKind::kLinear;
+  UnitFrame frame = UnitFrame::kBase;
+  Vec3 direction = Vec3::Zero();  // in `frame`; any non-zero length
+  std::string name;               // shown in error messages, e.g. "l1"
+};
+
+// Eq. (3)-(4) for one tick, in C. Block diagonal, since D is (Eq. 2).
+struct ProjectionPair {
+  Mat6 P_U = Mat6::Zero();      // onto U, the preferred directions
+  Mat6 P_V = Mat6::Identity();  // onto V = ker(D^T), P_V = I - P_U
+};
+
+// Up to 3 linear and 3 angular units, possibly none of either kind. Directions
+// are normalised at construction: P_U = D (D^T D)^-1 D^T does not depend on the
+// length of D's columns. Nothing here allocates after construction.
+class VirtualFixture {
+ public:
+  static constexpr int kMaxUnitsPerKind = 3;
+  // Two unit directions closer than this (sine of the angle between them, or
+  // the volume of three) count as linearly dependent.
+  static constexpr double kIndependenceTolerance = 1e-6;
+
+  // Validates the units and throws std::invalid_argument naming the offending
+  // unit: non-finite or zero-length direction, more than three of a kind, or
+  // a unit linearly dependent on the ones before it. Units in different frames
+  // are checked with the TCP on the target at orientation q_B_tar_nominal;
+  // they can still become dependent as the tool turns, which Projections()
+  // reports.
+  explicit VirtualFixture(const std::vector<VirtualUnit>& units,
+                          const Quat& q_B_tar_nominal = Quat::Identity());
+
+  int num_linear() const { return num_[0]; }
+  int num_angular() const { return num_[1]; }
+  const std::vector<VirtualUnit>& units() const { return units_; }
+
+  // Eq. (2): D in C, 6 x (p + k), linear columns first, unit-length columns.
+  using DMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>;
+  DMatrix D_C(const Quat& q_B_tcp, const Quat& q_B_tar) const;
+
+  // Eq. (3)-(4) at the given orientations. Returns false, leaving *out
+  // untouched, if units in different frames have become linearly dependent.
+  bool Projections(const Quat& q_B_tcp, const Quat& q_B_tar,
+                   ProjectionPair* out) const;
+
+  // The allowed rotation axes of the orientation fixture, in C: each angular
+  // unit's direction as it stands at the target (for a TCP unit, the tool's
+  // axis when the tool is on target). For base and target units this equals
+  // the unit's column of D; it is what the deviation error measures against.
+  // Returns k, the number of angular units.
+  int FixtureAxes_C(const Quat& q_B_tcp, const Quat& q_B_tar,
+                    std::array<Vec3, kMaxUnitsPerKind>* axes_C) const;
+
+ private:
+  struct Unit {
+    UnitFrame frame;
+    Vec3 direction;  // unit length, in `frame`
+  };
+  // Rotates the units of one kind into C; returns how many there are.
+  int Directions_C(int kind, const Mat3& R_B_tcp, const Mat3& R_B_tar,
+                   std::array<Vec3, kMaxUnitsPerKind>* u_C) const;
+
+  std::vector<VirtualUnit> units_;                          // as given
+  std::array<std::array<Unit, kMaxUnitsPerKind>, 2> unit_;  // [kind][i]
+  std::array<int, 2> num_ = {0, 0};                         // [kind]
+};
+
+// Orthogonal projector onto span{u[0..n-1]} in R^3 (n <= 3, unit vectors),
+// in closed form: 0, u u^T, I - n n^T with n = u0 x u1, or I. Returns false if
+// the vectors are linearly dependent.
+bool SpanProjector(const std::array<Vec3, 3>& u, int n, Mat3* P);
+
+}  // namespace vfsim

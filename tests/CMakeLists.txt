@@ -1,0 +1,22 @@
+# Tests. Label 'unit': fast, run again under ASan+UBSan by tools/test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(vfsim_controller_tests
+  controller/admittance_controller_test.cc
+  controller/admittance_laws_test.cc
+  controller/compensation_supervisor_test.cc
+  controller/deviation_error_test.cc
+  controller/virtual_fixture_test.cc
+)
+target_link_libraries(vfsim_controller_tests PRIVATE vfsim_controller GTest::gtest_main vfsim_warnings)
+gtest_discover_tests(vfsim_controller_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Its own program: it replaces the global operator new to count allocations.
+add_executable(vfsim_controller_alloc_test controller/no_allocation_test.cc)
+target_link_libraries(vfsim_controller_alloc_test PRIVATE vfsim_controller GTest::gtest_main vfsim_warnings)
+gtest_discover_tests(vfsim_controller_alloc_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+if(VFSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

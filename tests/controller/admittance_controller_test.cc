@@ -1,0 +1,234 @@
+// The whole tick: the laws wired together, the exponential decay of Eq. (18)
+// against its closed form, saturation, faults and config checks.
+#include "controller/admittance_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "tests/controller/test_support.h"
+
+namespace vfsim {
+namespace {
+
+using testing::AxisAngle;
+using testing::Deg;
+
+Vec6 V6(double a, double b, double c, double d, double e, double f) {
+  return (Vec6() << a, b, c, d, e, f).finished();
+}
+
+VirtualFixture LineAlongBaseY() {
+  return VirtualFixture({{UnitKind::kLinear, UnitFrame::kBase, Vec3(0, 1, 0), "l1"}});
+}
+
+ControllerConfig Config(CompensationMode mode) {
+  ControllerConfig c;
+  c.mode = mode;
+  c.gains = AdmittanceGains::LinearAngular(0.005, 0.05, 0.0);
+  c.k_d = 0.9;
+  c.k_V_per_s = 5.0;
+  c.limits = TwistLimits{10.0, 10.0};  // out of the way unless a test wants them
+  return c;
+}
+
+// Sec. 5.1's target: p = [621, 0, 548] mm, rpy = [-90, 0, -90] deg as Rz Ry Rx.
+Pose PaperTarget() {
+  const Quat q = AxisAngle(Vec3(0, 0, 1), Deg(-90)) * AxisAngle(Vec3(1, 0, 0), Deg(-90));
+  return Pose{Vec3(0.621, 0, 0.548), q};
+}
+
+// The twist in C as seen in the base: v_B = R v_C, omega_B = R omega_C.
+Vec6 ToBase(const Pose& pose, const Vec6& twist_C) {
+  return (Vec6() << pose.q_B * Vec3(twist_C.head<3>()), pose.q_B * Vec3(twist_C.tail<3>())).finished();
+}
+
+// Moves a pose by a base-frame twist held for dt.
+Pose Advance(const Pose& pose, const Vec6& twist_B, double dt) {
+  Pose next = pose;
+  next.p_B += twist_B.head<3>() * dt;
+  const Vec3 w = twist_B.tail<3>() * dt;
+  if (w.norm() > 0) next.q_B = (AxisAngle(w, w.norm()) * pose.q_B).normalized();
+  return next;
+}
+
+// Eq. (18) with no force: the error in V decays as exp(-k_V t), position and
+// orientation alike. Integrated with Heun's method on the pose, 1 ms steps.
+TEST(AdmittanceController, AutonomousCompensationDecaysAsExpMinusKvT) {
+  const Pose target = PaperTarget();
+  AdmittanceController ctrl(LineAlongBaseY(), Config(CompensationMode::kAutonomous));
+  // Start 6 mm off in z, 4 mm along the line (not an error), 3 deg off in attitude.
+  Pose tcp{target.p_B + Vec3(0, 0.004, 0.006),
+           target.q_B * AxisAngle(Vec3(1, 2, -1), Deg(3))};
+  const TickOutput first = ctrl.Tick({tcp, target, Vec6::Zero()});
+  const double pos0 = first.error.pos_m, ori0 = first.error.ori_rad;
+  ASSERT_NEAR(pos0, 0.006, 1e-12);
+  ASSERT_NEAR(ori0, Deg(3), 1e-12);
+
+  const double k_V = 5.0, dt = 1e-3;
+  for (int step = 1; step <= 1000; ++step) {
+    const Vec6 v1 = ToBase(tcp, ctrl.Tick({tcp, target, Vec6::Zero()}).twist_cmd_C);
+    const Pose predicted = Advance(tcp, v1, dt);
+    const Vec6 v2 = ToBase(predicted, ctrl.Tick({predicted, target, Vec6::Zero()}).twist_cmd_C);
+    tcp = Advance(tcp, 0.5 * (v1 + v2), dt);
+    if (step % 100 == 0) {
+      const double t = step * dt;
+      const TickOutput now = ctrl.Tick({tcp, target, Vec6::Zero()});
+      EXPECT_NEAR(now.error.pos_m / pos0, std::exp(-k_V * t), 1e-5) << "t = " << t;
+      EXPECT_NEAR(now.error.ori_rad / ori0, std::exp(-k_V * t), 1e-5) << "t = " << t;
+    }
+  }
+  // The along-line offset is not an error and is left alone.
+  EXPECT_NEAR(tcp.p_B.y() - target.p_B.y(), 0.004, 1e-9);
+}
+
+// Without compensation the same start never improves: Eq. (6) with no force
+// commands nothing.
+TEST(AdmittanceController, NoCompensationAndNoForceHoldsStill) {
+  const Pose target = PaperTarget();
+  AdmittanceController ctrl(LineAlongBaseY(), Config(CompensationMode::kNone));
+  const Pose tcp{target.p_B + Vec3(0, 0, 0.006), target.q_B};
+  const TickOutput out = ctrl.Tick({tcp, target, Vec6::Zero()});
+  EXPECT_EQ(out.law, ActiveLaw::kNone);
+  EXPECT_EQ(out.twist_cmd_C, Vec6::Zero());
+  EXPECT_NEAR(out.error.pos_m, 0.006, 1e-12);
+}
+
+// The fixture is in the base frame; the wrench and twist are in C. On the
+// paper's target (rpy -90, 0, -90 as Rz Ry Rx) the TCP's axes are x = -y_B,
+// y = -z_B, z = +x_B, worked by hand: the line along base y is C's x axis, so
+// only the x_C part of a push moves the TCP.
+TEST(AdmittanceController, GuidanceWorksInTheControlFrame) {
+  const Pose target = PaperTarget();
+  ASSERT_LT((target.q_B * Vec3(1, 0, 0) - Vec3(0, -1, 0)).norm(), 1e-12);
+  ASSERT_LT((target.q_B * Vec3(0, 1, 0) - Vec3(0, 0, -1)).norm(), 1e-12);
+  ASSERT_LT((target.q_B * Vec3(0, 0, 1) - Vec3(1, 0, 0)).norm(), 1e-12);
+  AdmittanceController ctrl(LineAlongBaseY(), Config(CompensationMode::kNone));
+  const TickOutput out = ctrl.Tick({target, target, V6(3, -2, 4, 0.5, 0.2, 0.1)});
+  EXPECT_LT((out.twist_cmd_C - V6(0.005 * 3, 0, 0, 0, 0, 0)).norm(), 1e-15);
+}
+
+TEST(AdmittanceController, ManualModeFiltersAndReportsGammaE) {
+  const Pose target{Vec3::Zero(), Quat::Identity()};
+  AdmittanceController ctrl(LineAlongBaseY(), Config(CompensationMode::kManual));
+  const Pose below{Vec3(0, 0, -0.01), Quat::Identity()};  // e_V points +z
+  const TickOutput out = ctrl.Tick({below, target, V6(0, 5, -3, 0, 0, 0)});
+  EXPECT_EQ(out.law, ActiveLaw::kManual);
+  EXPECT_EQ(out.gamma_e_C, V6(0, 5, 0, 0, 0, 0));
+  EXPECT_GT(out.twist_cmd_C[2], 0);
+}
+
+TEST(AdmittanceController, CombinedModeSwitchesOnTheError) {
+  const Pose target{Vec3::Zero(), Quat::Identity()};
+  ControllerConfig c = Config(CompensationMode::kCombined);
+  c.thresholds.pos_manual_m = 2e-3;
+  c.thresholds.pos_autonomous_m = 1e-3;
+  AdmittanceController ctrl(LineAlongBaseY(), c);
+  const auto at_z = [&](double z) {
+    return ctrl.Tick({Pose{Vec3(0, 0, z), Quat::Identity()}, target, Vec6::Zero()});
+  };
+  TickOutput out = at_z(0.005);
+  EXPECT_EQ(out.law, ActiveLaw::kManual);
+  EXPECT_EQ(out.twist_cmd_C, Vec6::Zero()) << "far off and no force: the robot waits (Sec. 6)";
+  out = at_z(0.0005);
+  EXPECT_EQ(out.law, ActiveLaw::kAutonomous);
+  EXPECT_NEAR(out.twist_cmd_C[2], -5.0 * 0.0005, 1e-15);
+  EXPECT_EQ(at_z(0.0015).law, ActiveLaw::kAutonomous);
+  EXPECT_EQ(at_z(0.0025).law, ActiveLaw::kManual);
+  ctrl.Reset();
+  EXPECT_EQ(at_z(0.0015).law, ActiveLaw::kManual);
+}
+
+TEST(SaturateTwist, ScalesTheWholeTwistKeepingItsDirection) {
+  const TwistLimits limits{0.1, 0.5};
+  bool saturated = true;
+  EXPECT_EQ(SaturateTwist(V6(0.06, 0.08, 0, 0.3, 0, 0), limits, &saturated),
+            V6(0.06, 0.08, 0, 0.3, 0, 0));
+  EXPECT_FALSE(saturated);
+  // |v| = 0.2: halve everything.
+  Vec6 out = SaturateTwist(V6(0.12, 0.16, 0, 0.4, 0, 0), limits, &saturated);
+  EXPECT_TRUE(saturated);
+  EXPECT_LT((out - V6(0.06, 0.08, 0, 0.2, 0, 0)).norm(), 1e-15);
+  // |omega| = 2 is the tighter limit: scale by 0.25.
+  out = SaturateTwist(V6(0.2, 0, 0, 0, 2, 0), limits, &saturated);
+  EXPECT_LT((out - V6(0.05, 0, 0, 0, 0.5, 0)).norm(), 1e-15);
+}
+
+TEST(AdmittanceController, SaturatesTheCommandButLogsTheLawsTwist) {
+  ControllerConfig c = Config(CompensationMode::kNone);
+  c.gains = AdmittanceGains::Scalar(0.01, 1.0);
+  c.limits = TwistLimits{0.1, 0.5};
+  AdmittanceController ctrl(VirtualFixture({}), c);
+  const Pose at{Vec3::Zero(), Quat::Identity()};
+  const TickOutput out = ctrl.Tick({at, at, V6(0, 0, 50, 0, 0, 0)});  // 0.5 m/s asked
+  EXPECT_TRUE(out.saturated);
+  EXPECT_NEAR(out.twist_law_C[2], 0.5, 1e-15);
+  EXPECT_NEAR(out.twist_cmd_C[2], 0.1, 1e-15);
+}
+
+TEST(AdmittanceController, NonFiniteInputGivesZeroTwistAndAFault) {
+  AdmittanceController ctrl(LineAlongBaseY(), Config(CompensationMode::kAutonomous));
+  const Pose target{Vec3::Zero(), Quat::Identity()};
+  const Pose off{Vec3(0, 0, 0.01), Quat::Identity()};
+  TickOutput out = ctrl.Tick({off, target, V6(0, NAN, 0, 0, 0, 0)});
+  EXPECT_EQ(out.twist_cmd_C, Vec6::Zero());
+  EXPECT_TRUE(out.faults & kFaultNonFiniteInput);
+  Pose bad = off;
+  bad.p_B.x() = INFINITY;
+  out = ctrl.Tick({bad, target, Vec6::Zero()});
+  EXPECT_TRUE(out.faults & kFaultNonFiniteInput);
+  EXPECT_EQ(out.twist_cmd_C, Vec6::Zero());
+  bad = off;
+  bad.q_B = Quat(0, 0, 0, 0);
+  out = ctrl.Tick({bad, target, Vec6::Zero()});
+  EXPECT_TRUE(out.faults & kFaultBadQuaternion);
+  EXPECT_EQ(out.twist_cmd_C, Vec6::Zero());
+  // A finite tick after a fault works again: the run, not the law, latches.
+  out = ctrl.Tick({off, target, Vec6::Zero()});
+  EXPECT_EQ(out.faults, kFaultNone);
+  EXPECT_NEAR(out.twist_cmd_C[2], -0.05, 1e-15);
+}
+
+TEST(AdmittanceController, DependentMixedFrameUnitsFaultTheTick) {
+  const VirtualFixture fixture({{UnitKind::kLinear, UnitFrame::kBase, Vec3(1, 0, 0), ""},
+                                {UnitKind::kLinear, UnitFrame::kTcp, Vec3(0, 1, 0), ""}});
+  AdmittanceController ctrl(fixture, Config(CompensationMode::kNone));
+  const Pose target{Vec3::Zero(), Quat::Identity()};
+  const Pose turned{Vec3::Zero(), AxisAngle(Vec3(0, 0, 1), Deg(90))};
+  const TickOutput out = ctrl.Tick({turned, target, V6(1, 1, 1, 0, 0, 0)});
+  EXPECT_TRUE(out.faults & kFaultDegenerateFixture);
+  EXPECT_EQ(out.twist_cmd_C, Vec6::Zero());
+}
+
+std::string RefusalOf(const ControllerConfig& c) {
+  try {
+    AdmittanceController ctrl(VirtualFixture({}), c);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AdmittanceController, RefusesBadConfigNamingTheKey) {
+  ControllerConfig c = Config(CompensationMode::kManual);
+  c.k_d = 1.5;
+  EXPECT_NE(RefusalOf(c).find("gains.k_d = 1.5 (allowed: 0 <= k_d <= 1)"), std::string::npos);
+  c = Config(CompensationMode::kManual);
+  c.gains.c_V[4] = 1.2;
+  EXPECT_NE(RefusalOf(c).find("gains.c_V[4]"), std::string::npos) << RefusalOf(c);
+  c = Config(CompensationMode::kManual);
+  c.gains.c_U[0] = -0.1;
+  EXPECT_NE(RefusalOf(c).find("gains.c_U[0]"), std::string::npos);
+  c = Config(CompensationMode::kAutonomous);
+  c.k_V_per_s = NAN;
+  EXPECT_NE(RefusalOf(c).find("gains.k_V"), std::string::npos);
+  c = Config(CompensationMode::kNone);
+  c.limits.angular_radps = 0;
+  EXPECT_NE(RefusalOf(c).find("limits.angular_radps"), std::string::npos);
+  EXPECT_EQ(RefusalOf(Config(CompensationMode::kCombined)), "");
+}
+
+}  // namespace
+}  // namespace vfsim
