@@ -13,7 +13,6 @@ endif()
 option(VFSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(VFSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VFSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(VFSIM_UNIT_TESTS_ONLY "Build only the fast unit tests (label 'unit')" OFF)
 
 # Every target of ours gets the same warnings; -Werror where CI asks for it.
 add_library(vfsim_warnings INTERFACE)

@@ -1,0 +1,36 @@
+# Sourced by tools/test and tools/reproduce: installs the Debian 12 packages
+# vfsim needs (only the missing ones) and configures and builds a tree.
+# Needs $VFSIM_ROOT set to the checkout.
+
+# What the project builds with. Keep README.md's list in step with this one.
+VFSIM_PACKAGES=(
+  g++ make cmake        # toolchain
+  libeigen3-dev         # controller/: the laws
+  libgtest-dev          # tests/
+  libbenchmark-dev      # tests/bench/
+)
+
+vfsim_install_packages() {
+  local missing=() p
+  for p in "${VFSIM_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  ((${#missing[@]} == 0)) && return 0
+  if [[ $(id -u) != 0 ]]; then
+    echo "vfsim: missing Debian packages: ${missing[*]}" >&2
+    echo "vfsim: run as root, or: sudo apt-get install ${missing[*]}" >&2
+    return 1
+  fi
+  echo "vfsim: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# vfsim_build DIR [cmake -D options...]: configure and build into $VFSIM_ROOT/DIR.
+vfsim_build() {
+  local dir="$VFSIM_ROOT/$1"
+  shift
+  cmake -S "$VFSIM_ROOT" -B "$dir" -DVFSIM_WERROR=ON "$@" >/dev/null
+  cmake --build "$dir" -j "$(nproc)"
+}
