@@ -26,8 +26,10 @@ if(VFSIM_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(mujoco 2.2 REQUIRED)
 
 add_subdirectory(controller)
+add_subdirectory(sim)
 
 include(CTest)
 if(BUILD_TESTING)

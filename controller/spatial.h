@@ -30,6 +30,8 @@ namespace vfsim {
 // orientation in B), wrench_C, twist_C.
 // ---------------------------------------------------------------------------
 
+constexpr double kPi = 3.14159265358979323846;
+
 using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat3 = Eigen::Matrix3d;

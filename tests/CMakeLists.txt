@@ -17,6 +17,15 @@ add_executable(vfsim_controller_alloc_test controller/no_allocation_test.cc)
 target_link_libraries(vfsim_controller_alloc_test PRIVATE vfsim_controller GTest::gtest_main vfsim_warnings)
 gtest_discover_tests(vfsim_controller_alloc_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+add_executable(vfsim_sim_tests
+  sim/kinematics_test.cc
+  sim/robot_model_test.cc
+  sim/velocity_servo_test.cc
+)
+target_link_libraries(vfsim_sim_tests PRIVATE vfsim_sim GTest::gtest_main vfsim_warnings)
+target_compile_definitions(vfsim_sim_tests PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+gtest_discover_tests(vfsim_sim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 if(VFSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

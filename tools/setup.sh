@@ -8,6 +8,8 @@ VFSIM_PACKAGES=(
   libeigen3-dev         # controller/: the laws
   libgtest-dev          # tests/
   libbenchmark-dev      # tests/bench/
+  libmujoco-dev         # sim/: MuJoCo 2.2.2
+  libqhull-dev          # named by libmujoco-dev's CMake config, not pulled in by it
 )
 
 vfsim_install_packages() {

@@ -14,7 +14,6 @@ namespace {
 using testing::AngleBetween;
 using testing::AxisAngle;
 using testing::Deg;
-using testing::kPi;
 using testing::Random;
 
 Quat Exp(const Vec3& rotation_vector) {

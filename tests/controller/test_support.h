@@ -16,8 +16,6 @@
 
 namespace vfsim::testing {
 
-constexpr double kPi = 3.14159265358979323846;
-
 inline double Deg(double deg) { return deg * kPi / 180.0; }
 
 inline Quat AxisAngle(const Vec3& axis, double angle_rad) {

@@ -1,0 +1,8 @@
+# MuJoCo plumbing: the only library that includes mujoco.h.
+add_library(vfsim_sim
+  kinematics.cc
+  robot_model.cc
+  velocity_servo.cc
+)
+target_include_directories(vfsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vfsim_sim PUBLIC vfsim_controller mujoco::mujoco PRIVATE vfsim_warnings)

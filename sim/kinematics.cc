@@ -1,0 +1,107 @@
+// TCP kinematics, the twist-to-joint-velocity map and inverse kinematics.
+#include "sim/kinematics.h"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+
+#include "controller/deviation_error.h"
+
+namespace vfsim {
+
+Vec6j JointPositions(const RobotModel& robot, const mjData* d) {
+  Vec6j q;
+  for (int j = 0; j < kNumJoints; ++j) q[j] = d->qpos[robot.qpos_adr(j)];
+  return q;
+}
+
+Vec6j JointVelocities(const RobotModel& robot, const mjData* d) {
+  Vec6j qdot;
+  for (int j = 0; j < kNumJoints; ++j) qdot[j] = d->qvel[robot.dof_adr(j)];
+  return qdot;
+}
+
+void SetJointPositions(const RobotModel& robot, const Vec6j& q, mjData* d) {
+  for (int j = 0; j < kNumJoints; ++j) d->qpos[robot.qpos_adr(j)] = q[j];
+}
+
+Mat6j TcpJacobian(const RobotModel& robot, const mjData* d) {
+  const mjModel* m = robot.m();
+  // mj_jac writes 3 x nv row-major blocks; nv == 6 is checked at load.
+  mjtNum jacp[3 * kNumJoints], jacr[3 * kNumJoints];
+  const int site = robot.tcp_site();
+  mj_jac(m, d, jacp, jacr, d->site_xpos + 3 * site, m->site_bodyid[site]);
+  Mat6j J;
+  for (int r = 0; r < 3; ++r)
+    for (int j = 0; j < kNumJoints; ++j) {
+      J(r, j) = jacp[r * kNumJoints + robot.dof_adr(j)];
+      J(3 + r, j) = jacr[r * kNumJoints + robot.dof_adr(j)];
+    }
+  return J;
+}
+
+namespace {
+
+// Damped least squares via the SVD: qdot = V diag(s / (s^2 + lambda^2)) U^T x.
+Vec6j DampedLeastSquares(const Mat6j& J, const Vec6& x, double sigma_threshold, double lambda_max) {
+  const Eigen::JacobiSVD<Mat6j> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vec6 s = svd.singularValues();
+  const double sigma_min = s[5];
+  double lambda_sq = 0;
+  if (sigma_min < sigma_threshold) {
+    const double r = sigma_min / sigma_threshold;
+    lambda_sq = (1 - r * r) * lambda_max * lambda_max;
+  }
+  Vec6 gain;
+  for (int i = 0; i < 6; ++i) gain[i] = s[i] / (s[i] * s[i] + lambda_sq + 1e-300);
+  return svd.matrixV() * gain.asDiagonal() * (svd.matrixU().transpose() * x);
+}
+
+}  // namespace
+
+Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& twist_B,
+                           const Vec6j& q, const DlsConfig& c) {
+  Vec6j qdot = DampedLeastSquares(J, twist_B, c.sigma_threshold, c.lambda_max);
+  double scale = 1.0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double speed = std::abs(qdot[j]);
+    if (speed * scale > robot.qdot_max()[j]) scale = robot.qdot_max()[j] / speed;
+  }
+  qdot *= scale;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double up = c.limit_gain_per_s * std::max(0.0, robot.q_max()[j] - c.limit_margin_rad - q[j]);
+    const double down = c.limit_gain_per_s * std::max(0.0, q[j] - (robot.q_min()[j] + c.limit_margin_rad));
+    qdot[j] = std::clamp(qdot[j], -down, up);
+  }
+  return qdot;
+}
+
+IkResult SolveIk(const RobotModel& robot, const Transform& T_target, const Vec6j& seed,
+                 mjData* d) {
+  const mjModel* m = robot.m();
+  IkResult r;
+  r.q = seed;
+  for (r.iterations = 0; r.iterations < 200; ++r.iterations) {
+    SetJointPositions(robot, r.q, d);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    const Transform T = TcpTransform(robot, d);
+    Vec6 error;  // the base-frame twist from the TCP to the target
+    error.head<3>() = T_target.p - T.p;
+    error.tail<3>() = RotationVector(Quat(T_target.R * T.R.transpose()));
+    r.pos_error_m = error.head<3>().norm();
+    r.ori_error_rad = error.tail<3>().norm();
+    if (r.pos_error_m < 1e-10 && r.ori_error_rad < 1e-10) {
+      r.converged = true;
+      break;
+    }
+    // Newton steps, damped near singularities, at most 0.2 rad per joint.
+    Vec6j step = DampedLeastSquares(TcpJacobian(robot, d), error, 0.05, 0.05);
+    const double largest = step.cwiseAbs().maxCoeff();
+    if (largest > 0.2) step *= 0.2 / largest;
+    r.q = (r.q + step).cwiseMax(robot.q_min()).cwiseMin(robot.q_max());
+  }
+  return r;
+}
+
+}  // namespace vfsim

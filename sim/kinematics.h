@@ -1,0 +1,58 @@
+// Kinematics on the MuJoCo model: the TCP pose and Jacobian, the map from a
+// commanded TCP twist to joint velocities (damped least squares with joint
+// speed and position limits), and numerical inverse kinematics from a seed.
+#pragma once
+
+#include "sim/robot_model.h"
+
+namespace vfsim {
+
+using Mat6j = Eigen::Matrix<double, 6, kNumJoints>;
+
+// Joint positions / velocities of S1..W2 from mjData.
+Vec6j JointPositions(const RobotModel& robot, const mjData* d);
+Vec6j JointVelocities(const RobotModel& robot, const mjData* d);
+void SetJointPositions(const RobotModel& robot, const Vec6j& q, mjData* d);
+
+// T_B_tcp after mj_kinematics.
+inline Transform TcpTransform(const RobotModel& robot, const mjData* d) {
+  return SiteTransform(robot.m(), d, robot.tcp_site());
+}
+
+// J with [v_B; omega_B] = J qdot at the TCP point, linear rows first (MuJoCo's
+// mj_jac gives jacp and jacr separately). Needs mj_kinematics and mj_comPos.
+Mat6j TcpJacobian(const RobotModel& robot, const mjData* d);
+
+struct DlsConfig {
+  // Damping fades in as the smallest singular value drops below the
+  // threshold (Maciejewski & Klein's adaptive damping): lambda^2 =
+  // (1 - (sigma_min / threshold)^2) lambda_max^2.
+  double sigma_threshold = 0.04;
+  double lambda_max = 0.04;
+  // Approaching a joint limit, |qdot| <= gain * (distance to limit - margin):
+  // the joint slows down exponentially and stops short of the limit.
+  double limit_gain_per_s = 10.0;
+  double limit_margin_rad = 0.01;
+};
+
+// Joint velocities (rad/s) for a base-frame TCP twist [v_B; omega_B]. The
+// whole vector is scaled so no joint exceeds its speed limit (the Cartesian
+// direction is kept); then each joint is bounded by its position limits.
+Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& twist_B,
+                           const Vec6j& q, const DlsConfig& config);
+
+struct IkResult {
+  Vec6j q = Vec6j::Zero();
+  bool converged = false;
+  int iterations = 0;
+  double pos_error_m = 0;
+  double ori_error_rad = 0;
+};
+
+// The joint configuration that puts the TCP at T_B_tcp, by damped Newton
+// iterations from `seed` (so it finds the branch the seed lies on), within the
+// joint limits. `scratch` is any mjData of the model; its state is clobbered.
+IkResult SolveIk(const RobotModel& robot, const Transform& T_B_tcp, const Vec6j& seed,
+                 mjData* scratch);
+
+}  // namespace vfsim

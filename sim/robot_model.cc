@@ -1,0 +1,134 @@
+// Loading and checking the PA10-6C model.
+#include "sim/robot_model.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+namespace vfsim {
+namespace {
+
+// MuJoCo's default warning handler prints and appends to MUJOCO_LOG.TXT in the
+// working directory. Warnings are counted in mjData::warning, which the run
+// checks, so the process-wide handler only keeps them out of stray files.
+void QuietWarning(const char*) {}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(path + ": cannot read the tool file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+[[noreturn]] void Missing(const std::string& path, const char* what, const std::string& name) {
+  throw ModelError(path + ": the model has no " + what + " named '" + name + "'");
+}
+
+int Id(const mjModel* m, int type, const char* what, const std::string& name,
+       const std::string& path) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) Missing(path, what, name);
+  return id;
+}
+
+}  // namespace
+
+Transform SiteTransform(const mjModel*, const mjData* d, int site) {
+  Transform T;
+  for (int r = 0; r < 3; ++r) {
+    T.p[r] = d->site_xpos[3 * site + r];
+    for (int c = 0; c < 3; ++c) T.R(r, c) = d->site_xmat[9 * site + 3 * r + c];
+  }
+  return T;
+}
+
+RobotModel::RobotModel(const std::string& model_path, const std::string& tool_path)
+    : path_(model_path) {
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { mju_user_warning = QuietWarning; });
+
+  if (!std::ifstream(model_path)) throw ModelError(model_path + ": cannot read the model file");
+  // The tool replaces the model's `tool.xml` include through a virtual file
+  // system (the VFS is looked up before the disk). mjVFS is ~2 MB: heap.
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (!tool_path.empty()) {
+    const std::string text = ReadFile(tool_path);
+    if (mj_makeEmptyFileVFS(vfs.get(), "tool.xml", static_cast<int>(text.size())) != 0)
+      throw ModelError(tool_path + ": cannot stage the tool file");
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "tool.xml")], text.data(), text.size());
+  }
+  char error[1024] = "";
+  model_.reset(mj_loadXML(model_path.c_str(), vfs.get(), error, sizeof error));
+  mj_deleteVFS(vfs.get());
+  if (!model_) {
+    throw ModelError(model_path + (tool_path.empty() ? "" : " with tool " + tool_path) + ": " +
+                     error);
+  }
+  const mjModel* m = model_.get();
+  const std::string& p = model_path;
+
+  for (int j = 0; j < kNumJoints; ++j) {
+    const int joint = Id(m, mjOBJ_JOINT, "joint", kJointNames[j], p);
+    if (m->jnt_type[joint] != mjJNT_HINGE) throw ModelError(p + ": joint " + kJointNames[j] + " is not a hinge");
+    if (!m->jnt_limited[joint]) throw ModelError(p + ": joint " + kJointNames[j] + " has no range");
+    qpos_adr_[j] = m->jnt_qposadr[joint];
+    dof_adr_[j] = m->jnt_dofadr[joint];
+    q_min_[j] = m->jnt_range[2 * joint];
+    q_max_[j] = m->jnt_range[2 * joint + 1];
+    actuator_[j] = Id(m, mjOBJ_ACTUATOR, "actuator", kJointNames[j], p);
+    if (m->actuator_trnid[2 * actuator_[j]] != joint || !m->actuator_ctrllimited[actuator_[j]])
+      throw ModelError(p + ": actuator " + kJointNames[j] + " must drive joint " + kJointNames[j] +
+                       " with a ctrlrange");
+    tau_max_[j] = std::min(-m->actuator_ctrlrange[2 * actuator_[j]],
+                           m->actuator_ctrlrange[2 * actuator_[j] + 1]);
+  }
+  if (m->nq != kNumJoints || m->nv != kNumJoints)
+    throw ModelError(p + ": expected 6 degrees of freedom, found " + std::to_string(m->nv));
+
+  const int speed = Id(m, mjOBJ_NUMERIC, "custom numeric", "joint_speed_limit", p);
+  if (m->numeric_size[speed] != kNumJoints)
+    throw ModelError(p + ": numeric 'joint_speed_limit' needs 6 values");
+  for (int j = 0; j < kNumJoints; ++j) qdot_max_[j] = m->numeric_data[m->numeric_adr[speed] + j];
+
+  flange_site_ = Id(m, mjOBJ_SITE, "site", "flange", p);
+  tcp_site_ = Id(m, mjOBJ_SITE, "site", "tcp", p);
+  ft_site_ = Id(m, mjOBJ_SITE, "site", "ft", p);
+  grip_site_ = Id(m, mjOBJ_SITE, "site", "grip", p);
+  handle_body_ = Id(m, mjOBJ_BODY, "body", "handle", p);
+  tool_side_body_ = Id(m, mjOBJ_BODY, "body", "tool_side", p);
+  if (m->site_bodyid[ft_site_] != tool_side_body_)
+    throw ModelError(p + ": site 'ft' must be on body 'tool_side', the sensor's child");
+  const int force = Id(m, mjOBJ_SENSOR, "sensor", "ft_force", p);
+  const int torque = Id(m, mjOBJ_SENSOR, "sensor", "ft_torque", p);
+  if (m->sensor_type[force] != mjSENS_FORCE || m->sensor_type[torque] != mjSENS_TORQUE ||
+      m->sensor_objid[force] != ft_site_ || m->sensor_objid[torque] != ft_site_)
+    throw ModelError(p + ": sensors 'ft_force' and 'ft_torque' must be force and torque sensors on site 'ft'");
+  force_adr_ = m->sensor_adr[force];
+  torque_adr_ = m->sensor_adr[torque];
+
+  // The constants: the tool is rigid on the flange, so any configuration does.
+  DataPtr d = MakeData();
+  mj_kinematics(m, d.get());
+  mj_comPos(m, d.get());
+  const Transform T_B_ee = SiteTransform(m, d.get(), flange_site_);
+  const Transform T_B_ft = SiteTransform(m, d.get(), ft_site_);
+  const Transform T_B_tcp = SiteTransform(m, d.get(), tcp_site_);
+  T_ee_tcp_ = T_B_ee.Inverse() * T_B_tcp;
+  T_ft_tcp_ = T_B_ft.Inverse() * T_B_tcp;
+  tool_mass_kg_ = m->body_subtreemass[tool_side_body_];
+  const Vec3 com_B(d->subtree_com[3 * tool_side_body_], d->subtree_com[3 * tool_side_body_ + 1],
+                   d->subtree_com[3 * tool_side_body_ + 2]);
+  tool_com_ft_ = T_B_ft.Inverse().R * com_B + T_B_ft.Inverse().p;
+}
+
+DataPtr RobotModel::MakeData() const {
+  DataPtr d(mj_makeData(model_.get()));
+  if (!d) throw std::bad_alloc();
+  return d;
+}
+
+}  // namespace vfsim

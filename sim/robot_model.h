@@ -1,0 +1,102 @@
+// The PA10-6C model as vfsim uses it: the MuJoCo model loaded with a tool in
+// the handle's socket, every name it needs looked up and checked once, and the
+// constants the rest of the program reads (Eq. 9's EE->TCP transform, the
+// tool's mass and centre of mass for gravity compensation, the joint limits).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "controller/spatial.h"
+
+namespace vfsim {
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Bad model input (missing file, MuJoCo compile error, a missing name): the
+// message names the file and what is wrong.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+constexpr int kNumJoints = 6;
+using Vec6j = Eigen::Matrix<double, kNumJoints, 1>;  // one value per joint S1..W2
+
+// Rigid transform: T_A_B maps B coordinates to A: x_A = R x_B + p.
+struct Transform {
+  Mat3 R = Mat3::Identity();
+  Vec3 p = Vec3::Zero();
+  Transform operator*(const Transform& o) const { return {R * o.R, R * o.p + p}; }
+  Transform Inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
+};
+
+class RobotModel {
+ public:
+  static constexpr const char* kJointNames[kNumJoints] = {"S1", "S2", "E1", "E2", "W1", "W2"};
+
+  // Loads `model_path` (MJCF). `tool_path`, if not empty, replaces the model's
+  // `tool.xml` include. Throws ModelError naming the file on any problem.
+  RobotModel(const std::string& model_path, const std::string& tool_path = "");
+
+  const mjModel* m() const { return model_.get(); }
+  DataPtr MakeData() const;  // a fresh mjData at q = 0
+
+  // Addresses, all checked at load.
+  int qpos_adr(int j) const { return qpos_adr_[j]; }
+  int dof_adr(int j) const { return dof_adr_[j]; }
+  int actuator(int j) const { return actuator_[j]; }
+  int flange_site() const { return flange_site_; }
+  int tcp_site() const { return tcp_site_; }
+  int ft_site() const { return ft_site_; }
+  int grip_site() const { return grip_site_; }
+  int handle_body() const { return handle_body_; }
+  int force_sensor_adr() const { return force_adr_; }    // 3 values in sensordata
+  int torque_sensor_adr() const { return torque_adr_; }  // 3 values in sensordata
+
+  // Joint limits (rad, rad/s) and actuator torque limits (N m).
+  const Vec6j& q_min() const { return q_min_; }
+  const Vec6j& q_max() const { return q_max_; }
+  const Vec6j& qdot_max() const { return qdot_max_; }
+  const Vec6j& tau_max() const { return tau_max_; }
+
+  // Eq. (9): T_EE_TCP, the TCP in the flange frame, from the model's sites.
+  const Transform& T_ee_tcp() const { return T_ee_tcp_; }
+  // T_FT_TCP and T_EE_FT for the sensor chain.
+  const Transform& T_ft_tcp() const { return T_ft_tcp_; }
+  // Mass (kg) and centre of mass (m, in the ft frame) of everything the sensor
+  // carries: the handle and its tool.
+  double tool_mass_kg() const { return tool_mass_kg_; }
+  const Vec3& tool_com_ft() const { return tool_com_ft_; }
+
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  ModelPtr model_;
+  std::array<int, kNumJoints> qpos_adr_{}, dof_adr_{}, actuator_{};
+  int flange_site_ = -1, tcp_site_ = -1, ft_site_ = -1, grip_site_ = -1;
+  int handle_body_ = -1, tool_side_body_ = -1;
+  int force_adr_ = -1, torque_adr_ = -1;
+  Vec6j q_min_, q_max_, qdot_max_, tau_max_;
+  Transform T_ee_tcp_, T_ft_tcp_;
+  double tool_mass_kg_ = 0;
+  Vec3 tool_com_ft_ = Vec3::Zero();
+};
+
+// The pose of a site in the base (world) frame, from mjData after kinematics.
+Transform SiteTransform(const mjModel* m, const mjData* d, int site);
+inline Pose ToPose(const Transform& T) { return Pose{T.p, Quat(T.R)}; }
+
+}  // namespace vfsim

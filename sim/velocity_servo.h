@@ -1,0 +1,47 @@
+// The PA10 servo driver's inner loop (Sec. 5, Fig. 3): every 1538 Hz physics
+// step it turns commanded joint velocities into joint torques. A PI loop per
+// joint with finite gains and torque limits: tracking is good, not perfect,
+// and gravity and friction (modelled in MJCF) are fought by the integrator,
+// as on an arm without model-based feed-forward.
+#pragma once
+
+#include "sim/robot_model.h"
+
+namespace vfsim {
+
+struct ServoConfig {
+  // Velocity-loop bandwidth: kp_j = M_jj(q_ref) * 2 pi bandwidth_hz, with
+  // M_jj the joint's inertia (links + armature) at the reference pose.
+  double bandwidth_hz = 50.0;
+  // The integrator's corner: ki_j = kp_j * 2 pi integral_corner_hz.
+  double integral_corner_hz = 10.0;
+};
+
+struct ServoGains {
+  Vec6j kp;  // N m s / rad
+  Vec6j ki;  // N m / rad
+};
+
+// Gains from the model's joint-space inertia at q_ref. `scratch` is clobbered.
+ServoGains ServoGainsFromModel(const RobotModel& robot, const Vec6j& q_ref,
+                               const ServoConfig& config, mjData* scratch);
+
+class VelocityServo {
+ public:
+  VelocityServo(const ServoGains& gains, const Vec6j& tau_max_Nm, double dt_s);
+
+  // One physics step: torque (N m) for the commanded and measured joint
+  // velocities (rad/s). The integrator holds still while the torque is at its
+  // limit in the direction it would grow (anti-windup).
+  Vec6j Update(const Vec6j& qdot_cmd, const Vec6j& qdot);
+  void Reset() { integral_.setZero(); }
+  const ServoGains& gains() const { return gains_; }
+
+ private:
+  ServoGains gains_;
+  Vec6j tau_max_;
+  double dt_;
+  Vec6j integral_ = Vec6j::Zero();  // integral of the velocity error (rad)
+};
+
+}  // namespace vfsim

@@ -1,0 +1,122 @@
+// TCP Jacobian, the twist-to-joint-velocity map and inverse kinematics.
+#include "sim/kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/sim/sim_test_support.h"
+
+namespace vfsim {
+namespace {
+
+using testing::Deg;
+using testing::ModelPath;
+using testing::PaperJoints;
+using testing::PaperTarget;
+
+Transform TcpAt(const RobotModel& robot, mjData* d, const Vec6j& q) {
+  SetJointPositions(robot, q, d);
+  mj_kinematics(robot.m(), d);
+  mj_comPos(robot.m(), d);
+  return TcpTransform(robot, d);
+}
+
+// The Jacobian against central differences of the forward kinematics.
+TEST(Kinematics, JacobianMatchesFiniteDifferences) {
+  const RobotModel robot(ModelPath(), testing::ToolPath("pointer"));
+  DataPtr d = robot.MakeData();
+  const Vec6j q = PaperJoints();
+  TcpAt(robot, d.get(), q);
+  const Mat6j J = TcpJacobian(robot, d.get());
+  const double h = 1e-6;
+  for (int j = 0; j < kNumJoints; ++j) {
+    Vec6j qp = q, qm = q;
+    qp[j] += h;
+    qm[j] -= h;
+    const Transform Tp = TcpAt(robot, d.get(), qp), Tm = TcpAt(robot, d.get(), qm);
+    const Vec3 v = (Tp.p - Tm.p) / (2 * h);
+    const Eigen::AngleAxisd w(Tp.R * Tm.R.transpose());
+    const Vec3 omega = w.axis() * w.angle() / (2 * h);
+    EXPECT_LT((J.col(j).head<3>() - v).norm(), 1e-6) << "joint " << j;
+    EXPECT_LT((J.col(j).tail<3>() - omega).norm(), 1e-6) << "joint " << j;
+  }
+}
+
+TEST(Kinematics, InverseKinematicsFindsThePapersConfiguration) {
+  const RobotModel robot(ModelPath());
+  DataPtr d = robot.MakeData();
+  Vec6j seed;
+  seed << 0, Deg(25), Deg(90), 0, Deg(-20), Deg(-80);
+  const IkResult ik = SolveIk(robot, PaperTarget(), seed, d.get());
+  ASSERT_TRUE(ik.converged);
+  EXPECT_LT((ik.q - PaperJoints()).cwiseAbs().maxCoeff(), Deg(0.1)) << ik.q.transpose() / Deg(1);
+  const Transform T = TcpAt(robot, d.get(), ik.q);
+  EXPECT_LT((T.p - PaperTarget().p).norm(), 1e-9);
+  EXPECT_LT((T.R - PaperTarget().R).norm(), 1e-9);
+}
+
+// A different seed on the other elbow branch lands on that branch.
+TEST(Kinematics, InverseKinematicsStaysOnTheSeedsBranch) {
+  const RobotModel robot(ModelPath());
+  DataPtr d = robot.MakeData();
+  Vec6j seed = PaperJoints();
+  seed[4] = Deg(25);  // wrist flipped
+  seed[3] = Deg(170);
+  seed[5] = Deg(90);
+  const IkResult ik = SolveIk(robot, PaperTarget(), seed, d.get());
+  ASSERT_TRUE(ik.converged);
+  EXPECT_GT(ik.q[4], 0) << "kept the flipped wrist";
+  EXPECT_LT((TcpAt(robot, d.get(), ik.q).p - PaperTarget().p).norm(), 1e-9);
+}
+
+TEST(Kinematics, UnreachableTargetDoesNotConverge) {
+  const RobotModel robot(ModelPath());
+  DataPtr d = robot.MakeData();
+  Transform far = PaperTarget();
+  far.p = Vec3(2.0, 0, 0.5);  // beyond the 1.0 m reach from the shoulder
+  EXPECT_FALSE(SolveIk(robot, far, PaperJoints(), d.get()).converged);
+}
+
+TEST(Kinematics, TwistMapTracksAndRespectsSpeedLimits) {
+  const RobotModel robot(ModelPath());
+  DataPtr d = robot.MakeData();
+  const Vec6j q = PaperJoints();
+  TcpAt(robot, d.get(), q);
+  const Mat6j J = TcpJacobian(robot, d.get());
+  // A small twist away from singularities is reproduced exactly.
+  Vec6 twist;
+  twist << 0, 0.05, 0, 0, 0, 0.1;
+  const Vec6j qdot = TwistToJointVelocity(robot, J, twist, q, DlsConfig{});
+  EXPECT_LT((J * qdot - twist).norm(), 1e-9);
+  // A huge one is scaled down as a whole: no joint beyond its limit, same direction.
+  const Vec6j fast = TwistToJointVelocity(robot, J, 100 * twist, q, DlsConfig{});
+  EXPECT_LE((fast.cwiseAbs() - robot.qdot_max()).maxCoeff(), 1e-12);
+  EXPECT_LT((J * fast).normalized().dot(twist.normalized()), 1 + 1e-12);
+  EXPECT_GT((J * fast).normalized().dot(twist.normalized()), 1 - 1e-9);
+}
+
+TEST(Kinematics, JointSlowsDownAtItsLimitAndStops) {
+  const RobotModel robot(ModelPath());
+  Vec6j q = PaperJoints();
+  const DlsConfig config;
+  // Drive S1 toward +177 deg with joint-space integration of the map.
+  const double dt = 1.0 / 200;
+  double last_speed = 1e9;
+  for (int i = 0; i < 2000; ++i) {
+    Mat6j J = Mat6j::Identity();  // isolates the limit logic from the arm's geometry
+    Vec6 twist = Vec6::Zero();
+    twist[0] = 5.0;
+    const Vec6j qdot = TwistToJointVelocity(robot, J, twist, q, config);
+    q += qdot * dt;
+    ASSERT_LE(q[0], robot.q_max()[0]) << "passed the limit at step " << i;
+    if (robot.q_max()[0] - q[0] < 0.1) {
+      EXPECT_LE(qdot[0], last_speed + 1e-12) << "slows down near the limit";
+      last_speed = qdot[0];
+    }
+  }
+  EXPECT_NEAR(q[0], robot.q_max()[0] - config.limit_margin_rad, 1e-6);
+}
+
+}  // namespace
+}  // namespace vfsim

@@ -1,0 +1,100 @@
+// The joint-velocity servo on the simulated arm: step response and holding.
+#include "sim/velocity_servo.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/kinematics.h"
+#include "tests/sim/sim_test_support.h"
+
+namespace vfsim {
+namespace {
+
+using testing::ModelPath;
+using testing::PaperJoints;
+
+struct Rig {
+  RobotModel robot{ModelPath()};
+  DataPtr d = robot.MakeData();
+  VelocityServo servo{ServoGainsFromModel(robot, PaperJoints(), ServoConfig{}, d.get()),
+                      robot.tau_max(), robot.m()->opt.timestep};
+  Rig() {
+    mj_resetData(robot.m(), d.get());
+    SetJointPositions(robot, PaperJoints(), d.get());
+    mj_forward(robot.m(), d.get());
+  }
+  void Step(const Vec6j& qdot_cmd) {
+    const Vec6j tau = servo.Update(qdot_cmd, JointVelocities(robot, d.get()));
+    for (int j = 0; j < kNumJoints; ++j) d->ctrl[robot.actuator(j)] = tau[j];
+    mj_step(robot.m(), d.get());
+  }
+};
+
+// Requirement (documented in sim/README.md): a 0.2 rad/s step on any joint,
+// at the paper's pose under gravity and the published friction, reaches 90 %
+// within 50 ms and stays within 5 % from 100 ms on. The other joints feel the
+// step through the coupled inertia: an S2 step accelerating at ~33 rad/s^2
+// puts M_23 alpha ~ 33 N m on E1 against kp ~ 470 N m s/rad, ~0.07 rad/s. So
+// their peak stays under 30 % of the step, and it dies out: under 1 % of the
+// step from 100 ms on.
+TEST(VelocityServo, TracksAJointVelocityStep) {
+  for (int joint = 0; joint < kNumJoints; ++joint) {
+    Rig rig;
+    Vec6j zero = Vec6j::Zero();
+    for (int i = 0; i < 1538 / 2; ++i) rig.Step(zero);  // settle under gravity first
+    Vec6j cmd = Vec6j::Zero();
+    cmd[joint] = 0.2;
+    double rise_s = -1, worst_late = 0, worst_other = 0, worst_other_late = 0;
+    const double dt = rig.robot.m()->opt.timestep;
+    for (int i = 1; i <= 1538 / 4; ++i) {  // 0.25 s
+      rig.Step(cmd);
+      const Vec6j qdot = JointVelocities(rig.robot, rig.d.get());
+      if (rise_s < 0 && qdot[joint] >= 0.9 * 0.2) rise_s = i * dt;
+      if (i * dt >= 0.1) worst_late = std::max(worst_late, std::abs(qdot[joint] - 0.2) / 0.2);
+      for (int k = 0; k < kNumJoints; ++k) {
+        if (k == joint) continue;
+        worst_other = std::max(worst_other, std::abs(qdot[k]));
+        if (i * dt >= 0.1) worst_other_late = std::max(worst_other_late, std::abs(qdot[k]));
+      }
+    }
+    EXPECT_GT(rise_s, 0) << "joint " << joint << " never reached 90 %";
+    EXPECT_LT(rise_s, 0.05) << "joint " << joint;
+    EXPECT_LT(worst_late, 0.05) << "joint " << joint;
+    EXPECT_LT(worst_other, 0.3 * 0.2) << "joint " << joint;
+    EXPECT_LT(worst_other_late, 0.01 * 0.2) << "joint " << joint;
+    std::printf("joint %s: 90 %% rise %.1f ms, late error %.2f %%, cross-talk peak %.4f, "
+                "after 100 ms %.5f rad/s\n",
+                RobotModel::kJointNames[joint], rise_s * 1e3, 100 * worst_late, worst_other,
+                worst_other_late);
+  }
+}
+
+// Zero command holds the arm against gravity: the integrator finds the
+// holding torques; the pose creeps while it does, then stops.
+TEST(VelocityServo, HoldsThePoseAgainstGravity) {
+  Rig rig;
+  const Vec6j q0 = PaperJoints();
+  for (int i = 0; i < 1538; ++i) rig.Step(Vec6j::Zero());
+  const Vec6j q1 = JointPositions(rig.robot, rig.d.get());
+  for (int i = 0; i < 1538; ++i) rig.Step(Vec6j::Zero());
+  const Vec6j q2 = JointPositions(rig.robot, rig.d.get());
+  EXPECT_LT((q1 - q0).cwiseAbs().maxCoeff(), 0.01) << "sag while the integrator winds up";
+  EXPECT_LT((q2 - q1).cwiseAbs().maxCoeff(), 1e-4) << "no creep once it has";
+  std::printf("sag in the first second %.3g rad, creep in the next %.3g rad\n",
+              (q1 - q0).cwiseAbs().maxCoeff(), (q2 - q1).cwiseAbs().maxCoeff());
+}
+
+TEST(VelocityServo, TorqueIsLimitedAndTheIntegratorDoesNotWindUp) {
+  ServoGains g;
+  g.kp = Vec6j::Constant(10);
+  g.ki = Vec6j::Constant(100);
+  VelocityServo servo(g, Vec6j::Constant(5), 0.001);
+  Vec6j cmd = Vec6j::Zero();
+  cmd[0] = 10;  // asks for 100 N m
+  for (int i = 0; i < 1000; ++i) EXPECT_NEAR(servo.Update(cmd, Vec6j::Zero())[0], 5, 1e-12);
+  // On reversal the torque follows at once: nothing was stored while saturated.
+  cmd[0] = -0.1;
+  EXPECT_NEAR(servo.Update(cmd, Vec6j::Zero())[0], -1.0 - 100 * 0.1 * 0.001, 1e-9);
+}
+
+}  // namespace
+}  // namespace vfsim
