@@ -1,7 +1,10 @@
 # MuJoCo plumbing: the only library that includes mujoco.h.
 add_library(vfsim_sim
+  closed_loop.cc
+  hand_agent.cc
   kinematics.cc
   robot_model.cc
+  sensor_chain.cc
   velocity_servo.cc
 )
 target_include_directories(vfsim_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -61,19 +61,19 @@ Vec6j DampedLeastSquares(const Mat6j& J, const Vec6& x, double sigma_threshold, 
 
 Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& twist_B,
                            const Vec6j& q, const DlsConfig& c) {
-  Vec6j qdot = DampedLeastSquares(J, twist_B, c.sigma_threshold, c.lambda_max);
+  const Vec6j qdot = DampedLeastSquares(J, twist_B, c.sigma_threshold, c.lambda_max);
+  // One scale for the whole vector, so the TCP keeps the commanded direction:
+  // clamping a joint alone would steer the tool off the virtual fixture.
   double scale = 1.0;
   for (int j = 0; j < kNumJoints; ++j) {
+    const double room_up = std::max(0.0, robot.q_max()[j] - c.limit_margin_rad - q[j]);
+    const double room_down = std::max(0.0, q[j] - (robot.q_min()[j] + c.limit_margin_rad));
+    const double bound = std::min(robot.qdot_max()[j],
+                                  c.limit_gain_per_s * (qdot[j] > 0 ? room_up : room_down));
     const double speed = std::abs(qdot[j]);
-    if (speed * scale > robot.qdot_max()[j]) scale = robot.qdot_max()[j] / speed;
+    if (speed * scale > bound) scale = bound / speed;
   }
-  qdot *= scale;
-  for (int j = 0; j < kNumJoints; ++j) {
-    const double up = c.limit_gain_per_s * std::max(0.0, robot.q_max()[j] - c.limit_margin_rad - q[j]);
-    const double down = c.limit_gain_per_s * std::max(0.0, q[j] - (robot.q_min()[j] + c.limit_margin_rad));
-    qdot[j] = std::clamp(qdot[j], -down, up);
-  }
-  return qdot;
+  return scale * qdot;
 }
 
 IkResult SolveIk(const RobotModel& robot, const Transform& T_target, const Vec6j& seed,

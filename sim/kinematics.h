@@ -36,8 +36,9 @@ struct DlsConfig {
 };
 
 // Joint velocities (rad/s) for a base-frame TCP twist [v_B; omega_B]. The
-// whole vector is scaled so no joint exceeds its speed limit (the Cartesian
-// direction is kept); then each joint is bounded by its position limits.
+// whole vector is scaled by one factor so that no joint exceeds its speed
+// limit nor its approach bound near a position limit: the Cartesian direction
+// is kept, and at a limit the arm stops rather than leave the fixture.
 Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& twist_B,
                            const Vec6j& q, const DlsConfig& config);
 

@@ -35,6 +35,9 @@ class VelocityServo {
   // limit in the direction it would grow (anti-windup).
   Vec6j Update(const Vec6j& qdot_cmd, const Vec6j& qdot);
   void Reset() { integral_.setZero(); }
+  // Loads the integrator so the servo starts out producing tau_Nm, as a
+  // servo driver holds the arm when its brakes release.
+  void Preload(const Vec6j& tau_Nm) { integral_ = tau_Nm.cwiseQuotient(gains_.ki); }
   const ServoGains& gains() const { return gains_; }
 
  private:

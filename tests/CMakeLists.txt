@@ -18,8 +18,11 @@ target_link_libraries(vfsim_controller_alloc_test PRIVATE vfsim_controller GTest
 gtest_discover_tests(vfsim_controller_alloc_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(vfsim_sim_tests
+  sim/closed_loop_test.cc
+  sim/hand_agent_test.cc
   sim/kinematics_test.cc
   sim/robot_model_test.cc
+  sim/sensor_chain_test.cc
   sim/velocity_servo_test.cc
 )
 target_link_libraries(vfsim_sim_tests PRIVATE vfsim_sim GTest::gtest_main vfsim_warnings)

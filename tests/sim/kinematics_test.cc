@@ -118,5 +118,24 @@ TEST(Kinematics, JointSlowsDownAtItsLimitAndStops) {
   EXPECT_NEAR(q[0], robot.q_max()[0] - config.limit_margin_rad, 1e-6);
 }
 
+// Near a limit the whole motion slows: the TCP keeps its direction instead of
+// being steered by the one joint that is held back.
+TEST(Kinematics, AtALimitTheMotionKeepsItsDirection) {
+  const RobotModel robot(ModelPath());
+  DataPtr d = robot.MakeData();
+  Vec6j q = PaperJoints();
+  q[5] = robot.q_min()[5] + 0.02;  // W2 1.1 deg from its limit
+  TcpAt(robot, d.get(), q);
+  const Mat6j J = TcpJacobian(robot, d.get());
+  Vec6 twist = Vec6::Zero();
+  twist[5] = 0.5;  // turning about base z needs W2 to move
+  const Vec6j free = TwistToJointVelocity(robot, J, twist, PaperJoints(), DlsConfig{});
+  const Vec6j held = TwistToJointVelocity(robot, J, twist, q, DlsConfig{});
+  ASSERT_LT(free[5] * held[5], 1e-12 + std::abs(free[5] * held[5])) << "same sign";
+  const Vec6 moved = J * held;
+  EXPECT_LT(moved.norm(), twist.norm()) << "slowed down";
+  EXPECT_GT(moved.normalized().dot(twist.normalized()), 1 - 1e-9) << "kept its direction";
+}
+
 }  // namespace
 }  // namespace vfsim

@@ -4,6 +4,9 @@
 
 #include <string>
 
+#include <cstdlib>
+
+#include "sim/kinematics.h"
 #include "sim/robot_model.h"
 
 namespace vfsim::testing {
@@ -48,6 +51,14 @@ inline Vec6j PaperJoints() {
   Vec6j q;
   q << 0, Deg(15.0), Deg(100.1), 0, Deg(-25.1), Deg(-90);
   return q;
+}
+
+// The exact IK solution for PaperTarget() on `robot`, seeded with PaperJoints().
+inline Vec6j PaperJointsExact(const RobotModel& robot) {
+  DataPtr d = robot.MakeData();
+  const IkResult ik = SolveIk(robot, PaperTarget(), PaperJoints(), d.get());
+  if (!ik.converged) std::abort();
+  return ik.q;
 }
 
 }  // namespace vfsim::testing

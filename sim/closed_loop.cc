@@ -1,0 +1,239 @@
+// The stepping loop: 1538 Hz physics and servo, 200 Hz controller.
+#include "sim/closed_loop.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace vfsim {
+
+const char* ToString(RunStatus s) {
+  switch (s) {
+    case RunStatus::kCompleted: return "completed";
+    case RunStatus::kFault: return "fault";
+    case RunStatus::kInterrupted: return "interrupted";
+  }
+  return "?";
+}
+
+const char* ToString(FaultKind f) {
+  switch (f) {
+    case FaultKind::kNone: return "none";
+    case FaultKind::kNonFiniteSensor: return "non_finite_sensor";
+    case FaultKind::kSensorOverload: return "sensor_overload";
+    case FaultKind::kSimulationUnstable: return "simulation_unstable";
+    case FaultKind::kController: return "controller_fault";
+  }
+  return "?";
+}
+
+std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream) {
+  // SplitMix64 of (seed, stream): decorrelated streams from one user seed.
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+long IntegerRate(double rate, const char* what) {
+  const long n = std::lround(rate);
+  if (!(std::abs(rate - n) < 1e-6 * rate) || n <= 0) {
+    std::ostringstream os;
+    os << what << " = " << rate << " Hz (allowed: a positive whole number of Hz)";
+    throw std::invalid_argument(os.str());
+  }
+  return n;
+}
+
+}  // namespace
+
+void Validate(const LoopConfig& c, const mjModel* m) {
+  IntegerRate(1.0 / m->opt.timestep, "model timestep rate");
+  const long control = IntegerRate(c.control_rate_hz, "loop.control_rate_hz");
+  if (control > std::lround(1.0 / m->opt.timestep))
+    throw std::invalid_argument("loop.control_rate_hz must not exceed the physics rate");
+  if (!(std::isfinite(c.settle_s) && c.settle_s >= 0))
+    throw std::invalid_argument("loop.settle_s must be finite and >= 0");
+  if (!(c.servo.bandwidth_hz > 0 && c.servo.integral_corner_hz >= 0 && std::isfinite(c.servo.bandwidth_hz)))
+    throw std::invalid_argument("servo.bandwidth_hz must be > 0 and servo.integral_corner_hz >= 0");
+  Validate(c.sensor);
+}
+
+ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
+                       AdmittanceController controller, const Pose& target_B, const Vec6j& q0,
+                       std::optional<HandSpec> hand, std::uint64_t seed)
+    : robot_(robot),
+      config_(config),
+      controller_(std::move(controller)),
+      target_B_(target_B),
+      d_(robot.MakeData()),
+      servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
+             robot.m()->opt.timestep),
+      sensor_(robot, config.sensor, SubSeed(seed, 1)),
+      hand_spec_(std::move(hand)),
+      seed_(seed) {
+  Validate(config_, robot.m());
+  steps_per_s_ = std::lround(1.0 / robot.m()->opt.timestep);
+  ticks_per_s_ = std::lround(config_.control_rate_hz);
+  if (hand_spec_) {
+    for (std::size_t i = 0; i < hand_spec_->script.size(); ++i)
+      Validate(hand_spec_->script[i], static_cast<int>(i));
+    Validate(hand_spec_->impedance);
+    Validate(hand_spec_->imperfections);
+  }
+  mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
+  mj_resetData(m, d_.get());
+  SetJointPositions(robot, q0, d_.get());
+  mj_forward(m, d_.get());
+  // At rest qfrc_bias is the gravity torque; hold it from the first step.
+  Vec6j gravity;
+  for (int j = 0; j < kNumJoints; ++j) gravity[j] = d_->qfrc_bias[robot.dof_adr(j)];
+  servo_.Preload(gravity);
+}
+
+long ClosedLoop::WarningCount() const {
+  long n = 0;
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL, mjWARN_INERTIA})
+    n += d_->warning[w].number;
+  return n;
+}
+
+void ClosedLoop::ApplyHand(double t_run) {
+  const mjModel* m = robot_.m();
+  const int body = robot_.handle_body();
+  const Transform T_grip = SiteTransform(m, d_.get(), robot_.grip_site());
+  mjtNum v[6];  // MuJoCo's order: angular, then linear; world-aligned, at the site
+  mj_objectVelocity(m, d_.get(), mjOBJ_SITE, robot_.grip_site(), v, 0);
+  const Vec6 twist_grip_B = Stack(Vec3(v[3], v[4], v[5]), Vec3(v[0], v[1], v[2]));
+  hand_wrench_B_ = hand_->Wrench(t_run, T_grip, twist_grip_B);
+  // xfrc_applied acts at the body's centre of mass: move the torque there.
+  const Vec3 com(d_->xipos[3 * body], d_->xipos[3 * body + 1], d_->xipos[3 * body + 2]);
+  const Vec3 f = hand_wrench_B_.head<3>();
+  const Vec3 tau = hand_wrench_B_.tail<3>() + (T_grip.p - com).cross(f);
+  for (int i = 0; i < 3; ++i) {
+    d_->xfrc_applied[6 * body + i] = f[i];
+    d_->xfrc_applied[6 * body + 3 + i] = tau[i];
+  }
+}
+
+FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::string* detail) {
+  const mjModel* m = robot_.m();
+  if (t_run >= 0 && config_.inject.qvel_nan_at_s >= 0 && t_run >= config_.inject.qvel_nan_at_s)
+    d_->qvel[0] = NAN;
+  const long warnings = WarningCount();
+  mj_step1(m, d_.get());
+  if (WarningCount() != warnings) {
+    *detail = "MuJoCo reported a bad state in mj_step1 (qpos/qvel)";
+    return FaultKind::kSimulationUnstable;
+  }
+  if (t_run >= 0 && config_.inject.sensor_nan_at_s >= 0 && t_run >= config_.inject.sensor_nan_at_s)
+    d_->sensordata[robot_.force_sensor_adr()] = NAN;
+  if (phase == Phase::kSettle) {  // the sensor is read from the tare on
+    const Vec6j tau = servo_.Update(qdot_cmd_, JointVelocities(robot_, d_.get()));
+    for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
+    mj_step2(m, d_.get());
+    return WarningCount() != warnings ? FaultKind::kSimulationUnstable : FaultKind::kNone;
+  }
+  sensor_.Sample(d_.get());
+  if (sensor_.non_finite()) {
+    *detail = "the F/T sensor returned a non-finite value";
+    return FaultKind::kNonFiniteSensor;
+  }
+  if (sensor_.overloaded()) {
+    *detail = "the F/T sensor exceeded its range";
+    return FaultKind::kSensorOverload;
+  }
+  if (tick && !Tick(t_run, tick, detail)) return FaultKind::kController;
+  const Vec6j tau = servo_.Update(qdot_cmd_, JointVelocities(robot_, d_.get()));
+  for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
+  if (phase == Phase::kRun && hand_) ApplyHand(t_run);
+  mj_step2(m, d_.get());
+  if (WarningCount() != warnings) {
+    *detail = "MuJoCo reported a bad state in mj_step2 (qacc)";
+    return FaultKind::kSimulationUnstable;
+  }
+  return FaultKind::kNone;
+}
+
+bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
+  // mj_step1 has just computed the kinematics and Jacobian data of this state.
+  const Transform T_tcp = TcpTransform(robot_, d_.get());
+  rec->t_s = t_run;
+  rec->tcp_B = ToPose(T_tcp);
+  rec->target_B = target_B_;
+  rec->control = controller_.Tick({rec->tcp_B, target_B_, sensor_.Wrench_C()});
+  rec->q = JointPositions(robot_, d_.get());
+  rec->qdot = JointVelocities(robot_, d_.get());
+  rec->hand_wrench_B = hand_wrench_B_;
+  if (hand_) rec->hand_intended_B = ToPose(hand_->Intended(t_run));
+  if (rec->control.faults != kFaultNone) {
+    qdot_cmd_.setZero();
+    rec->qdot_cmd = qdot_cmd_;
+    *detail = "the controller flagged a fault (bits " + std::to_string(rec->control.faults) + ")";
+    return false;
+  }
+  rec->twist_cmd_B = Stack(T_tcp.R * rec->control.twist_cmd_C.head<3>(),
+                           T_tcp.R * rec->control.twist_cmd_C.tail<3>());
+  qdot_cmd_ = TwistToJointVelocity(robot_, TcpJacobian(robot_, d_.get()), rec->twist_cmd_B, rec->q,
+                                   config_.dls);
+  rec->qdot_cmd = qdot_cmd_;
+  return true;
+}
+
+RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<bool>* stop) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult result;
+  const mjModel* m = robot_.m();
+  const double dt = m->opt.timestep;
+  std::string detail;
+  const auto stop_on = [&](FaultKind fault, double t) {
+    qdot_cmd_.setZero();
+    result.status = RunStatus::kFault;
+    result.fault = fault;
+    result.fault_detail = detail;
+    result.fault_time_s = t;
+  };
+
+  // Before the clock starts: hold still while the servo settles, then tare.
+  const long preroll = std::lround(config_.settle_s / dt);
+  for (long n = 0; result.status == RunStatus::kCompleted && (n < preroll || !sensor_.tared()); ++n) {
+    const FaultKind f = Step(n < preroll ? Phase::kSettle : Phase::kTare, -1, nullptr, &detail);
+    if (f != FaultKind::kNone) stop_on(f, 0);
+  }
+  if (hand_spec_) {
+    hand_.emplace(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections,
+                  SubSeed(seed_, 2), SiteTransform(m, d_.get(), robot_.grip_site()));
+  }
+
+  const long total = std::lround(duration_s * steps_per_s_);
+  long tick = 0;
+  TickRecord rec;
+  for (long n = 0; result.status == RunStatus::kCompleted && n < total; ++n) {
+    const double t = static_cast<double>(n) / steps_per_s_;
+    // Tick k runs on the first step n with n / steps_per_s >= k / ticks_per_s.
+    const bool tick_due = n * ticks_per_s_ >= tick * steps_per_s_;
+    if (tick_due && stop && stop->load()) {
+      result.status = RunStatus::kInterrupted;
+      break;
+    }
+    rec.tick = tick;
+    rec.t_s = -1;  // set by the tick, if the step got that far
+    const FaultKind f = Step(Phase::kRun, t, tick_due ? &rec : nullptr, &detail);
+    result.steps = n + 1;
+    if (f != FaultKind::kNone) stop_on(f, t);
+    if (tick_due && rec.t_s >= 0) {  // every tick that ran is logged, faulted or not
+      ++tick;
+      if (sink) sink->OnTick(rec);
+    }
+  }
+  result.ticks = tick;
+  result.sim_time_s = static_cast<double>(result.steps) / steps_per_s_;
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace vfsim

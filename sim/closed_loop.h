@@ -1,0 +1,127 @@
+// The closed loop of Fig. 3 on the simulated arm. MuJoCo steps at 1538 Hz;
+// every step the servo turns the held joint-velocity command into torques and
+// the hand pushes on the handle; at 200 Hz the controller ticks on the first
+// step at or after t_k = k / 200 s, reads the sensor chain's wrench and the
+// TCP pose, and its twist becomes the next joint-velocity command.
+// mj_step1 -> sensors -> controller -> ctrl, xfrc_applied -> mj_step2.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/admittance_controller.h"
+#include "sim/hand_agent.h"
+#include "sim/kinematics.h"
+#include "sim/robot_model.h"
+#include "sim/sensor_chain.h"
+#include "sim/velocity_servo.h"
+
+namespace vfsim {
+
+// Deliberate faults, for tests and fault drills. Negative: never.
+struct FaultInjection {
+  double sensor_nan_at_s = -1;  // the F/T sensor returns NaN from then on
+  double qvel_nan_at_s = -1;    // the simulation state goes bad (MuJoCo's warning)
+};
+
+struct LoopConfig {
+  double control_rate_hz = 200;  // the outer loop (Sec. 5)
+  double settle_s = 0.1;         // before the clock starts: the servo settles...
+  ServoConfig servo;
+  DlsConfig dls;
+  SensorConfig sensor;           // ...then sensor.tare_s of tare, then t = 0
+  FaultInjection inject;
+};
+
+// Throws std::invalid_argument naming the field.
+void Validate(const LoopConfig& config, const mjModel* m);
+
+struct HandSpec {
+  std::vector<HandSegment> script;
+  HandImpedance impedance;
+  HandImperfections imperfections;
+};
+
+// One controller tick, as the run saw it.
+struct TickRecord {
+  long tick = 0;
+  double t_s = 0;                   // run time of the tick (s)
+  TickOutput control;               // the controller's view, in C
+  Pose tcp_B, target_B;
+  Vec6 twist_cmd_B = Vec6::Zero();  // the commanded twist in the base frame
+  Vec6j q = Vec6j::Zero(), qdot = Vec6j::Zero(), qdot_cmd = Vec6j::Zero();
+  Vec6 hand_wrench_B = Vec6::Zero();  // the hand's wrench at the grip, base frame
+  Pose hand_intended_B;             // where the hand means the grip to be
+};
+
+class TickSink {
+ public:
+  virtual ~TickSink() = default;
+  virtual void OnTick(const TickRecord& record) = 0;
+};
+
+enum class RunStatus { kCompleted, kFault, kInterrupted };
+enum class FaultKind { kNone, kNonFiniteSensor, kSensorOverload, kSimulationUnstable, kController };
+const char* ToString(RunStatus status);
+const char* ToString(FaultKind fault);
+
+struct RunResult {
+  RunStatus status = RunStatus::kCompleted;
+  FaultKind fault = FaultKind::kNone;
+  std::string fault_detail;
+  double fault_time_s = -1;
+  long steps = 0;       // physics steps of the run proper (after settle and tare)
+  long ticks = 0;
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+};
+
+// Splits one scenario seed into independent streams for each random source.
+std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream);
+
+class ClosedLoop {
+ public:
+  // Puts the arm at q0 (rad) and holds it there. `hand` empty: nobody holds
+  // the handle.
+  ClosedLoop(const RobotModel& robot, const LoopConfig& config, AdmittanceController controller,
+             const Pose& target_B, const Vec6j& q0, std::optional<HandSpec> hand, std::uint64_t seed);
+
+  // Settles, tares, then runs for duration_s, calling sink on every tick.
+  // `stop` (may be null) is polled every tick: set, the run ends interrupted.
+  RunResult Run(double duration_s, TickSink* sink, const std::atomic<bool>* stop = nullptr);
+
+  const mjData* data() const { return d_.get(); }
+  const SensorChain& sensor() const { return sensor_; }
+
+ private:
+  // Before t = 0 the arm settles (sensor unread), then the sensor tares.
+  enum class Phase { kSettle, kTare, kRun };
+  // One physics step with the held command, and the controller tick if `tick`
+  // is given; returns a fault, if any.
+  FaultKind Step(Phase phase, double t_run, TickRecord* tick, std::string* detail);
+  // The controller tick: fills *rec and the held joint-velocity command.
+  // False on a controller fault (the command is then zero).
+  bool Tick(double t_run, TickRecord* rec, std::string* detail);
+  void ApplyHand(double t_run);
+  long WarningCount() const;
+
+  const RobotModel& robot_;
+  LoopConfig config_;
+  AdmittanceController controller_;
+  Pose target_B_;
+  DataPtr d_;
+  VelocityServo servo_;
+  SensorChain sensor_;
+  std::optional<HandSpec> hand_spec_;
+  std::optional<HandAgent> hand_;
+  std::uint64_t seed_;
+  Vec6j qdot_cmd_ = Vec6j::Zero();
+  Vec6 hand_wrench_B_ = Vec6::Zero();
+  long steps_per_s_ = 0;  // 1 / timestep, an integer (checked)
+  long ticks_per_s_ = 0;
+};
+
+}  // namespace vfsim

@@ -1,0 +1,210 @@
+// The scripted hand: intended motion, impedance, imperfections.
+#include "sim/hand_agent.h"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "controller/deviation_error.h"
+
+namespace vfsim {
+
+const char* ToString(HandMotion motion) {
+  switch (motion) {
+    case HandMotion::kHold: return "hold";
+    case HandMotion::kStroke: return "stroke";
+    case HandMotion::kRotate: return "rotate";
+    case HandMotion::kPush: return "push";
+  }
+  return "?";
+}
+
+namespace {
+
+void Require(bool ok, const std::string& key, double value, const char* allowed) {
+  if (ok) return;
+  std::ostringstream os;
+  os << key << " = " << value << " (allowed: " << allowed << ")";
+  throw std::invalid_argument(os.str());
+}
+
+bool Positive(double v) { return std::isfinite(v) && v > 0; }
+bool NonNegative(double v) { return std::isfinite(v) && v >= 0; }
+
+// The cosine profile's angular rate: peak rate = amplitude * w / 2.
+double ProfileRate(double amplitude, double peak_rate) { return 2 * peak_rate / std::abs(amplitude); }
+
+double SegmentDuration(const HandSegment& s) {
+  switch (s.motion) {
+    case HandMotion::kStroke: return s.count * 2 * kPi / ProfileRate(s.amplitude_m, s.speed_mps);
+    case HandMotion::kRotate:
+      return s.count * 2 * kPi / ProfileRate(s.angle_rad, s.angular_speed_radps);
+    default: return s.duration_s;
+  }
+}
+
+Vec3 Perpendicular(const Vec3& v, const Vec3& axis) {
+  const Vec3 p = v - v.dot(axis) * axis;
+  return p.norm() > 1e-9 ? Vec3(p.normalized()) : Vec3(axis.unitOrthogonal());
+}
+
+}  // namespace
+
+void Validate(const HandSegment& s, int i) {
+  const std::string key = "hand.script[" + std::to_string(i) + "].";
+  switch (s.motion) {
+    case HandMotion::kHold:
+    case HandMotion::kPush:
+      Require(Positive(s.duration_s), key + "duration_s", s.duration_s, "finite, > 0");
+      Require(s.wrench_B.allFinite(), key + "wrench", s.wrench_B.norm(), "finite");
+      break;
+    case HandMotion::kStroke:
+      Require(s.direction_B.allFinite() && s.direction_B.norm() > 1e-9, key + "direction",
+              s.direction_B.norm(), "a finite, non-zero 3-vector");
+      Require(Positive(std::abs(s.amplitude_m)) , key + "amplitude_m", s.amplitude_m, "finite, non-zero");
+      Require(Positive(s.speed_mps), key + "speed_mps", s.speed_mps, "finite, > 0");
+      Require(s.count >= 1, key + "count", s.count, ">= 1");
+      break;
+    case HandMotion::kRotate:
+      Require(s.axis_B.allFinite() && s.axis_B.norm() > 1e-9, key + "axis", s.axis_B.norm(),
+              "a finite, non-zero 3-vector");
+      Require(s.pivot_B.allFinite(), key + "pivot", s.pivot_B.norm(), "finite");
+      Require(Positive(std::abs(s.angle_rad)), key + "angle", s.angle_rad, "finite, non-zero");
+      Require(Positive(s.angular_speed_radps), key + "angular_speed", s.angular_speed_radps,
+              "finite, > 0");
+      Require(s.count >= 1, key + "count", s.count, ">= 1");
+      break;
+  }
+}
+
+void Validate(const HandImpedance& h) {
+  Require(Positive(h.stiffness_N_per_m), "hand.impedance.stiffness_N_per_m", h.stiffness_N_per_m, "finite, > 0");
+  Require(NonNegative(h.damping_Ns_per_m), "hand.impedance.damping_Ns_per_m", h.damping_Ns_per_m, "finite, >= 0");
+  Require(Positive(h.rot_stiffness_Nm_per_rad), "hand.impedance.rot_stiffness_Nm_per_rad",
+          h.rot_stiffness_Nm_per_rad, "finite, > 0");
+  Require(NonNegative(h.rot_damping_Nms_per_rad), "hand.impedance.rot_damping_Nms_per_rad",
+          h.rot_damping_Nms_per_rad, "finite, >= 0");
+}
+
+void Validate(const HandImperfections& p) {
+  const char* k = "hand.imperfections.";
+  Require(NonNegative(p.off_axis_force_N), std::string(k) + "off_axis_force_N", p.off_axis_force_N, "finite, >= 0");
+  Require(NonNegative(p.off_axis_torque_Nm), std::string(k) + "off_axis_torque_Nm", p.off_axis_torque_Nm, "finite, >= 0");
+  Require(NonNegative(p.tremor_force_N), std::string(k) + "tremor_force_N", p.tremor_force_N, "finite, >= 0");
+  Require(NonNegative(p.tremor_torque_Nm), std::string(k) + "tremor_torque_Nm", p.tremor_torque_Nm, "finite, >= 0");
+  Require(Positive(p.drift_hz_min) && p.drift_hz_max >= p.drift_hz_min, std::string(k) + "drift_hz_min",
+          p.drift_hz_min, "finite, 0 < drift_hz_min <= drift_hz_max");
+  Require(Positive(p.tremor_hz_min) && p.tremor_hz_max >= p.tremor_hz_min, std::string(k) + "tremor_hz_min",
+          p.tremor_hz_min, "finite, 0 < tremor_hz_min <= tremor_hz_max");
+  Require(NonNegative(p.variation) && p.variation < 1, std::string(k) + "variation", p.variation, "0 <= variation < 1");
+}
+
+Vec3 HandAgent::Wander::At(double t) const {
+  return amplitude * std::sin(2 * kPi * hz * t + phase) * dir;
+}
+
+HandAgent::HandAgent(std::vector<HandSegment> script, const HandImpedance& impedance,
+                     const HandImperfections& imp, std::uint64_t seed, const Transform& T_B_grip0)
+    : script_(std::move(script)), impedance_(impedance) {
+  for (std::size_t i = 0; i < script_.size(); ++i) Validate(script_[i], static_cast<int>(i));
+  Validate(impedance);
+  Validate(imp);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), zero_one(0.0, 1.0);
+  const auto vary = [&](double v) { return v * (1 + imp.variation * unit(rng)); };
+  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * zero_one(rng); };
+  const auto direction = [&] {
+    return Vec3(unit(rng), unit(rng), unit(rng)).normalized();
+  };
+  impedance_.stiffness_N_per_m = vary(impedance_.stiffness_N_per_m);
+  impedance_.damping_Ns_per_m = vary(impedance_.damping_Ns_per_m);
+  impedance_.rot_stiffness_Nm_per_rad = vary(impedance_.rot_stiffness_Nm_per_rad);
+  impedance_.rot_damping_Nms_per_rad = vary(impedance_.rot_damping_Nms_per_rad);
+
+  Vec3 motion_dir = Vec3::Zero(), rotation_axis = Vec3::Zero();
+  for (HandSegment& s : script_) {
+    if (s.motion == HandMotion::kStroke) {
+      s.direction_B.normalize();
+      s.amplitude_m = vary(s.amplitude_m);
+      s.speed_mps = vary(s.speed_mps);
+      if (motion_dir.isZero()) motion_dir = s.direction_B;
+    } else if (s.motion == HandMotion::kRotate) {
+      s.axis_B.normalize();
+      s.angular_speed_radps = vary(s.angular_speed_radps);
+      if (rotation_axis.isZero()) rotation_axis = s.axis_B;
+    }
+    start_s_.push_back(duration_s_);
+    duration_s_ += SegmentDuration(s);
+  }
+  // Off-axis parts are perpendicular to what the hand means to do.
+  off_force_ = {Perpendicular(direction(), motion_dir.isZero() ? Vec3::UnitZ() : motion_dir),
+                imp.off_axis_force_N * between(0.5, 1.0), between(imp.drift_hz_min, imp.drift_hz_max),
+                between(0, 2 * kPi)};
+  off_torque_ = {Perpendicular(direction(), rotation_axis.isZero() ? Vec3::UnitZ() : rotation_axis),
+                 imp.off_axis_torque_Nm * between(0.5, 1.0), between(imp.drift_hz_min, imp.drift_hz_max),
+                 between(0, 2 * kPi)};
+  tremor_force_ = {direction(), imp.tremor_force_N * between(0.5, 1.0),
+                   between(imp.tremor_hz_min, imp.tremor_hz_max), between(0, 2 * kPi)};
+  tremor_torque_ = {direction(), imp.tremor_torque_Nm * between(0.5, 1.0),
+                    between(imp.tremor_hz_min, imp.tremor_hz_max), between(0, 2 * kPi)};
+  start_pose_ = T_B_grip0;
+}
+
+int HandAgent::Locate(double t, double* local_t) const {
+  for (int i = static_cast<int>(script_.size()) - 1; i >= 0; --i) {
+    if (t >= start_s_[i]) {
+      *local_t = t - start_s_[i];
+      return t < start_s_[i] + SegmentDuration(script_[i]) ? i : -1;
+    }
+  }
+  return -1;
+}
+
+Transform HandAgent::Intended(double t, Vec6* twist_B) const {
+  // Every segment ends where it began, so each starts at the grip's first pose.
+  Transform T = start_pose_;
+  Vec6 twist = Vec6::Zero();
+  double tau = 0;
+  const int i = Locate(t, &tau);
+  if (i >= 0) {
+    const HandSegment& s = script_[i];
+    if (s.motion == HandMotion::kStroke) {
+      const double w = ProfileRate(s.amplitude_m, s.speed_mps);
+      T.p += s.direction_B * (s.amplitude_m * (1 - std::cos(w * tau)) / 2);
+      twist.head<3>() = s.direction_B * (s.amplitude_m * w / 2 * std::sin(w * tau));
+    } else if (s.motion == HandMotion::kRotate) {
+      const double w = ProfileRate(s.angle_rad, s.angular_speed_radps);
+      const double theta = s.angle_rad * (1 - std::cos(w * tau)) / 2;
+      const double theta_dot = s.angle_rad * w / 2 * std::sin(w * tau);
+      const Mat3 R = Eigen::AngleAxisd(theta, s.axis_B).toRotationMatrix();
+      T.p = s.pivot_B + R * (start_pose_.p - s.pivot_B);
+      T.R = R * start_pose_.R;
+      twist.tail<3>() = s.axis_B * theta_dot;
+      twist.head<3>() = twist.tail<3>().cross(T.p - s.pivot_B);
+    }
+  }
+  if (twist_B) *twist_B = twist;
+  return T;
+}
+
+Vec6 HandAgent::Wrench(double t, const Transform& T_B_grip, const Vec6& twist_grip_B) const {
+  Vec6 twist_int;
+  const Transform T_int = Intended(t, &twist_int);
+  const HandImpedance& h = impedance_;
+  Vec3 f = h.stiffness_N_per_m * (T_int.p - T_B_grip.p) +
+           h.damping_Ns_per_m * (twist_int.head<3>() - twist_grip_B.head<3>());
+  Vec3 tau = h.rot_stiffness_Nm_per_rad * RotationVector(Quat(T_int.R * T_B_grip.R.transpose())) +
+             h.rot_damping_Nms_per_rad * (twist_int.tail<3>() - twist_grip_B.tail<3>());
+  double local = 0;
+  const int i = Locate(t, &local);
+  if (i >= 0 && script_[i].motion == HandMotion::kPush) {
+    f += script_[i].wrench_B.head<3>();
+    tau += script_[i].wrench_B.tail<3>();
+  }
+  f += off_force_.At(t) + tremor_force_.At(t);
+  tau += off_torque_.At(t) + tremor_torque_.At(t);
+  return Stack(f, tau);
+}
+
+}  // namespace vfsim

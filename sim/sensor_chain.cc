@@ -1,0 +1,99 @@
+// The Mini45 and the Sec. 2 processing chain.
+#include "sim/sensor_chain.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace vfsim {
+
+namespace {
+
+void Require(bool ok, const char* key, double value, const char* allowed) {
+  if (ok) return;
+  std::ostringstream os;
+  os << "sensor." << key << " = " << value << " (allowed: " << allowed << ")";
+  throw std::invalid_argument(os.str());
+}
+
+}  // namespace
+
+void Validate(const SensorConfig& c) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
+  Require(positive(c.force_range_N), "force_range_N", c.force_range_N, "finite, > 0");
+  Require(positive(c.torque_range_Nm), "torque_range_Nm", c.torque_range_Nm, "finite, > 0");
+  Require(non_negative(c.force_resolution_N), "force_resolution_N", c.force_resolution_N, "finite, >= 0");
+  Require(non_negative(c.torque_resolution_Nm), "torque_resolution_Nm", c.torque_resolution_Nm, "finite, >= 0");
+  Require(non_negative(c.force_noise_N), "force_noise_N", c.force_noise_N, "finite, >= 0");
+  Require(non_negative(c.torque_noise_Nm), "torque_noise_Nm", c.torque_noise_Nm, "finite, >= 0");
+  Require(non_negative(c.force_offset_N), "force_offset_N", c.force_offset_N, "finite, >= 0");
+  Require(non_negative(c.torque_offset_Nm), "torque_offset_Nm", c.torque_offset_Nm, "finite, >= 0");
+  Require(non_negative(c.tare_s), "tare_s", c.tare_s, "finite, >= 0");
+  Require(non_negative(c.lowpass_hz), "lowpass_hz", c.lowpass_hz, "finite, >= 0 (0 = off)");
+}
+
+SensorChain::SensorChain(const RobotModel& robot, const SensorConfig& config, std::uint64_t seed)
+    : robot_(robot), config_(config), rng_(seed) {
+  Validate(config_);
+  const mjModel* m = robot.m();
+  const double dt = m->opt.timestep;
+  gravity_B_ = Vec3(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
+  if (config_.lowpass_hz > 0) lowpass_alpha_ = 1.0 - std::exp(-2 * kPi * config_.lowpass_hz * dt);
+  tare_samples_ = std::max(1, static_cast<int>(std::lround(config_.tare_s / dt)));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 3; ++i) offset_ft_[i] = config_.force_offset_N * unit(rng_);
+  for (int i = 3; i < 6; ++i) offset_ft_[i] = config_.torque_offset_Nm * unit(rng_);
+}
+
+double SensorChain::Quantise(double value, double resolution) const {
+  return resolution > 0 ? resolution * std::round(value / resolution) : value;
+}
+
+Vec6 SensorChain::ToolWeight_ft(const Mat3& R_B_ft) const {
+  const Vec3 f = robot_.tool_mass_kg() * (R_B_ft.transpose() * gravity_B_);
+  return Stack(f, robot_.tool_com_ft().cross(f));
+}
+
+void SensorChain::Sample(const mjData* d) {
+  // MuJoCo reports the parent's (the sensor's) wrench on the child (the tool
+  // side); the sensor feels the opposite: the tool's wrench on it.
+  Vec6 true_ft;
+  for (int i = 0; i < 3; ++i) {
+    true_ft[i] = -d->sensordata[robot_.force_sensor_adr() + i];
+    true_ft[3 + i] = -d->sensordata[robot_.torque_sensor_adr() + i];
+  }
+  if (!true_ft.allFinite()) non_finite_ = true;
+  for (int i = 0; i < 6; ++i) {
+    const bool force = i < 3;
+    const double noisy = true_ft[i] + offset_ft_[i] +
+                         (force ? config_.force_noise_N : config_.torque_noise_Nm) * unit_normal_(rng_);
+    const double range = force ? config_.force_range_N : config_.torque_range_Nm;
+    if (std::abs(noisy) > range) overloaded_ = true;
+    reading_ft_[i] = Quantise(std::clamp(noisy, -range, range),
+                              force ? config_.force_resolution_N : config_.torque_resolution_Nm);
+  }
+  if (!reading_ft_.allFinite()) non_finite_ = true;
+
+  const Transform T_B_ft = SiteTransform(robot_.m(), d, robot_.ft_site());
+  const Vec6 weight = config_.gravity_compensation ? ToolWeight_ft(T_B_ft.R) : Vec6::Zero();
+  if (!tared()) {
+    // Bias = mean(reading - weight) with the robot held still and the hand off.
+    tare_sum_ += reading_ft_ - weight;
+    if (++tare_count_ == tare_samples_) bias_ft_ = tare_sum_ / tare_samples_;
+    return;
+  }
+  const Vec6 compensated = reading_ft_ - bias_ft_ - weight;
+  processed_ft_ += lowpass_alpha_ * (compensated - processed_ft_);
+}
+
+Vec6 SensorChain::Wrench_C() const {
+  // About the TCP: tau_tcp = tau_ft + r x f, r from the TCP to the ft origin.
+  const Transform& T_ft_tcp = robot_.T_ft_tcp();
+  const Vec3 f_ft = processed_ft_.head<3>();
+  const Vec3 tau_tcp_ft = processed_ft_.tail<3>() + (-T_ft_tcp.p).cross(f_ft);
+  const Mat3 R_tcp_ft = T_ft_tcp.R.transpose();
+  return Stack(R_tcp_ft * f_ft, R_tcp_ft * tau_tcp_ft);
+}
+
+}  // namespace vfsim

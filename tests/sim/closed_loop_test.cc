@@ -1,0 +1,276 @@
+// The closed loop on the simulated arm: tick schedule, holding, guidance under
+// a push, gravity compensation, and faults.
+#include "sim/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "tests/sim/sim_test_support.h"
+
+namespace vfsim {
+namespace {
+
+using testing::Deg;
+using testing::ModelPath;
+using testing::PaperJointsExact;
+using testing::PaperTarget;
+
+struct Recorder : TickSink {
+  std::vector<TickRecord> ticks;
+  void OnTick(const TickRecord& r) override { ticks.push_back(r); }
+};
+
+VirtualFixture LineAlongBaseY() {
+  return VirtualFixture({{UnitKind::kLinear, UnitFrame::kBase, Vec3(0, 1, 0), "l1"}});
+}
+
+ControllerConfig Control(CompensationMode mode, double c_V) {
+  ControllerConfig c;
+  c.mode = mode;
+  c.gains = AdmittanceGains::LinearAngular(0.005, 0.05, c_V);
+  c.k_V_per_s = 5;
+  return c;
+}
+
+// A perfect hand: no imperfections, no trial variation.
+HandSpec PerfectHand(std::vector<HandSegment> script) {
+  HandSpec h;
+  h.script = std::move(script);
+  h.imperfections.off_axis_force_N = h.imperfections.off_axis_torque_Nm = 0;
+  h.imperfections.tremor_force_N = h.imperfections.tremor_torque_Nm = 0;
+  h.imperfections.variation = 0;
+  return h;
+}
+
+const RobotModel& Robot() {
+  static const RobotModel robot(ModelPath());
+  return robot;
+}
+
+TEST(ClosedLoop, TicksAt200HzOnTheFirstStepAtOrAfterEachTick) {
+  Recorder rec;
+  ClosedLoop loop(Robot(), LoopConfig{}, AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kNone, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(Robot()), std::nullopt, 1);
+  const RunResult r = loop.Run(60.0, &rec);
+  ASSERT_EQ(r.status, RunStatus::kCompleted);
+  EXPECT_EQ(r.steps, 60 * 1538);
+  EXPECT_EQ(r.ticks, 60 * 200);
+  ASSERT_EQ(rec.ticks.size(), 12000u);
+  const double dt = 1.0 / 1538;
+  for (std::size_t k = 0; k < rec.ticks.size(); ++k) {
+    const double t_k = k / 200.0;
+    ASSERT_GE(rec.ticks[k].t_s, t_k - 1e-12) << "tick " << k;
+    ASSERT_LT(rec.ticks[k].t_s, t_k + dt) << "tick " << k;
+    if (k > 0) {  // 1538 / 200 = 7.69: 7 or 8 steps apart, never drifting
+      const long gap = std::lround((rec.ticks[k].t_s - rec.ticks[k - 1].t_s) / dt);
+      ASSERT_TRUE(gap == 7 || gap == 8) << "tick " << k << " gap " << gap;
+    }
+  }
+}
+
+// No hand, autonomous compensation: the arm holds the target.
+TEST(ClosedLoop, HoldsItsPoseWithAutonomousCompensation) {
+  Recorder rec;
+  ClosedLoop loop(Robot(), LoopConfig{},
+                  AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kAutonomous, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(Robot()), std::nullopt, 2);
+  const RunResult r = loop.Run(10.0, &rec);
+  ASSERT_EQ(r.status, RunStatus::kCompleted);
+  double worst_pos = 0, worst_ori = 0;
+  for (const TickRecord& t : rec.ticks) {
+    worst_pos = std::max(worst_pos, t.control.error.pos_m);
+    worst_ori = std::max(worst_ori, t.control.error.ori_rad);
+  }
+  // The sensor noise (0.125 N through c_U = 0.005) and the servo are what move it.
+  EXPECT_LT(worst_pos, 0.1e-3);
+  EXPECT_LT(worst_ori, Deg(0.01));
+  std::printf("hold, 10 s, autonomous: max |e_Vp| %.4f mm, max |e_Vr| %.5f deg\n", worst_pos * 1e3,
+              worst_ori / Deg(1));
+}
+
+// The hand holds its grip still and pushes with F on top. At equilibrium the
+// hand's total wrench vanishes: the grip sits at F/K from where the hand holds
+// it, the orientation unchanged. With a hard y-line the TCP can only go along
+// y, to F_y/K; with c_V = 1 it follows the whole force, to F/K.
+TEST(ClosedLoop, PushMovesAlongAHardLineAndFollowsTheForceWithoutGuidance) {
+  const Vec3 F(3, 8, -4);
+  HandSegment push;
+  push.motion = HandMotion::kPush;
+  push.duration_s = 8;
+  push.wrench_B = Stack(F, Vec3::Zero());
+  const HandSpec hand = PerfectHand({push});
+  const double K = hand.impedance.stiffness_N_per_m;
+  for (double c_V : {0.0, 1.0}) {
+    SCOPED_TRACE("c_V = " + std::to_string(c_V));
+    Recorder rec;
+    ClosedLoop loop(Robot(), LoopConfig{},
+                    AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kNone, c_V)),
+                    ToPose(PaperTarget()), PaperJointsExact(Robot()), hand, 3);
+    const RunResult r = loop.Run(8.0, &rec);
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+    const Vec3 start = rec.ticks.front().tcp_B.p_B;
+    const Vec3 moved = rec.ticks.back().tcp_B.p_B - start;
+    const Vec3 expected = c_V == 0 ? Vec3(0, F.y() / K, 0) : Vec3(F / K);
+    EXPECT_LT((moved - expected).norm(), 0.05 * (F / K).norm()) << "moved " << moved.transpose();
+    double worst_off_line = 0;
+    for (const TickRecord& t : rec.ticks) {
+      const Vec3 d = t.tcp_B.p_B - start;
+      worst_off_line = std::max(worst_off_line, std::hypot(d.x(), d.z()));
+    }
+    if (c_V == 0) {
+      EXPECT_LT(worst_off_line, 0.5e-3) << "stays on the line";
+    }
+    std::printf("push c_V=%g: moved %.2f %.2f %.2f mm (expected %.2f %.2f %.2f), off-line max %.3f mm\n",
+                c_V, 1e3 * moved.x(), 1e3 * moved.y(), 1e3 * moved.z(), 1e3 * expected.x(),
+                1e3 * expected.y(), 1e3 * expected.z(), 1e3 * worst_off_line);
+  }
+}
+
+// Tared at the start pose, the robot then turns the tool to other orientations
+// on its own (autonomous compensation, no fixture): with nobody touching it,
+// the compensated wrench stays near zero wherever the tool points.
+TEST(ClosedLoop, TareAndGravityCompensationLeaveNearZeroAtEveryOrientation) {
+  const Transform start = PaperTarget();
+  const Vec3 axes[] = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 1, 0).normalized()};
+  for (const Vec3& axis : axes) {
+    Transform target = start;
+    target.R = Eigen::AngleAxisd(Deg(40), axis).toRotationMatrix() * start.R;
+    ControllerConfig c = Control(CompensationMode::kAutonomous, 0);
+    Recorder rec;
+    ClosedLoop loop(Robot(), LoopConfig{}, AdmittanceController(VirtualFixture({}), c),
+                    ToPose(target), PaperJointsExact(Robot()), std::nullopt, 4);
+    const RunResult r = loop.Run(5.0, &rec);
+    ASSERT_EQ(r.status, RunStatus::kCompleted);
+    ASSERT_LT(rec.ticks.back().control.error.ori_rad, Deg(0.1)) << "reached the new orientation";
+    Vec6 mean = Vec6::Zero();
+    int n = 0;
+    for (const TickRecord& t : rec.ticks)
+      if (t.t_s >= 4.0) mean += t.control.gamma_e_C, ++n;
+    mean /= n;
+    EXPECT_LT(mean.head<3>().norm(), 0.05) << "axis " << axis.transpose();
+    EXPECT_LT(mean.tail<3>().norm(), 0.005) << "axis " << axis.transpose();
+    std::printf("gravity compensation after 40 deg about (%.2f %.2f %.2f): |f| %.4f N, |tau| %.5f N m\n",
+                axis.x(), axis.y(), axis.z(), mean.head<3>().norm(), mean.tail<3>().norm());
+  }
+}
+
+// Without gravity compensation the same reorientation leaves the tool's
+// weight in the wrench: the test above can fail.
+TEST(ClosedLoop, WithoutGravityCompensationTheWeightShows) {
+  Transform target = PaperTarget();
+  target.R = Eigen::AngleAxisd(Deg(40), Vec3::UnitX()).toRotationMatrix() * target.R;
+  LoopConfig config;
+  config.sensor.gravity_compensation = false;
+  Recorder rec;
+  ClosedLoop loop(Robot(), config,
+                  AdmittanceController(VirtualFixture({}), Control(CompensationMode::kAutonomous, 0)),
+                  ToPose(target), PaperJointsExact(Robot()), std::nullopt, 4);
+  ASSERT_EQ(loop.Run(5.0, &rec).status, RunStatus::kCompleted);
+  // The weight 0.35 kg * 9.81 turned by 40 deg: |change| = 2 m g sin(20 deg) = 2.35 N.
+  EXPECT_NEAR(rec.ticks.back().control.gamma_e_C.head<3>().norm(), 2 * 0.35 * 9.81 * std::sin(Deg(20)), 0.3);
+}
+
+TEST(ClosedLoop, NonFiniteSensorStopsTheMotionAndIsRecorded) {
+  HandSegment stroke;
+  stroke.motion = HandMotion::kStroke;
+  stroke.amplitude_m = 0.1;
+  stroke.speed_mps = 0.05;
+  LoopConfig config;
+  config.inject.sensor_nan_at_s = 1.0;
+  Recorder rec;
+  ClosedLoop loop(Robot(), config,
+                  AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kAutonomous, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(Robot()), PerfectHand({stroke}), 5);
+  const RunResult r = loop.Run(5.0, &rec);
+  EXPECT_EQ(r.status, RunStatus::kFault);
+  EXPECT_EQ(r.fault, FaultKind::kNonFiniteSensor);
+  EXPECT_NEAR(r.fault_time_s, 1.0, 1.0 / 1538);
+  // Tick 200 is due on step 1538 (t = 1.0 s), the step the NaN arrives on; the
+  // fault is caught before it. Ticks 0..199 are all there, and finite.
+  EXPECT_EQ(r.ticks, 200);
+  ASSERT_EQ(rec.ticks.size(), 200u);
+  for (const TickRecord& t : rec.ticks) ASSERT_TRUE(t.control.twist_cmd_C.allFinite());
+}
+
+TEST(ClosedLoop, SimulationInstabilityStopsTheRun) {
+  LoopConfig config;
+  config.inject.qvel_nan_at_s = 0.5;
+  Recorder rec;
+  ClosedLoop loop(Robot(), config,
+                  AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kNone, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(Robot()), std::nullopt, 6);
+  const RunResult r = loop.Run(2.0, &rec);
+  EXPECT_EQ(r.status, RunStatus::kFault);
+  EXPECT_EQ(r.fault, FaultKind::kSimulationUnstable);
+  EXPECT_NEAR(r.fault_time_s, 0.5, 1.0 / 1538);
+  EXPECT_EQ(rec.ticks.size(), 100u);  // 0 .. 0.495 s
+}
+
+TEST(ClosedLoop, InterruptEndsTheRunCleanly) {
+  std::atomic<bool> stop{true};
+  Recorder rec;
+  ClosedLoop loop(Robot(), LoopConfig{},
+                  AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kNone, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(Robot()), std::nullopt, 7);
+  const RunResult r = loop.Run(2.0, &rec, &stop);
+  EXPECT_EQ(r.status, RunStatus::kInterrupted);
+  EXPECT_EQ(r.ticks, 0);
+}
+
+}  // namespace
+}  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// The imperfect default hand strokes along the line, and pivots the pointer,
+// under every law: the loop runs to the end without a fault, every logged
+// number finite.
+TEST(ClosedLoop, NeverProducesNaNUnderAnyLaw) {
+  static const RobotModel pointer(testing::ModelPath(), testing::ToolPath("pointer"));
+  for (CompensationMode mode : {CompensationMode::kNone, CompensationMode::kManual,
+                                CompensationMode::kAutonomous, CompensationMode::kCombined}) {
+    for (bool pivot : {false, true}) {
+      SCOPED_TRACE(std::string(ToString(mode)) + (pivot ? " pivot" : " stroke"));
+      const RobotModel& robot = pivot ? pointer : Robot();
+      const Transform target = testing::PaperTarget();
+      HandSpec hand;  // default imperfections
+      HandSegment s;
+      if (pivot) {
+        s.motion = HandMotion::kRotate;
+        s.axis_B = Vec3::UnitZ();
+        s.angle_rad = 2 * kPi;
+        s.angular_speed_radps = 1.0;
+      } else {
+        s.motion = HandMotion::kStroke;
+        s.amplitude_m = 0.15;
+        s.speed_mps = 0.08;
+        s.count = 2;
+      }
+      DataPtr scratch = robot.MakeData();
+      const IkResult ik = SolveIk(robot, target, testing::PaperJoints(), scratch.get());
+      ASSERT_TRUE(ik.converged);
+      s.pivot_B = target.p;
+      hand.script = {s};
+      const VirtualFixture fixture =
+          pivot ? VirtualFixture({{UnitKind::kAngular, UnitFrame::kBase, Vec3::UnitZ(), "a1"}})
+                : LineAlongBaseY();
+      Recorder rec;
+      ClosedLoop loop(robot, LoopConfig{}, AdmittanceController(fixture, Control(mode, 0)),
+                      ToPose(target), ik.q, hand, 8);
+      const RunResult r = loop.Run(6.0, &rec);
+      ASSERT_EQ(r.status, RunStatus::kCompleted) << ToString(r.fault) << ": " << r.fault_detail;
+      for (const TickRecord& t : rec.ticks) {
+        ASSERT_TRUE(t.control.twist_law_C.allFinite() && t.control.error.e_C.allFinite() &&
+                    t.tcp_B.p_B.allFinite() && t.tcp_B.q_B.coeffs().allFinite() && t.q.allFinite() &&
+                    t.qdot_cmd.allFinite() && t.hand_wrench_B.allFinite())
+            << "tick " << t.tick;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vfsim
