@@ -10,6 +10,7 @@ VFSIM_PACKAGES=(
   libbenchmark-dev      # tests/bench/
   libmujoco-dev         # sim/: MuJoCo 2.2.2
   libqhull-dev          # named by libmujoco-dev's CMake config, not pulled in by it
+  libgl-dev libglx-dev libopengl-dev  # its find_dependency(OpenGL), likewise
 )
 
 vfsim_install_packages() {
