@@ -29,8 +29,8 @@ Mat6j TcpJacobian(const RobotModel& robot, const mjData* d) {
   const mjModel* m = robot.m();
   // mj_jac writes 3 x nv row-major blocks; nv == 6 is checked at load.
   mjtNum jacp[3 * kNumJoints], jacr[3 * kNumJoints];
-  const int site = robot.tcp_site();
-  mj_jac(m, d, jacp, jacr, d->site_xpos + 3 * site, m->site_bodyid[site]);
+  const Vec3 p_tcp = TcpTransform(robot, d).p;  // a point rigid with the flange's body
+  mj_jac(m, d, jacp, jacr, p_tcp.data(), m->site_bodyid[robot.flange_site()]);
   Mat6j J;
   for (int r = 0; r < 3; ++r)
     for (int j = 0; j < kNumJoints; ++j) {

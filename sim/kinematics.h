@@ -14,9 +14,9 @@ Vec6j JointPositions(const RobotModel& robot, const mjData* d);
 Vec6j JointVelocities(const RobotModel& robot, const mjData* d);
 void SetJointPositions(const RobotModel& robot, const Vec6j& q, mjData* d);
 
-// T_B_tcp after mj_kinematics.
+// T_B_tcp = T_B_ee T_ee_tcp (Eq. 9), after mj_kinematics.
 inline Transform TcpTransform(const RobotModel& robot, const mjData* d) {
-  return SiteTransform(robot.m(), d, robot.tcp_site());
+  return SiteTransform(robot.m(), d, robot.flange_site()) * robot.T_ee_tcp();
 }
 
 // J with [v_B; omega_B] = J qdot at the TCP point, linear rows first (MuJoCo's

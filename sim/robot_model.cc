@@ -117,12 +117,17 @@ RobotModel::RobotModel(const std::string& model_path, const std::string& tool_pa
   const Transform T_B_ee = SiteTransform(m, d.get(), flange_site_);
   const Transform T_B_ft = SiteTransform(m, d.get(), ft_site_);
   const Transform T_B_tcp = SiteTransform(m, d.get(), tcp_site_);
-  T_ee_tcp_ = T_B_ee.Inverse() * T_B_tcp;
-  T_ft_tcp_ = T_B_ft.Inverse() * T_B_tcp;
+  T_ee_ft_ = T_B_ee.Inverse() * T_B_ft;
+  SetEeTcp(T_B_ee.Inverse() * T_B_tcp);
   tool_mass_kg_ = m->body_subtreemass[tool_side_body_];
   const Vec3 com_B(d->subtree_com[3 * tool_side_body_], d->subtree_com[3 * tool_side_body_ + 1],
                    d->subtree_com[3 * tool_side_body_ + 2]);
   tool_com_ft_ = T_B_ft.Inverse().R * com_B + T_B_ft.Inverse().p;
+}
+
+void RobotModel::SetEeTcp(const Transform& T_ee_tcp) {
+  T_ee_tcp_ = T_ee_tcp;
+  T_ft_tcp_ = T_ee_ft_.Inverse() * T_ee_tcp;
 }
 
 DataPtr RobotModel::MakeData() const {

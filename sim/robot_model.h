@@ -71,8 +71,10 @@ class RobotModel {
   const Vec6j& qdot_max() const { return qdot_max_; }
   const Vec6j& tau_max() const { return tau_max_; }
 
-  // Eq. (9): T_EE_TCP, the TCP in the flange frame, from the model's sites.
+  // Eq. (9): T_EE_TCP, the TCP in the flange frame: from the tool's `tcp`
+  // site, unless a scenario states it (the paper calibrated its own).
   const Transform& T_ee_tcp() const { return T_ee_tcp_; }
+  void SetEeTcp(const Transform& T_ee_tcp);
   // T_FT_TCP and T_EE_FT for the sensor chain.
   const Transform& T_ft_tcp() const { return T_ft_tcp_; }
   // Mass (kg) and centre of mass (m, in the ft frame) of everything the sensor
@@ -90,7 +92,7 @@ class RobotModel {
   int handle_body_ = -1, tool_side_body_ = -1;
   int force_adr_ = -1, torque_adr_ = -1;
   Vec6j q_min_, q_max_, qdot_max_, tau_max_;
-  Transform T_ee_tcp_, T_ft_tcp_;
+  Transform T_ee_tcp_, T_ft_tcp_, T_ee_ft_;
   double tool_mass_kg_ = 0;
   Vec3 tool_com_ft_ = Vec3::Zero();
 };

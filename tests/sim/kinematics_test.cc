@@ -22,6 +22,25 @@ Transform TcpAt(const RobotModel& robot, mjData* d, const Vec6j& q) {
   return TcpTransform(robot, d);
 }
 
+// A stated EE->TCP transform (Eq. 9) replaces the tool's: pose and Jacobian follow.
+TEST(Kinematics, StatedEeTcpTransformIsUsed) {
+  RobotModel robot(ModelPath());
+  Transform T_ee_tcp;
+  T_ee_tcp.p = Vec3(0.01, -0.02, 0.2);
+  T_ee_tcp.R = Eigen::AngleAxisd(0.3, Vec3::UnitX()).toRotationMatrix();
+  robot.SetEeTcp(T_ee_tcp);
+  DataPtr d = robot.MakeData();
+  const Vec6j q = PaperJoints();
+  const Transform T = TcpAt(robot, d.get(), q);
+  const Transform flange = SiteTransform(robot.m(), d.get(), robot.flange_site());
+  EXPECT_LT((T.p - (flange.R * T_ee_tcp.p + flange.p)).norm(), 1e-12);
+  EXPECT_LT((T.R - flange.R * T_ee_tcp.R).norm(), 1e-12);
+  const Mat6j J = TcpJacobian(robot, d.get());
+  Vec6j qp = q;
+  qp[3] += 1e-6;
+  EXPECT_LT((J.col(3).head<3>() - (TcpAt(robot, d.get(), qp).p - T.p) / 1e-6).norm(), 1e-5);
+}
+
 // The Jacobian against central differences of the forward kinematics.
 TEST(Kinematics, JacobianMatchesFiniteDifferences) {
   const RobotModel robot(ModelPath(), testing::ToolPath("pointer"));
