@@ -30,6 +30,7 @@ find_package(mujoco 2.2 REQUIRED)
 
 add_subdirectory(controller)
 add_subdirectory(sim)
+add_subdirectory(tools)
 
 include(CTest)
 if(BUILD_TESTING)

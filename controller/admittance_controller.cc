@@ -18,6 +18,10 @@ const char* ToString(CompensationMode mode) {
   return "?";
 }
 
+const char* ToString(ManualCoupling c) {
+  return c == ManualCoupling::kCoupled ? "coupled" : "per_block";
+}
+
 Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated) {
   const double v = twist.head<3>().norm();
   const double w = twist.tail<3>().norm();
@@ -74,6 +78,7 @@ AdmittanceController::AdmittanceController(VirtualFixture fixture, const Control
 
 TickOutput AdmittanceController::Tick(const TickInput& in) {
   TickOutput out;
+  out.gamma_C = in.wrench_C;
   if (!in.wrench_C.allFinite() || !in.tcp.p_B.allFinite() || !in.target.p_B.allFinite() ||
       !in.tcp.q_B.coeffs().allFinite() || !in.target.q_B.coeffs().allFinite()) {
     out.faults |= kFaultNonFiniteInput;
@@ -110,8 +115,10 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
       out.twist_law_C = GuidanceAdmittance(P, config_.gains, gamma);  // Eq. (6)
       break;
     case ActiveLaw::kManual: {
-      const ManualCompensationStep step =
-          ManualCompensation(P, config_.gains, config_.k_d, gamma, out.error.e_V_C);  // Eq. (16)
+      const ManualCompensationStep step =  // Eq. (16)
+          config_.manual_coupling == ManualCoupling::kCoupled
+              ? ManualCompensation(P, config_.gains, config_.k_d, gamma, out.error.e_V_C)
+              : ManualCompensationPerBlock(P, config_.gains, config_.k_d, gamma, out.error.e_V_C);
       out.twist_law_C = step.twist;
       out.gamma_e_C = step.gamma_e;
       break;

@@ -34,10 +34,16 @@ struct TwistLimits {
 // Returns the twist scaled into the limits; *saturated says whether it was.
 Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated);
 
+// Manual compensation as one 6-D D_e (Eq. 15 as written) or per block (what
+// the paper's results show; see ManualCompensationPerBlock).
+enum class ManualCoupling { kCoupled, kPerBlock };
+const char* ToString(ManualCoupling coupling);
+
 struct ControllerConfig {
   CompensationMode mode = CompensationMode::kNone;
   AdmittanceGains gains;            // Eq. (6)-(7)
   double k_d = 0.9;                 // Eq. (15), in [0, 1]
+  ManualCoupling manual_coupling = ManualCoupling::kCoupled;
   double k_V_per_s = 5.0;           // Eq. (18), >= 0 (1/s)
   SupervisorThresholds thresholds;  // kCombined only
   TwistLimits limits;
@@ -64,6 +70,7 @@ struct TickInput {
 struct TickOutput {
   ActiveLaw law = ActiveLaw::kNone;        // the law that ran this tick
   DeviationError error;                    // Eq. (10)-(14), (19)
+  Vec6 gamma_C = Vec6::Zero();             // the wrench fed to the law, before Eq. (17)
   Vec6 gamma_e_C = Vec6::Zero();           // the wrench the law used: Eq. (17)'s gamma_e under manual, else gamma
   Vec6 twist_law_C = Vec6::Zero();         // the law's twist, before saturation (m/s, rad/s)
   Vec6 twist_cmd_C = Vec6::Zero();         // the commanded twist, saturated; zero on a fault

@@ -46,6 +46,26 @@ ManualCompensationStep ManualCompensation(const ProjectionPair& P, const Admitta
   return out;
 }
 
+ManualCompensationStep ManualCompensationPerBlock(const ProjectionPair& P, const AdmittanceGains& gains,
+                                                  double k_d, const Vec6& gamma, const Vec6& e_V) {
+  ManualCompensationStep out;
+  for (int block = 0; block < 2; ++block) {
+    // The block alone: zero the other half of every input.
+    Vec6 mask = Vec6::Zero();
+    mask.segment<3>(3 * block).setOnes();
+    ProjectionPair Pb;
+    Pb.P_U = mask.asDiagonal() * P.P_U;
+    Pb.P_V = mask.asDiagonal() * P.P_V;
+    const ManualCompensationStep s =
+        ManualCompensation(Pb, gains, k_d, gamma.cwiseProduct(mask), e_V.cwiseProduct(mask));
+    out.twist.segment<3>(3 * block) = s.twist.segment<3>(3 * block);
+    out.gamma_e.segment<3>(3 * block) = s.gamma_e.segment<3>(3 * block);
+    out.D_e.segment<3>(3 * block) = s.D_e.segment<3>(3 * block);
+    out.filtered = out.filtered || s.filtered;
+  }
+  return out;
+}
+
 Vec6 AutonomousCompensation(const ProjectionPair& P, const AdmittanceGains& gains,
                             double k_V, const Vec6& gamma, const Vec6& e_V) {
   return GuidanceAdmittance(P, gains, gamma) + k_V * e_V;  // Eq. (18)

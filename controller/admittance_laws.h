@@ -52,6 +52,16 @@ struct ManualCompensationStep {
 ManualCompensationStep ManualCompensation(const ProjectionPair& P, const AdmittanceGains& gains,
                                           double k_d, const Vec6& gamma, const Vec6& e_V);
 
+// Eq. (15)-(17) applied to the linear block [f; e_Vp] and the angular block
+// [tau; e_Vr] separately, each with its own D_e and rank-one projection. The
+// paper's results (Sec. 5.2, 6: manual compensation leaves the orientation
+// error alone during translation, and the position error during a pivot, "as
+// the act of rotating rather demands applied moments than forces") are what
+// this gives; the 6-D Eq. (15) couples the two, a push correcting the attitude.
+// D_e holds each block's D_e in its half; filtered is set if either block's was.
+ManualCompensationStep ManualCompensationPerBlock(const ProjectionPair& P, const AdmittanceGains& gains,
+                                                  double k_d, const Vec6& gamma, const Vec6& e_V);
+
 // Eq. (18): x_dot = C_U (P_U + C_V P_V) gamma + k_V e_V. k_V in 1/s.
 Vec6 AutonomousCompensation(const ProjectionPair& P, const AdmittanceGains& gains,
                             double k_V, const Vec6& gamma, const Vec6& e_V);

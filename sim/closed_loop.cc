@@ -2,6 +2,7 @@
 #include "sim/closed_loop.h"
 
 #include <chrono>
+#include <random>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -38,6 +39,14 @@ std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream) {
 
 namespace {
 
+Vec6j ReferenceScale(double max_error, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Vec6j scale;
+  for (int j = 0; j < kNumJoints; ++j) scale[j] = 1 + max_error * unit(rng);
+  return scale;
+}
+
 long IntegerRate(double rate, const char* what) {
   const long n = std::lround(rate);
   if (!(std::abs(rate - n) < 1e-6 * rate) || n <= 0) {
@@ -59,6 +68,8 @@ void Validate(const LoopConfig& c, const mjModel* m) {
     throw std::invalid_argument("loop.settle_s must be finite and >= 0");
   if (!(c.servo.bandwidth_hz > 0 && c.servo.integral_corner_hz >= 0 && std::isfinite(c.servo.bandwidth_hz)))
     throw std::invalid_argument("servo.bandwidth_hz must be > 0 and servo.integral_corner_hz >= 0");
+  if (!(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1))
+    throw std::invalid_argument("servo.velocity_scale_error must be in [0, 1)");
   Validate(c.sensor);
 }
 
@@ -71,7 +82,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       target_B_(target_B),
       d_(robot.MakeData()),
       servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
-             robot.m()->opt.timestep),
+             robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, SubSeed(seed, 3))),
       sensor_(robot, config.sensor, SubSeed(seed, 1)),
       hand_spec_(std::move(hand)),
       seed_(seed) {

@@ -15,6 +15,11 @@ struct ServoConfig {
   double bandwidth_hz = 50.0;
   // The integrator's corner: ki_j = kp_j * 2 pi integral_corner_hz.
   double integral_corner_hz = 10.0;
+  // The driver's velocity reference is off by a factor (1 + eps_j) per joint,
+  // eps_j uniform in +-this, drawn from the seed: a real arm does not move
+  // exactly at the velocity it is told. Not published; 0 = exact. The paper
+  // scenarios calibrate it on the uncompensated rows (scenarios/paper/README.md).
+  double velocity_scale_error = 0.0;
 };
 
 struct ServoGains {
@@ -28,7 +33,8 @@ ServoGains ServoGainsFromModel(const RobotModel& robot, const Vec6j& q_ref,
 
 class VelocityServo {
  public:
-  VelocityServo(const ServoGains& gains, const Vec6j& tau_max_Nm, double dt_s);
+  VelocityServo(const ServoGains& gains, const Vec6j& tau_max_Nm, double dt_s,
+                const Vec6j& reference_scale = Vec6j::Ones());
 
   // One physics step: torque (N m) for the commanded and measured joint
   // velocities (rad/s). The integrator holds still while the torque is at its
@@ -44,6 +50,7 @@ class VelocityServo {
   ServoGains gains_;
   Vec6j tau_max_;
   double dt_;
+  Vec6j reference_scale_;  // 1 + eps_j
   Vec6j integral_ = Vec6j::Zero();  // integral of the velocity error (rad)
 };
 

@@ -11,6 +11,7 @@ VFSIM_PACKAGES=(
   libmujoco-dev         # sim/: MuJoCo 2.2.2
   libqhull-dev          # named by libmujoco-dev's CMake config, not pulled in by it
   libgl-dev libglx-dev libopengl-dev  # its find_dependency(OpenGL), likewise
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev  # tools/: scenarios, CLI, summaries
 )
 
 vfsim_install_packages() {

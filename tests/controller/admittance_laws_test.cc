@@ -186,6 +186,30 @@ TEST(ManualCompensation, DegenerateCasesAreFiniteAndZero) {
   EXPECT_TRUE(s.twist.allFinite());
 }
 
+// Coupled (Eq. 15 as written), a push along the line also turns the tool back
+// toward the fixture, since the motion follows D_e's angular part too. Per
+// block, only a torque does: the decoupling the paper reports (Sec. 6).
+TEST(ManualCompensation, PerBlockNeedsATorqueToCorrectTheAttitude) {
+  const ProjectionPair P = LineAlongY();
+  const AdmittanceGains g = AdmittanceGains::LinearAngular(0.005, 0.05, 0);
+  const Vec6 e_V = V6(0, 0, 0.002, 0.01, 0, 0);  // 2 mm and 0.57 deg off
+  const Vec6 push = V6(0, 8, 0, 0, 0, 0);
+  const ManualCompensationStep coupled = ManualCompensation(P, g, 0.9, push, e_V);
+  EXPECT_GT(coupled.twist[3], 0) << "coupled: the push turns the tool";
+  const ManualCompensationStep per_block = ManualCompensationPerBlock(P, g, 0.9, push, e_V);
+  EXPECT_EQ(per_block.twist.tail<3>(), Vec3::Zero()) << "per block: a push does not";
+  // The linear block by hand: D_e = (0.1 (0, 8, 0) + 0.9 * 8 (0, 0, 0.002)), twist along it.
+  const Vec3 D(0, 0.8, 0.9 * 8 * 0.002);
+  EXPECT_LT((per_block.twist.head<3>() - 0.005 * D * (D.dot(Vec3(0, 8, 0)) / D.squaredNorm())).norm(), 1e-15);
+  EXPECT_LT((per_block.D_e.head<3>() - D).norm(), 1e-15);
+  // A torque about x, toward the error, turns it: D_e,ang = 0.9 |tau| e_Vr.
+  const ManualCompensationStep twist = ManualCompensationPerBlock(P, g, 0.9, V6(0, 0, 0, 0.3, 0, 0), e_V);
+  EXPECT_NEAR(twist.twist[3], 0.05 * 0.3, 1e-15);
+  EXPECT_FALSE(twist.filtered);
+  // Blocks without force or error stay zero, never NaN.
+  EXPECT_EQ(ManualCompensationPerBlock(P, g, 0.9, Vec6::Zero(), e_V).twist, Vec6::Zero());
+}
+
 TEST(AutonomousCompensation, AddsTheErrorTermIndependentOfForce) {
   const ProjectionPair P = LineAlongY();
   const AdmittanceGains g = AdmittanceGains::Scalar(0.02, 0);

@@ -1,0 +1,16 @@
+# Sec. 5.1, Fig. 5: manual compensation starting 6 mm above the target, the
+# hand stroking along the y line; `vfsim reproduce` varies control.k_d.
+duration_s: 19
+robot: {model: pa10.xml, tool: none}
+target: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}
+start:
+  tcp: {p_mm: [621, 0, 554], rpy_deg: [-90, 0, -90]}
+fixture:
+  units:
+    - {kind: linear, frame: base, direction: [0, 1, 0], name: l1}
+control: {mode: manual, c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block}
+servo: {bandwidth_hz: 100}
+hand:
+  script:
+    - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.05}
+    - stroke: {direction: [0, 1, 0], amplitude_mm: -150, speed_mps: 0.05}

@@ -1,0 +1,15 @@
+# The paper's numbers (Castillo-Cruces & Wahrburg, Robotica 2009), read by the
+# regression tests (tests/paper/) and by `vfsim reproduce` for REPORT.md.
+# Mean position (mm) and orientation (deg) error, Eq. (19).
+table1:  # Sec. 5.2.1, translational VF along base y
+  none:       {pos_mm: 6.4582, ori_deg: 0.3044}
+  manual:     {pos_mm: 0.1006, ori_deg: 0.3492}
+  autonomous: {pos_mm: 0.1012, ori_deg: 0.0831}
+table2:  # Sec. 5.2.2, rotational VF: a 360 deg pivot about base z
+  none:       {pos_mm: 3.1758, ori_deg: 2.4977}
+  manual:     {pos_mm: 3.4864, ori_deg: 0.0440}
+  autonomous: {pos_mm: 0.435,  ori_deg: 0.0495}
+# Sec. 5.1, Fig. 5 (no numbers in the text): no compensation at k_d = 0,
+# faster compensation as k_d grows, no significant improvement past 0.9.
+kd_values: [0, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99]
+gains: {k_d: 0.9, k_V: 5}

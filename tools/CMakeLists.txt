@@ -1,0 +1,23 @@
+# The vfsim program: scenarios, running and sweeping them, the paper's report.
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(vfsim_tools
+  experiment.cc
+  paper_report.cc
+  run_output.cc
+  scenario.cc
+  scenario_reader.cc
+)
+target_include_directories(vfsim_tools PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(vfsim_tools PUBLIC VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           VFSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(vfsim_tools PUBLIC vfsim_sim yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE vfsim_warnings)
+
+add_executable(vfsim vfsim_main.cc)
+target_link_libraries(vfsim PRIVATE vfsim_tools CLI11::CLI11 vfsim_warnings)
+# build/vfsim, where the README and the scripts say it is.
+set_target_properties(vfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

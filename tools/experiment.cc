@@ -1,0 +1,149 @@
+// Running one scenario, and sweeps of them.
+#include "tools/experiment.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+
+RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
+                       const std::atomic<bool>* stop) {
+  fs::create_directories(dir);
+  {
+    std::ofstream yaml(dir + "/scenario.yaml");
+    YAML::Emitter e;
+    e << s.resolved;
+    yaml << "# Resolved by vfsim " VFSIM_VERSION ": every field, defaults filled.\n"
+         << "# `vfsim run " << dir << "/scenario.yaml` repeats this run exactly.\n"
+         << e.c_str() << "\n";
+  }
+  RunOutcome out;
+  {
+    TickLog log(s.record_ticks ? dir + "/ticks.csv" : "");
+    AdmittanceController controller(VirtualFixture(s.units, Quat(s.target.R)), s.control);
+    ClosedLoop loop(robot, s.loop, std::move(controller), ToPose(s.target), s.q0, s.hand, s.seed);
+    out.result = loop.Run(s.duration_s, &log, stop);
+    out.metrics = log.metrics();
+  }  // ticks.csv is complete before the summary says so
+  WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
+  std::ofstream(dir + "/timing.json") << "{\n  \"wall_time_s\": " << out.result.wall_time_s
+                                      << ",\n  \"sim_time_s\": " << out.result.sim_time_s << "\n}\n";
+  return out;
+}
+
+Vary ParseVary(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw InputError("--vary " + text + ": expected key=v1,v2,... (allowed: a scenario key and its values)");
+  Vary v{text.substr(0, eq), {}};
+  int depth = 0;
+  std::string cur;
+  for (char c : text.substr(eq + 1)) {
+    if (c == '[' || c == '{') ++depth;
+    if (c == ']' || c == '}') --depth;
+    if (c == ',' && depth == 0) {
+      v.values.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  v.values.push_back(cur);
+  for (const std::string& value : v.values)
+    if (value.empty()) throw InputError("--vary " + text + ": an empty value (allowed: v1,v2,...)");
+  return v;
+}
+
+std::vector<SweepPoint> ExpandSweep(const std::vector<Vary>& varies, int trials, std::uint64_t seed) {
+  std::vector<SweepPoint> points{SweepPoint{}};
+  for (const Vary& v : varies) {
+    std::vector<SweepPoint> next;
+    for (const SweepPoint& p : points)
+      for (const std::string& value : v.values) {
+        SweepPoint q = p;
+        q.sets.push_back(v.key + "=" + value);
+        q.values.push_back(value);
+        q.dir_name += (q.dir_name.empty() ? "" : "__") + v.key + "=" + value;
+        next.push_back(q);
+      }
+    points = next;
+  }
+  std::vector<SweepPoint> out;
+  for (const SweepPoint& p : points)
+    for (int t = 0; t < trials; ++t) {
+      SweepPoint q = p;
+      q.seed = seed + t;
+      q.sets.push_back("seed=" + std::to_string(q.seed));
+      q.dir_name += (q.dir_name.empty() ? "" : "__") + std::string("seed=") + std::to_string(q.seed);
+      out.push_back(q);
+    }
+  for (SweepPoint& p : out)  // keep folder names to letters, digits and = . _ -
+    for (char& c : p.dir_name)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '=' || c == '.' || c == '_' || c == '-')) c = '_';
+  return out;
+}
+
+std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
+                               const std::vector<std::string>& sets, const std::vector<Vary>& varies,
+                               int trials, int jobs, const std::string& out_dir, bool progress,
+                               const std::atomic<bool>* stop) {
+  // The base seed is the scenario's own, after the user's --set.
+  const std::uint64_t seed = LoadScenario(file, name, sets).seed;
+  std::vector<SweepRun> runs;
+  std::map<std::string, std::shared_ptr<RobotModel>> robots;  // one model per distinct robot
+  std::vector<std::shared_ptr<RobotModel>> robot_of;
+  for (const SweepPoint& p : ExpandSweep(varies, trials, seed)) {
+    std::vector<std::string> all = sets;
+    all.insert(all.end(), p.sets.begin(), p.sets.end());
+    Scenario s = LoadScenario(file, name, all);
+    std::string key = s.model_path + "|" + s.tool_path;
+    if (s.ee_tcp) key += "|" + std::to_string(s.ee_tcp->p.x()) + std::to_string(s.ee_tcp->p.y()) +
+                         std::to_string(s.ee_tcp->p.z());
+    if (!robots.count(key)) robots[key] = LoadRobot(s);
+    robot_of.push_back(robots[key]);
+    runs.push_back(SweepRun{p, std::move(s), {}});
+  }
+  fs::create_directories(out_dir);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  const auto worker = [&] {
+    for (std::size_t i; (i = next++) < runs.size();) {
+      if (stop && stop->load()) break;
+      runs[i].outcome = RunScenario(runs[i].scenario, *robot_of[i], out_dir + "/" + runs[i].point.dir_name, stop);
+      const std::size_t n = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(print);
+        std::fprintf(stderr, "\r[%zu/%zu] %s %-40s", n, runs.size(), ToString(runs[i].outcome.result.status),
+                     runs[i].point.dir_name.c_str());
+        std::fflush(stderr);
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (progress) std::fprintf(stderr, "\n");
+
+  std::ofstream csv(out_dir + "/sweep.csv");
+  csv << "run";
+  for (const Vary& v : varies) csv << "," << v.key;
+  csv << ",seed,status,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
+  for (const SweepRun& r : runs) {
+    csv << r.point.dir_name;
+    for (const std::string& v : r.point.values) csv << ",\"" << v << "\"";
+    const RunMetrics& m = r.outcome.metrics;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, ",%llu,%s,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                  static_cast<unsigned long long>(r.point.seed), ToString(r.outcome.result.status),
+                  m.mean_pos_mm(), m.max_pos_mm, m.mean_ori_deg(), m.max_ori_deg, m.t_half_pos_s);
+    csv << buf;
+  }
+  return runs;
+}
+
+}  // namespace vfsim

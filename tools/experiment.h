@@ -1,0 +1,58 @@
+// Running scenarios: one into a folder, or a sweep of many in parallel, each
+// with its own mjData and the model shared (read-only) between them.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tools/run_output.h"
+#include "tools/scenario.h"
+
+namespace vfsim {
+
+struct RunOutcome {
+  RunResult result;
+  RunMetrics metrics;
+};
+
+// Runs s into dir (created): scenario.yaml (resolved), ticks.csv (if
+// record.ticks), summary.json; and timing.json with the wall time, kept apart
+// so that the other files are byte-identical for the same scenario and seed.
+RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
+                       const std::atomic<bool>* stop);
+
+// One point of a sweep: its overrides and the name of its folder.
+struct SweepPoint {
+  std::vector<std::string> sets;    // --set assignments, the vary values and the seed
+  std::vector<std::string> values;  // the vary values, in --vary order
+  std::uint64_t seed = 0;
+  std::string dir_name;
+};
+
+struct Vary {
+  std::string key;
+  std::vector<std::string> values;
+};
+// "key=v1,v2,..."; commas inside [ ] or { } belong to a value.
+Vary ParseVary(const std::string& text);
+
+// The product of the values, `trials` seeds each (seed, seed+1, ...).
+std::vector<SweepPoint> ExpandSweep(const std::vector<Vary>& varies, int trials, std::uint64_t seed);
+
+struct SweepRun {
+  SweepPoint point;
+  Scenario scenario;
+  RunOutcome outcome;
+};
+
+// Loads every point first (bad input: InputError, nothing written), then
+// runs them on `jobs` threads into out_dir/<point>/ and writes out_dir/sweep.csv.
+// `progress`: a line per finished run on stderr.
+std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
+                               const std::vector<std::string>& sets, const std::vector<Vary>& varies,
+                               int trials, int jobs, const std::string& out_dir, bool progress,
+                               const std::atomic<bool>* stop);
+
+}  // namespace vfsim

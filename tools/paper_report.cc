@@ -1,0 +1,181 @@
+// Reproducing the paper: the runs, the tables, REPORT.md.
+#include "tools/paper_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+
+std::string PaperValuesPath() { return VFSIM_SOURCE_DIR "/tests/paper/paper_values.yaml"; }
+
+namespace {
+
+struct Stat {
+  double mean = 0, std = 0;
+  int n = 0;
+};
+
+Stat Of(const std::vector<double>& v) {
+  Stat s;
+  s.n = static_cast<int>(v.size());
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x;
+  s.mean /= s.n;
+  for (double x : v) s.std += (x - s.mean) * (x - s.mean);
+  s.std = s.n > 1 ? std::sqrt(s.std / (s.n - 1)) : 0;
+  return s;
+}
+
+std::string Fmt(const char* f, double a) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+std::string PlusMinus(const Stat& s, const char* f) { return Fmt(f, s.mean) + " ± " + Fmt(f, s.std); }
+
+struct Row {  // one control law of a table, over its seeds
+  Stat pos, ori;
+  int faults = 0;
+};
+
+Row Summarise(const std::vector<SweepRun>& runs) {
+  std::vector<double> pos, ori;
+  Row r;
+  for (const SweepRun& run : runs) {
+    pos.push_back(run.outcome.metrics.mean_pos_mm());
+    ori.push_back(run.outcome.metrics.mean_ori_deg());
+    r.faults += run.outcome.result.status != RunStatus::kCompleted;
+  }
+  r.pos = Of(pos);
+  r.ori = Of(ori);
+  return r;
+}
+
+const char* kLaws[] = {"none", "manual", "autonomous"};
+
+void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, const std::map<std::string, Row>& sim) {
+  md << "### " << title << "\n\n"
+     << "| Control | pos. paper (mm) | pos. sim (mm) | sim/paper | ori. paper (deg) | ori. sim (deg) | sim/paper |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const char* law : kLaws) {
+    const double pp = paper[law]["pos_mm"].as<double>(), po = paper[law]["ori_deg"].as<double>();
+    const Row& r = sim.at(law);
+    md << "| " << law << " | " << Fmt("%.4f", pp) << " | " << PlusMinus(r.pos, "%.4f") << " | "
+       << Fmt("%.2f", r.pos.mean / pp) << " | " << Fmt("%.4f", po) << " | " << PlusMinus(r.ori, "%.4f") << " | "
+       << Fmt("%.2f", r.ori.mean / po) << " |\n";
+  }
+  md << "\n";
+}
+
+// The paper's findings as ratios to the uncompensated row, paper beside sim.
+void WriteRatios(std::ostream& md, const YAML::Node& paper, const std::map<std::string, Row>& sim) {
+  md << "| ratio to none | paper | sim |\n|---|---|---|\n";
+  for (const char* law : {"manual", "autonomous"})
+    for (const char* q : {"pos", "ori"}) {
+      const std::string key = std::string(q) + (q[0] == 'p' ? "_mm" : "_deg");
+      const double p = paper[law][key].as<double>() / paper["none"][key].as<double>();
+      const Stat& a = q[0] == 'p' ? sim.at(law).pos : sim.at(law).ori;
+      const Stat& b = q[0] == 'p' ? sim.at("none").pos : sim.at("none").ori;
+      md << "| " << law << ", " << (q[0] == 'p' ? "position" : "orientation") << " | " << Fmt("%.3f", p)
+         << " | " << Fmt("%.3f", a.mean / b.mean) << " |\n";
+    }
+  md << "\n";
+}
+
+}  // namespace
+
+void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>& varies, std::ostream& out) {
+  std::map<std::vector<std::string>, std::vector<SweepRun>> groups;
+  std::vector<std::vector<std::string>> order;
+  for (const SweepRun& r : runs) {
+    if (!groups.count(r.point.values)) order.push_back(r.point.values);
+    groups[r.point.values].push_back(r);
+  }
+  for (const Vary& v : varies) out << v.key << "  ";
+  out << "runs  faults  mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
+  for (const auto& key : order) {
+    const std::vector<SweepRun>& g = groups[key];
+    std::vector<double> maxp, maxo;
+    for (const SweepRun& r : g) maxp.push_back(r.outcome.metrics.max_pos_mm), maxo.push_back(r.outcome.metrics.max_ori_deg);
+    const Row row = Summarise(g);
+    for (const std::string& v : key) out << v << "  ";
+    out << g.size() << "  " << row.faults << "  " << PlusMinus(row.pos, "%.4f") << "  " << PlusMinus(row.ori, "%.5f")
+        << "  " << Fmt("%.4f", Of(maxp).mean) << "  " << Fmt("%.5f", Of(maxo).mean) << "\n";
+  }
+}
+
+bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
+                    const std::atomic<bool>* stop, std::ostream& log) {
+  const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
+  const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
+  fs::create_directories(out_dir);
+  int faults = 0;
+
+  // Fig. 5: the k_d sweep.
+  std::string kd_values;
+  for (const YAML::Node& v : paper["kd_values"]) kd_values += (kd_values.empty() ? "" : ",") + v.as<std::string>();
+  const std::vector<Vary> kd_vary{ParseVary("control.k_d=" + kd_values)};
+  log << "k_d sweep (Sec. 5.1, Fig. 5)\n";
+  const std::vector<SweepRun> kd = RunSweep(paper_dir + "/kd_sweep.yaml", "", {}, kd_vary, trials, jobs,
+                                            out_dir + "/kd_sweep", progress, stop);
+  PrintSweepTable(kd, kd_vary, log);
+
+  std::map<std::string, std::map<std::string, Row>> tables;
+  for (const char* experiment : {"translational", "pivot"}) {
+    for (const char* law : kLaws) {
+      log << experiment << ", " << law << "\n";
+      const std::vector<SweepRun> runs = RunSweep(paper_dir + "/" + experiment + ".yaml", law, {}, {}, trials, jobs,
+                                                  out_dir + "/" + experiment + "/" + law, progress, stop);
+      tables[experiment][law] = Summarise(runs);
+      faults += tables[experiment][law].faults;
+    }
+  }
+  for (const SweepRun& r : kd) faults += r.outcome.result.status != RunStatus::kCompleted;
+
+  std::ofstream md(out_dir + "/REPORT.md");
+  md << "# Reproduction of Castillo-Cruces & Wahrburg (2009)\n\n"
+     << "Written by `vfsim reproduce` (vfsim " VFSIM_VERSION "), " << trials
+     << " seeds per row, mean ± standard deviation over the seeds of each run's mean error (Eq. 19). "
+     << "Scenarios: `scenarios/paper/`; how the paper was read and what was calibrated: "
+     << "`scenarios/paper/README.md`. Runs that ended in a fault: " << faults << ".\n\n";
+  md << "## Tables I and II\n\n";
+  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], tables["translational"]);
+  WriteRatios(md, paper["table1"], tables["translational"]);
+  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], tables["pivot"]);
+  WriteRatios(md, paper["table2"], tables["pivot"]);
+
+  md << "## The k_d sweep (Sec. 5.1, Fig. 5)\n\n"
+     << "Manual compensation from 6 mm above the target. Time until the position error first falls to half its "
+        "start (\"never\" if it does not within the run), and the error at the end.\n\n"
+     << "| k_d | time to halve (s) | final error (mm) | mean error (mm) | mean orientation error (deg) |\n|---|---|---|---|---|\n";
+  std::map<std::string, std::vector<SweepRun>> by_kd;
+  for (const SweepRun& r : kd) by_kd[r.point.values[0]].push_back(r);
+  for (const YAML::Node& v : paper["kd_values"]) {
+    const std::vector<SweepRun>& g = by_kd[v.as<std::string>()];
+    std::vector<double> half, last;
+    int never = 0;
+    for (const SweepRun& r : g) {
+      last.push_back(r.outcome.metrics.last_pos_mm);
+      if (r.outcome.metrics.t_half_pos_s < 0) ++never;
+      else half.push_back(r.outcome.metrics.t_half_pos_s);
+    }
+    const Row row = Summarise(g);
+    md << "| " << v.as<std::string>() << " | "
+       << (half.empty() ? std::string("never") : PlusMinus(Of(half), "%.2f") + (never ? " (" + std::to_string(never) + " never)" : ""))
+       << " | " << PlusMinus(Of(last), "%.3f") << " | " << PlusMinus(row.pos, "%.3f") << " | "
+       << PlusMinus(row.ori, "%.4f") << " |\n";
+  }
+  md << "\n";
+  std::ifstream discussion(paper_dir + "/DISCUSSION.md");
+  if (discussion) md << discussion.rdbuf();
+  log << "wrote " << out_dir << "/REPORT.md\n";
+  return faults == 0;
+}
+
+}  // namespace vfsim

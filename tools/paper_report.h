@@ -1,0 +1,26 @@
+// The paper's experiments as sweeps, and REPORT.md: Tables I and II beside
+// the paper's values (mean +- std over seeds, and ratios), the k_d sweep as a
+// table, and what agrees and what does not.
+#pragma once
+
+#include <atomic>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "tools/experiment.h"
+
+namespace vfsim {
+
+// Mean +- std of each varied point over its seeds, to `out`.
+void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>& varies, std::ostream& out);
+
+// Runs every experiment into out_dir and writes out_dir/REPORT.md. Returns
+// false if any run ended in a fault.
+bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
+                    const std::atomic<bool>* stop, std::ostream& log);
+
+// The paper's values (tests/paper/paper_values.yaml).
+std::string PaperValuesPath();
+
+}  // namespace vfsim

@@ -1,0 +1,136 @@
+// ticks.csv and summary.json.
+#include "tools/run_output.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace vfsim {
+
+void RunMetrics::Add(const TickRecord& r) {
+  const double pos_mm = r.control.error.pos_m * 1e3;
+  const double ori_deg = r.control.error.ori_rad * 180 / kPi;
+  if (ticks == 0) first_pos_mm = pos_mm;
+  if (t_half_pos_s < 0 && ticks > 0 && first_pos_mm > 0 && pos_mm <= 0.5 * first_pos_mm) t_half_pos_s = r.t_s;
+  last_pos_mm = pos_mm;
+  ++ticks;
+  sum_pos_mm += pos_mm;
+  sum_ori_deg += ori_deg;
+  max_pos_mm = std::max(max_pos_mm, pos_mm);
+  max_ori_deg = std::max(max_ori_deg, ori_deg);
+}
+
+const char* TickLog::Header() {
+  return "t,mode,"
+         "p_tcp_x,p_tcp_y,p_tcp_z,q_tcp_w,q_tcp_x,q_tcp_y,q_tcp_z,"
+         "p_tar_x,p_tar_y,p_tar_z,q_tar_w,q_tar_x,q_tar_y,q_tar_z,"
+         "gamma_fx,gamma_fy,gamma_fz,gamma_tx,gamma_ty,gamma_tz,"
+         "ev_px,ev_py,ev_pz,ev_rx,ev_ry,ev_rz,"
+         "xd_vx,xd_vy,xd_vz,xd_wx,xd_wy,xd_wz,"
+         "err_pos_mm,err_ori_deg,"
+         "xc_vx,xc_vy,xc_vz,xc_wx,xc_wy,xc_wz,saturated,"
+         "q_s1,q_s2,q_e1,q_e2,q_w1,q_w2,"
+         "hand_fx,hand_fy,hand_fz,hand_tx,hand_ty,hand_tz,"
+         "hand_p_x,hand_p_y,hand_p_z\n";
+}
+
+TickLog::TickLog(const std::string& csv_path) {
+  if (csv_path.empty()) return;
+  file_ = std::fopen(csv_path.c_str(), "w");
+  if (!file_) throw std::runtime_error(csv_path + ": cannot write");
+  std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
+  std::fputs(Header(), file_);
+}
+
+TickLog::~TickLog() {
+  if (file_) std::fclose(file_);
+}
+
+namespace {
+
+// A C-frame 6-vector in the base frame: both parts rotated by R_B_tcp.
+Vec6 ToBase(const Quat& q_B_tcp, const Vec6& v_C) {
+  return Stack(q_B_tcp * Vec3(v_C.head<3>()), q_B_tcp * Vec3(v_C.tail<3>()));
+}
+
+void Put(std::FILE* f, const Vec3& v) { std::fprintf(f, ",%.10g,%.10g,%.10g", v.x(), v.y(), v.z()); }
+void Put(std::FILE* f, const Vec6& v) { Put(f, Vec3(v.head<3>())), Put(f, Vec3(v.tail<3>())); }
+void Put(std::FILE* f, const Quat& q) {
+  std::fprintf(f, ",%.10g,%.10g,%.10g,%.10g", q.w(), q.x(), q.y(), q.z());
+}
+
+}  // namespace
+
+void TickLog::OnTick(const TickRecord& r) {
+  metrics_.Add(r);
+  if (!file_) return;
+  const Quat& q = r.tcp_B.q_B;
+  std::fprintf(file_, "%.10g,%s", r.t_s, ToString(r.control.law));
+  Put(file_, r.tcp_B.p_B);
+  Put(file_, r.tcp_B.q_B);
+  Put(file_, r.target_B.p_B);
+  Put(file_, r.target_B.q_B);
+  Put(file_, ToBase(q, r.control.gamma_C));
+  Put(file_, ToBase(q, r.control.error.e_V_C));
+  Put(file_, ToBase(q, r.control.twist_law_C));
+  std::fprintf(file_, ",%.10g,%.10g", r.control.error.pos_m * 1e3, r.control.error.ori_rad * 180 / kPi);
+  Put(file_, r.twist_cmd_B);
+  std::fprintf(file_, ",%d", r.control.saturated ? 1 : 0);
+  for (int j = 0; j < kNumJoints; ++j) std::fprintf(file_, ",%.10g", r.q[j]);
+  Put(file_, r.hand_wrench_B);
+  Put(file_, r.hand_intended_B.p_B);
+  std::fputc('\n', file_);
+}
+
+void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
+                  const RunResult& result, const RunMetrics& m) {
+  using nlohmann::ordered_json;
+  ordered_json j;
+  j["vfsim_version"] = VFSIM_VERSION;
+  j["scenario"] = s.name;
+  j["seed"] = s.seed;
+  j["status"] = ToString(result.status);
+  if (result.status == RunStatus::kCompleted) {
+    j["fault"] = nullptr;
+  } else {
+    j["fault"] = {{"kind", ToString(result.fault)}, {"detail", result.fault_detail}, {"t_s", result.fault_time_s}};
+  }
+  j["interrupted"] = result.status == RunStatus::kInterrupted;
+  j["duration_s"] = s.duration_s;
+  j["sim_time_s"] = result.sim_time_s;
+  j["ticks"] = result.ticks;
+  j["steps"] = result.steps;
+  j["metrics"] = {{"err_pos_mm", {{"mean", m.mean_pos_mm()}, {"max", m.max_pos_mm}}},
+                  {"err_ori_deg", {{"mean", m.mean_ori_deg()}, {"max", m.max_ori_deg}}},
+                  {"err_pos_first_mm", m.first_pos_mm},
+                  {"err_pos_last_mm", m.last_pos_mm},
+                  {"t_half_pos_s", m.t_half_pos_s}};
+  // D in the base frame at t = 0, the TCP on its start pose.
+  DataPtr d = robot.MakeData();
+  SetJointPositions(robot, s.q0, d.get());
+  mj_kinematics(robot.m(), d.get());
+  const Transform T = TcpTransform(robot, d.get());
+  const VirtualFixture fixture(s.units, Quat(s.target.R));
+  const VirtualFixture::DMatrix D_C = fixture.D_C(Quat(T.R), Quat(s.target.R));
+  ordered_json rows = ordered_json::array();
+  for (int r = 0; r < 6; ++r) {
+    ordered_json row = ordered_json::array();
+    for (int c = 0; c < D_C.cols(); ++c) {
+      const Vec3 block = T.R * Vec3(D_C.block<3, 1>(r < 3 ? 0 : 3, c));
+      row.push_back(block[r % 3]);
+    }
+    rows.push_back(row);
+  }
+  j["fixture"] = {{"D_base", rows}};
+  const auto vec = [](const Vec6& v) { return std::vector<double>(v.data(), v.data() + 6); };
+  j["gains"] = {{"c_U", vec(s.control.gains.c_U)},
+                {"c_V", vec(s.control.gains.c_V)},
+                {"k_d", s.control.k_d},
+                {"k_V", s.control.k_V_per_s}};
+  j["mode"] = ToString(s.control.mode);
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  out << j.dump(2) << "\n";
+}
+
+}  // namespace vfsim

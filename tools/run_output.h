@@ -1,0 +1,49 @@
+// What a run writes: ticks.csv streamed as the run goes (one row per tick,
+// base frame, SI units, columns documented in scenarios/README.md), the
+// metrics of Tables I-II accumulated on the way, and summary.json at the end.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "sim/closed_loop.h"
+#include "tools/scenario.h"
+
+namespace vfsim {
+
+// Eq. (19) over a run, as in Tables I-II.
+struct RunMetrics {
+  long ticks = 0;
+  double sum_pos_mm = 0, max_pos_mm = 0;
+  double sum_ori_deg = 0, max_ori_deg = 0;
+  // For the k_d sweep (Fig. 5): the first and last position error, and when
+  // it first fell to half the first (-1: never).
+  double first_pos_mm = 0, last_pos_mm = 0, t_half_pos_s = -1;
+  double mean_pos_mm() const { return ticks ? sum_pos_mm / ticks : 0; }
+  double mean_ori_deg() const { return ticks ? sum_ori_deg / ticks : 0; }
+  void Add(const TickRecord& r);
+};
+
+// A TickSink that streams ticks.csv (if path is not empty) and keeps metrics.
+class TickLog : public TickSink {
+ public:
+  explicit TickLog(const std::string& csv_path);
+  ~TickLog() override;
+  TickLog(const TickLog&) = delete;
+  TickLog& operator=(const TickLog&) = delete;
+
+  void OnTick(const TickRecord& r) override;
+  const RunMetrics& metrics() const { return metrics_; }
+
+  static const char* Header();
+
+ private:
+  std::FILE* file_ = nullptr;
+  RunMetrics metrics_;
+};
+
+// summary.json: deterministic for a scenario and seed (wall time is not in it).
+void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
+                  const RunResult& result, const RunMetrics& metrics);
+
+}  // namespace vfsim

@@ -1,0 +1,64 @@
+// A scenario: everything about one run, loaded from YAML with every field
+// checked (scenarios/README.md documents each, with default, unit and bounds).
+// A file holds one scenario, or a `base` with named `scenarios` that override
+// it. --set key=value overrides any field. Loading also checks what only the
+// model can tell: the model loads, the start and target are reachable, the
+// fixture is not degenerate. Anything wrong is an InputError naming the file,
+// line, key and allowed values.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/admittance_controller.h"
+#include "sim/closed_loop.h"
+#include "sim/robot_model.h"
+#include "tools/scenario_reader.h"
+
+namespace vfsim {
+
+struct Scenario {
+  std::string name;
+  std::string file;          // where it was read from
+  double duration_s = 20;
+  std::uint64_t seed = 1;
+
+  std::string model_path;    // resolved
+  std::string tool_path;     // resolved; empty: the socket left empty
+  std::optional<Transform> ee_tcp;  // Eq. (9), if stated
+
+  Transform target;          // T_B_tar
+  Vec6j q0 = Vec6j::Zero();  // the start, solved by IK if given as a TCP pose
+  std::vector<VirtualUnit> units;
+  ControllerConfig control;
+  std::optional<HandSpec> hand;
+  LoopConfig loop;
+  bool record_ticks = true;
+
+  YAML::Node resolved;       // every field, defaults filled: scenario.yaml
+};
+
+// The names in a file with `scenarios:`; empty for a single-scenario file.
+std::vector<std::string> ScenarioNames(const std::string& file);
+
+// Loads one scenario (name: one of ScenarioNames, or "" for a single-scenario
+// file), applying the --set overrides. Throws InputError.
+Scenario LoadScenario(const std::string& file, const std::string& name,
+                      const std::vector<std::string>& sets);
+
+// The model of a scenario, with its EE->TCP transform applied.
+std::shared_ptr<RobotModel> LoadRobot(const Scenario& s);
+
+// The rpy convention of the paper, read as R = Rz(yaw) Ry(pitch) Rx(roll)
+// for rpy = [roll, pitch, yaw].
+Mat3 RpyToMatrix(const Vec3& rpy_rad);
+
+// Where the project's models/ folder is: $VFSIM_MODELS, else the source tree's.
+std::string ModelsDir();
+
+}  // namespace vfsim

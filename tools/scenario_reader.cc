@@ -1,0 +1,289 @@
+// Layered, checked YAML reading.
+#include "tools/scenario_reader.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace vfsim {
+
+std::string ShortestDecimal(double v) {
+  char buf[32];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string Where(const Layer& layer, const YAML::Node& node) {
+  if (layer.from_set) return layer.source + ": ";
+  std::ostringstream os;
+  os << layer.source;
+  if (node.IsDefined() && node.Mark().line >= 0) os << ":" << node.Mark().line + 1;
+  os << ": ";
+  return os.str();
+}
+
+Layer SetOverride(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  const std::string source = "--set " + assignment;
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(source + ": expected key=value, with dotted keys for nested fields");
+  const std::string key = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": the value is not valid YAML: " + e.msg);
+  }
+  // Build {k1: {k2: ... value}} from the innermost key out.
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) {
+    if (part.empty()) throw InputError(source + ": empty key segment in '" + key + "'");
+    parts.push_back(part);
+  }
+  YAML::Node node = value;
+  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+    YAML::Node parent(YAML::NodeType::Map);
+    parent[*it] = node;
+    node = parent;
+  }
+  return Layer{node, source, true};
+}
+
+ScenarioReader::ScenarioReader(std::vector<Layer> layers, std::string prefix, YAML::Node out)
+    : layers_(std::move(layers)), prefix_(std::move(prefix)), out_(out) {
+  for (const Layer& l : layers_) {
+    if (l.node.IsDefined() && !l.node.IsNull() && !l.node.IsMap())
+      FailAt(l, l.node, prefix_.empty() ? "(top level)" : prefix_, "expected a map of keys", "key: value lines");
+  }
+}
+
+YAML::Node ScenarioReader::Find(const std::string& key, const Layer** layer) const {
+  for (const Layer& l : layers_) {
+    if (!l.node.IsMap()) continue;
+    const YAML::Node& map = l.node;  // const: a missing key must not create an entry
+    const YAML::Node v = map[key];
+    if (v.IsDefined()) {
+      *layer = &l;
+      return v;
+    }
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+bool ScenarioReader::Has(const std::string& key) const {
+  const Layer* l = nullptr;
+  return Find(key, &l).IsDefined();
+}
+
+void ScenarioReader::FailAt(const Layer& layer, const YAML::Node& node, const std::string& key,
+                            const std::string& what, const std::string& allowed) const {
+  throw InputError(Where(layer, node) + key + ": " + what + " (allowed: " + allowed + ")");
+}
+
+void ScenarioReader::Fail(const std::string& key, const std::string& what,
+                          const std::string& allowed) const {
+  const Layer* layer = nullptr;
+  const YAML::Node node = Find(key, &layer);
+  if (node.IsDefined()) FailAt(*layer, node, Path(key), what, allowed);
+  // Not written anywhere: point at the enclosing map of the first layer.
+  const Layer& first = layers_.empty() ? Layer{} : layers_.back();
+  throw InputError(Where(first, first.node) + Path(key) + ": " + what + " (allowed: " + allowed + ")");
+}
+
+namespace {
+
+std::string Range(double lo, double hi, const std::string& unit) {
+  std::ostringstream os;
+  os << lo << " .. " << hi;
+  if (!unit.empty()) os << " " << unit;
+  return os.str();
+}
+
+}  // namespace
+
+double ScenarioReader::Number(const std::string& key, double def, double lo, double hi,
+                              const std::string& unit) {
+  known_.insert(key);
+  const Layer* layer = nullptr;
+  double v = def;
+  if (const YAML::Node n = Find(key, &layer); n.IsDefined()) {
+    bool ok = n.IsScalar();
+    if (ok) {
+      try {
+        v = n.as<double>();
+      } catch (const YAML::Exception&) {
+        ok = false;
+      }
+    }
+    if (!ok) FailAt(*layer, n, Path(key), "not a number", Range(lo, hi, unit));
+    if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+      std::ostringstream what;
+      what << v << " is out of range";
+      FailAt(*layer, n, Path(key), what.str(), Range(lo, hi, unit));
+    }
+  }
+  out_[key] = ShortestDecimal(v);
+  return v;
+}
+
+long ScenarioReader::Integer(const std::string& key, long def, long lo, long hi) {
+  known_.insert(key);
+  const Layer* layer = nullptr;
+  long v = def;
+  if (const YAML::Node n = Find(key, &layer); n.IsDefined()) {
+    bool ok = n.IsScalar();
+    if (ok) {
+      try {
+        v = n.as<long>();
+      } catch (const YAML::Exception&) {
+        ok = false;
+      }
+    }
+    if (!ok) FailAt(*layer, n, Path(key), "not a whole number", Range(lo, hi, ""));
+    if (v < lo || v > hi) FailAt(*layer, n, Path(key), std::to_string(v) + " is out of range", Range(lo, hi, ""));
+  }
+  out_[key] = v;
+  return v;
+}
+
+bool ScenarioReader::Bool(const std::string& key, bool def) {
+  known_.insert(key);
+  const Layer* layer = nullptr;
+  bool v = def;
+  if (const YAML::Node n = Find(key, &layer); n.IsDefined()) {
+    try {
+      v = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      FailAt(*layer, n, Path(key), "not true or false", "true, false");
+    }
+  }
+  out_[key] = v;
+  return v;
+}
+
+std::string ScenarioReader::Text(const std::string& key, const std::string& def) {
+  known_.insert(key);
+  const Layer* layer = nullptr;
+  std::string v = def;
+  if (const YAML::Node n = Find(key, &layer); n.IsDefined()) {
+    if (!n.IsScalar()) FailAt(*layer, n, Path(key), "not a text value", "a string");
+    v = n.as<std::string>();
+  }
+  out_[key] = v;
+  return v;
+}
+
+std::string ScenarioReader::Choice(const std::string& key, const std::string& def,
+                                   const std::vector<std::string>& allowed) {
+  const Layer* layer = nullptr;
+  const YAML::Node n = Find(key, &layer);
+  const std::string v = Text(key, def);
+  for (const std::string& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  FailAt(*layer, n, Path(key), "'" + v + "' is not one of the choices", list);
+}
+
+Eigen::VectorXd ScenarioReader::Numbers(const std::string& key, const Eigen::VectorXd& def, double lo,
+                                        double hi, const std::string& unit) {
+  std::optional<Eigen::VectorXd> v = OptionalNumbers(key, static_cast<int>(def.size()), lo, hi, unit);
+  if (!v) {
+    v = def;
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (int i = 0; i < def.size(); ++i) seq.push_back(ShortestDecimal(def[i]));
+    seq.SetStyle(YAML::EmitterStyle::Flow);
+    out_[key] = seq;
+  }
+  return *v;
+}
+
+std::optional<Eigen::VectorXd> ScenarioReader::OptionalNumbers(const std::string& key, int n, double lo,
+                                                               double hi, const std::string& unit) {
+  known_.insert(key);
+  const Layer* layer = nullptr;
+  const YAML::Node node = Find(key, &layer);
+  if (!node.IsDefined() || node.IsNull()) return std::nullopt;
+  const std::string allowed = std::to_string(n) + " numbers, each " + Range(lo, hi, unit);
+  if (!node.IsSequence() || static_cast<int>(node.size()) != n)
+    FailAt(*layer, node, Path(key), "expected a list of " + std::to_string(n) + " numbers", allowed);
+  Eigen::VectorXd v(n);
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (int i = 0; i < n; ++i) {
+    const YAML::Node item = node[i];
+    try {
+      v[i] = item.as<double>();
+    } catch (const YAML::Exception&) {
+      FailAt(*layer, item, Path(key) + "[" + std::to_string(i) + "]", "not a number", allowed);
+    }
+    if (!(std::isfinite(v[i]) && v[i] >= lo && v[i] <= hi))
+      FailAt(*layer, item, Path(key) + "[" + std::to_string(i) + "]", "out of range", allowed);
+    seq.push_back(ShortestDecimal(v[i]));
+  }
+  seq.SetStyle(YAML::EmitterStyle::Flow);
+  out_[key] = seq;
+  return v;
+}
+
+ScenarioReader ScenarioReader::Child(const std::string& key) {
+  known_.insert(key);
+  std::vector<Layer> sub;
+  for (const Layer& l : layers_) {
+    if (!l.node.IsMap()) continue;
+    const YAML::Node& map = l.node;
+    const YAML::Node v = map[key];
+    if (v.IsDefined()) sub.push_back(Layer{v, l.source, l.from_set});
+  }
+  YAML::Node out(YAML::NodeType::Map);
+  out_[key] = out;
+  return ScenarioReader(std::move(sub), Path(key), out_[key]);
+}
+
+std::vector<ScenarioReader> ScenarioReader::List(const std::string& key) {
+  known_.insert(key);
+  const Layer* layer = nullptr;
+  std::vector<ScenarioReader> items;
+  YAML::Node out(YAML::NodeType::Sequence);
+  out_[key] = out;
+  const YAML::Node node = Find(key, &layer);
+  if (!node.IsDefined() || node.IsNull()) return items;
+  if (!node.IsSequence()) FailAt(*layer, node, Path(key), "expected a list", "a YAML list (- item)");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    YAML::Node item_out(YAML::NodeType::Map);
+    out_[key].push_back(item_out);
+    items.emplace_back(std::vector<Layer>{Layer{node[i], layer->source, layer->from_set}},
+                       Path(key) + "[" + std::to_string(i) + "]", out_[key][i]);
+  }
+  return items;
+}
+
+std::string ScenarioReader::SingleKey(const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  const Layer& l = layers_.front();
+  if (!l.node.IsMap() || l.node.size() != 1)
+    FailAt(l, l.node, prefix_, "expected one entry naming the kind", list);
+  const std::string k = l.node.begin()->first.as<std::string>();
+  for (const std::string& a : allowed)
+    if (a == k) return k;
+  FailAt(l, l.node.begin()->first, prefix_, "'" + k + "' is not a known kind", list);
+}
+
+void ScenarioReader::Finish() {
+  std::string list;
+  for (const std::string& k : known_) list += (list.empty() ? "" : ", ") + k;
+  for (const Layer& l : layers_) {
+    if (!l.node.IsMap()) continue;
+    for (auto it = l.node.begin(); it != l.node.end(); ++it) {
+      const std::string k = it->first.as<std::string>();
+      if (!known_.count(k)) FailAt(l, it->first, Path(k), "unknown key", list.empty() ? "none" : list);
+    }
+  }
+}
+
+}  // namespace vfsim

@@ -1,0 +1,87 @@
+// Reading scenario YAML with the checks a user deserves: every key known,
+// every value of the right type and within bounds, and an error that names
+// `file:line: key: what is wrong (allowed: ...)`. Values come from layers in
+// precedence order (--set overrides, then a variant, then the base), looked up
+// rather than merged so each keeps the file and line it came from. Every value
+// read, defaults included, is recorded into a resolved YAML tree.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "controller/spatial.h"
+
+namespace vfsim {
+
+// Bad user input; the message is complete and ready to print.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Layer {
+  YAML::Node node;     // a map (or undefined)
+  std::string source;  // the file, or "--set key=value"
+  bool from_set = false;
+};
+
+class ScenarioReader {
+ public:
+  ScenarioReader(std::vector<Layer> layers, std::string prefix, YAML::Node out);
+
+  double Number(const std::string& key, double def, double lo, double hi, const std::string& unit);
+  long Integer(const std::string& key, long def, long lo, long hi);
+  bool Bool(const std::string& key, bool def);
+  std::string Text(const std::string& key, const std::string& def);
+  std::string Choice(const std::string& key, const std::string& def,
+                     const std::vector<std::string>& allowed);
+  // A list of n numbers, each within [lo, hi].
+  Eigen::VectorXd Numbers(const std::string& key, const Eigen::VectorXd& def, double lo, double hi,
+                          const std::string& unit);
+  std::optional<Eigen::VectorXd> OptionalNumbers(const std::string& key, int n, double lo, double hi,
+                                                 const std::string& unit);
+  bool Has(const std::string& key) const;
+
+  // The sub-map at key, from every layer that has it.
+  ScenarioReader Child(const std::string& key);
+  // A list at key, taken whole from the highest layer that has one; each
+  // element a map read by its own reader.
+  std::vector<ScenarioReader> List(const std::string& key);
+  // For a list element written as {name: {...}}: its single key.
+  std::string SingleKey(const std::vector<std::string>& allowed);
+
+  // Refuses any key in any layer that nobody asked for.
+  void Finish();
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what,
+                         const std::string& allowed) const;
+  const std::string& prefix() const { return prefix_; }
+
+ private:
+  // The value at key in the highest layer that has it (undefined if none).
+  YAML::Node Find(const std::string& key, const Layer** layer) const;
+  [[noreturn]] void FailAt(const Layer& layer, const YAML::Node& node, const std::string& key,
+                           const std::string& what, const std::string& allowed) const;
+  std::string Path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+
+  std::vector<Layer> layers_;
+  std::string prefix_;
+  YAML::Node out_;
+  std::set<std::string> known_;
+};
+
+// The shortest decimal that reads back as exactly v.
+std::string ShortestDecimal(double v);
+
+// "file:line: " for a node of a layer (or "--set k=v: ").
+std::string Where(const Layer& layer, const YAML::Node& node);
+
+// Parses "a.b.c=value" into the layer {a: {b: {c: value}}}; value is YAML.
+Layer SetOverride(const std::string& assignment);
+
+}  // namespace vfsim
