@@ -29,6 +29,13 @@ target_link_libraries(vfsim_sim_tests PRIVATE vfsim_sim GTest::gtest_main vfsim_
 target_compile_definitions(vfsim_sim_tests PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 gtest_discover_tests(vfsim_sim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+add_executable(vfsim_tools_tests tools/scenario_test.cc)
+target_link_libraries(vfsim_tools_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
+gtest_discover_tests(vfsim_tools_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_test(NAME vfsim_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(vfsim_cli PROPERTIES LABELS cli TIMEOUT 300)
+
 if(VFSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

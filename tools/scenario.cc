@@ -230,6 +230,8 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
     default_name = name;
   } else if (!name.empty()) {
     throw InputError(file + ": holds a single scenario; --name " + name + " does not apply (allowed: no --name)");
+  } else {
+    layers.push_back(Layer{root, file});
   }
 
   Scenario s;
@@ -286,10 +288,16 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   std::vector<ScenarioReader> unit_readers = fixture.List("units");
   for (std::size_t i = 0; i < unit_readers.size(); ++i)
     s.units.push_back(ReadUnit(unit_readers[i], static_cast<int>(i)));
-  try {
-    VirtualFixture check(s.units, Quat(s.target.R));
-  } catch (const std::invalid_argument& e) {
-    fixture.Fail("units", e.what(), "independent, finite, non-zero units, at most 3 of each kind");
+  // Unit by unit, so the error points at the one that breaks the fixture.
+  for (std::size_t i = 0; i < s.units.size(); ++i) {
+    try {
+      VirtualFixture check(std::vector<VirtualUnit>(s.units.begin(), s.units.begin() + i + 1), Quat(s.target.R));
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();  // "...: what (allowed: ...)"
+      const auto cut = msg.rfind(" (allowed: ");
+      unit_readers[i].Fail("direction", msg.substr(0, cut),
+                           cut == std::string::npos ? "" : msg.substr(cut + 11, msg.size() - cut - 12));
+    }
   }
   fixture.Finish();
 

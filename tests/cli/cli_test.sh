@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# The vfsim program as a user meets it: exit codes, nothing written on bad
+# input, faults and Ctrl-C keep every row, same seed gives the same bytes.
+# Usage: cli_test.sh BUILD/vfsim SOURCE_DIR
+set -u
+vfsim=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+passes=0
+check() {  # check "what" command...: the command must succeed
+  local what=$1; shift
+  if "$@"; then echo "ok   $what"; passes=$((passes + 1)); else echo "FAIL $what"; fails=$((fails + 1)); fi
+}
+short="$work/short.yaml"
+cat > "$short" <<'YAML'
+duration_s: 1.5
+control: {mode: autonomous}
+hand:
+  script:
+    - stroke: {amplitude_mm: 40, speed_mps: 0.04}
+YAML
+
+# Bad input: exit 2, a file:line message, no output folder.
+printf 'duration_s: 1\ncontrol: {mode: sideways}\n' > "$work/bad.yaml"
+"$vfsim" run "$work/bad.yaml" -o "$work/bad_out" 2> "$work/bad.err"
+check "bad input exits 2" test $? -eq 2
+check "bad input names file, line and key" grep -q "bad.yaml:2: control.mode: 'sideways'" "$work/bad.err"
+check "bad input writes nothing" test ! -e "$work/bad_out"
+"$vfsim" run "$short" --set control.k_V=-1 -o "$work/bad_set" 2>/dev/null
+check "bad --set exits 2" test $? -eq 2
+"$vfsim" run --bogus-flag "$short" 2>/dev/null
+check "bad flag exits 2" test $? -eq 2
+"$vfsim" run --help | grep -q "Examples:"
+check "run --help has examples" test $? -eq 0
+
+# A good run, twice: the same bytes.
+"$vfsim" run "$short" -o "$work/a" > /dev/null
+check "a run exits 0" test $? -eq 0
+"$vfsim" run "$short" -o "$work/b" > /dev/null
+check "same seed, same ticks.csv" cmp -s "$work/a/ticks.csv" "$work/b/ticks.csv"
+check "same seed, same summary.json" cmp -s "$work/a/summary.json" "$work/b/summary.json"
+check "one row per tick (1.5 s at 200 Hz) and a header" test "$(wc -l < "$work/a/ticks.csv")" -eq 301
+check "ticks.csv has the documented columns" grep -q "^t,mode,p_tcp_x,p_tcp_y,p_tcp_z,q_tcp_w" "$work/a/ticks.csv"
+check "summary has D_base and gains" grep -q '"D_base"' "$work/a/summary.json"
+# The resolved scenario repeats the run exactly.
+"$vfsim" run "$work/a/scenario.yaml" -o "$work/c" > /dev/null
+check "scenario.yaml repeats the run" cmp -s "$work/a/ticks.csv" "$work/c/ticks.csv"
+"$vfsim" run "$short" --set seed=2 -o "$work/d" > /dev/null
+check "another seed, other bytes" bash -c "! cmp -s '$work/a/ticks.csv' '$work/d/ticks.csv'"
+
+# A fault: exit 3, the rows up to it, the summary says so.
+"$vfsim" run "$short" --set faults.sensor_nan_at_s=0.5 -o "$work/f" > /dev/null 2>&1
+check "a fault exits 3" test $? -eq 3
+check "the fault is in the summary" grep -q '"kind": "non_finite_sensor"' "$work/f/summary.json"
+check "every tick before the fault is logged" test "$(wc -l < "$work/f/ticks.csv")" -eq 101
+
+# Ctrl-C: the complete rows and an interrupted summary.
+"$vfsim" run "$short" --set duration_s=600 --set record.ticks=true -o "$work/i" > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 50); do [ -s "$work/i/ticks.csv" ] && break; sleep 0.1; done
+sleep 0.5
+kill -INT $pid
+wait $pid
+check "Ctrl-C exits 3" test $? -eq 3
+check "Ctrl-C summary says interrupted" grep -q '"interrupted": true' "$work/i/summary.json"
+check "Ctrl-C leaves only complete rows" bash -c "tail -c 1 '$work/i/ticks.csv' | od -c | grep -q '\\\\n'"
+
+# A sweep: the same bytes however many jobs.
+"$vfsim" sweep "$short" --vary control.k_V=2,5 --trials 2 -j 1 -o "$work/s1" > /dev/null
+"$vfsim" sweep "$short" --vary control.k_V=2,5 --trials 2 -j 2 -o "$work/s2" > /dev/null
+check "a sweep runs the product times trials" test "$(ls -d "$work"/s1/*/ | wc -l)" -eq 4
+for run in "$work"/s1/*/; do
+  name=$(basename "$run")
+  check "sweep -j1 and -j2 agree: $name" cmp -s "$run/ticks.csv" "$work/s2/$name/ticks.csv"
+done
+check "a sweep's run equals the single run" cmp -s "$work/s1/control.k_V=5__seed=1/ticks.csv" "$work/a/ticks.csv"
+
+echo "$passes passed, $fails failed"
+exit $((fails > 0))

@@ -1,0 +1,148 @@
+// Scenario loading: defaults, variants, --set, and the refusal of bad input
+// with file:line: key: what (allowed: ...).
+#include "tools/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace vfsim {
+namespace {
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string Refusal(const std::string& file, const std::string& name = "",
+                    const std::vector<std::string>& sets = {}) {
+  try {
+    LoadScenario(file, name, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, DefaultsAreThePapersSetup) {
+  const Scenario s = LoadScenario(Write("empty.yaml", "{}\n"), "", {});
+  EXPECT_EQ(s.name, "empty");
+  EXPECT_EQ(s.duration_s, 20);
+  EXPECT_LT((s.target.p - Vec3(0.621, 0, 0.548)).norm(), 1e-12);
+  // rpy [-90, 0, -90] as Rz Ry Rx: TCP z along base x (worked by hand).
+  EXPECT_LT((s.target.R * Vec3::UnitZ() - Vec3::UnitX()).norm(), 1e-12);
+  // The start defaults to the target, solved by IK near the paper's joints.
+  EXPECT_NEAR(s.q0[2] * 180 / kPi, 100.1, 0.1);
+  EXPECT_EQ(s.control.mode, CompensationMode::kNone);
+  ASSERT_TRUE(s.hand.has_value());
+  EXPECT_TRUE(s.hand->script.empty());
+}
+
+TEST(Scenario, VariantsOverrideTheBaseAndSetOverridesBoth) {
+  const std::string f = Write("variants.yaml",
+                              "base:\n"
+                              "  duration_s: 7\n"
+                              "  control: {mode: manual, k_d: 0.5, c_V: 0.2}\n"
+                              "scenarios:\n"
+                              "  a: {control: {k_d: 0.7}}\n"
+                              "  b: {duration_s: 3}\n");
+  EXPECT_EQ(ScenarioNames(f), (std::vector<std::string>{"a", "b"}));
+  const Scenario a = LoadScenario(f, "a", {});
+  EXPECT_EQ(a.duration_s, 7);
+  EXPECT_EQ(a.control.k_d, 0.7);
+  EXPECT_EQ(a.control.mode, CompensationMode::kManual) << "the base's other control keys stay";
+  EXPECT_EQ(a.control.gains.c_V[0], 0.2);
+  const Scenario b = LoadScenario(f, "b", {"control.k_d=0.1", "seed=42", "target.p_mm=[600, 10, 500]"});
+  EXPECT_EQ(b.duration_s, 3);
+  EXPECT_EQ(b.control.k_d, 0.1);
+  EXPECT_EQ(b.seed, 42u);
+  EXPECT_LT((b.target.p - Vec3(0.6, 0.01, 0.5)).norm(), 1e-12);
+  EXPECT_NE(Refusal(f).find("choose one with --name (allowed: a, b)"), std::string::npos);
+  EXPECT_NE(Refusal(f, "c").find("no scenario named 'c' (allowed: a, b)"), std::string::npos);
+}
+
+TEST(Scenario, RefusesWithFileLineKeyAndAllowedValues) {
+  const std::string f = Write("bad_mode.yaml", "duration_s: 5\ncontrol:\n  mode: magic\n");
+  EXPECT_EQ(Refusal(f), f + ":3: control.mode: 'magic' is not one of the choices "
+                            "(allowed: none, manual, autonomous, combined)");
+  const std::string g = Write("bad_key.yaml", "duration_s: 5\ncontrol:\n  k_dd: 0.9\n");
+  const std::string msg = Refusal(g);
+  EXPECT_EQ(msg.rfind(g + ":3: control.k_dd: unknown key (allowed: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("k_d"), std::string::npos);
+  const std::string h = Write("bad_type.yaml", "duration_s: soon\n");
+  EXPECT_EQ(Refusal(h), h + ":1: duration_s: not a number (allowed: 0.01 .. 36000 s)");
+  const std::string i = Write("bad_range.yaml", "\n\ncontrol: {k_d: 1.5}\n");
+  EXPECT_EQ(Refusal(i), i + ":3: control.k_d: 1.5 is out of range (allowed: 0 .. 1)");
+  const std::string j = Write("bad_syntax.yaml", "a: [1, 2\nb: 3\n");
+  EXPECT_NE(Refusal(j).find(j + ":"), std::string::npos);
+  EXPECT_NE(Refusal(j).find("YAML syntax error"), std::string::npos);
+  const std::string k = Write("bad_list.yaml", "target: {p_mm: [1, 2]}\n");
+  EXPECT_NE(Refusal(k).find(k + ":1: target.p_mm: expected a list of 3 numbers"), std::string::npos);
+}
+
+TEST(Scenario, RefusesBadSetOverridesNamingThem) {
+  const std::string f = Write("plain.yaml", "duration_s: 5\n");
+  EXPECT_EQ(Refusal(f, "", {"control.k_d=2"}),
+            "--set control.k_d=2: control.k_d: 2 is out of range (allowed: 0 .. 1)");
+  EXPECT_NE(Refusal(f, "", {"nonsense"}).find("--set nonsense: expected key=value"), std::string::npos);
+  EXPECT_NE(Refusal(f, "", {"contrl.mode=none"}).find("contrl: unknown key"), std::string::npos);
+}
+
+TEST(Scenario, RefusesWhatOnlyTheModelCanTell) {
+  const std::string far = Write("far.yaml", "target: {p_mm: [2500, 0, 500]}\n");
+  EXPECT_NE(Refusal(far).find("out of reach"), std::string::npos) << Refusal(far);
+  const std::string model = Write("model.yaml", "robot: {model: /nowhere/pa10.xml}\n");
+  EXPECT_NE(Refusal(model).find(model + ":1: robot.model: /nowhere/pa10.xml: cannot read"), std::string::npos)
+      << Refusal(model);
+  const std::string tool = Write("tool.yaml", "robot: {tool: spoon}\n");
+  EXPECT_NE(Refusal(tool).find("robot.tool: no tool file"), std::string::npos);
+  EXPECT_NE(Refusal(tool).find("pointer"), std::string::npos) << "lists the tools there are";
+  const std::string fixture = Write("fixture.yaml",
+                                    "fixture:\n  units:\n"
+                                    "    - {kind: linear, direction: [0, 1, 0]}\n"
+                                    "    - {kind: linear, direction: [0, -2, 0], name: again}\n");
+  const std::string msg = Refusal(fixture);
+  EXPECT_EQ(msg.rfind(fixture + ":4: fixture.units[1].direction: linear unit 1 'again'", 0), 0u) << msg;
+  EXPECT_EQ(msg.find("(allowed:"), msg.rfind("(allowed:")) << "one allowed clause: " << msg;
+  EXPECT_NE(msg.find("linearly dependent"), std::string::npos);
+  const std::string band = Write("band.yaml", "control: {thresholds: {pos_manual_mm: 1, pos_autonomous_mm: 2}}\n");
+  EXPECT_NE(Refusal(band).find("control.thresholds.pos_autonomous_mm"), std::string::npos) << Refusal(band);
+}
+
+TEST(Scenario, HandScriptsAreReadAndCheckedPerSegment) {
+  const std::string f = Write("hand.yaml",
+                              "hand:\n  script:\n"
+                              "    - stroke: {amplitude_mm: 100, speed_mps: 0.04, count: 2}\n"
+                              "    - rotate: {angle_deg: 90}\n"
+                              "    - push: {duration_s: 2, force_N: [1, 2, 3]}\n");
+  const Scenario s = LoadScenario(f, "", {});
+  ASSERT_EQ(s.hand->script.size(), 3u);
+  EXPECT_EQ(s.hand->script[0].motion, HandMotion::kStroke);
+  EXPECT_EQ(s.hand->script[0].amplitude_m, 0.1);
+  EXPECT_EQ(s.hand->script[0].count, 2);
+  EXPECT_NEAR(s.hand->script[1].angle_rad, kPi / 2, 1e-15);
+  EXPECT_LT((s.hand->script[1].pivot_B - s.target.p).norm(), 1e-9) << "pivots about the start TCP";
+  EXPECT_EQ(s.hand->script[2].wrench_B.head<3>(), Vec3(1, 2, 3));
+  const std::string g = Write("bad_hand.yaml", "hand:\n  script:\n    - wiggle: {}\n");
+  EXPECT_EQ(Refusal(g), g + ":3: hand.script[0]: 'wiggle' is not a known kind (allowed: stroke, rotate, hold, push)");
+}
+
+// The resolved scenario, loaded again, is the same scenario.
+TEST(Scenario, ResolvedScenarioRoundTrips) {
+  const Scenario a = LoadScenario(Write("rt.yaml", "control: {mode: combined, k_V: 3.3}\nsensor: {lowpass_hz: 12.5}\n"),
+                                  "", {"seed=9"});
+  YAML::Emitter e;
+  e << a.resolved;
+  const Scenario b = LoadScenario(Write("rt_resolved.yaml", e.c_str()), "", {});
+  YAML::Emitter e2;
+  e2 << b.resolved;
+  EXPECT_EQ(std::string(e.c_str()), std::string(e2.c_str()));
+  EXPECT_EQ(b.seed, 9u);
+  EXPECT_EQ(b.control.k_V_per_s, 3.3);
+  EXPECT_EQ(b.loop.sensor.torque_resolution_Nm, 1.0 / 376) << "exact, not rounded";
+  EXPECT_EQ(b.q0, a.q0);
+}
+
+}  // namespace
+}  // namespace vfsim
