@@ -33,6 +33,11 @@ add_executable(vfsim_tools_tests tools/scenario_test.cc)
 target_link_libraries(vfsim_tools_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
 gtest_discover_tests(vfsim_tools_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The paper's findings on its scenarios: Release-speed simulation, label 'paper'.
+add_executable(vfsim_paper_tests paper/paper_regression_test.cc)
+target_link_libraries(vfsim_paper_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
+gtest_discover_tests(vfsim_paper_tests PROPERTIES LABELS paper TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
 add_test(NAME vfsim_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(vfsim_cli PROPERTIES LABELS cli TIMEOUT 300)
 

@@ -9,7 +9,7 @@ fixture:
   units:
     - {kind: linear, frame: base, direction: [0, 1, 0], name: l1}
 control: {mode: manual, c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block}
-servo: {bandwidth_hz: 100}
+servo: {bandwidth_hz: 120}
 hand:
   script:
     - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.05}

@@ -11,12 +11,12 @@ base:
   fixture:
     units:
       - {kind: angular, frame: base, direction: [0, 0, 1], name: a1}  # R_TAR^T a1, a1 = z
-  control: {c_U_linear: 0.005, c_U_angular: 0.5, c_V: 0.025, k_d: 0.9, manual_coupling: per_block, k_V: 5}
-  servo: {bandwidth_hz: 100}   # calibrated on the None rows: README.md
+  control: {c_U_linear: 0.005, c_U_angular: 0.5, c_V: 0, k_d: 0.9, manual_coupling: per_block, k_V: 5}
+  servo: {bandwidth_hz: 120}   # calibrated on the None rows: README.md
   hand:
     script:
       - rotate: {axis: [0, 0, 1], angle_deg: 360, angular_speed_dps: 45}
 scenarios:
   none:       {control: {mode: none}}
-  manual:     {control: {mode: manual, c_V: 0}}   # hard guidance, as the paper states
+  manual:     {control: {mode: manual}}
   autonomous: {control: {mode: autonomous}}

@@ -10,13 +10,13 @@ base:
   fixture:
     units:
       - {kind: linear, frame: base, direction: [0, 1, 0], name: l1}   # R_TAR^T l1, l1 = y
-  control: {c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0.025, k_d: 0.9, manual_coupling: per_block, k_V: 5}
-  servo: {bandwidth_hz: 100}   # calibrated on the None rows: README.md
+  control: {c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block, k_V: 5}
+  servo: {bandwidth_hz: 120}   # calibrated on the None rows: README.md
   hand:
     script:
       - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.05}
       - stroke: {direction: [0, 1, 0], amplitude_mm: -150, speed_mps: 0.05}
 scenarios:
   none:       {control: {mode: none}}
-  manual:     {control: {mode: manual, c_V: 0}}   # hard guidance, as the paper states
+  manual:     {control: {mode: manual}}
   autonomous: {control: {mode: autonomous}}
