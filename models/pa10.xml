@@ -14,6 +14,11 @@
   <compiler angle="degree" autolimits="true"/>
   <!-- 1538 Hz: the PA10 servo driver's joint-velocity loop (Sec. 5). -->
   <option timestep="0.000650195058517555" integrator="Euler" gravity="0 0 -9.81"/>
+  <!-- No contacts (free space) and at most 6 friction + 6 limit rows: the
+       automatic 10 MB stack per mjData was ~1000x what a run uses, and
+       clearing it dominated start-up and contended across sweep threads.
+       Peak use is measured in tests/sim/closed_loop_test.cc. -->
+  <size njmax="64" nconmax="8" nstack="65536"/>
 
   <default>
     <joint type="hinge" limited="true"/>

@@ -161,6 +161,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
   const Vec6j tau = servo_.Update(qdot_cmd_, JointVelocities(robot_, d_.get()));
   for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
   if (phase == Phase::kRun && hand_) ApplyHand(t_run);
+  if (sink_) sink_->OnStepInputs(d_.get());
   mj_step2(m, d_.get());
   if (WarningCount() != warnings) {
     *detail = "MuJoCo reported a bad state in mj_step2 (qacc)";
@@ -196,6 +197,7 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
 
 RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<bool>* stop) {
   const auto wall_start = std::chrono::steady_clock::now();
+  sink_ = sink;
   RunResult result;
   const mjModel* m = robot_.m();
   const double dt = m->opt.timestep;

@@ -61,6 +61,10 @@ class TickSink {
  public:
   virtual ~TickSink() = default;
   virtual void OnTick(const TickRecord& record) = 0;
+  // Called with the inputs of every physics step, settle and tare included,
+  // just before mj_step2 (ctrl and xfrc_applied set). For benchmarks that
+  // replay the same physics; empty by default.
+  virtual void OnStepInputs(const mjData* /*d*/) {}
 };
 
 enum class RunStatus { kCompleted, kFault, kInterrupted };
@@ -120,6 +124,7 @@ class ClosedLoop {
   std::uint64_t seed_;
   Vec6j qdot_cmd_ = Vec6j::Zero();
   Vec6 hand_wrench_B_ = Vec6::Zero();
+  TickSink* sink_ = nullptr;
   long steps_per_s_ = 0;  // 1 / timestep, an integer (checked)
   long ticks_per_s_ = 0;
 };

@@ -24,7 +24,7 @@ inline Transform TcpTransform(const RobotModel& robot, const mjData* d) {
 Mat6j TcpJacobian(const RobotModel& robot, const mjData* d);
 
 struct DlsConfig {
-  // Damping fades in as the smallest singular value drops below the
+  // qdot = J^T (J J^T + lambda^2 I)^-1 x. Damping fades in as the smallest singular value drops below the
   // threshold (Maciejewski & Klein's adaptive damping): lambda^2 =
   // (1 - (sigma_min / threshold)^2) lambda_max^2.
   double sigma_threshold = 0.04;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace vfsim {
@@ -88,45 +89,74 @@ std::vector<SweepPoint> ExpandSweep(const std::vector<Vary>& varies, int trials,
   return out;
 }
 
+namespace {
+
+// Calls work(i) for i in [0, n) on `jobs` threads; stops handing out work once
+// `stop` is set.
+template <typename Work>
+void ParallelFor(std::size_t n, int jobs, const std::atomic<bool>* stop, Work work) {
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t i; (i = next++) < n;) {
+      if (stop && stop->load()) break;
+      work(i);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+}
+
+}  // namespace
+
 std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
                                const std::vector<std::string>& sets, const std::vector<Vary>& varies,
                                int trials, int jobs, const std::string& out_dir, bool progress,
                                const std::atomic<bool>* stop) {
   // The base seed is the scenario's own, after the user's --set.
   const std::uint64_t seed = LoadScenario(file, name, sets).seed;
+  const std::vector<SweepPoint> points = ExpandSweep(varies, trials, seed);
+  // Load (and check) every point before anything is written; in parallel, as
+  // each load parses the model and solves IK. The first bad point is reported.
+  std::vector<std::optional<Scenario>> loaded(points.size());
+  std::vector<std::string> errors(points.size());
+  ParallelFor(points.size(), jobs, nullptr, [&](std::size_t i) {
+    std::vector<std::string> all = sets;
+    all.insert(all.end(), points[i].sets.begin(), points[i].sets.end());
+    try {
+      loaded[i] = LoadScenario(file, name, all);
+    } catch (const InputError& e) {
+      errors[i] = e.what();
+    }
+  });
+  for (const std::string& e : errors)
+    if (!e.empty()) throw InputError(e);
+
   std::vector<SweepRun> runs;
   std::map<std::string, std::shared_ptr<RobotModel>> robots;  // one model per distinct robot
   std::vector<std::shared_ptr<RobotModel>> robot_of;
-  for (const SweepPoint& p : ExpandSweep(varies, trials, seed)) {
-    std::vector<std::string> all = sets;
-    all.insert(all.end(), p.sets.begin(), p.sets.end());
-    Scenario s = LoadScenario(file, name, all);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Scenario& s = *loaded[i];
     std::string key = s.model_path + "|" + s.tool_path;
     if (s.ee_tcp) key += "|" + std::to_string(s.ee_tcp->p.x()) + std::to_string(s.ee_tcp->p.y()) +
                          std::to_string(s.ee_tcp->p.z());
     if (!robots.count(key)) robots[key] = LoadRobot(s);
     robot_of.push_back(robots[key]);
-    runs.push_back(SweepRun{p, std::move(s), {}});
+    runs.push_back(SweepRun{points[i], std::move(s), {}});
   }
   fs::create_directories(out_dir);
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> done{0};
   std::mutex print;
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < runs.size();) {
-      if (stop && stop->load()) break;
-      runs[i].outcome = RunScenario(runs[i].scenario, *robot_of[i], out_dir + "/" + runs[i].point.dir_name, stop);
-      const std::size_t n = ++done;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(print);
-        std::fprintf(stderr, "\r[%zu/%zu] %s %-40s", n, runs.size(), ToString(runs[i].outcome.result.status),
-                     runs[i].point.dir_name.c_str());
-        std::fflush(stderr);
-      }
+  ParallelFor(runs.size(), jobs, stop, [&](std::size_t i) {
+    runs[i].outcome = RunScenario(runs[i].scenario, *robot_of[i], out_dir + "/" + runs[i].point.dir_name, stop);
+    const std::size_t n = ++done;
+    if (progress) {
+      std::lock_guard<std::mutex> lock(print);
+      std::fprintf(stderr, "\r[%zu/%zu] %s %-40s", n, runs.size(), ToString(runs[i].outcome.result.status),
+                   runs[i].point.dir_name.c_str());
+      std::fflush(stderr);
     }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
+  });
   if (progress) std::fprintf(stderr, "\n");
 
   std::ofstream csv(out_dir + "/sweep.csv");

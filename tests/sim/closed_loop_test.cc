@@ -262,6 +262,8 @@ TEST(ClosedLoop, NeverProducesNaNUnderAnyLaw) {
                       ToPose(target), ik.q, hand, 8);
       const RunResult r = loop.Run(6.0, &rec);
       ASSERT_EQ(r.status, RunStatus::kCompleted) << ToString(r.fault) << ": " << r.fault_detail;
+      // models/pa10.xml sizes MuJoCo's stack by hand; keep a 10x margin.
+      EXPECT_LT(loop.data()->maxuse_stack * 10, robot.m()->nstack);
       for (const TickRecord& t : rec.ticks) {
         ASSERT_TRUE(t.control.twist_law_C.allFinite() && t.control.error.e_C.allFinite() &&
                     t.tcp_B.p_B.allFinite() && t.tcp_B.q_B.coeffs().allFinite() && t.q.allFinite() &&

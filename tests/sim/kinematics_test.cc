@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <random>
 
 #include "tests/sim/sim_test_support.h"
@@ -115,6 +116,31 @@ TEST(Kinematics, TwistMapTracksAndRespectsSpeedLimits) {
   EXPECT_GT((J * fast).normalized().dot(twist.normalized()), 1 - 1e-9);
 }
 
+// At a wrist singularity (W1 = 0) the map is the damped least-squares
+// solution V diag(s / (s^2 + lambda^2)) U^T x with the adaptive lambda,
+// computed here from an independent SVD.
+TEST(Kinematics, DampedAtASingularityLikeTheSvdFormula) {
+  const RobotModel robot(ModelPath());
+  DataPtr d = robot.MakeData();
+  Vec6j q = PaperJoints();
+  q[4] = 0;  // W1 = 0: E2 and W2 aligned
+  TcpAt(robot, d.get(), q);
+  const Mat6j J = TcpJacobian(robot, d.get());
+  const DlsConfig c;
+  const Eigen::JacobiSVD<Mat6j> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vec6 s = svd.singularValues();
+  ASSERT_LT(s[5], 1e-9) << "singular";
+  const double lambda_sq = c.lambda_max * c.lambda_max;  // sigma_min = 0: full damping
+  Vec6 gain;
+  for (int i = 0; i < 6; ++i) gain[i] = s[i] / (s[i] * s[i] + lambda_sq);
+  Vec6 twist;
+  twist << 0.01, 0.02, -0.01, 0.05, -0.02, 0.03;
+  const Vec6j expected = svd.matrixV() * gain.asDiagonal() * (svd.matrixU().transpose() * twist);
+  const Vec6j qdot = TwistToJointVelocity(robot, J, twist, q, c);
+  ASSERT_TRUE(qdot.allFinite());
+  EXPECT_LT((qdot - expected).norm(), 1e-3 * expected.norm()) << qdot.transpose() << " vs " << expected.transpose();
+}
+
 TEST(Kinematics, JointSlowsDownAtItsLimitAndStops) {
   const RobotModel robot(ModelPath());
   Vec6j q = PaperJoints();
@@ -143,14 +169,15 @@ TEST(Kinematics, AtALimitTheMotionKeepsItsDirection) {
   const RobotModel robot(ModelPath());
   DataPtr d = robot.MakeData();
   Vec6j q = PaperJoints();
-  q[5] = robot.q_min()[5] + 0.02;  // W2 1.1 deg from its limit
+  q[5] = robot.q_max()[5] - 0.02;  // W2 1.1 deg below its upper limit
   TcpAt(robot, d.get(), q);
   const Mat6j J = TcpJacobian(robot, d.get());
   Vec6 twist = Vec6::Zero();
-  twist[5] = 0.5;  // turning about base z needs W2 to move
+  twist[5] = 0.5;  // turning about base z drives W2 up, into its limit
   const Vec6j free = TwistToJointVelocity(robot, J, twist, PaperJoints(), DlsConfig{});
+  ASSERT_GT(free[5], 0.5) << "this twist needs W2 to move up fast";
   const Vec6j held = TwistToJointVelocity(robot, J, twist, q, DlsConfig{});
-  ASSERT_LT(free[5] * held[5], 1e-12 + std::abs(free[5] * held[5])) << "same sign";
+  EXPECT_LE(held[5], 10.0 * (0.02 - DlsConfig{}.limit_margin_rad) + 1e-12) << "W2 within its approach bound";
   const Vec6 moved = J * held;
   EXPECT_LT(moved.norm(), twist.norm()) << "slowed down";
   EXPECT_GT(moved.normalized().dot(twist.normalized()), 1 - 1e-9) << "kept its direction";
