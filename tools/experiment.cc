@@ -20,7 +20,7 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
     YAML::Emitter e;
     e << s.resolved;
     yaml << "# Resolved by vfsim " VFSIM_VERSION ": every field, defaults filled.\n"
-         << "# `vfsim run " << dir << "/scenario.yaml` repeats this run exactly.\n"
+         << "# `vfsim run` on this file repeats the run exactly.\n"
          << e.c_str() << "\n";
   }
   RunOutcome out;

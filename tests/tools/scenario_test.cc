@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 
 namespace vfsim {
 namespace {
@@ -142,6 +143,44 @@ TEST(Scenario, ResolvedScenarioRoundTrips) {
   EXPECT_EQ(b.control.k_V_per_s, 3.3);
   EXPECT_EQ(b.loop.sensor.torque_resolution_Nm, 1.0 / 376) << "exact, not rounded";
   EXPECT_EQ(b.q0, a.q0);
+}
+
+// Every field the loader reads is documented in scenarios/README.md.
+void CollectKeys(const YAML::Node& node, const std::string& prefix, std::vector<std::string>* keys) {
+  if (!node.IsMap()) return;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = prefix.empty() ? it->first.as<std::string>() : prefix + "." + it->first.as<std::string>();
+    if (it->second.IsMap() && it->second.size() > 0) {
+      if (key == "target" || key == "start.tcp" || key == "robot.ee_tcp") {  // poses: documented as one
+        keys->push_back(key);
+        continue;
+      }
+      CollectKeys(it->second, key, keys);
+    } else {
+      keys->push_back(key);  // leaves and lists (their items are documented as key[i].field)
+    }
+  }
+}
+
+TEST(Scenario, EveryFieldIsDocumented) {
+  const Scenario s = LoadScenario(
+      Write("all.yaml",
+            "robot: {ee_tcp: {p_mm: [0, 0, 10]}}\n"
+            "start: {tcp: {p_mm: [621, 0, 554], rpy_deg: [-90, 0, -90]}}\n"
+            "control: {C_U: [1, 1, 1, 1, 1, 1], C_V: [0, 0, 0, 0, 0, 0]}\n"
+            "fixture: {units: [{kind: linear, direction: [0, 1, 0]}]}\n"
+            "hand: {script: [{stroke: {}}, {rotate: {}}, {hold: {}}, {push: {}}]}\n"),
+      "", {});
+  std::vector<std::string> keys;
+  CollectKeys(s.resolved, "", &keys);
+  keys.push_back("start.joints_deg");  // the alternative to start.tcp
+  ASSERT_GT(keys.size(), 50u) << "the walk found the whole tree";
+  std::ifstream in(VFSIM_SOURCE_DIR "/scenarios/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string& key : keys) EXPECT_NE(readme.find("`" + key + "`"), std::string::npos) << key;
+  for (const char* item : {"fixture.units[i].kind", "fixture.units[i].direction", "hand.script[i].stroke",
+                           "hand.script[i].rotate", "hand.script[i].hold", "hand.script[i].push"})
+    EXPECT_NE(readme.find(std::string("`") + item + "`"), std::string::npos) << item;
 }
 
 }  // namespace
