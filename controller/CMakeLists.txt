@@ -4,6 +4,7 @@ add_library(vfsim_controller
   admittance_laws.cc
   compensation_supervisor.cc
   deviation_error.cc
+  parameter_check.cc
   virtual_fixture.cc
 )
 target_include_directories(vfsim_controller PUBLIC ${PROJECT_SOURCE_DIR})

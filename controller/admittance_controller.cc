@@ -1,6 +1,8 @@
 // One controller tick: fixture -> error -> law -> checks -> saturation.
 #include "controller/admittance_controller.h"
 
+#include "controller/parameter_check.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -34,12 +36,6 @@ Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated
 
 namespace {
 
-[[noreturn]] void Refuse(const std::string& key, double value, const std::string& allowed) {
-  std::ostringstream os;
-  os << key << " = " << value << " (allowed: " << allowed << ")";
-  throw std::invalid_argument(os.str());
-}
-
 void CheckDiagonal(const char* key, const Vec6& diagonal, double max) {
   for (int i = 0; i < 6; ++i) {
     const double c = diagonal[i];
@@ -49,7 +45,7 @@ void CheckDiagonal(const char* key, const Vec6& diagonal, double max) {
       std::ostringstream allowed;
       allowed << "finite, 0 <= value";
       if (std::isfinite(max)) allowed << " <= " << max;
-      Refuse(k.str(), c, allowed.str());
+      RequireParameter(false, k.str(), c, allowed.str());
     }
   }
 }
@@ -61,13 +57,11 @@ bool QuaternionUsable(const Quat& q) { return std::abs(q.squaredNorm() - 1.0) < 
 void Validate(const ControllerConfig& c) {
   CheckDiagonal("gains.c_U", c.gains.c_U, INFINITY);
   CheckDiagonal("gains.c_V", c.gains.c_V, 1.0);
-  if (!(c.k_d >= 0 && c.k_d <= 1)) Refuse("gains.k_d", c.k_d, "0 <= k_d <= 1");
-  if (!(std::isfinite(c.k_V_per_s) && c.k_V_per_s >= 0))
-    Refuse("gains.k_V", c.k_V_per_s, "finite, k_V >= 0 (1/s)");
-  if (!(std::isfinite(c.limits.linear_mps) && c.limits.linear_mps > 0))
-    Refuse("limits.linear_mps", c.limits.linear_mps, "finite, > 0 (m/s)");
-  if (!(std::isfinite(c.limits.angular_radps) && c.limits.angular_radps > 0))
-    Refuse("limits.angular_radps", c.limits.angular_radps, "finite, > 0 (rad/s)");
+  RequireParameter(c.k_d >= 0 && c.k_d <= 1, "gains.k_d", c.k_d, "0 <= k_d <= 1");
+  RequireParameter(IsNonNegative(c.k_V_per_s), "gains.k_V", c.k_V_per_s, "finite, k_V >= 0 (1/s)");
+  RequireParameter(IsPositive(c.limits.linear_mps), "limits.linear_mps", c.limits.linear_mps, "finite, > 0 (m/s)");
+  RequireParameter(IsPositive(c.limits.angular_radps), "limits.angular_radps", c.limits.angular_radps,
+                   "finite, > 0 (rad/s)");
   Validate(c.thresholds);
 }
 

@@ -50,4 +50,10 @@ inline Vec6 Stack(const Vec3& linear, const Vec3& angular) {
   return v;
 }
 
+// A 6-vector re-expressed in another frame, both halves rotated by R_A_B
+// (the reference point unchanged): v_A = [R v_B.lin; R v_B.ang].
+inline Vec6 Rotate6(const Mat3& R_A_B, const Vec6& v_B) {
+  return Stack(R_A_B * v_B.head<3>(), R_A_B * v_B.tail<3>());
+}
+
 }  // namespace vfsim

@@ -187,8 +187,7 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
     *detail = "the controller flagged a fault (bits " + std::to_string(rec->control.faults) + ")";
     return false;
   }
-  rec->twist_cmd_B = Stack(T_tcp.R * rec->control.twist_cmd_C.head<3>(),
-                           T_tcp.R * rec->control.twist_cmd_C.tail<3>());
+  rec->twist_cmd_B = Rotate6(T_tcp.R, rec->control.twist_cmd_C);
   qdot_cmd_ = TwistToJointVelocity(robot_, TcpJacobian(robot_, d_.get()), rec->twist_cmd_B, rec->q,
                                    config_.dls);
   rec->qdot_cmd = qdot_cmd_;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "controller/deviation_error.h"
+#include "controller/parameter_check.h"
 
 namespace vfsim {
 
@@ -21,16 +22,6 @@ const char* ToString(HandMotion motion) {
 }
 
 namespace {
-
-void Require(bool ok, const std::string& key, double value, const char* allowed) {
-  if (ok) return;
-  std::ostringstream os;
-  os << key << " = " << value << " (allowed: " << allowed << ")";
-  throw std::invalid_argument(os.str());
-}
-
-bool Positive(double v) { return std::isfinite(v) && v > 0; }
-bool NonNegative(double v) { return std::isfinite(v) && v >= 0; }
 
 // The cosine profile's angular rate: peak rate = amplitude * w / 2.
 double ProfileRate(double amplitude, double peak_rate) { return 2 * peak_rate / std::abs(amplitude); }
@@ -56,48 +47,48 @@ void Validate(const HandSegment& s, int i) {
   switch (s.motion) {
     case HandMotion::kHold:
     case HandMotion::kPush:
-      Require(Positive(s.duration_s), key + "duration_s", s.duration_s, "finite, > 0");
-      Require(s.wrench_B.allFinite(), key + "wrench", s.wrench_B.norm(), "finite");
+      RequireParameter(IsPositive(s.duration_s), key + "duration_s", s.duration_s, "finite, > 0");
+      RequireParameter(s.wrench_B.allFinite(), key + "wrench", s.wrench_B.norm(), "finite");
       break;
     case HandMotion::kStroke:
-      Require(s.direction_B.allFinite() && s.direction_B.norm() > 1e-9, key + "direction",
+      RequireParameter(s.direction_B.allFinite() && s.direction_B.norm() > 1e-9, key + "direction",
               s.direction_B.norm(), "a finite, non-zero 3-vector");
-      Require(Positive(std::abs(s.amplitude_m)) , key + "amplitude_m", s.amplitude_m, "finite, non-zero");
-      Require(Positive(s.speed_mps), key + "speed_mps", s.speed_mps, "finite, > 0");
-      Require(s.count >= 1, key + "count", s.count, ">= 1");
+      RequireParameter(IsPositive(std::abs(s.amplitude_m)) , key + "amplitude_m", s.amplitude_m, "finite, non-zero");
+      RequireParameter(IsPositive(s.speed_mps), key + "speed_mps", s.speed_mps, "finite, > 0");
+      RequireParameter(s.count >= 1, key + "count", s.count, ">= 1");
       break;
     case HandMotion::kRotate:
-      Require(s.axis_B.allFinite() && s.axis_B.norm() > 1e-9, key + "axis", s.axis_B.norm(),
+      RequireParameter(s.axis_B.allFinite() && s.axis_B.norm() > 1e-9, key + "axis", s.axis_B.norm(),
               "a finite, non-zero 3-vector");
-      Require(s.pivot_B.allFinite(), key + "pivot", s.pivot_B.norm(), "finite");
-      Require(Positive(std::abs(s.angle_rad)), key + "angle", s.angle_rad, "finite, non-zero");
-      Require(Positive(s.angular_speed_radps), key + "angular_speed", s.angular_speed_radps,
+      RequireParameter(s.pivot_B.allFinite(), key + "pivot", s.pivot_B.norm(), "finite");
+      RequireParameter(IsPositive(std::abs(s.angle_rad)), key + "angle", s.angle_rad, "finite, non-zero");
+      RequireParameter(IsPositive(s.angular_speed_radps), key + "angular_speed", s.angular_speed_radps,
               "finite, > 0");
-      Require(s.count >= 1, key + "count", s.count, ">= 1");
+      RequireParameter(s.count >= 1, key + "count", s.count, ">= 1");
       break;
   }
 }
 
 void Validate(const HandImpedance& h) {
-  Require(Positive(h.stiffness_N_per_m), "hand.impedance.stiffness_N_per_m", h.stiffness_N_per_m, "finite, > 0");
-  Require(NonNegative(h.damping_Ns_per_m), "hand.impedance.damping_Ns_per_m", h.damping_Ns_per_m, "finite, >= 0");
-  Require(Positive(h.rot_stiffness_Nm_per_rad), "hand.impedance.rot_stiffness_Nm_per_rad",
+  RequireParameter(IsPositive(h.stiffness_N_per_m), "hand.impedance.stiffness_N_per_m", h.stiffness_N_per_m, "finite, > 0");
+  RequireParameter(IsNonNegative(h.damping_Ns_per_m), "hand.impedance.damping_Ns_per_m", h.damping_Ns_per_m, "finite, >= 0");
+  RequireParameter(IsPositive(h.rot_stiffness_Nm_per_rad), "hand.impedance.rot_stiffness_Nm_per_rad",
           h.rot_stiffness_Nm_per_rad, "finite, > 0");
-  Require(NonNegative(h.rot_damping_Nms_per_rad), "hand.impedance.rot_damping_Nms_per_rad",
+  RequireParameter(IsNonNegative(h.rot_damping_Nms_per_rad), "hand.impedance.rot_damping_Nms_per_rad",
           h.rot_damping_Nms_per_rad, "finite, >= 0");
 }
 
 void Validate(const HandImperfections& p) {
   const char* k = "hand.imperfections.";
-  Require(NonNegative(p.off_axis_force_N), std::string(k) + "off_axis_force_N", p.off_axis_force_N, "finite, >= 0");
-  Require(NonNegative(p.off_axis_torque_Nm), std::string(k) + "off_axis_torque_Nm", p.off_axis_torque_Nm, "finite, >= 0");
-  Require(NonNegative(p.tremor_force_N), std::string(k) + "tremor_force_N", p.tremor_force_N, "finite, >= 0");
-  Require(NonNegative(p.tremor_torque_Nm), std::string(k) + "tremor_torque_Nm", p.tremor_torque_Nm, "finite, >= 0");
-  Require(Positive(p.drift_hz_min) && p.drift_hz_max >= p.drift_hz_min, std::string(k) + "drift_hz_min",
+  RequireParameter(IsNonNegative(p.off_axis_force_N), std::string(k) + "off_axis_force_N", p.off_axis_force_N, "finite, >= 0");
+  RequireParameter(IsNonNegative(p.off_axis_torque_Nm), std::string(k) + "off_axis_torque_Nm", p.off_axis_torque_Nm, "finite, >= 0");
+  RequireParameter(IsNonNegative(p.tremor_force_N), std::string(k) + "tremor_force_N", p.tremor_force_N, "finite, >= 0");
+  RequireParameter(IsNonNegative(p.tremor_torque_Nm), std::string(k) + "tremor_torque_Nm", p.tremor_torque_Nm, "finite, >= 0");
+  RequireParameter(IsPositive(p.drift_hz_min) && p.drift_hz_max >= p.drift_hz_min, std::string(k) + "drift_hz_min",
           p.drift_hz_min, "finite, 0 < drift_hz_min <= drift_hz_max");
-  Require(Positive(p.tremor_hz_min) && p.tremor_hz_max >= p.tremor_hz_min, std::string(k) + "tremor_hz_min",
+  RequireParameter(IsPositive(p.tremor_hz_min) && p.tremor_hz_max >= p.tremor_hz_min, std::string(k) + "tremor_hz_min",
           p.tremor_hz_min, "finite, 0 < tremor_hz_min <= tremor_hz_max");
-  Require(NonNegative(p.variation) && p.variation < 1, std::string(k) + "variation", p.variation, "0 <= variation < 1");
+  RequireParameter(IsNonNegative(p.variation) && p.variation < 1, std::string(k) + "variation", p.variation, "0 <= variation < 1");
 }
 
 Vec3 HandAgent::Wander::At(double t) const {

@@ -1,36 +1,26 @@
 // The Mini45 and the Sec. 2 processing chain.
 #include "sim/sensor_chain.h"
 
+#include "controller/parameter_check.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace vfsim {
 
-namespace {
-
-void Require(bool ok, const char* key, double value, const char* allowed) {
-  if (ok) return;
-  std::ostringstream os;
-  os << "sensor." << key << " = " << value << " (allowed: " << allowed << ")";
-  throw std::invalid_argument(os.str());
-}
-
-}  // namespace
 
 void Validate(const SensorConfig& c) {
-  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
-  Require(positive(c.force_range_N), "force_range_N", c.force_range_N, "finite, > 0");
-  Require(positive(c.torque_range_Nm), "torque_range_Nm", c.torque_range_Nm, "finite, > 0");
-  Require(non_negative(c.force_resolution_N), "force_resolution_N", c.force_resolution_N, "finite, >= 0");
-  Require(non_negative(c.torque_resolution_Nm), "torque_resolution_Nm", c.torque_resolution_Nm, "finite, >= 0");
-  Require(non_negative(c.force_noise_N), "force_noise_N", c.force_noise_N, "finite, >= 0");
-  Require(non_negative(c.torque_noise_Nm), "torque_noise_Nm", c.torque_noise_Nm, "finite, >= 0");
-  Require(non_negative(c.force_offset_N), "force_offset_N", c.force_offset_N, "finite, >= 0");
-  Require(non_negative(c.torque_offset_Nm), "torque_offset_Nm", c.torque_offset_Nm, "finite, >= 0");
-  Require(non_negative(c.tare_s), "tare_s", c.tare_s, "finite, >= 0");
-  Require(non_negative(c.lowpass_hz), "lowpass_hz", c.lowpass_hz, "finite, >= 0 (0 = off)");
+  RequireParameter(IsPositive(c.force_range_N), "sensor.force_range_N", c.force_range_N, "finite, > 0");
+  RequireParameter(IsPositive(c.torque_range_Nm), "sensor.torque_range_Nm", c.torque_range_Nm, "finite, > 0");
+  RequireParameter(IsNonNegative(c.force_resolution_N), "sensor.force_resolution_N", c.force_resolution_N, "finite, >= 0");
+  RequireParameter(IsNonNegative(c.torque_resolution_Nm), "sensor.torque_resolution_Nm", c.torque_resolution_Nm, "finite, >= 0");
+  RequireParameter(IsNonNegative(c.force_noise_N), "sensor.force_noise_N", c.force_noise_N, "finite, >= 0");
+  RequireParameter(IsNonNegative(c.torque_noise_Nm), "sensor.torque_noise_Nm", c.torque_noise_Nm, "finite, >= 0");
+  RequireParameter(IsNonNegative(c.force_offset_N), "sensor.force_offset_N", c.force_offset_N, "finite, >= 0");
+  RequireParameter(IsNonNegative(c.torque_offset_Nm), "sensor.torque_offset_Nm", c.torque_offset_Nm, "finite, >= 0");
+  RequireParameter(IsNonNegative(c.tare_s), "sensor.tare_s", c.tare_s, "finite, >= 0");
+  RequireParameter(IsNonNegative(c.lowpass_hz), "sensor.lowpass_hz", c.lowpass_hz, "finite, >= 0 (0 = off)");
 }
 
 SensorChain::SensorChain(const RobotModel& robot, const SensorConfig& config, std::uint64_t seed)

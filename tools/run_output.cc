@@ -48,11 +48,6 @@ TickLog::~TickLog() {
 
 namespace {
 
-// A C-frame 6-vector in the base frame: both parts rotated by R_B_tcp.
-Vec6 ToBase(const Quat& q_B_tcp, const Vec6& v_C) {
-  return Stack(q_B_tcp * Vec3(v_C.head<3>()), q_B_tcp * Vec3(v_C.tail<3>()));
-}
-
 void Put(std::FILE* f, const Vec3& v) { std::fprintf(f, ",%.10g,%.10g,%.10g", v.x(), v.y(), v.z()); }
 void Put(std::FILE* f, const Vec6& v) { Put(f, Vec3(v.head<3>())), Put(f, Vec3(v.tail<3>())); }
 void Put(std::FILE* f, const Quat& q) {
@@ -64,15 +59,15 @@ void Put(std::FILE* f, const Quat& q) {
 void TickLog::OnTick(const TickRecord& r) {
   metrics_.Add(r);
   if (!file_) return;
-  const Quat& q = r.tcp_B.q_B;
+  const Mat3 R_B_tcp = r.tcp_B.q_B.toRotationMatrix();  // C-frame vectors to the base
   std::fprintf(file_, "%.10g,%s", r.t_s, ToString(r.control.law));
   Put(file_, r.tcp_B.p_B);
   Put(file_, r.tcp_B.q_B);
   Put(file_, r.target_B.p_B);
   Put(file_, r.target_B.q_B);
-  Put(file_, ToBase(q, r.control.gamma_C));
-  Put(file_, ToBase(q, r.control.error.e_V_C));
-  Put(file_, ToBase(q, r.control.twist_law_C));
+  Put(file_, Rotate6(R_B_tcp, r.control.gamma_C));
+  Put(file_, Rotate6(R_B_tcp, r.control.error.e_V_C));
+  Put(file_, Rotate6(R_B_tcp, r.control.twist_law_C));
   std::fprintf(file_, ",%.10g,%.10g", r.control.error.pos_m * 1e3, r.control.error.ori_rad * 180 / kPi);
   Put(file_, r.twist_cmd_B);
   std::fprintf(file_, ",%d", r.control.saturated ? 1 : 0);
@@ -116,8 +111,7 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
   for (int r = 0; r < 6; ++r) {
     ordered_json row = ordered_json::array();
     for (int c = 0; c < D_C.cols(); ++c) {
-      const Vec3 block = T.R * Vec3(D_C.block<3, 1>(r < 3 ? 0 : 3, c));
-      row.push_back(block[r % 3]);
+      row.push_back(Rotate6(T.R, D_C.col(c))[r]);
     }
     rows.push_back(row);
   }

@@ -106,47 +106,40 @@ std::string Range(double lo, double hi, const std::string& unit) {
 
 }  // namespace
 
-double ScenarioReader::Number(const std::string& key, double def, double lo, double hi,
-                              const std::string& unit) {
+template <typename T>
+T ScenarioReader::Scalar(const std::string& key, T def, T lo, T hi, const std::string& unit,
+                         const char* type) {
   known_.insert(key);
   const Layer* layer = nullptr;
-  double v = def;
+  T v = def;
   if (const YAML::Node n = Find(key, &layer); n.IsDefined()) {
     bool ok = n.IsScalar();
     if (ok) {
       try {
-        v = n.as<double>();
+        v = n.as<T>();
       } catch (const YAML::Exception&) {
         ok = false;
       }
     }
-    if (!ok) FailAt(*layer, n, Path(key), "not a number", Range(lo, hi, unit));
-    if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+    if (!ok) FailAt(*layer, n, Path(key), std::string("not ") + type, Range(lo, hi, unit));
+    if (!(std::isfinite(static_cast<double>(v)) && v >= lo && v <= hi)) {
       std::ostringstream what;
       what << v << " is out of range";
       FailAt(*layer, n, Path(key), what.str(), Range(lo, hi, unit));
     }
   }
+  return v;
+}
+
+double ScenarioReader::Number(const std::string& key, double def, double lo, double hi,
+                              const std::string& unit) {
+  const double v = Scalar<double>(key, def, lo, hi, unit, "a number");
   out_[key] = ShortestDecimal(v);
   return v;
 }
 
 long ScenarioReader::Integer(const std::string& key, long def, long lo, long hi) {
-  known_.insert(key);
-  const Layer* layer = nullptr;
-  long v = def;
-  if (const YAML::Node n = Find(key, &layer); n.IsDefined()) {
-    bool ok = n.IsScalar();
-    if (ok) {
-      try {
-        v = n.as<long>();
-      } catch (const YAML::Exception&) {
-        ok = false;
-      }
-    }
-    if (!ok) FailAt(*layer, n, Path(key), "not a whole number", Range(lo, hi, ""));
-    if (v < lo || v > hi) FailAt(*layer, n, Path(key), std::to_string(v) + " is out of range", Range(lo, hi, ""));
-  }
+  const long v = Scalar<long>(key, def, lo, hi, "", "a whole number");
   out_[key] = v;
   return v;
 }

@@ -63,6 +63,9 @@ class ScenarioReader {
   const std::string& prefix() const { return prefix_; }
 
  private:
+  // Reads key as a T within [lo, hi]; `type` names it in messages.
+  template <typename T>
+  T Scalar(const std::string& key, T def, T lo, T hi, const std::string& unit, const char* type);
   // The value at key in the highest layer that has it (undefined if none).
   YAML::Node Find(const std::string& key, const Layer** layer) const;
   [[noreturn]] void FailAt(const Layer& layer, const YAML::Node& node, const std::string& key,
