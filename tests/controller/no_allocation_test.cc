@@ -28,10 +28,11 @@ namespace {
 TEST(NoAllocation, ControllerTickOfEveryLaw) {
   const VirtualFixture fixture({{UnitKind::kLinear, UnitFrame::kBase, Vec3(0, 1, 0), "l1"},
                                 {UnitKind::kAngular, UnitFrame::kTarget, Vec3(0, 0, 1), "a1"}});
-  for (CompensationMode mode : {CompensationMode::kNone, CompensationMode::kManual,
-                                CompensationMode::kAutonomous, CompensationMode::kCombined}) {
+  for (int variant = 0; variant < 5; ++variant) {
+    const CompensationMode mode = variant == 4 ? CompensationMode::kManual : static_cast<CompensationMode>(variant);
     ControllerConfig config;
     config.mode = mode;
+    if (variant == 4) config.manual_coupling = ManualCoupling::kPerBlock;
     AdmittanceController ctrl(fixture, config);
     const Pose target{Vec3(0.6, 0, 0.5), Quat(Eigen::AngleAxisd(0.3, Vec3(1, 0, 0)))};
     Pose tcp{target.p_B + Vec3(0.001, 0.02, -0.003),
@@ -44,7 +45,7 @@ TEST(NoAllocation, ControllerTickOfEveryLaw) {
       tcp.p_B.z() += 1e-5 * (i % 2 ? 1 : -1) * i;  // cross the supervisor's thresholds
       sink += ctrl.Tick({tcp, target, wrench}).twist_cmd_C.sum();
     }
-    EXPECT_EQ(g_allocations - before, 0) << ToString(mode);
+    EXPECT_EQ(g_allocations - before, 0) << ToString(mode) << (variant == 4 ? ", per block" : "");
     EXPECT_TRUE(std::isfinite(sink));
   }
   // The counter works: a vector allocates.
