@@ -24,6 +24,7 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
          << e.c_str() << "\n";
   }
   RunOutcome out;
+  if (!s.record_ticks) fs::remove(dir + "/ticks.csv");  // no stale log beside a new summary
   {
     TickLog log(s.record_ticks ? dir + "/ticks.csv" : "");
     AdmittanceController controller(VirtualFixture(s.units, Quat(s.target.R)), s.control);
@@ -149,6 +150,7 @@ std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
   std::mutex print;
   ParallelFor(runs.size(), jobs, stop, [&](std::size_t i) {
     runs[i].outcome = RunScenario(runs[i].scenario, *robot_of[i], out_dir + "/" + runs[i].point.dir_name, stop);
+    runs[i].ran = true;
     const std::size_t n = ++done;
     if (progress) {
       std::lock_guard<std::mutex> lock(print);
@@ -171,7 +173,7 @@ std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
     std::snprintf(buf, sizeof buf, ",%llu,%s,%.6g,%.6g,%.6g,%.6g,%.6g\n",
                   static_cast<unsigned long long>(r.point.seed), ToString(r.outcome.result.status),
                   m.mean_pos_mm(), m.max_pos_mm, m.mean_ori_deg(), m.max_ori_deg, m.t_half_pos_s);
-    csv << buf;
+    csv << (r.ran ? buf : std::string(",") + std::to_string(r.point.seed) + ",not_run,,,,,\n");
   }
   return runs;
 }

@@ -45,6 +45,7 @@ struct SweepRun {
   SweepPoint point;
   Scenario scenario;
   RunOutcome outcome;
+  bool ran = false;  // false: the sweep was stopped before this point ran
 };
 
 // Loads every point first (bad input: InputError, nothing written), then

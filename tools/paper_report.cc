@@ -48,6 +48,10 @@ Row Summarise(const std::vector<SweepRun>& runs) {
   std::vector<double> pos, ori;
   Row r;
   for (const SweepRun& run : runs) {
+    if (!run.ran) {
+      ++r.faults;  // counted as not completed
+      continue;
+    }
     pos.push_back(run.outcome.metrics.mean_pos_mm());
     ori.push_back(run.outcome.metrics.mean_ori_deg());
     r.faults += run.outcome.result.status != RunStatus::kCompleted;
@@ -94,6 +98,7 @@ void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>&
   std::map<std::vector<std::string>, std::vector<SweepRun>> groups;
   std::vector<std::vector<std::string>> order;
   for (const SweepRun& r : runs) {
+    if (!r.ran) continue;
     if (!groups.count(r.point.values)) order.push_back(r.point.values);
     groups[r.point.values].push_back(r);
   }
@@ -136,7 +141,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
       faults += tables[experiment][law].faults;
     }
   }
-  for (const SweepRun& r : kd) faults += r.outcome.result.status != RunStatus::kCompleted;
+  for (const SweepRun& r : kd) faults += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
 
   std::ofstream md(out_dir + "/REPORT.md");
   md << "# Reproduction of Castillo-Cruces & Wahrburg (2009)\n\n"

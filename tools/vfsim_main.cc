@@ -95,8 +95,10 @@ int main(int argc, char** argv) {
       const auto runs = vfsim::RunSweep(file, name, sets, varies, trials, jobs, out_dir, tty, &g_stop);
       vfsim::PrintSweepTable(runs, varies, std::cout);
       vfsim::RunStatus worst = vfsim::RunStatus::kCompleted;
-      for (const auto& r : runs)
-        if (r.outcome.result.status != vfsim::RunStatus::kCompleted) worst = r.outcome.result.status;
+      for (const auto& r : runs) {
+        if (!r.ran) worst = vfsim::RunStatus::kInterrupted;
+        else if (r.outcome.result.status != vfsim::RunStatus::kCompleted) worst = r.outcome.result.status;
+      }
       return ExitFor(worst);
     }
     if (*reproduce) {

@@ -50,6 +50,11 @@ check "scenario.yaml repeats the run" cmp -s "$work/a/ticks.csv" "$work/c/ticks.
 "$vfsim" run "$short" --set seed=2 -o "$work/d" > /dev/null
 check "another seed, other bytes" bash -c "! cmp -s '$work/a/ticks.csv' '$work/d/ticks.csv'"
 
+"$vfsim" run "$short" --set record.ticks=false -o "$work/a2" > /dev/null
+cp "$work/a/ticks.csv" "$work/a2/ticks.csv"
+"$vfsim" run "$short" --set record.ticks=false -o "$work/a2" > /dev/null
+check "no stale ticks.csv beside a new summary" test ! -e "$work/a2/ticks.csv"
+
 # A fault: exit 3, the rows up to it, the summary says so.
 "$vfsim" run "$short" --set faults.sensor_nan_at_s=0.5 -o "$work/f" > /dev/null 2>&1
 check "a fault exits 3" test $? -eq 3
