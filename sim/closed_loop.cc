@@ -89,12 +89,8 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
   Validate(config_, robot.m());
   steps_per_s_ = std::lround(1.0 / robot.m()->opt.timestep);
   ticks_per_s_ = std::lround(config_.control_rate_hz);
-  if (hand_spec_) {
-    for (std::size_t i = 0; i < hand_spec_->script.size(); ++i)
-      Validate(hand_spec_->script[i], static_cast<int>(i));
-    Validate(hand_spec_->impedance);
-    Validate(hand_spec_->imperfections);
-  }
+  // Checked now, not when the hand takes hold after the tare.
+  if (hand_spec_) Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections);
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
   mj_resetData(m, d_.get());
   SetJointPositions(robot, q0, d_.get());

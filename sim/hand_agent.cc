@@ -91,6 +91,13 @@ void Validate(const HandImperfections& p) {
   RequireParameter(IsNonNegative(p.variation) && p.variation < 1, std::string(k) + "variation", p.variation, "0 <= variation < 1");
 }
 
+void Validate(const std::vector<HandSegment>& script, const HandImpedance& impedance,
+              const HandImperfections& imperfections) {
+  for (std::size_t i = 0; i < script.size(); ++i) Validate(script[i], static_cast<int>(i));
+  Validate(impedance);
+  Validate(imperfections);
+}
+
 Vec3 HandAgent::Wander::At(double t) const {
   return amplitude * std::sin(2 * kPi * hz * t + phase) * dir;
 }
@@ -98,9 +105,7 @@ Vec3 HandAgent::Wander::At(double t) const {
 HandAgent::HandAgent(std::vector<HandSegment> script, const HandImpedance& impedance,
                      const HandImperfections& imp, std::uint64_t seed, const Transform& T_B_grip0)
     : script_(std::move(script)), impedance_(impedance) {
-  for (std::size_t i = 0; i < script_.size(); ++i) Validate(script_[i], static_cast<int>(i));
-  Validate(impedance);
-  Validate(imp);
+  Validate(script_, impedance, imp);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), zero_one(0.0, 1.0);
   const auto vary = [&](double v) { return v * (1 + imp.variation * unit(rng)); };

@@ -58,6 +58,9 @@ struct HandImperfections {
 void Validate(const HandSegment& segment, int index);
 void Validate(const HandImpedance& impedance);
 void Validate(const HandImperfections& imperfections);
+// All of a hand: every segment, the impedance and the imperfections.
+void Validate(const std::vector<HandSegment>& script, const HandImpedance& impedance,
+              const HandImperfections& imperfections);
 
 class HandAgent {
  public:

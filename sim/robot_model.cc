@@ -95,7 +95,7 @@ RobotModel::RobotModel(const std::string& model_path, const std::string& tool_pa
   for (int j = 0; j < kNumJoints; ++j) qdot_max_[j] = m->numeric_data[m->numeric_adr[speed] + j];
 
   flange_site_ = Id(m, mjOBJ_SITE, "site", "flange", p);
-  tcp_site_ = Id(m, mjOBJ_SITE, "site", "tcp", p);
+  const int tcp_site = Id(m, mjOBJ_SITE, "site", "tcp", p);  // only for T_ee_tcp below
   ft_site_ = Id(m, mjOBJ_SITE, "site", "ft", p);
   grip_site_ = Id(m, mjOBJ_SITE, "site", "grip", p);
   handle_body_ = Id(m, mjOBJ_BODY, "body", "handle", p);
@@ -116,7 +116,7 @@ RobotModel::RobotModel(const std::string& model_path, const std::string& tool_pa
   mj_comPos(m, d.get());
   const Transform T_B_ee = SiteTransform(m, d.get(), flange_site_);
   const Transform T_B_ft = SiteTransform(m, d.get(), ft_site_);
-  const Transform T_B_tcp = SiteTransform(m, d.get(), tcp_site_);
+  const Transform T_B_tcp = SiteTransform(m, d.get(), tcp_site);
   T_ee_ft_ = T_B_ee.Inverse() * T_B_ft;
   SetEeTcp(T_B_ee.Inverse() * T_B_tcp);
   tool_mass_kg_ = m->body_subtreemass[tool_side_body_];

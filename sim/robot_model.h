@@ -58,7 +58,6 @@ class RobotModel {
   int dof_adr(int j) const { return dof_adr_[j]; }
   int actuator(int j) const { return actuator_[j]; }
   int flange_site() const { return flange_site_; }
-  int tcp_site() const { return tcp_site_; }
   int ft_site() const { return ft_site_; }
   int grip_site() const { return grip_site_; }
   int handle_body() const { return handle_body_; }
@@ -88,7 +87,7 @@ class RobotModel {
   std::string path_;
   ModelPtr model_;
   std::array<int, kNumJoints> qpos_adr_{}, dof_adr_{}, actuator_{};
-  int flange_site_ = -1, tcp_site_ = -1, ft_site_ = -1, grip_site_ = -1;
+  int flange_site_ = -1, ft_site_ = -1, grip_site_ = -1;
   int handle_body_ = -1, tool_side_body_ = -1;
   int force_adr_ = -1, torque_adr_ = -1;
   Vec6j q_min_, q_max_, qdot_max_, tau_max_;

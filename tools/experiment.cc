@@ -138,9 +138,10 @@ std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
   std::vector<std::shared_ptr<RobotModel>> robot_of;
   for (std::size_t i = 0; i < points.size(); ++i) {
     Scenario& s = *loaded[i];
-    std::string key = s.model_path + "|" + s.tool_path;
-    if (s.ee_tcp) key += "|" + std::to_string(s.ee_tcp->p.x()) + std::to_string(s.ee_tcp->p.y()) +
-                         std::to_string(s.ee_tcp->p.z());
+    // The resolved `robot` section (model, tool, EE->TCP) is what makes a model.
+    YAML::Emitter robot_section;
+    robot_section << s.resolved["robot"];
+    const std::string key = robot_section.c_str();
     if (!robots.count(key)) robots[key] = LoadRobot(s);
     robot_of.push_back(robots[key]);
     runs.push_back(SweepRun{points[i], std::move(s), {}});

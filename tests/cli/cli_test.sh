@@ -82,5 +82,14 @@ for run in "$work"/s1/*/; do
 done
 check "a sweep's run equals the single run" cmp -s "$work/s1/control.k_V=5__seed=1/ticks.csv" "$work/a/ticks.csv"
 
+# Points that differ only in the EE->TCP rotation get their own models: each
+# starts on its target (a shared model would start the second 30 deg off).
+"$vfsim" sweep "$short" --vary 'robot.ee_tcp={p_mm: [0, 0, 50], rpy_deg: [0, 0, 0]},{p_mm: [0, 0, 50], rpy_deg: [0, 30, 0]}' \
+  -o "$work/ee" > /dev/null
+for run in "$work"/ee/*/; do
+  check "starts on target: $(basename "$run")" \
+    awk -F, 'NR == 2 { exit !($36 < 0.01) }' "$run/ticks.csv"
+done
+
 echo "$passes passed, $fails failed"
 exit $((fails > 0))
