@@ -36,19 +36,37 @@
     <numeric name="joint_speed_limit" data="1 1 2 6.283185307 6.283185307 6.283185307"/>
   </custom>
 
+  <!-- The look (sim/README.md has the measurements): vfsim renders without
+       shadows, reflections or multisampling by default, as under llvmpipe each
+       costs more than the rest of a frame; the lights and the floor still
+       cast and reflect when a renderer asks for it. -->
   <visual>
     <global offwidth="1280" offheight="720"/>
+    <quality offsamples="0"/>
+    <headlight ambient="0.25 0.25 0.25" diffuse="0.35 0.35 0.35" specular="0.1 0.1 0.1"/>
   </visual>
 
   <asset>
-    <texture name="grid" type="2d" builtin="checker" rgb1="0.30 0.32 0.35" rgb2="0.25 0.27 0.30" width="256" height="256"/>
-    <material name="floor" texture="grid" texrepeat="8 8" reflectance="0.05"/>
+    <material name="floor" rgba="0.42 0.43 0.45 1" reflectance="0.05"/>
+    <material name="mat" rgba="0.26 0.28 0.31 1"/>
+    <material name="wall" rgba="0.78 0.80 0.82 1"/>
   </asset>
 
   <worldbody>
     <light pos="1 -1 3" dir="-0.3 0.3 -1" diffuse="0.8 0.8 0.8"/>
-    <light pos="-1 1 3" dir="0.3 -0.3 -1" diffuse="0.4 0.4 0.4"/>
-    <geom name="floor" type="plane" size="2 2 0.01" material="floor"/>
+    <light pos="-1 1 3" dir="0.3 -0.3 -1" diffuse="0.4 0.4 0.4" castshadow="false"/>
+    <!-- The lab, in plain colours: textures are what software GL pays most
+         for (sim/README.md). A floor, a mat under the robot, two walls. -->
+    <geom name="floor" type="plane" size="3 3 0.01" material="floor"/>
+    <geom name="mat" type="box" pos="0.3 0 0.001" size="0.8 0.8 0.001" material="mat"/>
+    <geom name="wall_back" type="box" pos="-1.5 0 1.25" size="0.02 3 1.25" material="wall"/>
+    <geom name="wall_left" type="box" pos="0 1.8 1.25" size="3 0.02 1.25" material="wall"/>
+    <!-- Named views: the set-up (Fig. 1), the translational task (Fig. 4),
+         the pivot (Fig. 9), and a side view. -->
+    <camera name="overview" pos="1.700 -1.500 1.200" xyaxes="0.7433 0.6690 0 -0.2330 0.2589 0.9374"/>
+    <camera name="side" pos="0.450 -2.100 0.550" xyaxes="1 0 0 0 0.0238 0.9997"/>
+    <camera name="translational" pos="1.250 -0.600 0.800" xyaxes="0.6671 0.7450 0 -0.2214 0.1983 0.9548"/>
+    <camera name="pivot" pos="1.150 -0.550 0.750" xyaxes="0.6508 0.7593 0 -0.2828 0.2424 0.9281"/>
     <!-- Link 0, the fixed base: the world origin is the robot base (DH frame 0). -->
     <geom name="base" class="arm" type="cylinder" fromto="0 0 0 0 0 0.12" size="0.10"/>
 

@@ -136,6 +136,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
     *detail = "MuJoCo reported a bad state in mj_step1 (qpos/qvel)";
     return FaultKind::kSimulationUnstable;
   }
+  if (phase == Phase::kRun && sink_) sink_->OnState(t_run, d_.get());
   if (t_run >= 0 && config_.inject.sensor_nan_at_s >= 0 && t_run >= config_.inject.sensor_nan_at_s)
     d_->sensordata[robot_.force_sensor_adr()] = NAN;
   if (phase == Phase::kSettle) {  // the sensor is read from the tare on

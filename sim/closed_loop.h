@@ -65,6 +65,10 @@ class TickSink {
   // just before mj_step2 (ctrl and xfrc_applied set). For benchmarks that
   // replay the same physics; empty by default.
   virtual void OnStepInputs(const mjData* /*d*/) {}
+  // Called on every step of the run proper, right after mj_step1: d's
+  // positions and kinematics are the state at run time t_run. Read only, for
+  // renderers that sample the motion at their own rate; empty by default.
+  virtual void OnState(double /*t_run*/, const mjData* /*d*/) {}
 };
 
 enum class RunStatus { kCompleted, kFault, kInterrupted };

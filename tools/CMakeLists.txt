@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)
 
 add_library(vfsim_tools
   experiment.cc
+  paper_figures.cc
   paper_report.cc
   run_output.cc
   scenario.cc
@@ -14,7 +15,7 @@ add_library(vfsim_tools
 target_include_directories(vfsim_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vfsim_tools PUBLIC VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            VFSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vfsim_tools PUBLIC vfsim_sim yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(vfsim_tools PUBLIC vfsim_sim vfsim_render yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE vfsim_warnings)
 
 add_executable(vfsim vfsim_main.cc)

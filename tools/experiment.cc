@@ -12,8 +12,29 @@ namespace vfsim {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Hands every call to two sinks, the log first.
+class TeeSink : public TickSink {
+ public:
+  TeeSink(TickSink* a, TickSink* b) : a_(a), b_(b) {}
+  void OnTick(const TickRecord& r) override {
+    a_->OnTick(r);
+    if (b_) b_->OnTick(r);
+  }
+  void OnState(double t, const mjData* d) override {
+    a_->OnState(t, d);
+    if (b_) b_->OnState(t, d);
+  }
+
+ private:
+  TickSink *a_, *b_;
+};
+
+}  // namespace
+
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
-                       const std::atomic<bool>* stop) {
+                       const std::atomic<bool>* stop, TickSink* also) {
   fs::create_directories(dir);
   {
     std::ofstream yaml(dir + "/scenario.yaml");
@@ -29,13 +50,86 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
     TickLog log(s.record_ticks ? dir + "/ticks.csv" : "");
     AdmittanceController controller(VirtualFixture(s.units, Quat(s.target.R)), s.control);
     ClosedLoop loop(robot, s.loop, std::move(controller), ToPose(s.target), s.q0, s.hand, s.seed);
-    out.result = loop.Run(s.duration_s, &log, stop);
+    TeeSink tee(&log, also);
+    out.result = loop.Run(s.duration_s, &tee, stop);
     out.metrics = log.metrics();
   }  // ticks.csv is complete before the summary says so
   WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
   std::ofstream(dir + "/timing.json") << "{\n  \"wall_time_s\": " << out.result.wall_time_s
                                       << ",\n  \"sim_time_s\": " << out.result.sim_time_s << "\n}\n";
   return out;
+}
+
+void ParseSize(const std::string& text, const std::string& flag, int* width, int* height) {
+  const std::string allowed = " (allowed: WxH, e.g. 1280x720, 16 to " +
+                              std::to_string(OffscreenRenderer::kMaxSize) + " pixels a side)";
+  int w = 0, h = 0, used = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%n", &w, &h, &used) != 2 || used != static_cast<int>(text.size()) ||
+      w < 16 || h < 16 || w > OffscreenRenderer::kMaxSize || h > OffscreenRenderer::kMaxSize)
+    throw InputError(flag + " " + text + allowed);
+  *width = w;
+  *height = h;
+}
+
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& robot, RenderRequest* req) {
+  if (!req->video_path.empty() && !EndsWith(req->video_path, ".mp4"))
+    throw InputError("--video " + req->video_path + ": not an .mp4 file name (allowed: *.mp4)");
+  if (!req->still_path.empty() && !EndsWith(req->still_path, ".png"))
+    throw InputError("--still " + req->still_path + ": not a .png file name (allowed: *.png)");
+  if (!(req->fps >= 1 && req->fps <= 240))
+    throw InputError("--fps " + ShortestDecimal(req->fps) + " (allowed: 1 to 240)");
+  if (!req->video_path.empty() && (req->frame.width % 2 || req->frame.height % 2))
+    throw InputError("--size " + std::to_string(req->frame.width) + "x" + std::to_string(req->frame.height) +
+                     ": a video needs an even width and height (allowed: e.g. 1280x720)");
+  if (!req->still_path.empty()) {
+    if (req->still_at_s < 0) req->still_at_s = s.duration_s;
+    if (req->still_at_s > s.duration_s)
+      throw InputError("--at " + ShortestDecimal(req->still_at_s) + " (allowed: 0 to the scenario's duration_s, " +
+                       ShortestDecimal(s.duration_s) + ")");
+    // The last state a run shows is one step before its end.
+    req->still_at_s = std::min(req->still_at_s, s.duration_s - robot.m()->opt.timestep);
+  }
+  if (req->frame.title.empty()) req->frame.title = s.name;
+  {  // the camera, before any OSMesa: a bad name is bad input on any machine
+    bool known = req->frame.camera == "free";
+    std::string allowed = "free";
+    for (int i = 0; i < robot.m()->ncam; ++i) {
+      const std::string n = mj_id2name(robot.m(), mjOBJ_CAMERA, i);
+      known = known || n == req->frame.camera;
+      allowed += ", " + n;
+    }
+    if (!known) throw InputError("--camera " + req->frame.camera + " (allowed: " + allowed + ")");
+  }
+  for (const std::string* path : {&req->video_path, &req->still_path}) {
+    const fs::path parent = fs::path(*path).parent_path();
+    if (!path->empty() && !parent.empty() && !fs::is_directory(parent))
+      throw InputError(*path + ": no such folder " + parent.string());
+  }
+  auto r = std::make_unique<RunRenderer>(robot, VirtualFixture(s.units, Quat(s.target.R)), req->frame);
+  if (!req->video_path.empty()) r->StartVideo(req->video_path, req->fps);
+  if (!req->still_path.empty()) r->RequestStill(req->still_path, req->still_at_s);
+  return r;
+}
+
+RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer* renderer,
+                         const RenderRequest& req, const std::atomic<bool>* stop) {
+  AdmittanceController controller(VirtualFixture(s.units, Quat(s.target.R)), s.control);
+  ClosedLoop loop(robot, s.loop, std::move(controller), ToPose(s.target), s.q0, s.hand, s.seed);
+  // A still alone needs the run only up to its time, and one step past it.
+  const double duration = req.video_path.empty() && !req.still_path.empty()
+                              ? std::min(s.duration_s, req.still_at_s + 2 * robot.m()->opt.timestep)
+                              : s.duration_s;
+  const RunResult result = loop.Run(duration, renderer, stop);
+  renderer->Finish();
+  return result;
 }
 
 Vary ParseVary(const std::string& text) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/run_renderer.h"
 #include "tools/run_output.h"
 #include "tools/scenario.h"
 
@@ -20,8 +21,32 @@ struct RunOutcome {
 // Runs s into dir (created): scenario.yaml (resolved), ticks.csv (if
 // record.ticks), summary.json; and timing.json with the wall time, kept apart
 // so that the other files are byte-identical for the same scenario and seed.
+// `also` (may be null) sees every tick and state too: a renderer. It only
+// reads, so the files are the same with it or without it.
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
-                       const std::atomic<bool>* stop);
+                       const std::atomic<bool>* stop, TickSink* also = nullptr);
+
+// Pictures of a run, as the command line asks for them.
+struct RenderRequest {
+  std::string video_path;    // .mp4; empty: no video
+  std::string still_path;    // .png; empty: no still
+  double still_at_s = -1;    // run time of the still (s); < 0: the end of the run
+  double fps = 30;
+  FrameOptions frame;
+};
+
+// "WxH", e.g. "1280x720": InputError naming `flag` and the allowed range.
+void ParseSize(const std::string& text, const std::string& flag, int* width, int* height);
+
+// Checks the request against the scenario and the model (InputError naming
+// the flag and the allowed values), then makes the renderer: RenderError if
+// this machine cannot render (no OSMesa, no ffmpeg). Nothing is written yet.
+std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& robot, RenderRequest* req);
+
+// Runs s with only the renderer watching (no result folder); a still stops
+// the run at its time.
+RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer* renderer,
+                         const RenderRequest& req, const std::atomic<bool>* stop);
 
 // One point of a sweep: its overrides and the name of its folder.
 struct SweepPoint {

@@ -1,6 +1,8 @@
 // Reproducing the paper: the runs, the tables, REPORT.md.
 #include "tools/paper_report.h"
 
+#include "tools/paper_figures.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -115,8 +117,21 @@ void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>&
   }
 }
 
+namespace {
+
+// The figures of `prefix` (e.g. "figures/fig6"), as Markdown images.
+std::string Images(const FigureFiles& f, const std::vector<std::string>& prefixes) {
+  std::string md;
+  for (const std::string& prefix : prefixes)
+    for (const auto& [caption, file] : f.figures)
+      if (file.rfind(prefix, 0) == 0) md += "![" + caption + "](" + file + ")\n\n*" + caption + "*\n\n";
+  return md;
+}
+
+}  // namespace
+
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
-                    const std::atomic<bool>* stop, std::ostream& log) {
+                    const std::atomic<bool>* stop, std::ostream& log, bool figures) {
   const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
   const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
   fs::create_directories(out_dir);
@@ -143,17 +158,34 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   }
   for (const SweepRun& r : kd) faults += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
 
+  FigureFiles figs;
+  std::string render_error;
+  if (figures && !(stop && stop->load())) {
+    try {
+      figs = WritePaperFigures(out_dir, log);
+    } catch (const RenderError& e) {
+      render_error = e.what();
+    }
+  }
+
   std::ofstream md(out_dir + "/REPORT.md");
   md << "# Reproduction of Castillo-Cruces & Wahrburg (2009)\n\n"
      << "Written by `vfsim reproduce` (vfsim " VFSIM_VERSION "), " << trials
      << " seeds per row, mean ± standard deviation over the seeds of each run's mean error (Eq. 19). "
      << "Scenarios: `scenarios/paper/`; how the paper was read and what was calibrated: "
      << "`scenarios/paper/README.md`. Runs that ended in a fault: " << faults << ".\n\n";
+  if (!render_error.empty())
+    md << "**Figures and videos were not rendered on this machine:** " << render_error << "\n\n";
+  else if (!figures)
+    md << "Figures and videos were not rendered (`--no-figures`).\n\n";
+  md << Images(figs, {"figures/fig1_"});
   md << "## Tables I and II\n\n";
   WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], tables["translational"]);
   WriteRatios(md, paper["table1"], tables["translational"]);
+  md << Images(figs, {"figures/fig4_", "figures/fig6_", "figures/fig7_", "figures/fig8_"});
   WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], tables["pivot"]);
   WriteRatios(md, paper["table2"], tables["pivot"]);
+  md << Images(figs, {"figures/fig9_", "figures/fig10_", "figures/fig11_"});
 
   md << "## The k_d sweep (Sec. 5.1, Fig. 5)\n\n"
      << "Manual compensation from 6 mm above the target. Time until the position error first falls to half its "
@@ -176,10 +208,18 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
        << " | " << PlusMinus(Of(last), "%.3f") << " | " << PlusMinus(row.pos, "%.3f") << " | "
        << PlusMinus(row.ori, "%.4f") << " |\n";
   }
-  md << "\n";
+  md << "\n" << Images(figs, {"figures/fig5_"});
+  if (!figs.videos.empty()) {
+    md << "## Videos\n\nRendered offscreen (OSMesa), 854x480 at 30 fps of simulated time, the scenarios' first "
+          "seed:\n\n";
+    for (const auto& [caption, file] : figs.videos) md << "- [" << caption << "](" << file << ")\n";
+    md << "\n";
+  }
   std::ifstream discussion(paper_dir + "/DISCUSSION.md");
   if (discussion) md << discussion.rdbuf();
+  md.close();
   log << "wrote " << out_dir << "/REPORT.md\n";
+  if (!render_error.empty()) throw RenderError(render_error + " (the tables are in REPORT.md)");
   return faults == 0;
 }
 

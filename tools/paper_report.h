@@ -15,10 +15,12 @@ namespace vfsim {
 // Mean +- std of each varied point over its seeds, to `out`.
 void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>& varies, std::ostream& out);
 
-// Runs every experiment into out_dir and writes out_dir/REPORT.md. Returns
-// false if any run ended in a fault.
+// Runs every experiment into out_dir, renders the figures and videos (if
+// `figures`) and writes out_dir/REPORT.md. Returns false if any run ended in
+// a fault. Throws RenderError after writing the report if this machine could
+// not render.
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
-                    const std::atomic<bool>* stop, std::ostream& log);
+                    const std::atomic<bool>* stop, std::ostream& log, bool figures = true);
 
 // The paper's values (tests/paper/paper_values.yaml).
 std::string PaperValuesPath();

@@ -32,7 +32,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 2 bad input, 3 a run stopped on a fault, 1 internal error.");
 
-  std::string file, name, out_dir;
+  std::string file, name, out_dir, size = "1280x720";
+  vfsim::RenderRequest render_req;
+  // The picture options, shared by `render` and `run --video`.
+  const auto add_picture_options = [&](CLI::App* cmd) {
+    cmd->add_option("--size", size, "frame size WxH (default 1280x720)");
+    cmd->add_option("--fps", render_req.fps, "video frames per second of simulated time (default 30)");
+    cmd->add_option("--camera", render_req.frame.camera,
+                    "a camera of the model: overview (default), side, translational, pivot, or free");
+    cmd->add_flag("--shadows", render_req.frame.look.shadows, "cast shadows (slow under software GL)");
+    cmd->add_flag("--reflections", render_req.frame.look.reflections, "reflect on the floor (slow likewise)");
+  };
   std::vector<std::string> sets, vary_texts;
   int trials = 1, jobs = 1;
 
@@ -41,11 +51,27 @@ int main(int argc, char** argv) {
   run->add_option("--name", name, "which scenario of a file that holds several");
   run->add_option("-o,--output", out_dir, "output folder (default: runs/<name>)");
   run->add_option("--set", sets, "override a field: key=value, nested keys with dots (repeatable)");
+  run->add_option("--video", render_req.video_path, "also render the run to this H.264 .mp4");
+  add_picture_options(run);
   run->footer(
       "Examples:\n"
       "  vfsim run scenarios/paper/translational.yaml --name autonomous -o out/auto\n"
       "  vfsim run scenarios/paper/translational.yaml --name none --set control.c_V=0.1 --set seed=7\n"
       "  vfsim run out/auto/scenario.yaml -o out/again      # repeats a run exactly");
+
+  CLI::App* render = app.add_subcommand("render", "Render a scenario offscreen: a still or a video (no result folder)");
+  render->add_option("scenario", file, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  render->add_option("--name", name, "which scenario of a file that holds several");
+  render->add_option("--set", sets, "override a field: key=value (repeatable)");
+  CLI::Option* still_opt = render->add_option("--still", render_req.still_path, "write one PNG frame");
+  render->add_option("--at", render_req.still_at_s, "run time of the still, s (default: the end)")->needs(still_opt);
+  CLI::Option* video_opt = render->add_option("--video", render_req.video_path, "write an H.264 .mp4 of the run");
+  still_opt->excludes(video_opt);
+  add_picture_options(render);
+  render->footer(
+      "Examples:\n"
+      "  vfsim render scenarios/paper/pivot.yaml --name autonomous --still pivot.png --at 4 --camera pivot\n"
+      "  vfsim render scenarios/paper/translational.yaml --name none --video none.mp4 --size 640x480");
 
   CLI::App* sweep = app.add_subcommand("sweep", "Run the product of varied values, several seeds each, in parallel");
   sweep->add_option("scenario", file, "scenario YAML file")->required()->check(CLI::ExistingFile);
@@ -64,6 +90,8 @@ int main(int argc, char** argv) {
   reproduce->add_option("-o,--output", reproduce_dir, "output folder (default: the checkout's results/)");
   reproduce->add_option("-j,--jobs", jobs, "parallel runs")->check(CLI::Range(1, 256));
   reproduce->add_option("--trials", trials, "seeds per row (at least 5 for the report)")->check(CLI::Range(1, 1000));
+  bool no_figures = false;
+  reproduce->add_flag("--no-figures", no_figures, "tables only: no figures, renders or videos (no OSMesa needed)");
   reproduce->footer("Example:\n  vfsim reproduce -j 2          # writes results/REPORT.md and one folder per experiment");
 
   try {
@@ -72,6 +100,12 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
   }
+  if (*render && render_req.still_path.empty() && render_req.video_path.empty()) {
+    std::fprintf(stderr, "vfsim render: one of --still PNG or --video MP4 is required\n");
+    return kBadInput;
+  }
+  // A video's ffmpeg that dies must not kill vfsim with SIGPIPE: the write fails instead.
+  std::signal(SIGPIPE, SIG_IGN);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const bool tty = isatty(fileno(stderr));
@@ -80,7 +114,13 @@ int main(int argc, char** argv) {
       vfsim::Scenario s = vfsim::LoadScenario(file, name, sets);
       if (out_dir.empty()) out_dir = "runs/" + s.name;
       const std::shared_ptr<vfsim::RobotModel> robot = vfsim::LoadRobot(s);
-      const vfsim::RunOutcome o = vfsim::RunScenario(s, *robot, out_dir, &g_stop);
+      std::unique_ptr<vfsim::RunRenderer> renderer;
+      if (!render_req.video_path.empty()) {
+        vfsim::ParseSize(size, "--size", &render_req.frame.width, &render_req.frame.height);
+        renderer = vfsim::PrepareRender(s, *robot, &render_req);
+      }
+      const vfsim::RunOutcome o = vfsim::RunScenario(s, *robot, out_dir, &g_stop, renderer.get());
+      if (renderer) renderer->Finish();
       std::printf("%s: %s, %ld ticks, mean error %.4f mm / %.5f deg, max %.4f mm / %.5f deg -> %s\n",
                   s.name.c_str(), ToString(o.result.status), o.result.ticks, o.metrics.mean_pos_mm(),
                   o.metrics.mean_ori_deg(), o.metrics.max_pos_mm, o.metrics.max_ori_deg, out_dir.c_str());
@@ -88,6 +128,20 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "fault at t = %.4f s: %s: %s\n", o.result.fault_time_s, ToString(o.result.fault),
                      o.result.fault_detail.c_str());
       return ExitFor(o.result.status);
+    }
+    if (*render) {
+      vfsim::ParseSize(size, "--size", &render_req.frame.width, &render_req.frame.height);
+      const vfsim::Scenario s = vfsim::LoadScenario(file, name, sets);
+      const std::shared_ptr<vfsim::RobotModel> robot = vfsim::LoadRobot(s);
+      const std::unique_ptr<vfsim::RunRenderer> renderer = vfsim::PrepareRender(s, *robot, &render_req);
+      const vfsim::RunResult r = vfsim::RenderScenario(s, *robot, renderer.get(), render_req, &g_stop);
+      if (!render_req.video_path.empty())
+        std::printf("%s: %s, %ld frames -> %s\n", s.name.c_str(), ToString(r.status), renderer->frames(),
+                    render_req.video_path.c_str());
+      else
+        std::printf("%s: still at t = %.4f s -> %s\n", s.name.c_str(), render_req.still_at_s,
+                    render_req.still_path.c_str());
+      return ExitFor(r.status);
     }
     if (*sweep) {
       std::vector<vfsim::Vary> varies;
@@ -102,11 +156,16 @@ int main(int argc, char** argv) {
       return ExitFor(worst);
     }
     if (*reproduce) {
-      return vfsim::ReproducePaper(reproduce_dir, std::max(trials, 5), jobs, tty, &g_stop, std::cout) ? kOk : kFault;
+      return vfsim::ReproducePaper(reproduce_dir, std::max(trials, 5), jobs, tty, &g_stop, std::cout, !no_figures)
+                 ? kOk
+                 : kFault;
     }
   } catch (const vfsim::InputError& e) {
     std::fprintf(stderr, "vfsim: %s\n", e.what());
     return kBadInput;
+  } catch (const vfsim::RenderError& e) {
+    std::fprintf(stderr, "vfsim: cannot render: %s\n", e.what());
+    return kInternal;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vfsim: internal error: %s\n", e.what());
     return kInternal;

@@ -5,3 +5,20 @@ target_link_libraries(vfsim_controller_bench PRIVATE vfsim_controller benchmark:
 
 add_executable(vfsim_closed_loop_bench closed_loop_bench.cc)
 target_link_libraries(vfsim_closed_loop_bench PRIVATE vfsim_tools vfsim_warnings)
+
+# Rendering against MuJoCo's own sample recorder, built here from the Debian
+# package's copy with -DMJ_OSMESA, exactly as the sample's Makefile does.
+set(VFSIM_MUJOCO_SAMPLES /usr/share/doc/libmujoco-samples/examples)
+if(EXISTS ${VFSIM_MUJOCO_SAMPLES}/record.cc)
+  find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+  add_executable(mujoco_sample_record ${VFSIM_MUJOCO_SAMPLES}/record.cc)
+  target_compile_definitions(mujoco_sample_record PRIVATE MJ_OSMESA)
+  target_include_directories(mujoco_sample_record PRIVATE ${VFSIM_MUJOCO_SAMPLES})
+  target_link_libraries(mujoco_sample_record PRIVATE mujoco::mujoco ${OSMESA_LIBRARY})
+  add_executable(vfsim_render_bench render_bench.cc)
+  target_compile_definitions(vfsim_render_bench PRIVATE VFSIM_RECORD_SAMPLE="$<TARGET_FILE:mujoco_sample_record>")
+  target_link_libraries(vfsim_render_bench PRIVATE vfsim_tools vfsim_warnings)
+  add_dependencies(vfsim_render_bench mujoco_sample_record)
+else()
+  message(STATUS "libmujoco-samples not installed: no vfsim_render_bench")
+endif()

@@ -1,0 +1,237 @@
+// OSMesa through dlopen, MuJoCo's renderer on top; PNG through lodepng; MP4
+// through a pipe to ffmpeg.
+#include "sim/offscreen_renderer.h"
+
+#include <GL/osmesa.h>
+#include <dlfcn.h>
+#include <lodepng.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+
+namespace vfsim {
+
+namespace {
+
+// The three OSMesa entry points vfsim calls, resolved once per process.
+// MuJoCo's own GL loader then finds OSMesaGetProcAddress in the global
+// namespace, which is why the library is opened RTLD_GLOBAL.
+struct OsMesa {
+  decltype(&OSMesaCreateContextExt) create = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaDestroyContext) destroy = nullptr;
+  std::string error;  // why it could not be loaded, if it could not
+};
+
+const OsMesa& LoadOsMesa() {
+  static OsMesa api;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    // VFSIM_OSMESA_LIBRARY: another OSMesa build, or (in tests) a missing one.
+    const char* env = std::getenv("VFSIM_OSMESA_LIBRARY");
+    const std::string lib = env && *env ? env : "libOSMesa.so.8";
+    void* h = dlopen(lib.c_str(), RTLD_NOW | RTLD_GLOBAL);
+    if (!h) {
+      const char* why = dlerror();
+      api.error = "cannot load " + lib + " (" + (why ? why : "unknown") +
+                  "); offscreen rendering needs Debian's libosmesa6 (apt-get install libosmesa6)";
+      return;
+    }
+    api.create = reinterpret_cast<decltype(api.create)>(dlsym(h, "OSMesaCreateContextExt"));
+    api.make_current = reinterpret_cast<decltype(api.make_current)>(dlsym(h, "OSMesaMakeCurrent"));
+    api.destroy = reinterpret_cast<decltype(api.destroy)>(dlsym(h, "OSMesaDestroyContext"));
+    if (!api.create || !api.make_current || !api.destroy)
+      api.error = lib + " lacks the OSMesa entry points (OSMesaCreateContextExt, OSMesaMakeCurrent)";
+  });
+  return api;
+}
+
+// OSMesa's own colour buffer: vfsim draws into MuJoCo's offscreen framebuffer,
+// so the window buffer only has to exist.
+constexpr int kWindowSide = 16;
+
+}  // namespace
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, const RenderLook& look)
+    : m_(m), width_(width), height_(height), look_(look) {
+  if (width < 16 || height < 16 || width > kMaxSize || height > kMaxSize)
+    throw std::invalid_argument("render size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " (allowed: 16 to " + std::to_string(kMaxSize) + " pixels a side)");
+  if (look.msaa_samples < 0 || look.msaa_samples > 16)
+    throw std::invalid_argument("msaa_samples " + std::to_string(look.msaa_samples) + " (allowed: 0 to 16)");
+  if (look.font_scale == 0)  // text about 1/40 of the frame's height
+    look_.font_scale = height < 600 ? 100 : height < 900 ? 150 : height < 1300 ? 200 : 300;
+  else if (look.font_scale < 50 || look.font_scale > 300 || look.font_scale % 50 != 0)
+    throw std::invalid_argument("font_scale " + std::to_string(look.font_scale) +
+                                " (allowed: 50, 100, 150, 200, 250, 300)");
+  const OsMesa& gl = LoadOsMesa();
+  if (!gl.error.empty()) throw RenderError(gl.error);
+  OSMesaContext ctx = gl.create(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (!ctx) throw RenderError("OSMesa could not create a context (OSMesaCreateContextExt failed)");
+  gl_context_ = ctx;
+  window_.assign(4 * kWindowSide * kWindowSide, 0);
+  if (!gl.make_current(ctx, window_.data(), GL_UNSIGNED_BYTE, kWindowSide, kWindowSide)) {
+    gl.destroy(ctx);
+    throw RenderError("OSMesa could not make its context current (OSMesaMakeCurrent failed)");
+  }
+  mjv_defaultOption(&opt_);
+  mjv_defaultScene(&scn_);
+  mjr_defaultContext(&con_);
+  // The offscreen buffer's size and multisampling are read from the model at
+  // context creation: give MuJoCo a copy that asks for ours.
+  mjModel* sized = mj_copyModel(nullptr, m);
+  sized->vis.global.offwidth = width;
+  sized->vis.global.offheight = height;
+  if (look.msaa_samples > 0) sized->vis.quality.offsamples = look.msaa_samples;
+  mjr_makeContext(sized, &con_, look_.font_scale);
+  mj_deleteModel(sized);
+  mjv_makeScene(m, &scn_, 6000);
+  scn_.flags[mjRND_SHADOW] = look.shadows;
+  scn_.flags[mjRND_REFLECTION] = look.reflections;
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  if (con_.currentBuffer != mjFB_OFFSCREEN || con_.offWidth != width || con_.offHeight != height) {
+    mjr_freeContext(&con_);
+    mjv_freeScene(&scn_);
+    gl.destroy(ctx);
+    throw RenderError("OSMesa gave no offscreen framebuffer of " + std::to_string(width) + "x" +
+                      std::to_string(height));
+  }
+  raw_.resize(3 * static_cast<std::size_t>(width) * height);
+  rgb_.resize(raw_.size());
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  MakeCurrent();
+  mjr_freeContext(&con_);
+  mjv_freeScene(&scn_);
+  LoadOsMesa().destroy(static_cast<OSMesaContext>(gl_context_));
+}
+
+void OffscreenRenderer::MakeCurrent() const {
+  LoadOsMesa().make_current(static_cast<OSMesaContext>(gl_context_),
+                            const_cast<std::uint8_t*>(window_.data()), GL_UNSIGNED_BYTE, kWindowSide,
+                            kWindowSide);
+  mjr_setBuffer(mjFB_OFFSCREEN, const_cast<mjrContext*>(&con_));
+}
+
+std::vector<std::string> OffscreenRenderer::CameraNames() const {
+  std::vector<std::string> names{"free"};
+  for (int i = 0; i < m_->ncam; ++i) names.emplace_back(mj_id2name(m_, mjOBJ_CAMERA, i));
+  return names;
+}
+
+mjvCamera OffscreenRenderer::Camera(const std::string& name) const {
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  if (name == "free") {
+    mjv_defaultFreeCamera(m_, &cam);
+    return cam;
+  }
+  const int id = mj_name2id(m_, mjOBJ_CAMERA, name.c_str());
+  if (id < 0) {
+    std::string allowed;
+    for (const std::string& n : CameraNames()) allowed += (allowed.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("camera " + name + " (allowed: " + allowed + ")");
+  }
+  cam.type = mjCAMERA_FIXED;
+  cam.fixedcamid = id;
+  return cam;
+}
+
+void OffscreenRenderer::BeginScene(const mjData* d, mjvCamera* camera) {
+  MakeCurrent();
+  // mjv_updateScene only reads the simulation state; its signature predates const.
+  mjv_updateScene(m_, const_cast<mjData*>(d), &opt_, nullptr, camera, mjCAT_ALL, &scn_);
+}
+
+mjvGeom* OffscreenRenderer::AddGeom() {
+  if (scn_.ngeom >= scn_.maxgeom) return nullptr;
+  return &scn_.geoms[scn_.ngeom++];
+}
+
+void OffscreenRenderer::DrawScene() { mjr_render(viewport(), &scn_, &con_); }
+
+void OffscreenRenderer::Clear(float r, float g, float b) {
+  MakeCurrent();
+  mjr_rectangle(viewport(), r, g, b, 1);
+}
+
+const std::vector<std::uint8_t>& OffscreenRenderer::ReadPixels() {
+  mjr_readPixels(raw_.data(), nullptr, viewport(), &con_);
+  const std::size_t row = 3 * static_cast<std::size_t>(width_);
+  for (int y = 0; y < height_; ++y)  // OpenGL's rows run bottom up
+    std::memcpy(&rgb_[y * row], &raw_[(height_ - 1 - y) * row], row);
+  return rgb_;
+}
+
+void WritePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  const unsigned err = lodepng::encode(path, rgb, width, height, LCT_RGB, 8);
+  if (err) throw std::runtime_error(path + ": cannot write PNG: " + lodepng_error_text(err));
+}
+
+namespace {
+
+// Single quotes for /bin/sh.
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+VideoEncoder::VideoEncoder(const std::string& path, int width, int height, double fps)
+    : path_(path), part_(path + ".part"), width_(width), height_(height) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0)
+    throw RenderError("video needs ffmpeg on PATH (Debian: apt-get install ffmpeg)");
+  if (width % 2 || height % 2)
+    throw std::invalid_argument("video size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " (allowed: even width and height, for H.264's 4:2:0)");
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.9g", fps);
+  // veryfast/CRF 28: small files, and the encoder keeps up with the renderer
+  // on two cores. yuv420p: what players expect of an MP4.
+  const std::string cmd = "ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
+                          std::to_string(width) + "x" + std::to_string(height) + " -r " + rate +
+                          " -i - -an -c:v libx264 -preset veryfast -crf 28 -pix_fmt yuv420p"
+                          " -movflags +faststart -f mp4 " + ShellQuote(part_);
+  pipe_ = popen(cmd.c_str(), "w");
+  if (!pipe_) throw RenderError("cannot start ffmpeg: " + std::string(std::strerror(errno)));
+}
+
+VideoEncoder::~VideoEncoder() {
+  if (pipe_) {
+    pclose(pipe_);
+    std::error_code ec;
+    std::filesystem::remove(part_, ec);
+  }
+}
+
+void VideoEncoder::AddFrame(const std::vector<std::uint8_t>& rgb) {
+  if (!pipe_) throw RenderError(path_ + ": video already closed");
+  if (rgb.size() != 3 * static_cast<std::size_t>(width_) * height_)
+    throw RenderError(path_ + ": frame of the wrong size");
+  if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size())
+    throw RenderError(path_ + ": ffmpeg stopped taking frames");
+  ++frames_;
+}
+
+void VideoEncoder::Close() {
+  if (!pipe_) return;
+  const int status = pclose(pipe_);
+  pipe_ = nullptr;
+  std::error_code ec;
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::filesystem::remove(part_, ec);
+    throw RenderError(path_ + ": ffmpeg failed (exit status " + std::to_string(status) + ")");
+  }
+  std::filesystem::rename(part_, path_, ec);
+  if (ec) throw RenderError(path_ + ": " + ec.message());
+}
+
+}  // namespace vfsim

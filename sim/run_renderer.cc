@@ -1,0 +1,182 @@
+#include "sim/run_renderer.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace vfsim {
+
+namespace {
+
+constexpr float kTargetAxisLength = 0.08f;   // m
+constexpr float kFixtureHalfLength = 0.25f;  // m, an allowed line or axis either side of the target
+constexpr float kForceScale = 0.015f;        // m of arrow per N of hand force
+constexpr double kTraceStep = 2e-3;          // m: a new trace point once the TCP moved this far
+
+mjvGeom* Connector(OffscreenRenderer* r, int type, double width, const Vec3& a, const Vec3& b,
+                   const float rgba[4]) {
+  mjvGeom* g = r->AddGeom();
+  if (!g) return nullptr;
+  mjv_initGeom(g, type, nullptr, nullptr, nullptr, rgba);
+  mjv_makeConnector(g, type, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+  g->category = mjCAT_DECOR;
+  g->emission = 0.3f;
+  return g;
+}
+
+void Shape(OffscreenRenderer* r, int type, const Vec3& size, const Vec3& pos, const Mat3& R,
+           const float rgba[4]) {
+  mjvGeom* g = r->AddGeom();
+  if (!g) return;
+  const mjtNum s[3] = {size.x(), size.y(), size.z()};
+  const mjtNum p[3] = {pos.x(), pos.y(), pos.z()};
+  mjtNum mat[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) mat[3 * i + j] = R(i, j);
+  mjv_initGeom(g, type, s, p, mat, rgba);
+  g->category = mjCAT_DECOR;
+  g->emission = 0.3f;
+}
+
+// A rotation whose z column is n (unit).
+Mat3 FrameWithZ(const Vec3& n) {
+  const Vec3 x = (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
+  Mat3 R;
+  R << x, n.cross(x), n;
+  return R;
+}
+
+}  // namespace
+
+void SceneDecor::Add(OffscreenRenderer* r, const VirtualFixture& fixture, const TickRecord& rec,
+                     const std::vector<Vec3>& trace, const Vec3& grip_B) {
+  static const float kAxisRgba[3][4] = {{0.9f, 0.15f, 0.15f, 1}, {0.15f, 0.8f, 0.15f, 1}, {0.2f, 0.3f, 0.95f, 1}};
+  static const float kLineRgba[4] = {0.1f, 0.85f, 0.95f, 0.7f};
+  static const float kPlaneRgba[4] = {0.1f, 0.85f, 0.95f, 0.25f};
+  static const float kAxisFixRgba[4] = {0.95f, 0.25f, 0.85f, 0.8f};
+  static const float kTraceRgba[4] = {1.0f, 0.85f, 0.1f, 1};
+  static const float kForceRgba[4] = {0.95f, 0.1f, 0.1f, 1};
+
+  // The target frame: red, green, blue for x, y, z.
+  const Vec3 p_tar = rec.target_B.p_B;
+  const Mat3 R_tar = rec.target_B.q_B.toRotationMatrix();
+  for (int i = 0; i < 3; ++i)
+    Connector(r, mjGEOM_ARROW, 0.003, p_tar, p_tar + kTargetAxisLength * R_tar.col(i), kAxisRgba[i]);
+
+  // The fixture where it stands: D's columns in the base, drawn at the target.
+  const Mat3 R_tcp = rec.tcp_B.q_B.toRotationMatrix();
+  const VirtualFixture::DMatrix D = fixture.D_C(rec.tcp_B.q_B, rec.target_B.q_B);
+  const int p = fixture.num_linear(), k = fixture.num_angular();
+  if (p == 0) {  // the point is fixed: a small sphere at the target
+    Shape(r, mjGEOM_SPHERE, Vec3::Constant(0.006), p_tar, Mat3::Identity(), kPlaneRgba);
+  } else if (p == 1) {  // an allowed line
+    const Vec3 u = R_tcp * D.col(0).head<3>();
+    Connector(r, mjGEOM_CAPSULE, 0.0015, p_tar - kFixtureHalfLength * u, p_tar + kFixtureHalfLength * u,
+              kLineRgba);
+  } else if (p == 2) {  // an allowed plane
+    const Vec3 n = (R_tcp * D.col(0).head<3>()).cross(R_tcp * D.col(1).head<3>()).normalized();
+    Shape(r, mjGEOM_BOX, Vec3(kFixtureHalfLength, kFixtureHalfLength, 0.0005), p_tar, FrameWithZ(n),
+          kPlaneRgba);
+  }  // p == 3: translation is free, nothing to draw
+  for (int j = 0; j < k && k < 3; ++j) {  // allowed rotation axes through the target
+    const Vec3 a = R_tcp * D.col(p + j).tail<3>();
+    Connector(r, mjGEOM_CAPSULE, 0.0012, p_tar - 0.6f * kFixtureHalfLength * a,
+              p_tar + 0.6f * kFixtureHalfLength * a, kAxisFixRgba);
+  }
+
+  for (std::size_t i = 1; i < trace.size(); ++i)
+    Connector(r, mjGEOM_LINE, 3, trace[i - 1], trace[i], kTraceRgba);
+
+  const Vec3 f = rec.hand_wrench_B.head<3>();
+  if (f.norm() > 0.05) Connector(r, mjGEOM_ARROW, 0.006, grip_B, grip_B + kForceScale * f, kForceRgba);
+}
+
+void SceneDecor::Text(const TickRecord& rec, const std::string& title, std::string* labels,
+                      std::string* values, std::string* caption) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%.3f s\n%s\n%.4f mm\n%.4f deg\n%.2f N", rec.t_s < 0 ? 0.0 : rec.t_s,
+                ToString(rec.control.law), rec.control.error.pos_m * 1e3, rec.control.error.ori_rad * 180 / kPi,
+                rec.hand_wrench_B.head<3>().norm());
+  *labels = "t\nlaw\n|e_Vp|\n|e_Vr|\nhand force";
+  *values = buf;
+  *caption = "vfsim" + (title.empty() ? std::string() : "  " + title);
+}
+
+RunRenderer::RunRenderer(const RobotModel& robot, const VirtualFixture& fixture, const FrameOptions& options)
+    : robot_(robot),
+      fixture_(fixture),
+      options_(options),
+      renderer_(robot.m(), options.width, options.height, options.look),
+      camera_(renderer_.Camera(options.camera)) {}
+
+void RunRenderer::StartVideo(const std::string& mp4_path, double fps) {
+  if (!(fps >= 1 && fps <= 240)) throw std::invalid_argument("fps " + std::to_string(fps) + " (allowed: 1 to 240)");
+  fps_ = fps;
+  video_ = std::make_unique<VideoEncoder>(mp4_path, options_.width, options_.height, fps);
+}
+
+void RunRenderer::RequestStill(const std::string& png_path, double at_s) {
+  still_path_ = png_path;
+  still_at_s_ = at_s;
+}
+
+void RunRenderer::OnTick(const TickRecord& rec) {
+  last_ = rec;
+  have_tick_ = true;
+  const Vec3& p = rec.tcp_B.p_B;
+  if (trace_.empty() || (p - trace_.back()).norm() >= kTraceStep) {
+    if (trace_.size() >= SceneDecor::kMaxTracePoints)  // keep the newest, in amortised O(1)
+      trace_.erase(trace_.begin(), trace_.begin() + SceneDecor::kMaxTracePoints / 10);
+    trace_.push_back(p);
+  }
+}
+
+void RunRenderer::OnState(double t_run, const mjData* d) {
+  if (!have_tick_ || !error_.empty()) return;  // the decor needs the first tick
+  const bool frame_due = video_ && t_run * fps_ >= static_cast<double>(next_frame_) - 1e-9;
+  const bool still_due = still_at_s_ >= 0 && !still_done_ && t_run >= still_at_s_ - 1e-9;
+  if (!frame_due && !still_due) return;
+  try {
+    RenderFrame(d);
+    const std::vector<std::uint8_t>& rgb = renderer_.ReadPixels();
+    if (frame_due) {
+      video_->AddFrame(rgb);
+      // One frame per due time: after a gap (never, at 1538 Hz physics) skip ahead.
+      next_frame_ = static_cast<long>(std::floor(t_run * fps_ + 1e-9)) + 1;
+    }
+    if (still_due) {
+      WritePng(still_path_, renderer_.width(), renderer_.height(), rgb);
+      still_done_ = true;
+    }
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void RunRenderer::RenderFrame(const mjData* d) {
+  renderer_.BeginScene(d, &camera_);
+  const int g = robot_.grip_site();
+  SceneDecor::Add(&renderer_, fixture_, last_, trace_,
+                  Vec3(d->site_xpos[3 * g], d->site_xpos[3 * g + 1], d->site_xpos[3 * g + 2]));
+  renderer_.DrawScene();
+  std::string labels, values, caption;
+  SceneDecor::Text(last_, options_.title, &labels, &values, &caption);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, renderer_.viewport(), labels.c_str(), values.c_str(),
+              &renderer_.context());
+  mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, renderer_.viewport(), caption.c_str(), nullptr,
+              &renderer_.context());
+}
+
+void RunRenderer::Finish() {
+  if (video_ && error_.empty()) {
+    try {
+      video_->Close();
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+  }
+  if (!still_path_.empty() && !still_done_ && error_.empty())
+    error_ = still_path_ + ": the run ended before t = " + std::to_string(still_at_s_) + " s";
+  if (!error_.empty()) throw RenderError(error_);
+}
+
+}  // namespace vfsim

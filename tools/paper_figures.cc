@@ -1,0 +1,312 @@
+// The paper's figures. Plots: MuJoCo's mjr_figure (sim/plot.h), so the
+// figures need nothing that the renders do not already need. Fig. 10 is a
+// 3-D path, drawn as a MuJoCo scene of its own.
+#include "tools/paper_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/plot.h"
+#include "tools/experiment.h"
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+
+std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read (was the run recorded with record.ticks?)");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::stringstream ss(line);
+    for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+  }
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::size_t start = 0;
+    for (const std::string& n : names) {
+      const std::size_t end = std::min(line.find(',', start), line.size());
+      char* stop = nullptr;
+      const std::string cell = line.substr(start, end - start);
+      const double v = std::strtod(cell.c_str(), &stop);
+      cols[n].push_back(stop && *stop == '\0' && !cell.empty() ? v : NAN);
+      start = end + 1;
+    }
+  }
+  return cols;
+}
+
+namespace {
+
+constexpr const char* kLaws[] = {"none", "manual", "autonomous"};
+constexpr double kRadToDeg = 180 / kPi;
+
+// The first seed's ticks.csv of a row: results/<experiment>/<law>/seed=N/.
+std::string FirstRun(const std::string& dir, const std::string& prefix = "seed=") {
+  std::vector<std::string> runs;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory() && e.path().filename().string().rfind(prefix, 0) == 0) runs.push_back(e.path().string());
+  if (runs.empty()) throw std::runtime_error(dir + ": no run " + prefix + "* (run `vfsim reproduce` first)");
+  std::sort(runs.begin(), runs.end());
+  return runs.front() + "/ticks.csv";
+}
+
+Series Make(const std::string& name, const std::vector<double>& x, const std::vector<double>& y, int colour,
+            double scale = 1, const std::vector<double>* minus = nullptr) {
+  Series s;
+  s.name = name;
+  s.x = x;
+  s.y.resize(y.size());
+  for (std::size_t i = 0; i < y.size(); ++i) s.y[i] = scale * (y[i] - (minus ? (*minus)[i] : 0));
+  std::copy(PlotColour(colour), PlotColour(colour) + 3, s.rgb);
+  return s;
+}
+
+// Fig. 10: the tool tip's path about the pivot in 3-D, mm from the pivot,
+// one colour per law, inside a labelled box.
+void PivotPath(OffscreenRenderer* r, const mjData* d, const std::vector<std::map<std::string, std::vector<double>>>& runs,
+               const std::string& path) {
+  std::vector<std::vector<Vec3>> paths;
+  Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
+  for (const auto& t : runs) {
+    std::vector<Vec3> p;
+    const std::size_t n = t.at("t").size(), step = std::max<std::size_t>(1, n / 1500);
+    for (std::size_t i = 0; i < n; i += step) {
+      const Vec3 v(t.at("p_tcp_x")[i] - t.at("p_tar_x")[i], t.at("p_tcp_y")[i] - t.at("p_tar_y")[i],
+                   t.at("p_tcp_z")[i] - t.at("p_tar_z")[i]);
+      p.push_back(1e3 * v);  // mm
+      lo = lo.cwiseMin(p.back());
+      hi = hi.cwiseMax(p.back());
+    }
+    paths.push_back(p);
+  }
+  // Each axis scaled to the same box side, as 3-D plots do: the drift is
+  // mostly along z, and x and y would otherwise be lines.
+  for (int i = 0; i < 3; ++i) {
+    const double pad = std::max(0.05, 0.05 * (hi[i] - lo[i]));
+    lo[i] -= pad;
+    hi[i] += pad;
+  }
+  const double side = 0.1;  // scene metres
+  const auto at = [&](const Vec3& mm) { return Vec3(side * (mm - lo).cwiseQuotient(hi - lo)); };
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  for (int i = 0; i < 3; ++i) cam.lookat[i] = side / 2;
+  cam.distance = 2.5 * side;
+  cam.azimuth = -60;
+  cam.elevation = -20;
+  r->BeginScene(d, &cam);
+  r->scene()->ngeom = 0;  // the arm is not in this figure, only the scene's lights
+  const float box_rgba[4] = {0.75f, 0.75f, 0.78f, 1};
+  for (int e = 0; e < 12; ++e) {  // the box's 12 edges
+    const int axis = e / 4, a = (axis + 1) % 3, b = (axis + 2) % 3;
+    Vec3 p0 = lo, p1 = lo;
+    p0[a] = p1[a] = (e & 1) ? hi[a] : lo[a];
+    p0[b] = p1[b] = (e & 2) ? hi[b] : lo[b];
+    p1[axis] = hi[axis];
+    if (mjvGeom* g = r->AddGeom()) {
+      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, box_rgba);
+      const Vec3 A = at(p0), B = at(p1);
+      mjv_makeConnector(g, mjGEOM_LINE, 1.5, A.x(), A.y(), A.z(), B.x(), B.y(), B.z());
+      g->category = mjCAT_DECOR;
+    }
+  }
+  const float label_rgba[4] = {1, 1, 1, 0};  // invisible markers carrying the labels
+  const auto label = [&](const Vec3& mm, const std::string& text) {
+    if (mjvGeom* g = r->AddGeom()) {
+      const mjtNum size[3] = {1e-4, 1e-4, 1e-4};
+      const Vec3 p = at(mm);
+      const mjtNum pos[3] = {p.x(), p.y(), p.z()};
+      mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, label_rgba);
+      g->category = mjCAT_DECOR;
+      std::snprintf(g->label, sizeof g->label, "%s", text.c_str());
+    }
+  };
+  // Ticks on the edges nearest the camera (it looks from -x, +y, above): x
+  // along (y hi, z lo), y along (x lo, z lo), z up the corner (x hi, y hi).
+  const char* names[3] = {"x (mm)", "y (mm)", "z (mm)"};
+  const Vec3 edge_start[3] = {Vec3(lo.x(), hi.y(), lo.z()), Vec3(lo.x(), lo.y(), lo.z()), Vec3(hi.x(), hi.y(), lo.z())};
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int k = 0; k <= 4; ++k) {
+      Vec3 p = edge_start[axis];
+      p[axis] = lo[axis] + k * (hi[axis] - lo[axis]) / 4;
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f", p[axis]);
+      if ((axis == 1 && k == 4) || (axis == 2 && k == 0)) continue;  // corners another axis labels
+      label(p, k == 2 ? std::string(buf) + "   " + names[axis] : buf);
+    }
+  }
+  for (std::size_t l = 0; l < paths.size(); ++l) {
+    float rgba[4] = {PlotColour(static_cast<int>(l))[0], PlotColour(static_cast<int>(l))[1],
+                     PlotColour(static_cast<int>(l))[2], 1};
+    for (int i = 0; i < 3; ++i) rgba[i] = 0.35f + 0.65f * rgba[i];  // lifted for the dark background
+    for (std::size_t i = 1; i < paths[l].size(); ++i)
+      if (mjvGeom* g = r->AddGeom()) {
+        mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+        const Vec3 A = at(paths[l][i - 1]), B = at(paths[l][i]);
+        mjv_makeConnector(g, mjGEOM_LINE, 2.5, A.x(), A.y(), A.z(), B.x(), B.y(), B.z());
+        g->category = mjCAT_DECOR;
+      }
+  }
+  r->DrawScene();
+  const mjrContext& con = r->context();
+  const int line = con.charHeight + 6;
+  mjr_label({0, r->height() - 2 * line, r->width(), 2 * line}, mjFONT_BIG,
+            "Fig. 10  Tool-tip path about the pivot, mm from the pivot point (seed 1)", 0.1f, 0.1f, 0.1f, 1, 1, 1, 1,
+            &con);
+  for (int l = 0; l < 3; ++l) {  // the legend, in the paths' colours
+    const float* c = PlotColour(l);
+    mjr_label({r->width() - 16 * con.charWidth['x'], (3 - l) * line, 14 * con.charWidth['x'], line}, mjFONT_NORMAL,
+              (std::string("- ") + kLaws[l]).c_str(), 0, 0, 0, 1, 0.35f + 0.65f * c[0], 0.35f + 0.65f * c[1],
+              0.35f + 0.65f * c[2], &con);
+  }
+  WritePng(path, r->width(), r->height(), r->ReadPixels());
+}
+
+}  // namespace
+
+FigureFiles WritePaperFigures(const std::string& results_dir, std::ostream& log) {
+  const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
+  FigureFiles files;
+  // Everything goes to fresh folders beside the final ones, renamed at the end:
+  // a machine that cannot render leaves the old figures as they were.
+  const std::string fig_tmp = results_dir + "/figures.part", vid_tmp = results_dir + "/videos.part";
+  fs::remove_all(fig_tmp);
+  fs::remove_all(vid_tmp);
+  struct Cleanup {
+    std::string a, b;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(a, ec);
+      fs::remove_all(b, ec);
+    }
+  } cleanup{fig_tmp, vid_tmp};
+  fs::create_directories(fig_tmp);
+  fs::create_directories(vid_tmp);
+
+  const Scenario pivot = LoadScenario(paper_dir + "/pivot.yaml", "autonomous", {});
+  const auto robot = LoadRobot(pivot);
+  DataPtr d = robot->MakeData();
+  mj_forward(robot->m(), d.get());
+  log << "figures\n";
+  {
+    OffscreenRenderer r(robot->m(), 1400, 860, RenderLook{false, false, 0, 150});
+    const auto figure = [&](const std::string& file, const std::string& caption, const std::vector<Panel>& panels) {
+      WritePng(fig_tmp + "/" + file, r.width(), r.height(), DrawPlot(&r, caption, panels));
+      files.figures.emplace_back(caption, "figures/" + file);
+      log << "  figures/" << file << "\n";
+    };
+
+    // Fig. 5: the k_d sweep.
+    {
+      Panel p{"Manual compensation from 6 mm off the line, first seed", "time (s)", "position error |e_Vp| (mm)", {}};
+      const YAML::Node paper = YAML::LoadFile(VFSIM_SOURCE_DIR "/tests/paper/paper_values.yaml");
+      int i = 0;
+      for (const YAML::Node& v : paper["kd_values"]) {
+        const auto t = ReadTicks(FirstRun(results_dir + "/kd_sweep", "control.k_d=" + v.as<std::string>() + "__"));
+        p.series.push_back(Make("k_d = " + v.as<std::string>(), t.at("t"), t.at("err_pos_mm"), i++));
+      }
+      figure("fig5_kd_sweep.png", "Fig. 5  Position error vs time for each k_d", {p});
+    }
+
+    // Figs. 6-8: the translational fixture.
+    std::map<std::string, std::map<std::string, std::vector<double>>> tr, pv;
+    for (const char* law : kLaws) {
+      tr[law] = ReadTicks(FirstRun(results_dir + "/translational/" + law));
+      pv[law] = ReadTicks(FirstRun(results_dir + "/pivot/" + law));
+    }
+    {
+      std::vector<Panel> panels{{"along x (off the line)", "", "x - x_tar (mm)", {}},
+                                {"along y (the allowed line)", "", "y - y_tar (mm)", {}},
+                                {"along z (off the line)", "time (s)", "z - z_tar (mm)", {}}};
+      const char* axes[3] = {"x", "y", "z"};
+      for (int a = 0; a < 3; ++a)
+        for (int l = 0; l < 3; ++l) {
+          const auto& t = tr[kLaws[l]];
+          panels[a].series.push_back(Make(kLaws[l], t.at("t"), t.at(std::string("p_tcp_") + axes[a]), l, 1e3,
+                                          &t.at(std::string("p_tar_") + axes[a])));
+        }
+      figure("fig6_translational_position.png", "Fig. 6  TCP position vs time, translational VF along y", panels);
+    }
+    {
+      std::vector<Panel> panels{{"about x (tool frame)", "", "e_Vr,x (deg)", {}},
+                                {"about y (tool frame)", "", "e_Vr,y (deg)", {}},
+                                {"about z (tool frame)", "time (s)", "e_Vr,z (deg)", {}}};
+      const char* axes[3] = {"ev_rx", "ev_ry", "ev_rz"};
+      for (int a = 0; a < 3; ++a)
+        for (int l = 0; l < 3; ++l)
+          panels[a].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at(axes[a]), l, kRadToDeg));
+      figure("fig7_translational_orientation.png",
+             "Fig. 7  TCP orientation error vs time, translational VF", panels);
+    }
+    {
+      std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
+      for (int l = 1; l < 3; ++l) {
+        panels[0].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_pos_mm"), l));
+        panels[1].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_ori_deg"), l));
+      }
+      figure("fig8_translational_error.png", "Fig. 8  Deviation error, manual vs autonomous compensation", panels);
+    }
+    {
+      std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
+      for (int l = 0; l < 3; ++l) {
+        panels[0].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_pos_mm"), l));
+        panels[1].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_ori_deg"), l));
+      }
+      figure("fig11_pivot_error.png", "Fig. 11  Deviation error during the 360 deg pivot", panels);
+    }
+    PivotPath(&r, d.get(), {pv["none"], pv["manual"], pv["autonomous"]}, fig_tmp + "/fig10_pivot_path.png");
+    files.figures.emplace_back("Fig. 10  Tool-tip path about the pivot (3-D)", "figures/fig10_pivot_path.png");
+    log << "  figures/fig10_pivot_path.png\n";
+  }
+
+  // Renders of the set-up (Figs. 1, 4, 9) and a video per experiment, rerun
+  // from the scenarios (same seed, so the same motion as the tables' first run).
+  struct Shot {
+    std::string file, scenario, name, camera, caption;
+    double at_s;  // < 0: a video of the whole run
+  };
+  const std::vector<Shot> shots{
+      {"fig1_setup.png", "translational", "autonomous", "overview", "Fig. 1  The set-up: PA10-6C, Mini45, handle", 2},
+      {"fig4_translational.png", "translational", "autonomous", "translational",
+       "Fig. 4  The translational VF: the allowed line along y", 5},
+      {"fig9_pivot.png", "pivot", "autonomous", "pivot", "Fig. 9  The pivot: pointer, pivot point, rotation axis", 6},
+      {"translational_autonomous.mp4", "translational", "autonomous", "translational",
+       "Translational VF, autonomous compensation", -1},
+      {"pivot_autonomous.mp4", "pivot", "autonomous", "pivot", "Pivot, autonomous compensation", -1},
+      {"kd_sweep_kd0.9.mp4", "kd_sweep", "", "translational", "k_d sweep, k_d = 0.9: manual compensation from 6 mm",
+       -1},
+  };
+  for (const Shot& shot : shots) {
+    const bool video = shot.at_s < 0;
+    const Scenario s = LoadScenario(paper_dir + "/" + shot.scenario + ".yaml", shot.name, {});
+    const auto shot_robot = LoadRobot(s);
+    RenderRequest req;
+    req.frame.camera = shot.camera;
+    req.frame.title = shot.caption;
+    if (video) {
+      req.video_path = vid_tmp + "/" + shot.file;
+      req.frame.width = 854, req.frame.height = 480;  // small files
+    } else {
+      req.still_path = fig_tmp + "/" + shot.file;
+      req.still_at_s = shot.at_s;
+    }
+    auto renderer = PrepareRender(s, *shot_robot, &req);
+    RenderScenario(s, *shot_robot, renderer.get(), req, nullptr);
+    (video ? files.videos : files.figures).emplace_back(shot.caption, (video ? "videos/" : "figures/") + shot.file);
+    log << "  " << (video ? "videos/" : "figures/") << shot.file << "\n";
+  }
+  for (const auto& [tmp, final_dir] : {std::pair{fig_tmp, results_dir + "/figures"}, std::pair{vid_tmp, results_dir + "/videos"}}) {
+    fs::remove_all(final_dir);
+    fs::rename(tmp, final_dir);
+  }
+  return files;
+}
+
+}  // namespace vfsim
