@@ -55,6 +55,8 @@ const OsMesa& LoadOsMesa() {
 // so the window buffer only has to exist.
 constexpr int kWindowSide = 16;
 
+thread_local const void* current_context = nullptr;  // this thread's, as a renderer last made it
+
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, const RenderLook& look)
@@ -79,6 +81,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
     gl.destroy(ctx);
     throw RenderError("OSMesa could not make its context current (OSMesaMakeCurrent failed)");
   }
+  current_context = ctx;
   mjv_defaultOption(&opt_);
   mjv_defaultScene(&scn_);
   mjr_defaultContext(&con_);
@@ -110,9 +113,12 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjr_freeContext(&con_);
   mjv_freeScene(&scn_);
   LoadOsMesa().destroy(static_cast<OSMesaContext>(gl_context_));
+  current_context = nullptr;  // a new context may get the same address
 }
 
 void OffscreenRenderer::MakeCurrent() const {
+  if (current_context == gl_context_) return;  // the usual case: one renderer at a time
+  current_context = gl_context_;
   LoadOsMesa().make_current(static_cast<OSMesaContext>(gl_context_),
                             const_cast<std::uint8_t*>(window_.data()), GL_UNSIGNED_BYTE, kWindowSide,
                             kWindowSide);

@@ -16,8 +16,9 @@ constexpr float kColours[8][3] = {
     {0.34f, 0.71f, 0.91f}, {0.90f, 0.62f, 0.00f}, {0.10f, 0.10f, 0.10f}, {0.60f, 0.60f, 0.60f},
 };
 
-// At most mjMAXLINEPNT points, each bucket's minimum and maximum in order.
-std::vector<std::pair<double, double>> Thin(const Series& s) {
+}  // namespace
+
+std::vector<std::pair<double, double>> ThinSeries(const Series& s) {
   const std::size_t n = std::min(s.x.size(), s.y.size());
   std::vector<std::pair<double, double>> out;
   if (n <= mjMAXLINEPNT) {
@@ -36,6 +37,8 @@ std::vector<std::pair<double, double>> Thin(const Series& s) {
   }
   return out;
 }
+
+namespace {
 
 // A round axis: [lo, hi] widened to multiples of a 1-2-2.5-5 step, about
 // `ticks` intervals; the grid lines and the tick label format to match.
@@ -108,7 +111,7 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
     const int nl = std::min<int>(static_cast<int>(panel.series.size()), mjMAXLINE);
     for (int l = 0; l < nl; ++l) {
       const Series& s = panel.series[l];
-      const auto pts = Thin(s);
+      const auto pts = ThinSeries(s);
       fig->linepnt[l] = static_cast<int>(pts.size());
       for (std::size_t i = 0; i < pts.size(); ++i) {
         fig->linedata[l][2 * i] = static_cast<float>(pts[i].first);

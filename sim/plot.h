@@ -24,12 +24,15 @@ struct Panel {
   bool legend = true;  // the first panel's series make the figure's legend
 };
 
+// A series as (x, y) points, at most MuJoCo's 1000 a line: longer ones keep
+// each stretch's minimum and maximum, in order, so no peak is lost.
+std::vector<std::pair<double, double>> ThinSeries(const Series& s);
+
 // The plot's colours for up to 8 series, readable on white and in grey.
 const float* PlotColour(int i);
 
 // Draws the panels into r's whole frame, heading on top, and returns the
-// pixels (RGB, top row first). Series longer than MuJoCo's 1000 points a line
-// are thinned to it, keeping each stretch's extreme values so no peak is lost.
+// pixels (RGB, top row first). Series are thinned by ThinSeries.
 const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::string& heading,
                                           const std::vector<Panel>& panels);
 

@@ -44,3 +44,13 @@ set_tests_properties(vfsim_cli PROPERTIES LABELS cli TIMEOUT 300)
 if(VFSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Offscreen rendering (OSMesa): label 'render'.
+add_executable(vfsim_render_tests sim/render_test.cc)
+target_link_libraries(vfsim_render_tests PRIVATE vfsim_render GTest::gtest_main vfsim_warnings)
+target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})
+target_link_libraries(vfsim_render_tests PRIVATE ${LODEPNG_LIBRARY})
+target_compile_definitions(vfsim_render_tests PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+gtest_discover_tests(vfsim_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+add_test(NAME vfsim_render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(vfsim_render_cli PROPERTIES LABELS render TIMEOUT 300)

@@ -52,8 +52,21 @@ std::string ModelVariant(const fs::path& dir, int w, int h) {
   return (dir / "pa10.xml").string();
 }
 
+// How many frames record.cc renders in `duration`: its own loop, replayed
+// (it renders when more than 1/fps has passed, or while frametime is 0).
+long SampleFrames(double duration, double fps, double dt) {
+  long n = 0;
+  double frametime = 0;
+  for (double t = 0; t < duration; t += dt)
+    if (t - frametime > 1 / fps || frametime == 0) {
+      ++n;
+      frametime = t;
+    }
+  return n;
+}
+
 // The sample's frames per second: the difference of two runs.
-double SampleFps(const std::string& model, double fps) {
+double SampleFps(const std::string& model, double fps, double dt) {
   const auto run = [&](double duration) {
     const std::string cmd = std::string(VFSIM_RECORD_SAMPLE) + " " + model + " " + std::to_string(duration) + " " +
                             std::to_string(fps) + " /dev/null >/dev/null";
@@ -67,9 +80,9 @@ double SampleFps(const std::string& model, double fps) {
     return Seconds(t0);
   };
   double best = 0;
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < 5; ++rep) {
     const double t_short = run(1), t_long = run(5);
-    best = std::max(best, 4 * fps / (t_long - t_short));
+    best = std::max(best, (SampleFrames(5, fps, dt) - SampleFrames(1, fps, dt)) / (t_long - t_short));
   }
   return best;
 }
@@ -89,7 +102,7 @@ double OurFps(const std::string& model, int w, int h, const vfsim::RenderLook& l
     vfsim::OffscreenRenderer r(m, w, h, look);
     mjvCamera cam = r.Camera("free");
     const long steps_per_frame = std::lround(1 / (30 * m->opt.timestep));
-    for (int rep = 0; rep < 3; ++rep) {
+    for (int rep = 0; rep < 5; ++rep) {
       const auto t0 = Clock::now();
       for (int f = 0; f < frames; ++f) {
         r.BeginScene(d, &cam);
@@ -112,11 +125,15 @@ double OurFps(const std::string& model, int w, int h, const vfsim::RenderLook& l
 
 int main() {
   const fs::path tmp = fs::temp_directory_path() / ("vfsim_render_bench_" + std::to_string(getpid()));
-  std::printf("Offscreen rendering, OSMesa (llvmpipe), frames per second; best of 3.\n\n");
+  std::printf("Offscreen rendering, OSMesa (llvmpipe), frames per second; best of 5.\n\n");
   std::printf("%-10s %14s %14s %8s\n", "size", "sample rec.", "vfsim", "ratio");
   for (auto [w, h] : {std::pair{640, 480}, std::pair{1280, 720}}) {
     const std::string model = ModelVariant(tmp / (std::to_string(w) + "x" + std::to_string(h)), w, h);
-    const double sample = SampleFps(model, 30);
+    char err[1000] = "";
+    mjModel* m = mj_loadXML(model.c_str(), nullptr, err, sizeof err);
+    const double dt = m ? m->opt.timestep : 0;
+    mj_deleteModel(m);
+    const double sample = SampleFps(model, 30, dt);
     const double ours = OurFps(model, w, h, {}, 120);
     std::printf("%4dx%-5d %14.1f %14.1f %7.2fx\n", w, h, sample, ours, ours / sample);
   }

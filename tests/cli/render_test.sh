@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# `vfsim render` and `vfsim run --video` as a user meets them: sizes, frame
+# counts (ffprobe), bad flags refused with nothing written, no OSMesa or no
+# ffmpeg a clear message and exit 1, and pictures that do not change the run.
+# Usage: render_test.sh BUILD/vfsim SOURCE_DIR
+set -u
+vfsim=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fails=0
+passes=0
+check() {  # check "what" command...: the command must succeed
+  local what=$1; shift
+  if "$@"; then echo "ok   $what"; passes=$((passes + 1)); else echo "FAIL $what"; fails=$((fails + 1)); fi
+}
+short="$work/short.yaml"
+cat > "$short" <<'YAML'
+duration_s: 2
+control: {mode: autonomous}
+hand:
+  script:
+    - stroke: {amplitude_mm: 40, speed_mps: 0.04}
+YAML
+frames() { ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$1"; }
+size() { ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0:s=x "$1"; }
+
+# A still: the size asked for, a PNG, not blank.
+"$vfsim" render "$short" --still "$work/s.png" --at 1 --size 320x200 --camera side > /dev/null
+check "a still exits 0" test $? -eq 0
+check "the still is a 320x200 PNG" test "$(ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$work/s.png")" = "png,320,200"
+check "the still is not blank (many colours)" \
+  test "$(ffmpeg -v error -i "$work/s.png" -f rawvideo -pix_fmt rgb24 - | od -An -v -tx1 -w3 | sort -u | wc -l)" -gt 50
+
+# A video: frames at its rate from simulated time, H.264, the size asked for.
+"$vfsim" render "$short" --video "$work/v.mp4" --fps 10 --size 320x240 > "$work/v.out"
+check "a video exits 0" test $? -eq 0
+check "2 s at 10 fps is 20 frames" test "$(frames "$work/v.mp4")" -eq 20
+check "the video is 320x240" test "$(size "$work/v.mp4")" = "320x240"
+check "the video is H.264" test "$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$work/v.mp4")" = h264
+check "no .part left behind" test ! -e "$work/v.mp4.part"
+"$vfsim" render "$short" --video "$work/v30.mp4" --size 160x120 > /dev/null
+check "2 s at the default 30 fps is 60 frames" test "$(frames "$work/v30.mp4")" -eq 60
+
+# Rendering does not change the simulation.
+"$vfsim" run "$short" -o "$work/plain" > /dev/null
+"$vfsim" run "$short" -o "$work/filmed" --video "$work/filmed.mp4" --size 320x240 > /dev/null
+check "run --video exits 0" test $? -eq 0
+check "run --video writes the video" test "$(frames "$work/filmed.mp4")" -eq 60
+check "same summary.json with and without --video" cmp -s "$work/plain/summary.json" "$work/filmed/summary.json"
+check "same ticks.csv with and without --video" cmp -s "$work/plain/ticks.csv" "$work/filmed/ticks.csv"
+
+# Bad flags: exit 2, the flag and the allowed values named, nothing written.
+bad() {  # bad "what" "expected message" args...
+  local what=$1 msg=$2; shift 2
+  "$vfsim" "$@" > /dev/null 2> "$work/bad.err"
+  local rc=$?
+  check "$what: exits 2" test $rc -eq 2
+  check "$what: says '$msg'" grep -qF -- "$msg" "$work/bad.err"
+}
+bad "tiny size" "--size 8x8 (allowed: WxH" render "$short" --still "$work/b1.png" --size 8x8
+bad "size not WxH" "--size big (allowed: WxH" render "$short" --still "$work/b2.png" --size big
+bad "odd video size" "even width and height" render "$short" --video "$work/b3.mp4" --size 321x240
+bad "unknown camera" "--camera ceiling (allowed: free, overview, side, translational, pivot)" \
+  render "$short" --still "$work/b4.png" --camera ceiling
+bad "still not a .png" "(allowed: *.png)" render "$short" --still "$work/b5.jpg"
+bad "video not an .mp4" "(allowed: *.mp4)" render "$short" --video "$work/b6.avi"
+bad "still after the run" "--at 9 (allowed: 0 to the scenario's duration_s, 2)" render "$short" --still "$work/b7.png" --at 9
+bad "fps out of range" "--fps 0 (allowed: 1 to 240)" render "$short" --video "$work/b8.mp4" --fps 0
+bad "still and video at once" "excludes" render "$short" --still "$work/b9.png" --video "$work/b9.mp4"
+bad "neither still nor video" "one of --still PNG or --video MP4" render "$short"
+bad "run --video, unknown camera" "--camera ceiling" run "$short" -o "$work/b10" --video "$work/b10.mp4" --camera ceiling
+check "bad flags wrote nothing" bash -c "! ls -d '$work'/b[0-9]* >/dev/null 2>&1"
+
+# No OSMesa: a clear message, exit 1; simulation-only commands still work.
+VFSIM_OSMESA_LIBRARY=libOSMesa-missing.so "$vfsim" render "$short" --still "$work/n.png" > /dev/null 2> "$work/n.err"
+check "no OSMesa: exit 1" test $? -eq 1
+check "no OSMesa: says what to install" grep -q "cannot render: cannot load libOSMesa-missing.so.*apt-get install libosmesa6" "$work/n.err"
+check "no OSMesa: no still" test ! -e "$work/n.png"
+VFSIM_OSMESA_LIBRARY=libOSMesa-missing.so "$vfsim" run "$short" -o "$work/n_run" > /dev/null
+check "no OSMesa: run still works" test $? -eq 0
+VFSIM_OSMESA_LIBRARY=libOSMesa-missing.so "$vfsim" reproduce --no-figures --help > /dev/null
+check "reproduce has --no-figures" test $? -eq 0
+
+# No ffmpeg: a clear message, exit 1, no video and no results folder.
+PATH=/nonexistent "$vfsim" run "$short" -o "$work/nf" --video "$work/nf.mp4" > /dev/null 2> "$work/nf.err"
+check "no ffmpeg: exit 1" test $? -eq 1
+check "no ffmpeg: says what to install" grep -q "cannot render: video needs ffmpeg on PATH" "$work/nf.err"
+check "no ffmpeg: nothing written" bash -c "test ! -e '$work/nf.mp4' && test ! -e '$work/nf'"
+
+echo "$passes passed, $fails failed"
+exit $((fails > 0))
