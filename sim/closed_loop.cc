@@ -66,11 +66,14 @@ void Validate(const LoopConfig& c, const mjModel* m) {
     throw std::invalid_argument("loop.control_rate_hz must not exceed the physics rate");
   if (!(std::isfinite(c.settle_s) && c.settle_s >= 0))
     throw std::invalid_argument("loop.settle_s must be finite and >= 0");
+  if (!(std::isfinite(c.fault_stop_s) && c.fault_stop_s >= 0))
+    throw std::invalid_argument("loop.fault_stop_s must be finite and >= 0");
   if (!(c.servo.bandwidth_hz > 0 && c.servo.integral_corner_hz >= 0 && std::isfinite(c.servo.bandwidth_hz)))
     throw std::invalid_argument("servo.bandwidth_hz must be > 0 and servo.integral_corner_hz >= 0");
   if (!(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1))
     throw std::invalid_argument("servo.velocity_scale_error must be in [0, 1)");
   Validate(c.sensor);
+  if (!c.inject.target_jump_m.allFinite()) throw std::invalid_argument("faults.target_jump_mm must be finite");
 }
 
 ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
@@ -139,6 +142,8 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
   if (phase == Phase::kRun && sink_) sink_->OnState(t_run, d_.get());
   if (t_run >= 0 && config_.inject.sensor_nan_at_s >= 0 && t_run >= config_.inject.sensor_nan_at_s)
     d_->sensordata[robot_.force_sensor_adr()] = NAN;
+  if (t_run >= 0 && config_.inject.sensor_saturate_at_s >= 0 && t_run >= config_.inject.sensor_saturate_at_s)
+    d_->sensordata[robot_.force_sensor_adr() + 2] = 2 * config_.sensor.force_range_N;
   if (phase == Phase::kSettle) {  // the sensor is read from the tare on
     const Vec6j tau = servo_.Update(qdot_cmd_, JointVelocities(robot_, d_.get()));
     for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
@@ -167,7 +172,20 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
   return FaultKind::kNone;
 }
 
+namespace {
+
+void Note(long* count, double* first, double t) {
+  if (++*count == 1) *first = t;
+}
+
+}  // namespace
+
 bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
+  const FaultInjection& inj = config_.inject;
+  if (inj.target_jump_at_s >= 0 && t_run >= inj.target_jump_at_s && safety_.target_jump_s < 0) {
+    target_B_.p_B += inj.target_jump_m;
+    safety_.target_jump_s = t_run;
+  }
   // mj_step1 has just computed the kinematics and Jacobian data of this state.
   const Transform T_tcp = TcpTransform(robot_, d_.get());
   rec->t_s = t_run;
@@ -185,9 +203,22 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
     return false;
   }
   rec->twist_cmd_B = Rotate6(T_tcp.R, rec->control.twist_cmd_C);
-  qdot_cmd_ = TwistToJointVelocity(robot_, TcpJacobian(robot_, d_.get()), rec->twist_cmd_B, rec->q,
-                                   config_.dls);
+  const Mat6j J = TcpJacobian(robot_, d_.get());
+  JointCommandReport report;
+  qdot_cmd_ = TwistToJointVelocity(robot_, J, rec->twist_cmd_B, rec->q, config_.dls, &report);
   rec->qdot_cmd = qdot_cmd_;
+
+  const Vec6 measured = J * rec->qdot;
+  safety_.max_tcp_speed_mps = std::max(safety_.max_tcp_speed_mps, measured.head<3>().norm());
+  safety_.max_tcp_angular_radps = std::max(safety_.max_tcp_angular_radps, measured.tail<3>().norm());
+  if (rec->control.saturated) Note(&safety_.twist_limited_ticks, &safety_.first_twist_limited_s, t_run);
+  if (report.speed_limited) Note(&safety_.speed_limited_ticks, &safety_.first_speed_limited_s, t_run);
+  if (report.at_joint_limit) {
+    if (safety_.joint_limit_ticks == 0) safety_.first_limit_joint = report.limiting_joint;
+    Note(&safety_.joint_limit_ticks, &safety_.first_joint_limit_s, t_run);
+  }
+  if (report.damped) Note(&safety_.near_singular_ticks, &safety_.first_near_singular_s, t_run);
+  if (safety_.min_sigma < 0 || report.sigma_min < safety_.min_sigma) safety_.min_sigma = report.sigma_min;
   return true;
 }
 
@@ -238,7 +269,26 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
       if (sink) sink->OnTick(rec);
     }
   }
+  if (result.status == RunStatus::kFault && result.fault != FaultKind::kSimulationUnstable) {
+    // Stop safely: a zero velocity command, the hand's force gone. Not logged
+    // as ticks; the summary says how fast the arm still moved.
+    qdot_cmd_.setZero();
+    const int body = robot_.handle_body();
+    for (int i = 0; i < 6; ++i) d_->xfrc_applied[6 * body + i] = 0;
+    hand_.reset();
+    double peak = 0, last = 0;
+    std::string ignored;
+    const long stop_steps = std::lround(config_.fault_stop_s * steps_per_s_);
+    for (long n = 0; n < stop_steps; ++n) {
+      if (Step(Phase::kSettle, -1, nullptr, &ignored) != FaultKind::kNone) break;
+      last = JointVelocities(robot_, d_.get()).cwiseAbs().maxCoeff();
+      peak = std::max(peak, last);
+    }
+    result.stop_max_joint_speed_radps = peak;
+    result.stop_final_joint_speed_radps = last;
+  }
   result.ticks = tick;
+  result.safety = safety_;
   result.sim_time_s = static_cast<double>(result.steps) / steps_per_s_;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -23,13 +23,35 @@ namespace vfsim {
 
 // Deliberate faults, for tests and fault drills. Negative: never.
 struct FaultInjection {
-  double sensor_nan_at_s = -1;  // the F/T sensor returns NaN from then on
-  double qvel_nan_at_s = -1;    // the simulation state goes bad (MuJoCo's warning)
+  double sensor_nan_at_s = -1;       // the F/T sensor returns NaN from then on
+  double sensor_saturate_at_s = -1;  // the F/T sensor reads beyond its range from then on
+  double qvel_nan_at_s = -1;         // the simulation state goes bad (MuJoCo's warning)
+  double target_jump_at_s = -1;      // the target moves by target_jump_m, once
+  Vec3 target_jump_m = Vec3::Zero();
+};
+
+// What held the arm back during a run, each with its first time (-1: never).
+// None of these stops a run: they are how it stays safe while going on.
+struct SafetyRecord {
+  long twist_limited_ticks = 0;   // the controller's twist limits scaled the command
+  double first_twist_limited_s = -1;
+  long speed_limited_ticks = 0;   // a joint's speed limit scaled it
+  double first_speed_limited_s = -1;
+  long joint_limit_ticks = 0;     // a joint approaching a position limit scaled it
+  double first_joint_limit_s = -1;
+  int first_limit_joint = -1;     // which joint, then
+  long near_singular_ticks = 0;   // the Jacobian's sigma_min below the DLS threshold
+  double first_near_singular_s = -1;
+  double min_sigma = -1;          // the smallest sigma_min seen
+  double target_jump_s = -1;      // when an injected target jump happened
+  double max_tcp_speed_mps = 0;   // the measured TCP speed (J qdot), largest at a tick
+  double max_tcp_angular_radps = 0;
 };
 
 struct LoopConfig {
   double control_rate_hz = 200;  // the outer loop (Sec. 5)
   double settle_s = 0.1;         // before the clock starts: the servo settles...
+  double fault_stop_s = 0.5;     // after a fault: zero velocity command, hand off, for this long
   ServoConfig servo;
   DlsConfig dls;
   SensorConfig sensor;           // ...then sensor.tare_s of tare, then t = 0
@@ -85,6 +107,12 @@ struct RunResult {
   long ticks = 0;
   double sim_time_s = 0;
   double wall_time_s = 0;
+  SafetyRecord safety;
+  // After a fault the servo holds a zero velocity for fault_stop_s with the
+  // hand let go (not after an unstable state, which cannot be stepped): how
+  // the arm stopped. Negative: no stop phase ran.
+  double stop_max_joint_speed_radps = -1;
+  double stop_final_joint_speed_radps = -1;
 };
 
 // Splits one scenario seed into independent streams for each random source.
@@ -128,6 +156,7 @@ class ClosedLoop {
   std::uint64_t seed_;
   Vec6j qdot_cmd_ = Vec6j::Zero();
   Vec6 hand_wrench_B_ = Vec6::Zero();
+  SafetyRecord safety_;
   TickSink* sink_ = nullptr;
   long steps_per_s_ = 0;  // 1 / timestep, an integer (checked)
   long ticks_per_s_ = 0;

@@ -46,7 +46,8 @@ namespace {
 // V diag(s / (s^2 + lambda^2)) U^T x from the SVD, at a tenth of its cost. The
 // smallest singular value, which sets lambda, comes from inverse iteration on
 // the Cholesky factor of J J^T (its smallest eigenvalue is sigma_min^2).
-Vec6j DampedLeastSquares(const Mat6j& J, const Vec6& x, double sigma_threshold, double lambda_max) {
+Vec6j DampedLeastSquares(const Mat6j& J, const Vec6& x, double sigma_threshold, double lambda_max,
+                         double* sigma_min = nullptr) {
   const Mat6 JJt = J * J.transpose();
   double sigma_min_sq = 0;  // if J J^T is not positive definite: singular
   const Eigen::LLT<Mat6> llt(JJt);
@@ -60,6 +61,7 @@ Vec6j DampedLeastSquares(const Mat6j& J, const Vec6& x, double sigma_threshold, 
     }
     sigma_min_sq = 1.0 / growth;
   }
+  if (sigma_min) *sigma_min = std::sqrt(sigma_min_sq);
   const double threshold_sq = sigma_threshold * sigma_threshold;
   const double lambda_sq =
       sigma_min_sq < threshold_sq ? (1 - sigma_min_sq / threshold_sq) * lambda_max * lambda_max : 0;
@@ -70,19 +72,29 @@ Vec6j DampedLeastSquares(const Mat6j& J, const Vec6& x, double sigma_threshold, 
 }  // namespace
 
 Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& twist_B,
-                           const Vec6j& q, const DlsConfig& c) {
-  const Vec6j qdot = DampedLeastSquares(J, twist_B, c.sigma_threshold, c.lambda_max);
+                           const Vec6j& q, const DlsConfig& c, JointCommandReport* report) {
+  double sigma_min = 0;
+  const Vec6j qdot = DampedLeastSquares(J, twist_B, c.sigma_threshold, c.lambda_max, &sigma_min);
+  JointCommandReport r;
+  r.sigma_min = sigma_min;
+  r.damped = sigma_min < c.sigma_threshold;
   // One scale for the whole vector, so the TCP keeps the commanded direction:
   // clamping a joint alone would steer the tool off the virtual fixture.
   double scale = 1.0;
   for (int j = 0; j < kNumJoints; ++j) {
     const double room_up = std::max(0.0, robot.q_max()[j] - c.limit_margin_rad - q[j]);
     const double room_down = std::max(0.0, q[j] - (robot.q_min()[j] + c.limit_margin_rad));
-    const double bound = std::min(robot.qdot_max()[j],
-                                  c.limit_gain_per_s * (qdot[j] > 0 ? room_up : room_down));
+    const double approach = c.limit_gain_per_s * (qdot[j] > 0 ? room_up : room_down);
+    const double bound = std::min(robot.qdot_max()[j], approach);
     const double speed = std::abs(qdot[j]);
-    if (speed * scale > bound) scale = bound / speed;
+    if (speed * scale > bound) {
+      scale = bound / speed;
+      r.limiting_joint = j;
+      r.at_joint_limit = approach < robot.qdot_max()[j];
+      r.speed_limited = !r.at_joint_limit;
+    }
   }
+  if (report) *report = r;
   return scale * qdot;
 }
 

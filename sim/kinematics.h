@@ -39,8 +39,17 @@ struct DlsConfig {
 // whole vector is scaled by one factor so that no joint exceeds its speed
 // limit nor its approach bound near a position limit: the Cartesian direction
 // is kept, and at a limit the arm stops rather than leave the fixture.
+// What limited a joint-velocity command, for the run's safety record.
+struct JointCommandReport {
+  double sigma_min = 0;        // smallest singular value of J (m/rad or 1)
+  bool damped = false;         // sigma_min below the threshold: DLS damping on
+  bool speed_limited = false;  // scaled down for a joint's speed limit
+  bool at_joint_limit = false; // scaled down approaching a position limit
+  int limiting_joint = -1;     // the joint that set the scale, if any
+};
+
 Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& twist_B,
-                           const Vec6j& q, const DlsConfig& config);
+                           const Vec6j& q, const DlsConfig& config, JointCommandReport* report = nullptr);
 
 struct IkResult {
   Vec6j q = Vec6j::Zero();

@@ -54,3 +54,8 @@ target_compile_definitions(vfsim_render_tests PRIVATE VFSIM_MODELS_DIR="${PROJEC
 gtest_discover_tests(vfsim_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 add_test(NAME vfsim_render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(vfsim_render_cli PROPERTIES LABELS render TIMEOUT 300)
+
+# Faults injected into runs: label 'fault'.
+add_executable(vfsim_fault_tests tools/fault_test.cc)
+target_link_libraries(vfsim_fault_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
+gtest_discover_tests(vfsim_fault_tests PROPERTIES LABELS fault TIMEOUT 300 DISCOVERY_TIMEOUT 60)

@@ -89,6 +89,10 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
     j["fault"] = nullptr;
   } else {
     j["fault"] = {{"kind", ToString(result.fault)}, {"detail", result.fault_detail}, {"t_s", result.fault_time_s}};
+    if (result.stop_final_joint_speed_radps >= 0)
+      j["fault"]["stop"] = {{"hold_s", s.loop.fault_stop_s},
+                            {"max_joint_speed_radps", result.stop_max_joint_speed_radps},
+                            {"final_joint_speed_radps", result.stop_final_joint_speed_radps}};
   }
   j["interrupted"] = result.status == RunStatus::kInterrupted;
   j["duration_s"] = s.duration_s;
@@ -100,6 +104,21 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
                   {"err_pos_first_mm", m.first_pos_mm},
                   {"err_pos_last_mm", m.last_pos_mm},
                   {"t_half_pos_s", m.t_half_pos_s}};
+  const SafetyRecord& sf = result.safety;
+  const auto event = [](long ticks, double first) {
+    return ordered_json{{"ticks", ticks}, {"first_t_s", first}};
+  };
+  j["safety"] = {
+      {"twist_limited", event(sf.twist_limited_ticks, sf.first_twist_limited_s)},
+      {"joint_speed_limited", event(sf.speed_limited_ticks, sf.first_speed_limited_s)},
+      {"joint_limit", event(sf.joint_limit_ticks, sf.first_joint_limit_s)},
+      {"joint_limit_first_joint", sf.first_limit_joint < 0 ? ordered_json(nullptr)
+                                                           : ordered_json(RobotModel::kJointNames[sf.first_limit_joint])},
+      {"near_singular", event(sf.near_singular_ticks, sf.first_near_singular_s)},
+      {"min_jacobian_sigma", sf.min_sigma},
+      {"target_jump_t_s", sf.target_jump_s},
+      {"max_tcp_speed_mps", sf.max_tcp_speed_mps},
+      {"max_tcp_angular_speed_radps", sf.max_tcp_angular_radps}};
   // D in the base frame at t = 0, the TCP on its start pose.
   DataPtr d = robot.MakeData();
   SetJointPositions(robot, s.q0, d.get());

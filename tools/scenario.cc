@@ -107,8 +107,8 @@ HandSegment ReadSegment(ScenarioReader item, const Vec3& start_tcp_B) {
     s.motion = kind == "hold" ? HandMotion::kHold : HandMotion::kPush;
     s.duration_s = r.Number("duration_s", 1, 1e-3, 36000, "s");
     if (kind == "push") {
-      s.wrench_B = Stack(V3(r.Numbers("force_N", X({0, 0, 0}), -200, 200, "N")),
-                         V3(r.Numbers("torque_Nm", X({0, 0, 0}), -10, 10, "N m")));
+      s.wrench_B = Stack(V3(r.Numbers("force_N", X({0, 0, 0}), -2000, 2000, "N")),
+                         V3(r.Numbers("torque_Nm", X({0, 0, 0}), -100, 100, "N m")));
     }
   }
   r.Finish();
@@ -316,6 +316,7 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   ScenarioReader loop = r.Child("loop");
   s.loop.control_rate_hz = loop.Number("control_rate_hz", 200, 1, 1538, "Hz");
   s.loop.settle_s = loop.Number("settle_s", 0.1, 0, 10, "s");
+  s.loop.fault_stop_s = loop.Number("fault_stop_s", 0.5, 0, 10, "s");
   try {
     Validate(s.loop, model_ptr->m());
   } catch (const std::invalid_argument& e) {
@@ -328,6 +329,9 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   ScenarioReader faults = r.Child("faults");
   s.loop.inject.sensor_nan_at_s = faults.Number("sensor_nan_at_s", -1, -1, 36000, "s (-1: never)");
   s.loop.inject.qvel_nan_at_s = faults.Number("qvel_nan_at_s", -1, -1, 36000, "s (-1: never)");
+  s.loop.inject.sensor_saturate_at_s = faults.Number("sensor_saturate_at_s", -1, -1, 36000, "s (-1: never)");
+  s.loop.inject.target_jump_at_s = faults.Number("target_jump_at_s", -1, -1, 36000, "s (-1: never)");
+  s.loop.inject.target_jump_m = V3(faults.Numbers("target_jump_mm", X({0, 0, 0}), -2000, 2000, "mm")) / 1000;
   faults.Finish();
   r.Finish();
   return s;

@@ -1,0 +1,168 @@
+// Faults injected during a run (issue: nothing crashes, nothing is lost):
+// each ends with the arm stopped or held, the fault or the safety event named
+// in summary.json, and every tick up to it in ticks.csv. Release speed; label
+// 'fault'.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "tools/experiment.h"
+#include "tools/paper_figures.h"
+
+namespace vfsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  RunOutcome run;
+  nlohmann::json summary;
+  std::map<std::string, std::vector<double>> ticks;
+  Scenario scenario;
+};
+
+Outcome RunFault(const std::string& name, const std::string& yaml) {
+  const std::string dir = ::testing::TempDir() + "/vfsim_fault_" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string file = dir + "/scenario_in.yaml";
+  std::ofstream(file) << yaml;
+  Outcome o;
+  o.scenario = LoadScenario(file, "", {});
+  const auto robot = LoadRobot(o.scenario);
+  o.run = RunScenario(o.scenario, *robot, dir + "/out", nullptr);
+  o.summary = nlohmann::json::parse(std::ifstream(dir + "/out/summary.json"));
+  o.ticks = ReadTicks(dir + "/out/ticks.csv");
+  return o;
+}
+
+double Max(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
+// The stop after a fault: the arm ends still, the hand let go.
+void ExpectStopped(const Outcome& o) {
+  ASSERT_TRUE(o.summary["fault"].contains("stop")) << o.summary.dump(2);
+  EXPECT_LT(o.summary["fault"]["stop"]["final_joint_speed_radps"].get<double>(), 1e-3);
+}
+
+const char* kShort =
+    "duration_s: 3\n"
+    "control: {mode: autonomous}\n"
+    "hand:\n"
+    "  script:\n"
+    "    - stroke: {amplitude_mm: 60, speed_mps: 0.05}\n";
+
+TEST(Faults, NonFiniteSensorStopsTheRunAndKeepsEveryTickBeforeIt) {
+  const Outcome o = RunFault("nan", std::string(kShort) + "faults: {sensor_nan_at_s: 1.2}\n");
+  EXPECT_EQ(o.summary["status"], "fault");
+  EXPECT_EQ(o.summary["fault"]["kind"], "non_finite_sensor");
+  EXPECT_NEAR(o.summary["fault"]["t_s"].get<double>(), 1.2, 1e-3);
+  // Ticks at 0, 5 ms, ... up to the last one before 1.2 s: 240 rows.
+  EXPECT_EQ(o.ticks.at("t").size(), 240u);
+  EXPECT_EQ(o.summary["ticks"], 240);
+  ExpectStopped(o);
+}
+
+TEST(Faults, SaturatedSensorIsAnOverloadAndStops) {
+  const Outcome o = RunFault("saturate", std::string(kShort) + "faults: {sensor_saturate_at_s: 0.8}\n");
+  EXPECT_EQ(o.summary["fault"]["kind"], "sensor_overload");
+  EXPECT_NEAR(o.summary["fault"]["t_s"].get<double>(), 0.8, 1e-3);
+  EXPECT_EQ(o.ticks.at("t").size(), 160u);
+  ExpectStopped(o);
+}
+
+TEST(Faults, AHandPushingFarBeyondTheSensorRangeStopsTheArm) {
+  // 600 N down, twice the Mini45's 290 N.
+  const Outcome o = RunFault("push",
+                        "duration_s: 3\ncontrol: {mode: autonomous}\nhand:\n  script:\n"
+                        "    - hold: {duration_s: 0.5}\n    - push: {duration_s: 2, force_N: [0, 0, -600]}\n");
+  EXPECT_EQ(o.summary["fault"]["kind"], "sensor_overload");
+  const double t = o.summary["fault"]["t_s"].get<double>();
+  EXPECT_GE(t, 0.5);
+  EXPECT_LT(t, 0.51);  // within a few physics steps of the push
+  EXPECT_EQ(o.ticks.at("t").size(), static_cast<std::size_t>(std::ceil(t * 200)));
+  ExpectStopped(o);
+}
+
+TEST(Faults, ATargetJumpUnderAutonomousCompensationIsHeldToTheTwistLimit) {
+  const Outcome o = RunFault("jump_auto",
+                        "duration_s: 2.5\ncontrol: {mode: autonomous}\n"
+                        "faults: {target_jump_at_s: 0.5, target_jump_mm: [0, 0, 100]}\n");
+  EXPECT_EQ(o.summary["status"], "completed");
+  EXPECT_NEAR(o.summary["safety"]["target_jump_t_s"].get<double>(), 0.5, 1e-9);
+  EXPECT_GT(o.summary["safety"]["twist_limited"]["ticks"].get<long>(), 100);
+  // The arm goes to the new target no faster than the twist limit (0.1 m/s),
+  // give or take the servo's overshoot: no lurch.
+  const double limit = o.scenario.control.limits.linear_mps;
+  EXPECT_LT(o.summary["safety"]["max_tcp_speed_mps"].get<double>(), 1.15 * limit);
+  // 100 mm at <= 0.1 m/s takes >= 1 s: half a second after the jump the TCP
+  // is still far from the new target.
+  const std::vector<double>& t = o.ticks.at("t");
+  const std::vector<double>& err = o.ticks.at("err_pos_mm");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 1.0 && t[i] < 1.005) {
+      EXPECT_GT(err[i], 40);
+    }
+}
+
+TEST(Faults, ATargetJumpUnderTheCombinationHandsOverToManualAndTheArmStays) {
+  const Outcome o = RunFault("jump_combined",
+                        "duration_s: 2.5\ncontrol: {mode: combined}\n"
+                        "faults: {target_jump_at_s: 0.5, target_jump_mm: [0, 0, 100]}\n");
+  EXPECT_EQ(o.summary["status"], "completed");
+  // Sec. 6: past the threshold the robot does not pull itself toward the
+  // target; with nobody pushing, it stays where it is, but for the creep of
+  // the admittance on the sensor's residual (~0.02 N x c_U = 0.1 mm/s): under
+  // 1 mm in the 2 s after the jump, where autonomous compensation covers 100.
+  EXPECT_LT(o.summary["safety"]["max_tcp_speed_mps"].get<double>(), 1e-3);
+  const std::vector<double>& t = o.ticks.at("t");
+  const std::vector<double>& z = o.ticks.at("p_tcp_z");
+  double z_at_jump = NAN;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (std::isnan(z_at_jump) && t[i] >= 0.5) z_at_jump = z[i];
+    if (t[i] >= 0.5) {
+      EXPECT_NEAR(z[i], z_at_jump, 1e-3);
+    }
+  }
+}
+
+const char* kFreeTranslation =
+    "fixture:\n  units:\n"
+    "    - {kind: linear, frame: base, direction: [1, 0, 0], name: x}\n"
+    "    - {kind: linear, frame: base, direction: [0, 1, 0], name: y}\n"
+    "    - {kind: linear, frame: base, direction: [0, 0, 1], name: z}\n"
+    "control: {mode: none}\n";
+
+TEST(Faults, AJointReachingItsLimitStopsShortOfItAndTheRunGoesOn) {
+  // S1 at 170 deg (limit 177), the hand pulling the tool around the base.
+  const Outcome o = RunFault("limit", std::string("duration_s: 5\nstart: {joints_deg: [170, 15, 100, 0, -25, -90]}\n") +
+                                     kFreeTranslation +
+                                     "hand:\n  script:\n"
+                                     "    - stroke: {direction: [-0.1736, -0.9848, 0], amplitude_mm: 300, speed_mps: 0.1}\n");
+  EXPECT_EQ(o.summary["status"], "completed");
+  EXPECT_GT(o.summary["safety"]["joint_limit"]["ticks"].get<long>(), 50);
+  EXPECT_EQ(o.summary["safety"]["joint_limit_first_joint"], "S1");
+  EXPECT_LT(Max(o.ticks.at("q_s1")), 177 * kPi / 180);  // never at the limit
+  EXPECT_GT(Max(o.ticks.at("q_s1")), 175 * kPi / 180);  // but it got there
+}
+
+TEST(Faults, NearTheWristSingularityTheArmDoesNotLurch) {
+  // W1 at 1 deg: E2 and W2 almost aligned; the hand moves the tool along y.
+  const Outcome o = RunFault("singular", std::string("duration_s: 3\nstart: {joints_deg: [0, 15, 100, 0, 1, 0]}\n") +
+                                        kFreeTranslation +
+                                        "hand:\n  script:\n"
+                                        "    - stroke: {direction: [0, 1, 0], amplitude_mm: 100, speed_mps: 0.05}\n");
+  EXPECT_EQ(o.summary["status"], "completed");
+  EXPECT_GT(o.summary["safety"]["near_singular"]["ticks"].get<long>(), 0);
+  EXPECT_LT(o.summary["safety"]["min_jacobian_sigma"].get<double>(), 0.04);
+  // Undamped, a sigma this small turns a 1 cm/s error into metres a second at
+  // the wrist. Damped: the tool turns slower than the twist limit.
+  EXPECT_LT(o.summary["safety"]["max_tcp_angular_speed_radps"].get<double>(), o.scenario.control.limits.angular_radps);
+  EXPECT_LT(o.summary["safety"]["max_tcp_speed_mps"].get<double>(), o.scenario.control.limits.linear_mps);
+}
+
+}  // namespace
+}  // namespace vfsim
