@@ -221,7 +221,13 @@ std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
     try {
       loaded[i] = LoadScenario(file, name, all);
     } catch (const InputError& e) {
+      // A varied value is refused as the --vary it came from.
       errors[i] = e.what();
+      for (const std::string& set : points[i].sets) {
+        const std::string as_set = "--set " + set;
+        const auto at = errors[i].find(as_set);
+        if (at != std::string::npos && set.rfind("seed=", 0) != 0) errors[i].replace(at, 5, "--vary");
+      }
     }
   });
   for (const std::string& e : errors)

@@ -1,6 +1,13 @@
 // The scenario schema: every field, its default, unit and bounds.
 #include "tools/scenario.h"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,11 +33,95 @@ namespace {
 
 constexpr double kDeg = kPi / 180;
 
+// Limits on a scenario file, far above any real one (a few kB, 4 levels).
+constexpr std::streamoff kMaxFileBytes = 1 << 20;
+constexpr int kMaxDepth = 32;
+
+// A first pass over the file's events, before any node is built, for what
+// YAML allows and a scenario must not have: aliases (a value stated twice by
+// reference, and the way to make a small file expand without bound),
+// duplicate keys (YAML::Load keeps one silently), several documents, and
+// nesting deeper than a scenario's.
+class Screen : public YAML::EventHandler {
+ public:
+  explicit Screen(std::string file) : file_(std::move(file)) {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) Fail(mark, "more than one YAML document", "one document: no second '---'");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    Fail(mark, "a YAML alias (*name)", "every value written out where it applies; no anchors or aliases");
+  }
+  void OnAnchor(const YAML::Mark& mark, const std::string&) override {
+    Fail(mark, "a YAML anchor (&name)", "every value written out where it applies; no anchors or aliases");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+    Node(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Open(mark, false);
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Open(mark, true);
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool map;
+    bool expect_key = true;
+    std::set<std::string> keys;
+  };
+  [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& what, const std::string& allowed) const {
+    throw InputError(file_ + ":" + std::to_string(mark.line + 1) + ": " + what + " (allowed: " + allowed + ")");
+  }
+  // A node: a key or a value of the enclosing map, or an element of a list.
+  void Node(const YAML::Mark& mark, const std::string* scalar) {
+    if (frames_.empty() || !frames_.back().map) return;
+    Frame& f = frames_.back();
+    if (f.expect_key && scalar && !f.keys.insert(*scalar).second)
+      Fail(mark, *scalar + ": a duplicate key", "each key once per map");
+    f.expect_key = !f.expect_key;
+  }
+  void Open(const YAML::Mark& mark, bool map) {
+    Node(mark, nullptr);
+    if (static_cast<int>(frames_.size()) >= kMaxDepth)
+      Fail(mark, "nesting deeper than " + std::to_string(kMaxDepth) + " levels", "a scenario's maps and lists");
+    frames_.push_back(Frame{map, true, {}});
+  }
+
+  std::string file_;
+  int documents_ = 0;
+  std::vector<Frame> frames_;
+};
+
 YAML::Node ParseFile(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot read the scenario file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in || fs::is_directory(file)) throw InputError(file + ": cannot read the scenario file");
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > kMaxFileBytes)
+    throw InputError(file + ": " + std::to_string(size) + " bytes (allowed: a scenario file of at most 1 MiB)");
+  in.seekg(0);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), size);
+  if (text.find('\0') != std::string::npos) {
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find('\0')), '\n');
+    throw InputError(file + ":" + std::to_string(line) + ": a NUL byte (allowed: a YAML text file)");
+  }
   try {
-    return YAML::Load(in);
+    {
+      std::istringstream events(text);
+      YAML::Parser parser(events);
+      Screen screen(file);
+      while (parser.HandleNextDocument(screen)) {
+      }
+    }
+    return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": nesting too deep (allowed: a scenario's maps and lists)");
   } catch (const YAML::ParserException& e) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
@@ -122,8 +213,8 @@ void ReadControl(ScenarioReader r, ControllerConfig* c) {
             : mode == "manual" ? CompensationMode::kManual
             : mode == "autonomous" ? CompensationMode::kAutonomous
                                    : CompensationMode::kCombined;
-  const double c_U_lin = r.Number("c_U_linear", 0.005, 0, 10, "(m/s)/N");
-  const double c_U_ang = r.Number("c_U_angular", 0.5, 0, 100, "(rad/s)/(N m)");
+  const double c_U_lin = r.Number("c_U_linear", 0.005, 0, 1, "(m/s)/N");
+  const double c_U_ang = r.Number("c_U_angular", 0.5, 0, 1, "(rad/s)/(N m)");
   const double c_V = r.Number("c_V", 0, 0, 1, "");
   c->gains = AdmittanceGains::LinearAngular(c_U_lin, c_U_ang, c_V);
   if (auto C_U = r.OptionalNumbers("C_U", 6, 0, 100, "per component, Eq. 7")) c->gains.c_U = *C_U;
@@ -274,8 +365,11 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   } else {
     if (start.Has("tcp")) start_tcp = ReadPose(start.Child("tcp"), X({621, 0, 548}), X({-90, 0, -90}));
     const IkResult ik = SolveIk(*model_ptr, start_tcp, Vec6j(seed_deg * kDeg), scratch.get());
+    if (!ik.converged && !start.Has("tcp"))  // the start is the target
+      r.Fail("target", "the target pose is out of reach (the start defaults to it) from start.ik_seed_deg",
+             "a TCP pose the arm reaches within its joint limits");
     if (!ik.converged)
-      start.Fail(start.Has("tcp") ? "tcp" : "ik_seed_deg", "the start pose is out of reach from this seed",
+      start.Fail("tcp", "the start pose is out of reach from start.ik_seed_deg",
                  "a TCP pose the arm reaches within its joint limits");
     s.q0 = ik.q;
   }

@@ -232,6 +232,8 @@ ScenarioReader ScenarioReader::Child(const std::string& key) {
     const YAML::Node v = map[key];
     if (v.IsDefined()) sub.push_back(Layer{v, l.source, l.from_set});
   }
+  // Written nowhere: keep the file, so that an error can still name it.
+  if (sub.empty() && !layers_.empty()) sub.push_back(Layer{YAML::Node(), layers_.back().source, false});
   YAML::Node out(YAML::NodeType::Map);
   out_[key] = out;
   return ScenarioReader(std::move(sub), Path(key), out_[key]);

@@ -1,0 +1,1 @@
+control: {c_U_angular: .inf}

@@ -1,0 +1,1 @@
+robot: {model: /nonexistent/pa10.xml}

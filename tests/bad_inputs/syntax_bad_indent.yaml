@@ -1,0 +1,3 @@
+control:
+  mode: manual
+   k_d: 0.5

@@ -1,0 +1,2 @@
+control:
+	mode: manual

@@ -1,0 +1,2 @@
+- duration_s: 2
+- control: {mode: manual}

@@ -1,0 +1,3 @@
+duration_s: 2
+---
+duration_s: 3

@@ -1,0 +1,3 @@
+hand:
+  script:
+    - fly: {duration_s: 1}

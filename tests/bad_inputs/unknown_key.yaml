@@ -1,0 +1,1 @@
+duraton_s: 3

@@ -1,0 +1,1 @@
+target: {p_mm: 5}

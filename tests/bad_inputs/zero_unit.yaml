@@ -1,0 +1,3 @@
+fixture:
+  units:
+    - {kind: linear, frame: base, direction: [0, 0, 0], name: l1}
