@@ -19,6 +19,16 @@ add_library(vfsim_warnings INTERFACE)
 target_compile_options(vfsim_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${VFSIM_WERROR}>:-Werror>)
 
+option(VFSIM_FUZZ "Build the libFuzzer targets (clang only): ASan + UBSan + fuzzer coverage everywhere" OFF)
+if(VFSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VFSIM_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(VFSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
@@ -33,6 +43,8 @@ add_subdirectory(sim)
 add_subdirectory(tools)
 
 include(CTest)
-if(BUILD_TESTING)
+if(VFSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -68,6 +68,7 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
   const mjrContext& con = r->context();
   const int W = r->width(), H = r->height();
   const int line = con.charHeight + 6;
+  const int em = con.charWidth[static_cast<int>('x')];  // a character's width, near enough
   int head = heading.empty() ? 0 : 2 * line;
   if (!heading.empty())
     mjr_label({0, H - head, W, head}, mjFONT_BIG, heading.c_str(), 1, 1, 1, 1, 0.1f, 0.1f, 0.1f, &con);
@@ -77,14 +78,14 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
   const std::vector<Series>& named = panels.front().series;
   if (panels.front().legend && named.size() > 1) {
     int total = 0;
-    for (const Series& s : named) total += (static_cast<int>(s.name.size()) + 6) * con.charWidth['x'];
+    for (const Series& s : named) total += (static_cast<int>(s.name.size()) + 6) * em;
     int x = std::max(0, (W - total) / 2);
     for (const Series& s : named) {
-      const int w = (static_cast<int>(s.name.size()) + 2) * con.charWidth['x'];
-      mjr_rectangle({x, H - head - line / 2 - 2, 3 * con.charWidth['x'], 5}, s.rgb[0], s.rgb[1], s.rgb[2], 1);
-      mjr_label({x + 3 * con.charWidth['x'], H - head - line, w, line}, mjFONT_NORMAL, s.name.c_str(), 1, 1, 1, 1,
+      const int w = (static_cast<int>(s.name.size()) + 2) * em;
+      mjr_rectangle({x, H - head - line / 2 - 2, 3 * em, 5}, s.rgb[0], s.rgb[1], s.rgb[2], 1);
+      mjr_label({x + 3 * em, H - head - line, w, line}, mjFONT_NORMAL, s.name.c_str(), 1, 1, 1, 1,
                 0.1f, 0.1f, 0.1f, &con);
-      x += w + 4 * con.charWidth['x'];
+      x += w + 4 * em;
     }
     head += line;
   }
@@ -132,7 +133,7 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
     // MuJoCo's figures have no y label: it goes in a strip above the panel's
     // top left, over the y axis, as a unit label does in print.
     if (!panel.ylabel.empty()) {
-      const int w = std::min(W / 2, static_cast<int>(panel.ylabel.size() + 2) * con.charWidth['x']);
+      const int w = std::min(W / 2, static_cast<int>(panel.ylabel.size() + 2) * em);
       mjr_label({8, rect.bottom + rect.height - line + 2, w, line}, mjFONT_NORMAL, panel.ylabel.c_str(), 1, 1, 1, 0,
                 0.1f, 0.1f, 0.1f, &con);
     }

@@ -157,12 +157,13 @@ void PivotPath(OffscreenRenderer* r, const mjData* d, const std::vector<std::map
   r->DrawScene();
   const mjrContext& con = r->context();
   const int line = con.charHeight + 6;
+  const int em = con.charWidth[static_cast<int>('x')];
   mjr_label({0, r->height() - 2 * line, r->width(), 2 * line}, mjFONT_BIG,
             "Fig. 10  Tool-tip path about the pivot, mm from the pivot point (seed 1)", 0.1f, 0.1f, 0.1f, 1, 1, 1, 1,
             &con);
   for (int l = 0; l < 3; ++l) {  // the legend, in the paths' colours
     const float* c = PlotColour(l);
-    mjr_label({r->width() - 16 * con.charWidth['x'], (3 - l) * line, 14 * con.charWidth['x'], line}, mjFONT_NORMAL,
+    mjr_label({r->width() - 16 * em, (3 - l) * line, 14 * em, line}, mjFONT_NORMAL,
               (std::string("- ") + kLaws[l]).c_str(), 0, 0, 0, 1, 0.35f + 0.65f * c[0], 0.35f + 0.65f * c[1],
               0.35f + 0.65f * c[2], &con);
   }

@@ -15,6 +15,7 @@ VFSIM_PACKAGES=(
   libosmesa6-dev liblodepng-dev  # sim/: offscreen rendering (OSMesa, opened at run time) and PNG
   ffmpeg                # videos: H.264 MP4 through a pipe; ffprobe for the tests
   libmujoco-samples     # tests/bench/: MuJoCo's record.cc, the rendering baseline
+  clang libclang-rt-14-dev  # tools/test: libFuzzer and its sanitizer runtimes
 )
 
 vfsim_install_packages() {

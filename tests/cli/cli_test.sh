@@ -72,6 +72,32 @@ check "Ctrl-C exits 3" test $? -eq 3
 check "Ctrl-C summary says interrupted" grep -q '"interrupted": true' "$work/i/summary.json"
 check "Ctrl-C leaves only complete rows" bash -c "tail -c 1 '$work/i/ticks.csv' | od -c | grep -q '\\\\n'"
 
+# Ctrl-C during a sweep: finished runs complete, running ones marked
+# interrupted, the rest listed as not run; no run folder without a summary.
+"$vfsim" sweep "$short" --set duration_s=120 --vary control.k_V=1,2,3,4,5,6,7,8 -j 2 -o "$work/si" > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 100); do compgen -G "$work/si/*/summary.json" > /dev/null && break; sleep 0.05; done
+sleep 0.3
+kill -INT $pid
+wait $pid
+check "Ctrl-C during a sweep exits 3" test $? -eq 3
+check "Ctrl-C during a sweep: sweep.csv lists all 8 points" test "$(tail -n +2 "$work/si/sweep.csv" | wc -l)" -eq 8
+check "Ctrl-C during a sweep: some completed" grep -q ',completed,' "$work/si/sweep.csv"
+check "Ctrl-C during a sweep: some interrupted or not run" grep -qE ',(interrupted|not_run),' "$work/si/sweep.csv"
+sweep_ok=true
+for run in "$work"/si/*/; do
+  [ -f "$run/summary.json" ] || { echo "     no summary in $run"; sweep_ok=false; continue; }
+  rows=$(($(wc -l < "$run/ticks.csv") - 1))
+  ticks=$(grep -o '"ticks": [0-9]*' "$run/summary.json" | head -1 | grep -o '[0-9]*$')
+  [ "$rows" -eq "$ticks" ] || { echo "     $run: $rows rows, summary says $ticks ticks"; sweep_ok=false; }
+  if grep -q '"status": "completed"' "$run/summary.json"; then
+    [ "$rows" -eq 24000 ] || { echo "     $run: completed with $rows rows"; sweep_ok=false; }
+  else
+    grep -q '"interrupted": true' "$run/summary.json" || { echo "     $run: neither completed nor interrupted"; sweep_ok=false; }
+  fi
+done
+check "Ctrl-C during a sweep: every run folder complete or marked interrupted" $sweep_ok
+
 # A sweep: the same bytes however many jobs.
 "$vfsim" sweep "$short" --vary control.k_V=2,5 --trials 2 -j 1 -o "$work/s1" > /dev/null
 "$vfsim" sweep "$short" --vary control.k_V=2,5 --trials 2 -j 2 -o "$work/s2" > /dev/null

@@ -1,0 +1,4 @@
+# libFuzzer targets; built only with -DVFSIM_FUZZ=ON and clang (tools/test).
+add_executable(vfsim_scenario_fuzz scenario_fuzz.cc)
+target_link_libraries(vfsim_scenario_fuzz PRIVATE vfsim_tools vfsim_warnings)
+target_link_options(vfsim_scenario_fuzz PRIVATE -fsanitize=fuzzer)
