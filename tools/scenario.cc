@@ -1,12 +1,7 @@
 // The scenario schema: every field, its default, unit and bounds.
 #include "tools/scenario.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
-
 #include <algorithm>
-#include <set>
-#include <sstream>
 
 #include <cstdlib>
 #include <filesystem>
@@ -33,69 +28,8 @@ namespace {
 
 constexpr double kDeg = kPi / 180;
 
-// Limits on a scenario file, far above any real one (a few kB, 4 levels).
+// A scenario file is a few kB: this is far above any real one.
 constexpr std::streamoff kMaxFileBytes = 1 << 20;
-constexpr int kMaxDepth = 32;
-
-// A first pass over the file's events, before any node is built, for what
-// YAML allows and a scenario must not have: aliases (a value stated twice by
-// reference, and the way to make a small file expand without bound),
-// duplicate keys (YAML::Load keeps one silently), several documents, and
-// nesting deeper than a scenario's.
-class Screen : public YAML::EventHandler {
- public:
-  explicit Screen(std::string file) : file_(std::move(file)) {}
-  void OnDocumentStart(const YAML::Mark& mark) override {
-    if (++documents_ > 1) Fail(mark, "more than one YAML document", "one document: no second '---'");
-  }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, nullptr); }
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
-    Fail(mark, "a YAML alias (*name)", "every value written out where it applies; no anchors or aliases");
-  }
-  void OnAnchor(const YAML::Mark& mark, const std::string&) override {
-    Fail(mark, "a YAML anchor (&name)", "every value written out where it applies; no anchors or aliases");
-  }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
-    Node(mark, &value);
-  }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    Open(mark, false);
-  }
-  void OnSequenceEnd() override { frames_.pop_back(); }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    Open(mark, true);
-  }
-  void OnMapEnd() override { frames_.pop_back(); }
-
- private:
-  struct Frame {
-    bool map;
-    bool expect_key = true;
-    std::set<std::string> keys;
-  };
-  [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& what, const std::string& allowed) const {
-    throw InputError(file_ + ":" + std::to_string(mark.line + 1) + ": " + what + " (allowed: " + allowed + ")");
-  }
-  // A node: a key or a value of the enclosing map, or an element of a list.
-  void Node(const YAML::Mark& mark, const std::string* scalar) {
-    if (frames_.empty() || !frames_.back().map) return;
-    Frame& f = frames_.back();
-    if (f.expect_key && scalar && !f.keys.insert(*scalar).second)
-      Fail(mark, *scalar + ": a duplicate key", "each key once per map");
-    f.expect_key = !f.expect_key;
-  }
-  void Open(const YAML::Mark& mark, bool map) {
-    Node(mark, nullptr);
-    if (static_cast<int>(frames_.size()) >= kMaxDepth)
-      Fail(mark, "nesting deeper than " + std::to_string(kMaxDepth) + " levels", "a scenario's maps and lists");
-    frames_.push_back(Frame{map, true, {}});
-  }
-
-  std::string file_;
-  int documents_ = 0;
-  std::vector<Frame> frames_;
-};
 
 YAML::Node ParseFile(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
@@ -111,20 +45,7 @@ YAML::Node ParseFile(const std::string& file) {
     const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find('\0')), '\n');
     throw InputError(file + ":" + std::to_string(line) + ": a NUL byte (allowed: a YAML text file)");
   }
-  try {
-    {
-      std::istringstream events(text);
-      YAML::Parser parser(events);
-      Screen screen(file);
-      while (parser.HandleNextDocument(screen)) {
-      }
-    }
-    return YAML::Load(text);
-  } catch (const YAML::DeepRecursion& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": nesting too deep (allowed: a scenario's maps and lists)");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  return LoadYaml(text, file, true);
 }
 
 Vec3 V3(const Eigen::VectorXd& v) { return Vec3(v[0], v[1], v[2]); }

@@ -1,6 +1,9 @@
 // Layered, checked YAML reading.
 #include "tools/scenario_reader.h"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,18 +29,104 @@ std::string Where(const Layer& layer, const YAML::Node& node) {
   return os.str();
 }
 
+namespace {
+
+constexpr int kMaxDepth = 32;  // a scenario nests 4 levels
+
+// A first pass over the file's events, before any node is built, for what
+// YAML allows and a scenario must not have: aliases (a value stated twice by
+// reference, and the way to make a small file expand without bound),
+// duplicate keys (YAML::Load keeps one silently), several documents, and
+// nesting deeper than a scenario's.
+class Screen : public YAML::EventHandler {
+ public:
+  Screen(std::string source, bool with_lines) : source_(std::move(source)), with_lines_(with_lines) {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1) Fail(mark, "more than one YAML document", "one document: no second '---'");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    Fail(mark, "a YAML alias (*name)", "every value written out where it applies; no anchors or aliases");
+  }
+  void OnAnchor(const YAML::Mark& mark, const std::string&) override {
+    Fail(mark, "a YAML anchor (&name)", "every value written out where it applies; no anchors or aliases");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+    Node(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Open(mark, false);
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Open(mark, true);
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool map;
+    bool expect_key = true;
+    std::set<std::string> keys;
+  };
+  [[noreturn]] void Fail(const YAML::Mark& mark, const std::string& what, const std::string& allowed) const {
+    throw InputError(source_ + (with_lines_ ? ":" + std::to_string(mark.line + 1) : std::string()) + ": " + what +
+                     " (allowed: " + allowed + ")");
+  }
+  // A node: a key or a value of the enclosing map, or an element of a list.
+  void Node(const YAML::Mark& mark, const std::string* scalar) {
+    if (frames_.empty() || !frames_.back().map) return;
+    Frame& f = frames_.back();
+    if (f.expect_key && scalar && !f.keys.insert(*scalar).second)
+      Fail(mark, *scalar + ": a duplicate key", "each key once per map");
+    f.expect_key = !f.expect_key;
+  }
+  void Open(const YAML::Mark& mark, bool map) {
+    if (!frames_.empty() && frames_.back().map && frames_.back().expect_key)
+      Fail(mark, "a key that is a " + std::string(map ? "map" : "list"), "keys that are names: key: value");
+    Node(mark, nullptr);
+    if (static_cast<int>(frames_.size()) >= kMaxDepth)
+      Fail(mark, "nesting deeper than " + std::to_string(kMaxDepth) + " levels", "a scenario's maps and lists");
+    frames_.push_back(Frame{map, true, {}});
+  }
+
+  std::string source_;
+  bool with_lines_;
+  int documents_ = 0;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+YAML::Node LoadYaml(const std::string& text, const std::string& source, bool with_lines) {
+  const auto at = [&](const YAML::Mark& mark) {
+    return source + (with_lines ? ":" + std::to_string(mark.line + 1) : std::string()) + ": ";
+  };
+  try {
+    // Syntax first, so that a syntax error is reported as one; yaml-cpp
+    // shares aliased nodes, so an alias bomb costs nothing here.
+    YAML::Node node = YAML::Load(text);
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    Screen screen(source, with_lines);
+    while (parser.HandleNextDocument(screen)) {
+    }
+    return node;
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(at(e.mark) + "nesting too deep (allowed: a scenario's maps and lists)");
+  } catch (const YAML::Exception& e) {
+    throw InputError(at(e.mark) + (with_lines ? "YAML syntax error: " : "the value is not valid YAML: ") + e.msg);
+  }
+}
+
 Layer SetOverride(const std::string& assignment) {
   const auto eq = assignment.find('=');
   const std::string source = "--set " + assignment;
   if (eq == std::string::npos || eq == 0)
     throw InputError(source + ": expected key=value, with dotted keys for nested fields");
   const std::string key = assignment.substr(0, eq);
-  YAML::Node value;
-  try {
-    value = YAML::Load(assignment.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ": the value is not valid YAML: " + e.msg);
-  }
+  const YAML::Node value = LoadYaml(assignment.substr(eq + 1), source, false);
   // Build {k1: {k2: ... value}} from the innermost key out.
   std::vector<std::string> parts;
   std::stringstream ss(key);
@@ -263,6 +352,7 @@ std::string ScenarioReader::SingleKey(const std::vector<std::string>& allowed) {
   const Layer& l = layers_.front();
   if (!l.node.IsMap() || l.node.size() != 1)
     FailAt(l, l.node, prefix_, "expected one entry naming the kind", list);
+  if (!l.node.begin()->first.IsScalar()) FailAt(l, l.node, prefix_, "a key that is not a name", list);
   const std::string k = l.node.begin()->first.as<std::string>();
   for (const std::string& a : allowed)
     if (a == k) return k;
@@ -275,6 +365,7 @@ void ScenarioReader::Finish() {
   for (const Layer& l : layers_) {
     if (!l.node.IsMap()) continue;
     for (auto it = l.node.begin(); it != l.node.end(); ++it) {
+      if (!it->first.IsScalar()) FailAt(l, it->first, prefix_, "a key that is not a name", "key: value");
       const std::string k = it->first.as<std::string>();
       if (!known_.count(k)) FailAt(l, it->first, Path(k), "unknown key", list.empty() ? "none" : list);
     }

@@ -24,6 +24,12 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// YAML text to a node, refusing with InputError ("source:line: ..." with
+// lines, "source: ..." without) what a scenario must not contain though YAML
+// allows it: aliases and anchors, duplicate keys, keys that are maps or lists,
+// several documents, nesting deeper than 32 levels.
+YAML::Node LoadYaml(const std::string& text, const std::string& source, bool with_lines);
+
 struct Layer {
   YAML::Node node;     // a map (or undefined)
   std::string source;  // the file, or "--set key=value"
