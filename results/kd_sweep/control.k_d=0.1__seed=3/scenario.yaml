@@ -81,8 +81,12 @@ servo:
 loop:
   control_rate_hz: 200
   settle_s: 0.1
+  fault_stop_s: 0.5
 record:
   ticks: true
 faults:
   sensor_nan_at_s: -1
   qvel_nan_at_s: -1
+  sensor_saturate_at_s: -1
+  target_jump_at_s: -1
+  target_jump_mm: [0, 0, 0]
