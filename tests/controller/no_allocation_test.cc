@@ -11,6 +11,13 @@ namespace {
 long g_allocations = 0;
 }  // namespace
 
+// These replace the global operators as a pair, malloc with free. Once
+// inlined (-O1 and up) GCC 12 reads a std::free of what `new` returned as a
+// mismatch; it is not one here.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 void* operator new(std::size_t size) {
   ++g_allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;
