@@ -202,7 +202,9 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   std::snprintf(rate, sizeof rate, "%.9g", fps);
   // veryfast/CRF 28: small files, and the encoder keeps up with the renderer
   // on two cores. yuv420p: what players expect of an MP4.
-  const std::string cmd = "ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
+  // setsid: ffmpeg in a session of its own, so that a Ctrl-C at the terminal
+  // reaches vfsim only; vfsim then ends the run and closes the video properly.
+  const std::string cmd = "exec setsid ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
                           std::to_string(width) + "x" + std::to_string(height) + " -r " + rate +
                           " -i - -an -c:v libx264 -preset veryfast -crf 28 -pix_fmt yuv420p"
                           " -movflags +faststart -f mp4 " + ShellQuote(part_);

@@ -50,6 +50,20 @@ check "run --video writes the video" test "$(frames "$work/filmed.mp4")" -eq 60
 check "same summary.json with and without --video" cmp -s "$work/plain/summary.json" "$work/filmed/summary.json"
 check "same ticks.csv with and without --video" cmp -s "$work/plain/ticks.csv" "$work/filmed/ticks.csv"
 
+# Ctrl-C at a terminal signals the whole process group: the run ends
+# interrupted, and the video holds the frames up to then, finished properly.
+setsid "$vfsim" run "$short" --set duration_s=600 -o "$work/ci" --video "$work/ci.mp4" --size 160x120 \
+  > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 100); do [ -s "$work/ci/ticks.csv" ] && break; sleep 0.05; done
+sleep 1
+kill -INT -- -"$pid"
+wait "$pid"
+check "Ctrl-C with --video exits 3" test $? -eq 3
+check "Ctrl-C with --video: the summary says interrupted" grep -q '"interrupted": true' "$work/ci/summary.json"
+check "Ctrl-C with --video: the video is finished, with frames" test "$(frames "$work/ci.mp4")" -gt 10
+check "Ctrl-C with --video: no .part left" test ! -e "$work/ci.mp4.part"
+
 # Bad flags: exit 2, the flag and the allowed values named, nothing written.
 bad() {  # bad "what" "expected message" args...
   local what=$1 msg=$2; shift 2
