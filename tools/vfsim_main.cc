@@ -64,7 +64,9 @@ int main(int argc, char** argv) {
   render->add_option("--name", name, "which scenario of a file that holds several");
   render->add_option("--set", sets, "override a field: key=value (repeatable)");
   CLI::Option* still_opt = render->add_option("--still", render_req.still_path, "write one PNG frame");
-  render->add_option("--at", render_req.still_at_s, "run time of the still, s (default: the end)")->needs(still_opt);
+  render->add_option("--at", render_req.still_at_s, "run time of the still, s (default: the end)")
+      ->needs(still_opt)
+      ->check(CLI::Range(0.0, 36000.0));
   CLI::Option* video_opt = render->add_option("--video", render_req.video_path, "write an H.264 .mp4 of the run");
   still_opt->excludes(video_opt);
   add_picture_options(render);
