@@ -1,5 +1,5 @@
 // vfsim: run one scenario, sweep many, or reproduce the paper's experiments.
-// Exit codes: 0 success, 2 bad input, 3 a run stopped on a fault, 1 internal error.
+// Exit codes: 0 success, 2 bad input, 3 a fault or an interruption, 1 cannot render or internal error.
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -30,7 +30,7 @@ int ExitFor(vfsim::RunStatus status) {
 int main(int argc, char** argv) {
   CLI::App app{"vfsim: virtual-fixture admittance control of a simulated PA10-6C (Castillo-Cruces & Wahrburg 2009)"};
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 success, 2 bad input, 3 a run stopped on a fault, 1 internal error.");
+  app.footer("Exit codes: 0 success, 2 bad input, 3 a run stopped on a fault or was interrupted, 1 cannot render (no OSMesa or ffmpeg) or an internal error.");
 
   std::string file, name, out_dir, size = "1280x720";
   vfsim::RenderRequest render_req;
