@@ -55,13 +55,17 @@ check "same ticks.csv with and without --video" cmp -s "$work/plain/ticks.csv" "
 setsid "$vfsim" run "$short" --set duration_s=600 -o "$work/ci" --video "$work/ci.mp4" --size 160x120 \
   > /dev/null 2>&1 &
 pid=$!
-for _ in $(seq 100); do [ -s "$work/ci/ticks.csv" ] && break; sleep 0.05; done
-sleep 1
+# Until 1.25 s of simulated time is logged (under ASan that takes a while).
+for _ in $(seq 600); do
+  [ -s "$work/ci/ticks.csv" ] && [ "$(wc -l < "$work/ci/ticks.csv")" -gt 250 ] && break
+  sleep 0.05
+done
 kill -INT -- -"$pid"
 wait "$pid"
 check "Ctrl-C with --video exits 3" test $? -eq 3
 check "Ctrl-C with --video: the summary says interrupted" grep -q '"interrupted": true' "$work/ci/summary.json"
-check "Ctrl-C with --video: the video is finished, with frames" test "$(frames "$work/ci.mp4")" -gt 10
+check "Ctrl-C with --video: the video is finished, with its frames (>= 1.25 s at 30 fps)" \
+  test "$(frames "$work/ci.mp4" 2>/dev/null || echo 0)" -ge 37
 check "Ctrl-C with --video: no .part left" test ! -e "$work/ci.mp4.part"
 
 # Bad flags: exit 2, the flag and the allowed values named, nothing written.
