@@ -2,6 +2,9 @@
 #include "sim/robot_model.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <cstring>
 #include <fstream>
 #include <mutex>
@@ -15,9 +18,24 @@ namespace {
 // checks, so the process-wide handler only keeps them out of stray files.
 void QuietWarning(const char*) {}
 
+// MuJoCo's errors are fatal and cannot unwind through its C code. vfsim checks
+// its inputs before they reach MuJoCo; should one get through anyway, say so
+// plainly (MuJoCo's default asks to "Press Enter") and exit as an internal error.
+void FatalError(const char* msg) {
+  std::fprintf(stderr, "vfsim: internal error: MuJoCo: %s\n", msg);
+  std::exit(1);
+}
+
+// A path MuJoCo can open as a file: an existing regular file (a directory
+// opens as a stream, then makes MuJoCo fail fatally).
+bool IsReadableFile(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec) && std::ifstream(path).good();
+}
+
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(path + ": cannot read the tool file");
+  if (!IsReadableFile(path) || !in) throw ModelError(path + ": cannot read the tool file (not a readable file)");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -48,9 +66,13 @@ Transform SiteTransform(const mjModel*, const mjData* d, int site) {
 RobotModel::RobotModel(const std::string& model_path, const std::string& tool_path)
     : path_(model_path) {
   static std::once_flag quiet;
-  std::call_once(quiet, [] { mju_user_warning = QuietWarning; });
+  std::call_once(quiet, [] {
+    mju_user_warning = QuietWarning;
+    mju_user_error = FatalError;
+  });
 
-  if (!std::ifstream(model_path)) throw ModelError(model_path + ": cannot read the model file");
+  if (!IsReadableFile(model_path))
+    throw ModelError(model_path + ": cannot read the model file (not a readable file)");
   // The tool replaces the model's `tool.xml` include through a virtual file
   // system (the VFS is looked up before the disk). mjVFS is ~2 MB: heap.
   auto vfs = std::make_unique<mjVFS>();

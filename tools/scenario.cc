@@ -72,9 +72,10 @@ std::string ResolveTool(ScenarioReader& r) {
                              ? fs::path(tool)
                              : fs::path("tools") / (tool + ".xml");
   const fs::path path = given.is_absolute() ? given : fs::path(ModelsDir()) / given;
-  if (!fs::exists(path)) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
     std::string names = "none";
-    for (const auto& e : fs::directory_iterator(fs::path(ModelsDir()) / "tools"))
+    for (const auto& e : fs::directory_iterator(fs::path(ModelsDir()) / "tools", ec))
       if (e.path().extension() == ".xml") names += ", " + e.path().stem().string();
     r.Fail("tool", "no tool file " + path.string(), names + ", or a path to an .xml file");
   }

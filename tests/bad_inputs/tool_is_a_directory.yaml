@@ -1,0 +1,1 @@
+robot: {tool: MODELS/}

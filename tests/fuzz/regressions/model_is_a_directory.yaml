@@ -1,0 +1,1 @@
+robot: {model: /tmp/,c/tests/bad_inarm.xml}
