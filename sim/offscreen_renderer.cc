@@ -101,6 +101,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
     mjr_freeContext(&con_);
     mjv_freeScene(&scn_);
     gl.destroy(ctx);
+    current_context = nullptr;
     throw RenderError("OSMesa gave no offscreen framebuffer of " + std::to_string(width) + "x" +
                       std::to_string(height));
   }
