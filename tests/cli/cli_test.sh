@@ -2,17 +2,7 @@
 # The vfsim program as a user meets it: exit codes, nothing written on bad
 # input, faults and Ctrl-C keep every row, same seed gives the same bytes.
 # Usage: cli_test.sh BUILD/vfsim SOURCE_DIR
-set -u
-vfsim=$1
-src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
-passes=0
-check() {  # check "what" command...: the command must succeed
-  local what=$1; shift
-  if "$@"; then echo "ok   $what"; passes=$((passes + 1)); else echo "FAIL $what"; fails=$((fails + 1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 short="$work/short.yaml"
 cat > "$short" <<'YAML'
 duration_s: 1.5

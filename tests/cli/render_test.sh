@@ -3,17 +3,7 @@
 # counts (ffprobe), bad flags refused with nothing written, no OSMesa or no
 # ffmpeg a clear message and exit 1, and pictures that do not change the run.
 # Usage: render_test.sh BUILD/vfsim SOURCE_DIR
-set -u
-vfsim=$1
-src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fails=0
-passes=0
-check() {  # check "what" command...: the command must succeed
-  local what=$1; shift
-  if "$@"; then echo "ok   $what"; passes=$((passes + 1)); else echo "FAIL $what"; fails=$((fails + 1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 short="$work/short.yaml"
 cat > "$short" <<'YAML'
 duration_s: 2
