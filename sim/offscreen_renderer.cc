@@ -126,9 +126,9 @@ void OffscreenRenderer::MakeCurrent() const {
   mjr_setBuffer(mjFB_OFFSCREEN, const_cast<mjrContext*>(&con_));
 }
 
-std::vector<std::string> OffscreenRenderer::CameraNames() const {
+std::vector<std::string> OffscreenRenderer::CameraNames(const mjModel* m) {
   std::vector<std::string> names{"free"};
-  for (int i = 0; i < m_->ncam; ++i) names.emplace_back(mj_id2name(m_, mjOBJ_CAMERA, i));
+  for (int i = 0; i < m->ncam; ++i) names.emplace_back(mj_id2name(m, mjOBJ_CAMERA, i));
   return names;
 }
 
@@ -142,7 +142,7 @@ mjvCamera OffscreenRenderer::Camera(const std::string& name) const {
   const int id = mj_name2id(m_, mjOBJ_CAMERA, name.c_str());
   if (id < 0) {
     std::string allowed;
-    for (const std::string& n : CameraNames()) allowed += (allowed.empty() ? "" : ", ") + n;
+    for (const std::string& n : CameraNames(m_)) allowed += (allowed.empty() ? "" : ", ") + n;
     throw std::invalid_argument("camera " + name + " (allowed: " + allowed + ")");
   }
   cam.type = mjCAMERA_FIXED;
@@ -159,6 +159,30 @@ void OffscreenRenderer::BeginScene(const mjData* d, mjvCamera* camera) {
 mjvGeom* OffscreenRenderer::AddGeom() {
   if (scn_.ngeom >= scn_.maxgeom) return nullptr;
   return &scn_.geoms[scn_.ngeom++];
+}
+
+mjvGeom* OffscreenRenderer::AddConnector(int type, double width, const Vec3& a, const Vec3& b,
+                                         const float rgba[4]) {
+  mjvGeom* g = AddGeom();
+  if (!g) return nullptr;
+  mjv_initGeom(g, type, nullptr, nullptr, nullptr, rgba);
+  mjv_makeConnector(g, type, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+  g->category = mjCAT_DECOR;
+  return g;
+}
+
+mjvGeom* OffscreenRenderer::AddShape(int type, const Vec3& size, const Vec3& pos, const Mat3& R,
+                                     const float rgba[4]) {
+  mjvGeom* g = AddGeom();
+  if (!g) return nullptr;
+  const mjtNum s[3] = {size.x(), size.y(), size.z()};
+  const mjtNum p[3] = {pos.x(), pos.y(), pos.z()};
+  mjtNum mat[9];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) mat[3 * i + j] = R(i, j);
+  mjv_initGeom(g, type, s, p, mat, rgba);
+  g->category = mjCAT_DECOR;
+  return g;
 }
 
 void OffscreenRenderer::DrawScene() { mjr_render(viewport(), &scn_, &con_); }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "controller/spatial.h"
+
 namespace vfsim {
 
 // Offscreen rendering is unavailable, or failed. Not bad user input: exit 1.
@@ -52,13 +54,18 @@ class OffscreenRenderer {
   // camera looking at the whole model). Throws std::invalid_argument listing
   // the allowed names.
   mjvCamera Camera(const std::string& name) const;
-  std::vector<std::string> CameraNames() const;  // "free" and the model's
+  static std::vector<std::string> CameraNames(const mjModel* m);  // "free" and the model's
 
   // A frame: BeginScene fills the scene from d, AddGeom appends decor
   // (nullptr when the scene is full), DrawScene renders it; then any 2-D
   // drawing (mjr_overlay, mjr_figure) on viewport(), then ReadPixels.
   void BeginScene(const mjData* d, mjvCamera* camera);
   mjvGeom* AddGeom();
+  // Decor geoms in the base (= world) frame, category mjCAT_DECOR: a
+  // connector (line, capsule, arrow) from a to b, or a shape of half-sizes
+  // `size` at pos with orientation R. nullptr when the scene is full.
+  mjvGeom* AddConnector(int type, double width, const Vec3& a, const Vec3& b, const float rgba[4]);
+  mjvGeom* AddShape(int type, const Vec3& size, const Vec3& pos, const Mat3& R, const float rgba[4]);
   mjvScene* scene() { return &scn_; }
   void DrawScene();
   // Clears the buffer to a colour, for 2-D figures with no scene.

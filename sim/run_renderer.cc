@@ -12,29 +12,14 @@ constexpr float kFixtureHalfLength = 0.25f;  // m, an allowed line or axis eithe
 constexpr float kForceScale = 0.015f;        // m of arrow per N of hand force
 constexpr double kTraceStep = 2e-3;          // m: a new trace point once the TCP moved this far
 
-mjvGeom* Connector(OffscreenRenderer* r, int type, double width, const Vec3& a, const Vec3& b,
-                   const float rgba[4]) {
-  mjvGeom* g = r->AddGeom();
-  if (!g) return nullptr;
-  mjv_initGeom(g, type, nullptr, nullptr, nullptr, rgba);
-  mjv_makeConnector(g, type, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
-  g->category = mjCAT_DECOR;
-  g->emission = 0.3f;
-  return g;
+// The run's decor glows a little, to read against the lit arm.
+void Connector(OffscreenRenderer* r, int type, double width, const Vec3& a, const Vec3& b, const float rgba[4]) {
+  if (mjvGeom* g = r->AddConnector(type, width, a, b, rgba)) g->emission = 0.3f;
 }
 
 void Shape(OffscreenRenderer* r, int type, const Vec3& size, const Vec3& pos, const Mat3& R,
            const float rgba[4]) {
-  mjvGeom* g = r->AddGeom();
-  if (!g) return;
-  const mjtNum s[3] = {size.x(), size.y(), size.z()};
-  const mjtNum p[3] = {pos.x(), pos.y(), pos.z()};
-  mjtNum mat[9];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) mat[3 * i + j] = R(i, j);
-  mjv_initGeom(g, type, s, p, mat, rgba);
-  g->category = mjCAT_DECOR;
-  g->emission = 0.3f;
+  if (mjvGeom* g = r->AddShape(type, size, pos, R, rgba)) g->emission = 0.3f;
 }
 
 // A rotation whose z column is n (unit).

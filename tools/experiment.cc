@@ -1,6 +1,7 @@
 // Running one scenario, and sweeps of them.
 #include "tools/experiment.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -99,14 +100,12 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
   }
   if (req->frame.title.empty()) req->frame.title = s.name;
   {  // the camera, before any OSMesa: a bad name is bad input on any machine
-    bool known = req->frame.camera == "free";
-    std::string allowed = "free";
-    for (int i = 0; i < robot.m()->ncam; ++i) {
-      const std::string n = mj_id2name(robot.m(), mjOBJ_CAMERA, i);
-      known = known || n == req->frame.camera;
-      allowed += ", " + n;
+    const std::vector<std::string> names = OffscreenRenderer::CameraNames(robot.m());
+    if (std::find(names.begin(), names.end(), req->frame.camera) == names.end()) {
+      std::string allowed;
+      for (const std::string& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
+      throw InputError("--camera " + req->frame.camera + " (allowed: " + allowed + ")");
     }
-    if (!known) throw InputError("--camera " + req->frame.camera + " (allowed: " + allowed + ")");
   }
   for (const std::string* path : {&req->video_path, &req->still_path}) {
     const fs::path parent = fs::path(*path).parent_path();

@@ -110,23 +110,12 @@ void PivotPath(OffscreenRenderer* r, const mjData* d, const std::vector<std::map
     p0[a] = p1[a] = (e & 1) ? hi[a] : lo[a];
     p0[b] = p1[b] = (e & 2) ? hi[b] : lo[b];
     p1[axis] = hi[axis];
-    if (mjvGeom* g = r->AddGeom()) {
-      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, box_rgba);
-      const Vec3 A = at(p0), B = at(p1);
-      mjv_makeConnector(g, mjGEOM_LINE, 1.5, A.x(), A.y(), A.z(), B.x(), B.y(), B.z());
-      g->category = mjCAT_DECOR;
-    }
+    r->AddConnector(mjGEOM_LINE, 1.5, at(p0), at(p1), box_rgba);
   }
   const float label_rgba[4] = {1, 1, 1, 0};  // invisible markers carrying the labels
   const auto label = [&](const Vec3& mm, const std::string& text) {
-    if (mjvGeom* g = r->AddGeom()) {
-      const mjtNum size[3] = {1e-4, 1e-4, 1e-4};
-      const Vec3 p = at(mm);
-      const mjtNum pos[3] = {p.x(), p.y(), p.z()};
-      mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, label_rgba);
-      g->category = mjCAT_DECOR;
+    if (mjvGeom* g = r->AddShape(mjGEOM_SPHERE, Vec3::Constant(1e-4), at(mm), Mat3::Identity(), label_rgba))
       std::snprintf(g->label, sizeof g->label, "%s", text.c_str());
-    }
   };
   // Ticks on the edges nearest the camera (it looks from -x, +y, above): x
   // along (y hi, z lo), y along (x lo, z lo), z up the corner (x hi, y hi).
@@ -147,12 +136,7 @@ void PivotPath(OffscreenRenderer* r, const mjData* d, const std::vector<std::map
                      PlotColour(static_cast<int>(l))[2], 1};
     for (int i = 0; i < 3; ++i) rgba[i] = 0.35f + 0.65f * rgba[i];  // lifted for the dark background
     for (std::size_t i = 1; i < paths[l].size(); ++i)
-      if (mjvGeom* g = r->AddGeom()) {
-        mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
-        const Vec3 A = at(paths[l][i - 1]), B = at(paths[l][i]);
-        mjv_makeConnector(g, mjGEOM_LINE, 2.5, A.x(), A.y(), A.z(), B.x(), B.y(), B.z());
-        g->category = mjCAT_DECOR;
-      }
+      r->AddConnector(mjGEOM_LINE, 2.5, at(paths[l][i - 1]), at(paths[l][i]), rgba);
   }
   r->DrawScene();
   const mjrContext& con = r->context();

@@ -45,12 +45,16 @@ int main(int argc, char** argv) {
   };
   std::vector<std::string> sets, vary_texts;
   int trials = 1, jobs = 1;
+  // What names the scenario, the same for run, render and sweep.
+  const auto add_scenario_options = [&](CLI::App* cmd, const std::string& set_help) {
+    cmd->add_option("scenario", file, "scenario YAML file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--name", name, "which scenario of a file that holds several");
+    cmd->add_option("--set", sets, set_help);
+  };
 
   CLI::App* run = app.add_subcommand("run", "Run one scenario");
-  run->add_option("scenario", file, "scenario YAML file")->required()->check(CLI::ExistingFile);
-  run->add_option("--name", name, "which scenario of a file that holds several");
+  add_scenario_options(run, "override a field: key=value, nested keys with dots (repeatable)");
   run->add_option("-o,--output", out_dir, "output folder (default: runs/<name>)");
-  run->add_option("--set", sets, "override a field: key=value, nested keys with dots (repeatable)");
   run->add_option("--video", render_req.video_path, "also render the run to this H.264 .mp4");
   add_picture_options(run);
   run->footer(
@@ -60,9 +64,7 @@ int main(int argc, char** argv) {
       "  vfsim run out/auto/scenario.yaml -o out/again      # repeats a run exactly");
 
   CLI::App* render = app.add_subcommand("render", "Render a scenario offscreen: a still or a video (no result folder)");
-  render->add_option("scenario", file, "scenario YAML file")->required()->check(CLI::ExistingFile);
-  render->add_option("--name", name, "which scenario of a file that holds several");
-  render->add_option("--set", sets, "override a field: key=value (repeatable)");
+  add_scenario_options(render, "override a field: key=value (repeatable)");
   CLI::Option* still_opt = render->add_option("--still", render_req.still_path, "write one PNG frame");
   render->add_option("--at", render_req.still_at_s, "run time of the still, s (default: the end)")
       ->needs(still_opt)
@@ -76,13 +78,11 @@ int main(int argc, char** argv) {
       "  vfsim render scenarios/paper/translational.yaml --name none --video none.mp4 --size 640x480");
 
   CLI::App* sweep = app.add_subcommand("sweep", "Run the product of varied values, several seeds each, in parallel");
-  sweep->add_option("scenario", file, "scenario YAML file")->required()->check(CLI::ExistingFile);
-  sweep->add_option("--name", name, "which scenario of a file that holds several");
+  add_scenario_options(sweep, "override a field for every run: key=value");
   sweep->add_option("--vary", vary_texts, "key=v1,v2,... (repeatable; the product is run)")->required();
   sweep->add_option("--trials", trials, "seeds per point: seed, seed+1, ...")->check(CLI::Range(1, 10000));
   sweep->add_option("-j,--jobs", jobs, "parallel runs")->check(CLI::Range(1, 256));
   sweep->add_option("-o,--output", out_dir, "output folder")->required();
-  sweep->add_option("--set", sets, "override a field for every run: key=value");
   sweep->footer(
       "Example:\n"
       "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0,0.5,0.9 --trials 5 -j 2 -o out/kd");
