@@ -1,23 +1,39 @@
-# Tests. Label 'unit': fast, run again under ASan+UBSan by tools/test.
+# Tests, by label: unit (fast), paper (the paper's findings, Release-speed
+# runs), fault (faults injected into runs), render (OSMesa), cli (the vfsim
+# program). tools/test runs them all in Release, then all again under
+# ASan + UBSan.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(vfsim_controller_tests
+# vfsim_gtest(NAME LABEL label [TIMEOUT s] LIBS libs... SOURCES files...)
+function(vfsim_gtest name)
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT" "LIBS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vfsim_warnings)
+  target_compile_definitions(${name} PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  set(props LABELS ${T_LABEL})
+  if(T_TIMEOUT)
+    list(APPEND props TIMEOUT ${T_TIMEOUT})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ${props} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# vfsim_cli_test(NAME SCRIPT LABEL TIMEOUT): tests/cli/SCRIPT BUILD/vfsim SOURCE_DIR
+function(vfsim_cli_test name script label timeout)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script} $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+
+vfsim_gtest(vfsim_controller_tests LABEL unit LIBS vfsim_controller SOURCES
   controller/admittance_controller_test.cc
   controller/admittance_laws_test.cc
   controller/compensation_supervisor_test.cc
   controller/deviation_error_test.cc
   controller/virtual_fixture_test.cc
 )
-target_link_libraries(vfsim_controller_tests PRIVATE vfsim_controller GTest::gtest_main vfsim_warnings)
-gtest_discover_tests(vfsim_controller_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-
 # Its own program: it replaces the global operator new to count allocations.
-add_executable(vfsim_controller_alloc_test controller/no_allocation_test.cc)
-target_link_libraries(vfsim_controller_alloc_test PRIVATE vfsim_controller GTest::gtest_main vfsim_warnings)
-gtest_discover_tests(vfsim_controller_alloc_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-
-add_executable(vfsim_sim_tests
+vfsim_gtest(vfsim_controller_alloc_test LABEL unit LIBS vfsim_controller SOURCES controller/no_allocation_test.cc)
+vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/closed_loop_test.cc
   sim/hand_agent_test.cc
   sim/kinematics_test.cc
@@ -25,39 +41,16 @@ add_executable(vfsim_sim_tests
   sim/sensor_chain_test.cc
   sim/velocity_servo_test.cc
 )
-target_link_libraries(vfsim_sim_tests PRIVATE vfsim_sim GTest::gtest_main vfsim_warnings)
-target_compile_definitions(vfsim_sim_tests PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-gtest_discover_tests(vfsim_sim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc)
+vfsim_gtest(vfsim_paper_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES paper/paper_regression_test.cc)
+vfsim_gtest(vfsim_fault_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/fault_test.cc)
+vfsim_gtest(vfsim_render_tests LABEL render LIBS vfsim_render ${LODEPNG_LIBRARY} SOURCES sim/render_test.cc)
+target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})
 
-add_executable(vfsim_tools_tests tools/scenario_test.cc)
-target_link_libraries(vfsim_tools_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
-gtest_discover_tests(vfsim_tools_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-
-# The paper's findings on its scenarios: Release-speed simulation, label 'paper'.
-add_executable(vfsim_paper_tests paper/paper_regression_test.cc)
-target_link_libraries(vfsim_paper_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
-gtest_discover_tests(vfsim_paper_tests PROPERTIES LABELS paper TIMEOUT 600 DISCOVERY_TIMEOUT 60)
-
-add_test(NAME vfsim_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(vfsim_cli PROPERTIES LABELS cli TIMEOUT 300)
+vfsim_cli_test(vfsim_cli cli_test.sh cli 300)
+vfsim_cli_test(vfsim_bad_inputs bad_input_test.sh cli 600)
+vfsim_cli_test(vfsim_render_cli render_test.sh render 300)
 
 if(VFSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-
-# Offscreen rendering (OSMesa): label 'render'.
-add_executable(vfsim_render_tests sim/render_test.cc)
-target_link_libraries(vfsim_render_tests PRIVATE vfsim_render GTest::gtest_main vfsim_warnings)
-target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})
-target_link_libraries(vfsim_render_tests PRIVATE ${LODEPNG_LIBRARY})
-target_compile_definitions(vfsim_render_tests PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-gtest_discover_tests(vfsim_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
-add_test(NAME vfsim_render_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(vfsim_render_cli PROPERTIES LABELS render TIMEOUT 300)
-
-# Faults injected into runs: label 'fault'.
-add_executable(vfsim_fault_tests tools/fault_test.cc)
-target_link_libraries(vfsim_fault_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
-gtest_discover_tests(vfsim_fault_tests PROPERTIES LABELS fault TIMEOUT 300 DISCOVERY_TIMEOUT 60)
-add_test(NAME vfsim_bad_inputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(vfsim_bad_inputs PROPERTIES LABELS cli TIMEOUT 600)
