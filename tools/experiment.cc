@@ -161,7 +161,7 @@ std::vector<SweepPoint> ExpandSweep(const std::vector<Vary>& varies, int trials,
     for (const SweepPoint& p : points)
       for (const std::string& value : v.values) {
         SweepPoint q = p;
-        q.sets.push_back(v.key + "=" + value);
+        q.overrides.push_back({"--vary", v.key + "=" + value});
         q.values.push_back(value);
         q.dir_name += (q.dir_name.empty() ? "" : "__") + v.key + "=" + value;
         next.push_back(q);
@@ -173,7 +173,7 @@ std::vector<SweepPoint> ExpandSweep(const std::vector<Vary>& varies, int trials,
     for (int t = 0; t < trials; ++t) {
       SweepPoint q = p;
       q.seed = seed + t;
-      q.sets.push_back("seed=" + std::to_string(q.seed));
+      q.overrides.push_back({"--trials", "seed=" + std::to_string(q.seed)});
       q.dir_name += (q.dir_name.empty() ? "" : "__") + std::string("seed=") + std::to_string(q.seed);
       out.push_back(q);
     }
@@ -215,18 +215,10 @@ std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
   std::vector<std::optional<Scenario>> loaded(points.size());
   std::vector<std::string> errors(points.size());
   ParallelFor(points.size(), jobs, nullptr, [&](std::size_t i) {
-    std::vector<std::string> all = sets;
-    all.insert(all.end(), points[i].sets.begin(), points[i].sets.end());
     try {
-      loaded[i] = LoadScenario(file, name, all);
+      loaded[i] = LoadScenario(file, name, sets, points[i].overrides);
     } catch (const InputError& e) {
-      // A varied value is refused as the --vary it came from.
       errors[i] = e.what();
-      for (const std::string& set : points[i].sets) {
-        const std::string as_set = "--set " + set;
-        const auto at = errors[i].find(as_set);
-        if (at != std::string::npos && set.rfind("seed=", 0) != 0) errors[i].replace(at, 5, "--vary");
-      }
     }
   });
   for (const std::string& e : errors)

@@ -50,7 +50,7 @@ RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer
 
 // One point of a sweep: its overrides and the name of its folder.
 struct SweepPoint {
-  std::vector<std::string> sets;    // --set assignments, the vary values and the seed
+  std::vector<Override> overrides;  // the vary values and the seed, over the user's --set
   std::vector<std::string> values;  // the vary values, in --vary order
   std::uint64_t seed = 0;
   std::string dir_name;

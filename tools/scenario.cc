@@ -221,10 +221,11 @@ std::vector<std::string> ScenarioNames(const std::string& file) {
 }
 
 Scenario LoadScenario(const std::string& file, const std::string& name,
-                      const std::vector<std::string>& sets) {
+                      const std::vector<std::string>& sets, const std::vector<Override>& first) {
   const YAML::Node root = ParseFile(file);
   if (!root.IsMap()) throw InputError(file + ":1: (top level): expected a map of scenario fields (allowed: see scenarios/README.md)");
-  std::vector<Layer> layers;
+  std::vector<Layer> layers;  // highest precedence first
+  for (const Override& o : first) layers.push_back(SetOverride(o.assignment, o.flag));
   for (const std::string& set : sets) layers.push_back(SetOverride(set));
   const std::vector<std::string> names = ScenarioNames(file);
   std::string default_name = fs::path(file).stem().string();

@@ -46,10 +46,17 @@ struct Scenario {
 // The names in a file with `scenarios:`; empty for a single-scenario file.
 std::vector<std::string> ScenarioNames(const std::string& file);
 
+// An assignment key=value and the flag it came from, for messages.
+struct Override {
+  std::string flag;        // "--vary", "--trials", ...
+  std::string assignment;  // "control.k_d=0.5"
+};
+
 // Loads one scenario (name: one of ScenarioNames, or "" for a single-scenario
-// file), applying the --set overrides. Throws InputError.
+// file), applying the --set overrides. `first` (a sweep point's varied values
+// and seed) take precedence over them. Throws InputError.
 Scenario LoadScenario(const std::string& file, const std::string& name,
-                      const std::vector<std::string>& sets);
+                      const std::vector<std::string>& sets, const std::vector<Override>& first = {});
 
 // The model of a scenario, with its EE->TCP transform applied.
 std::shared_ptr<RobotModel> LoadRobot(const Scenario& s);

@@ -120,9 +120,9 @@ YAML::Node LoadYaml(const std::string& text, const std::string& source, bool wit
   }
 }
 
-Layer SetOverride(const std::string& assignment) {
+Layer SetOverride(const std::string& assignment, const std::string& flag) {
   const auto eq = assignment.find('=');
-  const std::string source = "--set " + assignment;
+  const std::string source = flag + " " + assignment;
   if (eq == std::string::npos || eq == 0)
     throw InputError(source + ": expected key=value, with dotted keys for nested fields");
   const std::string key = assignment.substr(0, eq);

@@ -91,6 +91,7 @@ std::string ShortestDecimal(double v);
 std::string Where(const Layer& layer, const YAML::Node& node);
 
 // Parses "a.b.c=value" into the layer {a: {b: {c: value}}}; value is YAML.
-Layer SetOverride(const std::string& assignment);
+// `flag` names where the assignment came from in messages ("--set k=v: ...").
+Layer SetOverride(const std::string& assignment, const std::string& flag = "--set");
 
 }  // namespace vfsim

@@ -96,6 +96,10 @@ for run in "$work"/s1/*/; do
   name=$(basename "$run")
   check "sweep -j1 and -j2 agree: $name" cmp -s "$run/ticks.csv" "$work/s2/$name/ticks.csv"
 done
+# A --set seed is the sweep's base seed; each trial runs its own seed on top of it.
+"$vfsim" sweep "$short" --set seed=7 --vary control.k_V=5 --trials 2 -o "$work/s7" > /dev/null
+check "sweep --set seed=7 --trials 2: the trials run seeds 7 and 8" \
+  test "$(grep -h '"seed":' "$work"/s7/*/summary.json | tr -d ' ,' | sort | tr '\n' ' ')" = '"seed":7 "seed":8 '
 check "a sweep's run equals the single run" cmp -s "$work/s1/control.k_V=5__seed=1/ticks.csv" "$work/a/ticks.csv"
 
 # Points that differ only in the EE->TCP rotation get their own models: each
