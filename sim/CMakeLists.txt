@@ -1,6 +1,7 @@
 # MuJoCo plumbing: the only library that includes mujoco.h.
 add_library(vfsim_sim
   closed_loop.cc
+  command_delay.cc
   hand_agent.cc
   kinematics.cc
   robot_model.cc

@@ -72,6 +72,8 @@ void Validate(const LoopConfig& c, const mjModel* m) {
     throw std::invalid_argument("servo.bandwidth_hz must be > 0 and servo.integral_corner_hz >= 0");
   if (!(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1))
     throw std::invalid_argument("servo.velocity_scale_error must be in [0, 1)");
+  if (!(c.command_delay_steps >= 0 && c.command_delay_steps <= std::lround(1.0 / m->opt.timestep)))
+    throw std::invalid_argument("loop.command_delay_steps must be in 0 .. one second of physics steps");
   Validate(c.sensor);
   if (!c.inject.target_jump_m.allFinite()) throw std::invalid_argument("faults.target_jump_mm must be finite");
 }
@@ -86,6 +88,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       d_(robot.MakeData()),
       servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
              robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, SubSeed(seed, 3))),
+      delay_(config.command_delay_steps),
       sensor_(robot, config.sensor, SubSeed(seed, 1)),
       hand_spec_(std::move(hand)),
       seed_(seed) {
@@ -145,7 +148,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
   if (t_run >= 0 && config_.inject.sensor_saturate_at_s >= 0 && t_run >= config_.inject.sensor_saturate_at_s)
     d_->sensordata[robot_.force_sensor_adr() + 2] = 2 * config_.sensor.force_range_N;
   if (phase == Phase::kSettle) {  // the sensor is read from the tare on
-    const Vec6j tau = servo_.Update(qdot_cmd_, JointVelocities(robot_, d_.get()));
+    const Vec6j tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
     for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
     mj_step2(m, d_.get());
     return WarningCount() != warnings ? FaultKind::kSimulationUnstable : FaultKind::kNone;
@@ -160,7 +163,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
     return FaultKind::kSensorOverload;
   }
   if (tick && !Tick(t_run, tick, detail)) return FaultKind::kController;
-  const Vec6j tau = servo_.Update(qdot_cmd_, JointVelocities(robot_, d_.get()));
+  const Vec6j tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
   for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
   if (phase == Phase::kRun && hand_) ApplyHand(t_run);
   if (sink_) sink_->OnStepInputs(d_.get());

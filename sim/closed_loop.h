@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "controller/admittance_controller.h"
+#include "sim/command_delay.h"
 #include "sim/hand_agent.h"
 #include "sim/kinematics.h"
 #include "sim/robot_model.h"
@@ -52,6 +53,9 @@ struct LoopConfig {
   double control_rate_hz = 200;  // the outer loop (Sec. 5)
   double settle_s = 0.1;         // before the clock starts: the servo settles...
   double fault_stop_s = 0.5;     // after a fault: zero velocity command, hand off, for this long
+  // Physics steps between a tick's command and the servo acting on it
+  // (CommandDelay); 0: the same step. The paper's arm: sim/README.md.
+  int command_delay_steps = 0;
   ServoConfig servo;
   DlsConfig dls;
   SensorConfig sensor;           // ...then sensor.tare_s of tare, then t = 0
@@ -150,6 +154,7 @@ class ClosedLoop {
   Pose target_B_;
   DataPtr d_;
   VelocityServo servo_;
+  CommandDelay delay_;
   SensorChain sensor_;
   std::optional<HandSpec> hand_spec_;
   std::optional<HandAgent> hand_;

@@ -334,6 +334,7 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   s.loop.control_rate_hz = loop.Number("control_rate_hz", 200, 1, 1538, "Hz");
   s.loop.settle_s = loop.Number("settle_s", 0.1, 0, 10, "s");
   s.loop.fault_stop_s = loop.Number("fault_stop_s", 0.5, 0, 10, "s");
+  s.loop.command_delay_steps = static_cast<int>(loop.Integer("command_delay_steps", 0, 0, 1538));
   try {
     Validate(s.loop, model_ptr->m());
   } catch (const std::invalid_argument& e) {

@@ -12,6 +12,7 @@ VFSIM_PACKAGES=(
   libqhull-dev          # named by libmujoco-dev's CMake config, not pulled in by it
   libgl-dev libglx-dev libopengl-dev  # its find_dependency(OpenGL), likewise
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev  # tools/: scenarios, CLI, summaries
+  libnlopt-cxx-dev      # tools/: vfsim calibrate (BOBYQA, Nelder-Mead)
   libosmesa6-dev liblodepng-dev  # sim/: offscreen rendering (OSMesa, opened at run time) and PNG
   ffmpeg                # videos: H.264 MP4 through a pipe; ffprobe for the tests
   libmujoco-samples     # tests/bench/: MuJoCo's record.cc, the rendering baseline

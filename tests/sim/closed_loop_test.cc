@@ -276,3 +276,62 @@ TEST(ClosedLoop, NeverProducesNaNUnderAnyLaw) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+TEST(CommandDelay, AStepCommandComesOutExactlyTheDelayLater) {
+  for (int d : {0, 1, 11}) {
+    CommandDelay delay(d);
+    EXPECT_EQ(delay.steps(), d);
+    Vec6j step = Vec6j::Zero();
+    step[2] = 0.3;
+    for (int n = 0; n < 40; ++n) {
+      const Vec6j out = delay.Push(n >= 5 ? step : Vec6j::Zero());
+      EXPECT_EQ(out[2], n >= 5 + d ? 0.3 : 0.0) << "delay " << d << ", step " << n;
+    }
+  }
+  EXPECT_THROW(CommandDelay(-1), std::invalid_argument);
+}
+
+// The servo's torques of every physics step of the run proper.
+struct CtrlRecorder : TickSink {
+  bool running = false;
+  std::vector<Vec6j> ctrl;
+  void OnTick(const TickRecord&) override {}
+  void OnState(double, const mjData*) override { running = true; }
+  void OnStepInputs(const mjData* d) override {
+    if (!running) return;
+    Vec6j u;
+    for (int j = 0; j < kNumJoints; ++j) u[j] = d->ctrl[j];
+    ctrl.push_back(u);
+  }
+};
+
+// Two runs alike but for the target, 10 mm apart, under autonomous
+// compensation: their first ticks command different velocities. The servo
+// torques stay bit-identical until that command reaches the servo: step 0
+// without a delay, exactly step d with one.
+TEST(ClosedLoop, ATicksCommandReachesTheServoExactlyTheDelayLater) {
+  for (int d : {0, 5, 11}) {
+    LoopConfig config;
+    config.command_delay_steps = d;
+    CtrlRecorder same, off;
+    Transform target = PaperTarget();
+    for (CtrlRecorder* rec : {&same, &off}) {
+      ClosedLoop loop(Robot(), config,
+                      AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kAutonomous, 0)),
+                      ToPose(target), PaperJointsExact(Robot()), std::nullopt, 4);
+      ASSERT_EQ(loop.Run(0.05, rec).status, RunStatus::kCompleted);
+      target.p.z() += 0.01;
+    }
+    ASSERT_EQ(same.ctrl.size(), off.ctrl.size());
+    int first = -1;
+    for (std::size_t n = 0; n < same.ctrl.size() && first < 0; ++n)
+      if (same.ctrl[n] != off.ctrl[n]) first = static_cast<int>(n);
+    EXPECT_EQ(first, d) << "delay " << d;
+  }
+}
+
+}  // namespace
+}  // namespace vfsim

@@ -1,0 +1,21 @@
+// The controller-to-servo transport delay.
+#include "sim/command_delay.h"
+
+#include <stdexcept>
+
+namespace vfsim {
+
+CommandDelay::CommandDelay(int steps) {
+  if (steps < 0) throw std::invalid_argument("loop.command_delay_steps must be >= 0");
+  line_.assign(static_cast<std::size_t>(steps), Vec6j::Zero());
+}
+
+Vec6j CommandDelay::Push(const Vec6j& command) {
+  if (line_.empty()) return command;
+  const Vec6j out = line_[head_];
+  line_[head_] = command;
+  head_ = (head_ + 1) % line_.size();
+  return out;
+}
+
+}  // namespace vfsim
