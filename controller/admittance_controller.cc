@@ -59,6 +59,9 @@ void Validate(const ControllerConfig& c) {
   CheckDiagonal("gains.c_V", c.gains.c_V, 1.0);
   RequireParameter(c.k_d >= 0 && c.k_d <= 1, "gains.k_d", c.k_d, "0 <= k_d <= 1");
   RequireParameter(IsNonNegative(c.k_V_per_s), "gains.k_V", c.k_V_per_s, "finite, k_V >= 0 (1/s)");
+  RequireParameter(IsNonNegative(c.deadband.force_N), "deadband.force_N", c.deadband.force_N, "finite, >= 0 (N)");
+  RequireParameter(IsNonNegative(c.deadband.torque_Nm), "deadband.torque_Nm", c.deadband.torque_Nm,
+                   "finite, >= 0 (N m)");
   RequireParameter(IsPositive(c.limits.linear_mps), "limits.linear_mps", c.limits.linear_mps, "finite, > 0 (m/s)");
   RequireParameter(IsPositive(c.limits.angular_radps), "limits.angular_radps", c.limits.angular_radps,
                    "finite, > 0 (rad/s)");
@@ -72,7 +75,7 @@ AdmittanceController::AdmittanceController(VirtualFixture fixture, const Control
 
 TickOutput AdmittanceController::Tick(const TickInput& in) {
   TickOutput out;
-  out.gamma_C = in.wrench_C;
+  out.gamma_C = in.wrench_C;  // the raw wrench until it is checked
   if (!in.wrench_C.allFinite() || !in.tcp.p_B.allFinite() || !in.target.p_B.allFinite() ||
       !in.tcp.q_B.coeffs().allFinite() || !in.target.q_B.coeffs().allFinite()) {
     out.faults |= kFaultNonFiniteInput;
@@ -94,7 +97,8 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
   const int k = fixture_.FixtureAxes_C(tcp.q_B, target.q_B, &axes_C);
   out.error = ComputeDeviationError(tcp, target, axes_C, k, P);
 
-  const Vec6& gamma = in.wrench_C;
+  const Vec6 gamma = ApplyDeadband(config_.deadband, in.wrench_C);
+  out.gamma_C = gamma;
   switch (config_.mode) {
     case CompensationMode::kNone: out.law = ActiveLaw::kNone; break;
     case CompensationMode::kManual: out.law = ActiveLaw::kManual; break;
@@ -111,8 +115,9 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
     case ActiveLaw::kManual: {
       const ManualCompensationStep step =  // Eq. (16)
           config_.manual_coupling == ManualCoupling::kCoupled
-              ? ManualCompensation(P, config_.gains, config_.k_d, gamma, out.error.e_V_C)
-              : ManualCompensationPerBlock(P, config_.gains, config_.k_d, gamma, out.error.e_V_C);
+              ? ManualCompensation(P, config_.gains, config_.k_d, gamma, out.error.e_V_C, config_.deadband)
+              : ManualCompensationPerBlock(P, config_.gains, config_.k_d, gamma, out.error.e_V_C,
+                                           config_.deadband);
       out.twist_law_C = step.twist;
       out.gamma_e_C = step.gamma_e;
       break;

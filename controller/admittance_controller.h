@@ -45,6 +45,10 @@ struct ControllerConfig {
   double k_d = 0.9;                 // Eq. (15), in [0, 1]
   ManualCoupling manual_coupling = ManualCoupling::kCoupled;
   double k_V_per_s = 5.0;           // Eq. (18), >= 0 (1/s)
+  // On the wrench before every law, and in Eq. (17)'s test (Deadband). The
+  // Mini45's noise is one count, 1/8 N and 1/376 N m: 1 N is eight counts,
+  // 0.05 N m nineteen, far above its noise peaks (controller/README.md).
+  Deadband deadband{1.0, 0.05};
   SupervisorThresholds thresholds;  // kCombined only
   TwistLimits limits;
 };
@@ -70,7 +74,7 @@ struct TickInput {
 struct TickOutput {
   ActiveLaw law = ActiveLaw::kNone;        // the law that ran this tick
   DeviationError error;                    // Eq. (10)-(14), (19)
-  Vec6 gamma_C = Vec6::Zero();             // the wrench fed to the law, before Eq. (17)
+  Vec6 gamma_C = Vec6::Zero();             // the wrench fed to the law (dead-band applied), before Eq. (17)
   Vec6 gamma_e_C = Vec6::Zero();           // the wrench the law used: Eq. (17)'s gamma_e under manual, else gamma
   Vec6 twist_law_C = Vec6::Zero();         // the law's twist, before saturation (m/s, rad/s)
   Vec6 twist_cmd_C = Vec6::Zero();         // the commanded twist, saturated; zero on a fault

@@ -15,6 +15,27 @@ AdmittanceGains AdmittanceGains::LinearAngular(double c_U_linear, double c_U_ang
   return gains;
 }
 
+namespace {
+
+Vec3 Shrink(const Vec3& v, double band) {
+  const double n = v.norm();
+  return n > band ? Vec3(v * (1 - band / n)) : Vec3::Zero();
+}
+
+// Eq. (17)'s test, block by block: does gamma point at the fixture by at
+// least the band? A block without error has no direction to test.
+bool TowardFixture(const Vec3& g, const Vec3& e, double band, bool* has_error) {
+  const double n = e.norm();
+  *has_error = n > 0;
+  return n > 0 && g.dot(e) / n >= band;
+}
+
+}  // namespace
+
+Vec6 ApplyDeadband(const Deadband& band, const Vec6& gamma) {
+  return Stack(Shrink(gamma.head<3>(), band.force_N), Shrink(gamma.tail<3>(), band.torque_Nm));
+}
+
 Vec6 IsotropicAdmittance(double c, const Vec6& gamma) { return c * gamma; }  // Eq. (5)
 
 Vec6 GuidanceAdmittance(const ProjectionPair& P, const AdmittanceGains& gains,
@@ -26,12 +47,17 @@ Vec6 GuidanceAdmittance(const ProjectionPair& P, const AdmittanceGains& gains,
 }
 
 ManualCompensationStep ManualCompensation(const ProjectionPair& P, const AdmittanceGains& gains,
-                                          double k_d, const Vec6& gamma, const Vec6& e_V) {
+                                          double k_d, const Vec6& gamma, const Vec6& e_V,
+                                          const Deadband& band) {
   ManualCompensationStep out;
   const Vec6 gamma_U = P.P_U * gamma;
   out.D_e = (1.0 - k_d) * gamma_U + k_d * gamma.norm() * e_V;  // Eq. (15)
 
-  out.filtered = e_V.dot(gamma) < 0;  // Eq. (17)
+  // Eq. (17): with no band this is e_V . gamma < 0 exactly.
+  bool lin_error = false, ang_error = false;
+  const bool lin_toward = TowardFixture(gamma.head<3>(), e_V.head<3>(), band.force_N, &lin_error);
+  const bool ang_toward = TowardFixture(gamma.tail<3>(), e_V.tail<3>(), band.torque_Nm, &ang_error);
+  out.filtered = (lin_error || ang_error) && (e_V.dot(gamma) < 0 || !(lin_toward || ang_toward));
   out.gamma_e = out.filtered ? gamma_U : gamma;
 
   // Eq. (16) with P_Ue = Ran(D_e), a rank-one projection (or zero).
@@ -47,7 +73,8 @@ ManualCompensationStep ManualCompensation(const ProjectionPair& P, const Admitta
 }
 
 ManualCompensationStep ManualCompensationPerBlock(const ProjectionPair& P, const AdmittanceGains& gains,
-                                                  double k_d, const Vec6& gamma, const Vec6& e_V) {
+                                                  double k_d, const Vec6& gamma, const Vec6& e_V,
+                                                  const Deadband& band) {
   ManualCompensationStep out;
   for (int block = 0; block < 2; ++block) {
     // The block alone: zero the other half of every input.
@@ -57,7 +84,7 @@ ManualCompensationStep ManualCompensationPerBlock(const ProjectionPair& P, const
     Pb.P_U = mask.asDiagonal() * P.P_U;
     Pb.P_V = mask.asDiagonal() * P.P_V;
     const ManualCompensationStep s =
-        ManualCompensation(Pb, gains, k_d, gamma.cwiseProduct(mask), e_V.cwiseProduct(mask));
+        ManualCompensation(Pb, gains, k_d, gamma.cwiseProduct(mask), e_V.cwiseProduct(mask), band);
     out.twist.segment<3>(3 * block) = s.twist.segment<3>(3 * block);
     out.gamma_e.segment<3>(3 * block) = s.gamma_e.segment<3>(3 * block);
     out.D_e.segment<3>(3 * block) = s.D_e.segment<3>(3 * block);

@@ -25,6 +25,19 @@ struct AdmittanceGains {
   static AdmittanceGains LinearAngular(double c_U_linear, double c_U_angular, double c_V);
 };
 
+// A force/torque dead-band, standard in hands-on admittance control: a wrench
+// whose force (torque) is below force_N (torque_Nm) counts as zero, and above
+// it the band is subtracted from its magnitude, so the wrench stays
+// continuous. It also sets what Eq. (17) lets through: see ManualCompensation.
+// Zero: no dead-band, Eq. (17) exactly as written.
+struct Deadband {
+  double force_N = 0;
+  double torque_Nm = 0;
+};
+
+// gamma with each block shrunk by its band: g (1 - band / |g|), or zero.
+Vec6 ApplyDeadband(const Deadband& band, const Vec6& gamma);
+
 // Eq. (5): x_dot = c gamma.
 Vec6 IsotropicAdmittance(double c, const Vec6& gamma);
 
@@ -42,6 +55,11 @@ struct ManualCompensationStep {
 // Eq. (15)-(17):
 //   D_e     = (1 - k_d) P_U gamma + k_d |gamma| e_V                  (15)
 //   gamma_e = P_U gamma if e_V . gamma < 0, else gamma               (17)
+//             (with a dead-band: gamma passes whole only if its force
+//             toward e_Vp is at least band.force_N, or its torque toward
+//             e_Vr at least band.torque_Nm; a wrench that points at the
+//             fixture by less, such as sensor noise, is not let through to
+//             ratchet the tool toward it)
 //   x_dot   = C_U (P_Ue gamma_e + C_V P_Ve gamma_e)                  (16)
 // with P_Ue = D_e D_e^T / |D_e|^2, the projection onto the single direction
 // D_e, and P_Ve = I - P_Ue. When D_e is zero (no force, or a force wholly in
@@ -50,7 +68,8 @@ struct ManualCompensationStep {
 // k_d in [0, 1]; e_V in C as from ComputeDeviationError (pointing to the
 // fixture, so e_V . gamma < 0 is a force that would increase the error).
 ManualCompensationStep ManualCompensation(const ProjectionPair& P, const AdmittanceGains& gains,
-                                          double k_d, const Vec6& gamma, const Vec6& e_V);
+                                          double k_d, const Vec6& gamma, const Vec6& e_V,
+                                          const Deadband& band = {});
 
 // Eq. (15)-(17) applied to the linear block [f; e_Vp] and the angular block
 // [tau; e_Vr] separately, each with its own D_e and rank-one projection. The
@@ -60,7 +79,8 @@ ManualCompensationStep ManualCompensation(const ProjectionPair& P, const Admitta
 // this gives; the 6-D Eq. (15) couples the two, a push correcting the attitude.
 // D_e holds each block's D_e in its half; filtered is set if either block's was.
 ManualCompensationStep ManualCompensationPerBlock(const ProjectionPair& P, const AdmittanceGains& gains,
-                                                  double k_d, const Vec6& gamma, const Vec6& e_V);
+                                                  double k_d, const Vec6& gamma, const Vec6& e_V,
+                                                  const Deadband& band = {});
 
 // Eq. (18): x_dot = C_U (P_U + C_V P_V) gamma + k_V e_V. k_V in 1/s.
 Vec6 AutonomousCompensation(const ProjectionPair& P, const AdmittanceGains& gains,

@@ -146,6 +146,10 @@ void ReadControl(ScenarioReader r, ControllerConfig* c) {
                            ? ManualCoupling::kCoupled
                            : ManualCoupling::kPerBlock;
   c->k_V_per_s = r.Number("k_V", 5, 0, 1000, "1/s");
+  ScenarioReader db = r.Child("deadband");
+  c->deadband.force_N = db.Number("force_N", ControllerConfig{}.deadband.force_N, 0, 50, "N");
+  c->deadband.torque_Nm = db.Number("torque_Nm", ControllerConfig{}.deadband.torque_Nm, 0, 5, "N m");
+  db.Finish();
   ScenarioReader t = r.Child("thresholds");
   c->thresholds.pos_manual_m = t.Number("pos_manual_mm", 2, 0, 1000, "mm") / 1000;
   c->thresholds.pos_autonomous_m = t.Number("pos_autonomous_mm", 1, 0, 1000, "mm") / 1000;

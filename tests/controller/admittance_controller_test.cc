@@ -31,6 +31,7 @@ ControllerConfig Config(CompensationMode mode) {
   c.k_d = 0.9;
   c.k_V_per_s = 5.0;
   c.limits = TwistLimits{10.0, 10.0};  // out of the way unless a test wants them
+  c.deadband = Deadband{};             // likewise; it has tests of its own
   return c;
 }
 

@@ -222,3 +222,50 @@ TEST(AutonomousCompensation, AddsTheErrorTermIndependentOfForce) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// The dead-band shrinks each block's magnitude by its band, continuously.
+TEST(Deadband, BelowTheBandIsZeroAboveItTheBandIsSubtracted) {
+  const Deadband band{1.0, 0.05};
+  EXPECT_EQ(ApplyDeadband(band, V6(0.6, -0.7, 0.2, 0.03, 0, -0.02)), Vec6::Zero());
+  // |f| = 5: f (1 - 1/5) = 0.8 f; |tau| = 0.1: tau (1 - 0.05/0.1) = 0.5 tau.
+  const Vec6 out = ApplyDeadband(band, V6(3, 4, 0, 0, 0.06, 0.08));
+  EXPECT_LT((out - V6(2.4, 3.2, 0, 0, 0.03, 0.04)).norm(), 1e-15);
+  // Continuous at the edge, and the identity without a band.
+  EXPECT_LT(ApplyDeadband(band, V6(1.0 + 1e-9, 0, 0, 0, 0, 0)).norm(), 1e-8);
+  const Vec6 g = V6(0.1, -0.2, 0.3, 0.01, 0.02, -0.03);
+  EXPECT_EQ(ApplyDeadband(Deadband{}, g), g);
+}
+
+// Eq. (17) with a band: a wrench that points at the fixture by less than the
+// band (sensor noise) is cut to P_U gamma; one that points there by more
+// passes whole. Both couplings.
+TEST(Deadband, Eq17PassesOnlyAForceTowardTheFixtureAboveTheBand) {
+  const ProjectionPair P = LineAlongY();
+  const Vec6 e_V = V6(0, 0, 0.01, 0, 0, 0);  // the line is 10 mm up
+  const Deadband band{1.0, 0.05};
+  const AdmittanceGains g = AdmittanceGains::Scalar(0.02, 0);
+  for (bool per_block : {false, true}) {
+    const auto law = [&](const Vec6& gamma) {
+      return per_block ? ManualCompensationPerBlock(P, g, 0.9, gamma, e_V, band)
+                       : ManualCompensation(P, g, 0.9, gamma, e_V, band);
+    };
+    // 0.3 N up (toward the line), 0.2 N along it: below the band.
+    ManualCompensationStep s = law(V6(0.1, 0.2, 0.3, 0, 0, 0));
+    EXPECT_TRUE(s.filtered) << per_block;
+    EXPECT_EQ(s.gamma_e, V6(0, 0.2, 0, 0, 0, 0)) << per_block;
+    // 1.5 N up: above it, kept whole.
+    s = law(V6(0.1, 0.2, 1.5, 0, 0, 0));
+    EXPECT_FALSE(s.filtered) << per_block;
+    EXPECT_EQ(s.gamma_e, V6(0.1, 0.2, 1.5, 0, 0, 0)) << per_block;
+    // Without a band, 0.3 N up is let through, as Eq. (17) is written.
+    s = per_block ? ManualCompensationPerBlock(P, g, 0.9, V6(0.1, 0.2, 0.3, 0, 0, 0), e_V)
+                  : ManualCompensation(P, g, 0.9, V6(0.1, 0.2, 0.3, 0, 0, 0), e_V);
+    EXPECT_FALSE(s.filtered) << per_block;
+  }
+}
+
+}  // namespace
+}  // namespace vfsim

@@ -31,6 +31,7 @@ ControllerConfig Control(CompensationMode mode, double c_V) {
   c.mode = mode;
   c.gains = AdmittanceGains::LinearAngular(0.005, 0.05, c_V);
   c.k_V_per_s = 5;
+  c.deadband = Deadband{};  // these tests are about the laws; tools/fault_test has the band's
   return c;
 }
 

@@ -129,6 +129,36 @@ TEST(Faults, ATargetJumpUnderTheCombinationHandsOverToManualAndTheArmStays) {
   }
 }
 
+// Sec. 6's promise, with the default sensor and dead-band: under manual
+// compensation, or the combination (which starts in manual and, 100 mm off,
+// stays there), nobody pushing, a target far away, and a fixture that does
+// not contain the TCP, the robot waits. Eq. (17) as written passes every
+// noise sample that points at the fixture and drops the others; the ratchet
+// moved the TCP 8.3 mm in 20 s here before the dead-band.
+TEST(Faults, AFarTargetUnderManualOrCombinedWithNobodyPushingMovesTheTcpUnderATenthOfAMm) {
+  for (const char* mode : {"manual", "combined"})
+    for (const char* coupling : {"coupled", "per_block"}) {
+      const Outcome o = RunFault(std::string("creep_") + mode + "_" + coupling,
+                                 std::string("duration_s: 20\n"
+                                             "target: {p_mm: [621, 100, 548], rpy_deg: [-90, 0, -90]}\n"
+                                             "start: {tcp: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}}\n"
+                                             "fixture: {units: [{kind: linear, frame: base, direction: [1, 0, 0]}]}\n"
+                                             "hand: {enabled: false}\n"
+                                             "control: {mode: ") + mode + ", manual_coupling: " + coupling + "}\n");
+      ASSERT_EQ(o.summary["status"], "completed");
+      ASSERT_NEAR(o.ticks.at("err_pos_mm").front(), 100, 0.5) << "the fixture is 100 mm away";
+      const auto at = [&](std::size_t i) {
+        return Vec3(o.ticks.at("p_tcp_x")[i], o.ticks.at("p_tcp_y")[i], o.ticks.at("p_tcp_z")[i]);
+      };
+      const std::size_t last = o.ticks.at("t").size() - 1;
+      EXPECT_NEAR(o.ticks.at("t")[last], 20, 0.01);
+      double moved = 0;
+      for (std::size_t i = 0; i <= last; ++i) moved = std::max(moved, (at(i) - at(0)).norm());
+      EXPECT_LT(moved, 0.1e-3) << mode << ", " << coupling;
+      std::printf("creep, %s, %s: the TCP moved at most %.4f mm in 20 s\n", mode, coupling, moved * 1e3);
+    }
+}
+
 const char* kFreeTranslation =
     "fixture:\n  units:\n"
     "    - {kind: linear, frame: base, direction: [1, 0, 0], name: x}\n"
