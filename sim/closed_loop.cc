@@ -96,7 +96,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
   steps_per_s_ = std::lround(1.0 / robot.m()->opt.timestep);
   ticks_per_s_ = std::lround(config_.control_rate_hz);
   // Checked now, not when the hand takes hold after the tare.
-  if (hand_spec_) Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections);
+  if (hand_spec_) Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections, hand_spec_->effort);
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
   mj_resetData(m, d_.get());
   SetJointPositions(robot, q0, d_.get());
@@ -121,7 +121,7 @@ void ClosedLoop::ApplyHand(double t_run) {
   mjtNum v[6];  // MuJoCo's order: angular, then linear; world-aligned, at the site
   mj_objectVelocity(m, d_.get(), mjOBJ_SITE, robot_.grip_site(), v, 0);
   const Vec6 twist_grip_B = Stack(Vec3(v[3], v[4], v[5]), Vec3(v[0], v[1], v[2]));
-  hand_wrench_B_ = hand_->Wrench(t_run, T_grip, twist_grip_B);
+  hand_wrench_B_ = hand_->Step(m->opt.timestep, t_run, T_grip, twist_grip_B);
   // xfrc_applied acts at the body's centre of mass: move the torque there.
   const Vec3 com(d_->xipos[3 * body], d_->xipos[3 * body + 1], d_->xipos[3 * body + 2]);
   const Vec3 f = hand_wrench_B_.head<3>();
@@ -198,7 +198,7 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   rec->q = JointPositions(robot_, d_.get());
   rec->qdot = JointVelocities(robot_, d_.get());
   rec->hand_wrench_B = hand_wrench_B_;
-  if (hand_) rec->hand_intended_B = ToPose(hand_->Intended(t_run));
+  if (hand_) rec->hand_intended_B = ToPose(hand_->IntendedNow());
   if (rec->control.faults != kFaultNone) {
     qdot_cmd_.setZero();
     rec->qdot_cmd = qdot_cmd_;
@@ -248,7 +248,7 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
   }
   if (hand_spec_) {
     hand_.emplace(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections,
-                  SubSeed(seed_, 2), SiteTransform(m, d_.get(), robot_.grip_site()));
+                  SubSeed(seed_, 2), SiteTransform(m, d_.get(), robot_.grip_site()), hand_spec_->effort);
   }
 
   const long total = std::lround(duration_s * steps_per_s_);

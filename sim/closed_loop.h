@@ -69,6 +69,7 @@ struct HandSpec {
   std::vector<HandSegment> script;
   HandImpedance impedance;
   HandImperfections imperfections;
+  HandEffort effort;
 };
 
 // One controller tick, as the run saw it.

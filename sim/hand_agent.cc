@@ -1,6 +1,7 @@
 // The scripted hand: intended motion, impedance, imperfections.
 #include "sim/hand_agent.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -91,11 +92,24 @@ void Validate(const HandImperfections& p) {
   RequireParameter(IsNonNegative(p.variation) && p.variation < 1, std::string(k) + "variation", p.variation, "0 <= variation < 1");
 }
 
+void Validate(const HandEffort& e) {
+  const std::string k = "hand.effort.";
+  RequireParameter(IsPositive(e.max_force_N), k + "max_force_N", e.max_force_N, "finite, > 0 (N)");
+  RequireParameter(IsPositive(e.max_torque_Nm), k + "max_torque_Nm", e.max_torque_Nm, "finite, > 0 (N m)");
+  RequireParameter(IsPositive(e.max_lead_m), k + "max_lead_mm", e.max_lead_m * 1e3, "finite, > 0 (mm)");
+  RequireParameter(IsPositive(e.max_lead_rad), k + "max_lead_deg", e.max_lead_rad * 180 / kPi, "finite, > 0 (deg)");
+  RequireParameter(e.wrist_share >= 0 && e.wrist_share <= 1, k + "wrist_share", e.wrist_share, "0 .. 1");
+  RequireParameter(e.bias_fraction >= 0 && e.bias_fraction <= 1, k + "bias_fraction", e.bias_fraction, "0 .. 1");
+  RequireParameter(e.bias_direction_B.allFinite() && e.bias_direction_B.norm() > 1e-9, k + "bias_direction",
+                   e.bias_direction_B.norm(), "a finite, non-zero 3-vector in the base frame");
+}
+
 void Validate(const std::vector<HandSegment>& script, const HandImpedance& impedance,
-              const HandImperfections& imperfections) {
+              const HandImperfections& imperfections, const HandEffort& effort) {
   for (std::size_t i = 0; i < script.size(); ++i) Validate(script[i], static_cast<int>(i));
   Validate(impedance);
   Validate(imperfections);
+  Validate(effort);
 }
 
 Vec3 HandAgent::Wander::At(double t) const {
@@ -103,9 +117,11 @@ Vec3 HandAgent::Wander::At(double t) const {
 }
 
 HandAgent::HandAgent(std::vector<HandSegment> script, const HandImpedance& impedance,
-                     const HandImperfections& imp, std::uint64_t seed, const Transform& T_B_grip0)
-    : script_(std::move(script)), impedance_(impedance) {
-  Validate(script_, impedance, imp);
+                     const HandImperfections& imp, std::uint64_t seed, const Transform& T_B_grip0,
+                     const HandEffort& effort)
+    : script_(std::move(script)), impedance_(impedance), effort_(effort) {
+  Validate(script_, impedance, imp, effort);
+  effort_.bias_direction_B.normalize();
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), zero_one(0.0, 1.0);
   const auto vary = [&](double v) { return v * (1 + imp.variation * unit(rng)); };
@@ -184,23 +200,76 @@ Transform HandAgent::Intended(double t, Vec6* twist_B) const {
   return T;
 }
 
-Vec6 HandAgent::Wrench(double t, const Transform& T_B_grip, const Vec6& twist_grip_B) const {
+namespace {
+
+// v scaled down to at most `cap` in norm.
+Vec3 Capped(const Vec3& v, double cap) {
+  const double n = v.norm();
+  return n > cap ? Vec3(v * (cap / n)) : v;
+}
+
+}  // namespace
+
+double HandAgent::WaitRate(const Transform& T_B_grip) const {
+  double local = 0;
+  const int i = Locate(script_t_, &local);
+  if (i < 0 || (script_[i].motion != HandMotion::kStroke && script_[i].motion != HandMotion::kRotate)) return 1;
+  const Transform T_int = Intended(script_t_);
+  const double lead = std::max((T_int.p - T_B_grip.p).norm() / effort_.max_lead_m,
+                               RotationVector(Quat(T_int.R * T_B_grip.R.transpose())).norm() / effort_.max_lead_rad);
+  return std::clamp(2 * (1 - lead), 0.0, 1.0);  // 1 up to half the lead, 0 at the lead
+}
+
+Vec6 HandAgent::WrenchAt(double script_t, double rate, double t_run, const Transform& T_B_grip,
+                         const Vec6& twist_grip_B) const {
   Vec6 twist_int;
-  const Transform T_int = Intended(t, &twist_int);
+  const Transform T_int = Intended(script_t, &twist_int);
+  twist_int *= rate;
   const HandImpedance& h = impedance_;
   Vec3 f = h.stiffness_N_per_m * (T_int.p - T_B_grip.p) +
            h.damping_Ns_per_m * (twist_int.head<3>() - twist_grip_B.head<3>());
   Vec3 tau = h.rot_stiffness_Nm_per_rad * RotationVector(Quat(T_int.R * T_B_grip.R.transpose())) +
              h.rot_damping_Nms_per_rad * (twist_int.tail<3>() - twist_grip_B.tail<3>());
   double local = 0;
-  const int i = Locate(t, &local);
+  const int i = Locate(script_t, &local);
+  if (i >= 0 && script_[i].motion == HandMotion::kRotate && effort_.wrist_share > 0) {
+    // The wrist makes its share of the moment about the pivot as a couple:
+    // the part of the force that turns the grip about the axis is replaced
+    // by the same moment, so the turn is unchanged and the lever pull drops.
+    const HandSegment& s = script_[i];
+    const Vec3 r = T_B_grip.p - s.pivot_B;
+    const Vec3 tangent = s.axis_B.cross(r - r.dot(s.axis_B) * s.axis_B);
+    if (tangent.norm() > 1e-9) {
+      const Vec3 f_turn = f.dot(tangent.normalized()) * tangent.normalized() * effort_.wrist_share;
+      f -= f_turn;
+      tau += r.cross(f_turn);
+    }
+  }
+  if (effort_.bias_fraction > 0 && f.norm() > 1e-12) {
+    const Vec3 push = f.normalized();
+    const Vec3 across = effort_.bias_direction_B - effort_.bias_direction_B.dot(push) * push;
+    if (across.norm() > 1e-9) f += effort_.bias_fraction * f.norm() * across.normalized();
+  }
+  f = Capped(f, effort_.max_force_N);
+  tau = Capped(tau, effort_.max_torque_Nm);
   if (i >= 0 && script_[i].motion == HandMotion::kPush) {
     f += script_[i].wrench_B.head<3>();
     tau += script_[i].wrench_B.tail<3>();
   }
-  f += off_force_.At(t) + tremor_force_.At(t);
-  tau += off_torque_.At(t) + tremor_torque_.At(t);
+  f += off_force_.At(t_run) + tremor_force_.At(t_run);
+  tau += off_torque_.At(t_run) + tremor_torque_.At(t_run);
   return Stack(f, tau);
+}
+
+Vec6 HandAgent::Wrench(double t, const Transform& T_B_grip, const Vec6& twist_grip_B) const {
+  return WrenchAt(t, 1.0, t, T_B_grip, twist_grip_B);
+}
+
+Vec6 HandAgent::Step(double dt, double t, const Transform& T_B_grip, const Vec6& twist_grip_B) {
+  const double rate = WaitRate(T_B_grip);
+  const Vec6 w = WrenchAt(script_t_, rate, t, T_B_grip, twist_grip_B);
+  script_t_ += rate * dt;
+  return w;
 }
 
 }  // namespace vfsim

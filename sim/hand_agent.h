@@ -1,7 +1,10 @@
 // The scripted human hand. It holds the handle at the `grip` site through a
 // spring-damper (the hand's impedance) and moves an intended grip pose along
 // its script: strokes back and forth, rotations back and forth about an axis
-// (the pivot), holds and pushes. Its wrench goes onto the handle body as a
+// (the pivot), holds and pushes. It adapts as a person does (HandEffort): its
+// effort is capped at comfortable levels, its intention waits for the tool
+// when the tool is held back, it turns a tool mostly with the wrist, and its
+// push has a steady bias across the motion. Its wrench goes onto the handle body as a
 // physical load, so the F/T sensor measures it with the tool's weight and
 // inertia. A real hand is not perfect: a slowly varying off-axis force and
 // torque, physiological tremor, and trial-to-trial variation, all drawn from
@@ -54,26 +57,61 @@ struct HandImperfections {
   double variation = 0.1;           // +- fraction on amplitude, speed, impedance per trial
 };
 
+// How a person adapts to the tool (defaults and their basis: sim/README.md).
+struct HandEffort {
+  // Caps on the hand's own effort (impedance, wrist and bias; not a scripted
+  // push): |f| <= max_force_N, |tau| <= max_torque_Nm, scaled down whole.
+  double max_force_N = 20;
+  double max_torque_Nm = 1.5;
+  // The intention waits for the tool: during strokes and rotations the
+  // script's clock runs at full rate while the intended grip leads the actual
+  // one by less than half of these, slows linearly beyond, and stops at them.
+  double max_lead_m = 0.05;
+  double max_lead_rad = 0.35;
+  // The share of a turn's moment about the pivot that the wrist makes as a
+  // couple, rather than by pulling the grip around (0: all by the lever).
+  double wrist_share = 0.8;
+  // A steady bias of the push: bias_fraction * |push| along bias_direction_B
+  // made perpendicular to the push (base frame; default down, the forearm's
+  // weight resting on the handle).
+  double bias_fraction = 0;
+  Vec3 bias_direction_B = -Vec3::UnitZ();
+};
+
 // Throws std::invalid_argument naming the field.
 void Validate(const HandSegment& segment, int index);
+void Validate(const HandEffort& effort);
 void Validate(const HandImpedance& impedance);
 void Validate(const HandImperfections& imperfections);
 // All of a hand: every segment, the impedance and the imperfections.
 void Validate(const std::vector<HandSegment>& script, const HandImpedance& impedance,
-              const HandImperfections& imperfections);
+              const HandImperfections& imperfections, const HandEffort& effort = {});
 
 class HandAgent {
  public:
   // T_B_grip0: where the hand takes hold, at script time 0.
   HandAgent(std::vector<HandSegment> script, const HandImpedance& impedance,
-            const HandImperfections& imperfections, std::uint64_t seed, const Transform& T_B_grip0);
+            const HandImperfections& imperfections, std::uint64_t seed, const Transform& T_B_grip0,
+            const HandEffort& effort = {});
 
+  // The script's length on its own clock (longer in run time if it waits).
   double duration_s() const { return duration_s_; }
   // The intended grip pose and its base-frame twist at script time t.
   Transform Intended(double t, Vec6* twist_B = nullptr) const;
   // The wrench the hand puts on the handle, [f; tau] at the grip point in the
-  // base frame, for the grip's actual pose and base-frame twist.
+  // base frame, for the grip's actual pose and base-frame twist, with the
+  // script's clock at t (open loop: the clock is the caller's).
   Vec6 Wrench(double t, const Transform& T_B_grip, const Vec6& twist_grip_B) const;
+
+  // The closed-loop hand, one physics step of dt at run time t: the wrench
+  // for this step, then the script's clock advances by dt times the rate at
+  // which the intention waits for the tool (1 when it keeps up, 0 at the
+  // maximum lead).
+  Vec6 Step(double dt, double t, const Transform& T_B_grip, const Vec6& twist_grip_B);
+  double script_time_s() const { return script_t_; }
+  Transform IntendedNow() const { return Intended(script_t_); }
+  // The rate at which the script's clock runs for this grip pose.
+  double WaitRate(const Transform& T_B_grip) const;
 
  private:
   struct Wander {  // a slow or tremor component: a * sin(2 pi f t + phase) along dir
@@ -83,12 +121,18 @@ class HandAgent {
   };
   // Which segment is active at t (-1: none) and its local time.
   int Locate(double t, double* local_t) const;
+  // The wrench with the script's clock at script_t running at `rate`, the
+  // imperfections at run time t_run.
+  Vec6 WrenchAt(double script_t, double rate, double t_run, const Transform& T_B_grip,
+                const Vec6& twist_grip_B) const;
 
   std::vector<HandSegment> script_;
   std::vector<double> start_s_;  // segment start times
   Transform start_pose_;         // the grip's first pose; every segment returns to it
   double duration_s_ = 0;
   HandImpedance impedance_;
+  HandEffort effort_;
+  double script_t_ = 0;
   Wander off_force_, off_torque_, tremor_force_, tremor_torque_;
 };
 

@@ -191,6 +191,18 @@ HandSpec ReadHand(ScenarioReader r, const Vec3& start_tcp_B) {
   m.tremor_torque_Nm = p.Number("tremor_torque_Nm", 0.01, 0, 2, "N m");
   m.variation = p.Number("variation", 0.1, 0, 0.9, "fraction");
   p.Finish();
+  ScenarioReader e = r.Child("effort");
+  HandEffort& ef = h.effort;
+  const HandEffort def;
+  ef.max_force_N = e.Number("max_force_N", def.max_force_N, 1, 200, "N");
+  ef.max_torque_Nm = e.Number("max_torque_Nm", def.max_torque_Nm, 0.05, 10, "N m");
+  ef.max_lead_m = e.Number("max_lead_mm", def.max_lead_m * 1e3, 1, 500, "mm") / 1e3;
+  ef.max_lead_rad = e.Number("max_lead_deg", def.max_lead_rad / kDeg, 1, 180, "deg") * kDeg;
+  ef.wrist_share = e.Number("wrist_share", def.wrist_share, 0, 1, "fraction");
+  ef.bias_fraction = e.Number("bias_fraction", def.bias_fraction, 0, 1, "fraction of the push");
+  ef.bias_direction_B = V3(e.Numbers("bias_direction", def.bias_direction_B, -1e6, 1e6, ""));
+  if (ef.bias_direction_B.norm() < 1e-9) e.Fail("bias_direction", "zero length", "a non-zero 3-vector in the base frame");
+  e.Finish();
   r.Finish();
   return h;
 }

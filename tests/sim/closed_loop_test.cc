@@ -336,3 +336,37 @@ TEST(ClosedLoop, ATicksCommandReachesTheServoExactlyTheDelayLater) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// The fixture holds the tool back: a hard line along x while the hand means
+// to stroke 150 mm along y. The hand's force on the handle stays within its
+// cap on every tick, where the open-loop hand reached 45 N.
+TEST(ClosedLoop, AToolTheFixtureHoldsBackNeverFeelsMoreThanTheHandsCap) {
+  HandSegment stroke;
+  stroke.motion = HandMotion::kStroke;
+  stroke.direction_B = Vec3::UnitY();
+  stroke.amplitude_m = 0.15;
+  stroke.speed_mps = 0.05;
+  HandSpec hand = PerfectHand({stroke});
+  hand.effort.max_force_N = 15;
+  hand.effort.max_lead_m = 0.1;  // 30 N of spring: the cap binds first
+  Recorder rec;
+  ClosedLoop loop(Robot(), LoopConfig{},
+                  AdmittanceController(VirtualFixture({{UnitKind::kLinear, UnitFrame::kBase, Vec3(1, 0, 0), "x"}}),
+                                       Control(CompensationMode::kAutonomous, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(Robot()), hand, 3);
+  ASSERT_EQ(loop.Run(8.0, &rec).status, RunStatus::kCompleted);
+  double peak = 0, moved = 0;
+  for (const TickRecord& t : rec.ticks) {
+    peak = std::max(peak, t.hand_wrench_B.head<3>().norm());
+    moved = std::max(moved, std::abs(t.tcp_B.p_B.y() - PaperTarget().p.y()));
+  }
+  EXPECT_LE(peak, 15 + 1e-9);
+  EXPECT_GT(peak, 14) << "the hand did push up to its cap";
+  EXPECT_LT(moved, 1e-3) << "and the fixture held the tool";
+}
+
+}  // namespace
+}  // namespace vfsim

@@ -148,3 +148,88 @@ TEST(HandAgent, RefusesBadScriptsNamingTheField) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+HandSegment Stroke(double amplitude_m, double speed_mps) {
+  HandSegment s;
+  s.motion = HandMotion::kStroke;
+  s.direction_B = Vec3::UnitY();
+  s.amplitude_m = amplitude_m;
+  s.speed_mps = speed_mps;
+  return s;
+}
+
+// A tool held fast (the grip never moves) while the script strokes 150 mm:
+// the hand's force stays within its cap, and its clock waits for the tool,
+// stopping where the intention leads by max_lead; an open-loop hand would
+// pull with 300 N/m x 0.15 m = 45 N.
+TEST(HandEffort, AHeldBackToolNeverSeesMoreThanTheCapAndTheIntentionWaits) {
+  HandEffort e;
+  e.max_force_N = 12;
+  e.max_lead_m = 0.06;  // 300 N/m x 60 mm = 18 N: the cap binds first
+  HandAgent hand({Stroke(0.15, 0.05)}, HandImpedance{}, None(), 1, Grip0(), e);
+  const double dt = 1.0 / 1538;
+  double peak = 0;
+  for (int n = 0; n < 20 * 1538; ++n) peak = std::max(peak, hand.Step(dt, n * dt, Grip0(), Vec6::Zero()).head<3>().norm());
+  EXPECT_LE(peak, 12 + 1e-9);
+  EXPECT_GT(peak, 0.9 * 12) << "the cap is what bounds it, not a weak spring";
+  // 20 s on, the script's clock has stopped: the intention leads by max_lead.
+  const double lead = (hand.IntendedNow().p - Grip0().p).norm();
+  EXPECT_NEAR(lead, 0.06, 0.001);
+  EXPECT_LT(hand.script_time_s(), 3.0) << "the stroke of 9.4 s waits near its start";
+  EXPECT_EQ(hand.WaitRate(hand.IntendedNow()), 1.0) << "a tool that keeps up lets the clock run";
+}
+
+// The wrist makes its share of the turn as a couple: the moment about the
+// pivot is the same, the force that pulls the grip around drops by the share.
+TEST(HandEffort, TheWristTurnsTheToolWithTheSameMomentAndLessPull) {
+  HandSegment rot;
+  rot.motion = HandMotion::kRotate;
+  rot.axis_B = Vec3::UnitZ();
+  rot.pivot_B = Vec3(0.6, 0.0, 0.30);
+  rot.angle_rad = Deg(90);
+  rot.angular_speed_radps = 0.3;
+  HandEffort lever, wrist;
+  lever.wrist_share = 0;
+  wrist.wrist_share = 0.75;
+  lever.max_force_N = wrist.max_force_N = 1e3;
+  lever.max_torque_Nm = wrist.max_torque_Nm = 1e3;
+  const HandAgent a({rot}, HandImpedance{}, None(), 1, Grip0(), lever), b({rot}, HandImpedance{}, None(), 1, Grip0(), wrist);
+  // The grip still at its start while the hand means to have turned it.
+  const double t = 1.0;
+  const Vec6 wa = a.Wrench(t, Grip0(), Vec6::Zero()), wb = b.Wrench(t, Grip0(), Vec6::Zero());
+  const Vec3 r = Grip0().p - rot.pivot_B;
+  const auto moment_z = [&](const Vec6& w) { return (w.tail<3>() + r.cross(Vec3(w.head<3>()))).z(); };
+  EXPECT_GT(moment_z(wa), 0.01);
+  EXPECT_NEAR(moment_z(wb), moment_z(wa), 1e-12);
+  // The grip is over the pivot's axis here (r is along z): the turn needs no
+  // lever at all, and nothing changes. Off the axis it does:
+  Transform off = Grip0();
+  off.p = rot.pivot_B + Vec3(0.15, 0, 0.15);
+  const Vec6 la = a.Wrench(t, off, Vec6::Zero()), lb = b.Wrench(t, off, Vec6::Zero());
+  const Vec3 r2 = off.p - rot.pivot_B;
+  const Vec3 tangent = Vec3::UnitZ().cross(Vec3(r2.x(), r2.y(), 0)).normalized();
+  EXPECT_NEAR(lb.head<3>().dot(tangent), 0.25 * la.head<3>().dot(tangent), 1e-12);
+  EXPECT_NEAR((lb.tail<3>() + r2.cross(Vec3(lb.head<3>()))).z(), (la.tail<3>() + r2.cross(Vec3(la.head<3>()))).z(), 1e-12);
+}
+
+// The bias is across the push, the stated fraction of it, in the stated direction.
+TEST(HandEffort, TheBiasIsAcrossThePushAFractionOfIt) {
+  HandEffort e;
+  e.bias_fraction = 0.2;
+  e.bias_direction_B = Vec3(0, 1, -1);  // made perpendicular to the push
+  const HandAgent biased({Stroke(0.15, 0.05)}, HandImpedance{}, None(), 1, Grip0(), e);
+  const HandAgent plain({Stroke(0.15, 0.05)}, HandImpedance{}, None(), 1, Grip0());
+  const double t = 2.0;  // the intention 40-odd mm out along +y, the grip held at the start
+  const Vec3 push = plain.Wrench(t, Grip0(), Vec6::Zero()).head<3>();
+  const Vec3 bias = biased.Wrench(t, Grip0(), Vec6::Zero()).head<3>() - push;
+  ASSERT_GT(push.norm(), 1.0);
+  EXPECT_NEAR(bias.norm(), 0.2 * push.norm(), 1e-9);
+  EXPECT_NEAR(bias.dot(push), 0, 1e-9);
+  EXPECT_GT(-bias.z(), 0.99 * bias.norm()) << "down, the part of [0, 1, -1] across a push along y";
+}
+
+}  // namespace
+}  // namespace vfsim
