@@ -216,6 +216,7 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   safety_.max_tcp_angular_radps = std::max(safety_.max_tcp_angular_radps, measured.tail<3>().norm());
   if (rec->control.saturated) Note(&safety_.twist_limited_ticks, &safety_.first_twist_limited_s, t_run);
   if (report.speed_limited) Note(&safety_.speed_limited_ticks, &safety_.first_speed_limited_s, t_run);
+  safety_.limited_ticks += rec->control.saturated || report.speed_limited;
   if (report.at_joint_limit) {
     if (safety_.joint_limit_ticks == 0) safety_.first_limit_joint = report.limiting_joint;
     Note(&safety_.joint_limit_ticks, &safety_.first_joint_limit_s, t_run);

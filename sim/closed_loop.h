@@ -37,6 +37,7 @@ struct SafetyRecord {
   long twist_limited_ticks = 0;   // the controller's twist limits scaled the command
   double first_twist_limited_s = -1;
   long speed_limited_ticks = 0;   // a joint's speed limit scaled it
+  long limited_ticks = 0;         // either of the two
   double first_speed_limited_s = -1;
   long joint_limit_ticks = 0;     // a joint approaching a position limit scaled it
   double first_joint_limit_s = -1;

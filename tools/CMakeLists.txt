@@ -4,8 +4,12 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+find_package(NLopt REQUIRED)
+
 add_library(vfsim_tools
+  calibration.cc
   experiment.cc
+  paper_findings.cc
   paper_figures.cc
   paper_report.cc
   run_output.cc
@@ -16,7 +20,7 @@ target_include_directories(vfsim_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vfsim_tools PUBLIC VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            VFSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vfsim_tools PUBLIC vfsim_sim vfsim_render yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE vfsim_warnings)
+                      PRIVATE NLopt::nlopt vfsim_warnings)
 
 add_executable(vfsim vfsim_main.cc)
 target_link_libraries(vfsim PRIVATE vfsim_tools CLI11::CLI11 vfsim_warnings)

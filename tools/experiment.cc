@@ -1,6 +1,8 @@
 // Running one scenario, and sweeps of them.
 #include "tools/experiment.h"
 
+#include "tools/parallel.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +60,16 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
   WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
   std::ofstream(dir + "/timing.json") << "{\n  \"wall_time_s\": " << out.result.wall_time_s
                                       << ",\n  \"sim_time_s\": " << out.result.sim_time_s << "\n}\n";
+  return out;
+}
+
+RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop) {
+  TickLog log("");
+  AdmittanceController controller(VirtualFixture(s.units, Quat(s.target.R)), s.control);
+  ClosedLoop loop(robot, s.loop, std::move(controller), ToPose(s.target), s.q0, s.hand, s.seed);
+  RunOutcome out;
+  out.result = loop.Run(s.duration_s, &log, stop);
+  out.metrics = log.metrics();
   return out;
 }
 
@@ -183,25 +195,6 @@ std::vector<SweepPoint> ExpandSweep(const std::vector<Vary>& varies, int trials,
   return out;
 }
 
-namespace {
-
-// Calls work(i) for i in [0, n) on `jobs` threads; stops handing out work once
-// `stop` is set.
-template <typename Work>
-void ParallelFor(std::size_t n, int jobs, const std::atomic<bool>* stop, Work work) {
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      if (stop && stop->load()) break;
-      work(i);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
-}
-
-}  // namespace
 
 std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
                                const std::vector<std::string>& sets, const std::vector<Vary>& varies,

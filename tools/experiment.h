@@ -26,6 +26,9 @@ struct RunOutcome {
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also = nullptr);
 
+// Runs s with nothing written: the result and the metrics only.
+RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop = nullptr);
+
 // Pictures of a run, as the command line asks for them.
 struct RenderRequest {
   std::string video_path;    // .mp4; empty: no video

@@ -2,8 +2,11 @@
 #include "tools/paper_report.h"
 
 #include "tools/paper_figures.h"
+#include "tools/paper_findings.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +47,9 @@ std::string PlusMinus(const Stat& s, const char* f) { return Fmt(f, s.mean) + " 
 struct Row {  // one control law of a table, over its seeds
   Stat pos, ori;
   int faults = 0;
+  // The worst seed's share of ticks the twist limits, or a joint's speed
+  // limit, held the command back; the largest hand force and torque.
+  double twist_limited = 0, speed_limited = 0, hand_force_N = 0, hand_torque_Nm = 0;
 };
 
 Row Summarise(const std::vector<SweepRun>& runs) {
@@ -57,6 +63,11 @@ Row Summarise(const std::vector<SweepRun>& runs) {
     pos.push_back(run.outcome.metrics.mean_pos_mm());
     ori.push_back(run.outcome.metrics.mean_ori_deg());
     r.faults += run.outcome.result.status != RunStatus::kCompleted;
+    const double ticks = std::max(1L, run.outcome.result.ticks);
+    r.twist_limited = std::max(r.twist_limited, run.outcome.result.safety.twist_limited_ticks / ticks);
+    r.speed_limited = std::max(r.speed_limited, run.outcome.result.safety.speed_limited_ticks / ticks);
+    r.hand_force_N = std::max(r.hand_force_N, run.outcome.metrics.max_hand_force_N);
+    r.hand_torque_Nm = std::max(r.hand_torque_Nm, run.outcome.metrics.max_hand_torque_Nm);
   }
   r.pos = Of(pos);
   r.ori = Of(ori);
@@ -65,16 +76,31 @@ Row Summarise(const std::vector<SweepRun>& runs) {
 
 const char* kLaws[] = {"none", "manual", "autonomous"};
 
-void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, const std::map<std::string, Row>& sim) {
+bool Within2x(double sim, double paper) { return sim >= paper / 2 && sim <= paper * 2; }
+
+// The table; counts the predicted cells (manual, autonomous) within 2x.
+void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, const std::map<std::string, Row>& sim,
+                int* predicted_within, int* predicted) {
   md << "### " << title << "\n\n"
-     << "| Control | pos. paper (mm) | pos. sim (mm) | sim/paper | ori. paper (deg) | ori. sim (deg) | sim/paper |\n"
-     << "|---|---|---|---|---|---|---|\n";
+     << "| Control | pos. paper (mm) | pos. sim (mm) | sim/paper | ori. paper (deg) | ori. sim (deg) | sim/paper | "
+        "twist-limited ticks | joint-speed-limited ticks | peak hand force / torque |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const char* law : kLaws) {
     const double pp = paper[law]["pos_mm"].as<double>(), po = paper[law]["ori_deg"].as<double>();
     const Row& r = sim.at(law);
+    const bool fitted = std::string(law) == "none";
+    const auto mark = [&](double s, double p) {
+      if (fitted) return std::string(" (fit)");
+      ++*predicted;
+      const bool in = Within2x(s, p);
+      *predicted_within += in;
+      return std::string(in ? " ✓" : " ✗");
+    };
     md << "| " << law << " | " << Fmt("%.4f", pp) << " | " << PlusMinus(r.pos, "%.4f") << " | "
-       << Fmt("%.2f", r.pos.mean / pp) << " | " << Fmt("%.4f", po) << " | " << PlusMinus(r.ori, "%.4f") << " | "
-       << Fmt("%.2f", r.ori.mean / po) << " |\n";
+       << Fmt("%.2f", r.pos.mean / pp) << mark(r.pos.mean, pp) << " | " << Fmt("%.4f", po) << " | "
+       << PlusMinus(r.ori, "%.4f") << " | " << Fmt("%.2f", r.ori.mean / po) << mark(r.ori.mean, po) << " | "
+       << Fmt("%.1f %%", 100 * r.twist_limited) << " | " << Fmt("%.1f %%", 100 * r.speed_limited) << " | "
+       << Fmt("%.1f N", r.hand_force_N) << " / " << Fmt("%.2f N·m", r.hand_torque_Nm) << " |\n";
   }
   md << "\n";
 }
@@ -130,6 +156,57 @@ std::string Images(const FigureFiles& f, const std::vector<std::string>& prefixe
 
 }  // namespace
 
+namespace {
+
+// The committed fit and the cross-checks: their values and residuals.
+void WriteFitFile(std::ostream& md, const std::string& path, bool values) {
+  const YAML::Node fit = YAML::LoadFile(path);
+  md << "`" << fs::path(path).filename().string() << "`, written by `" << fit["command"].as<std::string>()
+     << "` (" << fit["evaluations"].as<int>() << " evaluations, objective " << Fmt("%.4f", fit["objective"].as<double>())
+     << ").\n\n";
+  if (values) {
+    md << "| value | where | fitted |\n|---|---|---|\n";
+    const std::function<void(const YAML::Node&, const std::string&, const std::string&)> walk =
+        [&](const YAML::Node& n, const std::string& key, const std::string& where) {
+          if (!n.IsMap()) {
+            md << "| `" << key << "` | " << where << " | " << n.as<std::string>() << " |\n";
+            return;
+          }
+          for (auto it = n.begin(); it != n.end(); ++it)
+            walk(it->second, (key.empty() ? "" : key + ".") + it->first.as<std::string>(), where);
+        };
+    walk(fit["shared"], "", "every experiment");
+    for (auto it = fit["experiments"].begin(); it != fit["experiments"].end(); ++it)
+      walk(it->second, "", it->first.as<std::string>());
+    md << "\n";
+  }
+  md << "| row | metric | paper | sim | sim/paper | fitted or predicted |\n|---|---|---|---|---|---|\n";
+  for (const char* list : {"residuals", "checks"})
+    for (const YAML::Node& r : fit[list])
+      md << "| " << r["experiment"].as<std::string>() << " " << r["name"].as<std::string>() << " | "
+         << r["metric"].as<std::string>() << " | " << Fmt("%.4f", r["target"].as<double>()) << " | "
+         << Fmt("%.4f", r["sim"].as<double>()) << " | " << Fmt("%.2f", r["ratio"].as<double>()) << " | "
+         << (std::string(list) == "residuals" ? "fitted" : "predicted") << " |\n";
+  md << "\n";
+}
+
+}  // namespace
+
+void WriteCalibration(std::ostream& md, const std::string& paper_dir) {
+  md << "## Calibration\n\n"
+     << "Fitted on the None rows only (`scenarios/paper/calibration.yaml`, protocol `paper`, enforced by "
+        "`vfsim calibrate`): robot and servo values shared by both experiments, the hand's bias per experiment "
+        "within its human range, no controller setting. The paper's scenarios read the result, ";
+  WriteFitFile(md, paper_dir + "/fitted.yaml", true);
+  for (const char* cross : {"crosscheck_table1.fit.yaml", "crosscheck_table2.fit.yaml"}) {
+    const std::string path = paper_dir + "/" + cross;
+    if (!fs::exists(path)) continue;
+    md << "**Cross-check**: the same knobs, the hand's bias shared, fitted on one table's None row and used to "
+          "predict the other's: ";
+    WriteFitFile(md, path, true);
+  }
+}
+
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
                     const std::atomic<bool>* stop, std::ostream& log, bool figures) {
   const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
@@ -157,6 +234,16 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
     }
   }
   for (const SweepRun& r : kd) faults += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
+  double far_travel_mm = 0;
+  for (const char* law : {"manual", "combined"}) {
+    log << "far target (Sec. 6), " << law << "\n";
+    const std::vector<SweepRun> runs = RunSweep(paper_dir + "/far_target.yaml", law, {}, {}, trials, jobs,
+                                                out_dir + "/far_target/" + law, progress, stop);
+    for (const SweepRun& r : runs) {
+      faults += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
+      if (r.ran) far_travel_mm = std::max(far_travel_mm, r.outcome.metrics.max_travel_mm);
+    }
+  }
 
   FigureFiles figs;
   std::string render_error;
@@ -180,11 +267,17 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
     md << "Figures and videos were not rendered (`--no-figures`).\n\n";
   md << Images(figs, {"figures/fig1_"});
   md << "## Tables I and II\n\n";
-  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], tables["translational"]);
+  int within = 0, predicted = 0;
+  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], tables["translational"], &within, &predicted);
   WriteRatios(md, paper["table1"], tables["translational"]);
   md << Images(figs, {"figures/fig4_", "figures/fig6_", "figures/fig7_", "figures/fig8_"});
-  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], tables["pivot"]);
+  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], tables["pivot"], &within, &predicted);
   WriteRatios(md, paper["table2"], tables["pivot"]);
+  md << "**Predicted cells within 2× of the paper: " << within << " of " << predicted
+     << ".** The None rows are fitted (`scenarios/paper/calibration.yaml`, below); the manual and autonomous rows "
+        "are predictions. ✓ within 2×, ✗ not. The limited-tick columns are the worst seed's share of ticks at which "
+        "the controller's twist limits, or a joint's speed limit, held the command back (the paper's runs must stay "
+        "under 5 %); the peak hand force and torque are the largest over the seeds.\n\n";
   md << Images(figs, {"figures/fig9_", "figures/fig10_", "figures/fig11_"});
 
   md << "## The k_d sweep (Sec. 5.1, Fig. 5)\n\n"
@@ -209,6 +302,34 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
        << PlusMinus(row.ori, "%.4f") << " |\n";
   }
   md << "\n" << Images(figs, {"figures/fig5_"});
+
+  PaperSim sim;
+  for (const auto& [experiment, rows] : tables)
+    for (const auto& [law, row] : rows) sim.tables[experiment][law] = {row.pos.mean, row.ori.mean};
+  for (const auto& [kd_text, g] : by_kd) {
+    double first = 0, last = 0;
+    for (const SweepRun& r : g) {
+      first += r.outcome.metrics.first_pos_mm / static_cast<double>(g.size());
+      last += r.outcome.metrics.last_pos_mm / static_cast<double>(g.size());
+    }
+    sim.kd_first_last_mm[std::stod(kd_text)] = {first, last};
+  }
+  sim.far_target_travel_mm = far_travel_mm;
+  const std::vector<Finding> findings = PaperFindings(sim, paper);
+  int held = 0;
+  for (const Finding& f : findings) held += f.holds;
+  md << "## The paper's findings (Sec. 5–6)\n\n"
+     << held << " of " << findings.size() << " hold. Each is tested in `tests/paper/` with the same band; "
+        "one that does not hold fails there.\n\n"
+     << "| finding | paper | sim | band | held |\n|---|---|---|---|---|\n";
+  for (const Finding& f : findings)
+    md << "| " << f.claim << " (Sec. " << f.section << "; `" << f.id << "`) | " << f.paper << " | "
+       << Fmt("%.3f", f.value) << " | " << ShortestDecimal(f.lo) << " .. " << ShortestDecimal(f.hi) << " | "
+       << (f.holds ? "held" : "**not held**") << " |\n";
+  md << "\nSec. 6, the far target: " << trials << " seeds each of manual and combined "
+     << "(`scenarios/paper/far_target.yaml`), the target 100 mm away, nobody pushing, the default sensor and "
+        "dead-band; the TCP travelled at most " << Fmt("%.4f", far_travel_mm) << " mm in 20 s.\n\n";
+  WriteCalibration(md, paper_dir);
   if (!figs.videos.empty()) {
     md << "## Videos\n\nRendered offscreen (OSMesa), 854x480 at 30 fps of simulated time, the scenarios' first "
           "seed:\n\n";

@@ -22,6 +22,10 @@ void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>&
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
                     const std::atomic<bool>* stop, std::ostream& log, bool figures = true);
 
+// REPORT.md's calibration section: the committed fit (paper_dir/fitted.yaml)
+// and the cross-checks beside it, values and residuals.
+void WriteCalibration(std::ostream& md, const std::string& paper_dir);
+
 // The paper's values (tests/paper/paper_values.yaml).
 std::string PaperValuesPath();
 

@@ -10,7 +10,8 @@ namespace vfsim {
 void RunMetrics::Add(const TickRecord& r) {
   const double pos_mm = r.control.error.pos_m * 1e3;
   const double ori_deg = r.control.error.ori_rad * 180 / kPi;
-  if (ticks == 0) first_pos_mm = pos_mm;
+  if (ticks == 0) first_pos_mm = pos_mm, first_tcp_B = r.tcp_B.p_B;
+  max_travel_mm = std::max(max_travel_mm, (r.tcp_B.p_B - first_tcp_B).norm() * 1e3);
   if (t_half_pos_s < 0 && ticks > 0 && first_pos_mm > 0 && pos_mm <= 0.5 * first_pos_mm) t_half_pos_s = r.t_s;
   last_pos_mm = pos_mm;
   ++ticks;
@@ -18,6 +19,8 @@ void RunMetrics::Add(const TickRecord& r) {
   sum_ori_deg += ori_deg;
   max_pos_mm = std::max(max_pos_mm, pos_mm);
   max_ori_deg = std::max(max_ori_deg, ori_deg);
+  max_hand_force_N = std::max(max_hand_force_N, r.hand_wrench_B.head<3>().norm());
+  max_hand_torque_Nm = std::max(max_hand_torque_Nm, r.hand_wrench_B.tail<3>().norm());
 }
 
 const char* TickLog::Header() {
@@ -96,6 +99,7 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
   }
   j["interrupted"] = result.status == RunStatus::kInterrupted;
   j["duration_s"] = s.duration_s;
+  j["command_delay_steps"] = s.loop.command_delay_steps;
   j["sim_time_s"] = result.sim_time_s;
   j["ticks"] = result.ticks;
   j["steps"] = result.steps;
@@ -103,7 +107,10 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
                   {"err_ori_deg", {{"mean", m.mean_ori_deg()}, {"max", m.max_ori_deg}}},
                   {"err_pos_first_mm", m.first_pos_mm},
                   {"err_pos_last_mm", m.last_pos_mm},
-                  {"t_half_pos_s", m.t_half_pos_s}};
+                  {"t_half_pos_s", m.t_half_pos_s},
+                  {"hand_force_max_N", m.max_hand_force_N},
+                  {"hand_torque_max_Nm", m.max_hand_torque_Nm},
+                  {"tcp_travel_max_mm", m.max_travel_mm}};
   const SafetyRecord& sf = result.safety;
   const auto event = [](long ticks, double first) {
     return ordered_json{{"ticks", ticks}, {"first_t_s", first}};
@@ -111,6 +118,7 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
   j["safety"] = {
       {"twist_limited", event(sf.twist_limited_ticks, sf.first_twist_limited_s)},
       {"joint_speed_limited", event(sf.speed_limited_ticks, sf.first_speed_limited_s)},
+      {"limited_ticks", sf.limited_ticks},
       {"joint_limit", event(sf.joint_limit_ticks, sf.first_joint_limit_s)},
       {"joint_limit_first_joint", sf.first_limit_joint < 0 ? ordered_json(nullptr)
                                                            : ordered_json(RobotModel::kJointNames[sf.first_limit_joint])},

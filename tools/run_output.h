@@ -19,6 +19,11 @@ struct RunMetrics {
   // For the k_d sweep (Fig. 5): the first and last position error, and when
   // it first fell to half the first (-1: never).
   double first_pos_mm = 0, last_pos_mm = 0, t_half_pos_s = -1;
+  // The largest force and torque the hand put on the handle at a tick.
+  double max_hand_force_N = 0, max_hand_torque_Nm = 0;
+  // The farthest the TCP got from where it was at the first tick.
+  double max_travel_mm = 0;
+  Vec3 first_tcp_B = Vec3::Zero();
   double mean_pos_mm() const { return ticks ? sum_pos_mm / ticks : 0; }
   double mean_ori_deg() const { return ticks ? sum_ori_deg / ticks : 0; }
   void Add(const TickRecord& r);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "sim/kinematics.h"
 
@@ -222,6 +223,75 @@ void ReadSensor(ScenarioReader r, SensorConfig* c) {
   r.Finish();
 }
 
+// Every leaf of a map as (dotted key, node).
+void Leaves(const YAML::Node& node, const std::string& prefix, std::vector<std::pair<std::string, YAML::Node>>* out) {
+  if (!node.IsMap()) {
+    out->emplace_back(prefix, node);
+    return;
+  }
+  for (auto it = node.begin(); it != node.end(); ++it)
+    Leaves(it->second, (prefix.empty() ? "" : prefix + ".") + it->first.as<std::string>(), out);
+}
+
+// The node at a dotted key of a map, or undefined.
+YAML::Node At(YAML::Node node, const std::string& dotted) {
+  std::stringstream ss(dotted);
+  for (std::string part; std::getline(ss, part, '.');) {
+    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& map = node;  // const: looking must not create entries
+    const YAML::Node next = map[part];
+    if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    node.reset(next);  // rebind: operator= would write through the reference
+  }
+  return node;
+}
+
+// `calibration: {file, experiment}` in the scenario's own file: the fitted
+// values (tools/calibration.h) become two layers, the experiment's over the
+// shared ones, below --set and above the file. A key the calibration sets may
+// not be set in the file as well: one source for each value.
+std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<Layer>& file_layers) {
+  YAML::Node scratch(YAML::NodeType::Map);
+  ScenarioReader top(file_layers, "", scratch);
+  if (!top.Has("calibration")) return {};
+  ScenarioReader c = top.Child("calibration");
+  const std::string given = c.Text("file", "");
+  const std::string experiment = c.Text("experiment", "");
+  if (given.empty()) c.Fail("file", "missing", "a fit written by vfsim calibrate, relative to the scenario file");
+  if (experiment.empty()) c.Fail("experiment", "missing", "an experiment named in the fit's `experiments`");
+  c.Finish();
+  const fs::path path = fs::path(given).is_absolute() ? fs::path(given) : fs::path(file).parent_path() / given;
+  const YAML::Node fit = ParseFile(path.string());
+  const Layer whole{fit, path.string()};
+  ScenarioReader fr({whole}, "", scratch);
+  for (const char* k : {"shared", "experiments", "residuals", "checks"}) fr.Skip(k);
+  fr.Integer("evaluations", 0, 0, 1L << 40);
+  fr.Text("command", "");
+  fr.Number("objective", 0, 0, 1e300, "");
+  fr.Finish();
+  std::string names;
+  const YAML::Node exps = fit["experiments"];
+  if (exps.IsMap())
+    for (auto it = exps.begin(); it != exps.end(); ++it) names += (names.empty() ? "" : ", ") + it->first.as<std::string>();
+  if (!exps.IsMap() || !exps[experiment])
+    c.Fail("experiment", "'" + experiment + "' is not in " + path.string(), names.empty() ? "none" : names);
+  std::vector<Layer> layers{Layer{exps[experiment], path.string()}, Layer{fit["shared"], path.string()}};
+  for (const Layer& l : layers) {
+    std::vector<std::pair<std::string, YAML::Node>> leaves;
+    Leaves(l.node, "", &leaves);
+    for (const auto& [key, node] : leaves)
+      for (const Layer& f : file_layers)
+        if (const YAML::Node mine = At(f.node, key); mine.IsDefined())
+        {
+          std::string there = Where(l, node);
+          there.resize(there.size() - 2);  // "file:line: " without its ": "
+          throw InputError(Where(f, mine) + key + ": also set by the calibration at " + there +
+                           " (allowed: one source for each value: remove it here)");
+        }
+  }
+  return layers;
+}
+
 }  // namespace
 
 std::vector<std::string> ScenarioNames(const std::string& file) {
@@ -263,11 +333,18 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   } else {
     layers.push_back(Layer{root, file});
   }
+  {
+    const std::size_t n_set = first.size() + sets.size();
+    const std::vector<Layer> file_layers(layers.begin() + static_cast<long>(n_set), layers.end());
+    const std::vector<Layer> cal = CalibrationLayers(file, file_layers);
+    layers.insert(layers.begin() + static_cast<long>(n_set), cal.begin(), cal.end());
+  }
 
   Scenario s;
   s.file = file;
   s.resolved = YAML::Node(YAML::NodeType::Map);
   ScenarioReader r(layers, "", s.resolved);
+  r.Skip("calibration");  // read above; the resolved scenario holds its values instead
   s.name = r.Text("name", default_name);
   s.duration_s = r.Number("duration_s", 20, 0.01, 36000, "s");
   s.seed = static_cast<std::uint64_t>(r.Integer("seed", 1, 0, (1L << 53)));
@@ -337,8 +414,10 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   ReadControl(r.Child("control"), &s.control);
 
   ScenarioReader hand = r.Child("hand");
-  if (hand.Bool("enabled", true)) s.hand = ReadHand(hand, start_tcp.p);
-  else hand.Finish();
+  // Read (and checked) either way: a disabled hand may still carry a fit's values.
+  const bool hand_enabled = hand.Bool("enabled", true);
+  HandSpec hand_spec = ReadHand(hand, start_tcp.p);
+  if (hand_enabled) s.hand = std::move(hand_spec);
 
   ReadSensor(r.Child("sensor"), &s.loop.sensor);
   ScenarioReader servo = r.Child("servo");

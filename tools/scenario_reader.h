@@ -52,6 +52,9 @@ class ScenarioReader {
   std::optional<Eigen::VectorXd> OptionalNumbers(const std::string& key, int n, double lo, double hi,
                                                  const std::string& unit);
   bool Has(const std::string& key) const;
+  // Accepts key in Finish without reading it or recording it (a key read by
+  // another reader, and not part of the resolved scenario).
+  void Skip(const std::string& key) { known_.insert(key); }
 
   // The sub-map at key, from every layer that has it.
   ScenarioReader Child(const std::string& key);

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
+#include "tools/calibration.h"
 #include "tools/experiment.h"
 #include "tools/paper_report.h"
 
@@ -96,6 +98,24 @@ int main(int argc, char** argv) {
   reproduce->add_flag("--no-figures", no_figures, "tables only: no figures, renders or videos (no OSMesa needed)");
   reproduce->footer("Example:\n  vfsim reproduce -j 2          # writes results/REPORT.md and one folder per experiment");
 
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate", "Fit scenario knobs to target errors (NLopt BOBYQA or Nelder-Mead), the runs of each point in parallel");
+  std::string calibration_file, calibration_dir = "calibration";
+  bool write_fit = false;
+  int calibrate_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  calibrate->add_option("calibration", calibration_file, "calibration YAML file (scenarios/README.md, \"Calibration\")")
+      ->required()
+      ->check(CLI::ExistingFile);
+  calibrate->add_option("-o,--output", calibration_dir, "output folder: fit.yaml, evaluations.csv, objective.png")
+      ->capture_default_str();
+  calibrate->add_option("-j,--jobs", calibrate_jobs, "parallel runs within each point")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  calibrate->add_flag("--write", write_fit, "also write the fit to the file's `output:` (the fit the scenarios read)");
+  calibrate->footer(
+      "Example:\n"
+      "  vfsim calibrate scenarios/paper/calibration.yaml -j 2 -o out/fit --write   # refits scenarios/paper/fitted.yaml");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -156,6 +176,23 @@ int main(int argc, char** argv) {
         else if (r.outcome.result.status != vfsim::RunStatus::kCompleted) worst = r.outcome.result.status;
       }
       return ExitFor(worst);
+    }
+    if (*calibrate) {
+      const vfsim::Calibration c = vfsim::LoadCalibration(calibration_file);
+      std::string command = "vfsim calibrate " + calibration_file + " -j " + std::to_string(calibrate_jobs);
+      if (write_fit) command += " --write";
+      try {
+        const vfsim::CalibrationResult r =
+            vfsim::RunCalibration(c, calibrate_jobs, calibration_dir, write_fit, command, std::cout, &g_stop);
+        if (r.stop_reason == "interrupted") {
+          std::fprintf(stderr, "vfsim: calibration interrupted after %d evaluations: nothing written\n", r.evaluations);
+          return kFault;
+        }
+      } catch (const vfsim::RenderError& e) {
+        std::fprintf(stderr, "vfsim: cannot render the objective's plot: %s (the fit is written)\n", e.what());
+        return kInternal;
+      }
+      return kOk;
     }
     if (*reproduce) {
       return vfsim::ReproducePaper(reproduce_dir, std::max(trials, 5), jobs, tty, &g_stop, std::cout, !no_figures)

@@ -1,6 +1,8 @@
 # Sec. 5.1, Fig. 5: manual compensation starting 6 mm above the target, the
-# hand stroking along the y line; `vfsim reproduce` varies control.k_d.
+# hand stroking along the y line; `vfsim reproduce` varies control.k_d. The
+# robot and the hand are the translational experiment's (fitted.yaml).
 duration_s: 19
+calibration: {file: fitted.yaml, experiment: translational}
 robot: {model: pa10.xml, tool: none}
 target: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}
 start:
@@ -9,7 +11,6 @@ fixture:
   units:
     - {kind: linear, frame: base, direction: [0, 1, 0], name: l1}
 control: {mode: manual, c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block}
-servo: {bandwidth_hz: 120}
 hand:
   script:
     - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.05}

@@ -1,8 +1,11 @@
 # Sec. 5.2.2, Figs. 10-11, Table II: a pointer with the TCP at its tip,
 # inclined 45 deg to a rotation axis parallel to base z through the pivot; an
 # angular fixture about that axis; the hand turns the tool 360 deg and back.
+# How the paper was read where it is vague: README.md. Robot, servo and
+# sensor values, and this experiment's hand, come from the fit (fitted.yaml).
 base:
-  duration_s: 26
+  duration_s: 46
+  calibration: {file: fitted.yaml, experiment: pivot}
   robot: {model: pa10.xml, tool: pointer}
   target: {p_mm: [500, 0, 300], rpy_deg: [0, 135, 0]}   # tool z 45 deg from -z_B
   start:
@@ -12,11 +15,11 @@ base:
     units:
       - {kind: angular, frame: base, direction: [0, 0, 1], name: a1}  # R_TAR^T a1, a1 = z
   control: {c_U_linear: 0.005, c_U_angular: 0.5, c_V: 0, k_d: 0.9, manual_coupling: per_block, k_V: 5}
-  servo: {bandwidth_hz: 120}   # calibrated on the None rows: README.md
   hand:
     script:
-      - rotate: {axis: [0, 0, 1], angle_deg: 360, angular_speed_dps: 45}
+      # 25 deg/s peak: inside the controller's 0.5 rad/s (28.6 deg/s) limit.
+      - rotate: {axis: [0, 0, 1], angle_deg: 360, angular_speed_dps: 25}
 scenarios:
-  none:       {control: {mode: none}}
-  manual:     {control: {mode: manual}}
-  autonomous: {control: {mode: autonomous}}
+  none:       {control: {mode: none, c_V: 0.05}}       # soft guidance: README.md, "c_V"
+  manual:     {control: {mode: manual}}                # hard guidance, as Sec. 5 says
+  autonomous: {control: {mode: autonomous, c_V: 0.05}}

@@ -1,8 +1,10 @@
 # Sec. 5.2.1, Figs. 6-8, Table I: a line fixture along base y, the TCP at the
 # flange starting on target, the hand stroking back and forth along y.
-# How the paper was read where it is vague: scenarios/paper/README.md.
+# How the paper was read where it is vague: README.md. Robot, servo and
+# sensor values, and this experiment's hand, come from the fit (fitted.yaml).
 base:
   duration_s: 19
+  calibration: {file: fitted.yaml, experiment: translational}
   robot: {model: pa10.xml, tool: none}
   target: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}
   start:
@@ -11,12 +13,11 @@ base:
     units:
       - {kind: linear, frame: base, direction: [0, 1, 0], name: l1}   # R_TAR^T l1, l1 = y
   control: {c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block, k_V: 5}
-  servo: {bandwidth_hz: 120}   # calibrated on the None rows: README.md
   hand:
     script:
       - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.05}
       - stroke: {direction: [0, 1, 0], amplitude_mm: -150, speed_mps: 0.05}
 scenarios:
-  none:       {control: {mode: none}}
-  manual:     {control: {mode: manual}}
-  autonomous: {control: {mode: autonomous}}
+  none:       {control: {mode: none, c_V: 0.05}}       # soft guidance: README.md, "c_V"
+  manual:     {control: {mode: manual}}                # hard guidance, as Sec. 5 says
+  autonomous: {control: {mode: autonomous, c_V: 0.05}}

@@ -1,12 +1,14 @@
-// The paper's findings, asserted on its scenarios (scenarios/paper/), with
-// bands taken from the paper's own ratios (tests/paper/paper_values.yaml).
-// Release build, label `paper`; about 10 s.
+// The paper's findings (tools/paper_findings.h), asserted on its scenarios
+// (scenarios/paper/) with the bands taken from the paper's own numbers. A
+// finding that does not hold fails here; none is skipped. Release build,
+// label `paper`.
 #include <gtest/gtest.h>
 
 #include <map>
 
+#include "tools/experiment.h"
+#include "tools/paper_findings.h"
 #include "tools/paper_report.h"
-#include "tools/run_output.h"
 
 namespace vfsim {
 namespace {
@@ -14,9 +16,10 @@ namespace {
 const int kSeeds = 3;
 const std::string kDir = VFSIM_SOURCE_DIR "/scenarios/paper/";
 
-// Mean over seeds of the run's mean errors (and the k_d metrics).
+// Means over seeds of one scenario's run metrics.
 struct Mean {
-  double pos_mm = 0, ori_deg = 0, first_pos_mm = 0, last_pos_mm = 0;
+  double pos_mm = 0, ori_deg = 0, first_pos_mm = 0, last_pos_mm = 0, travel_mm = 0;
+  double limited = 0;  // the worst seed's share of twist- or joint-speed-limited ticks
 };
 
 Mean RunPaper(const std::string& file, const std::string& name, std::vector<std::string> sets = {}) {
@@ -25,15 +28,15 @@ Mean RunPaper(const std::string& file, const std::string& name, std::vector<std:
     std::vector<std::string> all = sets;
     all.push_back("seed=" + std::to_string(seed));
     const Scenario s = LoadScenario(kDir + file, name, all);
-    const auto robot = LoadRobot(s);
-    TickLog log("");
-    ClosedLoop loop(*robot, s.loop, AdmittanceController(VirtualFixture(s.units, Quat(s.target.R)), s.control),
-                    ToPose(s.target), s.q0, s.hand, s.seed);
-    EXPECT_EQ(loop.Run(s.duration_s, &log).status, RunStatus::kCompleted) << file << " " << name;
-    m.pos_mm += log.metrics().mean_pos_mm() / kSeeds;
-    m.ori_deg += log.metrics().mean_ori_deg() / kSeeds;
-    m.first_pos_mm += log.metrics().first_pos_mm / kSeeds;
-    m.last_pos_mm += log.metrics().last_pos_mm / kSeeds;
+    const RunOutcome o = RunInMemory(s, *LoadRobot(s));
+    EXPECT_EQ(o.result.status, RunStatus::kCompleted) << file << " " << name;
+    m.pos_mm += o.metrics.mean_pos_mm() / kSeeds;
+    m.ori_deg += o.metrics.mean_ori_deg() / kSeeds;
+    m.first_pos_mm += o.metrics.first_pos_mm / kSeeds;
+    m.last_pos_mm += o.metrics.last_pos_mm / kSeeds;
+    m.travel_mm = std::max(m.travel_mm, o.metrics.max_travel_mm);
+    const double ticks = std::max(1L, o.result.ticks);
+    m.limited = std::max(m.limited, o.result.safety.limited_ticks / ticks);
   }
   return m;
 }
@@ -43,106 +46,70 @@ const YAML::Node& Paper() {
   return paper;
 }
 
-// Asserts lo <= value <= hi, unless the finding is a documented deviation: then
-// a miss is reported as skipped, with the numbers.
-void Finding(const std::string& id, double value, double lo, double hi, const std::string& paper) {
-  const bool holds = value >= lo && value <= hi;
-  std::printf("%-45s sim %.3f, band [%g, %g], paper %s: %s\n", id.c_str(), value, lo, hi, paper.c_str(),
-              holds ? "holds" : "does not hold");
-  if (holds) return;
-  if (Paper()["known_deviations"][id]) {
-    GTEST_SKIP() << id << ": not reproduced (sim " << value << ", band [" << lo << ", " << hi << "]): "
-                 << Paper()["known_deviations"][id].as<std::string>();
-  }
-  ADD_FAILURE() << id << ": sim ratio " << value << " outside [" << lo << ", " << hi << "], paper " << paper;
-}
-
-double Ratio(const char* table, const char* law, const char* q) {
-  return Paper()[table][law][q].as<double>() / Paper()[table]["none"][q].as<double>();
-}
-std::string PaperRatio(const char* table, const char* law, const char* q) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", Ratio(table, law, q));
-  return b;
-}
-
-struct Rows {
-  Mean none, manual, autonomous;
+struct Runs {
+  std::map<std::string, std::map<std::string, Mean>> tables;
+  PaperSim sim;
 };
-const Rows& Translational() {
-  static const Rows r{RunPaper("translational.yaml", "none"), RunPaper("translational.yaml", "manual"),
-                      RunPaper("translational.yaml", "autonomous")};
-  return r;
-}
-const Rows& Pivot() {
-  static const Rows r{RunPaper("pivot.yaml", "none"), RunPaper("pivot.yaml", "manual"), RunPaper("pivot.yaml", "autonomous")};
-  return r;
+
+const Runs& All() {
+  static const Runs runs = [] {
+    Runs r;
+    for (const char* experiment : {"translational", "pivot"})
+      for (const char* law : {"none", "manual", "autonomous"}) {
+        const Mean m = RunPaper(std::string(experiment) + ".yaml", law);
+        r.tables[experiment][law] = m;
+        r.sim.tables[experiment][law] = {m.pos_mm, m.ori_deg};
+      }
+    for (const YAML::Node& v : Paper()["kd_values"]) {
+      const Mean m = RunPaper("kd_sweep.yaml", "", {"control.k_d=" + v.as<std::string>()});
+      r.sim.kd_first_last_mm[v.as<double>()] = {m.first_pos_mm, m.last_pos_mm};
+    }
+    r.sim.far_target_travel_mm = 0;
+    for (const char* law : {"manual", "combined"})
+      r.sim.far_target_travel_mm = std::max(r.sim.far_target_travel_mm, RunPaper("far_target.yaml", law).travel_mm);
+    return r;
+  }();
+  return runs;
 }
 
-// Table I (Sec. 5.2.1).
-// Paper: manual/none position 0.016, autonomous/none 0.016 -> "far below": under 0.1.
-TEST(PaperTableI, ManualBringsThePositionErrorFarBelowNone) {
-  const Rows& r = Translational();
-  Finding("translational.manual_pos_far_below_none", r.manual.pos_mm / r.none.pos_mm, 0, 0.1,
-          PaperRatio("table1", "manual", "pos_mm"));
-}
-TEST(PaperTableI, AutonomousBringsThePositionErrorFarBelowNone) {
-  const Rows& r = Translational();
-  Finding("translational.autonomous_pos_far_below_none", r.autonomous.pos_mm / r.none.pos_mm, 0, 0.1,
-          PaperRatio("table1", "autonomous", "pos_mm"));
-}
-// Paper: manual/none orientation 1.15 -> "about where none has it": 0.5 .. 2.
-TEST(PaperTableI, ManualLeavesTheOrientationErrorAboutWhereNoneHasIt) {
-  const Rows& r = Translational();
-  Finding("translational.manual_ori_about_none", r.manual.ori_deg / r.none.ori_deg, 0.5, 2,
-          PaperRatio("table1", "manual", "ori_deg"));
-}
-// Paper: autonomous/none orientation 0.27 (3.7-fold) -> "several-fold": under 0.5.
-TEST(PaperTableI, AutonomousCutsTheOrientationErrorSeveralFold) {
-  const Rows& r = Translational();
-  Finding("translational.autonomous_ori_several_fold", r.autonomous.ori_deg / r.none.ori_deg, 0, 0.5,
-          PaperRatio("table1", "autonomous", "ori_deg"));
+// One test per finding, so that each that fails is named in ctest's list.
+class PaperFinding : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PaperFinding, Holds) {
+  const std::vector<Finding> findings = PaperFindings(All().sim, Paper());
+  const auto it = std::find_if(findings.begin(), findings.end(), [](const Finding& f) { return f.id == GetParam(); });
+  ASSERT_NE(it, findings.end()) << "no finding " << GetParam();
+  std::printf("%-45s sim %.4f, band [%g, %g], paper %s: %s\n", it->id.c_str(), it->value, it->lo, it->hi,
+              it->paper.c_str(), it->holds ? "holds" : "does not hold");
+  EXPECT_TRUE(it->holds) << it->id << " (Sec. " << it->section << "): " << it->claim << ": sim " << it->value
+                         << " outside [" << it->lo << ", " << it->hi << "], paper " << it->paper;
 }
 
-// Table II (Sec. 5.2.2).
-// Paper: manual/none position 1.10 -> "about where none has it": 0.5 .. 2.
-TEST(PaperTableII, ManualLeavesTheTcpPositionErrorAboutWhereNoneHasIt) {
-  const Rows& r = Pivot();
-  Finding("pivot.manual_pos_about_none", r.manual.pos_mm / r.none.pos_mm, 0.5, 2,
-          PaperRatio("table2", "manual", "pos_mm"));
-}
-// Paper: autonomous/none position 0.137 (7.3-fold) -> "several-fold": under 0.5.
-TEST(PaperTableII, AutonomousCutsThePositionErrorSeveralFold) {
-  const Rows& r = Pivot();
-  Finding("pivot.autonomous_pos_several_fold", r.autonomous.pos_mm / r.none.pos_mm, 0, 0.5,
-          PaperRatio("table2", "autonomous", "pos_mm"));
-}
-// Paper: manual/none orientation 0.018, autonomous/none 0.020 -> "far below": under 0.1.
-TEST(PaperTableII, BothBringTheOrientationErrorFarBelowNone) {
-  const Rows& r = Pivot();
-  Finding("pivot.manual_ori_far_below_none", r.manual.ori_deg / r.none.ori_deg, 0, 0.1,
-          PaperRatio("table2", "manual", "ori_deg"));
-  Finding("pivot.autonomous_ori_far_below_none", r.autonomous.ori_deg / r.none.ori_deg, 0, 0.1,
-          PaperRatio("table2", "autonomous", "ori_deg"));
+INSTANTIATE_TEST_SUITE_P(
+    Sec5and6, PaperFinding,
+    ::testing::Values("translational.manual_pos_far_below_none", "translational.autonomous_pos_far_below_none",
+                      "translational.manual_ori_about_none", "translational.autonomous_ori_several_fold",
+                      "pivot.manual_pos_about_none", "pivot.autonomous_pos_several_fold",
+                      "pivot.manual_ori_far_below_none", "pivot.autonomous_ori_far_below_none",
+                      "kd.zero_keeps_the_error", "kd.faster_as_kd_grows", "kd.little_gain_past_0.9",
+                      "sec6.far_target_waits"),
+    [](const ::testing::TestParamInfo<std::string>& info) {
+      std::string name = info.param;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+// Every finding the report lists is one of those tested above.
+TEST(PaperFindings, EveryFindingIsTested) {
+  EXPECT_EQ(PaperFindings(All().sim, Paper()).size(), 12u);
 }
 
-// Sec. 5.1, Fig. 5: the paper gives no numbers, only the shape.
-TEST(PaperKdSweep, NoCompensationAtZeroFasterAsKdGrowsLittleGainPast09) {
-  std::map<double, Mean> by_kd;
-  for (const YAML::Node& v : Paper()["kd_values"])
-    by_kd[v.as<double>()] = RunPaper("kd_sweep.yaml", "", {"control.k_d=" + v.as<std::string>()});
-  const Mean& zero = by_kd.at(0.0);
-  // No compensation: the 6 mm start offset is still (at least 90 % of it) there at the end.
-  Finding("kd.zero_keeps_the_error", zero.last_pos_mm / zero.first_pos_mm, 0.9, 1.1, "no compensation");
-  // Faster as k_d grows: the final error falls with every step up in k_d.
-  double last = 1e9;
-  for (const auto& [kd, m] : by_kd) {
-    EXPECT_LT(m.last_pos_mm, last) << "k_d = " << kd;
-    last = m.last_pos_mm;
-  }
-  // Little gain past 0.9: going to 0.99 removes under 5 % of the start error more.
-  Finding("kd.little_gain_past_0.9", (by_kd.at(0.9).last_pos_mm - by_kd.at(0.99).last_pos_mm) / zero.first_pos_mm,
-          0, 0.05, "no significant improvement");
+// The paper's runs stay inside their own limits: no run spends more than 5 %
+// of its ticks with the twist limits or a joint's speed limit holding it back.
+TEST(PaperScenarios, StayInsideTheirLimits) {
+  for (const auto& [experiment, rows] : All().tables)
+    for (const auto& [law, m] : rows) EXPECT_LE(m.limited, 0.05) << experiment << " " << law;
 }
 
 }  // namespace

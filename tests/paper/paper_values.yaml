@@ -13,16 +13,3 @@ table2:  # Sec. 5.2.2, rotational VF: a 360 deg pivot about base z
 # faster compensation as k_d grows, no significant improvement past 0.9.
 kd_values: [0, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99]
 gains: {k_d: 0.9, k_V: 5}
-# Findings the simulation does not reproduce, with the reason; the regression
-# tests report these as skipped (with the numbers) instead of passing them.
-# Every other finding must hold. See results/REPORT.md.
-known_deviations:
-  translational.manual_pos_far_below_none: >-
-    The simulated uncompensated drift along the line is about 0.07 mm, not the
-    paper's 6.5 mm: the model has no mechanism that moves the real arm mm off a
-    hard-guided line (servo lag gives 0.07-0.35 mm at any plausible stroke
-    speed), so manual compensation has little to remove.
-  pivot.manual_pos_about_none: >-
-    During the pivot the hand's lever force on the grip feeds the linear block
-    of manual compensation, which then removes about half the position drift;
-    the paper's surgeon, twisting, left it where it was.

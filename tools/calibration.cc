@@ -1,0 +1,574 @@
+// Fitting scenario knobs to target errors: NLopt over the knobs' unit box.
+#include "tools/calibration.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "sim/plot.h"
+#include "tools/experiment.h"
+#include "tools/paper_report.h"
+#include "tools/parallel.h"
+#include "tools/scenario.h"
+#include "tools/scenario_reader.h"
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Documented human ranges of the hand's parameters (sim/README.md, "The
+// hand"): under the paper protocol a hand knob's bounds must lie inside them.
+struct HumanRange {
+  const char* key;
+  double lo, hi;
+};
+const HumanRange kHumanRanges[] = {
+    {"hand.effort.bias_fraction", 0, 0.5},
+    {"hand.effort.wrist_share", 0.5, 1},
+    {"hand.effort.max_force_N", 5, 40},
+    {"hand.effort.max_torque_Nm", 0.5, 3},
+    {"hand.effort.max_lead_mm", 10, 100},
+    {"hand.effort.max_lead_deg", 5, 45},
+    {"hand.impedance.stiffness_N_per_m", 100, 1000},
+    {"hand.impedance.damping_Ns_per_m", 5, 40},
+    {"hand.impedance.rot_stiffness_Nm_per_rad", 1, 10},
+    {"hand.impedance.rot_damping_Nms_per_rad", 0.05, 0.5},
+    {"hand.imperfections.off_axis_force_N", 0, 2},
+    {"hand.imperfections.off_axis_torque_Nm", 0, 0.2},
+    {"hand.imperfections.tremor_force_N", 0.05, 0.5},
+    {"hand.imperfections.tremor_torque_Nm", 0, 0.05},
+};
+
+bool StartsWith(const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; }
+
+std::string Fmt(double v) { return ShortestDecimal(v); }
+
+double Apply(const CalibrationKnob& k, double v) { return k.integer ? std::round(v) : v; }
+
+// The --set assignments of one point for one experiment, and its seed.
+std::vector<std::string> Sets(const Calibration& c, const std::vector<FitParameter>& params,
+                              const std::vector<double>& x, const std::string& experiment, std::uint64_t seed) {
+  std::vector<std::string> sets;
+  for (const CalibrationFixed& f : c.fixed) sets.push_back(f.key + "=" + Fmt(f.value));
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const FitParameter& p = params[i];
+    if (!p.experiment.empty() && p.experiment != experiment) continue;
+    const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(p.knob)];
+    sets.push_back(k.key + "=" + Fmt(Apply(k, x[i])));
+  }
+  sets.push_back("seed=" + std::to_string(seed));
+  return sets;
+}
+
+double Metric(const RunMetrics& m, const std::string& metric) {
+  return metric == "mean_pos_mm" ? m.mean_pos_mm() : m.mean_ori_deg();
+}
+
+CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, const YAML::Node& paper) {
+  CalibrationTarget t;
+  const std::string scenario = r.Text("scenario", "");
+  if (scenario.empty()) r.Fail("scenario", "missing", "a scenario file, relative to the calibration file");
+  t.scenario = (fs::path(scenario).is_absolute() ? fs::path(scenario) : fs::path(cal_file).parent_path() / scenario)
+                   .lexically_normal()
+                   .string();
+  std::error_code ec;
+  if (!fs::is_regular_file(t.scenario, ec)) r.Fail("scenario", "no such file " + t.scenario, "a scenario file");
+  t.name = r.Text("name", "");
+  t.experiment = r.Text("experiment", fs::path(t.scenario).stem().string());
+  t.metric = r.Choice("metric", "mean_pos_mm", {"mean_pos_mm", "mean_ori_deg"});
+  const bool has_value = r.Has("value"), has_paper = r.Has("paper");
+  if (has_value == has_paper) r.Fail(has_value ? "paper" : "value", "give the target as value or as paper, one of them",
+                                     "value: a number, or paper: a key of scenarios/paper/paper_values.yaml such as table1.none.pos_mm");
+  if (has_value) {
+    t.value = r.Number("value", 1, 1e-9, 1e9, "the metric's unit");
+  } else {
+    const std::string key = r.Text("paper", "");
+    YAML::Node n;
+    n.reset(paper);
+    std::stringstream ss(key);
+    bool found = true;
+    for (std::string part; found && std::getline(ss, part, '.');) {
+      const YAML::Node& map = n;  // const: looking must not create entries
+      const YAML::Node next = n.IsMap() ? map[part] : YAML::Node(YAML::NodeType::Undefined);
+      found = next.IsDefined();
+      if (found) n.reset(next);  // rebind, not assign through
+    }
+    if (!found || !n.IsScalar())
+      r.Fail("paper", "'" + key + "' is not a number in " + PaperValuesPath(), "e.g. table1.none.pos_mm, table2.none.ori_deg");
+    t.value = n.as<double>();
+  }
+  t.weight = r.Number("weight", 1, 0, 1e6, "");
+  r.Finish();
+  return t;
+}
+
+// Where a key lies among the paper protocol's kinds of parameter.
+enum class KnobKind { kRobot, kHand, kOther };
+KnobKind KindOf(const std::string& key) {
+  for (const char* head : {"servo.", "sensor.", "loop.", "robot."})
+    if (StartsWith(key, head)) return KnobKind::kRobot;
+  if (StartsWith(key, "hand.")) return KnobKind::kHand;
+  return KnobKind::kOther;
+}
+
+}  // namespace
+
+std::string FitParameter::Label(const Calibration& c) const {
+  const std::string& key = c.knobs[static_cast<std::size_t>(knob)].key;
+  return experiment.empty() ? key : key + "@" + experiment;
+}
+
+std::vector<FitParameter> Parameters(const Calibration& c) {
+  std::vector<std::string> experiments;
+  for (const CalibrationTarget& t : c.targets)
+    if (std::find(experiments.begin(), experiments.end(), t.experiment) == experiments.end())
+      experiments.push_back(t.experiment);
+  std::vector<FitParameter> params;
+  for (std::size_t k = 0; k < c.knobs.size(); ++k) {
+    if (c.knobs[k].shared) {
+      params.push_back({static_cast<int>(k), ""});
+    } else {
+      for (const std::string& e : experiments) params.push_back({static_cast<int>(k), e});
+    }
+  }
+  return params;
+}
+
+Calibration LoadCalibration(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::error_code ec;
+  if (!in || fs::is_directory(file, ec)) throw InputError(file + ": cannot read the calibration file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.size() > (1u << 20)) throw InputError(file + ": over 1 MiB (allowed: a calibration file of at most 1 MiB)");
+  const YAML::Node root = LoadYaml(text, file, true);
+  if (!root.IsMap()) throw InputError(file + ":1: (top level): expected a map (allowed: protocol, knobs, targets, ...)");
+  Calibration c;
+  c.file = file;
+  YAML::Node resolved(YAML::NodeType::Map);
+  ScenarioReader r({Layer{root, file}}, "", resolved);
+  c.protocol = r.Choice("protocol", "paper", {"paper", "free"});
+  c.algorithm = r.Choice("algorithm", "bobyqa", {"bobyqa", "neldermead"});
+  ScenarioReader b = r.Child("budget");
+  c.max_evaluations = static_cast<int>(b.Integer("evaluations", 60, 1, 100000));
+  c.xtol = b.Number("xtol", 1e-3, 1e-8, 0.5, "fraction of each knob's range");
+  b.Finish();
+  const std::string output = r.Text("output", "");
+  if (!output.empty())
+    c.output = (fs::path(output).is_absolute() ? fs::path(output) : fs::path(file).parent_path() / output).lexically_normal().string();
+  r.Skip("seeds");  // a list of any length: read here
+  {
+    const YAML::Node seeds = root["seeds"];
+    if (seeds.IsDefined()) {
+      if (!seeds.IsSequence() || seeds.size() == 0 || seeds.size() > 1000)
+        r.Fail("seeds", "expected a list of 1 to 1000 seeds", "e.g. [1, 2, 3]");
+      c.seeds.clear();
+      for (const YAML::Node& s : seeds) {
+        std::uint64_t v = 0;
+        bool ok = s.IsScalar() && !s.as<std::string>().empty() && s.as<std::string>()[0] != '-';
+        try {
+          if (ok) v = s.as<std::uint64_t>();
+        } catch (const YAML::Exception&) {
+          ok = false;
+        }
+        if (!ok || v > (1ull << 53))
+          r.Fail("seeds", "not a whole number 0 .. 2^53: " + (s.IsScalar() ? s.as<std::string>() : std::string("a map or list")),
+                 "whole numbers 0 .. 2^53, e.g. [1, 2, 3]");
+        c.seeds.push_back(v);
+      }
+    }
+  }
+  for (ScenarioReader& f : r.List("fixed")) {
+    CalibrationFixed v;
+    v.key = f.Text("key", "");
+    if (v.key.empty()) f.Fail("key", "missing", "a scenario key, e.g. loop.command_delay_steps");
+    v.value = f.Number("value", 0, -1e9, 1e9, "the key's unit");
+    v.basis = f.Text("basis", "");
+    if (v.basis.empty()) f.Fail("basis", "missing", "where the value comes from (a published figure)");
+    if (c.protocol == "paper" && KindOf(v.key) != KnobKind::kRobot)
+      f.Fail("key", "'" + v.key + "': only robot, servo, sensor and loop values are fixed for every experiment",
+             "servo.*, sensor.*, loop.*, robot.*");
+    f.Finish();
+    c.fixed.push_back(v);
+  }
+  for (ScenarioReader& k : r.List("knobs")) {
+    CalibrationKnob knob;
+    knob.key = k.Text("key", "");
+    if (knob.key.empty()) k.Fail("key", "missing", "a scenario key, e.g. servo.bandwidth_hz");
+    knob.lo = k.Number("min", 0, -1e9, 1e9, "the key's unit");
+    knob.hi = k.Number("max", 1, -1e9, 1e9, "the key's unit");
+    if (!(knob.hi > knob.lo)) k.Fail("max", "not above min", "max > min");
+    knob.start = k.Number("start", (knob.lo + knob.hi) / 2, knob.lo, knob.hi, "within min .. max");
+    knob.shared = k.Bool("shared", true);
+    knob.integer = k.Bool("integer", false);
+    const KnobKind kind = KindOf(knob.key);
+    if (c.protocol == "paper") {
+      if (kind == KnobKind::kOther)
+        k.Fail("key", "'" + knob.key + "' is not a robot, sensor or hand parameter; under the paper protocol "
+                      "controller settings and the experiments follow the paper's text",
+               "servo.*, sensor.*, loop.*, robot.*, hand.* (or protocol: free)");
+      if (kind == KnobKind::kRobot && !knob.shared)
+        k.Fail("shared", "a robot or sensor parameter must be shared by every experiment under the paper protocol",
+               "true");
+      if (kind == KnobKind::kHand) {
+        const HumanRange* range = nullptr;
+        for (const HumanRange& h : kHumanRanges)
+          if (knob.key == h.key) range = &h;
+        if (!range) {
+          std::string keys;
+          for (const HumanRange& h : kHumanRanges) keys += (keys.empty() ? "" : ", ") + std::string(h.key);
+          k.Fail("key", "'" + knob.key + "' has no documented human range", keys);
+        }
+        if (knob.lo < range->lo || knob.hi > range->hi)
+          k.Fail("min", "bounds " + Fmt(knob.lo) + " .. " + Fmt(knob.hi) + " leave the documented human range",
+                 "within " + Fmt(range->lo) + " .. " + Fmt(range->hi) + " (sim/README.md)");
+      }
+    }
+    for (const CalibrationKnob& other : c.knobs)
+      if (other.key == knob.key) k.Fail("key", "'" + knob.key + "' is declared twice", "each key once");
+    for (const CalibrationFixed& f : c.fixed)
+      if (f.key == knob.key) k.Fail("key", "'" + knob.key + "' is fixed and fitted both", "each key once");
+    k.Finish();
+    c.knobs.push_back(knob);
+  }
+  if (c.knobs.empty()) r.Fail("knobs", "none declared", "a list of {key, min, max, start, shared}");
+  const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
+  for (ScenarioReader& t : r.List("targets")) c.targets.push_back(ReadTarget(t, file, paper));
+  for (ScenarioReader& t : r.List("checks")) c.checks.push_back(ReadTarget(t, file, paper));
+  if (c.targets.empty()) r.Fail("targets", "none declared", "a list of {scenario, name, metric, value or paper, weight}");
+  r.Finish();
+
+  // Every target's scenario must load with every knob at its bounds and start
+  // (the scenario's own checks name the key and its allowed values), and,
+  // under the paper protocol, run without compensation.
+  const std::vector<FitParameter> params = Parameters(c);
+  const auto where = [&](const char* list, std::size_t i) {
+    const YAML::Node n = root[list][i];
+    return file + ":" + std::to_string(n.Mark().line + 1) + ": " + list + "[" + std::to_string(i) + "]: ";
+  };
+  const auto check = [&](const std::vector<CalibrationTarget>& list, const char* name) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const CalibrationTarget& t = list[i];
+      for (const double corner : {0.0, 1.0, -1.0}) {
+        std::vector<double> x;
+        for (const FitParameter& p : params) {
+          const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(p.knob)];
+          x.push_back(corner < 0 ? k.start : k.lo + corner * (k.hi - k.lo));
+        }
+        Scenario s;
+        try {
+          s = LoadScenario(t.scenario, t.name, Sets(c, params, x, t.experiment, c.seeds[0]));
+        } catch (const InputError& e) {
+          throw InputError(where(name, i) + "its scenario does not load with the knobs at " +
+                           (corner < 0 ? std::string("their start") : corner == 0 ? "their minimum" : "their maximum") +
+                           ": " + e.what());
+        }
+        if (c.protocol == "paper" && s.control.mode != CompensationMode::kNone && name == std::string("targets"))
+          throw InputError(where(name, i) + t.scenario + " " + t.name + ": control.mode is " + ToString(s.control.mode) +
+                           "; the paper protocol fits only on the rows without compensation (allowed: a variant with "
+                           "control.mode none; predicted rows may be checks)");
+      }
+    }
+  };
+  check(c.targets, "targets");
+  check(c.checks, "checks");
+  return c;
+}
+
+namespace {
+
+struct Evaluation {
+  std::vector<double> x;
+  double objective = 0;
+  std::vector<TargetResult> targets, checks;
+};
+
+// Runs every target (and check) at x, seeds in parallel.
+Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& params, const std::vector<double>& x,
+                    bool with_checks, int jobs, const std::atomic<bool>* stop) {
+  Evaluation ev;
+  ev.x = x;
+  // One run per scenario variant, experiment and seed: a row's position and
+  // orientation targets read the same run.
+  struct Run {
+    const CalibrationTarget* t;
+    std::uint64_t seed;
+    RunMetrics metrics;
+    bool completed = false;
+  };
+  std::vector<Run> runs;
+  std::map<std::string, std::size_t> run_of;
+  const auto key_of = [](const CalibrationTarget& t, std::uint64_t seed) {
+    return t.scenario + "\n" + t.name + "\n" + t.experiment + "\n" + std::to_string(seed);
+  };
+  const auto add = [&](const std::vector<CalibrationTarget>& list) {
+    for (const CalibrationTarget& t : list)
+      for (std::uint64_t seed : c.seeds)
+        if (run_of.emplace(key_of(t, seed), runs.size()).second) runs.push_back({&t, seed, {}, false});
+  };
+  add(c.targets);
+  if (with_checks) add(c.checks);
+  std::mutex robots_mutex;
+  std::map<std::string, std::shared_ptr<RobotModel>> robots;
+  ParallelFor(runs.size(), jobs, stop, [&](std::size_t i) {
+    Run& run = runs[i];
+    const Scenario s = LoadScenario(run.t->scenario, run.t->name, Sets(c, params, x, run.t->experiment, run.seed));
+    std::shared_ptr<RobotModel> robot;
+    {
+      std::lock_guard<std::mutex> lock(robots_mutex);
+      YAML::Emitter e;
+      e << s.resolved["robot"];
+      std::shared_ptr<RobotModel>& slot = robots[e.c_str()];
+      if (!slot) slot = LoadRobot(s);
+      robot = slot;
+    }
+    const RunOutcome o = RunInMemory(s, *robot, stop);
+    run.metrics = o.metrics;
+    run.completed = o.result.status == RunStatus::kCompleted;
+  });
+  const auto gather = [&](const std::vector<CalibrationTarget>& list, std::vector<TargetResult>* out) {
+    for (const CalibrationTarget& t : list) {
+      TargetResult r{t, 0, 0, true};
+      std::vector<double> v;
+      for (std::uint64_t seed : c.seeds) {
+        const Run& run = runs[run_of.at(key_of(t, seed))];
+        v.push_back(Metric(run.metrics, t.metric));
+        r.completed = r.completed && run.completed;
+      }
+      for (double a : v) r.sim += a / static_cast<double>(v.size());
+      for (double a : v) r.sim_std += (a - r.sim) * (a - r.sim);
+      r.sim_std = v.size() > 1 ? std::sqrt(r.sim_std / static_cast<double>(v.size() - 1)) : 0;
+      out->push_back(r);
+    }
+  };
+  gather(c.targets, &ev.targets);
+  if (with_checks) gather(c.checks, &ev.checks);
+  for (const TargetResult& r : ev.targets) {
+    // A run that faulted, or gave no error at all, is as far as it gets.
+    const double ratio = r.completed && r.sim > 0 && std::isfinite(r.sim) ? r.sim / r.target.value : 1e-6;
+    ev.objective += r.target.weight * std::pow(std::log(ratio), 2);
+  }
+  return ev;
+}
+
+void WriteFit(const std::string& path, const Calibration& c, const CalibrationResult& res, const std::string& command) {
+  YAML::Node shared(YAML::NodeType::Map), experiments(YAML::NodeType::Map);
+  const auto put = [](YAML::Node node, const std::string& dotted, double v) {
+    std::vector<std::string> parts;
+    std::stringstream ss(dotted);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!node[parts[i]]) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[parts[i]]);
+    }
+    node[parts.back()] = YAML::Load(ShortestDecimal(v));
+  };
+  for (const CalibrationFixed& f : c.fixed) put(shared, f.key, f.value);
+  for (std::size_t i = 0; i < res.parameters.size(); ++i) {
+    const FitParameter& p = res.parameters[i];
+    const std::string& key = c.knobs[static_cast<std::size_t>(p.knob)].key;
+    if (p.experiment.empty()) {
+      put(shared, key, res.values[i]);
+    } else {
+      if (!experiments[p.experiment]) experiments[p.experiment] = YAML::Node(YAML::NodeType::Map);
+      put(experiments[p.experiment], key, res.values[i]);
+    }
+  }
+  // An experiment with checks only has no values of its own, but is named.
+  for (const TargetResult& t : res.checks)
+    if (!experiments[t.target.experiment]) experiments[t.target.experiment] = YAML::Node(YAML::NodeType::Map);
+  const auto rows = [](const std::vector<TargetResult>& list) {
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (const TargetResult& r : list) {
+      YAML::Node n(YAML::NodeType::Map);
+      n["experiment"] = r.target.experiment;
+      n["scenario"] = fs::path(r.target.scenario).filename().string();
+      n["name"] = r.target.name;
+      n["metric"] = r.target.metric;
+      n["target"] = YAML::Load(ShortestDecimal(r.target.value));
+      n["sim"] = YAML::Load(ShortestDecimal(r.sim));
+      n["sim_std"] = YAML::Load(ShortestDecimal(r.sim_std));
+      n["ratio"] = YAML::Load(ShortestDecimal(r.sim / r.target.value));
+      n["completed"] = r.completed;
+      seq.push_back(n);
+    }
+    return seq;
+  };
+  YAML::Node root(YAML::NodeType::Map);
+  root["command"] = command;
+  root["objective"] = YAML::Load(ShortestDecimal(res.objective));
+  root["evaluations"] = res.evaluations;
+  root["shared"] = shared;
+  root["experiments"] = experiments;
+  root["residuals"] = rows(res.targets);
+  root["checks"] = rows(res.checks);
+  YAML::Emitter e;
+  e << root;
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream out(tmp);
+    out << "# Written by vfsim " VFSIM_VERSION " calibrate from " << fs::path(c.file).filename().string()
+        << ". Scenarios read `shared` and their experiment's values through\n"
+        << "# `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds "
+        << "[";
+    for (std::size_t i = 0; i < c.seeds.size(); ++i) out << (i ? ", " : "") << c.seeds[i];
+    out << "]).\n" << e.c_str() << "\n";
+    if (!out) throw std::runtime_error(tmp + ": cannot write");
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::string& out_dir, bool write_output,
+                                 const std::string& command, std::ostream& log, const std::atomic<bool>* stop) {
+  const std::vector<FitParameter> params = Parameters(c);
+  const std::size_t n = params.size();
+  std::vector<Evaluation> history;
+  // The optimiser works on the unit box: u in [0, 1] per parameter.
+  const auto to_x = [&](const std::vector<double>& u) {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(params[i].knob)];
+      x[i] = Apply(k, k.lo + std::clamp(u[i], 0.0, 1.0) * (k.hi - k.lo));
+    }
+    return x;
+  };
+  struct Context {
+    std::size_t n;
+    std::function<double(const std::vector<double>&)> f;
+  } ctx{n, {}};
+  ctx.f = [&](const std::vector<double>& u) {
+    if (stop && stop->load()) throw nlopt::forced_stop();
+    Evaluation ev = Evaluate(c, params, to_x(u), false, jobs, stop);
+    history.push_back(ev);
+    log << "  [" << history.size() << "/" << c.max_evaluations << "] objective " << Fmt(ev.objective);
+    for (std::size_t i = 0; i < n; ++i) log << "  " << params[i].Label(c) << "=" << Fmt(ev.x[i]);
+    log << "\n";
+    return ev.objective;
+  };
+  // NLopt's BOBYQA needs two or more dimensions: one knob is fitted by
+  // Nelder-Mead whatever the file asks.
+  const nlopt::algorithm algo = c.algorithm == "neldermead" || n < 2 ? nlopt::LN_NELDERMEAD : nlopt::LN_BOBYQA;
+  nlopt::opt opt(algo, static_cast<unsigned>(n));
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_maxeval(c.max_evaluations);
+  opt.set_xtol_abs(c.xtol);
+  opt.set_initial_step(0.15);
+  opt.set_min_objective(
+      [](unsigned dim, const double* u, double*, void* data) {
+        return static_cast<Context*>(data)->f(std::vector<double>(u, u + dim));
+      },
+      &ctx);
+  std::vector<double> u(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(params[i].knob)];
+    u[i] = (k.start - k.lo) / (k.hi - k.lo);
+  }
+  CalibrationResult res;
+  res.parameters = params;
+  log << "calibrating " << n << " parameter(s) on " << c.targets.size() << " target(s), " << c.seeds.size()
+      << " seed(s), " << (algo == nlopt::LN_BOBYQA ? "BOBYQA" : "Nelder-Mead") << ", at most " << c.max_evaluations
+      << " evaluations\n";
+  double best = 0;
+  try {
+    const nlopt::result r = opt.optimize(u, best);
+    switch (r) {
+      case nlopt::MAXEVAL_REACHED: res.stop_reason = "the evaluation budget"; break;
+      case nlopt::XTOL_REACHED: res.stop_reason = "the knobs' tolerance"; break;
+      case nlopt::FTOL_REACHED: res.stop_reason = "the objective's tolerance"; break;
+      default: res.stop_reason = "NLopt result " + std::to_string(static_cast<int>(r)); break;
+    }
+  } catch (const nlopt::forced_stop&) {
+    res.stop_reason = "interrupted";
+  } catch (const nlopt::roundoff_limited&) {
+    res.stop_reason = "round-off";
+  }
+  if (stop && stop->load()) {
+    res.stop_reason = "interrupted";
+    res.evaluations = static_cast<int>(history.size());
+    return res;  // nothing written
+  }
+  if (history.empty()) throw std::runtime_error("the optimiser evaluated nothing");
+  // The best point seen (NLopt's own answer is among them), with the checks.
+  std::size_t best_i = 0;
+  for (std::size_t i = 1; i < history.size(); ++i)
+    if (history[i].objective < history[best_i].objective) best_i = i;
+  const Evaluation final_ev = Evaluate(c, params, history[best_i].x, true, jobs, stop);
+  res.values = final_ev.x;
+  res.objective = final_ev.objective;
+  res.evaluations = static_cast<int>(history.size());
+  res.targets = final_ev.targets;
+  res.checks = final_ev.checks;
+
+  fs::create_directories(out_dir);
+  {
+    std::ofstream csv(out_dir + "/evaluations.csv");
+    csv << "evaluation";
+    for (const FitParameter& p : params) csv << "," << p.Label(c);
+    csv << ",objective";
+    for (const TargetResult& t : final_ev.targets) csv << "," << t.target.experiment << "." << t.target.name << "." << t.target.metric;
+    csv << "\n";
+    for (std::size_t i = 0; i < history.size(); ++i) {
+      csv << i + 1;
+      for (double x : history[i].x) csv << "," << Fmt(x);
+      csv << "," << Fmt(history[i].objective);
+      for (const TargetResult& t : history[i].targets) csv << "," << Fmt(t.sim);
+      csv << "\n";
+    }
+  }
+  WriteFit(out_dir + "/fit.yaml", c, res, command);
+  if (write_output) {
+    if (c.output.empty()) throw InputError(c.file + ": --write needs `output:` in the calibration file");
+    WriteFit(c.output, c, res, command);
+    log << "wrote " << c.output << "\n";
+  }
+  log << "fit after " << res.evaluations << " evaluations (stopped by " << res.stop_reason << "), objective "
+      << Fmt(res.objective) << "\n";
+  for (std::size_t i = 0; i < n; ++i) log << "  " << params[i].Label(c) << " = " << Fmt(res.values[i]) << "\n";
+  const auto table = [&](const char* title, const std::vector<TargetResult>& list) {
+    if (list.empty()) return;
+    log << title << "\n";
+    for (const TargetResult& t : list) {
+      char b[256];
+      std::snprintf(b, sizeof b, "  %-14s %-10s %-13s target %9.4f  sim %9.4f +- %.4f  (%.2fx)%s\n", t.target.experiment.c_str(),
+                    t.target.name.c_str(), t.target.metric.c_str(), t.target.value, t.sim, t.sim_std,
+                    t.sim / t.target.value, t.completed ? "" : "  NOT COMPLETED");
+      log << b;
+    }
+  };
+  table("targets:", res.targets);
+  table("checks (not fitted):", res.checks);
+
+  // The objective against the evaluation, and the best so far.
+  const Scenario any = LoadScenario(c.targets[0].scenario, c.targets[0].name, {});
+  const auto robot = LoadRobot(any);
+  OffscreenRenderer r(robot->m(), 1000, 560, RenderLook{false, false, 0, 150});
+  Series all{"objective", {}, {}, {}}, best_so_far{"best so far", {}, {}, {}};
+  std::copy(PlotColour(0), PlotColour(0) + 3, all.rgb);
+  std::copy(PlotColour(1), PlotColour(1) + 3, best_so_far.rgb);
+  double b = INFINITY;
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    b = std::min(b, history[i].objective);
+    all.x.push_back(static_cast<double>(i + 1));
+    all.y.push_back(std::log10(std::max(history[i].objective, 1e-12)));
+    best_so_far.x.push_back(static_cast<double>(i + 1));
+    best_so_far.y.push_back(std::log10(std::max(b, 1e-12)));
+  }
+  Panel p{fs::path(c.file).filename().string() + ": sum of w ln(sim/target)^2", "evaluation", "log10 objective",
+          {all, best_so_far}};
+  WritePng(out_dir + "/objective.png", r.width(), r.height(), DrawPlot(&r, "vfsim calibrate", {p}));
+  return res;
+}
+
+}  // namespace vfsim
