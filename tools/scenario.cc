@@ -337,7 +337,12 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
     const std::size_t n_set = first.size() + sets.size();
     const std::vector<Layer> file_layers(layers.begin() + static_cast<long>(n_set), layers.end());
     const std::vector<Layer> cal = CalibrationLayers(file, file_layers);
-    layers.insert(layers.begin() + static_cast<long>(n_set), cal.begin(), cal.end());
+    // A new vector, built by copy construction: vector::insert shifts by
+    // assignment, and YAML::Node's operator= writes through to the node.
+    std::vector<Layer> all(layers.begin(), layers.begin() + static_cast<long>(n_set));
+    all.insert(all.end(), cal.begin(), cal.end());
+    all.insert(all.end(), file_layers.begin(), file_layers.end());
+    layers.swap(all);
   }
 
   Scenario s;

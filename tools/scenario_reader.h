@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "controller/spatial.h"
@@ -34,6 +35,18 @@ struct Layer {
   YAML::Node node;     // a map (or undefined)
   std::string source;  // the file, or "--set key=value"
   bool from_set = false;
+  Layer() = default;
+  Layer(YAML::Node n, std::string s, bool set = false) : node(std::move(n)), source(std::move(s)), from_set(set) {}
+  Layer(const Layer&) = default;
+  // Assignment rebinds the node: YAML::Node's own operator= writes through to
+  // the node it refers to, so a vector of layers that shifts by assignment
+  // (insert, erase) would overwrite the documents themselves.
+  Layer& operator=(const Layer& other) {
+    node.reset(other.node);
+    source = other.source;
+    from_set = other.from_set;
+    return *this;
+  }
 };
 
 class ScenarioReader {

@@ -185,3 +185,56 @@ TEST(Scenario, EveryFieldIsDocumented) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+const char* kFit =
+    "command: test\nobjective: 0\nevaluations: 0\n"
+    "shared:\n  servo: {bandwidth_hz: 77}\n"
+    "experiments:\n  stroke:\n    hand: {effort: {bias_fraction: 0.2}}\n  other: {}\n";
+
+// A scenario reads a fit's shared values and its experiment's, below --set
+// and above nothing else; with any number of --set layers (an insert into
+// the layer list once overwrote the file's own layers with the fit's).
+TEST(Calibration, AScenarioReadsItsFitUnderAnyNumberOfSets) {
+  Write("fit.yaml", kFit);
+  const std::string f = Write("with_fit.yaml",
+                              "base:\n  calibration: {file: fit.yaml, experiment: stroke}\n  duration_s: 3\n"
+                              "  control: {k_d: 0.5}\nscenarios:\n  a: {control: {c_V: 0.25}}\n");
+  for (int n = 0; n <= 6; ++n) {
+    std::vector<std::string> sets;
+    for (int i = 0; i < n; ++i) sets.push_back("seed=" + std::to_string(i + 1));
+    const Scenario s = LoadScenario(f, "a", sets);
+    EXPECT_EQ(s.loop.servo.bandwidth_hz, 77) << n << " sets";
+    EXPECT_EQ(s.hand->effort.bias_fraction, 0.2) << n << " sets";
+    EXPECT_EQ(s.duration_s, 3) << n << " sets: the base is still there";
+    EXPECT_EQ(s.control.k_d, 0.5) << n << " sets";
+    EXPECT_EQ(s.control.gains.c_V[0], 0.25) << n << " sets: and the variant";
+    EXPECT_FALSE(s.resolved["calibration"]) << "the resolved scenario holds the values, not the reference";
+    EXPECT_EQ(s.resolved["servo"]["bandwidth_hz"].as<double>(), 77);
+  }
+  // --set wins over the fit, as vfsim calibrate needs.
+  EXPECT_EQ(LoadScenario(f, "a", {"servo.bandwidth_hz=90"}).loop.servo.bandwidth_hz, 90);
+}
+
+TEST(Calibration, ABadReferenceOrAValueSetTwiceIsRefusedNamingFileLineAndKey) {
+  Write("fit.yaml", kFit);
+  EXPECT_NE(Refusal(Write("twice.yaml", "calibration: {file: fit.yaml, experiment: stroke}\nservo:\n  bandwidth_hz: 50\n"))
+                .find("twice.yaml:3: servo.bandwidth_hz: also set by the calibration at "),
+            std::string::npos);
+  EXPECT_NE(Refusal(Write("noexp.yaml", "calibration: {file: fit.yaml, experiment: twist}\n"))
+                .find("noexp.yaml:1: calibration.experiment: 'twist' is not in"),
+            std::string::npos);
+  EXPECT_NE(Refusal(Write("noexp.yaml", "calibration: {file: fit.yaml, experiment: twist}\n")).find("(allowed: stroke, other)"),
+            std::string::npos);
+  EXPECT_NE(Refusal(Write("nofile.yaml", "calibration: {file: missing.yaml, experiment: a}\n")).find("missing.yaml: cannot read"),
+            std::string::npos);
+  Write("badfit.yaml", "shared:\n  servo: {bandwith_hz: 77}\nexperiments: {a: {}}\n");
+  EXPECT_NE(Refusal(Write("usesbad.yaml", "calibration: {file: badfit.yaml, experiment: a}\n"))
+                .find("badfit.yaml:2: servo.bandwith_hz: unknown key"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace vfsim
