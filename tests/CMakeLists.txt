@@ -43,6 +43,7 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
 )
 vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc)
 vfsim_gtest(vfsim_paper_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES paper/paper_regression_test.cc)
+vfsim_gtest(vfsim_calibration_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES tools/calibration_test.cc)
 vfsim_gtest(vfsim_fault_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/fault_test.cc)
 vfsim_gtest(vfsim_render_tests LABEL render LIBS vfsim_render ${LODEPNG_LIBRARY} SOURCES sim/render_test.cc)
 target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})

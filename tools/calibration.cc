@@ -484,6 +484,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   try {
     const nlopt::result r = opt.optimize(u, best);
     switch (r) {
+      case nlopt::SUCCESS: res.stop_reason = "convergence (NLopt success)"; break;
       case nlopt::MAXEVAL_REACHED: res.stop_reason = "the evaluation budget"; break;
       case nlopt::XTOL_REACHED: res.stop_reason = "the knobs' tolerance"; break;
       case nlopt::FTOL_REACHED: res.stop_reason = "the objective's tolerance"; break;

@@ -81,8 +81,36 @@ TEST_P(PaperFinding, Holds) {
   ASSERT_NE(it, findings.end()) << "no finding " << GetParam();
   std::printf("%-45s sim %.4f, band [%g, %g], paper %s: %s\n", it->id.c_str(), it->value, it->lo, it->hi,
               it->paper.c_str(), it->holds ? "holds" : "does not hold");
+  if (Paper()["deviations"][it->id]) {
+    // Argued from evidence (paper_values.yaml, and the test below): a model
+    // that reproduces it must say so, and drop the deviation.
+    EXPECT_FALSE(it->holds) << it->id << " now holds (sim " << it->value
+                            << "): remove it from deviations in paper_values.yaml and from the README";
+    return;
+  }
   EXPECT_TRUE(it->holds) << it->id << " (Sec. " << it->section << "): " << it->claim << ": sim " << it->value
                          << " outside [" << it->lo << ", " << it->hi << "], paper " << it->paper;
+}
+
+// The evidence behind the one deviation. Under hard guidance manual
+// compensation never leaves more orientation error in translation than the
+// arm's own imperfections make; those imperfections also drive the
+// uncompensated pivot's position. The paper's ratio of the two, Table I
+// manual orientation over Table II position without compensation, is
+// 0.349 / 3.176 = 0.110 deg/mm. Whatever the per-joint velocity-gain error
+// (the imperfection that raises the first most), the model's ratio stays
+// below half of that, so no amount of it gives both.
+TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutTableIIsDrift) {
+  const double paper = Paper()["table1"]["manual"]["ori_deg"].as<double>() /
+                       Paper()["table2"]["none"]["pos_mm"].as<double>();
+  for (const char* eps : {"0.03", "0.08"}) {
+    const std::string e = std::string("servo.velocity_scale_error=") + eps;
+    const Mean t1 = RunPaper("translational.yaml", "manual", {e});
+    const Mean t2 = RunPaper("pivot.yaml", "none", {e, "control.c_V=0"});
+    std::printf("velocity-gain error %s: Table I manual %.4f deg, Table II none (hard) %.3f mm: %.4f deg/mm, paper %.3f\n",
+                eps, t1.ori_deg, t2.pos_mm, t1.ori_deg / t2.pos_mm, paper);
+    EXPECT_LT(t1.ori_deg / t2.pos_mm, paper / 2) << eps;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,0 +1,23 @@
+# Cross-check: the knobs of calibration.yaml, the hand's bias shared by both
+# experiments, fitted on Table 2's None row alone; Table 1's None row is
+# predicted (checks). Not read by any scenario; REPORT.md shows the result.
+#   vfsim calibrate scenarios/paper/crosscheck_table2.yaml -j 2 -o out/cross2 --write
+protocol: paper
+output: crosscheck_table2.fit.yaml
+algorithm: bobyqa
+budget: {evaluations: 60, xtol: 0.002}
+seeds: [1, 2, 3]
+fixed:
+  - key: loop.command_delay_steps
+    value: 11
+    basis: "as in calibration.yaml"
+knobs:
+  - {key: servo.bandwidth_hz, min: 30, max: 200, start: 120, shared: true}
+  - {key: servo.velocity_scale_error, min: 0, max: 0.1, start: 0.03, shared: true}
+  - {key: hand.effort.bias_fraction, min: 0, max: 0.5, start: 0.3, shared: true}
+targets:
+  - {scenario: pivot.yaml, name: none, metric: mean_pos_mm, paper: table2.none.pos_mm}
+  - {scenario: pivot.yaml, name: none, metric: mean_ori_deg, paper: table2.none.ori_deg}
+checks:
+  - {scenario: translational.yaml, name: none, metric: mean_pos_mm, paper: table1.none.pos_mm}
+  - {scenario: translational.yaml, name: none, metric: mean_ori_deg, paper: table1.none.ori_deg}

@@ -1,0 +1,151 @@
+// vfsim calibrate: it recovers a knob's known value from a run made with it,
+// and it refuses bad calibration files as the loader refuses scenarios.
+#include "tools/calibration.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tools/experiment.h"
+#include "tools/scenario_reader.h"
+
+namespace vfsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Dir() {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "/vfsim_calibration_test";
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = Dir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A short stroke along a hard line: the drift off it is servo lag, which
+// falls as the servo's bandwidth rises.
+const char* kStroke =
+    "duration_s: 4\n"
+    "fixture: {units: [{kind: linear, frame: base, direction: [0, 1, 0]}]}\n"
+    "control: {mode: none}\n"
+    "hand:\n  script:\n    - stroke: {amplitude_mm: 60, speed_mps: 0.06}\n";
+
+double MeanPosAt(const std::string& scenario, double bandwidth_hz, std::uint64_t seed) {
+  const Scenario s = LoadScenario(scenario, "", {"servo.bandwidth_hz=" + ShortestDecimal(bandwidth_hz),
+                                                  "seed=" + std::to_string(seed)});
+  return RunInMemory(s, *LoadRobot(s)).metrics.mean_pos_mm();
+}
+
+// The run at 60 Hz is the data; the fit starts at 120 Hz and must come back
+// to 60 within 2 % (the knob's range is 30 .. 200 Hz).
+TEST(Calibrate, RecoversAKnobsValueFromARunMadeWithIt) {
+  const std::string scenario = Write("stroke.yaml", kStroke);
+  const double known = 60;
+  const double data = MeanPosAt(scenario, known, 1);
+  ASSERT_LT(MeanPosAt(scenario, 120, 1), 0.8 * data) << "the metric must tell 60 Hz from 120 Hz";
+  const std::string cal = Write("recover.yaml",
+                                "protocol: free\nseeds: [1]\nbudget: {evaluations: 40, xtol: 0.0005}\n"
+                                "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, start: 120}\n"
+                                "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: " +
+                                    ShortestDecimal(data) + "}\n");
+  const Calibration c = LoadCalibration(cal);
+  std::ostringstream log;
+  const CalibrationResult r = RunCalibration(c, 2, Dir() + "/out", false, "test", log, nullptr);
+  ASSERT_EQ(r.values.size(), 1u);
+  std::printf("known %.3f Hz, recovered %.3f Hz after %d evaluations\n", known, r.values[0], r.evaluations);
+  EXPECT_NEAR(r.values[0], known, 0.02 * known) << log.str();
+  EXPECT_LT(r.objective, 1e-3);
+  EXPECT_TRUE(fs::exists(Dir() + "/out/fit.yaml"));
+  EXPECT_TRUE(fs::exists(Dir() + "/out/evaluations.csv"));
+  EXPECT_TRUE(fs::exists(Dir() + "/out/objective.png"));
+  const YAML::Node fit = YAML::LoadFile(Dir() + "/out/fit.yaml");
+  EXPECT_NEAR(fit["shared"]["servo"]["bandwidth_hz"].as<double>(), r.values[0], 1e-9);
+  EXPECT_EQ(fit["residuals"].size(), 1u);
+}
+
+std::string Refusal(const std::string& text) {
+  Write("stroke.yaml", kStroke);
+  try {
+    LoadCalibration(Write("bad.yaml", text));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+const char* kTarget = "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n";
+
+TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
+  struct Case {
+    std::string text, expect;
+  } cases[] = {
+      {"protocol: lax\n", "bad.yaml:1: protocol: "},
+      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 200, max: 30}\n" + std::string(kTarget),
+       "bad.yaml:3: knobs[0].max: not above min"},
+      {"protocol: free\nknobs:\n  - {key: servo.bandwith_hz, min: 30, max: 200}\n" + std::string(kTarget),
+       "servo.bandwith_hz: unknown key"},
+      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 0.01, max: 200}\n" + std::string(kTarget),
+       "servo.bandwidth_hz: 0.01 is out of range"},
+      {"knobs:\n  - {key: control.c_V, min: 0, max: 0.2}\n" + std::string(kTarget),
+       "bad.yaml:2: knobs[0].key: 'control.c_V' is not a robot, sensor or hand parameter"},
+      {"knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, shared: false}\n" + std::string(kTarget),
+       "knobs[0].shared: a robot or sensor parameter must be shared"},
+      {"knobs:\n  - {key: hand.effort.bias_fraction, min: 0, max: 0.9}\n" + std::string(kTarget),
+       "knobs[0].min: bounds 0 .. 0.9 leave the documented human range (allowed: within 0 .. 0.5"},
+      {"knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+       "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n",
+       ""},  // paper protocol, and stroke.yaml runs with mode none: accepted
+      {"knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+       "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n"
+       "seeds: [1, -2]\n",
+       "seeds: not a whole number 0 .. 2^53: -2"},
+      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+       "targets:\n  - {scenario: nowhere.yaml, value: 1}\n",
+       "bad.yaml:5: targets[0].scenario: no such file"},
+      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+       "targets:\n  - {scenario: stroke.yaml, value: 1, paper: table1.none.pos_mm}\n",
+       "give the target as value or as paper, one of them"},
+      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+       "targets:\n  - {scenario: stroke.yaml, paper: table9.none.pos_mm}\n",
+       "targets[0].paper: 'table9.none.pos_mm' is not a number"},
+      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n", "targets: none declared"},
+      {"protocol: free\nknobs: []\n" + std::string(kTarget), "knobs: none declared"},
+      {"protocol: free\nbudget: {evaluations: 0}\n", "budget.evaluations: 0 is out of range"},
+  };
+  for (const Case& c : cases) {
+    const std::string got = Refusal(c.text);
+    if (c.expect.empty()) {
+      EXPECT_EQ(got, "(accepted)") << c.text;
+    } else {
+      EXPECT_NE(got.find(c.expect), std::string::npos) << "got: " << got << "\nfor:\n" << c.text;
+      EXPECT_NE(got.find("(allowed: "), std::string::npos) << got;
+    }
+  }
+}
+
+// The paper protocol fits on uncompensated rows only.
+TEST(Calibrate, ThePaperProtocolRefusesATargetRunWithCompensation) {
+  Write("manual.yaml",
+        "duration_s: 4\nfixture: {units: [{kind: linear, frame: base, direction: [0, 1, 0]}]}\n"
+        "control: {mode: manual}\nhand:\n  script:\n    - stroke: {amplitude_mm: 60, speed_mps: 0.06}\n");
+  const std::string again = Refusal(
+      "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      "targets:\n  - {scenario: manual.yaml, metric: mean_pos_mm, value: 1}\n");
+  EXPECT_NE(again.find("bad.yaml:4: targets[0]: "), std::string::npos) << again;
+  EXPECT_NE(again.find("control.mode is manual; the paper protocol fits only on the rows without compensation"),
+            std::string::npos)
+      << again;
+}
+
+}  // namespace
+}  // namespace vfsim
