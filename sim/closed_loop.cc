@@ -273,6 +273,10 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
       if (sink) sink->OnTick(rec);
     }
   }
+  if (hand_) {
+    result.hand_script_s = hand_->script_time_s();
+    result.hand_script_length_s = hand_->duration_s();
+  }
   if (result.status == RunStatus::kFault && result.fault != FaultKind::kSimulationUnstable) {
     // Stop safely: a zero velocity command, the hand's force gone. Not logged
     // as ticks; the summary says how fast the arm still moved.

@@ -117,6 +117,9 @@ struct RunResult {
   // After a fault the servo holds a zero velocity for fault_stop_s with the
   // hand let go (not after an unstable state, which cannot be stepped): how
   // the arm stopped. Negative: no stop phase ran.
+  // How far the hand's script's clock got, and its length (-1: no hand): the
+  // clock runs slower than the run's while the hand waits for the tool.
+  double hand_script_s = -1, hand_script_length_s = -1;
   double stop_max_joint_speed_radps = -1;
   double stop_final_joint_speed_radps = -1;
 };

@@ -66,7 +66,7 @@ struct HandEffort {
   // The intention waits for the tool: during strokes and rotations the
   // script's clock runs at full rate while the intended grip leads the actual
   // one by less than half of these, slows linearly beyond, and stops at them.
-  double max_lead_m = 0.05;
+  double max_lead_m = 0.1;
   double max_lead_rad = 0.35;
   // The share of a turn's moment about the pivot that the wrist makes as a
   // couple, rather than by pulling the grip around (0: all by the lever).

@@ -35,22 +35,31 @@ std::vector<Finding> PaperFindings(const PaperSim& sim, const YAML::Node& paper)
   // Bands from the paper's ratios: "far below" under 0.1 (paper 0.016-0.020),
   // "several-fold" under 0.5 (paper 0.14-0.27), "about where none has it"
   // 0.5 .. 2 (paper 1.10-1.15).
-  ratio("table1", "translational", "manual", true, "translational.manual_pos_far_below_none", "5.2.1, Table I",
-        "manual compensation brings the position error far below none's", 0, 0.1);
-  ratio("table1", "translational", "autonomous", true, "translational.autonomous_pos_far_below_none", "5.2.1, Table I",
-        "so does autonomous compensation, to the same order as manual", 0, 0.1);
-  ratio("table1", "translational", "manual", false, "translational.manual_ori_about_none", "5.2.1, Table I",
-        "manual compensation leaves the orientation error about where none has it", 0.5, 2);
-  ratio("table1", "translational", "autonomous", false, "translational.autonomous_ori_several_fold", "5.2.1, Table I",
-        "autonomous compensation cuts the orientation error several-fold", 0, 0.5);
-  ratio("table2", "pivot", "manual", true, "pivot.manual_pos_about_none", "5.2.2, Table II",
-        "in the pivot, manual compensation leaves the position error about where none has it", 0.5, 2);
-  ratio("table2", "pivot", "autonomous", true, "pivot.autonomous_pos_several_fold", "5.2.2, Table II",
-        "autonomous compensation cuts the pivot's position error several-fold", 0, 0.5);
-  ratio("table2", "pivot", "manual", false, "pivot.manual_ori_far_below_none", "5.2.2, Table II",
-        "manual compensation brings the pivot's orientation error far below none's", 0, 0.1);
-  ratio("table2", "pivot", "autonomous", false, "pivot.autonomous_ori_far_below_none", "5.2.2, Table II",
-        "so does autonomous compensation", 0, 0.1);
+  struct RatioFinding {
+    const char *table, *experiment, *law;
+    bool pos;
+    const char *id, *section, *claim;
+    double lo, hi;
+  };
+  static const RatioFinding kRatios[] = {
+      {"table1", "translational", "manual", true, "translational.manual_pos_far_below_none", "5.2.1, Table I",
+       "manual compensation brings the position error far below none's", 0, 0.1},
+      {"table1", "translational", "autonomous", true, "translational.autonomous_pos_far_below_none", "5.2.1, Table I",
+       "so does autonomous compensation, to the same order as manual", 0, 0.1},
+      {"table1", "translational", "manual", false, "translational.manual_ori_about_none", "5.2.1, Table I",
+       "manual compensation leaves the orientation error about where none has it", 0.5, 2},
+      {"table1", "translational", "autonomous", false, "translational.autonomous_ori_several_fold", "5.2.1, Table I",
+       "autonomous compensation cuts the orientation error several-fold", 0, 0.5},
+      {"table2", "pivot", "manual", true, "pivot.manual_pos_about_none", "5.2.2, Table II",
+       "in the pivot, manual compensation leaves the position error about where none has it", 0.5, 2},
+      {"table2", "pivot", "autonomous", true, "pivot.autonomous_pos_several_fold", "5.2.2, Table II",
+       "autonomous compensation cuts the pivot's position error several-fold", 0, 0.5},
+      {"table2", "pivot", "manual", false, "pivot.manual_ori_far_below_none", "5.2.2, Table II",
+       "manual compensation brings the pivot's orientation error far below none's", 0, 0.1},
+      {"table2", "pivot", "autonomous", false, "pivot.autonomous_ori_far_below_none", "5.2.2, Table II",
+       "so does autonomous compensation", 0, 0.1},
+  };
+  for (const RatioFinding& f : kRatios) ratio(f.table, f.experiment, f.law, f.pos, f.id, f.section, f.claim, f.lo, f.hi);
   if (!sim.kd_first_last_mm.empty() && sim.kd_first_last_mm.count(0.0)) {
     const auto& kd = sim.kd_first_last_mm;
     const auto [first0, last0] = kd.at(0.0);

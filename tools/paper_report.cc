@@ -169,7 +169,7 @@ void WriteFitFile(std::ostream& md, const std::string& path, bool values) {
     const std::function<void(const YAML::Node&, const std::string&, const std::string&)> walk =
         [&](const YAML::Node& n, const std::string& key, const std::string& where) {
           if (!n.IsMap()) {
-            md << "| `" << key << "` | " << where << " | " << n.as<std::string>() << " |\n";
+            md << "| `" << key << "` | " << where << " | " << Fmt("%.4g", n.as<double>()) << " |\n";
             return;
           }
           for (auto it = n.begin(); it != n.end(); ++it)
@@ -319,8 +319,10 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   int held = 0;
   for (const Finding& f : findings) held += f.holds;
   md << "## The paper's findings (Sec. 5–6)\n\n"
-     << held << " of " << findings.size() << " hold. Each is tested in `tests/paper/` with the same band; "
-        "one that does not hold fails there.\n\n"
+     << held << " of " << findings.size() << " hold. Each is tested in `tests/paper/` with the same band, and "
+        "one that does not hold fails there, unless it is a deviation argued from evidence (`deviations` in "
+        "`tests/paper/paper_values.yaml`, the argument in `scenarios/paper/README.md`), which is then tested to "
+        "still not hold, with its evidence.\n\n"
      << "| finding | paper | sim | band | held |\n|---|---|---|---|---|\n";
   for (const Finding& f : findings)
     md << "| " << f.claim << " (Sec. " << f.section << "; `" << f.id << "`) | " << f.paper << " | "

@@ -110,7 +110,9 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
                   {"t_half_pos_s", m.t_half_pos_s},
                   {"hand_force_max_N", m.max_hand_force_N},
                   {"hand_torque_max_Nm", m.max_hand_torque_Nm},
-                  {"tcp_travel_max_mm", m.max_travel_mm}};
+                  {"tcp_travel_max_mm", m.max_travel_mm},
+                  {"hand_script_s", result.hand_script_s},
+                  {"hand_script_length_s", result.hand_script_length_s}};
   const SafetyRecord& sf = result.safety;
   const auto event = [](long ticks, double first) {
     return ordered_json{{"ticks", ticks}, {"first_t_s", first}};

@@ -1,17 +1,17 @@
 # Written by vfsim 0.1.0 calibrate from crosscheck_table2.yaml. Scenarios read `shared` and their experiment's values through
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 command: vfsim calibrate scenarios/paper/crosscheck_table2.yaml -j 2 --write
-objective: 0.024194110087097428
-evaluations: 22
+objective: 0.024028893025809222
+evaluations: 20
 shared:
   loop:
     command_delay_steps: 11
   servo:
-    bandwidth_hz: 128.73008722497508
-    velocity_scale_error: 0.0011674401885304886
+    bandwidth_hz: 130.49411647095133
+    velocity_scale_error: 0.0013365030563090908
   hand:
     effort:
-      bias_fraction: 0.3070896190944755
+      bias_fraction: 0.29774831922892275
 experiments:
   translational:
     {}
@@ -21,18 +21,18 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.3457589565647776
-    sim_std: 0.23975539452698544
-    ratio: 1.053516895448321
+    sim: 3.359096447099369
+    sim_std: 0.330829386269683
+    ratio: 1.0577166216699316
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.8919116814809014
-    sim_std: 0.1765760702565235
-    ratio: 1.1578298760783525
+    sim: 2.8859970301724145
+    sim_std: 0.2181798115436541
+    ratio: 1.155461836958968
     completed: true
 checks:
   - experiment: translational
@@ -40,16 +40,16 @@ checks:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 2.581904705128411
-    sim_std: 0.025840530260138123
-    ratio: 0.3997870467202024
+    sim: 2.8116518326394253
+    sim_std: 0.01645023126609241
+    ratio: 0.43536152993704524
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.27349606083010375
-    sim_std: 0.009428200159707531
-    ratio: 0.8984758897178178
+    sim: 0.27602388630292873
+    sim_std: 0.010684413523620151
+    ratio: 0.9067801783933269
     completed: true

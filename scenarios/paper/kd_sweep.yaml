@@ -1,7 +1,7 @@
 # Sec. 5.1, Fig. 5: manual compensation starting 6 mm above the target, the
 # hand stroking along the y line; `vfsim reproduce` varies control.k_d. The
 # robot and the hand are the translational experiment's (fitted.yaml).
-duration_s: 19
+duration_s: 21   # as translational.yaml
 calibration: {file: fitted.yaml, experiment: translational}
 robot: {model: pa10.xml, tool: none}
 target: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}

@@ -4,7 +4,7 @@
 # How the paper was read where it is vague: README.md. Robot, servo and
 # sensor values, and this experiment's hand, come from the fit (fitted.yaml).
 base:
-  duration_s: 46
+  duration_s: 51   # the turn (45.2 s, +-10 % per trial), then a hold
   calibration: {file: fitted.yaml, experiment: pivot}
   robot: {model: pa10.xml, tool: pointer}
   target: {p_mm: [500, 0, 300], rpy_deg: [0, 135, 0]}   # tool z 45 deg from -z_B

@@ -3,7 +3,7 @@
 # How the paper was read where it is vague: README.md. Robot, servo and
 # sensor values, and this experiment's hand, come from the fit (fitted.yaml).
 base:
-  duration_s: 19
+  duration_s: 21   # the strokes (18.8 s, +-10 % per trial), then a hold
   calibration: {file: fitted.yaml, experiment: translational}
   robot: {model: pa10.xml, tool: none}
   target: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}

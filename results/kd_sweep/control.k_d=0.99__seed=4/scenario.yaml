@@ -28,6 +28,9 @@ control:
   k_d: 0.99
   manual_coupling: per_block
   k_V: 5
+  deadband:
+    force_N: 1
+    torque_Nm: 0.05
   thresholds:
     pos_manual_mm: 2
     pos_autonomous_mm: 1
@@ -62,6 +65,14 @@ hand:
     tremor_force_N: 0.2
     tremor_torque_Nm: 0.01
     variation: 0.1
+  effort:
+    max_force_N: 20
+    max_torque_Nm: 1.5
+    max_lead_mm: 50
+    max_lead_deg: 20.05352282957881
+    wrist_share: 0.8
+    bias_fraction: 0.49937819417642054
+    bias_direction: [-0, -0, -1]
 sensor:
   force_noise_N: 0.125
   torque_noise_Nm: 0.0026595744680851063
@@ -75,13 +86,14 @@ sensor:
   lowpass_hz: 0
   gravity_compensation: true
 servo:
-  bandwidth_hz: 120
+  bandwidth_hz: 137.8849872313277
   integral_corner_hz: 10
-  velocity_scale_error: 0
+  velocity_scale_error: 0.0002798300177982481
 loop:
   control_rate_hz: 200
   settle_s: 0.1
   fault_stop_s: 0.5
+  command_delay_steps: 11
 record:
   ticks: true
 faults:

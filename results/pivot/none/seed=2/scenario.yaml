@@ -1,7 +1,7 @@
 # Resolved by vfsim 0.1.0: every field, defaults filled.
 # `vfsim run` on this file repeats the run exactly.
 name: none
-duration_s: 26
+duration_s: 46
 seed: 2
 robot:
   model: pa10.xml
@@ -24,10 +24,13 @@ control:
   mode: none
   c_U_linear: 0.005
   c_U_angular: 0.5
-  c_V: 0
+  c_V: 0.05
   k_d: 0.9
   manual_coupling: per_block
   k_V: 5
+  deadband:
+    force_N: 1
+    torque_Nm: 0.05
   thresholds:
     pos_manual_mm: 2
     pos_autonomous_mm: 1
@@ -42,7 +45,7 @@ hand:
     - rotate:
         axis: [0, 0, 1]
         angle_deg: 360
-        angular_speed_dps: 45
+        angular_speed_dps: 25
         count: 1
   impedance:
     stiffness_N_per_m: 300
@@ -57,6 +60,14 @@ hand:
     tremor_force_N: 0.2
     tremor_torque_Nm: 0.01
     variation: 0.1
+  effort:
+    max_force_N: 20
+    max_torque_Nm: 1.5
+    max_lead_mm: 50
+    max_lead_deg: 20.05352282957881
+    wrist_share: 0.8
+    bias_fraction: 0.16065064789997616
+    bias_direction: [-0, -0, -1]
 sensor:
   force_noise_N: 0.125
   torque_noise_Nm: 0.0026595744680851063
@@ -70,13 +81,14 @@ sensor:
   lowpass_hz: 0
   gravity_compensation: true
 servo:
-  bandwidth_hz: 120
+  bandwidth_hz: 137.8849872313277
   integral_corner_hz: 10
-  velocity_scale_error: 0
+  velocity_scale_error: 0.0002798300177982481
 loop:
   control_rate_hz: 200
   settle_s: 0.1
   fault_stop_s: 0.5
+  command_delay_steps: 11
 record:
   ticks: true
 faults:
