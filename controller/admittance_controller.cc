@@ -24,6 +24,15 @@ const char* ToString(ManualCoupling c) {
   return c == ManualCoupling::kCoupled ? "coupled" : "per_block";
 }
 
+const char* ToString(ManualErrorUnits u) {
+  switch (u) {
+    case ManualErrorUnits::kSi: return "si";
+    case ManualErrorUnits::kMmRad: return "mm_rad";
+    case ManualErrorUnits::kMmDeg: return "mm_deg";
+  }
+  return "?";
+}
+
 Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated) {
   const double v = twist.head<3>().norm();
   const double w = twist.tail<3>().norm();
@@ -113,11 +122,13 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
       out.twist_law_C = GuidanceAdmittance(P, config_.gains, gamma);  // Eq. (6)
       break;
     case ActiveLaw::kManual: {
+      Vec6 e_V = out.error.e_V_C;  // in Eq. (15)'s units
+      if (config_.manual_error_units != ManualErrorUnits::kSi) e_V.head<3>() *= 1000;
+      if (config_.manual_error_units == ManualErrorUnits::kMmDeg) e_V.tail<3>() *= 180 / kPi;
       const ManualCompensationStep step =  // Eq. (16)
           config_.manual_coupling == ManualCoupling::kCoupled
-              ? ManualCompensation(P, config_.gains, config_.k_d, gamma, out.error.e_V_C, config_.deadband)
-              : ManualCompensationPerBlock(P, config_.gains, config_.k_d, gamma, out.error.e_V_C,
-                                           config_.deadband);
+              ? ManualCompensation(P, config_.gains, config_.k_d, gamma, e_V, config_.deadband)
+              : ManualCompensationPerBlock(P, config_.gains, config_.k_d, gamma, e_V, config_.deadband);
       out.twist_law_C = step.twist;
       out.gamma_e_C = step.gamma_e;
       break;

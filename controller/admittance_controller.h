@@ -39,11 +39,18 @@ Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated
 enum class ManualCoupling { kCoupled, kPerBlock };
 const char* ToString(ManualCoupling coupling);
 
+// The units of e_V inside Eq. (15): SI (m, rad), or what a controller working
+// in millimetres (and degrees) would feed it. Only the error term's weight in
+// D_e changes: 1000 x for mm, 180/pi x for degrees.
+enum class ManualErrorUnits { kSi, kMmRad, kMmDeg };
+const char* ToString(ManualErrorUnits units);
+
 struct ControllerConfig {
   CompensationMode mode = CompensationMode::kNone;
   AdmittanceGains gains;            // Eq. (6)-(7)
   double k_d = 0.9;                 // Eq. (15), in [0, 1]
   ManualCoupling manual_coupling = ManualCoupling::kCoupled;
+  ManualErrorUnits manual_error_units = ManualErrorUnits::kSi;
   double k_V_per_s = 5.0;           // Eq. (18), >= 0 (1/s)
   // On the wrench before every law, and in Eq. (17)'s test (Deadband). The
   // Mini45's noise is one count, 1/8 N and 1/376 N m: 1 N is eight counts,

@@ -146,6 +146,10 @@ void ReadControl(ScenarioReader r, ControllerConfig* c) {
   c->manual_coupling = r.Choice("manual_coupling", "coupled", {"coupled", "per_block"}) == "coupled"
                            ? ManualCoupling::kCoupled
                            : ManualCoupling::kPerBlock;
+  const std::string units = r.Choice("manual_error_units", "si", {"si", "mm_rad", "mm_deg"});
+  c->manual_error_units = units == "si" ? ManualErrorUnits::kSi
+                          : units == "mm_rad" ? ManualErrorUnits::kMmRad
+                                              : ManualErrorUnits::kMmDeg;
   c->k_V_per_s = r.Number("k_V", 5, 0, 1000, "1/s");
   ScenarioReader db = r.Child("deadband");
   c->deadband.force_N = db.Number("force_N", ControllerConfig{}.deadband.force_N, 0, 50, "N");

@@ -11,7 +11,7 @@ base:
   fixture:
     units:
       - {kind: linear, frame: base, direction: [1, 0, 0], name: l1}
-  control: {manual_coupling: per_block}
+  control: {manual_coupling: per_block, manual_error_units: si}
   hand: {enabled: false}
 scenarios:
   manual:   {control: {mode: manual}}

@@ -14,7 +14,7 @@ base:
   fixture:
     units:
       - {kind: angular, frame: base, direction: [0, 0, 1], name: a1}  # R_TAR^T a1, a1 = z
-  control: {c_U_linear: 0.005, c_U_angular: 0.5, c_V: 0, k_d: 0.9, manual_coupling: per_block, k_V: 5}
+  control: {c_U_linear: 0.005, c_U_angular: 0.5, c_V: 0, k_d: 0.9, manual_coupling: per_block, manual_error_units: si, k_V: 5}
   hand:
     script:
       # 25 deg/s peak: inside the controller's 0.5 rad/s (28.6 deg/s) limit.

@@ -12,7 +12,7 @@ base:
   fixture:
     units:
       - {kind: linear, frame: base, direction: [0, 1, 0], name: l1}   # R_TAR^T l1, l1 = y
-  control: {c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block, k_V: 5}
+  control: {c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block, manual_error_units: si, k_V: 5}
   hand:
     script:
       - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.05}

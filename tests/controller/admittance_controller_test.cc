@@ -233,3 +233,31 @@ TEST(AdmittanceController, RefusesBadConfigNamingTheKey) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// Eq. (15) in millimetres: the error term weighs 1000x more in D_e. The TCP
+// 1 mm below the line, a 5 N push along it: D_e = (1 - k_d) P_U gamma +
+// k_d |gamma| e_V tilts by atan(k_d e / (1 - k_d)) toward the line: 0.009 (m)
+// against 9 (mm), so the twist toward the line is 5 N * c_U * sin cos of it.
+TEST(AdmittanceController, Eq15InMillimetresWeighsTheErrorAThousandTimesMore) {
+  const Pose target{Vec3::Zero(), Quat::Identity()};
+  const Pose below{Vec3(0, 0, -0.001), Quat::Identity()};
+  const auto toward_line = [&](ManualErrorUnits units) {
+    ControllerConfig c = Config(CompensationMode::kManual);
+    c.manual_error_units = units;
+    AdmittanceController ctrl(LineAlongBaseY(), c);
+    return ctrl.Tick({below, target, V6(0, 5, 0, 0, 0, 0)}).twist_cmd_C[2];
+  };
+  const auto expected = [](double e) {  // k_d = 0.9, |gamma| = 5, c_U = 0.005
+    const double tilt = std::atan2(0.9 * 5 * e, 0.1 * 5);
+    return 0.005 * 5 * std::cos(tilt) * std::sin(tilt);
+  };
+  EXPECT_NEAR(toward_line(ManualErrorUnits::kSi), expected(0.001), 1e-12);
+  EXPECT_NEAR(toward_line(ManualErrorUnits::kMmRad), expected(1.0), 1e-12);
+  EXPECT_NEAR(toward_line(ManualErrorUnits::kMmDeg), expected(1.0), 1e-12) << "no angular error here";
+}
+
+}  // namespace
+}  // namespace vfsim

@@ -140,5 +140,24 @@ TEST(PaperScenarios, StayInsideTheirLimits) {
     for (const auto& [law, m] : rows) EXPECT_LE(m.limited, 0.05) << experiment << " " << law;
 }
 
+// The other half of the evidence. Read with e_V in millimetres inside Eq. 15
+// (a LabVIEW controller working in the paper's mm), manual compensation does
+// leave Table I's orientation error where none leaves it, but then k_d no
+// longer grades the compensation of Sec. 5.1: already k_d = 0.3 tilts D_e
+// past 45 deg at 6 mm, and 0.9 compensates no faster than 0.3 (Fig. 5's
+// finding fails). Neither reading in reach gives both findings.
+TEST(PaperDeviation, TheMillimetreReadingOfEq15TradesFig5ForTableIsManualOrientation) {
+  const std::string mm = "control.manual_error_units=mm_rad";
+  const Mean none = RunPaper("translational.yaml", "none");
+  const Mean manual = RunPaper("translational.yaml", "manual", {mm});
+  std::printf("mm: Table I manual/none orientation %.3f (paper 1.147)\n", manual.ori_deg / none.ori_deg);
+  EXPECT_GE(manual.ori_deg / none.ori_deg, 0.5);
+  EXPECT_LE(manual.ori_deg / none.ori_deg, 2.0);
+  const Mean kd03 = RunPaper("kd_sweep.yaml", "", {mm, "control.k_d=0.3"});
+  const Mean kd09 = RunPaper("kd_sweep.yaml", "", {mm, "control.k_d=0.9"});
+  std::printf("mm: k_d sweep mean error %.3f mm at k_d = 0.3, %.3f mm at 0.9\n", kd03.pos_mm, kd09.pos_mm);
+  EXPECT_GE(kd09.pos_mm, kd03.pos_mm) << "a larger k_d would compensate faster: both findings then hold in mm";
+}
+
 }  // namespace
 }  // namespace vfsim

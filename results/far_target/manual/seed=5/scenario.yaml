@@ -27,6 +27,7 @@ control:
   c_V: 0
   k_d: 0.9
   manual_coupling: per_block
+  manual_error_units: si
   k_V: 5
   deadband:
     force_N: 1
@@ -59,10 +60,10 @@ hand:
   effort:
     max_force_N: 20
     max_torque_Nm: 1.5
-    max_lead_mm: 50
+    max_lead_mm: 100
     max_lead_deg: 20.05352282957881
     wrist_share: 0.8
-    bias_fraction: 0.49937819417642054
+    bias_fraction: 0.38844931021002505
     bias_direction: [-0, -0, -1]
 sensor:
   force_noise_N: 0.125
@@ -77,9 +78,9 @@ sensor:
   lowpass_hz: 0
   gravity_compensation: true
 servo:
-  bandwidth_hz: 137.8849872313277
+  bandwidth_hz: 126.36737574600971
   integral_corner_hz: 10
-  velocity_scale_error: 0.0002798300177982481
+  velocity_scale_error: 0.0004778360013514853
 loop:
   control_rate_hz: 200
   settle_s: 0.1
