@@ -42,7 +42,12 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/velocity_servo_test.cc
 )
 vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc)
-vfsim_gtest(vfsim_paper_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES paper/paper_regression_test.cc)
+# One process for the whole suite: its runs are computed once and shared by
+# every finding's test (discovered one by one, each would redo them all).
+add_executable(vfsim_paper_tests paper/paper_regression_test.cc)
+target_link_libraries(vfsim_paper_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
+add_test(NAME vfsim_paper_findings COMMAND vfsim_paper_tests)
+set_tests_properties(vfsim_paper_findings PROPERTIES LABELS paper TIMEOUT 1200)
 vfsim_gtest(vfsim_calibration_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES tools/calibration_test.cc)
 vfsim_gtest(vfsim_fault_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/fault_test.cc)
 vfsim_gtest(vfsim_render_tests LABEL render LIBS vfsim_render ${LODEPNG_LIBRARY} SOURCES sim/render_test.cc)
