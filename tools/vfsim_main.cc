@@ -179,6 +179,9 @@ int main(int argc, char** argv) {
     }
     if (*calibrate) {
       const vfsim::Calibration c = vfsim::LoadCalibration(calibration_file);
+      if (write_fit && c.output.empty())
+        throw vfsim::InputError(calibration_file + ": --write needs the file's `output:` (allowed: output: FILE.yaml, "
+                                "relative to the calibration file)");
       std::string command = "vfsim calibrate " + calibration_file + " -j " + std::to_string(calibrate_jobs);
       if (write_fit) command += " --write";
       try {

@@ -111,5 +111,38 @@ for run in "$work"/ee/*/; do
     awk -F, 'NR == 2 { exit !($36 < 0.01) }' "$run/ticks.csv"
 done
 
+# A sweep with several --set layers keeps the file's own fields (the layer
+# list once lost them at three or more).
+"$vfsim" sweep "$short" --set control.k_V=4 --set control.k_d=0.8 --set duration_s=1.5 --vary control.c_V=0 \
+  -o "$work/sets" > /dev/null
+check "a sweep with three --set keeps the file's hand" grep -q "amplitude_mm: 40" "$work/sets/control.c_V=0__seed=1/scenario.yaml"
+
+# vfsim calibrate as a user meets it: a bad file exits 2 naming file:line:key
+# and writes nothing; a small fit exits 0 and writes its three files.
+printf 'protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 20}\n' > "$work/bad_cal.yaml"
+"$vfsim" calibrate "$work/bad_cal.yaml" -o "$work/bad_cal_out" 2> "$work/bad_cal.err"
+check "a bad calibration file exits 2" test $? -eq 2
+check "it names file, line and key" grep -q "bad_cal.yaml:3: knobs\[0\].max: not above min" "$work/bad_cal.err"
+check "and writes nothing" test ! -e "$work/bad_cal_out"
+cat > "$work/cal.yaml" <<YAML
+protocol: free
+seeds: [1]
+budget: {evaluations: 4}
+knobs:
+  - {key: servo.bandwidth_hz, min: 40, max: 80, start: 60}
+targets:
+  - {scenario: $short, metric: mean_pos_mm, value: 0.05}
+YAML
+"$vfsim" calibrate "$work/cal.yaml" -j 2 -o "$work/cal_out" > "$work/cal.log"
+check "a calibration exits 0" test $? -eq 0
+check "it writes fit.yaml, evaluations.csv and objective.png" \
+  test -s "$work/cal_out/fit.yaml" -a -s "$work/cal_out/evaluations.csv" -a -s "$work/cal_out/objective.png"
+check "evaluations.csv has a row per point and a header" test "$(wc -l < "$work/cal_out/evaluations.csv")" -eq 5
+check "the fit names its command" grep -q "^command: vfsim calibrate" "$work/cal_out/fit.yaml"
+"$vfsim" calibrate "$work/cal.yaml" --write -o "$work/cal_out2" > /dev/null 2> "$work/cal_w.err"
+check "--write without output: exits 2" test $? -eq 2
+check "before running anything" test ! -e "$work/cal_out2"
+check "calibrate --help shows its defaults" bash -c "'$vfsim' calibrate --help | grep -q 'calibration'"
+
 echo "$passes passed, $fails failed"
 exit $((fails > 0))
