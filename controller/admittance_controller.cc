@@ -3,6 +3,7 @@
 
 #include "controller/parameter_check.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +42,23 @@ Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated
   if (w * scale > limits.angular_radps) scale = limits.angular_radps / w;
   *saturated = scale < 1.0;
   return scale * twist;
+}
+
+Vec6 SaturateTwist(const Vec6& hand, const Vec6& compensation, const TwistLimits& limits, bool* saturated) {
+  bool comp_scaled = false;
+  const Vec6 c = SaturateTwist(compensation, limits, &comp_scaled);
+  // The fixture's claim first: its largest share of a limit. The hand may
+  // use the rest of each limit, L (1 - claim), so |s h + c| <= L in both
+  // blocks; within that it passes unchanged (Eq. 18 exactly).
+  const double claim = std::min(1.0, std::max(compensation.head<3>().norm() / limits.linear_mps,
+                                              compensation.tail<3>().norm() / limits.angular_radps));
+  const double room_v = limits.linear_mps * (1 - claim), room_w = limits.angular_radps * (1 - claim);
+  const double v = hand.head<3>().norm(), w = hand.tail<3>().norm();
+  double s = 1;
+  if (v > room_v) s = room_v / v;
+  if (w * s > room_w) s = room_w / w;
+  *saturated = comp_scaled || s < 1;
+  return s * hand + c;
 }
 
 namespace {
@@ -117,6 +135,7 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
       break;
   }
   out.gamma_e_C = gamma;
+  Vec6 compensation = Vec6::Zero();  // the part of the twist that has priority under the limits
   switch (out.law) {
     case ActiveLaw::kNone:
       out.twist_law_C = GuidanceAdmittance(P, config_.gains, gamma);  // Eq. (6)
@@ -136,13 +155,14 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
     case ActiveLaw::kAutonomous:
       out.twist_law_C = AutonomousCompensation(P, config_.gains, config_.k_V_per_s, gamma,
                                                out.error.e_V_C);  // Eq. (18)
+      compensation = config_.k_V_per_s * out.error.e_V_C;
       break;
   }
   if (!out.twist_law_C.allFinite()) {
     out.faults |= kFaultNonFiniteOutput;
     return out;
   }
-  out.twist_cmd_C = SaturateTwist(out.twist_law_C, config_.limits, &out.saturated);
+  out.twist_cmd_C = SaturateTwist(out.twist_law_C - compensation, compensation, config_.limits, &out.saturated);
   return out;
 }
 

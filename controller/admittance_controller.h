@@ -23,9 +23,11 @@ enum class CompensationMode {
 };
 const char* ToString(CompensationMode mode);
 
-// Safety limits on the commanded twist. The whole twist is scaled by one
-// factor so that neither part exceeds its limit: the direction is kept, and
-// with it the instantaneous preferred direction (D_e couples both parts).
+// Safety limits on the commanded twist. The hand's part of the twist is scaled
+// by one factor so that neither the linear nor the angular part exceeds its
+// limit: its direction is kept, and with it the instantaneous preferred
+// direction (D_e couples both parts); autonomous compensation's k_V e_V is
+// kept whole (SaturateTwist with priority).
 struct TwistLimits {
   double linear_mps = 0.1;     // |p_dot| limit (m/s)
   double angular_radps = 0.5;  // |omega| limit (rad/s)
@@ -33,6 +35,17 @@ struct TwistLimits {
 
 // Returns the twist scaled into the limits; *saturated says whether it was.
 Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated);
+
+// The same with priority for the compensation: `compensation` (Eq. 18's
+// k_V e_V) is kept, scaled into the limits only if it alone exceeds them.
+// `hand` (the admittance's part) may use what the compensation leaves of each
+// limit, L (1 - claim) with claim = max over the blocks of |compensation| / L,
+// and is scaled by one factor only if it exceeds that: within it Eq. 18 holds
+// exactly. So the fixture holds however hard the user pushes, and the further
+// off it the tool is, the less of the hand's motion a limit lets pass. The
+// hand's part keeps its direction, as D_e needs. *saturated: anything was
+// scaled.
+Vec6 SaturateTwist(const Vec6& hand, const Vec6& compensation, const TwistLimits& limits, bool* saturated);
 
 // Manual compensation as one 6-D D_e (Eq. 15 as written) or per block (what
 // the paper's results show; see ManualCompensationPerBlock).

@@ -2,6 +2,7 @@
 #include "sim/closed_loop.h"
 
 #include <chrono>
+#include <cstdio>
 #include <random>
 #include <cmath>
 #include <sstream>
@@ -25,6 +26,7 @@ const char* ToString(FaultKind f) {
     case FaultKind::kSensorOverload: return "sensor_overload";
     case FaultKind::kSimulationUnstable: return "simulation_unstable";
     case FaultKind::kController: return "controller_fault";
+    case FaultKind::kFixtureViolation: return "fixture_violation";
   }
   return "?";
 }
@@ -72,6 +74,8 @@ void Validate(const LoopConfig& c, const mjModel* m) {
     throw std::invalid_argument("servo.bandwidth_hz must be > 0 and servo.integral_corner_hz >= 0");
   if (!(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1))
     throw std::invalid_argument("servo.velocity_scale_error must be in [0, 1)");
+  if (!(c.bound_pos_m > 0 && c.bound_ori_rad > 0 && std::isfinite(c.bound_pos_m) && std::isfinite(c.bound_ori_rad)))
+    throw std::invalid_argument("fixture.bound must be finite and > 0");
   if (!(c.command_delay_steps >= 0 && c.command_delay_steps <= std::lround(1.0 / m->opt.timestep)))
     throw std::invalid_argument("loop.command_delay_steps must be in 0 .. one second of physics steps");
   Validate(c.sensor);
@@ -163,6 +167,14 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
     return FaultKind::kSensorOverload;
   }
   if (tick && !Tick(t_run, tick, detail)) return FaultKind::kController;
+  if (tick && config_.stop_on_violation && safety_.fixture_violation_ticks > 0) {
+    qdot_cmd_.setZero();
+    char b[160];
+    std::snprintf(b, sizeof b, "the deviation error passed the fixture's bound (%.3f mm, %.3f deg)",
+                  tick->control.error.pos_m * 1e3, tick->control.error.ori_rad * 180 / kPi);
+    *detail = b;
+    return FaultKind::kFixtureViolation;
+  }
   const Vec6j tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
   for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
   if (phase == Phase::kRun && hand_) ApplyHand(t_run);
@@ -222,6 +234,12 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
     Note(&safety_.joint_limit_ticks, &safety_.first_joint_limit_s, t_run);
   }
   if (report.damped) Note(&safety_.near_singular_ticks, &safety_.first_near_singular_s, t_run);
+  const DeviationError& e = rec->control.error;
+  if (e.pos_m > config_.bound_pos_m || e.ori_rad > config_.bound_ori_rad) {
+    Note(&safety_.fixture_violation_ticks, &safety_.first_fixture_violation_s, t_run);
+    safety_.peak_violation_pos_m = std::max(safety_.peak_violation_pos_m, e.pos_m);
+    safety_.peak_violation_ori_rad = std::max(safety_.peak_violation_ori_rad, e.ori_rad);
+  }
   if (safety_.min_sigma < 0 || report.sigma_min < safety_.min_sigma) safety_.min_sigma = report.sigma_min;
   return true;
 }

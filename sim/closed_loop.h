@@ -46,6 +46,9 @@ struct SafetyRecord {
   double first_near_singular_s = -1;
   double min_sigma = -1;          // the smallest sigma_min seen
   double target_jump_s = -1;      // when an injected target jump happened
+  long fixture_violation_ticks = 0;  // |e_Vp| or |e_Vr| beyond the fixture's bound
+  double first_fixture_violation_s = -1;
+  double peak_violation_pos_m = 0, peak_violation_ori_rad = 0;  // the largest errors while beyond it
   double max_tcp_speed_mps = 0;   // the measured TCP speed (J qdot), largest at a tick
   double max_tcp_angular_radps = 0;
 };
@@ -57,6 +60,11 @@ struct LoopConfig {
   // Physics steps between a tick's command and the servo acting on it
   // (CommandDelay); 0: the same step. The paper's arm: sim/README.md.
   int command_delay_steps = 0;
+  // The fixture's deviation bound: a tick whose |e_Vp| or |e_Vr| passes it is
+  // a violation, counted in the safety record; with stop_on_violation, a
+  // fault that stops the run.
+  double bound_pos_m = 0.010, bound_ori_rad = 10 * kPi / 180;
+  bool stop_on_violation = false;
   ServoConfig servo;
   DlsConfig dls;
   SensorConfig sensor;           // ...then sensor.tare_s of tare, then t = 0
@@ -100,7 +108,8 @@ class TickSink {
 };
 
 enum class RunStatus { kCompleted, kFault, kInterrupted };
-enum class FaultKind { kNone, kNonFiniteSensor, kSensorOverload, kSimulationUnstable, kController };
+enum class FaultKind { kNone, kNonFiniteSensor, kSensorOverload, kSimulationUnstable, kController,
+                       kFixtureViolation };
 const char* ToString(RunStatus status);
 const char* ToString(FaultKind fault);
 

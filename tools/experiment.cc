@@ -239,7 +239,8 @@ std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
     const std::size_t n = ++done;
     if (progress) {
       std::lock_guard<std::mutex> lock(print);
-      std::fprintf(stderr, "\r[%zu/%zu] %s %-40s", n, runs.size(), ToString(runs[i].outcome.result.status),
+      std::fprintf(stderr, "\r[%zu/%zu] %s%s %-40s", n, runs.size(), ToString(runs[i].outcome.result.status),
+                   runs[i].outcome.result.safety.fixture_violation_ticks ? " (fixture bound exceeded)" : "",
                    runs[i].point.dir_name.c_str());
       std::fflush(stderr);
     }
@@ -249,16 +250,17 @@ std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
   std::ofstream csv(out_dir + "/sweep.csv");
   csv << "run";
   for (const Vary& v : varies) csv << "," << v.key;
-  csv << ",seed,status,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
+  csv << ",seed,status,fixture_violation_ticks,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
   for (const SweepRun& r : runs) {
     csv << r.point.dir_name;
     for (const std::string& v : r.point.values) csv << ",\"" << v << "\"";
     const RunMetrics& m = r.outcome.metrics;
     char buf[256];
-    std::snprintf(buf, sizeof buf, ",%llu,%s,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+    std::snprintf(buf, sizeof buf, ",%llu,%s,%ld,%.6g,%.6g,%.6g,%.6g,%.6g\n",
                   static_cast<unsigned long long>(r.point.seed), ToString(r.outcome.result.status),
-                  m.mean_pos_mm(), m.max_pos_mm, m.mean_ori_deg(), m.max_ori_deg, m.t_half_pos_s);
-    csv << (r.ran ? buf : std::string(",") + std::to_string(r.point.seed) + ",not_run,,,,,\n");
+                  r.outcome.result.safety.fixture_violation_ticks, m.mean_pos_mm(), m.max_pos_mm, m.mean_ori_deg(),
+                  m.max_ori_deg, m.t_half_pos_s);
+    csv << (r.ran ? buf : std::string(",") + std::to_string(r.point.seed) + ",not_run,,,,,,\n");
   }
   return runs;
 }

@@ -131,14 +131,16 @@ void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>&
     groups[r.point.values].push_back(r);
   }
   for (const Vary& v : varies) out << v.key << "  ";
-  out << "runs  faults  mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
+  out << "runs  faults  bound_exceeded  mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
   for (const auto& key : order) {
     const std::vector<SweepRun>& g = groups[key];
     std::vector<double> maxp, maxo;
     for (const SweepRun& r : g) maxp.push_back(r.outcome.metrics.max_pos_mm), maxo.push_back(r.outcome.metrics.max_ori_deg);
     const Row row = Summarise(g);
+    int exceeded = 0;
+    for (const SweepRun& r : g) exceeded += r.outcome.result.safety.fixture_violation_ticks > 0;
     for (const std::string& v : key) out << v << "  ";
-    out << g.size() << "  " << row.faults << "  " << PlusMinus(row.pos, "%.4f") << "  " << PlusMinus(row.ori, "%.5f")
+    out << g.size() << "  " << row.faults << "  " << exceeded << "  " << PlusMinus(row.pos, "%.4f") << "  " << PlusMinus(row.ori, "%.5f")
         << "  " << Fmt("%.4f", Of(maxp).mean) << "  " << Fmt("%.5f", Of(maxo).mean) << "\n";
   }
 }

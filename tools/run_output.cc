@@ -80,6 +80,16 @@ void TickLog::OnTick(const TickRecord& r) {
   std::fputc('\n', file_);
 }
 
+std::string FixtureViolationNote(const RunResult& r, const LoopConfig& loop) {
+  const SafetyRecord& sf = r.safety;
+  if (sf.fixture_violation_ticks == 0) return "";
+  char b[256];
+  std::snprintf(b, sizeof b, ", FIXTURE BOUND EXCEEDED (from t = %.3f s, %ld ticks, peak %.3f mm / %.3f deg; bound %g mm / %g deg)",
+                sf.first_fixture_violation_s, sf.fixture_violation_ticks, sf.peak_violation_pos_m * 1e3,
+                sf.peak_violation_ori_rad * 180 / kPi, loop.bound_pos_m * 1e3, loop.bound_ori_rad * 180 / kPi);
+  return b;
+}
+
 void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
                   const RunResult& result, const RunMetrics& m) {
   using nlohmann::ordered_json;
@@ -126,6 +136,12 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
                                                            : ordered_json(RobotModel::kJointNames[sf.first_limit_joint])},
       {"near_singular", event(sf.near_singular_ticks, sf.first_near_singular_s)},
       {"min_jacobian_sigma", sf.min_sigma},
+      {"fixture_violation", {{"ticks", sf.fixture_violation_ticks},
+                             {"first_t_s", sf.first_fixture_violation_s},
+                             {"peak_pos_mm", sf.peak_violation_pos_m * 1e3},
+                             {"peak_ori_deg", sf.peak_violation_ori_rad * 180 / kPi},
+                             {"bound_pos_mm", s.loop.bound_pos_m * 1e3},
+                             {"bound_ori_deg", s.loop.bound_ori_rad * 180 / kPi}}},
       {"target_jump_t_s", sf.target_jump_s},
       {"max_tcp_speed_mps", sf.max_tcp_speed_mps},
       {"max_tcp_angular_speed_radps", sf.max_tcp_angular_radps}};

@@ -47,6 +47,11 @@ class TickLog : public TickSink {
   RunMetrics metrics_;
 };
 
+// "" for a run that kept its fixture's bound; otherwise what a summary line
+// must say: ", FIXTURE BOUND EXCEEDED (from t = .. s, .. ticks, peak .. mm /
+// .. deg; bound .. mm / .. deg)".
+std::string FixtureViolationNote(const RunResult& result, const LoopConfig& loop);
+
 // summary.json: deterministic for a scenario and seed (wall time is not in it).
 void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
                   const RunResult& result, const RunMetrics& metrics);

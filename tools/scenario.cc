@@ -418,6 +418,11 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
                            cut == std::string::npos ? "" : msg.substr(cut + 11, msg.size() - cut - 12));
     }
   }
+  ScenarioReader bound = fixture.Child("bound");
+  s.loop.bound_pos_m = bound.Number("pos_mm", 10, 1e-3, 10000, "mm") / 1000;
+  s.loop.bound_ori_rad = bound.Number("ori_deg", 10, 1e-3, 180, "deg") * kDeg;
+  bound.Finish();
+  s.loop.stop_on_violation = fixture.Bool("stop_on_violation", false);
   fixture.Finish();
 
   ReadControl(r.Child("control"), &s.control);

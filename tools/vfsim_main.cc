@@ -143,9 +143,10 @@ int main(int argc, char** argv) {
       }
       const vfsim::RunOutcome o = vfsim::RunScenario(s, *robot, out_dir, &g_stop, renderer.get());
       if (renderer) renderer->Finish();
-      std::printf("%s: %s, %ld ticks, mean error %.4f mm / %.5f deg, max %.4f mm / %.5f deg -> %s\n",
-                  s.name.c_str(), ToString(o.result.status), o.result.ticks, o.metrics.mean_pos_mm(),
-                  o.metrics.mean_ori_deg(), o.metrics.max_pos_mm, o.metrics.max_ori_deg, out_dir.c_str());
+      std::printf("%s: %s%s, %ld ticks, mean error %.4f mm / %.5f deg, max %.4f mm / %.5f deg -> %s\n",
+                  s.name.c_str(), ToString(o.result.status), vfsim::FixtureViolationNote(o.result, s.loop).c_str(),
+                  o.result.ticks, o.metrics.mean_pos_mm(), o.metrics.mean_ori_deg(), o.metrics.max_pos_mm,
+                  o.metrics.max_ori_deg, out_dir.c_str());
       if (o.result.status == vfsim::RunStatus::kFault)
         std::fprintf(stderr, "fault at t = %.4f s: %s: %s\n", o.result.fault_time_s, ToString(o.result.fault),
                      o.result.fault_detail.c_str());

@@ -261,3 +261,41 @@ TEST(AdmittanceController, Eq15InMillimetresWeighsTheErrorAThousandTimesMore) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// Compensation keeps priority under the limits: k_V e_V passes whole, the
+// hand's part yields first, its direction kept.
+TEST(SaturateTwist, TheCompensationKeepsPriorityAndTheHandYieldsKeepingItsDirection) {
+  const TwistLimits L{0.1, 0.5};
+  bool sat = false;
+  // The hand asks 2 rad/s, the compensation 0.02 m/s (a fifth of its limit):
+  // the hand gets four fifths of the angular limit.
+  const Vec6 hand = V6(0, 0, 0, 0, 2.0, 0), comp = V6(0.02, 0, 0, 0, 0, 0);
+  const Vec6 out = SaturateTwist(hand, comp, L, &sat);
+  EXPECT_TRUE(sat);
+  EXPECT_EQ(out.head<3>(), comp.head<3>()) << "the compensation whole";
+  EXPECT_NEAR(out.tail<3>().norm(), 0.4, 1e-12) << "the hand in what the compensation leaves";
+  EXPECT_LT(out.tail<3>().normalized().cross(Vec3::UnitY()).norm(), 1e-12) << "in its own direction";
+  // A hand's part the size of the limits, and a compensation that takes half
+  // of the linear limit: the hand keeps half of its part.
+  const Vec6 h2 = V6(0, 0.1, 0, 0, 0, 0.5);
+  const Vec6 out2 = SaturateTwist(h2, V6(0.05, 0, 0, 0, 0, 0), L, &sat);
+  EXPECT_LT((out2 - V6(0.05, 0.05, 0, 0, 0, 0.25)).norm(), 1e-12);
+  // A compensation beyond a limit alone: scaled into it, the hand stopped.
+  const Vec6 out3 = SaturateTwist(V6(0, 0.05, 0, 0, 0, 0), V6(0.3, 0, 0, 0, 0, 0), L, &sat);
+  EXPECT_LT((out3 - V6(0.1, 0, 0, 0, 0, 0)).norm(), 1e-12);
+  // No compensation: exactly the plain saturation.
+  bool sat_plain = false;
+  const Vec6 big = V6(0.3, -0.2, 0.1, 0.4, 0.9, -0.2);
+  EXPECT_LT((SaturateTwist(big, Vec6::Zero(), L, &sat) - SaturateTwist(big, L, &sat_plain)).norm(), 1e-12);
+  EXPECT_EQ(sat, sat_plain);
+  // Within the limits nothing changes.
+  const Vec6 small = V6(0.01, 0, 0, 0, 0.1, 0);
+  EXPECT_EQ(SaturateTwist(small, V6(0.001, 0, 0, 0, 0, 0), L, &sat), small + V6(0.001, 0, 0, 0, 0, 0));
+  EXPECT_FALSE(sat);
+}
+
+}  // namespace
+}  // namespace vfsim

@@ -159,6 +159,72 @@ TEST(Faults, AFarTargetUnderManualOrCombinedWithNobodyPushingMovesTheTcpUnderATe
     }
 }
 
+// A fixture whose error passes its bound is an event: counted with its first
+// time and peak, never a clean run; with stop_on_violation, a fault stop.
+TEST(Faults, AFixtureErrorPastItsBoundIsRecordedAndCanStopTheRun) {
+  const std::string far =
+      "duration_s: 2\n"
+      "target: {p_mm: [621, 0, 563], rpy_deg: [-90, 0, -90]}\n"
+      "start: {tcp: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}}\n"
+      "fixture:\n  units: [{kind: linear, frame: base, direction: [0, 1, 0]}]\n"
+      "control: {mode: autonomous}\nhand: {enabled: false}\n";
+  // 15 mm off a 10 mm bound at the start; autonomous compensation brings it
+  // in (k_V = 5/s: below 10 mm after ln(1.5) / 5 = 0.08 s).
+  const Outcome o = RunFault("bound", far);
+  EXPECT_EQ(o.summary["status"], "completed");
+  const auto& v = o.summary["safety"]["fixture_violation"];
+  EXPECT_EQ(v["first_t_s"].get<double>(), 0.0);
+  EXPECT_NEAR(v["peak_pos_mm"].get<double>(), 15, 0.01);
+  EXPECT_EQ(v["bound_pos_mm"].get<double>(), 10);
+  const long ticks = v["ticks"].get<long>();
+  EXPECT_GE(ticks, 16);  // 0.08 s at 200 Hz, and the servo's lag
+  EXPECT_LE(ticks, 40);
+  EXPECT_NE(FixtureViolationNote(o.run.result, o.scenario.loop).find("FIXTURE BOUND EXCEEDED"), std::string::npos);
+  // A bound it keeps: a clean run, and a clean summary line.
+  const Outcome clean =
+      RunFault("bound_clean", std::string(far).replace(far.find("fixture:\n"), 9, "fixture:\n  bound: {pos_mm: 20}\n"));
+  EXPECT_EQ(clean.summary["safety"]["fixture_violation"]["ticks"].get<long>(), 0);
+  EXPECT_EQ(FixtureViolationNote(clean.run.result, clean.scenario.loop), "");
+  // Stop on it: a fault at the first tick past the bound, the arm stopped.
+  const Outcome stop = RunFault("bound_stop", std::string(far).replace(far.find("fixture:\n"), 9,
+                                                                       "fixture:\n  stop_on_violation: true\n"));
+  EXPECT_EQ(stop.summary["status"], "fault");
+  EXPECT_EQ(stop.summary["fault"]["kind"], "fixture_violation");
+  EXPECT_EQ(stop.ticks.at("t").size(), 1u) << "the tick that crossed it is logged";
+  ExpectStopped(stop);
+}
+
+// Compensation keeps priority under the limits. A remote centre (three
+// angular units, no linear one), autonomous, a hand turning the pointer at
+// 45 deg/s against the 0.5 rad/s limit: the hand's part has no linear
+// component here (hard guidance), so the commanded linear twist is k_V e_Vp
+// whole on every tick, limited or not, until that alone reaches 0.1 m/s.
+// Scaling the whole twist, as before, cut it at 1524 of 1600 limited ticks.
+TEST(Faults, ARemoteCentreKeepsItsCompensationWholeWhileTheHandIsLimited) {
+  const Outcome o = RunFault("rcm",
+                             "duration_s: 8\nrobot: {model: pa10.xml, tool: pointer}\n"
+                             "target: {p_mm: [500, 0, 300], rpy_deg: [0, 135, 0]}\n"
+                             "start:\n  tcp: {p_mm: [500, 0, 300], rpy_deg: [0, 135, 0]}\n"
+                             "  ik_seed_deg: [0, -28, 137, 180, -26, 180]\n"
+                             "fixture:\n  units:\n    - {kind: angular, frame: base, direction: [1, 0, 0]}\n"
+                             "    - {kind: angular, frame: base, direction: [0, 1, 0]}\n"
+                             "    - {kind: angular, frame: base, direction: [0, 0, 1]}\n"
+                             "control: {mode: autonomous, c_U_angular: 0.5}\n"
+                             "hand:\n  script:\n    - rotate: {axis: [0, 0, 1], angle_deg: 360, angular_speed_dps: 45}\n");
+  const auto& t = o.ticks;
+  long limited = 0, checked = 0;
+  for (std::size_t i = 0; i < t.at("t").size(); ++i) {
+    const Vec3 e(t.at("ev_px")[i], t.at("ev_py")[i], t.at("ev_pz")[i]);
+    const Vec3 v(t.at("xc_vx")[i], t.at("xc_vy")[i], t.at("xc_vz")[i]);
+    limited += t.at("saturated")[i] > 0;
+    if (5 * e.norm() >= 0.1) continue;  // the compensation alone at its limit
+    ++checked;
+    ASSERT_LT((v - 5 * e).norm(), 1e-9) << "tick " << i;
+  }
+  EXPECT_GT(limited, 100) << "the hand was limited";
+  EXPECT_GT(checked, 1000);
+}
+
 const char* kFreeTranslation =
     "fixture:\n  units:\n"
     "    - {kind: linear, frame: base, direction: [1, 0, 0], name: x}\n"
