@@ -40,16 +40,16 @@ checks:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 2.8116518326394253
-    sim_std: 0.01645023126609241
-    ratio: 0.43536152993704524
+    sim: 2.6599309890363463
+    sim_std: 0.027240606381680077
+    ratio: 0.4118687852708721
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.27602388630292873
-    sim_std: 0.010684413523620151
-    ratio: 0.9067801783933269
+    sim: 0.26919939652780717
+    sim_std: 0.012199219081497103
+    ratio: 0.8843606981859631
     completed: true

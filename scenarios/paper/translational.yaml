@@ -3,7 +3,7 @@
 # How the paper was read where it is vague: README.md. Robot, servo and
 # sensor values, and this experiment's hand, come from the fit (fitted.yaml).
 base:
-  duration_s: 21   # the strokes (18.8 s, +-10 % per trial), then a hold
+  duration_s: 26   # the strokes (23.6 s, +-10 % per trial), then a hold
   calibration: {file: fitted.yaml, experiment: translational}
   robot: {model: pa10.xml, tool: none}
   target: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}
@@ -15,8 +15,8 @@ base:
   control: {c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block, manual_error_units: si, k_V: 5}
   hand:
     script:
-      - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.05}
-      - stroke: {direction: [0, 1, 0], amplitude_mm: -150, speed_mps: 0.05}
+      - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.04}
+      - stroke: {direction: [0, 1, 0], amplitude_mm: -150, speed_mps: 0.04}
 scenarios:
   none:       {control: {mode: none, c_V: 0.05}}       # soft guidance: README.md, "c_V"
   manual:     {control: {mode: manual}}                # hard guidance, as Sec. 5 says

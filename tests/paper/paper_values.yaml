@@ -26,6 +26,6 @@ deviations:
     is what the arm's own imperfections leave; every such source in the model
     (servo lag, transport delay, per-joint velocity-gain error) that gives
     Table I's 0.35 deg also drives the uncompensated pivot at least 6x past
-    Table II's 3.2 mm (the model's ratio of the two is 0.011-0.019 deg/mm, the
+    Table II's 3.2 mm (the model's ratio of the two is 0.008-0.019 deg/mm, the
     paper's 0.110). Read with e_V in millimetres inside Eq. 15 the finding
     holds, but k_d then no longer grades the compensation of Sec. 5.1 (Fig. 5).

@@ -20,6 +20,10 @@ fixture:
       frame: base
       direction: [0, 0, 1]
       name: a1
+  bound:
+    pos_mm: 10
+    ori_deg: 10
+  stop_on_violation: false
 control:
   mode: manual
   c_U_linear: 0.005
@@ -67,7 +71,7 @@ hand:
     max_lead_mm: 100
     max_lead_deg: 20.05352282957881
     wrist_share: 0.8
-    bias_fraction: 0.291089784402211
+    bias_fraction: 0.25672321723214275
     bias_direction: [-0, -0, -1]
 sensor:
   force_noise_N: 0.125
@@ -82,9 +86,9 @@ sensor:
   lowpass_hz: 0
   gravity_compensation: true
 servo:
-  bandwidth_hz: 126.36737574600971
+  bandwidth_hz: 132.34630687189858
   integral_corner_hz: 10
-  velocity_scale_error: 0.0004778360013514853
+  velocity_scale_error: 4.641774111177266e-05
 loop:
   control_rate_hz: 200
   settle_s: 0.1

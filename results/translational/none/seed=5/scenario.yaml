@@ -1,7 +1,7 @@
 # Resolved by vfsim 0.1.0: every field, defaults filled.
 # `vfsim run` on this file repeats the run exactly.
 name: none
-duration_s: 21
+duration_s: 26
 seed: 5
 robot:
   model: pa10.xml
@@ -20,6 +20,10 @@ fixture:
       frame: base
       direction: [0, 1, 0]
       name: l1
+  bound:
+    pos_mm: 10
+    ori_deg: 10
+  stop_on_violation: false
 control:
   mode: none
   c_U_linear: 0.005
@@ -46,12 +50,12 @@ hand:
     - stroke:
         direction: [0, 1, 0]
         amplitude_mm: 150
-        speed_mps: 0.05
+        speed_mps: 0.04
         count: 1
     - stroke:
         direction: [0, 1, 0]
         amplitude_mm: -150
-        speed_mps: 0.05
+        speed_mps: 0.04
         count: 1
   impedance:
     stiffness_N_per_m: 300
@@ -72,7 +76,7 @@ hand:
     max_lead_mm: 100
     max_lead_deg: 20.05352282957881
     wrist_share: 0.8
-    bias_fraction: 0.38844931021002505
+    bias_fraction: 0.5
     bias_direction: [-0, -0, -1]
 sensor:
   force_noise_N: 0.125
@@ -87,9 +91,9 @@ sensor:
   lowpass_hz: 0
   gravity_compensation: true
 servo:
-  bandwidth_hz: 126.36737574600971
+  bandwidth_hz: 132.34630687189858
   integral_corner_hz: 10
-  velocity_scale_error: 0.0004778360013514853
+  velocity_scale_error: 4.641774111177266e-05
 loop:
   control_rate_hz: 200
   settle_s: 0.1
