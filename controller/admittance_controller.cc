@@ -135,7 +135,9 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
       break;
   }
   out.gamma_e_C = gamma;
-  Vec6 compensation = Vec6::Zero();  // the part of the twist that has priority under the limits
+  // The twist in two parts: the admittance's, and the compensation that has
+  // priority under the limits (Eq. 18's k_V e_V; zero for the other laws).
+  Vec6 hand = Vec6::Zero(), compensation = Vec6::Zero();
   switch (out.law) {
     case ActiveLaw::kNone:
       out.twist_law_C = GuidanceAdmittance(P, config_.gains, gamma);  // Eq. (6)
@@ -152,17 +154,18 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
       out.gamma_e_C = step.gamma_e;
       break;
     }
-    case ActiveLaw::kAutonomous:
-      out.twist_law_C = AutonomousCompensation(P, config_.gains, config_.k_V_per_s, gamma,
-                                               out.error.e_V_C);  // Eq. (18)
+    case ActiveLaw::kAutonomous:  // Eq. (18), as AutonomousCompensation, kept in its two parts
+      hand = GuidanceAdmittance(P, config_.gains, gamma);
       compensation = config_.k_V_per_s * out.error.e_V_C;
+      out.twist_law_C = hand + compensation;
       break;
   }
+  if (out.law != ActiveLaw::kAutonomous) hand = out.twist_law_C;
   if (!out.twist_law_C.allFinite()) {
     out.faults |= kFaultNonFiniteOutput;
     return out;
   }
-  out.twist_cmd_C = SaturateTwist(out.twist_law_C - compensation, compensation, config_.limits, &out.saturated);
+  out.twist_cmd_C = SaturateTwist(hand, compensation, config_.limits, &out.saturated);
   return out;
 }
 
