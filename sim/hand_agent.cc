@@ -210,28 +210,26 @@ Vec3 Capped(const Vec3& v, double cap) {
 
 }  // namespace
 
-double HandAgent::WaitRate(const Transform& T_B_grip) const {
-  double local = 0;
-  const int i = Locate(script_t_, &local);
-  if (i < 0 || (script_[i].motion != HandMotion::kStroke && script_[i].motion != HandMotion::kRotate)) return 1;
-  const Transform T_int = Intended(script_t_);
+double HandAgent::RateFor(int segment, const Transform& T_int, const Transform& T_B_grip) const {
+  if (segment < 0 || (script_[segment].motion != HandMotion::kStroke && script_[segment].motion != HandMotion::kRotate))
+    return 1;
   const double lead = std::max((T_int.p - T_B_grip.p).norm() / effort_.max_lead_m,
                                RotationVector(Quat(T_int.R * T_B_grip.R.transpose())).norm() / effort_.max_lead_rad);
   return std::clamp(2 * (1 - lead), 0.0, 1.0);  // 1 up to half the lead, 0 at the lead
 }
 
-Vec6 HandAgent::WrenchAt(double script_t, double rate, double t_run, const Transform& T_B_grip,
-                         const Vec6& twist_grip_B) const {
-  Vec6 twist_int;
-  const Transform T_int = Intended(script_t, &twist_int);
-  twist_int *= rate;
+double HandAgent::WaitRate(const Transform& T_B_grip) const {
+  double local = 0;
+  return RateFor(Locate(script_t_, &local), Intended(script_t_), T_B_grip);
+}
+
+Vec6 HandAgent::WrenchAt(int i, const Transform& T_int, const Vec6& twist_int, double t_run,
+                         const Transform& T_B_grip, const Vec6& twist_grip_B) const {
   const HandImpedance& h = impedance_;
   Vec3 f = h.stiffness_N_per_m * (T_int.p - T_B_grip.p) +
            h.damping_Ns_per_m * (twist_int.head<3>() - twist_grip_B.head<3>());
   Vec3 tau = h.rot_stiffness_Nm_per_rad * RotationVector(Quat(T_int.R * T_B_grip.R.transpose())) +
              h.rot_damping_Nms_per_rad * (twist_int.tail<3>() - twist_grip_B.tail<3>());
-  double local = 0;
-  const int i = Locate(script_t, &local);
   if (i >= 0 && script_[i].motion == HandMotion::kRotate && effort_.wrist_share > 0) {
     // The wrist makes its share of the moment about the pivot as a couple:
     // the part of the force that turns the grip about the axis is replaced
@@ -262,12 +260,21 @@ Vec6 HandAgent::WrenchAt(double script_t, double rate, double t_run, const Trans
 }
 
 Vec6 HandAgent::Wrench(double t, const Transform& T_B_grip, const Vec6& twist_grip_B) const {
-  return WrenchAt(t, 1.0, t, T_B_grip, twist_grip_B);
+  double local = 0;
+  Vec6 twist_int;
+  const Transform T_int = Intended(t, &twist_int);
+  return WrenchAt(Locate(t, &local), T_int, twist_int, t, T_B_grip, twist_grip_B);
 }
 
 Vec6 HandAgent::Step(double dt, double t, const Transform& T_B_grip, const Vec6& twist_grip_B) {
-  const double rate = WaitRate(T_B_grip);
-  const Vec6 w = WrenchAt(script_t_, rate, t, T_B_grip, twist_grip_B);
+  // The intention at the script's clock, once per step, for both the rate at
+  // which the clock waits and the wrench.
+  double local = 0;
+  const int i = Locate(script_t_, &local);
+  Vec6 twist_int;
+  const Transform T_int = Intended(script_t_, &twist_int);
+  const double rate = RateFor(i, T_int, T_B_grip);
+  const Vec6 w = WrenchAt(i, T_int, twist_int * rate, t, T_B_grip, twist_grip_B);
   script_t_ += rate * dt;
   return w;
 }

@@ -121,10 +121,13 @@ class HandAgent {
   };
   // Which segment is active at t (-1: none) and its local time.
   int Locate(double t, double* local_t) const;
-  // The wrench with the script's clock at script_t running at `rate`, the
-  // imperfections at run time t_run.
-  Vec6 WrenchAt(double script_t, double rate, double t_run, const Transform& T_B_grip,
+  // The wrench for segment i (-1: none) with the intention T_int moving at
+  // twist_int (already scaled by the clock's rate), the imperfections at run
+  // time t_run.
+  Vec6 WrenchAt(int i, const Transform& T_int, const Vec6& twist_int, double t_run, const Transform& T_B_grip,
                 const Vec6& twist_grip_B) const;
+  // The clock's rate in segment i for the intention T_int and the grip.
+  double RateFor(int segment, const Transform& T_int, const Transform& T_B_grip) const;
 
   std::vector<HandSegment> script_;
   std::vector<double> start_s_;  // segment start times
