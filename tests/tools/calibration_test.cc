@@ -16,14 +16,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A fresh folder of the running test's own: ctest runs each test as its own
+// process, two at a time, so a shared folder would be cleared under another.
 std::string Dir() {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "/vfsim_calibration_test";
+  const std::string d = ::testing::TempDir() + "/vfsim_calibration_test_" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  static std::string made;
+  if (made != d) {
     fs::remove_all(d);
     fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+    made = d;
+  }
+  return d;
 }
 
 std::string Write(const std::string& name, const std::string& text) {
