@@ -93,17 +93,8 @@ CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, cons
     t.value = r.Number("value", 1, 1e-9, 1e9, "the metric's unit");
   } else {
     const std::string key = r.Text("paper", "");
-    YAML::Node n;
-    n.reset(paper);
-    std::stringstream ss(key);
-    bool found = true;
-    for (std::string part; found && std::getline(ss, part, '.');) {
-      const YAML::Node& map = n;  // const: looking must not create entries
-      const YAML::Node next = n.IsMap() ? map[part] : YAML::Node(YAML::NodeType::Undefined);
-      found = next.IsDefined();
-      if (found) n.reset(next);  // rebind, not assign through
-    }
-    if (!found || !n.IsScalar())
+    const YAML::Node n = NodeAt(paper, key);
+    if (!n.IsDefined() || !n.IsScalar())
       r.Fail("paper", "'" + key + "' is not a number in " + PaperValuesPath(), "e.g. table1.none.pos_mm, table2.none.ori_deg");
     t.value = n.as<double>();
   }
@@ -293,8 +284,23 @@ struct Evaluation {
 };
 
 // Runs every target (and check) at x, seeds in parallel.
+// The models of the fit's runs, one per distinct robot section, shared
+// read-only by the runs of every point (as a sweep shares them).
+struct RobotCache {
+  std::mutex mutex;
+  std::map<std::string, std::shared_ptr<RobotModel>> models;
+  std::shared_ptr<RobotModel> For(const Scenario& s) {
+    YAML::Emitter e;
+    e << s.resolved["robot"];
+    std::lock_guard<std::mutex> lock(mutex);
+    std::shared_ptr<RobotModel>& slot = models[e.c_str()];
+    if (!slot) slot = LoadRobot(s);
+    return slot;
+  }
+};
+
 Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& params, const std::vector<double>& x,
-                    bool with_checks, int jobs, const std::atomic<bool>* stop) {
+                    bool with_checks, int jobs, RobotCache* robots, const std::atomic<bool>* stop) {
   Evaluation ev;
   ev.x = x;
   // One run per scenario variant, experiment and seed: a row's position and
@@ -317,20 +323,10 @@ Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& param
   };
   add(c.targets);
   if (with_checks) add(c.checks);
-  std::mutex robots_mutex;
-  std::map<std::string, std::shared_ptr<RobotModel>> robots;
   ParallelFor(runs.size(), jobs, stop, [&](std::size_t i) {
     Run& run = runs[i];
     const Scenario s = LoadScenario(run.t->scenario, run.t->name, Sets(c, params, x, run.t->experiment, run.seed));
-    std::shared_ptr<RobotModel> robot;
-    {
-      std::lock_guard<std::mutex> lock(robots_mutex);
-      YAML::Emitter e;
-      e << s.resolved["robot"];
-      std::shared_ptr<RobotModel>& slot = robots[e.c_str()];
-      if (!slot) slot = LoadRobot(s);
-      robot = slot;
-    }
+    const std::shared_ptr<RobotModel> robot = robots->For(s);
     const RunOutcome o = RunInMemory(s, *robot, stop);
     run.metrics = o.metrics;
     run.completed = o.result.status == RunStatus::kCompleted;
@@ -434,6 +430,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   const std::vector<FitParameter> params = Parameters(c);
   const std::size_t n = params.size();
   std::vector<Evaluation> history;
+  RobotCache robots;
   // The optimiser works on the unit box: u in [0, 1] per parameter.
   const auto to_x = [&](const std::vector<double>& u) {
     std::vector<double> x(n);
@@ -449,7 +446,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   } ctx{n, {}};
   ctx.f = [&](const std::vector<double>& u) {
     if (stop && stop->load()) throw nlopt::forced_stop();
-    Evaluation ev = Evaluate(c, params, to_x(u), false, jobs, stop);
+    Evaluation ev = Evaluate(c, params, to_x(u), false, jobs, &robots, stop);
     history.push_back(ev);
     log << "  [" << history.size() << "/" << c.max_evaluations << "] objective " << Fmt(ev.objective);
     for (std::size_t i = 0; i < n; ++i) log << "  " << params[i].Label(c) << "=" << Fmt(ev.x[i]);
@@ -505,7 +502,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   std::size_t best_i = 0;
   for (std::size_t i = 1; i < history.size(); ++i)
     if (history[i].objective < history[best_i].objective) best_i = i;
-  const Evaluation final_ev = Evaluate(c, params, history[best_i].x, true, jobs, stop);
+  const Evaluation final_ev = Evaluate(c, params, history[best_i].x, true, jobs, &robots, stop);
   res.values = final_ev.x;
   res.objective = final_ev.objective;
   res.evaluations = static_cast<int>(history.size());
@@ -552,9 +549,8 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   table("checks (not fitted):", res.checks);
 
   // The objective against the evaluation, and the best so far.
-  const Scenario any = LoadScenario(c.targets[0].scenario, c.targets[0].name, {});
-  const auto robot = LoadRobot(any);
-  OffscreenRenderer r(robot->m(), 1000, 560, RenderLook{false, false, 0, 150});
+  // Any of the fit's models serves the renderer (plots draw no scene).
+  OffscreenRenderer r(robots.models.begin()->second->m(), 1000, 560, RenderLook{false, false, 0, 150});
   Series all{"objective", {}, {}, {}}, best_so_far{"best so far", {}, {}, {}};
   std::copy(PlotColour(0), PlotColour(0) + 3, all.rgb);
   std::copy(PlotColour(1), PlotColour(1) + 3, best_so_far.rgb);

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -161,27 +160,20 @@ std::string Images(const FigureFiles& f, const std::vector<std::string>& prefixe
 namespace {
 
 // The committed fit and the cross-checks: their values and residuals.
-void WriteFitFile(std::ostream& md, const std::string& path, bool values) {
+void WriteFitFile(std::ostream& md, const std::string& path) {
   const YAML::Node fit = YAML::LoadFile(path);
   md << "`" << fs::path(path).filename().string() << "`, written by `" << fit["command"].as<std::string>()
      << "` (" << fit["evaluations"].as<int>() << " evaluations, objective " << Fmt("%.4f", fit["objective"].as<double>())
      << ").\n\n";
-  if (values) {
-    md << "| value | where | fitted |\n|---|---|---|\n";
-    const std::function<void(const YAML::Node&, const std::string&, const std::string&)> walk =
-        [&](const YAML::Node& n, const std::string& key, const std::string& where) {
-          if (!n.IsMap()) {
-            md << "| `" << key << "` | " << where << " | " << Fmt("%.4g", n.as<double>()) << " |\n";
-            return;
-          }
-          for (auto it = n.begin(); it != n.end(); ++it)
-            walk(it->second, (key.empty() ? "" : key + ".") + it->first.as<std::string>(), where);
-        };
-    walk(fit["shared"], "", "every experiment");
-    for (auto it = fit["experiments"].begin(); it != fit["experiments"].end(); ++it)
-      walk(it->second, "", it->first.as<std::string>());
-    md << "\n";
-  }
+  md << "| value | where | fitted |\n|---|---|---|\n";
+  const auto rows = [&](const YAML::Node& values, const std::string& where) {
+    for (const auto& [key, node] : LeafNodes(values))
+      md << "| `" << key << "` | " << where << " | " << Fmt("%.4g", node.as<double>()) << " |\n";
+  };
+  rows(fit["shared"], "every experiment");
+  for (auto it = fit["experiments"].begin(); it != fit["experiments"].end(); ++it)
+    rows(it->second, it->first.as<std::string>());
+  md << "\n";
   md << "| row | metric | paper | sim | sim/paper | fitted or predicted |\n|---|---|---|---|---|---|\n";
   for (const char* list : {"residuals", "checks"})
     for (const YAML::Node& r : fit[list])
@@ -199,13 +191,13 @@ void WriteCalibration(std::ostream& md, const std::string& paper_dir) {
      << "Fitted on the None rows only (`scenarios/paper/calibration.yaml`, protocol `paper`, enforced by "
         "`vfsim calibrate`): robot and servo values shared by both experiments, the hand's bias per experiment "
         "within its human range, no controller setting. The paper's scenarios read the result, ";
-  WriteFitFile(md, paper_dir + "/fitted.yaml", true);
+  WriteFitFile(md, paper_dir + "/fitted.yaml");
   for (const char* cross : {"crosscheck_table1.fit.yaml", "crosscheck_table2.fit.yaml"}) {
     const std::string path = paper_dir + "/" + cross;
     if (!fs::exists(path)) continue;
     md << "**Cross-check**: the same knobs, the hand's bias shared, fitted on one table's None row and used to "
           "predict the other's: ";
-    WriteFitFile(md, path, true);
+    WriteFitFile(md, path);
   }
 }
 

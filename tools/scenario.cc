@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "sim/kinematics.h"
 
@@ -227,29 +226,6 @@ void ReadSensor(ScenarioReader r, SensorConfig* c) {
   r.Finish();
 }
 
-// Every leaf of a map as (dotted key, node).
-void Leaves(const YAML::Node& node, const std::string& prefix, std::vector<std::pair<std::string, YAML::Node>>* out) {
-  if (!node.IsMap()) {
-    out->emplace_back(prefix, node);
-    return;
-  }
-  for (auto it = node.begin(); it != node.end(); ++it)
-    Leaves(it->second, (prefix.empty() ? "" : prefix + ".") + it->first.as<std::string>(), out);
-}
-
-// The node at a dotted key of a map, or undefined.
-YAML::Node At(YAML::Node node, const std::string& dotted) {
-  std::stringstream ss(dotted);
-  for (std::string part; std::getline(ss, part, '.');) {
-    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node& map = node;  // const: looking must not create entries
-    const YAML::Node next = map[part];
-    if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-    node.reset(next);  // rebind: operator= would write through the reference
-  }
-  return node;
-}
-
 // `calibration: {file, experiment}` in the scenario's own file: the fitted
 // values (tools/calibration.h) become two layers, the experiment's over the
 // shared ones, below --set and above the file. A key the calibration sets may
@@ -281,11 +257,9 @@ std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<
     c.Fail("experiment", "'" + experiment + "' is not in " + path.string(), names.empty() ? "none" : names);
   std::vector<Layer> layers{Layer{exps[experiment], path.string()}, Layer{fit["shared"], path.string()}};
   for (const Layer& l : layers) {
-    std::vector<std::pair<std::string, YAML::Node>> leaves;
-    Leaves(l.node, "", &leaves);
-    for (const auto& [key, node] : leaves)
+    for (const auto& [key, node] : LeafNodes(l.node))
       for (const Layer& f : file_layers)
-        if (const YAML::Node mine = At(f.node, key); mine.IsDefined())
+        if (const YAML::Node mine = NodeAt(f.node, key); mine.IsDefined())
         {
           std::string there = Where(l, node);
           there.resize(there.size() - 2);  // "file:line: " without its ": "
@@ -419,10 +393,11 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
     }
   }
   ScenarioReader bound = fixture.Child("bound");
-  s.loop.bound_pos_m = bound.Number("pos_mm", 10, 1e-3, 10000, "mm") / 1000;
-  s.loop.bound_ori_rad = bound.Number("ori_deg", 10, 1e-3, 180, "deg") * kDeg;
+  const LoopConfig loop_defaults;
+  s.loop.bound_pos_m = bound.Number("pos_mm", loop_defaults.bound_pos_m * 1000, 1e-3, 10000, "mm") / 1000;
+  s.loop.bound_ori_rad = bound.Number("ori_deg", loop_defaults.bound_ori_rad / kDeg, 1e-3, 180, "deg") * kDeg;
   bound.Finish();
-  s.loop.stop_on_violation = fixture.Bool("stop_on_violation", false);
+  s.loop.stop_on_violation = fixture.Bool("stop_on_violation", loop_defaults.stop_on_violation);
   fixture.Finish();
 
   ReadControl(r.Child("control"), &s.control);
@@ -443,7 +418,8 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   s.loop.control_rate_hz = loop.Number("control_rate_hz", 200, 1, 1538, "Hz");
   s.loop.settle_s = loop.Number("settle_s", 0.1, 0, 10, "s");
   s.loop.fault_stop_s = loop.Number("fault_stop_s", 0.5, 0, 10, "s");
-  s.loop.command_delay_steps = static_cast<int>(loop.Integer("command_delay_steps", 0, 0, 1538));
+  s.loop.command_delay_steps =
+      static_cast<int>(loop.Integer("command_delay_steps", LoopConfig{}.command_delay_steps, 0, 1538));
   try {
     Validate(s.loop, model_ptr->m());
   } catch (const std::invalid_argument& e) {

@@ -120,6 +120,39 @@ YAML::Node LoadYaml(const std::string& text, const std::string& source, bool wit
   }
 }
 
+namespace {
+
+void AddLeaves(const YAML::Node& node, const std::string& prefix, std::vector<std::pair<std::string, YAML::Node>>* out) {
+  if (!node.IsMap()) {
+    out->emplace_back(prefix, node);
+    return;
+  }
+  for (auto it = node.begin(); it != node.end(); ++it)
+    AddLeaves(it->second, (prefix.empty() ? "" : prefix + ".") + it->first.as<std::string>(), out);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, YAML::Node>> LeafNodes(const YAML::Node& map) {
+  std::vector<std::pair<std::string, YAML::Node>> out;
+  if (map.IsMap()) AddLeaves(map, "", &out);
+  return out;
+}
+
+YAML::Node NodeAt(const YAML::Node& map, const std::string& dotted) {
+  YAML::Node node;
+  node.reset(map);
+  std::stringstream ss(dotted);
+  for (std::string part; std::getline(ss, part, '.');) {
+    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& here = node;  // const: looking must not create entries
+    const YAML::Node next = here[part];
+    if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    node.reset(next);  // rebind: operator= would write through the reference
+  }
+  return node;
+}
+
 Layer SetOverride(const std::string& assignment, const std::string& flag) {
   const auto eq = assignment.find('=');
   const std::string source = flag + " " + assignment;

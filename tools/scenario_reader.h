@@ -106,6 +106,13 @@ std::string ShortestDecimal(double v);
 // "file:line: " for a node of a layer (or "--set k=v: ").
 std::string Where(const Layer& layer, const YAML::Node& node);
 
+// The node at a dotted key ("a.b.c") of a map, or an undefined node; looks
+// without creating entries and without writing through.
+YAML::Node NodeAt(const YAML::Node& map, const std::string& dotted);
+
+// Every leaf of a map as (dotted key, node), in the map's order.
+std::vector<std::pair<std::string, YAML::Node>> LeafNodes(const YAML::Node& map);
+
 // Parses "a.b.c=value" into the layer {a: {b: {c: value}}}; value is YAML.
 // `flag` names where the assignment came from in messages ("--set k=v: ...").
 Layer SetOverride(const std::string& assignment, const std::string& flag = "--set");
