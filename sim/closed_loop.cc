@@ -59,6 +59,24 @@ long IntegerRate(double rate, const char* what) {
   return n;
 }
 
+// mj_step2, with or without its acceleration-stage sensors (mj_sensorAcc,
+// whose mj_rnePostConstraint is most of a step's cost beyond the dynamics).
+// MuJoCo 2.2's mj_step2 is fwdActuation, fwdAcceleration, fwdConstraint,
+// sensorAcc, checkAcc, then Euler; the same without sensorAcc gives the same
+// state bit for bit (tests/sim/closed_loop_test.cc replays it with mj_step).
+// The implicit integrator has no public entry point in 2.2: mj_step2 there.
+void Step2(const mjModel* m, mjData* d, bool sensors) {
+  if (sensors || m->opt.integrator == mjINT_IMPLICIT) {
+    mj_step2(m, d);
+    return;
+  }
+  mj_fwdActuation(m, d);
+  mj_fwdAcceleration(m, d);
+  mj_fwdConstraint(m, d);
+  mj_checkAcc(m, d);
+  mj_Euler(m, d);
+}
+
 }  // namespace
 
 void Validate(const LoopConfig& c, const mjModel* m) {
@@ -99,6 +117,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
   Validate(config_, robot.m());
   steps_per_s_ = std::lround(1.0 / robot.m()->opt.timestep);
   ticks_per_s_ = std::lround(config_.control_rate_hz);
+  sense_every_step_ = config_.sensor.lowpass_hz > 0;
   // Checked now, not when the hand takes hold after the tare.
   if (hand_spec_) Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections, hand_spec_->effort);
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
@@ -136,7 +155,8 @@ void ClosedLoop::ApplyHand(double t_run) {
   }
 }
 
-FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::string* detail) {
+FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sense_next,
+                           std::string* detail) {
   const mjModel* m = robot_.m();
   if (t_run >= 0 && config_.inject.qvel_nan_at_s >= 0 && t_run >= config_.inject.qvel_nan_at_s)
     d_->qvel[0] = NAN;
@@ -154,10 +174,15 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
   if (phase == Phase::kSettle) {  // the sensor is read from the tare on
     const Vec6j tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
     for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
-    mj_step2(m, d_.get());
+    Step2(m, d_.get(), sense_next);
     return WarningCount() != warnings ? FaultKind::kSimulationUnstable : FaultKind::kNone;
   }
-  sensor_.Sample(d_.get());
+  // The tare averages every step; a run reads the sensor at its ticks (every
+  // step with the low-pass on). The noise generator advances either way.
+  if (phase == Phase::kTare || tick || sense_every_step_)
+    sensor_.Sample(d_.get());
+  else
+    sensor_.Skip();
   if (sensor_.non_finite()) {
     *detail = "the F/T sensor returned a non-finite value";
     return FaultKind::kNonFiniteSensor;
@@ -179,7 +204,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, std::str
   for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
   if (phase == Phase::kRun && hand_) ApplyHand(t_run);
   if (sink_) sink_->OnStepInputs(d_.get());
-  mj_step2(m, d_.get());
+  Step2(m, d_.get(), sense_next);
   if (WarningCount() != warnings) {
     *detail = "MuJoCo reported a bad state in mj_step2 (qacc)";
     return FaultKind::kSimulationUnstable;
@@ -262,7 +287,9 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
   // Before the clock starts: hold still while the servo settles, then tare.
   const long preroll = std::lround(config_.settle_s / dt);
   for (long n = 0; result.status == RunStatus::kCompleted && (n < preroll || !sensor_.tared()); ++n) {
-    const FaultKind f = Step(n < preroll ? Phase::kSettle : Phase::kTare, -1, nullptr, &detail);
+    // From the last settle step on, every step's successor reads the sensor
+    // (the tare's steps, then the run's first tick).
+    const FaultKind f = Step(n < preroll ? Phase::kSettle : Phase::kTare, -1, nullptr, n + 1 >= preroll, &detail);
     if (f != FaultKind::kNone) stop_on(f, 0);
   }
   if (hand_spec_) {
@@ -283,7 +310,9 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
     }
     rec.tick = tick;
     rec.t_s = -1;  // set by the tick, if the step got that far
-    const FaultKind f = Step(Phase::kRun, t, tick_due ? &rec : nullptr, &detail);
+    const long next_tick = tick + (tick_due ? 1 : 0);
+    const bool sense_next = sense_every_step_ || (n + 1) * ticks_per_s_ >= next_tick * steps_per_s_;
+    const FaultKind f = Step(Phase::kRun, t, tick_due ? &rec : nullptr, sense_next, &detail);
     result.steps = n + 1;
     if (f != FaultKind::kNone) stop_on(f, t);
     if (tick_due && rec.t_s >= 0) {  // every tick that ran is logged, faulted or not
@@ -306,7 +335,7 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
     std::string ignored;
     const long stop_steps = std::lround(config_.fault_stop_s * steps_per_s_);
     for (long n = 0; n < stop_steps; ++n) {
-      if (Step(Phase::kSettle, -1, nullptr, &ignored) != FaultKind::kNone) break;
+      if (Step(Phase::kSettle, -1, nullptr, false, &ignored) != FaultKind::kNone) break;
       last = JointVelocities(robot_, d_.get()).cwiseAbs().maxCoeff();
       peak = std::max(peak, last);
     }

@@ -4,6 +4,8 @@
 // step at or after t_k = k / 200 s, reads the sensor chain's wrench and the
 // TCP pose, and its twist becomes the next joint-velocity command.
 // mj_step1 -> sensors -> controller -> ctrl, xfrc_applied -> mj_step2.
+// The wrench is evaluated only on the steps that read it (the tare, the
+// ticks; every step with the sensor's low-pass on): the physics is the same.
 #pragma once
 
 #include <atomic>
@@ -154,8 +156,10 @@ class ClosedLoop {
   // Before t = 0 the arm settles (sensor unread), then the sensor tares.
   enum class Phase { kSettle, kTare, kRun };
   // One physics step with the held command, and the controller tick if `tick`
-  // is given; returns a fault, if any.
-  FaultKind Step(Phase phase, double t_run, TickRecord* tick, std::string* detail);
+  // is given; returns a fault, if any. `sense_next`: the next step reads the
+  // F/T sensor, so this step's mj_step2 evaluates it (MuJoCo computes the
+  // acceleration-stage sensors there); otherwise it is left out.
+  FaultKind Step(Phase phase, double t_run, TickRecord* tick, bool sense_next, std::string* detail);
   // The controller tick: fills *rec and the held joint-velocity command.
   // False on a controller fault (the command is then zero).
   bool Tick(double t_run, TickRecord* rec, std::string* detail);
@@ -179,6 +183,7 @@ class ClosedLoop {
   TickSink* sink_ = nullptr;
   long steps_per_s_ = 0;  // 1 / timestep, an integer (checked)
   long ticks_per_s_ = 0;
+  bool sense_every_step_ = false;  // the sensor's low-pass filters at the physics rate
 };
 
 }  // namespace vfsim

@@ -90,6 +90,13 @@ RobotModel::RobotModel(const std::string& model_path, const std::string& tool_pa
     throw ModelError(model_path + (tool_path.empty() ? "" : " with tool " + tool_path) + ": " +
                      error);
   }
+  // No geom may touch another (every contype & conaffinity pair is 0, no
+  // explicit <pair>): the collision pass can find nothing, yet costs ~5 % of a
+  // step (its broad phase runs anyway). Skipped; the physics is the same.
+  shipped_disableflags_ = model_->opt.disableflags;
+  int contype = 0, conaffinity = 0;
+  for (int g = 0; g < model_->ngeom; ++g) contype |= model_->geom_contype[g], conaffinity |= model_->geom_conaffinity[g];
+  if ((contype & conaffinity) == 0 && model_->npair == 0) model_->opt.disableflags |= mjDSBL_CONTACT;
   const mjModel* m = model_.get();
   const std::string& p = model_path;
 

@@ -82,6 +82,9 @@ class RobotModel {
   const Vec3& tool_com_ft() const { return tool_com_ft_; }
 
   const std::string& path() const { return path_; }
+  // The model file's own disable flags: m() adds mjDSBL_CONTACT when no two
+  // geoms can collide (nothing to find, the same physics, a cheaper step).
+  int shipped_disableflags() const { return shipped_disableflags_; }
 
  private:
   std::string path_;
@@ -93,6 +96,7 @@ class RobotModel {
   Vec6j q_min_, q_max_, qdot_max_, tau_max_;
   Transform T_ee_tcp_, T_ft_tcp_, T_ee_ft_;
   double tool_mass_kg_ = 0;
+  int shipped_disableflags_ = 0;
   Vec3 tool_com_ft_ = Vec3::Zero();
 };
 

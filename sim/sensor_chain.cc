@@ -3,6 +3,7 @@
 
 #include "controller/parameter_check.h"
 
+#include <cassert>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -74,7 +75,17 @@ void SensorChain::Sample(const mjData* d) {
     return;
   }
   const Vec6 compensated = reading_ft_ - bias_ft_ - weight;
-  processed_ft_ += lowpass_alpha_ * (compensated - processed_ft_);
+  // Off, the filter passes the sample exactly (p + 1 * (c - p) is not c in
+  // floating point, and would make a reading depend on the unread one before).
+  if (config_.lowpass_hz > 0)
+    processed_ft_ += lowpass_alpha_ * (compensated - processed_ft_);
+  else
+    processed_ft_ = compensated;
+}
+
+void SensorChain::Skip() {
+  assert(tared() && config_.lowpass_hz == 0);
+  for (int i = 0; i < 6; ++i) unit_normal_(rng_);
 }
 
 Vec6 SensorChain::Wrench_C() const {

@@ -3,7 +3,9 @@
 // clipped at its range), then what the paper's software does with it: bias
 // removal at the start (tare), an optional low-pass filter, compensation of
 // the tool's weight as its orientation changes, and the transformation to the
-// TCP point and the control frame C. Runs every physics step.
+// TCP point and the control frame C. The sensor's noise is a process of the
+// physics step; the wrench is read (Sample) on the steps someone uses it, and
+// Skip keeps the noise stream in step on the others.
 #pragma once
 
 #include <cstdint>
@@ -43,6 +45,10 @@ class SensorChain {
   // One physics step. Reads MuJoCo's force/torque sensors (the parent-on-
   // child wrench at site `ft`) and the ft site's orientation from d.
   void Sample(const mjData* d);
+  // One physics step nobody reads: the noise generator advances exactly as
+  // Sample's would, so the readings that are taken do not depend on which
+  // steps were read. Only valid with the low-pass off (it filters every step).
+  void Skip();
 
   bool tared() const { return tare_count_ >= tare_samples_; }
   bool overloaded() const { return overloaded_; }  // latched

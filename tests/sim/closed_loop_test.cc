@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "tests/sim/sim_test_support.h"
@@ -69,6 +70,75 @@ TEST(ClosedLoop, TicksAt200HzOnTheFirstStepAtOrAfterEachTick) {
       ASSERT_TRUE(gap == 7 || gap == 8) << "tick " << k << " gap " << gap;
     }
   }
+}
+
+// The loop evaluates the F/T sensor only on the steps that read it (and its
+// model skips the empty collision pass); every
+// other step runs mj_step2 without its sensor stage. Replaying the loop's
+// inputs with plain mj_step (sensors every step) from the same start must
+// give the same state bit for bit, and the same sensor data at every tick.
+TEST(ClosedLoop, EvaluatingTheSensorOnlyAtTicksLeavesThePhysicsAsMjStepHasIt) {
+  struct Inputs : TickSink {
+    int nu = 0, nbody = 0;
+    std::vector<double> inputs, tick_sensor, step_sensor;
+    std::vector<double> tick_t;
+    void OnTick(const TickRecord& r) override { tick_t.push_back(r.t_s); }
+    void OnStepInputs(const mjData* d) override {
+      inputs.insert(inputs.end(), d->ctrl, d->ctrl + nu);
+      inputs.insert(inputs.end(), d->xfrc_applied, d->xfrc_applied + 6 * nbody);
+    }
+    void OnState(double, const mjData* d) override { step_sensor.assign(d->sensordata, d->sensordata + 6); }
+  };
+  // Records the raw sensor data each tick read: OnState runs before OnTick.
+  struct AtTicks : Inputs {
+    void OnTick(const TickRecord& r) override {
+      Inputs::OnTick(r);
+      tick_sensor.insert(tick_sensor.end(), step_sensor.begin(), step_sensor.end());
+    }
+  };
+  const mjModel* m = Robot().m();
+  HandSegment stroke;
+  stroke.motion = HandMotion::kStroke;
+  stroke.direction_B = Vec3(0, 1, 0);
+  stroke.amplitude_m = 0.05;
+  stroke.speed_mps = 0.05;
+  AtTicks rec;
+  rec.nu = m->nu;
+  rec.nbody = m->nbody;
+  ClosedLoop loop(Robot(), LoopConfig{}, AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kAutonomous, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(Robot()), PerfectHand({stroke}), 5);
+  // Replayed on the model as shipped: MuJoCo's whole pipeline, sensors and
+  // collision pass included (the loop's model skips a collision pass that
+  // cannot find anything).
+  ModelPtr shipped(mj_copyModel(nullptr, m));
+  shipped->opt.disableflags = Robot().shipped_disableflags();
+  ASSERT_NE(shipped->opt.disableflags, m->opt.disableflags);
+  DataPtr d(mj_makeData(shipped.get()));
+  mj_copyData(d.get(), shipped.get(), loop.data());
+  const RunResult r = loop.Run(1.0, &rec);
+  ASSERT_EQ(r.status, RunStatus::kCompleted);
+  const std::size_t stride = m->nu + 6 * m->nbody;
+  const long steps = static_cast<long>(rec.inputs.size() / stride);
+  const long preroll = steps - r.steps;  // settle and tare: their inputs come first
+  ASSERT_GT(preroll, 0);
+  std::size_t next_tick = 0;
+  for (long n = 0; n < steps; ++n) {
+    const long run_step = n - preroll;
+    // Before step run_step's mj_step, d holds the sensor data the loop's step read.
+    if (next_tick < rec.tick_t.size() && run_step >= 0 &&
+        std::lround(rec.tick_t[next_tick] * 1538) == run_step) {
+      for (int i = 0; i < 6; ++i)
+        ASSERT_EQ(d->sensordata[i], rec.tick_sensor[6 * next_tick + i]) << "tick " << next_tick << " axis " << i;
+      ++next_tick;
+    }
+    std::memcpy(d->ctrl, rec.inputs.data() + n * stride, sizeof(double) * m->nu);
+    std::memcpy(d->xfrc_applied, rec.inputs.data() + n * stride + m->nu, sizeof(double) * 6 * m->nbody);
+    mj_step(shipped.get(), d.get());
+  }
+  EXPECT_EQ(next_tick, rec.tick_t.size());
+  EXPECT_EQ(next_tick, 200u);
+  for (int i = 0; i < m->nq; ++i) ASSERT_EQ(d->qpos[i], loop.data()->qpos[i]) << "qpos " << i;
+  for (int i = 0; i < m->nv; ++i) ASSERT_EQ(d->qvel[i], loop.data()->qvel[i]) << "qvel " << i;
 }
 
 // No hand, autonomous compensation: the arm holds the target.

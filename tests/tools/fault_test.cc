@@ -82,8 +82,13 @@ TEST(Faults, AHandPushingFarBeyondTheSensorRangeStopsTheArm) {
   EXPECT_EQ(o.summary["fault"]["kind"], "sensor_overload");
   const double t = o.summary["fault"]["t_s"].get<double>();
   EXPECT_GE(t, 0.5);
-  EXPECT_LT(t, 0.51);  // within a few physics steps of the push
-  EXPECT_EQ(o.ticks.at("t").size(), static_cast<std::size_t>(std::ceil(t * 200)));
+  EXPECT_LT(t, 0.51);  // within a tick or two of the push
+  // The sensor is read at the controller's ticks: the overload is seen on a
+  // tick's step (within one 1538 Hz step after k / 200 s), and ticks 0 .. k-1
+  // are the ones logged.
+  const double k = std::floor(t * 200);
+  EXPECT_LT(t * 200 - k, 200.0 / 1538 + 1e-9);
+  EXPECT_EQ(o.ticks.at("t").size(), static_cast<std::size_t>(k));
   ExpectStopped(o);
 }
 
