@@ -82,15 +82,15 @@ bool QuaternionUsable(const Quat& q) { return std::abs(q.squaredNorm() - 1.0) < 
 }  // namespace
 
 void Validate(const ControllerConfig& c) {
-  CheckDiagonal("gains.c_U", c.gains.c_U, INFINITY);
-  CheckDiagonal("gains.c_V", c.gains.c_V, 1.0);
-  RequireParameter(c.k_d >= 0 && c.k_d <= 1, "gains.k_d", c.k_d, "0 <= k_d <= 1");
-  RequireParameter(IsNonNegative(c.k_V_per_s), "gains.k_V", c.k_V_per_s, "finite, k_V >= 0 (1/s)");
-  RequireParameter(IsNonNegative(c.deadband.force_N), "deadband.force_N", c.deadband.force_N, "finite, >= 0 (N)");
-  RequireParameter(IsNonNegative(c.deadband.torque_Nm), "deadband.torque_Nm", c.deadband.torque_Nm,
+  CheckDiagonal("control.C_U", c.gains.c_U, INFINITY);
+  CheckDiagonal("control.C_V", c.gains.c_V, 1.0);
+  RequireParameter(c.k_d >= 0 && c.k_d <= 1, "control.k_d", c.k_d, "0 <= k_d <= 1");
+  RequireParameter(IsNonNegative(c.k_V_per_s), "control.k_V", c.k_V_per_s, "finite, k_V >= 0 (1/s)");
+  RequireParameter(IsNonNegative(c.deadband.force_N), "control.deadband.force_N", c.deadband.force_N, "finite, >= 0 (N)");
+  RequireParameter(IsNonNegative(c.deadband.torque_Nm), "control.deadband.torque_Nm", c.deadband.torque_Nm,
                    "finite, >= 0 (N m)");
-  RequireParameter(IsPositive(c.limits.linear_mps), "limits.linear_mps", c.limits.linear_mps, "finite, > 0 (m/s)");
-  RequireParameter(IsPositive(c.limits.angular_radps), "limits.angular_radps", c.limits.angular_radps,
+  RequireParameter(IsPositive(c.limits.linear_mps), "control.limits.linear_mps", c.limits.linear_mps, "finite, > 0 (m/s)");
+  RequireParameter(IsPositive(c.limits.angular_radps), "control.limits.angular_radps", c.limits.angular_radps,
                    "finite, > 0 (rad/s)");
   Validate(c.thresholds);
 }

@@ -16,7 +16,8 @@ namespace vfsim {
 //   c_V: dimensionless fraction of c_U left in V, in [0, 1]; 0 is hard
 //        guidance, 1 no guidance.
 struct AdmittanceGains {
-  Vec6 c_U = Vec6::Ones();
+  // 0.005 (m/s)/N and 0.5 (rad/s)/(N m): the scenario format's defaults.
+  Vec6 c_U = (Vec6() << 0.005, 0.005, 0.005, 0.5, 0.5, 0.5).finished();
   Vec6 c_V = Vec6::Zero();
 
   static AdmittanceGains Scalar(double c_U, double c_V);

@@ -1,6 +1,8 @@
 // Threshold switching between manual and autonomous compensation (Sec. 6).
 #include "controller/compensation_supervisor.h"
 
+#include "controller/parameter_check.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -18,19 +20,19 @@ const char* ToString(ActiveLaw law) {
 
 namespace {
 
-void CheckPair(const char* low_name, double low, const char* high_name, double high) {
+void CheckPair(const char* low_key, double low, const char* high_key, double high) {
   if (std::isfinite(low) && std::isfinite(high) && low >= 0 && low < high) return;
-  std::ostringstream os;
-  os << "thresholds." << low_name << " = " << low << ", thresholds." << high_name << " = "
-     << high << " (allowed: finite, 0 <= " << low_name << " < " << high_name << ")";
-  throw std::invalid_argument(os.str());
+  const std::string low_name = std::string("control.thresholds.") + low_key;
+  throw ParameterError(low_name, "not below " + std::string(high_key),
+                       std::string("finite, 0 <= ") + low_key + " < " + high_key);
 }
 
 }  // namespace
 
 void Validate(const SupervisorThresholds& t) {
-  CheckPair("pos_autonomous_m", t.pos_autonomous_m, "pos_manual_m", t.pos_manual_m);
-  CheckPair("ori_autonomous_rad", t.ori_autonomous_rad, "ori_manual_rad", t.ori_manual_rad);
+  // Named by their scenario keys (the file's units: mm, deg).
+  CheckPair("pos_autonomous_mm", t.pos_autonomous_m, "pos_manual_mm", t.pos_manual_m);
+  CheckPair("ori_autonomous_deg", t.ori_autonomous_rad, "ori_manual_deg", t.ori_manual_rad);
 }
 
 CompensationSupervisor::CompensationSupervisor(const SupervisorThresholds& thresholds)

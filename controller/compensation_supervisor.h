@@ -5,6 +5,8 @@
 // the threshold cannot make the law chatter.
 #pragma once
 
+#include "controller/spatial.h"
+
 namespace vfsim {
 
 enum class ActiveLaw { kNone, kManual, kAutonomous };
@@ -13,14 +15,14 @@ const char* ToString(ActiveLaw law);
 struct SupervisorThresholds {
   // Manual takes over when |e_Vp| > pos_manual_m OR |e_Vr| > ori_manual_rad.
   double pos_manual_m = 2e-3;
-  double ori_manual_rad = 0.035;  // 2 deg
+  double ori_manual_rad = 2 * kPi / 180;
   // Autonomous resumes only when |e_Vp| < pos_autonomous_m AND
   // |e_Vr| < ori_autonomous_rad. Each must be below its manual threshold.
   double pos_autonomous_m = 1e-3;
-  double ori_autonomous_rad = 0.0175;  // 1 deg
+  double ori_autonomous_rad = 1 * kPi / 180;
 };
 
-// Throws std::invalid_argument naming the field unless
+// Throws ParameterError naming the scenario key unless
 // 0 <= *_autonomous < *_manual, all finite.
 void Validate(const SupervisorThresholds& thresholds);
 

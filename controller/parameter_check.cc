@@ -1,16 +1,21 @@
-// The one message format for a refused parameter.
+// The one error for a refused parameter.
 #include "controller/parameter_check.h"
 
 #include <sstream>
-#include <stdexcept>
 
 namespace vfsim {
+
+ParameterError::ParameterError(std::string key, std::string what, std::string allowed)
+    : std::invalid_argument(key + ": " + what + " (allowed: " + allowed + ")"),
+      key_(std::move(key)),
+      problem_(std::move(what)),
+      allowed_(std::move(allowed)) {}
 
 void RequireParameter(bool ok, const std::string& key, double value, const std::string& allowed) {
   if (ok) return;
   std::ostringstream os;
-  os << key << " = " << value << " (allowed: " << allowed << ")";
-  throw std::invalid_argument(os.str());
+  os << value << " is not allowed";
+  throw ParameterError(key, os.str(), allowed);
 }
 
 }  // namespace vfsim

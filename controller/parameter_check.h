@@ -1,13 +1,28 @@
-// Refusing a bad parameter with one message format for every library:
-// "key = value (allowed: ...)", as std::invalid_argument.
+// Refusing a bad parameter with one structured error for every library: the
+// scenario key it concerns, what is wrong and what is allowed, so that the
+// scenario loader can point at the file and line that set it. what() reads
+// "key: what (allowed: ...)" for callers that only print it.
 #pragma once
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace vfsim {
 
-// Throws std::invalid_argument("key = value (allowed: allowed)") unless ok.
+class ParameterError : public std::invalid_argument {
+ public:
+  // `key`: the scenario's dotted key ("control.k_d", "fixture.units[1].direction").
+  ParameterError(std::string key, std::string what, std::string allowed);
+  const std::string& key() const { return key_; }
+  const std::string& problem() const { return problem_; }
+  const std::string& allowed() const { return allowed_; }
+
+ private:
+  std::string key_, problem_, allowed_;
+};
+
+// Throws ParameterError(key, "value is not allowed", allowed) unless ok.
 void RequireParameter(bool ok, const std::string& key, double value, const std::string& allowed);
 
 inline bool IsPositive(double v) { return std::isfinite(v) && v > 0; }

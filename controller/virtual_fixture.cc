@@ -1,6 +1,8 @@
 // Virtual units, D and the projections P_U, P_V (Eq. 1-4).
 #include "controller/virtual_fixture.h"
 
+#include "controller/parameter_check.h"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -57,6 +59,9 @@ std::string UnitLabel(const VirtualUnit& unit, std::size_t index) {
   return os.str();
 }
 
+// The scenario key of unit i's direction.
+std::string DirectionKey(std::size_t index) { return "fixture.units[" + std::to_string(index) + "].direction"; }
+
 }  // namespace
 
 VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units,
@@ -67,17 +72,17 @@ VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units,
     const VirtualUnit& unit = units[i];
     const int kind = unit.kind == UnitKind::kLinear ? 0 : 1;
     if (!unit.direction.allFinite()) {
-      throw std::invalid_argument(UnitLabel(unit, i) +
-                                  ": direction is not finite (allowed: a finite, non-zero 3-vector)");
+      throw ParameterError(DirectionKey(i), UnitLabel(unit, i) + ": direction is not finite",
+                           "a finite, non-zero 3-vector");
     }
     const double length = unit.direction.norm();
     if (!(length > 1e-12)) {
-      throw std::invalid_argument(UnitLabel(unit, i) +
-                                  ": direction has zero length (allowed: a finite, non-zero 3-vector)");
+      throw ParameterError(DirectionKey(i), UnitLabel(unit, i) + ": direction has zero length",
+                           "a finite, non-zero 3-vector");
     }
     if (num_[kind] == kMaxUnitsPerKind) {
-      throw std::invalid_argument(UnitLabel(unit, i) + ": more than 3 " +
-                                  ToString(unit.kind) + " units (allowed: at most 3 of each kind)");
+      throw ParameterError(DirectionKey(i), UnitLabel(unit, i) + ": more than 3 " + ToString(unit.kind) + " units",
+                           "at most 3 of each kind");
     }
     unit_[kind][num_[kind]] = Unit{unit.frame, unit.direction / length};
     ++num_[kind];
@@ -87,9 +92,10 @@ VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units,
     const int n = Directions_C(kind, R_nominal, R_nominal, &u_C);
     Mat3 P;
     if (!SpanProjector(u_C, n, &P)) {
-      throw std::invalid_argument(
-          UnitLabel(unit, i) + ": linearly dependent on the " + ToString(unit.kind) +
-          " units before it (allowed: linearly independent directions)");
+      throw ParameterError(DirectionKey(i),
+                           UnitLabel(unit, i) + ": linearly dependent on the " + ToString(unit.kind) +
+                               " units before it",
+                           "linearly independent directions");
     }
   }
 }

@@ -1,6 +1,8 @@
 // The stepping loop: 1538 Hz physics and servo, 200 Hz controller.
 #include "sim/closed_loop.h"
 
+#include "controller/parameter_check.h"
+
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -49,12 +51,12 @@ Vec6j ReferenceScale(double max_error, std::uint64_t seed) {
   return scale;
 }
 
-long IntegerRate(double rate, const char* what) {
+long IntegerRate(double rate, const char* key) {
   const long n = std::lround(rate);
   if (!(std::abs(rate - n) < 1e-6 * rate) || n <= 0) {
     std::ostringstream os;
-    os << what << " = " << rate << " Hz (allowed: a positive whole number of Hz)";
-    throw std::invalid_argument(os.str());
+    os << rate << " Hz is not a whole number";
+    throw ParameterError(key, os.str(), "a positive whole number of Hz");
   }
   return n;
 }
@@ -80,24 +82,25 @@ void Step2(const mjModel* m, mjData* d, bool sensors) {
 }  // namespace
 
 void Validate(const LoopConfig& c, const mjModel* m) {
-  IntegerRate(1.0 / m->opt.timestep, "model timestep rate");
+  const long physics = IntegerRate(1.0 / m->opt.timestep, "robot.model");
   const long control = IntegerRate(c.control_rate_hz, "loop.control_rate_hz");
-  if (control > std::lround(1.0 / m->opt.timestep))
-    throw std::invalid_argument("loop.control_rate_hz must not exceed the physics rate");
-  if (!(std::isfinite(c.settle_s) && c.settle_s >= 0))
-    throw std::invalid_argument("loop.settle_s must be finite and >= 0");
-  if (!(std::isfinite(c.fault_stop_s) && c.fault_stop_s >= 0))
-    throw std::invalid_argument("loop.fault_stop_s must be finite and >= 0");
-  if (!(c.servo.bandwidth_hz > 0 && c.servo.integral_corner_hz >= 0 && std::isfinite(c.servo.bandwidth_hz)))
-    throw std::invalid_argument("servo.bandwidth_hz must be > 0 and servo.integral_corner_hz >= 0");
-  if (!(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1))
-    throw std::invalid_argument("servo.velocity_scale_error must be in [0, 1)");
-  if (!(c.bound_pos_m > 0 && c.bound_ori_rad > 0 && std::isfinite(c.bound_pos_m) && std::isfinite(c.bound_ori_rad)))
-    throw std::invalid_argument("fixture.bound must be finite and > 0");
-  if (!(c.command_delay_steps >= 0 && c.command_delay_steps <= std::lround(1.0 / m->opt.timestep)))
-    throw std::invalid_argument("loop.command_delay_steps must be in 0 .. one second of physics steps");
+  RequireParameter(control <= physics, "loop.control_rate_hz", c.control_rate_hz,
+                   "a whole number of Hz up to the physics rate, " + std::to_string(physics) + " Hz");
+  RequireParameter(IsNonNegative(c.settle_s), "loop.settle_s", c.settle_s, "finite, >= 0 (s)");
+  RequireParameter(IsNonNegative(c.fault_stop_s), "loop.fault_stop_s", c.fault_stop_s, "finite, >= 0 (s)");
+  RequireParameter(IsPositive(c.servo.bandwidth_hz), "servo.bandwidth_hz", c.servo.bandwidth_hz, "finite, > 0 (Hz)");
+  RequireParameter(IsNonNegative(c.servo.integral_corner_hz), "servo.integral_corner_hz", c.servo.integral_corner_hz,
+                   "finite, >= 0 (Hz)");
+  RequireParameter(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1,
+                   "servo.velocity_scale_error", c.servo.velocity_scale_error, "0 <= value < 1");
+  RequireParameter(IsPositive(c.bound_pos_m), "fixture.bound.pos_mm", c.bound_pos_m * 1e3, "finite, > 0 (mm)");
+  RequireParameter(IsPositive(c.bound_ori_rad), "fixture.bound.ori_deg", c.bound_ori_rad * 180 / kPi,
+                   "finite, > 0 (deg)");
+  RequireParameter(c.command_delay_steps >= 0 && c.command_delay_steps <= physics, "loop.command_delay_steps",
+                   c.command_delay_steps, "0 .. one second of physics steps");
   Validate(c.sensor);
-  if (!c.inject.target_jump_m.allFinite()) throw std::invalid_argument("faults.target_jump_mm must be finite");
+  RequireParameter(c.inject.target_jump_m.allFinite(), "faults.target_jump_mm", c.inject.target_jump_m.norm() * 1e3,
+                   "finite");
 }
 
 ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,

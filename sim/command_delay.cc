@@ -1,12 +1,14 @@
 // The controller-to-servo transport delay.
 #include "sim/command_delay.h"
 
+#include "controller/parameter_check.h"
+
 #include <stdexcept>
 
 namespace vfsim {
 
 CommandDelay::CommandDelay(int steps) {
-  if (steps < 0) throw std::invalid_argument("loop.command_delay_steps must be >= 0");
+  if (steps < 0) RequireParameter(false, "loop.command_delay_steps", steps, ">= 0");
   line_.assign(static_cast<std::size_t>(steps), Vec6j::Zero());
 }
 

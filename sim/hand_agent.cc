@@ -44,27 +44,30 @@ Vec3 Perpendicular(const Vec3& v, const Vec3& axis) {
 }  // namespace
 
 void Validate(const HandSegment& s, int i) {
-  const std::string key = "hand.script[" + std::to_string(i) + "].";
+  // The scenario's keys, values in the file's units.
+  const char* kinds[] = {"hold", "push", "stroke", "rotate"};
+  const int kind = s.motion == HandMotion::kHold ? 0 : s.motion == HandMotion::kPush ? 1 : s.motion == HandMotion::kStroke ? 2 : 3;
+  const std::string key = "hand.script[" + std::to_string(i) + "]." + kinds[kind] + ".";
   switch (s.motion) {
     case HandMotion::kHold:
     case HandMotion::kPush:
-      RequireParameter(IsPositive(s.duration_s), key + "duration_s", s.duration_s, "finite, > 0");
-      RequireParameter(s.wrench_B.allFinite(), key + "wrench", s.wrench_B.norm(), "finite");
+      RequireParameter(IsPositive(s.duration_s), key + "duration_s", s.duration_s, "finite, > 0 (s)");
+      RequireParameter(s.wrench_B.allFinite(), key + "force_N", s.wrench_B.norm(), "finite");
       break;
     case HandMotion::kStroke:
       RequireParameter(s.direction_B.allFinite() && s.direction_B.norm() > 1e-9, key + "direction",
               s.direction_B.norm(), "a finite, non-zero 3-vector");
-      RequireParameter(IsPositive(std::abs(s.amplitude_m)) , key + "amplitude_m", s.amplitude_m, "finite, non-zero");
-      RequireParameter(IsPositive(s.speed_mps), key + "speed_mps", s.speed_mps, "finite, > 0");
+      RequireParameter(IsPositive(std::abs(s.amplitude_m)), key + "amplitude_mm", s.amplitude_m * 1e3, "finite, non-zero");
+      RequireParameter(IsPositive(s.speed_mps), key + "speed_mps", s.speed_mps, "finite, > 0 (m/s)");
       RequireParameter(s.count >= 1, key + "count", s.count, ">= 1");
       break;
     case HandMotion::kRotate:
       RequireParameter(s.axis_B.allFinite() && s.axis_B.norm() > 1e-9, key + "axis", s.axis_B.norm(),
               "a finite, non-zero 3-vector");
-      RequireParameter(s.pivot_B.allFinite(), key + "pivot", s.pivot_B.norm(), "finite");
-      RequireParameter(IsPositive(std::abs(s.angle_rad)), key + "angle", s.angle_rad, "finite, non-zero");
-      RequireParameter(IsPositive(s.angular_speed_radps), key + "angular_speed", s.angular_speed_radps,
-              "finite, > 0");
+      RequireParameter(s.pivot_B.allFinite(), key + "pivot_mm", s.pivot_B.norm() * 1e3, "finite");
+      RequireParameter(IsPositive(std::abs(s.angle_rad)), key + "angle_deg", s.angle_rad * 180 / kPi, "finite, non-zero");
+      RequireParameter(IsPositive(s.angular_speed_radps), key + "angular_speed_dps", s.angular_speed_radps * 180 / kPi,
+              "finite, > 0 (deg/s)");
       RequireParameter(s.count >= 1, key + "count", s.count, ">= 1");
       break;
   }

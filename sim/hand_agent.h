@@ -27,7 +27,7 @@ struct HandSegment {
   // kStroke: out along direction_B by amplitude_m and back, count times, peak
   // speed speed_mps (a cosine profile: s = A (1 - cos(w t)) / 2).
   Vec3 direction_B = Vec3::UnitY();
-  double amplitude_m = 0.1;
+  double amplitude_m = 0.15;
   double speed_mps = 0.05;
   int count = 1;
   // kRotate: turn by angle_rad about axis_B through pivot_B and back, count
@@ -35,7 +35,7 @@ struct HandSegment {
   Vec3 axis_B = Vec3::UnitZ();
   Vec3 pivot_B = Vec3::Zero();
   double angle_rad = 2 * kPi;
-  double angular_speed_radps = 0.5;
+  double angular_speed_radps = 30 * kPi / 180;
   // kPush: this wrench at the grip (base frame) on top of the impedance.
   Vec6 wrench_B = Vec6::Zero();
 };
@@ -67,7 +67,7 @@ struct HandEffort {
   // script's clock runs at full rate while the intended grip leads the actual
   // one by less than half of these, slows linearly beyond, and stops at them.
   double max_lead_m = 0.1;
-  double max_lead_rad = 0.35;
+  double max_lead_rad = 20 * kPi / 180;
   // The share of a turn's moment about the pivot that the wrist makes as a
   // couple, rather than by pulling the grip around (0: all by the lever).
   double wrist_share = 0.8;

@@ -126,4 +126,12 @@ IkResult SolveIk(const RobotModel& robot, const Transform& T_target, const Vec6j
   return r;
 }
 
+Transform ForwardKinematics(const RobotModel& robot, const Vec6j& q, mjData* scratch) {
+  SetJointPositions(robot, q, scratch);
+  mj_kinematics(robot.m(), scratch);
+  return TcpTransform(robot, scratch);
+}
+
+void ComputeState(const RobotModel& robot, mjData* d) { mj_forward(robot.m(), d); }
+
 }  // namespace vfsim

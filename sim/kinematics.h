@@ -22,6 +22,11 @@ inline Transform TcpTransform(const RobotModel& robot, const mjData* d) {
 // J with [v_B; omega_B] = J qdot at the TCP point, linear rows first (MuJoCo's
 // mj_jac gives jacp and jacr separately). Needs mj_kinematics and mj_comPos.
 Mat6j TcpJacobian(const RobotModel& robot, const mjData* d);
+// T_B_tcp at joint angles q (rad); `scratch` gets q and its kinematics.
+Transform ForwardKinematics(const RobotModel& robot, const Vec6j& q, mjData* scratch);
+// Positions, velocities and forces of d's state (mj_forward), e.g. before
+// drawing a state that was never stepped.
+void ComputeState(const RobotModel& robot, mjData* d);
 
 struct DlsConfig {
   // qdot = J^T (J J^T + lambda^2 I)^-1 x. Damping fades in as the smallest singular value drops below the

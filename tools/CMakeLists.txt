@@ -15,6 +15,8 @@ add_library(vfsim_tools
   run_output.cc
   scenario.cc
   scenario_reader.cc
+  scenario_schema.cc
+  schema.cc
 )
 target_include_directories(vfsim_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vfsim_tools PUBLIC VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -288,12 +288,12 @@ struct Evaluation {
 // read-only by the runs of every point (as a sweep shares them).
 struct RobotCache {
   std::mutex mutex;
-  std::map<std::string, std::shared_ptr<RobotModel>> models;
-  std::shared_ptr<RobotModel> For(const Scenario& s) {
+  std::map<std::string, std::shared_ptr<const RobotModel>> models;
+  std::shared_ptr<const RobotModel> For(const Scenario& s) {
     YAML::Emitter e;
     e << s.resolved["robot"];
     std::lock_guard<std::mutex> lock(mutex);
-    std::shared_ptr<RobotModel>& slot = models[e.c_str()];
+    std::shared_ptr<const RobotModel>& slot = models[e.c_str()];
     if (!slot) slot = LoadRobot(s);
     return slot;
   }
@@ -326,7 +326,7 @@ Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& param
   ParallelFor(runs.size(), jobs, stop, [&](std::size_t i) {
     Run& run = runs[i];
     const Scenario s = LoadScenario(run.t->scenario, run.t->name, Sets(c, params, x, run.t->experiment, run.seed));
-    const std::shared_ptr<RobotModel> robot = robots->For(s);
+    const std::shared_ptr<const RobotModel> robot = robots->For(s);
     const RunOutcome o = RunInMemory(s, *robot, stop);
     run.metrics = o.metrics;
     run.completed = o.result.status == RunStatus::kCompleted;

@@ -218,8 +218,8 @@ std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
     if (!e.empty()) throw InputError(e);
 
   std::vector<SweepRun> runs;
-  std::map<std::string, std::shared_ptr<RobotModel>> robots;  // one model per distinct robot
-  std::vector<std::shared_ptr<RobotModel>> robot_of;
+  std::map<std::string, std::shared_ptr<const RobotModel>> robots;  // one model per distinct robot
+  std::vector<std::shared_ptr<const RobotModel>> robot_of;
   for (std::size_t i = 0; i < points.size(); ++i) {
     Scenario& s = *loaded[i];
     // The resolved `robot` section (model, tool, EE->TCP) is what makes a model.

@@ -147,9 +147,7 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
       {"max_tcp_angular_speed_radps", sf.max_tcp_angular_radps}};
   // D in the base frame at t = 0, the TCP on its start pose.
   DataPtr d = robot.MakeData();
-  SetJointPositions(robot, s.q0, d.get());
-  mj_kinematics(robot.m(), d.get());
-  const Transform T = TcpTransform(robot, d.get());
+  const Transform T = ForwardKinematics(robot, s.q0, d.get());
   const VirtualFixture fixture(s.units, Quat(s.target.R));
   const VirtualFixture::DMatrix D_C = fixture.D_C(Quat(T.R), Quat(s.target.R));
   ordered_json rows = ordered_json::array();

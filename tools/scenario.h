@@ -1,5 +1,6 @@
 // A scenario: everything about one run, loaded from YAML with every field
-// checked (scenarios/README.md documents each, with default, unit and bounds).
+// checked; each field is declared once in tools/scenario_schema.cc, and
+// scenarios/README.md's table is generated from it (`vfsim schema --markdown`).
 // A file holds one scenario, or a `base` with named `scenarios` that override
 // it. --set key=value overrides any field. Loading also checks what only the
 // model can tell: the model loads, the start and target are reachable, the
@@ -41,6 +42,9 @@ struct Scenario {
   bool record_ticks = true;
 
   YAML::Node resolved;       // every field, defaults filled: scenario.yaml
+  // The model, loaded once while checking the scenario (the EE->TCP transform
+  // applied); shared read-only by whatever runs it.
+  std::shared_ptr<const RobotModel> robot;
 };
 
 // The names in a file with `scenarios:`; empty for a single-scenario file.
@@ -58,8 +62,9 @@ struct Override {
 Scenario LoadScenario(const std::string& file, const std::string& name,
                       const std::vector<std::string>& sets, const std::vector<Override>& first = {});
 
-// The model of a scenario, with its EE->TCP transform applied.
-std::shared_ptr<RobotModel> LoadRobot(const Scenario& s);
+// The model of a scenario: the one loaded with it, or (a Scenario built by
+// hand) loaded now, with its EE->TCP transform applied.
+std::shared_ptr<const RobotModel> LoadRobot(const Scenario& s);
 
 // The rpy convention of the paper, read as R = Rz(yaw) Ry(pitch) Rx(roll)
 // for rpy = [roll, pitch, yaw].

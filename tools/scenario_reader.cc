@@ -144,11 +144,23 @@ YAML::Node NodeAt(const YAML::Node& map, const std::string& dotted) {
   node.reset(map);
   std::stringstream ss(dotted);
   for (std::string part; std::getline(ss, part, '.');) {
+    // "units[2]": the key, then the list's element.
+    long index = -1;
+    if (const auto open = part.find('['); open != std::string::npos && part.back() == ']') {
+      index = std::strtol(part.c_str() + open + 1, nullptr, 10);
+      part.resize(open);
+    }
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node& here = node;  // const: looking must not create entries
     const YAML::Node next = here[part];
     if (!next.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
     node.reset(next);  // rebind: operator= would write through the reference
+    if (index >= 0) {
+      if (!node.IsSequence() || index >= static_cast<long>(node.size())) return YAML::Node(YAML::NodeType::Undefined);
+      const YAML::Node& list = node;
+      const YAML::Node item = list[static_cast<std::size_t>(index)];
+      node.reset(item);
+    }
   }
   return node;
 }
@@ -212,6 +224,10 @@ void ScenarioReader::Fail(const std::string& key, const std::string& what,
   const Layer* layer = nullptr;
   const YAML::Node node = Find(key, &layer);
   if (node.IsDefined()) FailAt(*layer, node, Path(key), what, allowed);
+  // A dotted key ("control.thresholds.ori_manual_deg", "fixture.units[1].direction"):
+  // the first layer that writes it.
+  for (const Layer& l : layers_)
+    if (const YAML::Node n = NodeAt(l.node, key); n.IsDefined()) FailAt(l, n, Path(key), what, allowed);
   // Not written anywhere: point at the enclosing map of the first layer.
   const Layer& first = layers_.empty() ? Layer{} : layers_.back();
   throw InputError(Where(first, first.node) + Path(key) + ": " + what + " (allowed: " + allowed + ")");

@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     if (*run) {
       vfsim::Scenario s = vfsim::LoadScenario(file, name, sets);
       if (out_dir.empty()) out_dir = "runs/" + s.name;
-      const std::shared_ptr<vfsim::RobotModel> robot = vfsim::LoadRobot(s);
+      const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);
       std::unique_ptr<vfsim::RunRenderer> renderer;
       if (!render_req.video_path.empty()) {
         vfsim::ParseSize(size, "--size", &render_req.frame.width, &render_req.frame.height);
@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
     if (*render) {
       vfsim::ParseSize(size, "--size", &render_req.frame.width, &render_req.frame.height);
       const vfsim::Scenario s = vfsim::LoadScenario(file, name, sets);
-      const std::shared_ptr<vfsim::RobotModel> robot = vfsim::LoadRobot(s);
+      const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);
       const std::unique_ptr<vfsim::RunRenderer> renderer = vfsim::PrepareRender(s, *robot, &render_req);
       const vfsim::RunResult r = vfsim::RenderScenario(s, *robot, renderer.get(), render_req, &g_stop);
       if (!render_req.video_path.empty())

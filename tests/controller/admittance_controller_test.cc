@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "controller/parameter_check.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -213,22 +215,32 @@ std::string RefusalOf(const ControllerConfig& c) {
 }
 
 TEST(AdmittanceController, RefusesBadConfigNamingTheKey) {
+  // The error names the scenario's key (the loader maps it to file:line).
   ControllerConfig c = Config(CompensationMode::kManual);
   c.k_d = 1.5;
-  EXPECT_NE(RefusalOf(c).find("gains.k_d = 1.5 (allowed: 0 <= k_d <= 1)"), std::string::npos);
+  EXPECT_NE(RefusalOf(c).find("control.k_d: 1.5 is not allowed (allowed: 0 <= k_d <= 1)"), std::string::npos)
+      << RefusalOf(c);
   c = Config(CompensationMode::kManual);
   c.gains.c_V[4] = 1.2;
-  EXPECT_NE(RefusalOf(c).find("gains.c_V[4]"), std::string::npos) << RefusalOf(c);
+  EXPECT_NE(RefusalOf(c).find("control.C_V[4]"), std::string::npos) << RefusalOf(c);
   c = Config(CompensationMode::kManual);
   c.gains.c_U[0] = -0.1;
-  EXPECT_NE(RefusalOf(c).find("gains.c_U[0]"), std::string::npos);
+  EXPECT_NE(RefusalOf(c).find("control.C_U[0]"), std::string::npos);
   c = Config(CompensationMode::kAutonomous);
   c.k_V_per_s = NAN;
-  EXPECT_NE(RefusalOf(c).find("gains.k_V"), std::string::npos);
+  EXPECT_NE(RefusalOf(c).find("control.k_V"), std::string::npos);
   c = Config(CompensationMode::kNone);
   c.limits.angular_radps = 0;
-  EXPECT_NE(RefusalOf(c).find("limits.angular_radps"), std::string::npos);
-  EXPECT_EQ(RefusalOf(Config(CompensationMode::kCombined)), "");
+  EXPECT_NE(RefusalOf(c).find("control.limits.angular_radps"), std::string::npos);
+  c = Config(CompensationMode::kCombined);
+  c.thresholds.ori_autonomous_rad = 2 * c.thresholds.ori_manual_rad;
+  try {
+    Validate(c);
+    ADD_FAILURE() << "inverted orientation thresholds accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.key(), "control.thresholds.ori_autonomous_deg");
+    EXPECT_EQ(e.allowed(), "finite, 0 <= ori_autonomous_deg < ori_manual_deg");
+  }
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "controller/parameter_check.h"
+
 #include <stdexcept>
 
 #include "tests/sim/sim_test_support.h"
@@ -137,8 +139,9 @@ TEST(HandAgent, RefusesBadScriptsNamingTheField) {
   try {
     HandAgent({HandSegment{}, s}, HandImpedance{}, None(), 1, Grip0());
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("hand.script[1].speed_mps = -1"), std::string::npos) << e.what();
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.key(), "hand.script[1].stroke.speed_mps");  // the scenario's key
+    EXPECT_NE(e.problem().find("-1"), std::string::npos) << e.what();
   }
   HandImperfections p = None();
   p.tremor_hz_min = 12;

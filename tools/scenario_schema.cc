@@ -1,0 +1,305 @@
+// Every field of a scenario: key, unit, bounds, meaning; the struct's value
+// is the default. The order here is the order of the resolved scenario.yaml.
+#include "tools/scenario_schema.h"
+
+namespace vfsim {
+
+namespace {
+
+constexpr double kDeg = kPi / 180;
+
+void Serialize(Archive* a, PoseFields* p) {
+  Vec3Field(a, "p_mm", &p->p_m, -3000, 3000, "mm", "position in the base frame", Conv::kMm);
+  Vec3Field(a, "rpy_deg", &p->rpy_rad, -360, 360, "deg", "orientation, R = Rz(yaw) Ry(pitch) Rx(roll)", Conv::kDeg);
+}
+
+void Serialize(Archive* a, VirtualUnit* u, int index) {
+  EnumField(a, "kind", &u->kind, {{"linear", UnitKind::kLinear}, {"angular", UnitKind::kAngular}}, "l or a of Eq. 1");
+  EnumField(a, "frame", &u->frame,
+            {{"base", UnitFrame::kBase}, {"target", UnitFrame::kTarget}, {"tcp", UnitFrame::kTcp}},
+            "the frame `direction` is given in");
+  if (a->reading() && !a->Has("direction")) a->Fail("direction", "missing", "a 3-vector in the unit's frame");
+  Vec3Field(a, "direction", &u->direction, -1e6, 1e6, "", "(required) a non-zero 3-vector, any length");
+  u->name = index < 0 ? "" : (u->kind == UnitKind::kLinear ? "l" : "a") + std::to_string(index + 1);
+  a->Text("name", &u->name, "in messages", "`l1`, `a1`, ...");
+}
+
+// A non-zero 3-vector in the base frame.
+void Direction(Archive* a, const char* key, Vec3* v, const char* doc) {
+  Vec3Field(a, key, v, -1e6, 1e6, "", (std::string(doc) + ": a non-zero 3-vector in the base frame").c_str());
+  if (a->reading() && v->norm() < 1e-9) a->Fail(key, "zero length", "a non-zero 3-vector in the base frame");
+}
+
+void Count(Archive* a, int* count) {
+  long n = *count;
+  a->Integer("count", &n, 1, 1000, "", "how many times, out and back");
+  *count = static_cast<int>(n);
+}
+
+void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
+  HandSegment def;
+  a->OneOf({
+      {"stroke", "out along `direction` by the amplitude (± for the side) and back, cosine profile with that peak speed",
+       [&](Archive* r) {
+         s->motion = HandMotion::kStroke;
+         Direction(r, "direction", &s->direction_B, "the stroke's direction");
+         r->Number("amplitude_mm", &s->amplitude_m, -2000, 2000, "mm", "how far out (not 0)", Conv::kMm);
+         if (r->reading() && s->amplitude_m == 0) r->Fail("amplitude_mm", "zero", "non-zero, -2000 .. 2000 mm");
+         r->Number("speed_mps", &s->speed_mps, 1e-4, 2, "m/s", "peak speed");
+         Count(r, &s->count);
+       }},
+      {"rotate", "turn about `axis` through the pivot and back", [&](Archive* r) {
+         s->motion = HandMotion::kRotate;
+         Direction(r, "axis", &s->axis_B, "the rotation axis");
+         Eigen::VectorXd pivot = s->pivot_B;
+         *pivot_given = r->OptionalNumbers("pivot_mm", 3, &pivot, -3000, 3000, "mm", "the pivot, base frame",
+                                           "the start TCP", Conv::kMm);
+         if (*pivot_given) s->pivot_B = Vec3(pivot[0], pivot[1], pivot[2]);
+         r->Number("angle_deg", &s->angle_rad, -3600, 3600, "deg", "how far (not 0)", Conv::kDeg);
+         if (r->reading() && s->angle_rad == 0) r->Fail("angle_deg", "zero", "non-zero, -3600 .. 3600 deg");
+         r->Number("angular_speed_dps", &s->angular_speed_radps, 0.01, 720, "deg/s", "peak angular speed", Conv::kDeg);
+         Count(r, &s->count);
+       }},
+      {"hold", "keep the grip where it is", [&](Archive* r) {
+         s->motion = HandMotion::kHold;
+         r->Number("duration_s", &s->duration_s, 1e-3, 36000, "s", "how long");
+       }},
+      {"push", "push with a fixed wrench on top of the impedance (beyond the sensor's range, for fault drills)",
+       [&](Archive* r) {
+         s->motion = HandMotion::kPush;
+         r->Number("duration_s", &s->duration_s, 1e-3, 36000, "s", "how long");
+         Vec3 f = s->wrench_B.head<3>(), tau = s->wrench_B.tail<3>();
+         Vec3Field(r, "force_N", &f, -2000, 2000, "N", "the force, base frame");
+         Vec3Field(r, "torque_Nm", &tau, -100, 100, "N m", "the torque, base frame");
+         s->wrench_B = Stack(f, tau);
+       }},
+  });
+  (void)def;
+}
+
+void Serialize(Archive* a, HandImpedance* h) {
+  a->Number("stiffness_N_per_m", &h->stiffness_N_per_m, 1, 1e5, "N/m", "the grip's spring");
+  a->Number("damping_Ns_per_m", &h->damping_Ns_per_m, 0, 1e4, "N s/m", "the grip's damper");
+  a->Number("rot_stiffness_Nm_per_rad", &h->rot_stiffness_Nm_per_rad, 0.01, 1e3, "N m/rad", "the wrist's spring");
+  a->Number("rot_damping_Nms_per_rad", &h->rot_damping_Nms_per_rad, 0, 1e2, "N m s/rad", "the wrist's damper");
+}
+
+void Serialize(Archive* a, HandImperfections* m) {
+  a->Number("off_axis_force_N", &m->off_axis_force_N, 0, 50, "N", "peak of a slow force across the motion");
+  a->Number("off_axis_torque_Nm", &m->off_axis_torque_Nm, 0, 5, "N m", "peak of a slow torque across the rotation axis");
+  RangeField(a, "drift_hz", &m->drift_hz_min, &m->drift_hz_max, 0.001, 5, "Hz", "how slowly those wander, [min, max]");
+  RangeField(a, "tremor_hz", &m->tremor_hz_min, &m->tremor_hz_max, 0.1, 50, "Hz", "the tremor's band, [min, max]");
+  a->Number("tremor_force_N", &m->tremor_force_N, 0, 20, "N", "physiological tremor");
+  a->Number("tremor_torque_Nm", &m->tremor_torque_Nm, 0, 2, "N m", "physiological tremor");
+  a->Number("variation", &m->variation, 0, 0.9, "fraction", "trial-to-trial ± on amplitude, speed and impedance");
+}
+
+void Serialize(Archive* a, HandSpec* h, std::vector<bool>* pivot_given) {
+  a->List("script", "segments in order, each one of the kinds below", [&](Archive* e, int index) {
+    HandSegment s;
+    bool given = false;
+    Serialize(e, &s, &given);
+    if (index >= 0) h->script.push_back(s), pivot_given->push_back(given);
+  });
+  a->Child("impedance", "", [&](Archive* c) { Serialize(c, &h->impedance); });
+  a->Child("imperfections", "", [&](Archive* c) { Serialize(c, &h->imperfections); });
+  a->Child("effort", "", [&](Archive* c) { Serialize(c, &h->effort); });
+}
+
+void Serialize(Archive* a, SupervisorThresholds* t) {
+  a->Number("pos_manual_mm", &t->pos_manual_m, 0, 1000, "mm", "combined: manual above this", Conv::kMm);
+  a->Number("pos_autonomous_mm", &t->pos_autonomous_m, 0, 1000, "mm",
+            "combined: autonomous again below this (below `pos_manual_mm`)", Conv::kMm);
+  a->Number("ori_manual_deg", &t->ori_manual_rad, 0, 180, "deg", "combined: manual above this", Conv::kDeg);
+  a->Number("ori_autonomous_deg", &t->ori_autonomous_rad, 0, 180, "deg",
+            "combined: autonomous again below this (below `ori_manual_deg`)", Conv::kDeg);
+}
+
+void Serialize(Archive* a, ServoConfig* c) {
+  a->Number("bandwidth_hz", &c->bandwidth_hz, 0.1, 500, "Hz", "joint-velocity loop: k_p = M_jj · 2π · this");
+  a->Number("integral_corner_hz", &c->integral_corner_hz, 0, 100, "Hz", "k_i = k_p · 2π · this");
+  a->Number("velocity_scale_error", &c->velocity_scale_error, 0, 0.5, "fraction",
+            "each joint moves at (1 ± ε) of the command, drawn from the seed");
+}
+
+void Serialize(Archive* a, FaultInjection* f) {
+  a->Number("sensor_nan_at_s", &f->sensor_nan_at_s, -1, 36000, "s (-1: never)", "a fault drill: the sensor returns NaN");
+  a->Number("qvel_nan_at_s", &f->qvel_nan_at_s, -1, 36000, "s (-1: never)",
+            "a fault drill: the simulation state goes bad");
+  a->Number("sensor_saturate_at_s", &f->sensor_saturate_at_s, -1, 36000, "s (-1: never)",
+            "a fault drill: the sensor reads twice its force range from then on");
+  a->Number("target_jump_at_s", &f->target_jump_at_s, -1, 36000, "s (-1: never)",
+            "a fault drill: the target moves by `target_jump_mm`, once");
+  Vec3Field(a, "target_jump_mm", &f->target_jump_m, -2000, 2000, "mm", "how far the target jumps, in the base frame",
+            Conv::kMm);
+}
+
+}  // namespace
+
+PoseFields ScenarioFields::PaperTarget() {
+  return {Vec3(0.621, 0, 0.548), Vec3(-90 * kDeg, 0, -90 * kDeg)};
+}
+
+Vec6j ScenarioFields::PaperIkSeed() {
+  Vec6j q;
+  q << 0, 15, 100, 0, -25, -90;
+  return q * kDeg;
+}
+
+void Serialize(Archive* a, ControllerConfig* c) {
+  EnumField(a, "mode", &c->mode,
+            {{"none", CompensationMode::kNone},
+             {"manual", CompensationMode::kManual},
+             {"autonomous", CompensationMode::kAutonomous},
+             {"combined", CompensationMode::kCombined}},
+            "Eq. 6, 16, 18, or Sec. 6's threshold combination");
+  double c_U_lin = c->gains.c_U[0], c_U_ang = c->gains.c_U[3], c_V = c->gains.c_V[0];
+  a->Number("c_U_linear", &c_U_lin, 0, 1, "(m/s)/N", "c_U on the linear components");
+  a->Number("c_U_angular", &c_U_ang, 0, 1, "(rad/s)/(N m)", "c_U on the angular components");
+  a->Number("c_V", &c_V, 0, 1, "", "0 hard guidance, 1 none");
+  c->gains = AdmittanceGains::LinearAngular(c_U_lin, c_U_ang, c_V);
+  Eigen::VectorXd d;
+  if (a->OptionalNumbers("C_U", 6, &d, 0, 100, "per component, Eq. 7", "Eq. 7's diagonal, instead of the two c_U",
+                         "the two c_U"))
+    c->gains.c_U = d;
+  if (a->OptionalNumbers("C_V", 6, &d, 0, 1, "per component, Eq. 7", "Eq. 7's diagonal, instead of c_V", "c_V"))
+    c->gains.c_V = d;
+  a->Number("k_d", &c->k_d, 0, 1, "", "Eq. 15");
+  EnumField(a, "manual_coupling", &c->manual_coupling,
+            {{"coupled", ManualCoupling::kCoupled}, {"per_block", ManualCoupling::kPerBlock}},
+            "one 6-D D_e (Eq. 15 as written) or one per linear/angular block (what the paper's results show; "
+            "`controller/README.md`)");
+  EnumField(a, "manual_error_units", &c->manual_error_units,
+            {{"si", ManualErrorUnits::kSi}, {"mm_rad", ManualErrorUnits::kMmRad}, {"mm_deg", ManualErrorUnits::kMmDeg}},
+            "the units of e_V inside Eq. 15: a controller working in mm (and degrees) weights the error term 1000× "
+            "(and 57.3×) more in D_e");
+  a->Number("k_V", &c->k_V_per_s, 0, 1000, "1/s", "Eq. 18");
+  a->Child("deadband", "", [&](Archive* b) {
+    b->Number("force_N", &c->deadband.force_N, 0, 50, "N",
+              "a force below this counts as zero, above it this is subtracted from its magnitude; Eq. 17 passes a "
+              "force toward the fixture only from this on (eight counts of the Mini45; `controller/README.md`)");
+    b->Number("torque_Nm", &c->deadband.torque_Nm, 0, 5, "N m", "the same for the torque (nineteen counts)");
+  });
+  a->Child("thresholds", "", [&](Archive* t) { Serialize(t, &c->thresholds); });
+  a->Child("limits", "", [&](Archive* l) {
+    l->Number("linear_mps", &c->limits.linear_mps, 1e-4, 5, "m/s",
+              "the hand's part of the twist is limited first, Eq. 18's correction kept (`controller/README.md`)");
+    l->Number("angular_radps", &c->limits.angular_radps, 1e-4, 10, "rad/s", "the same for the angular velocity");
+  });
+}
+
+void Serialize(Archive* a, SensorConfig* c) {
+  a->Number("force_noise_N", &c->force_noise_N, 0, 100, "N", "white noise σ per axis (ATI Mini45: one count)");
+  a->Number("torque_noise_Nm", &c->torque_noise_Nm, 0, 10, "N m", "white noise σ per axis");
+  a->Number("force_offset_N", &c->force_offset_N, 0, 100, "N", "zero offset, uniform ± per axis; the tare removes it");
+  a->Number("torque_offset_Nm", &c->torque_offset_Nm, 0, 10, "N m", "zero offset, uniform ± per axis");
+  a->Number("force_resolution_N", &c->force_resolution_N, 0, 10, "N", "quantisation (SI-290-10)");
+  a->Number("torque_resolution_Nm", &c->torque_resolution_Nm, 0, 1, "N m", "quantisation (SI-290-10)");
+  a->Number("force_range_N", &c->force_range_N, 1, 1e5, "N", "beyond: an overload fault");
+  a->Number("torque_range_Nm", &c->torque_range_Nm, 0.1, 1e4, "N m", "beyond: an overload fault");
+  a->Number("tare_s", &c->tare_s, 0, 10, "s", "bias averaged with the arm still, before t = 0");
+  a->Number("lowpass_hz", &c->lowpass_hz, 0, 700, "Hz (0: off)",
+            "first-order low-pass at the physics rate; 0 off (the sensor is then read only at the ticks)");
+  a->Bool("gravity_compensation", &c->gravity_compensation, "subtract the tool's weight at its orientation");
+}
+
+void Serialize(Archive* a, HandEffort* e) {
+  a->Number("max_force_N", &e->max_force_N, 1, 200, "N",
+            "cap on the hand's own force (impedance, wrist, bias; not a scripted `push`)");
+  a->Number("max_torque_Nm", &e->max_torque_Nm, 0.05, 10, "N m", "cap on the hand's own torque");
+  a->Number("max_lead_mm", &e->max_lead_m, 1, 500, "mm",
+            "the intention waits for the tool: the script's clock slows once the intended grip leads the actual one "
+            "by half this, and stops at it (strokes and rotations)",
+            Conv::kMm);
+  a->Number("max_lead_deg", &e->max_lead_rad, 1, 180, "deg", "the same for the grip's orientation", Conv::kDeg);
+  a->Number("wrist_share", &e->wrist_share, 0, 1, "fraction",
+            "share of a turn's moment about the pivot made by the wrist as a couple rather than by pulling the grip "
+            "around");
+  a->Number("bias_fraction", &e->bias_fraction, 0, 1, "fraction of the push",
+            "a steady bias of the push across it, this fraction of its magnitude");
+  Direction(a, "bias_direction", &e->bias_direction_B,
+            "the bias's direction, made perpendicular to the push (default down: the forearm's weight on the handle)");
+}
+
+void Serialize(Archive* a, ScenarioFields* s) {
+  a->External("calibration", "a fit's values: `{file, experiment}` (see above)",
+              R"({"type": "object", "properties": {"file": {"type": "string"}, "experiment": {"type": "string"}},
+                  "required": ["file", "experiment"], "additionalProperties": false})");
+  a->Text("name", &s->name, "shown in outputs", "the file stem or the variant's name");
+  a->Number("duration_s", &s->duration_s, 0.01, 36000, "s", "the run, after settle and tare");
+  a->Integer("seed", &s->seed, 0, 1L << 53, "", "every random draw (sensor, hand, servo)");
+  a->Child("robot", "", [&](Archive* r) {
+    r->Text("model", &s->model, "MJCF, relative to `models/` (or `$VFSIM_MODELS`), or absolute");
+    r->Text("tool", &s->tool, "the tool in the handle's socket: `none`, a name in `models/tools/`, or an `.xml` path");
+    PoseFields ee;
+    if (r->OptionalChild("ee_tcp", "Eq. 9's EE→TCP transform, if stated", "the tool's `tcp` site",
+                         [&](Archive* p) { Serialize(p, &ee); }))
+      s->ee_tcp = ee;
+  });
+  a->Child("target", "T_TAR, the fixture's centre (Sec. 5.1); must be reachable",
+           [&](Archive* p) { Serialize(p, &s->target); });
+  a->Child("start", "", [&](Archive* st) {
+    Eigen::VectorXd seed = s->ik_seed_rad;
+    st->Numbers("ik_seed_deg", &seed, -360, 360, "deg", "IK starts here and stays on its branch", Conv::kDeg);
+    s->ik_seed_rad = seed;
+    Eigen::VectorXd q;
+    if (st->OptionalNumbers("joints_deg", 6, &q, -360, 360, "deg",
+                            "the start as joint angles S1..W2 instead (within the joint limits)", "", Conv::kDeg)) {
+      if (st->Has("tcp")) st->Fail("tcp", "give the start as joints_deg or as tcp, not both", "one of them");
+      s->joints_rad = Vec6j(q);
+    }
+    PoseFields tcp = ScenarioFields::PaperTarget();  // each field's default, as the target's
+    if (!s->joints_rad && st->OptionalChild("tcp", "the TCP's start, solved by IK; must be reachable", "the target",
+                                            [&](Archive* p) { Serialize(p, &tcp); }))
+      s->start_tcp = tcp;
+  });
+  a->Child("fixture", "", [&](Archive* f) {
+    f->List("units", "the virtual units: at most 3 of each kind, independent", [&](Archive* e, int index) {
+      VirtualUnit u;
+      Serialize(e, &u, index);
+      if (index >= 0) s->units.push_back(u);
+    });
+    f->Child("bound", "", [&](Archive* b) {
+      b->Number("pos_mm", &s->loop.bound_pos_m, 1e-3, 10000, "mm",
+                "a tick whose |e_Vp| passes this is a fixture violation: counted in `safety.fixture_violation`, "
+                "named on the summary line",
+                Conv::kMm);
+      b->Number("ori_deg", &s->loop.bound_ori_rad, 1e-3, 180, "deg", "the same for |e_Vr|", Conv::kDeg);
+    });
+    f->Bool("stop_on_violation", &s->loop.stop_on_violation, "true: a violation is a fault that stops the run (exit 3)");
+  });
+  a->Child("control", "", [&](Archive* c) { Serialize(c, &s->control); });
+  a->Child("hand", "", [&](Archive* h) {
+    h->Bool("enabled", &s->hand_enabled, "false: nobody holds the handle (the hand's fields are still checked)");
+    Serialize(h, &s->hand, &s->pivot_given);
+  });
+  a->Child("sensor", "", [&](Archive* c) { Serialize(c, &s->loop.sensor); });
+  a->Child("servo", "", [&](Archive* c) { Serialize(c, &s->loop.servo); });
+  a->Child("loop", "", [&](Archive* l) {
+    LoopConfig& c = s->loop;
+    l->Number("control_rate_hz", &c.control_rate_hz, 1, 1538, "Hz",
+              "the admittance controller; a whole number of Hz up to the physics rate");
+    l->Number("settle_s", &c.settle_s, 0, 10, "s", "the arm settles before the tare");
+    l->Number("fault_stop_s", &c.fault_stop_s, 0, 10, "s",
+              "after a fault, the servo holds zero velocity this long with the hand let go (not logged as ticks; "
+              "`fault.stop` in the summary says how the arm stopped)");
+    long delay = c.command_delay_steps;
+    l->Integer("command_delay_steps", &delay, 0, 1538, "physics steps",
+               "the controller's command reaches the servo this many 1538 Hz steps after its tick (transport: the "
+               "LabVIEW-RT cycle and the PA10's bus; `sim/README.md`)");
+    c.command_delay_steps = static_cast<int>(delay);
+  });
+  a->Child("record", "", [&](Archive* r) { r->Bool("ticks", &s->record_ticks, "write `ticks.csv`"); });
+  a->Child("faults", "", [&](Archive* f) { Serialize(f, &s->loop.inject); });
+}
+
+FieldDoc ScenarioSchema() {
+  FieldDoc root;
+  root.kind = FieldDoc::Kind::kMap;
+  ScenarioFields defaults;
+  DocArchive a(&root);
+  Serialize(&a, &defaults);
+  return root;
+}
+
+}  // namespace vfsim

@@ -1,0 +1,55 @@
+// The scenario format's fields, each declared once (tools/schema.h): what a
+// scenario file says, before the model is consulted. LoadScenario reads a
+// ScenarioFields through Serialize, then resolves what needs the model (the
+// start by IK, the fixture against the target); `vfsim schema` documents it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/admittance_controller.h"
+#include "sim/closed_loop.h"
+#include "tools/schema.h"
+
+namespace vfsim {
+
+// {p_mm, rpy_deg} in the file; SI here.
+struct PoseFields {
+  Vec3 p_m = Vec3::Zero();
+  Vec3 rpy_rad = Vec3::Zero();
+};
+
+struct ScenarioFields {
+  std::string name;  // default: the file stem or the variant's name (set before reading)
+  double duration_s = 20;
+  long seed = 1;
+  std::string model = "pa10.xml";
+  std::string tool = "none";
+  std::optional<PoseFields> ee_tcp;
+  PoseFields target = PaperTarget();
+  Vec6j ik_seed_rad = PaperIkSeed();
+  std::optional<Vec6j> joints_rad;
+  std::optional<PoseFields> start_tcp;
+  std::vector<VirtualUnit> units;
+  ControllerConfig control;
+  bool hand_enabled = true;
+  HandSpec hand;
+  std::vector<bool> pivot_given;  // per hand.script segment: rotate's pivot_mm stated
+  LoopConfig loop;
+  bool record_ticks = true;
+
+  // The paper's TCP at the target (Sec. 5.1) and an IK seed on its branch.
+  static PoseFields PaperTarget();
+  static Vec6j PaperIkSeed();
+};
+
+void Serialize(Archive* a, ScenarioFields* s);
+void Serialize(Archive* a, ControllerConfig* c);
+void Serialize(Archive* a, SensorConfig* c);
+void Serialize(Archive* a, HandEffort* e);
+
+// Every field of the format, from Serialize over the defaults.
+FieldDoc ScenarioSchema();
+
+}  // namespace vfsim
