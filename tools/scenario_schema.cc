@@ -19,7 +19,9 @@ void Serialize(Archive* a, VirtualUnit* u, int index) {
             {{"base", UnitFrame::kBase}, {"target", UnitFrame::kTarget}, {"tcp", UnitFrame::kTcp}},
             "the frame `direction` is given in");
   if (a->reading() && !a->Has("direction")) a->Fail("direction", "missing", "a 3-vector in the unit's frame");
-  Vec3Field(a, "direction", &u->direction, -1e6, 1e6, "", "(required) a non-zero 3-vector, any length");
+  Eigen::VectorXd d = u->direction;
+  a->RequiredNumbers("direction", 3, &d, -1e6, 1e6, "", "a non-zero 3-vector, any length");
+  u->direction = Vec3(d[0], d[1], d[2]);
   u->name = index < 0 ? "" : (u->kind == UnitKind::kLinear ? "l" : "a") + std::to_string(index + 1);
   a->Text("name", &u->name, "in messages", "`l1`, `a1`, ...");
 }

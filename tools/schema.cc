@@ -95,6 +95,12 @@ bool ReadArchive::OptionalNumbers(const char* key, int n, Eigen::VectorXd* v, do
   return true;
 }
 
+void ReadArchive::RequiredNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi,
+                                  const char* unit, const char* doc) {
+  if (!r_.Has(key)) r_.Fail(key, "missing", std::to_string(n) + " numbers");
+  OptionalNumbers(key, n, v, lo, hi, unit, doc, "", Conv::kNone);
+}
+
 void ReadArchive::Child(const char* key, const char*, const std::function<void(Archive*)>& body) {
   ReadArchive child(r_.Child(key));
   body(&child);
@@ -199,6 +205,14 @@ bool DocArchive::OptionalNumbers(const char* key, int n, Eigen::VectorXd*, doubl
   return false;
 }
 
+void DocArchive::RequiredNumbers(const char* key, int n, Eigen::VectorXd*, double lo, double hi, const char* unit,
+                                 const char* doc) {
+  FieldDoc& f = Add(FieldDoc::Kind::kNumbers, key, doc, unit);
+  f.lo = lo, f.hi = hi;
+  f.size = n;
+  f.required = true;
+}
+
 void DocArchive::Child(const char* key, const char* doc, const std::function<void(Archive*)>& body) {
   FieldDoc& f = Add(FieldDoc::Kind::kMap, key, doc);
   DocArchive child(&f);
@@ -266,6 +280,7 @@ std::string Bounds(const FieldDoc& f) {
 std::string Default(const FieldDoc& f) {
   if (!f.shown_default.empty()) return f.kind == FieldDoc::Kind::kExternal ? "—" : f.shown_default;
   if (f.optional) return "—";
+  if (f.required) return "(required)";
   if (f.kind == FieldDoc::Kind::kMap || f.kind == FieldDoc::Kind::kOneOf) return "";
   if (f.kind == FieldDoc::Kind::kText || f.kind == FieldDoc::Kind::kChoice)
     return f.default_text.empty() ? "(required)" : Code(f.default_text);
@@ -302,7 +317,7 @@ void Rows(const FieldDoc& f, const std::string& path, std::ostringstream& os) {
   }
 }
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 json Describe(const FieldDoc& f) {
   std::string d = f.doc;
@@ -329,6 +344,10 @@ json ObjectSchema(const FieldDoc& f) {
   }
   if (!one_of.empty()) return {{"oneOf", one_of}};
   json o = {{"type", json::array({"object", "null"})}, {"properties", props}, {"additionalProperties", false}};
+  json required = json::array();
+  for (const FieldDoc& c : f.children)
+    if (c.required) required.push_back(c.key);
+  if (!required.empty()) o["required"] = required;
   if (!f.doc.empty()) o["description"] = Describe(f);
   return o;
 }
@@ -354,7 +373,7 @@ json Schema(const FieldDoc& f) {
            {"items", {{"type", "number"}, {"minimum", f.lo}, {"maximum", f.hi}}},
            {"minItems", f.size},
            {"maxItems", f.size}};
-      if (!f.optional) s["default"] = json::parse(f.default_text);
+      if (!f.optional && !f.required) s["default"] = json::parse(f.default_text);
       break;
     case FieldDoc::Kind::kMap: return ObjectSchema(f);
     case FieldDoc::Kind::kList:

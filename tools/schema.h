@@ -46,6 +46,9 @@ class Archive {
   // says what applies without them.
   virtual bool OptionalNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
                                const char* doc, const char* shown_default, Conv conv = Conv::kNone) = 0;
+  // n numbers that must be given ("missing" otherwise).
+  virtual void RequiredNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
+                               const char* doc) = 0;
   // A nested map.
   virtual void Child(const char* key, const char* doc, const std::function<void(Archive*)>& body) = 0;
   // A nested map that may be absent (true: present, body read); documented as
@@ -106,6 +109,8 @@ class ReadArchive final : public Archive {
                Conv conv) override;
   bool OptionalNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
                        const char* doc, const char* shown_default, Conv conv) override;
+  void RequiredNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
+                       const char* doc) override;
   void Child(const char* key, const char* doc, const std::function<void(Archive*)>& body) override;
   bool OptionalChild(const char* key, const char* doc, const char* shown_default,
                      const std::function<void(Archive*)>& body) override;
@@ -134,6 +139,7 @@ struct FieldDoc {
   double lo = 0, hi = 0;
   int size = 0;                      // kNumbers
   bool optional = false;             // no default value: absent unless given
+  bool required = false;             // must be given
   std::vector<std::string> choices;  // kChoice
   std::string default_text;          // the default as the file would write it
   std::vector<FieldDoc> children;    // kMap, kList (the element), kOneOf (alternatives)
@@ -153,6 +159,8 @@ class DocArchive final : public Archive {
                Conv conv) override;
   bool OptionalNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
                        const char* doc, const char* shown_default, Conv conv) override;
+  void RequiredNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
+                       const char* doc) override;
   void Child(const char* key, const char* doc, const std::function<void(Archive*)>& body) override;
   bool OptionalChild(const char* key, const char* doc, const char* shown_default,
                      const std::function<void(Archive*)>& body) override;

@@ -17,6 +17,7 @@ VFSIM_PACKAGES=(
   ffmpeg                # videos: H.264 MP4 through a pipe; ffprobe for the tests
   libmujoco-samples     # tests/bench/: MuJoCo's record.cc, the rendering baseline
   clang libclang-rt-14-dev  # tools/test: libFuzzer and its sanitizer runtimes
+  python3-jsonschema python3-yaml  # tests/: scenarios/vfsim.schema.json checked by a real validator
 )
 
 vfsim_install_packages() {

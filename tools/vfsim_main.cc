@@ -12,6 +12,7 @@
 #include "tools/calibration.h"
 #include "tools/experiment.h"
 #include "tools/paper_report.h"
+#include "tools/scenario_schema.h"
 
 namespace {
 
@@ -27,102 +28,224 @@ int ExitFor(vfsim::RunStatus status) {
   return status == vfsim::RunStatus::kCompleted ? kOk : kFault;
 }
 
+// Everything the command line sets, for every subcommand.
+struct Options {
+  std::string file, name, out_dir, size = "1280x720";
+  std::vector<std::string> sets, vary_texts;
+  vfsim::RenderRequest render;
+  int trials = 1, jobs = 1;
+  std::string reproduce_dir = VFSIM_SOURCE_DIR "/results";
+  bool no_figures = false;
+  std::string calibration_file, calibration_dir = "calibration";
+  bool write_fit = false;
+  int calibrate_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool schema_markdown = false, schema_json = false;
+  bool tty = false;
+};
+
+// The picture options, shared by `render` and `run --video`.
+void AddPictureOptions(CLI::App* cmd, Options* o) {
+  cmd->add_option("--size", o->size, "frame size WxH (default 1280x720)");
+  cmd->add_option("--fps", o->render.fps, "video frames per second of simulated time (default 30)");
+  cmd->add_option("--camera", o->render.frame.camera,
+                  "a camera of the model: overview (default), side, translational, pivot, or free");
+  cmd->add_flag("--shadows", o->render.frame.look.shadows, "cast shadows (slow under software GL)");
+  cmd->add_flag("--reflections", o->render.frame.look.reflections, "reflect on the floor (slow likewise)");
+}
+
+// What names the scenario, the same for run, render and sweep.
+void AddScenarioOptions(CLI::App* cmd, Options* o, const std::string& set_help) {
+  cmd->add_option("scenario", o->file, "scenario YAML file (fields: `vfsim schema --markdown`)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--name", o->name, "which scenario of a file that holds several");
+  cmd->add_option("--set", o->sets, set_help);
+}
+
+CLI::App* AddRun(CLI::App* app, Options* o) {
+  CLI::App* run = app->add_subcommand("run", "Run one scenario");
+  AddScenarioOptions(run, o, "override a field: key=value, nested keys with dots (repeatable)");
+  run->add_option("-o,--output", o->out_dir, "output folder (default: runs/<name>)");
+  run->add_option("--video", o->render.video_path, "also render the run to this H.264 .mp4");
+  AddPictureOptions(run, o);
+  run->footer(
+      "Examples:\n"
+      "  vfsim run scenarios/paper/translational.yaml --name autonomous -o out/auto\n"
+      "  vfsim run scenarios/paper/translational.yaml --name none --set control.c_V=0.1 --set seed=7\n"
+      "  vfsim run out/auto/scenario.yaml -o out/again      # repeats a run exactly");
+  return run;
+}
+
+CLI::App* AddRender(CLI::App* app, Options* o) {
+  CLI::App* render = app->add_subcommand("render", "Render a scenario offscreen: a still or a video (no result folder)");
+  AddScenarioOptions(render, o, "override a field: key=value (repeatable)");
+  CLI::Option* still = render->add_option("--still", o->render.still_path, "write one PNG frame");
+  render->add_option("--at", o->render.still_at_s, "run time of the still, s (default: the end)")
+      ->needs(still)
+      ->check(CLI::Range(0.0, 36000.0));
+  CLI::Option* video = render->add_option("--video", o->render.video_path, "write an H.264 .mp4 of the run");
+  still->excludes(video);
+  AddPictureOptions(render, o);
+  render->footer(
+      "Examples:\n"
+      "  vfsim render scenarios/paper/pivot.yaml --name autonomous --still pivot.png --at 4 --camera pivot\n"
+      "  vfsim render scenarios/paper/translational.yaml --name none --video none.mp4 --size 640x480");
+  return render;
+}
+
+CLI::App* AddSweep(CLI::App* app, Options* o) {
+  CLI::App* sweep = app->add_subcommand("sweep", "Run the product of varied values, several seeds each, in parallel");
+  AddScenarioOptions(sweep, o, "override a field for every run: key=value");
+  sweep->add_option("--vary", o->vary_texts, "key=v1,v2,... (repeatable; the product is run)")->required();
+  sweep->add_option("--trials", o->trials, "seeds per point: seed, seed+1, ...")->check(CLI::Range(1, 10000));
+  sweep->add_option("-j,--jobs", o->jobs, "parallel runs")->check(CLI::Range(1, 256));
+  sweep->add_option("-o,--output", o->out_dir, "output folder")->required();
+  sweep->footer(
+      "Example:\n"
+      "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0,0.5,0.9 --trials 5 -j 2 -o out/kd");
+  return sweep;
+}
+
+CLI::App* AddReproduce(CLI::App* app, Options* o) {
+  CLI::App* reproduce = app->add_subcommand("reproduce", "Reproduce the paper's experiments, tables and report");
+  reproduce->add_option("-o,--output", o->reproduce_dir, "output folder (default: the checkout's results/)");
+  reproduce->add_option("-j,--jobs", o->jobs, "parallel runs")->check(CLI::Range(1, 256));
+  reproduce->add_option("--trials", o->trials, "seeds per row (at least 5 for the report)")->check(CLI::Range(1, 1000));
+  reproduce->add_flag("--no-figures", o->no_figures, "tables only: no figures, renders or videos (no OSMesa needed)");
+  reproduce->footer("Example:\n  vfsim reproduce -j 2          # writes results/REPORT.md and one folder per experiment");
+  return reproduce;
+}
+
+CLI::App* AddCalibrate(CLI::App* app, Options* o) {
+  CLI::App* calibrate = app->add_subcommand(
+      "calibrate", "Fit scenario knobs to target errors (NLopt BOBYQA or Nelder-Mead), the runs of each point in parallel");
+  calibrate->add_option("calibration", o->calibration_file, "calibration YAML file (scenarios/README.md, \"Calibration\")")
+      ->required()
+      ->check(CLI::ExistingFile);
+  calibrate->add_option("-o,--output", o->calibration_dir, "output folder: fit.yaml, evaluations.csv, objective.png")
+      ->capture_default_str();
+  calibrate->add_option("-j,--jobs", o->calibrate_jobs, "parallel runs within each point")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  calibrate->add_flag("--write", o->write_fit, "also write the fit to the file's `output:` (the fit the scenarios read)");
+  calibrate->footer(
+      "Example:\n"
+      "  vfsim calibrate scenarios/paper/calibration.yaml -j 2 -o out/fit --write   # refits scenarios/paper/fitted.yaml");
+  return calibrate;
+}
+
+CLI::App* AddSchema(CLI::App* app, Options* o) {
+  CLI::App* schema = app->add_subcommand("schema", "Print the scenario format: every field, default, unit and bounds");
+  CLI::Option* md = schema->add_flag("--markdown", o->schema_markdown, "the field table of scenarios/README.md");
+  CLI::Option* js = schema->add_flag("--json", o->schema_json,
+                                     "a JSON Schema (draft 2020-12) for editors: scenarios/vfsim.schema.json");
+  md->excludes(js);
+  schema->footer(
+      "Examples:\n"
+      "  vfsim schema --markdown\n"
+      "  vfsim schema --json > scenarios/vfsim.schema.json   # the committed copy; tests compare them");
+  return schema;
+}
+
+int Run(Options& o) {
+  vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
+  if (o.out_dir.empty()) o.out_dir = "runs/" + s.name;
+  const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);  // the one loaded with it
+  std::unique_ptr<vfsim::RunRenderer> renderer;
+  if (!o.render.video_path.empty()) {
+    vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
+    renderer = vfsim::PrepareRender(s, *robot, &o.render);
+  }
+  const vfsim::RunOutcome out = vfsim::RunScenario(s, *robot, o.out_dir, &g_stop, renderer.get());
+  if (renderer) renderer->Finish();
+  std::printf("%s: %s%s, %ld ticks, mean error %.4f mm / %.5f deg, max %.4f mm / %.5f deg -> %s\n", s.name.c_str(),
+              ToString(out.result.status), vfsim::FixtureViolationNote(out.result, s.loop).c_str(), out.result.ticks,
+              out.metrics.mean_pos_mm(), out.metrics.mean_ori_deg(), out.metrics.max_pos_mm, out.metrics.max_ori_deg,
+              o.out_dir.c_str());
+  if (out.result.status == vfsim::RunStatus::kFault)
+    std::fprintf(stderr, "fault at t = %.4f s: %s: %s\n", out.result.fault_time_s, ToString(out.result.fault),
+                 out.result.fault_detail.c_str());
+  return ExitFor(out.result.status);
+}
+
+int Render(Options& o) {
+  vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
+  const vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
+  const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);
+  const std::unique_ptr<vfsim::RunRenderer> renderer = vfsim::PrepareRender(s, *robot, &o.render);
+  const vfsim::RunResult r = vfsim::RenderScenario(s, *robot, renderer.get(), o.render, &g_stop);
+  if (!o.render.video_path.empty())
+    std::printf("%s: %s, %ld frames -> %s\n", s.name.c_str(), ToString(r.status), renderer->frames(),
+                o.render.video_path.c_str());
+  else
+    std::printf("%s: still at t = %.4f s -> %s\n", s.name.c_str(), o.render.still_at_s, o.render.still_path.c_str());
+  return ExitFor(r.status);
+}
+
+int Sweep(const Options& o) {
+  std::vector<vfsim::Vary> varies;
+  for (const std::string& v : o.vary_texts) varies.push_back(vfsim::ParseVary(v));
+  const auto runs = vfsim::RunSweep(o.file, o.name, o.sets, varies, o.trials, o.jobs, o.out_dir, o.tty, &g_stop);
+  vfsim::PrintSweepTable(runs, varies, std::cout);
+  vfsim::RunStatus worst = vfsim::RunStatus::kCompleted;
+  for (const auto& r : runs) {
+    if (!r.ran) worst = vfsim::RunStatus::kInterrupted;
+    else if (r.outcome.result.status != vfsim::RunStatus::kCompleted) worst = r.outcome.result.status;
+  }
+  return ExitFor(worst);
+}
+
+int Calibrate(const Options& o) {
+  const vfsim::Calibration c = vfsim::LoadCalibration(o.calibration_file);
+  if (o.write_fit && c.output.empty())
+    throw vfsim::InputError(o.calibration_file + ": --write needs the file's `output:` (allowed: output: FILE.yaml, "
+                            "relative to the calibration file)");
+  std::string command = "vfsim calibrate " + o.calibration_file + " -j " + std::to_string(o.calibrate_jobs);
+  if (o.write_fit) command += " --write";
+  try {
+    const vfsim::CalibrationResult r =
+        vfsim::RunCalibration(c, o.calibrate_jobs, o.calibration_dir, o.write_fit, command, std::cout, &g_stop);
+    if (r.stop_reason == "interrupted") {
+      std::fprintf(stderr, "vfsim: calibration interrupted after %d evaluations: nothing written\n", r.evaluations);
+      return kFault;
+    }
+  } catch (const vfsim::RenderError& e) {
+    std::fprintf(stderr, "vfsim: cannot render the objective's plot: %s (the fit is written)\n", e.what());
+    return kInternal;
+  }
+  return kOk;
+}
+
+int Schema(const Options& o) {
+  if (!o.schema_markdown && !o.schema_json) {
+    std::fprintf(stderr, "vfsim schema: one of --markdown or --json is required\n");
+    return kBadInput;
+  }
+  const vfsim::FieldDoc root = vfsim::ScenarioSchema();
+  std::cout << (o.schema_json ? vfsim::SchemaJson(root) : vfsim::SchemaMarkdown(root));
+  return kOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"vfsim: virtual-fixture admittance control of a simulated PA10-6C (Castillo-Cruces & Wahrburg 2009)"};
   app.require_subcommand(1);
   app.footer("Exit codes: 0 success, 2 bad input, 3 a run stopped on a fault or was interrupted, 1 cannot render (no OSMesa or ffmpeg) or an internal error.");
-
-  std::string file, name, out_dir, size = "1280x720";
-  vfsim::RenderRequest render_req;
-  // The picture options, shared by `render` and `run --video`.
-  const auto add_picture_options = [&](CLI::App* cmd) {
-    cmd->add_option("--size", size, "frame size WxH (default 1280x720)");
-    cmd->add_option("--fps", render_req.fps, "video frames per second of simulated time (default 30)");
-    cmd->add_option("--camera", render_req.frame.camera,
-                    "a camera of the model: overview (default), side, translational, pivot, or free");
-    cmd->add_flag("--shadows", render_req.frame.look.shadows, "cast shadows (slow under software GL)");
-    cmd->add_flag("--reflections", render_req.frame.look.reflections, "reflect on the floor (slow likewise)");
-  };
-  std::vector<std::string> sets, vary_texts;
-  int trials = 1, jobs = 1;
-  // What names the scenario, the same for run, render and sweep.
-  const auto add_scenario_options = [&](CLI::App* cmd, const std::string& set_help) {
-    cmd->add_option("scenario", file, "scenario YAML file")->required()->check(CLI::ExistingFile);
-    cmd->add_option("--name", name, "which scenario of a file that holds several");
-    cmd->add_option("--set", sets, set_help);
-  };
-
-  CLI::App* run = app.add_subcommand("run", "Run one scenario");
-  add_scenario_options(run, "override a field: key=value, nested keys with dots (repeatable)");
-  run->add_option("-o,--output", out_dir, "output folder (default: runs/<name>)");
-  run->add_option("--video", render_req.video_path, "also render the run to this H.264 .mp4");
-  add_picture_options(run);
-  run->footer(
-      "Examples:\n"
-      "  vfsim run scenarios/paper/translational.yaml --name autonomous -o out/auto\n"
-      "  vfsim run scenarios/paper/translational.yaml --name none --set control.c_V=0.1 --set seed=7\n"
-      "  vfsim run out/auto/scenario.yaml -o out/again      # repeats a run exactly");
-
-  CLI::App* render = app.add_subcommand("render", "Render a scenario offscreen: a still or a video (no result folder)");
-  add_scenario_options(render, "override a field: key=value (repeatable)");
-  CLI::Option* still_opt = render->add_option("--still", render_req.still_path, "write one PNG frame");
-  render->add_option("--at", render_req.still_at_s, "run time of the still, s (default: the end)")
-      ->needs(still_opt)
-      ->check(CLI::Range(0.0, 36000.0));
-  CLI::Option* video_opt = render->add_option("--video", render_req.video_path, "write an H.264 .mp4 of the run");
-  still_opt->excludes(video_opt);
-  add_picture_options(render);
-  render->footer(
-      "Examples:\n"
-      "  vfsim render scenarios/paper/pivot.yaml --name autonomous --still pivot.png --at 4 --camera pivot\n"
-      "  vfsim render scenarios/paper/translational.yaml --name none --video none.mp4 --size 640x480");
-
-  CLI::App* sweep = app.add_subcommand("sweep", "Run the product of varied values, several seeds each, in parallel");
-  add_scenario_options(sweep, "override a field for every run: key=value");
-  sweep->add_option("--vary", vary_texts, "key=v1,v2,... (repeatable; the product is run)")->required();
-  sweep->add_option("--trials", trials, "seeds per point: seed, seed+1, ...")->check(CLI::Range(1, 10000));
-  sweep->add_option("-j,--jobs", jobs, "parallel runs")->check(CLI::Range(1, 256));
-  sweep->add_option("-o,--output", out_dir, "output folder")->required();
-  sweep->footer(
-      "Example:\n"
-      "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0,0.5,0.9 --trials 5 -j 2 -o out/kd");
-
-  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments, tables and report");
-  std::string reproduce_dir = VFSIM_SOURCE_DIR "/results";
-  reproduce->add_option("-o,--output", reproduce_dir, "output folder (default: the checkout's results/)");
-  reproduce->add_option("-j,--jobs", jobs, "parallel runs")->check(CLI::Range(1, 256));
-  reproduce->add_option("--trials", trials, "seeds per row (at least 5 for the report)")->check(CLI::Range(1, 1000));
-  bool no_figures = false;
-  reproduce->add_flag("--no-figures", no_figures, "tables only: no figures, renders or videos (no OSMesa needed)");
-  reproduce->footer("Example:\n  vfsim reproduce -j 2          # writes results/REPORT.md and one folder per experiment");
-
-  CLI::App* calibrate = app.add_subcommand(
-      "calibrate", "Fit scenario knobs to target errors (NLopt BOBYQA or Nelder-Mead), the runs of each point in parallel");
-  std::string calibration_file, calibration_dir = "calibration";
-  bool write_fit = false;
-  int calibrate_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  calibrate->add_option("calibration", calibration_file, "calibration YAML file (scenarios/README.md, \"Calibration\")")
-      ->required()
-      ->check(CLI::ExistingFile);
-  calibrate->add_option("-o,--output", calibration_dir, "output folder: fit.yaml, evaluations.csv, objective.png")
-      ->capture_default_str();
-  calibrate->add_option("-j,--jobs", calibrate_jobs, "parallel runs within each point")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
-  calibrate->add_flag("--write", write_fit, "also write the fit to the file's `output:` (the fit the scenarios read)");
-  calibrate->footer(
-      "Example:\n"
-      "  vfsim calibrate scenarios/paper/calibration.yaml -j 2 -o out/fit --write   # refits scenarios/paper/fitted.yaml");
-
+  Options o;
+  CLI::App* run = AddRun(&app, &o);
+  CLI::App* render = AddRender(&app, &o);
+  CLI::App* sweep = AddSweep(&app, &o);
+  CLI::App* reproduce = AddReproduce(&app, &o);
+  CLI::App* calibrate = AddCalibrate(&app, &o);
+  CLI::App* schema = AddSchema(&app, &o);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kBadInput;
   }
-  if (*render && render_req.still_path.empty() && render_req.video_path.empty()) {
+  if (*render && o.render.still_path.empty() && o.render.video_path.empty()) {
     std::fprintf(stderr, "vfsim render: one of --still PNG or --video MP4 is required\n");
     return kBadInput;
   }
@@ -130,79 +253,18 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  const bool tty = isatty(fileno(stderr));
+  o.tty = isatty(fileno(stderr));
   try {
-    if (*run) {
-      vfsim::Scenario s = vfsim::LoadScenario(file, name, sets);
-      if (out_dir.empty()) out_dir = "runs/" + s.name;
-      const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);
-      std::unique_ptr<vfsim::RunRenderer> renderer;
-      if (!render_req.video_path.empty()) {
-        vfsim::ParseSize(size, "--size", &render_req.frame.width, &render_req.frame.height);
-        renderer = vfsim::PrepareRender(s, *robot, &render_req);
-      }
-      const vfsim::RunOutcome o = vfsim::RunScenario(s, *robot, out_dir, &g_stop, renderer.get());
-      if (renderer) renderer->Finish();
-      std::printf("%s: %s%s, %ld ticks, mean error %.4f mm / %.5f deg, max %.4f mm / %.5f deg -> %s\n",
-                  s.name.c_str(), ToString(o.result.status), vfsim::FixtureViolationNote(o.result, s.loop).c_str(),
-                  o.result.ticks, o.metrics.mean_pos_mm(), o.metrics.mean_ori_deg(), o.metrics.max_pos_mm,
-                  o.metrics.max_ori_deg, out_dir.c_str());
-      if (o.result.status == vfsim::RunStatus::kFault)
-        std::fprintf(stderr, "fault at t = %.4f s: %s: %s\n", o.result.fault_time_s, ToString(o.result.fault),
-                     o.result.fault_detail.c_str());
-      return ExitFor(o.result.status);
-    }
-    if (*render) {
-      vfsim::ParseSize(size, "--size", &render_req.frame.width, &render_req.frame.height);
-      const vfsim::Scenario s = vfsim::LoadScenario(file, name, sets);
-      const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);
-      const std::unique_ptr<vfsim::RunRenderer> renderer = vfsim::PrepareRender(s, *robot, &render_req);
-      const vfsim::RunResult r = vfsim::RenderScenario(s, *robot, renderer.get(), render_req, &g_stop);
-      if (!render_req.video_path.empty())
-        std::printf("%s: %s, %ld frames -> %s\n", s.name.c_str(), ToString(r.status), renderer->frames(),
-                    render_req.video_path.c_str());
-      else
-        std::printf("%s: still at t = %.4f s -> %s\n", s.name.c_str(), render_req.still_at_s,
-                    render_req.still_path.c_str());
-      return ExitFor(r.status);
-    }
-    if (*sweep) {
-      std::vector<vfsim::Vary> varies;
-      for (const std::string& v : vary_texts) varies.push_back(vfsim::ParseVary(v));
-      const auto runs = vfsim::RunSweep(file, name, sets, varies, trials, jobs, out_dir, tty, &g_stop);
-      vfsim::PrintSweepTable(runs, varies, std::cout);
-      vfsim::RunStatus worst = vfsim::RunStatus::kCompleted;
-      for (const auto& r : runs) {
-        if (!r.ran) worst = vfsim::RunStatus::kInterrupted;
-        else if (r.outcome.result.status != vfsim::RunStatus::kCompleted) worst = r.outcome.result.status;
-      }
-      return ExitFor(worst);
-    }
-    if (*calibrate) {
-      const vfsim::Calibration c = vfsim::LoadCalibration(calibration_file);
-      if (write_fit && c.output.empty())
-        throw vfsim::InputError(calibration_file + ": --write needs the file's `output:` (allowed: output: FILE.yaml, "
-                                "relative to the calibration file)");
-      std::string command = "vfsim calibrate " + calibration_file + " -j " + std::to_string(calibrate_jobs);
-      if (write_fit) command += " --write";
-      try {
-        const vfsim::CalibrationResult r =
-            vfsim::RunCalibration(c, calibrate_jobs, calibration_dir, write_fit, command, std::cout, &g_stop);
-        if (r.stop_reason == "interrupted") {
-          std::fprintf(stderr, "vfsim: calibration interrupted after %d evaluations: nothing written\n", r.evaluations);
-          return kFault;
-        }
-      } catch (const vfsim::RenderError& e) {
-        std::fprintf(stderr, "vfsim: cannot render the objective's plot: %s (the fit is written)\n", e.what());
-        return kInternal;
-      }
-      return kOk;
-    }
-    if (*reproduce) {
-      return vfsim::ReproducePaper(reproduce_dir, std::max(trials, 5), jobs, tty, &g_stop, std::cout, !no_figures)
+    if (*run) return Run(o);
+    if (*render) return Render(o);
+    if (*sweep) return Sweep(o);
+    if (*calibrate) return Calibrate(o);
+    if (*schema) return Schema(o);
+    if (*reproduce)
+      return vfsim::ReproducePaper(o.reproduce_dir, std::max(o.trials, 5), o.jobs, o.tty, &g_stop, std::cout,
+                                   !o.no_figures)
                  ? kOk
                  : kFault;
-    }
   } catch (const vfsim::InputError& e) {
     std::fprintf(stderr, "vfsim: %s\n", e.what());
     return kBadInput;

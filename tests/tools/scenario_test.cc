@@ -46,6 +46,65 @@ TEST(Scenario, DefaultsAreThePapersSetup) {
   EXPECT_TRUE(s.hand->script.empty());
 }
 
+// One fact, one place: an empty scenario gives each library struct exactly
+// its own default-constructed value (the schema reads its defaults from them).
+TEST(Scenario, AnEmptyScenarioGivesEveryStructItsOwnDefaults) {
+  const Scenario s = LoadScenario(Write("empty.yaml", "{}\n"), "", {});
+  const ControllerConfig c;
+  EXPECT_EQ(s.control.gains.c_U, c.gains.c_U);
+  EXPECT_EQ(s.control.gains.c_V, c.gains.c_V);
+  EXPECT_EQ(s.control.k_d, c.k_d);
+  EXPECT_EQ(s.control.k_V_per_s, c.k_V_per_s);
+  EXPECT_EQ(s.control.deadband.force_N, c.deadband.force_N);
+  EXPECT_EQ(s.control.deadband.torque_Nm, c.deadband.torque_Nm);
+  EXPECT_EQ(s.control.thresholds.pos_manual_m, c.thresholds.pos_manual_m);
+  EXPECT_EQ(s.control.thresholds.pos_autonomous_m, c.thresholds.pos_autonomous_m);
+  EXPECT_EQ(s.control.thresholds.ori_manual_rad, c.thresholds.ori_manual_rad);
+  EXPECT_EQ(s.control.thresholds.ori_autonomous_rad, c.thresholds.ori_autonomous_rad);
+  EXPECT_EQ(s.control.limits.linear_mps, c.limits.linear_mps);
+  EXPECT_EQ(s.control.limits.angular_radps, c.limits.angular_radps);
+  const LoopConfig l;
+  EXPECT_EQ(s.loop.control_rate_hz, l.control_rate_hz);
+  EXPECT_EQ(s.loop.settle_s, l.settle_s);
+  EXPECT_EQ(s.loop.fault_stop_s, l.fault_stop_s);
+  EXPECT_EQ(s.loop.command_delay_steps, l.command_delay_steps);
+  EXPECT_EQ(s.loop.bound_pos_m, l.bound_pos_m);
+  EXPECT_EQ(s.loop.bound_ori_rad, l.bound_ori_rad);
+  EXPECT_EQ(s.loop.servo.bandwidth_hz, l.servo.bandwidth_hz);
+  EXPECT_EQ(s.loop.servo.integral_corner_hz, l.servo.integral_corner_hz);
+  EXPECT_EQ(s.loop.servo.velocity_scale_error, l.servo.velocity_scale_error);
+  EXPECT_EQ(s.loop.sensor.force_noise_N, l.sensor.force_noise_N);
+  EXPECT_EQ(s.loop.sensor.torque_noise_Nm, l.sensor.torque_noise_Nm);
+  EXPECT_EQ(s.loop.sensor.force_range_N, l.sensor.force_range_N);
+  EXPECT_EQ(s.loop.sensor.tare_s, l.sensor.tare_s);
+  EXPECT_EQ(s.loop.sensor.lowpass_hz, l.sensor.lowpass_hz);
+  ASSERT_TRUE(s.hand.has_value());
+  const HandSpec h;
+  EXPECT_EQ(s.hand->impedance.stiffness_N_per_m, h.impedance.stiffness_N_per_m);
+  EXPECT_EQ(s.hand->imperfections.tremor_hz_max, h.imperfections.tremor_hz_max);
+  EXPECT_EQ(s.hand->effort.max_lead_m, h.effort.max_lead_m);
+  EXPECT_EQ(s.hand->effort.max_lead_rad, h.effort.max_lead_rad);
+  EXPECT_EQ(s.hand->effort.bias_direction_B, h.effort.bias_direction_B);
+  // A script segment's defaults are HandSegment's.
+  const Scenario seg = LoadScenario(Write("seg.yaml", "hand: {script: [{stroke: {}}, {rotate: {}}]}\n"), "", {});
+  const HandSegment d;
+  EXPECT_EQ(seg.hand->script[0].amplitude_m, d.amplitude_m);
+  EXPECT_EQ(seg.hand->script[0].speed_mps, d.speed_mps);
+  EXPECT_EQ(seg.hand->script[1].angle_rad, d.angle_rad);
+  EXPECT_EQ(seg.hand->script[1].angular_speed_radps, d.angular_speed_radps);
+}
+
+// A library's refusal names the key that is wrong, at its line.
+TEST(Scenario, InvertedOrientationThresholdsNameTheOrientationKey) {
+  const std::string f = Write("thr.yaml", "control:\n  mode: combined\n  thresholds:\n    ori_autonomous_deg: 3\n");
+  const std::string msg = Refusal(f);
+  EXPECT_NE(msg.find(f + ":4: control.thresholds.ori_autonomous_deg: not below ori_manual_deg"), std::string::npos)
+      << msg;
+  EXPECT_EQ(msg.find("pos_autonomous"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("_rad"), std::string::npos) << "no internal names: " << msg;
+  EXPECT_EQ(msg.find("(allowed: "), msg.rfind("(allowed: ")) << "one allowed, not nested: " << msg;
+}
+
 TEST(Scenario, VariantsOverrideTheBaseAndSetOverridesBoth) {
   const std::string f = Write("variants.yaml",
                               "base:\n"
