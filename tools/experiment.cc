@@ -36,6 +36,11 @@ class TeeSink : public TickSink {
 
 }  // namespace
 
+ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot) {
+  return ClosedLoop(robot, s.loop, AdmittanceController(s.fixture, s.control), ToPose(s.target), s.q0, s.hand,
+                    s.seed);
+}
+
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also) {
   fs::create_directories(dir);
@@ -51,8 +56,7 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
   if (!s.record_ticks) fs::remove(dir + "/ticks.csv");  // no stale log beside a new summary
   {
     TickLog log(s.record_ticks ? dir + "/ticks.csv" : "");
-    AdmittanceController controller(VirtualFixture(s.units, Quat(s.target.R)), s.control);
-    ClosedLoop loop(robot, s.loop, std::move(controller), ToPose(s.target), s.q0, s.hand, s.seed);
+    ClosedLoop loop = MakeClosedLoop(s, robot);
     TeeSink tee(&log, also);
     out.result = loop.Run(s.duration_s, &tee, stop);
     out.metrics = log.metrics();
@@ -65,8 +69,7 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
 
 RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop) {
   TickLog log("");
-  AdmittanceController controller(VirtualFixture(s.units, Quat(s.target.R)), s.control);
-  ClosedLoop loop(robot, s.loop, std::move(controller), ToPose(s.target), s.q0, s.hand, s.seed);
+  ClosedLoop loop = MakeClosedLoop(s, robot);
   RunOutcome out;
   out.result = loop.Run(s.duration_s, &log, stop);
   out.metrics = log.metrics();
@@ -124,7 +127,7 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
     if (!path->empty() && !parent.empty() && !fs::is_directory(parent))
       throw InputError(*path + ": no such folder " + parent.string());
   }
-  auto r = std::make_unique<RunRenderer>(robot, VirtualFixture(s.units, Quat(s.target.R)), req->frame);
+  auto r = std::make_unique<RunRenderer>(robot, s.fixture, req->frame);
   if (!req->video_path.empty()) r->StartVideo(req->video_path, req->fps);
   if (!req->still_path.empty()) r->RequestStill(req->still_path, req->still_at_s);
   return r;
@@ -132,8 +135,7 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
 
 RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer* renderer,
                          const RenderRequest& req, const std::atomic<bool>* stop) {
-  AdmittanceController controller(VirtualFixture(s.units, Quat(s.target.R)), s.control);
-  ClosedLoop loop(robot, s.loop, std::move(controller), ToPose(s.target), s.q0, s.hand, s.seed);
+  ClosedLoop loop = MakeClosedLoop(s, robot);
   // A still alone needs the run only up to its time, and one step past it.
   const double duration = req.video_path.empty() && !req.still_path.empty()
                               ? std::min(s.duration_s, req.still_at_s + 2 * robot.m()->opt.timestep)

@@ -18,6 +18,10 @@ struct RunOutcome {
   RunMetrics metrics;
 };
 
+// The closed loop of a scenario on its model: its fixture and controller,
+// its loop configuration, start, hand and seed. Every run is built here.
+ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot);
+
 // Runs s into dir (created): scenario.yaml (resolved), ticks.csv (if
 // record.ticks), summary.json; and timing.json with the wall time, kept apart
 // so that the other files are byte-identical for the same scenario and seed.

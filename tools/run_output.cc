@@ -148,8 +148,7 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
   // D in the base frame at t = 0, the TCP on its start pose.
   DataPtr d = robot.MakeData();
   const Transform T = ForwardKinematics(robot, s.q0, d.get());
-  const VirtualFixture fixture(s.units, Quat(s.target.R));
-  const VirtualFixture::DMatrix D_C = fixture.D_C(Quat(T.R), Quat(s.target.R));
+  const VirtualFixture::DMatrix D_C = s.fixture.D_C(Quat(T.R), Quat(s.target.R));
   ordered_json rows = ordered_json::array();
   for (int r = 0; r < 6; ++r) {
     ordered_json row = ordered_json::array();

@@ -171,13 +171,11 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   }
   s.target = ToTransform(f.target);
   const Transform start_tcp = ResolveStart(f, *robot, r, &s);
-  s.units = f.units;
   s.control = f.control;
   s.loop = f.loop;
   try {
-    // Unit by unit, so the error points at the one that breaks the fixture.
-    for (std::size_t i = 0; i < s.units.size(); ++i)
-      VirtualFixture check(std::vector<VirtualUnit>(s.units.begin(), s.units.begin() + i + 1), Quat(s.target.R));
+    // The error names the first unit that breaks the fixture.
+    s.fixture = VirtualFixture(f.units, Quat(s.target.R));
     Validate(s.control);
     Validate(s.loop, robot->m());
   } catch (const ParameterError& e) {
@@ -194,8 +192,10 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
 
 }  // namespace
 
-std::vector<std::string> ScenarioNames(const std::string& file) {
-  const YAML::Node root = ParseFile(file);
+namespace {
+
+// The names under `scenarios:` of a parsed file.
+std::vector<std::string> NamesIn(const YAML::Node& root, const std::string& file) {
   std::vector<std::string> names;
   if (root.IsMap() && root["scenarios"]) {
     if (!root["scenarios"].IsMap())
@@ -206,6 +206,10 @@ std::vector<std::string> ScenarioNames(const std::string& file) {
   return names;
 }
 
+}  // namespace
+
+std::vector<std::string> ScenarioNames(const std::string& file) { return NamesIn(ParseFile(file), file); }
+
 Scenario LoadScenario(const std::string& file, const std::string& name,
                       const std::vector<std::string>& sets, const std::vector<Override>& first) {
   const YAML::Node root = ParseFile(file);
@@ -213,7 +217,7 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   std::vector<Layer> layers;  // highest precedence first
   for (const Override& o : first) layers.push_back(SetOverride(o.assignment, o.flag));
   for (const std::string& set : sets) layers.push_back(SetOverride(set));
-  const std::vector<std::string> names = ScenarioNames(file);
+  const std::vector<std::string> names = NamesIn(root, file);  // the file is read and parsed once
   std::string default_name = fs::path(file).stem().string();
   if (!names.empty()) {
     std::string list;

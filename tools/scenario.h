@@ -35,7 +35,9 @@ struct Scenario {
 
   Transform target;          // T_B_tar
   Vec6j q0 = Vec6j::Zero();  // the start, solved by IK if given as a TCP pose
-  std::vector<VirtualUnit> units;
+  // The fixture's units about the target (fixture.units()), built and
+  // checked once at load.
+  VirtualFixture fixture{{}};
   ControllerConfig control;
   std::optional<HandSpec> hand;
   LoopConfig loop;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "tools/experiment.h"
 #include "tools/run_output.h"
 #include "tools/scenario.h"
 
@@ -41,8 +42,7 @@ int main() {
   for (int rep = 0; rep < 5; ++rep) {
     Recorder rec(m->nu, m->nbody);
     rec.inputs.reserve(static_cast<std::size_t>(s.duration_s * 1600) * (m->nu + 6 * m->nbody));
-    ClosedLoop loop(*robot, s.loop, AdmittanceController(VirtualFixture(s.units, Quat(s.target.R)), s.control),
-                    ToPose(s.target), s.q0, s.hand, s.seed);
+    ClosedLoop loop = MakeClosedLoop(s, *robot);
     DataPtr d(mj_makeData(shipped.get()));
     mj_copyData(d.get(), shipped.get(), loop.data());  // the state the loop starts from
     const auto t0 = Clock::now();
