@@ -40,7 +40,7 @@ find_package(mujoco 2.2 REQUIRED)
 
 add_subdirectory(controller)
 add_subdirectory(sim)
-add_subdirectory(tools)
+add_subdirectory(tools/vfsim)
 
 include(CTest)
 if(VFSIM_FUZZ)

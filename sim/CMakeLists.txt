@@ -11,15 +11,4 @@ add_library(vfsim_sim
 target_include_directories(vfsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vfsim_sim PUBLIC vfsim_controller mujoco::mujoco PRIVATE vfsim_warnings)
 
-# Offscreen rendering: MuJoCo's renderer in OSMesa (opened at run time, so
-# simulation-only programs run without it), PNG via lodepng, MP4 via ffmpeg.
-find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)   # libosmesa6-dev
-find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)    # liblodepng-dev
-find_library(LODEPNG_LIBRARY lodepng REQUIRED)
-add_library(vfsim_render
-  offscreen_renderer.cc
-  plot.cc
-  run_renderer.cc
-)
-target_include_directories(vfsim_render PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OSMESA_INCLUDE_DIR} ${LODEPNG_INCLUDE_DIR})
-target_link_libraries(vfsim_render PUBLIC vfsim_sim PRIVATE ${LODEPNG_LIBRARY} ${CMAKE_DL_LIBS} vfsim_warnings)
+add_subdirectory(render)

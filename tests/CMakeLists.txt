@@ -56,6 +56,7 @@ target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})
 vfsim_cli_test(vfsim_cli cli_test.sh cli 300)
 vfsim_cli_test(vfsim_bad_inputs bad_input_test.sh cli 600)
 vfsim_cli_test(vfsim_render_cli render_test.sh render 300)
+vfsim_cli_test(vfsim_layout layout_test.sh unit 30)
 # The generated field table and JSON Schema against the committed ones, and
 # the schema through Debian's python3-jsonschema (Debian's own Python, always).
 add_test(NAME vfsim_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.py

@@ -8,9 +8,9 @@
 #include <cstring>
 #include <vector>
 
-#include "tools/experiment.h"
-#include "tools/run_output.h"
-#include "tools/scenario.h"
+#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/run_output.h"
+#include "tools/vfsim/scenario.h"
 
 using Clock = std::chrono::steady_clock;
 

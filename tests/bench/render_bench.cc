@@ -18,8 +18,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "sim/offscreen_renderer.h"
-#include "tools/experiment.h"
+#include "sim/render/offscreen_renderer.h"
+#include "tools/vfsim/experiment.h"
 
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;

@@ -52,7 +52,7 @@ def scenario_files():
     """Committed scenarios: every YAML under scenarios/ but the calibration
     files and the fits (their own formats, see scenarios/README.md)."""
     for p in sorted((ROOT / "scenarios").rglob("*.yaml")):
-        if p.name in ("calibration.yaml", "fitted.yaml") or p.name.endswith(".fit.yaml"):
+        if p.name in ("calibration.yaml", "fitted.yaml", "paper_values.yaml") or p.name.endswith(".fit.yaml"):
             continue
         if p.name.startswith("crosscheck_"):
             continue

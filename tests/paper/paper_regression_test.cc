@@ -6,9 +6,9 @@
 
 #include <map>
 
-#include "tools/experiment.h"
-#include "tools/paper_findings.h"
-#include "tools/paper_report.h"
+#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/paper_findings.h"
+#include "tools/vfsim/paper_report.h"
 
 namespace vfsim {
 namespace {
@@ -82,10 +82,10 @@ TEST_P(PaperFinding, Holds) {
   std::printf("%-45s sim %.4f, band [%g, %g], paper %s: %s\n", it->id.c_str(), it->value, it->lo, it->hi,
               it->paper.c_str(), it->holds ? "holds" : "does not hold");
   if (Paper()["deviations"][it->id]) {
-    // Argued from evidence (paper_values.yaml, and the test below): a model
+    // Argued from evidence (scenarios/paper/paper_values.yaml, and the test below): a model
     // that reproduces it must say so, and drop the deviation.
     EXPECT_FALSE(it->holds) << it->id << " now holds (sim " << it->value
-                            << "): remove it from deviations in paper_values.yaml and from the README";
+                            << "): remove it from deviations in scenarios/paper/paper_values.yaml and from the README";
     return;
   }
   EXPECT_TRUE(it->holds) << it->id << " (Sec. " << it->section << "): " << it->claim << ": sim " << it->value

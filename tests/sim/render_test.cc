@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <set>
 
-#include "sim/plot.h"
+#include "sim/render/plot.h"
 #include "sim/robot_model.h"
 
 namespace vfsim {

@@ -1,6 +1,6 @@
 // vfsim calibrate: it recovers a knob's known value from a run made with it,
 // and it refuses bad calibration files as the loader refuses scenarios.
-#include "tools/calibration.h"
+#include "tools/vfsim/calibration.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "tools/experiment.h"
-#include "tools/scenario_reader.h"
+#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/scenario_reader.h"
 
 namespace vfsim {
 namespace {

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tools/experiment.h"
-#include "tools/paper_figures.h"
+#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/paper_figures.h"
 
 namespace vfsim {
 namespace {

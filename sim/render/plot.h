@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/offscreen_renderer.h"
+#include "sim/render/offscreen_renderer.h"
 
 namespace vfsim {
 

@@ -1,7 +1,7 @@
 // Running one scenario, and sweeps of them.
-#include "tools/experiment.h"
+#include "tools/vfsim/experiment.h"
 
-#include "tools/parallel.h"
+#include "tools/vfsim/parallel.h"
 
 #include <algorithm>
 #include <filesystem>

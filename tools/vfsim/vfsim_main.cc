@@ -9,10 +9,10 @@
 #include <iostream>
 #include <thread>
 
-#include "tools/calibration.h"
-#include "tools/experiment.h"
-#include "tools/paper_report.h"
-#include "tools/scenario_schema.h"
+#include "tools/vfsim/calibration.h"
+#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/paper_report.h"
+#include "tools/vfsim/scenario_schema.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // OSMesa through dlopen, MuJoCo's renderer on top; PNG through lodepng; MP4
 // through a pipe to ffmpeg.
-#include "sim/offscreen_renderer.h"
+#include "sim/render/offscreen_renderer.h"
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>

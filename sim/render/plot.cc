@@ -1,4 +1,4 @@
-#include "sim/plot.h"
+#include "sim/render/plot.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Fitting scenario knobs to target errors: NLopt over the knobs' unit box.
-#include "tools/calibration.h"
+#include "tools/vfsim/calibration.h"
 
 #include <nlopt.hpp>
 
@@ -13,12 +13,12 @@
 #include <mutex>
 #include <sstream>
 
-#include "sim/plot.h"
-#include "tools/experiment.h"
-#include "tools/paper_report.h"
-#include "tools/parallel.h"
-#include "tools/scenario.h"
-#include "tools/scenario_reader.h"
+#include "sim/render/plot.h"
+#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/paper_report.h"
+#include "tools/vfsim/parallel.h"
+#include "tools/vfsim/scenario.h"
+#include "tools/vfsim/scenario_reader.h"
 
 namespace vfsim {
 

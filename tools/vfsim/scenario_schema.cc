@@ -1,6 +1,6 @@
 // Every field of a scenario: key, unit, bounds, meaning; the struct's value
 // is the default. The order here is the order of the resolved scenario.yaml.
-#include "tools/scenario_schema.h"
+#include "tools/vfsim/scenario_schema.h"
 
 namespace vfsim {
 

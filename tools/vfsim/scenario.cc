@@ -1,6 +1,6 @@
 // Loading a scenario: the layers (--set, the fit, the variant, the base),
 // the fields through the schema, then what needs the model.
-#include "tools/scenario.h"
+#include "tools/vfsim/scenario.h"
 
 #include <algorithm>
 
@@ -10,7 +10,7 @@
 
 #include "controller/parameter_check.h"
 #include "sim/kinematics.h"
-#include "tools/scenario_schema.h"
+#include "tools/vfsim/scenario_schema.h"
 
 namespace vfsim {
 
@@ -101,7 +101,7 @@ Transform ResolveStart(const ScenarioFields& f, const RobotModel& robot, const S
 }
 
 // `calibration: {file, experiment}` in the scenario's own file: the fitted
-// values (tools/calibration.h) become two layers, the experiment's over the
+// values (tools/vfsim/calibration.h) become two layers, the experiment's over the
 // shared ones, below --set and above the file. A key the calibration sets may
 // not be set in the file as well: one source for each value.
 std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<Layer>& file_layers) {
@@ -144,7 +144,7 @@ std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<
   return layers;
 }
 
-// Reads every field (the schema: tools/scenario_schema.cc), then checks
+// Reads every field (the schema: tools/vfsim/scenario_schema.cc), then checks
 // and resolves what needs the model.
 Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, const std::string& default_name) {
   Scenario s;

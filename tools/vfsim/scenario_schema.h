@@ -1,4 +1,4 @@
-// The scenario format's fields, each declared once (tools/schema.h): what a
+// The scenario format's fields, each declared once (tools/vfsim/schema.h): what a
 // scenario file says, before the model is consulted. LoadScenario reads a
 // ScenarioFields through Serialize, then resolves what needs the model (the
 // start by IK, the fixture against the target); `vfsim schema` documents it.
@@ -10,7 +10,7 @@
 
 #include "controller/admittance_controller.h"
 #include "sim/closed_loop.h"
-#include "tools/schema.h"
+#include "tools/vfsim/schema.h"
 
 namespace vfsim {
 

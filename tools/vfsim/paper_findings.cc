@@ -1,5 +1,5 @@
 // The paper's findings and their bands.
-#include "tools/paper_findings.h"
+#include "tools/vfsim/paper_findings.h"
 
 #include <cstdio>
 

@@ -11,7 +11,7 @@
 
 #include "controller/virtual_fixture.h"
 #include "sim/closed_loop.h"
-#include "sim/offscreen_renderer.h"
+#include "sim/render/offscreen_renderer.h"
 
 namespace vfsim {
 

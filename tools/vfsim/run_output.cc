@@ -1,5 +1,5 @@
 // ticks.csv and summary.json.
-#include "tools/run_output.h"
+#include "tools/vfsim/run_output.h"
 
 #include <fstream>
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 // The paper's qualitative findings (Sec. 5-6), each as a ratio or a measure
 // with the band that says it holds, taken from the paper's own numbers
-// (scenarios use tests/paper/paper_values.yaml). Defined once: REPORT.md
+// (scenarios use scenarios/paper/paper_values.yaml). Defined once: REPORT.md
 // lists each as held or not held, and tests/paper asserts each.
 #pragma once
 

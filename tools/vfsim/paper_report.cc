@@ -1,8 +1,8 @@
 // Reproducing the paper: the runs, the tables, REPORT.md.
-#include "tools/paper_report.h"
+#include "tools/vfsim/paper_report.h"
 
-#include "tools/paper_figures.h"
-#include "tools/paper_findings.h"
+#include "tools/vfsim/paper_figures.h"
+#include "tools/vfsim/paper_findings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +16,7 @@ namespace vfsim {
 
 namespace fs = std::filesystem;
 
-std::string PaperValuesPath() { return VFSIM_SOURCE_DIR "/tests/paper/paper_values.yaml"; }
+std::string PaperValuesPath() { return VFSIM_SOURCE_DIR "/scenarios/paper/paper_values.yaml"; }
 
 namespace {
 
@@ -315,7 +315,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   md << "## The paper's findings (Sec. 5–6)\n\n"
      << held << " of " << findings.size() << " hold. Each is tested in `tests/paper/` with the same band, and "
         "one that does not hold fails there, unless it is a deviation argued from evidence (`deviations` in "
-        "`tests/paper/paper_values.yaml`, the argument in `scenarios/paper/README.md`), which is then tested to "
+        "`scenarios/paper/paper_values.yaml`, the argument in `scenarios/paper/README.md`), which is then tested to "
         "still not hold, with its evidence.\n\n"
      << "| finding | paper | sim | band | held |\n|---|---|---|---|---|\n";
   for (const Finding& f : findings)

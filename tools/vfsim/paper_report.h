@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/experiment.h"
+#include "tools/vfsim/experiment.h"
 
 namespace vfsim {
 
@@ -26,7 +26,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
 // and the cross-checks beside it, values and residuals.
 void WriteCalibration(std::ostream& md, const std::string& paper_dir);
 
-// The paper's values (tests/paper/paper_values.yaml).
+// The paper's values (scenarios/paper/paper_values.yaml).
 std::string PaperValuesPath();
 
 }  // namespace vfsim

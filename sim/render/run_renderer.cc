@@ -1,4 +1,4 @@
-#include "sim/run_renderer.h"
+#include "sim/render/run_renderer.h"
 
 #include <cmath>
 #include <cstdio>

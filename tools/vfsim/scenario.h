@@ -1,5 +1,5 @@
 // A scenario: everything about one run, loaded from YAML with every field
-// checked; each field is declared once in tools/scenario_schema.cc, and
+// checked; each field is declared once in tools/vfsim/scenario_schema.cc, and
 // scenarios/README.md's table is generated from it (`vfsim schema --markdown`).
 // A file holds one scenario, or a `base` with named `scenarios` that override
 // it. --set key=value overrides any field. Loading also checks what only the
@@ -19,7 +19,7 @@
 #include "controller/admittance_controller.h"
 #include "sim/closed_loop.h"
 #include "sim/robot_model.h"
-#include "tools/scenario_reader.h"
+#include "tools/vfsim/scenario_reader.h"
 
 namespace vfsim {
 

@@ -1,7 +1,7 @@
-// The paper's figures. Plots: MuJoCo's mjr_figure (sim/plot.h), so the
-// figures need nothing that the renders do not already need. Fig. 10 is a
-// 3-D path, drawn as a MuJoCo scene of its own.
-#include "tools/paper_figures.h"
+// The paper's figures: the runs' data into sim/'s plots (mjr_figure, so the
+// figures need nothing that the renders do not already need) and, for
+// Fig. 10, its 3-D path plot.
+#include "tools/vfsim/paper_figures.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/plot.h"
-#include "tools/experiment.h"
+#include "sim/kinematics.h"
+#include "sim/render/path_plot.h"
+#include "sim/render/plot.h"
+#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/paper_report.h"
 
 namespace vfsim {
 
@@ -69,11 +72,11 @@ Series Make(const std::string& name, const std::vector<double>& x, const std::ve
 }
 
 // Fig. 10: the tool tip's path about the pivot in 3-D, mm from the pivot,
-// one colour per law, inside a labelled box.
+// one colour per law, inside a labelled box (sim/render/path_plot.h).
 void PivotPath(OffscreenRenderer* r, const mjData* d, const std::vector<std::map<std::string, std::vector<double>>>& runs,
                const std::string& path) {
-  std::vector<std::vector<Vec3>> paths;
-  Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
+  PathPlot plot;
+  plot.caption = "Fig. 10  Tool-tip path about the pivot, mm from the pivot point (seed 1)";
   for (const auto& t : runs) {
     std::vector<Vec3> p;
     const std::size_t n = t.at("t").size(), step = std::max<std::size_t>(1, n / 1500);
@@ -81,77 +84,11 @@ void PivotPath(OffscreenRenderer* r, const mjData* d, const std::vector<std::map
       const Vec3 v(t.at("p_tcp_x")[i] - t.at("p_tar_x")[i], t.at("p_tcp_y")[i] - t.at("p_tar_y")[i],
                    t.at("p_tcp_z")[i] - t.at("p_tar_z")[i]);
       p.push_back(1e3 * v);  // mm
-      lo = lo.cwiseMin(p.back());
-      hi = hi.cwiseMax(p.back());
     }
-    paths.push_back(p);
+    plot.paths.push_back(p);
   }
-  // Each axis scaled to the same box side, as 3-D plots do: the drift is
-  // mostly along z, and x and y would otherwise be lines.
-  for (int i = 0; i < 3; ++i) {
-    const double pad = std::max(0.05, 0.05 * (hi[i] - lo[i]));
-    lo[i] -= pad;
-    hi[i] += pad;
-  }
-  const double side = 0.1;  // scene metres
-  const auto at = [&](const Vec3& mm) { return Vec3(side * (mm - lo).cwiseQuotient(hi - lo)); };
-  mjvCamera cam;
-  mjv_defaultCamera(&cam);
-  for (int i = 0; i < 3; ++i) cam.lookat[i] = side / 2;
-  cam.distance = 2.5 * side;
-  cam.azimuth = -60;
-  cam.elevation = -20;
-  r->BeginScene(d, &cam);
-  r->scene()->ngeom = 0;  // the arm is not in this figure, only the scene's lights
-  const float box_rgba[4] = {0.75f, 0.75f, 0.78f, 1};
-  for (int e = 0; e < 12; ++e) {  // the box's 12 edges
-    const int axis = e / 4, a = (axis + 1) % 3, b = (axis + 2) % 3;
-    Vec3 p0 = lo, p1 = lo;
-    p0[a] = p1[a] = (e & 1) ? hi[a] : lo[a];
-    p0[b] = p1[b] = (e & 2) ? hi[b] : lo[b];
-    p1[axis] = hi[axis];
-    r->AddConnector(mjGEOM_LINE, 1.5, at(p0), at(p1), box_rgba);
-  }
-  const float label_rgba[4] = {1, 1, 1, 0};  // invisible markers carrying the labels
-  const auto label = [&](const Vec3& mm, const std::string& text) {
-    if (mjvGeom* g = r->AddShape(mjGEOM_SPHERE, Vec3::Constant(1e-4), at(mm), Mat3::Identity(), label_rgba))
-      std::snprintf(g->label, sizeof g->label, "%s", text.c_str());
-  };
-  // Ticks on the edges nearest the camera (it looks from -x, +y, above): x
-  // along (y hi, z lo), y along (x lo, z lo), z up the corner (x hi, y hi).
-  const char* names[3] = {"x (mm)", "y (mm)", "z (mm)"};
-  const Vec3 edge_start[3] = {Vec3(lo.x(), hi.y(), lo.z()), Vec3(lo.x(), lo.y(), lo.z()), Vec3(hi.x(), hi.y(), lo.z())};
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int k = 0; k <= 4; ++k) {
-      Vec3 p = edge_start[axis];
-      p[axis] = lo[axis] + k * (hi[axis] - lo[axis]) / 4;
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.2f", p[axis]);
-      if ((axis == 1 && k == 4) || (axis == 2 && k == 0)) continue;  // corners another axis labels
-      label(p, k == 2 ? std::string(buf) + "   " + names[axis] : buf);
-    }
-  }
-  for (std::size_t l = 0; l < paths.size(); ++l) {
-    float rgba[4] = {PlotColour(static_cast<int>(l))[0], PlotColour(static_cast<int>(l))[1],
-                     PlotColour(static_cast<int>(l))[2], 1};
-    for (int i = 0; i < 3; ++i) rgba[i] = 0.35f + 0.65f * rgba[i];  // lifted for the dark background
-    for (std::size_t i = 1; i < paths[l].size(); ++i)
-      r->AddConnector(mjGEOM_LINE, 2.5, at(paths[l][i - 1]), at(paths[l][i]), rgba);
-  }
-  r->DrawScene();
-  const mjrContext& con = r->context();
-  const int line = con.charHeight + 6;
-  const int em = con.charWidth[static_cast<int>('x')];
-  mjr_label({0, r->height() - 2 * line, r->width(), 2 * line}, mjFONT_BIG,
-            "Fig. 10  Tool-tip path about the pivot, mm from the pivot point (seed 1)", 0.1f, 0.1f, 0.1f, 1, 1, 1, 1,
-            &con);
-  for (int l = 0; l < 3; ++l) {  // the legend, in the paths' colours
-    const float* c = PlotColour(l);
-    mjr_label({r->width() - 16 * em, (3 - l) * line, 14 * em, line}, mjFONT_NORMAL,
-              (std::string("- ") + kLaws[l]).c_str(), 0, 0, 0, 1, 0.35f + 0.65f * c[0], 0.35f + 0.65f * c[1],
-              0.35f + 0.65f * c[2], &con);
-  }
-  WritePng(path, r->width(), r->height(), r->ReadPixels());
+  plot.legend.assign(std::begin(kLaws), std::end(kLaws));
+  WritePng(path, r->width(), r->height(), DrawPathPlot(r, d, plot));
 }
 
 }  // namespace
@@ -178,7 +115,7 @@ FigureFiles WritePaperFigures(const std::string& results_dir, std::ostream& log)
   const Scenario pivot = LoadScenario(paper_dir + "/pivot.yaml", "autonomous", {});
   const auto robot = LoadRobot(pivot);
   DataPtr d = robot->MakeData();
-  mj_forward(robot->m(), d.get());
+  ComputeState(*robot, d.get());
   log << "figures\n";
   {
     OffscreenRenderer r(robot->m(), 1400, 860, RenderLook{false, false, 0, 150});
@@ -191,7 +128,7 @@ FigureFiles WritePaperFigures(const std::string& results_dir, std::ostream& log)
     // Fig. 5: the k_d sweep.
     {
       Panel p{"Manual compensation from 6 mm off the line, first seed", "time (s)", "position error |e_Vp| (mm)", {}};
-      const YAML::Node paper = YAML::LoadFile(VFSIM_SOURCE_DIR "/tests/paper/paper_values.yaml");
+      const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
       int i = 0;
       for (const YAML::Node& v : paper["kd_values"]) {
         const auto t = ReadTicks(FirstRun(results_dir + "/kd_sweep", "control.k_d=" + v.as<std::string>() + "__"));

@@ -1,5 +1,5 @@
 // Layered, checked YAML reading.
-#include "tools/scenario_reader.h"
+#include "tools/vfsim/scenario_reader.h"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/run_renderer.h"
-#include "tools/run_output.h"
-#include "tools/scenario.h"
+#include "sim/render/run_renderer.h"
+#include "tools/vfsim/run_output.h"
+#include "tools/vfsim/scenario.h"
 
 namespace vfsim {
 

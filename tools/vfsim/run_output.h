@@ -7,7 +7,7 @@
 #include <string>
 
 #include "sim/closed_loop.h"
-#include "tools/scenario.h"
+#include "tools/vfsim/scenario.h"
 
 namespace vfsim {
 
