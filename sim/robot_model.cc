@@ -63,14 +63,19 @@ Transform SiteTransform(const mjModel*, const mjData* d, int site) {
   return T;
 }
 
-RobotModel::RobotModel(const std::string& model_path, const std::string& tool_path)
-    : path_(model_path) {
+RobotModel::RobotModel(const std::string& model_path, const std::string& tool_path) : path_(model_path) {
   static std::once_flag quiet;
   std::call_once(quiet, [] {
     mju_user_warning = QuietWarning;
     mju_user_error = FatalError;
   });
+  Load(model_path, tool_path);
+  ReadJoints();
+  ReadSitesAndSensors();
+  ComputeToolConstants();
+}
 
+void RobotModel::Load(const std::string& model_path, const std::string& tool_path) {
   if (!IsReadableFile(model_path))
     throw ModelError(model_path + ": cannot read the model file (not a readable file)");
   // The tool replaces the model's `tool.xml` include through a virtual file
@@ -97,9 +102,11 @@ RobotModel::RobotModel(const std::string& model_path, const std::string& tool_pa
   int contype = 0, conaffinity = 0;
   for (int g = 0; g < model_->ngeom; ++g) contype |= model_->geom_contype[g], conaffinity |= model_->geom_conaffinity[g];
   if ((contype & conaffinity) == 0 && model_->npair == 0) model_->opt.disableflags |= mjDSBL_CONTACT;
-  const mjModel* m = model_.get();
-  const std::string& p = model_path;
+}
 
+void RobotModel::ReadJoints() {
+  const mjModel* m = model_.get();
+  const std::string& p = path_;
   for (int j = 0; j < kNumJoints; ++j) {
     const int joint = Id(m, mjOBJ_JOINT, "joint", kJointNames[j], p);
     if (m->jnt_type[joint] != mjJNT_HINGE) throw ModelError(p + ": joint " + kJointNames[j] + " is not a hinge");
@@ -122,9 +129,13 @@ RobotModel::RobotModel(const std::string& model_path, const std::string& tool_pa
   if (m->numeric_size[speed] != kNumJoints)
     throw ModelError(p + ": numeric 'joint_speed_limit' needs 6 values");
   for (int j = 0; j < kNumJoints; ++j) qdot_max_[j] = m->numeric_data[m->numeric_adr[speed] + j];
+}
 
+void RobotModel::ReadSitesAndSensors() {
+  const mjModel* m = model_.get();
+  const std::string& p = path_;
   flange_site_ = Id(m, mjOBJ_SITE, "site", "flange", p);
-  const int tcp_site = Id(m, mjOBJ_SITE, "site", "tcp", p);  // only for T_ee_tcp below
+  tcp_site_ = Id(m, mjOBJ_SITE, "site", "tcp", p);  // only for T_ee_tcp
   ft_site_ = Id(m, mjOBJ_SITE, "site", "ft", p);
   grip_site_ = Id(m, mjOBJ_SITE, "site", "grip", p);
   handle_body_ = Id(m, mjOBJ_BODY, "body", "handle", p);
@@ -138,14 +149,17 @@ RobotModel::RobotModel(const std::string& model_path, const std::string& tool_pa
     throw ModelError(p + ": sensors 'ft_force' and 'ft_torque' must be force and torque sensors on site 'ft'");
   force_adr_ = m->sensor_adr[force];
   torque_adr_ = m->sensor_adr[torque];
+}
 
+void RobotModel::ComputeToolConstants() {
+  const mjModel* m = model_.get();
   // The constants: the tool is rigid on the flange, so any configuration does.
   DataPtr d = MakeData();
   mj_kinematics(m, d.get());
   mj_comPos(m, d.get());
   const Transform T_B_ee = SiteTransform(m, d.get(), flange_site_);
   const Transform T_B_ft = SiteTransform(m, d.get(), ft_site_);
-  const Transform T_B_tcp = SiteTransform(m, d.get(), tcp_site);
+  const Transform T_B_tcp = SiteTransform(m, d.get(), tcp_site_);
   T_ee_ft_ = T_B_ee.Inverse() * T_B_ft;
   SetEeTcp(T_B_ee.Inverse() * T_B_tcp);
   tool_mass_kg_ = m->body_subtreemass[tool_side_body_];

@@ -87,10 +87,18 @@ class RobotModel {
   int shipped_disableflags() const { return shipped_disableflags_; }
 
  private:
+  // The constructor's steps: the MJCF with the tool staged in, the joints'
+  // and actuators' addresses and limits, the named sites and sensors, and the
+  // tool's constants (frames, mass, centre of mass).
+  void Load(const std::string& model_path, const std::string& tool_path);
+  void ReadJoints();
+  void ReadSitesAndSensors();
+  void ComputeToolConstants();
+
   std::string path_;
   ModelPtr model_;
   std::array<int, kNumJoints> qpos_adr_{}, dof_adr_{}, actuator_{};
-  int flange_site_ = -1, ft_site_ = -1, grip_site_ = -1;
+  int flange_site_ = -1, ft_site_ = -1, grip_site_ = -1, tcp_site_ = -1;
   int handle_body_ = -1, tool_side_body_ = -1;
   int force_adr_ = -1, torque_adr_ = -1;
   Vec6j q_min_, q_max_, qdot_max_, tau_max_;

@@ -91,103 +91,86 @@ void PivotPath(OffscreenRenderer* r, const mjData* d, const std::vector<std::map
   WritePng(path, r->width(), r->height(), DrawPathPlot(r, d, plot));
 }
 
-}  // namespace
 
-FigureFiles WritePaperFigures(const std::string& results_dir, std::ostream& log) {
-  const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
-  FigureFiles files;
-  // Everything goes to fresh folders beside the final ones, renamed at the end:
-  // a machine that cannot render leaves the old figures as they were.
-  const std::string fig_tmp = results_dir + "/figures.part", vid_tmp = results_dir + "/videos.part";
-  fs::remove_all(fig_tmp);
-  fs::remove_all(vid_tmp);
-  struct Cleanup {
-    std::string a, b;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(a, ec);
-      fs::remove_all(b, ec);
-    }
-  } cleanup{fig_tmp, vid_tmp};
-  fs::create_directories(fig_tmp);
-  fs::create_directories(vid_tmp);
-
-  const Scenario pivot = LoadScenario(paper_dir + "/pivot.yaml", "autonomous", {});
+// Figs. 5-8 and 11 (line plots) and 10 (the 3-D path), from the first seed's
+// ticks of each row, into fig_dir.
+void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std::ostream& log, FigureFiles* files) {
+  const Scenario pivot = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/paper/pivot.yaml", "autonomous", {});
   const auto robot = LoadRobot(pivot);
   DataPtr d = robot->MakeData();
   ComputeState(*robot, d.get());
-  log << "figures\n";
+  OffscreenRenderer r(robot->m(), 1400, 860, RenderLook{false, false, 0, 150});
+  const auto figure = [&](const std::string& file, const std::string& caption, const std::vector<Panel>& panels) {
+    WritePng(fig_dir + "/" + file, r.width(), r.height(), DrawPlot(&r, caption, panels));
+    files->figures.emplace_back(caption, "figures/" + file);
+    log << "  figures/" << file << "\n";
+  };
+
+  // Fig. 5: the k_d sweep.
   {
-    OffscreenRenderer r(robot->m(), 1400, 860, RenderLook{false, false, 0, 150});
-    const auto figure = [&](const std::string& file, const std::string& caption, const std::vector<Panel>& panels) {
-      WritePng(fig_tmp + "/" + file, r.width(), r.height(), DrawPlot(&r, caption, panels));
-      files.figures.emplace_back(caption, "figures/" + file);
-      log << "  figures/" << file << "\n";
-    };
-
-    // Fig. 5: the k_d sweep.
-    {
-      Panel p{"Manual compensation from 6 mm off the line, first seed", "time (s)", "position error |e_Vp| (mm)", {}};
-      const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
-      int i = 0;
-      for (const YAML::Node& v : paper["kd_values"]) {
-        const auto t = ReadTicks(FirstRun(results_dir + "/kd_sweep", "control.k_d=" + v.as<std::string>() + "__"));
-        p.series.push_back(Make("k_d = " + v.as<std::string>(), t.at("t"), t.at("err_pos_mm"), i++));
-      }
-      figure("fig5_kd_sweep.png", "Fig. 5  Position error vs time for each k_d", {p});
+    Panel p{"Manual compensation from 6 mm off the line, first seed", "time (s)", "position error |e_Vp| (mm)", {}};
+    const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
+    int i = 0;
+    for (const YAML::Node& v : paper["kd_values"]) {
+      const auto t = ReadTicks(FirstRun(results_dir + "/kd_sweep", "control.k_d=" + v.as<std::string>() + "__"));
+      p.series.push_back(Make("k_d = " + v.as<std::string>(), t.at("t"), t.at("err_pos_mm"), i++));
     }
-
-    // Figs. 6-8: the translational fixture.
-    std::map<std::string, std::map<std::string, std::vector<double>>> tr, pv;
-    for (const char* law : kLaws) {
-      tr[law] = ReadTicks(FirstRun(results_dir + "/translational/" + law));
-      pv[law] = ReadTicks(FirstRun(results_dir + "/pivot/" + law));
-    }
-    {
-      std::vector<Panel> panels{{"along x (off the line)", "", "x - x_tar (mm)", {}},
-                                {"along y (the allowed line)", "", "y - y_tar (mm)", {}},
-                                {"along z (off the line)", "time (s)", "z - z_tar (mm)", {}}};
-      const char* axes[3] = {"x", "y", "z"};
-      for (int a = 0; a < 3; ++a)
-        for (int l = 0; l < 3; ++l) {
-          const auto& t = tr[kLaws[l]];
-          panels[a].series.push_back(Make(kLaws[l], t.at("t"), t.at(std::string("p_tcp_") + axes[a]), l, 1e3,
-                                          &t.at(std::string("p_tar_") + axes[a])));
-        }
-      figure("fig6_translational_position.png", "Fig. 6  TCP position vs time, translational VF along y", panels);
-    }
-    {
-      std::vector<Panel> panels{{"about x (tool frame)", "", "e_Vr,x (deg)", {}},
-                                {"about y (tool frame)", "", "e_Vr,y (deg)", {}},
-                                {"about z (tool frame)", "time (s)", "e_Vr,z (deg)", {}}};
-      const char* axes[3] = {"ev_rx", "ev_ry", "ev_rz"};
-      for (int a = 0; a < 3; ++a)
-        for (int l = 0; l < 3; ++l)
-          panels[a].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at(axes[a]), l, kRadToDeg));
-      figure("fig7_translational_orientation.png",
-             "Fig. 7  TCP orientation error vs time, translational VF", panels);
-    }
-    {
-      std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
-      for (int l = 1; l < 3; ++l) {
-        panels[0].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_pos_mm"), l));
-        panels[1].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_ori_deg"), l));
-      }
-      figure("fig8_translational_error.png", "Fig. 8  Deviation error, manual vs autonomous compensation", panels);
-    }
-    {
-      std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
-      for (int l = 0; l < 3; ++l) {
-        panels[0].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_pos_mm"), l));
-        panels[1].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_ori_deg"), l));
-      }
-      figure("fig11_pivot_error.png", "Fig. 11  Deviation error during the 360 deg pivot", panels);
-    }
-    PivotPath(&r, d.get(), {pv["none"], pv["manual"], pv["autonomous"]}, fig_tmp + "/fig10_pivot_path.png");
-    files.figures.emplace_back("Fig. 10  Tool-tip path about the pivot (3-D)", "figures/fig10_pivot_path.png");
-    log << "  figures/fig10_pivot_path.png\n";
+    figure("fig5_kd_sweep.png", "Fig. 5  Position error vs time for each k_d", {p});
   }
 
+  // Figs. 6-8: the translational fixture.
+  std::map<std::string, std::map<std::string, std::vector<double>>> tr, pv;
+  for (const char* law : kLaws) {
+    tr[law] = ReadTicks(FirstRun(results_dir + "/translational/" + law));
+    pv[law] = ReadTicks(FirstRun(results_dir + "/pivot/" + law));
+  }
+  {
+    std::vector<Panel> panels{{"along x (off the line)", "", "x - x_tar (mm)", {}},
+                              {"along y (the allowed line)", "", "y - y_tar (mm)", {}},
+                              {"along z (off the line)", "time (s)", "z - z_tar (mm)", {}}};
+    const char* axes[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a)
+      for (int l = 0; l < 3; ++l) {
+        const auto& t = tr[kLaws[l]];
+        panels[a].series.push_back(Make(kLaws[l], t.at("t"), t.at(std::string("p_tcp_") + axes[a]), l, 1e3,
+                                        &t.at(std::string("p_tar_") + axes[a])));
+      }
+    figure("fig6_translational_position.png", "Fig. 6  TCP position vs time, translational VF along y", panels);
+  }
+  {
+    std::vector<Panel> panels{{"about x (tool frame)", "", "e_Vr,x (deg)", {}},
+                              {"about y (tool frame)", "", "e_Vr,y (deg)", {}},
+                              {"about z (tool frame)", "time (s)", "e_Vr,z (deg)", {}}};
+    const char* axes[3] = {"ev_rx", "ev_ry", "ev_rz"};
+    for (int a = 0; a < 3; ++a)
+      for (int l = 0; l < 3; ++l)
+        panels[a].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at(axes[a]), l, kRadToDeg));
+    figure("fig7_translational_orientation.png",
+           "Fig. 7  TCP orientation error vs time, translational VF", panels);
+  }
+  {
+    std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
+    for (int l = 1; l < 3; ++l) {
+      panels[0].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_pos_mm"), l));
+      panels[1].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_ori_deg"), l));
+    }
+    figure("fig8_translational_error.png", "Fig. 8  Deviation error, manual vs autonomous compensation", panels);
+  }
+  {
+    std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
+    for (int l = 0; l < 3; ++l) {
+      panels[0].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_pos_mm"), l));
+      panels[1].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_ori_deg"), l));
+    }
+    figure("fig11_pivot_error.png", "Fig. 11  Deviation error during the 360 deg pivot", panels);
+  }
+  PivotPath(&r, d.get(), {pv["none"], pv["manual"], pv["autonomous"]}, fig_dir + "/fig10_pivot_path.png");
+  files->figures.emplace_back("Fig. 10  Tool-tip path about the pivot (3-D)", "figures/fig10_pivot_path.png");
+  log << "  figures/fig10_pivot_path.png\n";
+}
+
+void RenderShots(const std::string& paper_dir, const std::string& fig_dir, const std::string& vid_dir,
+                 std::ostream& log, FigureFiles* files) {
   // Renders of the set-up (Figs. 1, 4, 9) and a video per experiment, rerun
   // from the scenarios (same seed, so the same motion as the tables' first run).
   struct Shot {
@@ -213,17 +196,41 @@ FigureFiles WritePaperFigures(const std::string& results_dir, std::ostream& log)
     req.frame.camera = shot.camera;
     req.frame.title = shot.caption;
     if (video) {
-      req.video_path = vid_tmp + "/" + shot.file;
+      req.video_path = vid_dir + "/" + shot.file;
       req.frame.width = 854, req.frame.height = 480;  // small files
     } else {
-      req.still_path = fig_tmp + "/" + shot.file;
+      req.still_path = fig_dir + "/" + shot.file;
       req.still_at_s = shot.at_s;
     }
     auto renderer = PrepareRender(s, *shot_robot, &req);
     RenderScenario(s, *shot_robot, renderer.get(), req, nullptr);
-    (video ? files.videos : files.figures).emplace_back(shot.caption, (video ? "videos/" : "figures/") + shot.file);
+    (video ? files->videos : files->figures).emplace_back(shot.caption, (video ? "videos/" : "figures/") + shot.file);
     log << "  " << (video ? "videos/" : "figures/") << shot.file << "\n";
   }
+}
+
+}  // namespace
+
+FigureFiles WritePaperFigures(const std::string& results_dir, std::ostream& log) {
+  FigureFiles files;
+  // Everything goes to fresh folders beside the final ones, renamed at the end:
+  // a machine that cannot render leaves the old figures as they were.
+  const std::string fig_tmp = results_dir + "/figures.part", vid_tmp = results_dir + "/videos.part";
+  fs::remove_all(fig_tmp);
+  fs::remove_all(vid_tmp);
+  struct Cleanup {
+    std::string a, b;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(a, ec);
+      fs::remove_all(b, ec);
+    }
+  } cleanup{fig_tmp, vid_tmp};
+  fs::create_directories(fig_tmp);
+  fs::create_directories(vid_tmp);
+  log << "figures\n";
+  PlotFigures(results_dir, fig_tmp, log, &files);
+  RenderShots(VFSIM_SOURCE_DIR "/scenarios/paper", fig_tmp, vid_tmp, log, &files);
   for (const auto& [tmp, final_dir] : {std::pair{fig_tmp, results_dir + "/figures"}, std::pair{vid_tmp, results_dir + "/videos"}}) {
     fs::remove_all(final_dir);
     fs::rename(tmp, final_dir);

@@ -201,43 +201,134 @@ void WriteCalibration(std::ostream& md, const std::string& paper_dir) {
   }
 }
 
+namespace {
+
+// Every run of the reproduction, by experiment.
+struct PaperRuns {
+  std::vector<SweepRun> kd;                                   // Fig. 5
+  std::map<std::string, std::map<std::string, Row>> tables;  // experiment -> law -> row
+  std::map<std::string, std::vector<SweepRun>> by_kd;         // the k_d sweep's runs by value
+  int faults = 0;
+  double far_travel_mm = 0;  // Sec. 6: the farthest the TCP went towards a far target
+};
+
+int Faults(const std::vector<SweepRun>& runs) {
+  int n = 0;
+  for (const SweepRun& r : runs) n += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
+  return n;
+}
+
+PaperRuns RunPaperExperiments(const std::string& paper_dir, const YAML::Node& paper, const std::string& out_dir,
+                              int trials, int jobs, bool progress, const std::atomic<bool>* stop, std::ostream& log) {
+  PaperRuns runs;
+  std::string kd_values;
+  for (const YAML::Node& v : paper["kd_values"]) kd_values += (kd_values.empty() ? "" : ",") + v.as<std::string>();
+  const std::vector<Vary> kd_vary{ParseVary("control.k_d=" + kd_values)};
+  log << "k_d sweep (Sec. 5.1, Fig. 5)\n";
+  runs.kd = RunSweep(paper_dir + "/kd_sweep.yaml", "", {}, kd_vary, trials, jobs, out_dir + "/kd_sweep", progress, stop);
+  PrintSweepTable(runs.kd, kd_vary, log);
+  for (const SweepRun& r : runs.kd) runs.by_kd[r.point.values[0]].push_back(r);
+  for (const char* experiment : {"translational", "pivot"}) {
+    for (const char* law : kLaws) {
+      log << experiment << ", " << law << "\n";
+      const std::vector<SweepRun> rows = RunSweep(paper_dir + "/" + experiment + ".yaml", law, {}, {}, trials, jobs,
+                                                  out_dir + "/" + experiment + "/" + law, progress, stop);
+      runs.tables[experiment][law] = Summarise(rows);
+      runs.faults += runs.tables[experiment][law].faults;
+    }
+  }
+  runs.faults += Faults(runs.kd);
+  for (const char* law : {"manual", "combined"}) {
+    log << "far target (Sec. 6), " << law << "\n";
+    const std::vector<SweepRun> far = RunSweep(paper_dir + "/far_target.yaml", law, {}, {}, trials, jobs,
+                                               out_dir + "/far_target/" + law, progress, stop);
+    runs.faults += Faults(far);
+    for (const SweepRun& r : far)
+      if (r.ran) runs.far_travel_mm = std::max(runs.far_travel_mm, r.outcome.metrics.max_travel_mm);
+  }
+  return runs;
+}
+
+void WriteTables(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, const FigureFiles& figs) {
+  md << "## Tables I and II\n\n";
+  int within = 0, predicted = 0;
+  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], runs.tables["translational"], &within,
+             &predicted);
+  WriteRatios(md, paper["table1"], runs.tables["translational"]);
+  md << Images(figs, {"figures/fig4_", "figures/fig6_", "figures/fig7_", "figures/fig8_"});
+  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], runs.tables["pivot"], &within,
+             &predicted);
+  WriteRatios(md, paper["table2"], runs.tables["pivot"]);
+  md << "**Predicted cells within 2× of the paper: " << within << " of " << predicted
+     << ".** The None rows are fitted (`scenarios/paper/calibration.yaml`, below); the manual and autonomous rows "
+        "are predictions. ✓ within 2×, ✗ not. The limited-tick columns are the worst seed's share of ticks at which "
+        "the controller's twist limits, or a joint's speed limit, held the command back (the paper's runs must stay "
+        "under 5 %); the peak hand force and torque are the largest over the seeds.\n\n";
+  md << Images(figs, {"figures/fig9_", "figures/fig10_", "figures/fig11_"});
+}
+
+void WriteKdSweep(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, const FigureFiles& figs) {
+  md << "## The k_d sweep (Sec. 5.1, Fig. 5)\n\n"
+     << "Manual compensation from 6 mm above the target. Time until the position error first falls to half its "
+        "start (\"never\" if it does not within the run), and the error at the end.\n\n"
+     << "| k_d | time to halve (s) | final error (mm) | mean error (mm) | mean orientation error (deg) |\n|---|---|---|---|---|\n";
+  for (const YAML::Node& v : paper["kd_values"]) {
+    const std::vector<SweepRun>& g = runs.by_kd[v.as<std::string>()];
+    std::vector<double> half, last;
+    int never = 0;
+    for (const SweepRun& r : g) {
+      last.push_back(r.outcome.metrics.last_pos_mm);
+      if (r.outcome.metrics.t_half_pos_s < 0) ++never;
+      else half.push_back(r.outcome.metrics.t_half_pos_s);
+    }
+    const Row row = Summarise(g);
+    md << "| " << v.as<std::string>() << " | "
+       << (half.empty() ? std::string("never") : PlusMinus(Of(half), "%.2f") + (never ? " (" + std::to_string(never) + " never)" : ""))
+       << " | " << PlusMinus(Of(last), "%.3f") << " | " << PlusMinus(row.pos, "%.3f") << " | "
+       << PlusMinus(row.ori, "%.4f") << " |\n";
+  }
+  md << "\n" << Images(figs, {"figures/fig5_"});
+}
+
+void WriteFindings(std::ostream& md, const YAML::Node& paper, const PaperRuns& runs, int trials) {
+  PaperSim sim;
+  for (const auto& [experiment, rows] : runs.tables)
+    for (const auto& [law, row] : rows) sim.tables[experiment][law] = {row.pos.mean, row.ori.mean};
+  for (const auto& [kd_text, g] : runs.by_kd) {
+    double first = 0, last = 0;
+    for (const SweepRun& r : g) {
+      first += r.outcome.metrics.first_pos_mm / static_cast<double>(g.size());
+      last += r.outcome.metrics.last_pos_mm / static_cast<double>(g.size());
+    }
+    sim.kd_first_last_mm[std::stod(kd_text)] = {first, last};
+  }
+  sim.far_target_travel_mm = runs.far_travel_mm;
+  const std::vector<Finding> findings = PaperFindings(sim, paper);
+  int held = 0;
+  for (const Finding& f : findings) held += f.holds;
+  md << "## The paper's findings (Sec. 5–6)\n\n"
+     << held << " of " << findings.size() << " hold. Each is tested in `tests/paper/` with the same band, and "
+        "one that does not hold fails there, unless it is a deviation argued from evidence (`deviations` in "
+        "`scenarios/paper/paper_values.yaml`, the argument in `scenarios/paper/README.md`), which is then tested to "
+        "still not hold, with its evidence.\n\n"
+     << "| finding | paper | sim | band | held |\n|---|---|---|---|---|\n";
+  for (const Finding& f : findings)
+    md << "| " << f.claim << " (Sec. " << f.section << "; `" << f.id << "`) | " << f.paper << " | "
+       << Fmt("%.3f", f.value) << " | " << ShortestDecimal(f.lo) << " .. " << ShortestDecimal(f.hi) << " | "
+       << (f.holds ? "held" : "**not held**") << " |\n";
+  md << "\nSec. 6, the far target: " << trials << " seeds each of manual and combined "
+     << "(`scenarios/paper/far_target.yaml`), the target 100 mm away, nobody pushing, the default sensor and "
+        "dead-band; the TCP travelled at most " << Fmt("%.4f", runs.far_travel_mm) << " mm in 20 s.\n\n";
+}
+
+}  // namespace
+
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
                     const std::atomic<bool>* stop, std::ostream& log, bool figures) {
   const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
   const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
   fs::create_directories(out_dir);
-  int faults = 0;
-
-  // Fig. 5: the k_d sweep.
-  std::string kd_values;
-  for (const YAML::Node& v : paper["kd_values"]) kd_values += (kd_values.empty() ? "" : ",") + v.as<std::string>();
-  const std::vector<Vary> kd_vary{ParseVary("control.k_d=" + kd_values)};
-  log << "k_d sweep (Sec. 5.1, Fig. 5)\n";
-  const std::vector<SweepRun> kd = RunSweep(paper_dir + "/kd_sweep.yaml", "", {}, kd_vary, trials, jobs,
-                                            out_dir + "/kd_sweep", progress, stop);
-  PrintSweepTable(kd, kd_vary, log);
-
-  std::map<std::string, std::map<std::string, Row>> tables;
-  for (const char* experiment : {"translational", "pivot"}) {
-    for (const char* law : kLaws) {
-      log << experiment << ", " << law << "\n";
-      const std::vector<SweepRun> runs = RunSweep(paper_dir + "/" + experiment + ".yaml", law, {}, {}, trials, jobs,
-                                                  out_dir + "/" + experiment + "/" + law, progress, stop);
-      tables[experiment][law] = Summarise(runs);
-      faults += tables[experiment][law].faults;
-    }
-  }
-  for (const SweepRun& r : kd) faults += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
-  double far_travel_mm = 0;
-  for (const char* law : {"manual", "combined"}) {
-    log << "far target (Sec. 6), " << law << "\n";
-    const std::vector<SweepRun> runs = RunSweep(paper_dir + "/far_target.yaml", law, {}, {}, trials, jobs,
-                                                out_dir + "/far_target/" + law, progress, stop);
-    for (const SweepRun& r : runs) {
-      faults += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
-      if (r.ran) far_travel_mm = std::max(far_travel_mm, r.outcome.metrics.max_travel_mm);
-    }
-  }
+  PaperRuns runs = RunPaperExperiments(paper_dir, paper, out_dir, trials, jobs, progress, stop, log);
 
   FigureFiles figs;
   std::string render_error;
@@ -254,77 +345,15 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
      << "Written by `vfsim reproduce` (vfsim " VFSIM_VERSION "), " << trials
      << " seeds per row, mean ± standard deviation over the seeds of each run's mean error (Eq. 19). "
      << "Scenarios: `scenarios/paper/`; how the paper was read and what was calibrated: "
-     << "`scenarios/paper/README.md`. Runs that ended in a fault: " << faults << ".\n\n";
+     << "`scenarios/paper/README.md`. Runs that ended in a fault: " << runs.faults << ".\n\n";
   if (!render_error.empty())
     md << "**Figures and videos were not rendered on this machine:** " << render_error << "\n\n";
   else if (!figures)
     md << "Figures and videos were not rendered (`--no-figures`).\n\n";
   md << Images(figs, {"figures/fig1_"});
-  md << "## Tables I and II\n\n";
-  int within = 0, predicted = 0;
-  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], tables["translational"], &within, &predicted);
-  WriteRatios(md, paper["table1"], tables["translational"]);
-  md << Images(figs, {"figures/fig4_", "figures/fig6_", "figures/fig7_", "figures/fig8_"});
-  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], tables["pivot"], &within, &predicted);
-  WriteRatios(md, paper["table2"], tables["pivot"]);
-  md << "**Predicted cells within 2× of the paper: " << within << " of " << predicted
-     << ".** The None rows are fitted (`scenarios/paper/calibration.yaml`, below); the manual and autonomous rows "
-        "are predictions. ✓ within 2×, ✗ not. The limited-tick columns are the worst seed's share of ticks at which "
-        "the controller's twist limits, or a joint's speed limit, held the command back (the paper's runs must stay "
-        "under 5 %); the peak hand force and torque are the largest over the seeds.\n\n";
-  md << Images(figs, {"figures/fig9_", "figures/fig10_", "figures/fig11_"});
-
-  md << "## The k_d sweep (Sec. 5.1, Fig. 5)\n\n"
-     << "Manual compensation from 6 mm above the target. Time until the position error first falls to half its "
-        "start (\"never\" if it does not within the run), and the error at the end.\n\n"
-     << "| k_d | time to halve (s) | final error (mm) | mean error (mm) | mean orientation error (deg) |\n|---|---|---|---|---|\n";
-  std::map<std::string, std::vector<SweepRun>> by_kd;
-  for (const SweepRun& r : kd) by_kd[r.point.values[0]].push_back(r);
-  for (const YAML::Node& v : paper["kd_values"]) {
-    const std::vector<SweepRun>& g = by_kd[v.as<std::string>()];
-    std::vector<double> half, last;
-    int never = 0;
-    for (const SweepRun& r : g) {
-      last.push_back(r.outcome.metrics.last_pos_mm);
-      if (r.outcome.metrics.t_half_pos_s < 0) ++never;
-      else half.push_back(r.outcome.metrics.t_half_pos_s);
-    }
-    const Row row = Summarise(g);
-    md << "| " << v.as<std::string>() << " | "
-       << (half.empty() ? std::string("never") : PlusMinus(Of(half), "%.2f") + (never ? " (" + std::to_string(never) + " never)" : ""))
-       << " | " << PlusMinus(Of(last), "%.3f") << " | " << PlusMinus(row.pos, "%.3f") << " | "
-       << PlusMinus(row.ori, "%.4f") << " |\n";
-  }
-  md << "\n" << Images(figs, {"figures/fig5_"});
-
-  PaperSim sim;
-  for (const auto& [experiment, rows] : tables)
-    for (const auto& [law, row] : rows) sim.tables[experiment][law] = {row.pos.mean, row.ori.mean};
-  for (const auto& [kd_text, g] : by_kd) {
-    double first = 0, last = 0;
-    for (const SweepRun& r : g) {
-      first += r.outcome.metrics.first_pos_mm / static_cast<double>(g.size());
-      last += r.outcome.metrics.last_pos_mm / static_cast<double>(g.size());
-    }
-    sim.kd_first_last_mm[std::stod(kd_text)] = {first, last};
-  }
-  sim.far_target_travel_mm = far_travel_mm;
-  const std::vector<Finding> findings = PaperFindings(sim, paper);
-  int held = 0;
-  for (const Finding& f : findings) held += f.holds;
-  md << "## The paper's findings (Sec. 5–6)\n\n"
-     << held << " of " << findings.size() << " hold. Each is tested in `tests/paper/` with the same band, and "
-        "one that does not hold fails there, unless it is a deviation argued from evidence (`deviations` in "
-        "`scenarios/paper/paper_values.yaml`, the argument in `scenarios/paper/README.md`), which is then tested to "
-        "still not hold, with its evidence.\n\n"
-     << "| finding | paper | sim | band | held |\n|---|---|---|---|---|\n";
-  for (const Finding& f : findings)
-    md << "| " << f.claim << " (Sec. " << f.section << "; `" << f.id << "`) | " << f.paper << " | "
-       << Fmt("%.3f", f.value) << " | " << ShortestDecimal(f.lo) << " .. " << ShortestDecimal(f.hi) << " | "
-       << (f.holds ? "held" : "**not held**") << " |\n";
-  md << "\nSec. 6, the far target: " << trials << " seeds each of manual and combined "
-     << "(`scenarios/paper/far_target.yaml`), the target 100 mm away, nobody pushing, the default sensor and "
-        "dead-band; the TCP travelled at most " << Fmt("%.4f", far_travel_mm) << " mm in 20 s.\n\n";
+  WriteTables(md, paper, runs, figs);
+  WriteKdSweep(md, paper, runs, figs);
+  WriteFindings(md, paper, runs, trials);
   WriteCalibration(md, paper_dir);
   if (!figs.videos.empty()) {
     md << "## Videos\n\nRendered offscreen (OSMesa), 854x480 at 30 fps of simulated time, the scenarios' first "
@@ -337,7 +366,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   md.close();
   log << "wrote " << out_dir << "/REPORT.md\n";
   if (!render_error.empty()) throw RenderError(render_error + " (the tables are in REPORT.md)");
-  return faults == 0;
+  return runs.faults == 0;
 }
 
 }  // namespace vfsim
