@@ -106,7 +106,7 @@ class JsonSchema(unittest.TestCase):
         self.assertEqual(self.errors(load(ROOT / "tests" / "bad_inputs" / "good.yaml")), [])
 
     def test_bad_inputs_the_schema_can_see_are_refused(self):
-        cases = ["c_U_above_1.yaml", "c_V_above_1.yaml", "c_V_negative.yaml", "unknown_unit_kind.yaml",
+        cases = ["c_U_above_1.yaml", "C_U_entry_above_1.yaml", "c_V_above_1.yaml", "c_V_negative.yaml", "unknown_unit_kind.yaml",
                  "unit_bad_frame.yaml"]
         for name in cases:
             with self.subTest(case=name):

@@ -161,7 +161,7 @@ void Serialize(Archive* a, ControllerConfig* c) {
   a->Number("c_V", &c_V, 0, 1, "", "0 hard guidance, 1 none");
   c->gains = AdmittanceGains::LinearAngular(c_U_lin, c_U_ang, c_V);
   Eigen::VectorXd d;
-  if (a->OptionalNumbers("C_U", 6, &d, 0, 100, "per component, Eq. 7", "Eq. 7's diagonal, instead of the two c_U",
+  if (a->OptionalNumbers("C_U", 6, &d, 0, 1, "per component, Eq. 7", "Eq. 7's diagonal, instead of the two c_U",
                          "the two c_U"))
     c->gains.c_U = d;
   if (a->OptionalNumbers("C_V", 6, &d, 0, 1, "per component, Eq. 7", "Eq. 7's diagonal, instead of c_V", "c_V"))

@@ -74,7 +74,7 @@ hand:
     max_force_N: 20
     max_torque_Nm: 1.5
     max_lead_mm: 100
-    max_lead_deg: 20.05352282957881
+    max_lead_deg: 20
     wrist_share: 0.8
     bias_fraction: 0.5
     bias_direction: [-0, -0, -1]
