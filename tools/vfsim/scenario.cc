@@ -173,17 +173,19 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   const Transform start_tcp = ResolveStart(f, *robot, r, &s);
   s.control = f.control;
   s.loop = f.loop;
+  // A rotation without a pivot turns about the start TCP.
+  for (std::size_t i = 0; i < f.hand.script.size(); ++i)
+    if (!f.pivot_given[i]) f.hand.script[i].pivot_B = start_tcp.p;
   try {
     // The error names the first unit that breaks the fixture.
     s.fixture = VirtualFixture(f.units, Quat(s.target.R));
     Validate(s.control);
     Validate(s.loop, robot->m());
+    // Checked whether or not the hand holds on: a disabled hand may carry a fit's values.
+    Validate(f.hand.script, f.hand.impedance, f.hand.imperfections, f.hand.effort);
   } catch (const ParameterError& e) {
     Refuse(r, e);
   }
-  // A rotation without a pivot turns about the start TCP.
-  for (std::size_t i = 0; i < f.hand.script.size(); ++i)
-    if (!f.pivot_given[i]) f.hand.script[i].pivot_B = start_tcp.p;
   if (f.hand_enabled) s.hand = f.hand;
   s.record_ticks = f.record_ticks;
   s.robot = robot;
