@@ -88,10 +88,10 @@ void Validate(const HandImperfections& p) {
   RequireParameter(IsNonNegative(p.off_axis_torque_Nm), std::string(k) + "off_axis_torque_Nm", p.off_axis_torque_Nm, "finite, >= 0");
   RequireParameter(IsNonNegative(p.tremor_force_N), std::string(k) + "tremor_force_N", p.tremor_force_N, "finite, >= 0");
   RequireParameter(IsNonNegative(p.tremor_torque_Nm), std::string(k) + "tremor_torque_Nm", p.tremor_torque_Nm, "finite, >= 0");
-  RequireParameter(IsPositive(p.drift_hz_min) && p.drift_hz_max >= p.drift_hz_min, std::string(k) + "drift_hz_min",
-          p.drift_hz_min, "finite, 0 < drift_hz_min <= drift_hz_max");
-  RequireParameter(IsPositive(p.tremor_hz_min) && p.tremor_hz_max >= p.tremor_hz_min, std::string(k) + "tremor_hz_min",
-          p.tremor_hz_min, "finite, 0 < tremor_hz_min <= tremor_hz_max");
+  RequireParameter(IsPositive(p.drift_hz_min) && p.drift_hz_max >= p.drift_hz_min, std::string(k) + "drift_hz",
+          p.drift_hz_min, "[min, max], finite, 0 < min <= max");
+  RequireParameter(IsPositive(p.tremor_hz_min) && p.tremor_hz_max >= p.tremor_hz_min, std::string(k) + "tremor_hz",
+          p.tremor_hz_min, "[min, max], finite, 0 < min <= max");
   RequireParameter(IsNonNegative(p.variation) && p.variation < 1, std::string(k) + "variation", p.variation, "0 <= variation < 1");
 }
 

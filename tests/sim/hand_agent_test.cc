@@ -146,7 +146,12 @@ TEST(HandAgent, RefusesBadScriptsNamingTheField) {
   HandImperfections p = None();
   p.tremor_hz_min = 12;
   p.tremor_hz_max = 8;
-  EXPECT_THROW(HandAgent({}, HandImpedance{}, p, 1, Grip0()), std::invalid_argument);
+  try {
+    HandAgent({}, HandImpedance{}, p, 1, Grip0());
+    ADD_FAILURE() << "an inverted tremor band accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.key(), "hand.imperfections.tremor_hz");  // the scenario's key, not the struct's field
+  }
 }
 
 }  // namespace
