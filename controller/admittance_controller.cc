@@ -100,6 +100,15 @@ AdmittanceController::AdmittanceController(VirtualFixture fixture, const Control
   Validate(config_);
 }
 
+bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose& target, ProjectionPair* P,
+                     DeviationError* error) {
+  if (!fixture.Projections(tcp.q_B, target.q_B, P)) return false;
+  std::array<Vec3, VirtualFixture::kMaxUnitsPerKind> axes_C;
+  const int k = fixture.FixtureAxes_C(tcp.q_B, target.q_B, &axes_C);
+  *error = ComputeDeviationError(tcp, target, axes_C, k, *P);
+  return true;
+}
+
 TickOutput AdmittanceController::Tick(const TickInput& in) {
   TickOutput out;
   out.gamma_C = in.wrench_C;  // the raw wrench until it is checked
@@ -116,13 +125,10 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
   const Pose target{in.target.p_B, in.target.q_B.normalized()};
 
   ProjectionPair P;  // Eq. (3)-(4), rotated into C this tick (Sec. 3)
-  if (!fixture_.Projections(tcp.q_B, target.q_B, &P)) {
+  if (!EvaluateFixture(fixture_, tcp, target, &P, &out.error)) {
     out.faults |= kFaultDegenerateFixture;
     return out;
   }
-  std::array<Vec3, VirtualFixture::kMaxUnitsPerKind> axes_C;
-  const int k = fixture_.FixtureAxes_C(tcp.q_B, target.q_B, &axes_C);
-  out.error = ComputeDeviationError(tcp, target, axes_C, k, P);
 
   const Vec6 gamma = ApplyDeadband(config_.deadband, in.wrench_C);
   out.gamma_C = gamma;

@@ -8,6 +8,7 @@
 
 #include "controller/admittance_laws.h"
 #include "controller/compensation_supervisor.h"
+#include "controller/controller.h"
 #include "controller/deviation_error.h"
 #include "controller/spatial.h"
 #include "controller/virtual_fixture.h"
@@ -76,43 +77,24 @@ struct ControllerConfig {
 // Throws std::invalid_argument naming the field and the allowed values.
 void Validate(const ControllerConfig& config);
 
-// Faults of one tick, as bits. Any fault gives a zero commanded twist.
-enum TickFault : std::uint32_t {
-  kFaultNone = 0,
-  kFaultNonFiniteInput = 1u << 0,      // a NaN or Inf in the wrench or the poses
-  kFaultBadQuaternion = 1u << 1,       // an orientation far from unit length
-  kFaultDegenerateFixture = 1u << 2,   // units in different frames became dependent
-  kFaultNonFiniteOutput = 1u << 3,     // the law produced a NaN or Inf
-};
+// The fixture at a tick, for any law: Eq. (3)-(4)'s projections rotated into
+// C and the deviation error, Eq. (10)-(14). False when units in different
+// frames have become dependent (then *error is untouched).
+bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose& target, ProjectionPair* P,
+                     DeviationError* error);
 
-struct TickInput {
-  Pose tcp;                       // T_B_tcp (Eq. 9)
-  Pose target;                    // T_B_tar
-  Vec6 wrench_C = Vec6::Zero();   // gamma at the TCP, in C: [f (N); tau (N m)]
-};
-
-struct TickOutput {
-  ActiveLaw law = ActiveLaw::kNone;        // the law that ran this tick
-  DeviationError error;                    // Eq. (10)-(14), (19)
-  Vec6 gamma_C = Vec6::Zero();             // the wrench fed to the law (dead-band applied), before Eq. (17)
-  Vec6 gamma_e_C = Vec6::Zero();           // the wrench the law used: Eq. (17)'s gamma_e under manual, else gamma
-  Vec6 twist_law_C = Vec6::Zero();         // the law's twist, before saturation (m/s, rad/s)
-  Vec6 twist_cmd_C = Vec6::Zero();         // the commanded twist, saturated; zero on a fault
-  bool saturated = false;
-  std::uint32_t faults = kFaultNone;       // TickFault bits
-};
-
-class AdmittanceController {
+// The paper's laws (Eq. 6, 16, 18 and Sec. 6's combination), chosen by mode.
+class AdmittanceController final : public Controller {
  public:
   // Validates config (throws std::invalid_argument).
   AdmittanceController(VirtualFixture fixture, const ControllerConfig& config);
 
   // One controller tick. Does not allocate and does not throw: a fault becomes
   // a flag in the output, with a zero commanded twist.
-  TickOutput Tick(const TickInput& in);
+  TickOutput Tick(const TickInput& in) override;
 
   // Back to the state at construction (the supervisor's law).
-  void Reset() { supervisor_.Reset(); }
+  void Reset() override { supervisor_.Reset(); }
 
   const VirtualFixture& fixture() const { return fixture_; }
   const ControllerConfig& config() const { return config_; }

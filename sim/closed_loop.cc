@@ -104,7 +104,7 @@ void Validate(const LoopConfig& c, const mjModel* m) {
 }
 
 ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
-                       AdmittanceController controller, const Pose& target_B, const Vec6j& q0,
+                       std::unique_ptr<Controller> controller, const Pose& target_B, const Vec6j& q0,
                        std::optional<HandSpec> hand, std::uint64_t seed)
     : robot_(robot),
       config_(config),
@@ -117,6 +117,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       sensor_(robot, config.sensor, SubSeed(seed, 1)),
       hand_spec_(std::move(hand)),
       seed_(seed) {
+  if (!controller_) throw std::invalid_argument("ClosedLoop: no controller");
   Validate(config_, robot.m());
   steps_per_s_ = std::lround(1.0 / robot.m()->opt.timestep);
   ticks_per_s_ = std::lround(config_.control_rate_hz);
@@ -234,7 +235,7 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   rec->t_s = t_run;
   rec->tcp_B = ToPose(T_tcp);
   rec->target_B = target_B_;
-  rec->control = controller_.Tick({rec->tcp_B, target_B_, sensor_.Wrench_C()});
+  rec->control = controller_->Tick({rec->tcp_B, target_B_, sensor_.Wrench_C(), t_run});
   rec->q = JointPositions(robot_, d_.get());
   rec->qdot = JointVelocities(robot_, d_.get());
   rec->hand_wrench_B = hand_wrench_B_;

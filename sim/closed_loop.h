@@ -9,12 +9,14 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "controller/admittance_controller.h"
+#include "controller/controller.h"
 #include "sim/command_delay.h"
 #include "sim/hand_agent.h"
 #include "sim/kinematics.h"
@@ -142,8 +144,13 @@ class ClosedLoop {
  public:
   // Puts the arm at q0 (rad) and holds it there. `hand` empty: nobody holds
   // the handle.
-  ClosedLoop(const RobotModel& robot, const LoopConfig& config, AdmittanceController controller,
+  ClosedLoop(const RobotModel& robot, const LoopConfig& config, std::unique_ptr<Controller> controller,
              const Pose& target_B, const Vec6j& q0, std::optional<HandSpec> hand, std::uint64_t seed);
+  // The paper's laws.
+  ClosedLoop(const RobotModel& robot, const LoopConfig& config, AdmittanceController controller,
+             const Pose& target_B, const Vec6j& q0, std::optional<HandSpec> hand, std::uint64_t seed)
+      : ClosedLoop(robot, config, std::make_unique<AdmittanceController>(std::move(controller)), target_B, q0,
+                   std::move(hand), seed) {}
 
   // Settles, tares, then runs for duration_s, calling sink on every tick.
   // `stop` (may be null) is polled every tick: set, the run ends interrupted.
@@ -168,7 +175,7 @@ class ClosedLoop {
 
   const RobotModel& robot_;
   LoopConfig config_;
-  AdmittanceController controller_;
+  std::unique_ptr<Controller> controller_;
   Pose target_B_;
   DataPtr d_;
   VelocityServo servo_;

@@ -41,7 +41,7 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/sensor_chain_test.cc
   sim/velocity_servo_test.cc
 )
-vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc)
+vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc tools/law_test.cc)
 # One process for the whole suite: its runs are computed once and shared by
 # every finding's test (discovered one by one, each would redo them all).
 add_executable(vfsim_paper_tests paper/paper_regression_test.cc)

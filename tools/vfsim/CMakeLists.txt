@@ -9,6 +9,7 @@ find_package(NLopt REQUIRED)
 add_library(vfsim_tools
   calibration.cc
   experiment.cc
+  law_registry.cc
   paper_findings.cc
   paper_figures.cc
   paper_report.cc

@@ -37,8 +37,9 @@ class TeeSink : public TickSink {
 }  // namespace
 
 ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot) {
-  return ClosedLoop(robot, s.loop, AdmittanceController(s.fixture, s.control), ToPose(s.target), s.q0, s.hand,
-                    s.seed);
+  std::unique_ptr<Controller> law =
+      s.law ? s.law->Make(s.fixture, s.control) : std::make_unique<AdmittanceController>(s.fixture, s.control);
+  return ClosedLoop(robot, s.loop, std::move(law), ToPose(s.target), s.q0, s.hand, s.seed);
 }
 
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,

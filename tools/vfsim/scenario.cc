@@ -180,6 +180,9 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     // The error names the first unit that breaks the fixture.
     s.fixture = VirtualFixture(f.units, Quat(s.target.R));
     Validate(s.control);
+    s.law_name = f.law;
+    s.law = f.law_def;
+    s.law->Make(s.fixture, s.control);  // what only the law can check
     Validate(s.loop, robot->m());
     // Checked whether or not the hand holds on: a disabled hand may carry a fit's values.
     Validate(f.hand.script, f.hand.impedance, f.hand.imperfections, f.hand.effort);

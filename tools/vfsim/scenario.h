@@ -19,6 +19,7 @@
 #include "controller/admittance_controller.h"
 #include "sim/closed_loop.h"
 #include "sim/robot_model.h"
+#include "tools/vfsim/law_registry.h"
 #include "tools/vfsim/scenario_reader.h"
 
 namespace vfsim {
@@ -39,6 +40,10 @@ struct Scenario {
   // checked once at load.
   VirtualFixture fixture{{}};
   ControllerConfig control;
+  // control.law and its parameters (tools/vfsim/law_registry.h); null: the
+  // paper's laws (a Scenario built by hand).
+  std::string law_name = "paper";
+  std::shared_ptr<const LawDefinition> law;
   std::optional<HandSpec> hand;
   LoopConfig loop;
   bool record_ticks = true;

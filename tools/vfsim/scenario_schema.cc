@@ -39,7 +39,6 @@ void Count(Archive* a, int* count) {
 }
 
 void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
-  HandSegment def;
   a->OneOf({
       {"stroke", "out along `direction` by the amplitude (± for the side) and back, cosine profile with that peak speed",
        [&](Archive* r) {
@@ -76,7 +75,6 @@ void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
          s->wrench_B = Stack(f, tau);
        }},
   });
-  (void)def;
 }
 
 void Serialize(Archive* a, HandImpedance* h) {
@@ -134,6 +132,31 @@ void Serialize(Archive* a, FaultInjection* f) {
             "a fault drill: the target moves by `target_jump_mm`, once");
   Vec3Field(a, "target_jump_mm", &f->target_jump_m, -2000, 2000, "mm", "how far the target jumps, in the base frame",
             Conv::kMm);
+}
+
+// control: the law, the settings common to every law, then the chosen law's
+// own parameters under control.<law> (documented for every registered law).
+void SerializeControl(Archive* c, ScenarioFields* s) {
+  const std::vector<RegisteredLaw> laws = Laws();
+  std::vector<std::string> names;
+  for (const RegisteredLaw& l : laws) names.push_back(l.name);
+  c->Choice("law", &s->law, names, "the control law (tools/vfsim/law_registry.h); `paper`: the paper's, by `mode`");
+  Serialize(c, &s->control);
+  for (const RegisteredLaw& l : laws) {
+    std::unique_ptr<LawDefinition> def = l.prototype->Fresh();
+    const std::string doc = "parameters of law `" + l.name + "`: " + l.doc;
+    if (!c->reading()) {
+      if (def->has_parameters()) c->Child(l.name.c_str(), doc.c_str(), [&](Archive* p) { def->Serialize(p); });
+      continue;
+    }
+    if (l.name == s->law) {
+      if (def->has_parameters()) c->Child(l.name.c_str(), doc.c_str(), [&](Archive* p) { def->Serialize(p); });
+      s->law_def = std::move(def);
+    } else if (def->has_parameters() && c->Has(l.name.c_str())) {
+      c->Fail(l.name, "parameters of law '" + l.name + "', but control.law is '" + s->law + "'",
+              "a block for the chosen law only");
+    }
+  }
 }
 
 }  // namespace
@@ -270,7 +293,7 @@ void Serialize(Archive* a, ScenarioFields* s) {
     });
     f->Bool("stop_on_violation", &s->loop.stop_on_violation, "true: a violation is a fault that stops the run (exit 3)");
   });
-  a->Child("control", "", [&](Archive* c) { Serialize(c, &s->control); });
+  a->Child("control", "", [&](Archive* c) { SerializeControl(c, s); });
   a->Child("hand", "", [&](Archive* h) {
     h->Bool("enabled", &s->hand_enabled, "false: nobody holds the handle (the hand's fields are still checked)");
     Serialize(h, &s->hand, &s->pivot_given);

@@ -10,6 +10,7 @@
 
 #include "controller/admittance_controller.h"
 #include "sim/closed_loop.h"
+#include "tools/vfsim/law_registry.h"
 #include "tools/vfsim/schema.h"
 
 namespace vfsim {
@@ -32,6 +33,8 @@ struct ScenarioFields {
   std::optional<Vec6j> joints_rad;
   std::optional<PoseFields> start_tcp;
   std::vector<VirtualUnit> units;
+  std::string law = "paper";                // control.law
+  std::shared_ptr<LawDefinition> law_def;   // its parameters, as read
   ControllerConfig control;
   bool hand_enabled = true;
   HandSpec hand;

@@ -1,0 +1,153 @@
+// control.law: a law registered by name runs in the loop, its parameters are
+// declared through the scenario schema (defaults, bounds, file:line messages,
+// documentation), and bad choices are refused naming the key.
+#include "tools/vfsim/law_registry.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+
+#include "controller/parameter_check.h"
+#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/scenario_schema.h"
+
+namespace vfsim {
+namespace {
+
+// A law that moves the TCP along the base y axis at a set speed, whatever
+// the hand does: simple enough that its effect is known without the program.
+struct PushParams {
+  double speed_mps = 0.01;
+};
+
+void Serialize(Archive* a, PushParams* p) {
+  a->Number("speed_mps", &p->speed_mps, 0, 0.05, "m/s", "the TCP's speed along base y");
+}
+
+class PushAlongY final : public Controller {
+ public:
+  PushAlongY(const VirtualFixture& fixture, const ControllerConfig& config, const PushParams& p)
+      : fixture_(fixture), speed_(p.speed_mps) {
+    // What only the law knows: it must fit inside the common twist limit.
+    if (p.speed_mps > config.limits.linear_mps)
+      throw ParameterError("control.push_along_y.speed_mps", "above control.limits.linear_mps",
+                           "at most the linear twist limit");
+  }
+  TickOutput Tick(const TickInput& in) override {
+    TickOutput out;
+    ProjectionPair P;
+    if (!EvaluateFixture(fixture_, in.tcp, in.target, &P, &out.error)) out.faults |= kFaultDegenerateFixture;
+    const Mat3 R_B_tcp = in.tcp.q_B.toRotationMatrix();
+    out.twist_law_C = Stack(R_B_tcp.transpose() * Vec3(0, speed_, 0), Vec3::Zero());
+    out.twist_cmd_C = out.faults ? Vec6::Zero() : out.twist_law_C;
+    return out;
+  }
+
+ private:
+  VirtualFixture fixture_;
+  double speed_;
+};
+
+void Register() {
+  static std::once_flag once;
+  std::call_once(once, [] { RegisterLaw<PushParams, PushAlongY>("push_along_y", "moves the TCP along base y"); });
+}
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string dir = ::testing::TempDir() + "/vfsim_law_test_" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string Refusal(const std::string& file) {
+  try {
+    LoadScenario(file, "", {});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Laws, ThePapersAreBuiltInAndANameIsTakenOnce) {
+  Register();
+  ASSERT_NE(FindLaw("paper"), nullptr);
+  EXPECT_EQ(Laws().front().name, "paper");
+  EXPECT_THROW((RegisterLaw<PushParams, PushAlongY>("push_along_y", "again")), std::invalid_argument);
+  EXPECT_THROW((RegisterLaw<PushParams, PushAlongY>("Bad Name", "")), std::invalid_argument);
+}
+
+TEST(Laws, AScenarioPicksALawAndItsParametersAreReadLikeAnyField) {
+  Register();
+  const Scenario s = LoadScenario(
+      Write("push.yaml", "control:\n  law: push_along_y\n  push_along_y: {speed_mps: 0.02}\nhand: {enabled: false}\n"),
+      "", {});
+  EXPECT_EQ(s.law_name, "push_along_y");
+  EXPECT_EQ(s.resolved["control"]["law"].as<std::string>(), "push_along_y");
+  EXPECT_EQ(s.resolved["control"]["push_along_y"]["speed_mps"].as<double>(), 0.02);
+  // The default comes from the parameter struct.
+  const Scenario d = LoadScenario(Write("default.yaml", "control: {law: push_along_y}\n"), "", {});
+  EXPECT_EQ(d.resolved["control"]["push_along_y"]["speed_mps"].as<double>(), PushParams{}.speed_mps);
+  // The paper's law writes no block of its own.
+  const Scenario p = LoadScenario(Write("paper.yaml", "{}\n"), "", {});
+  EXPECT_EQ(p.resolved["control"]["law"].as<std::string>(), "paper");
+  EXPECT_FALSE(p.resolved["control"]["push_along_y"].IsDefined());
+}
+
+TEST(Laws, BadLawInputIsRefusedNamingFileLineAndKey) {
+  Register();
+  std::string f = Write("range.yaml", "control:\n  law: push_along_y\n  push_along_y: {speed_mps: 5}\n");
+  EXPECT_EQ(Refusal(f), f + ":3: control.push_along_y.speed_mps: 5 is out of range (allowed: 0 .. 0.05 m/s)");
+  f = Write("unknown.yaml", "control:\n  law: nope\n");
+  EXPECT_EQ(Refusal(f), f + ":2: control.law: 'nope' is not one of the choices (allowed: paper, push_along_y)");
+  f = Write("other.yaml", "control:\n  push_along_y: {speed_mps: 0.01}\n");
+  EXPECT_NE(Refusal(f).find(f + ":2: control.push_along_y: parameters of law 'push_along_y', but control.law is 'paper'"),
+            std::string::npos)
+      << Refusal(f);
+  // The law's own check, mapped to the line of the key it names.
+  f = Write("limit.yaml", "control:\n  law: push_along_y\n  limits: {linear_mps: 0.01}\n  push_along_y:\n    speed_mps: 0.03\n");
+  EXPECT_EQ(Refusal(f), f + ":5: control.push_along_y.speed_mps: above control.limits.linear_mps (allowed: at most "
+                            "the linear twist limit)");
+}
+
+TEST(Laws, ARegisteredLawIsDocumentedWithItsParameters) {
+  Register();
+  const std::string md = SchemaMarkdown(ScenarioSchema());
+  EXPECT_NE(md.find("| `control.push_along_y.speed_mps` | 0.01 | m/s | 0 .. 0.05 | the TCP's speed along base y |"),
+            std::string::npos);
+  EXPECT_NE(md.find("`paper`, `push_along_y`"), std::string::npos);
+}
+
+// The law drives the arm: with nobody at the handle, the TCP moves along base
+// y at the law's speed, less the servo's lag, and nowhere else.
+TEST(Laws, ACustomLawRunsInTheClosedLoop) {
+  Register();
+  const Scenario s = LoadScenario(
+      Write("run.yaml", "duration_s: 2\ncontrol:\n  law: push_along_y\n  push_along_y: {speed_mps: 0.02}\n"
+                        "hand: {enabled: false}\n"),
+      "", {});
+  struct Ticks : TickSink {
+    std::vector<TickRecord> all;
+    void OnTick(const TickRecord& r) override { all.push_back(r); }
+  } ticks;
+  ClosedLoop loop = MakeClosedLoop(s, *LoadRobot(s));
+  const RunResult r = loop.Run(s.duration_s, &ticks);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  ASSERT_EQ(ticks.all.size(), 400u);
+  const Vec3 moved = ticks.all.back().tcp_B.p_B - ticks.all.front().tcp_B.p_B;
+  const double t = ticks.all.back().t_s - ticks.all.front().t_s;
+  // 0.02 m/s for ~2 s: 40 mm, short by the servo's lag (tens of ms: < 1.5 mm).
+  EXPECT_NEAR(moved.y(), 0.02 * t, 1.5e-3) << moved.transpose();
+  EXPECT_LT(std::hypot(moved.x(), moved.z()), 0.5e-3) << moved.transpose();
+  // The run's errors are the fixture's: with no units it holds the target
+  // point, so the position error is the distance to it.
+  const TickRecord& last = ticks.all.back();
+  EXPECT_NEAR(last.control.error.pos_m, (last.tcp_B.p_B - last.target_B.p_B).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace vfsim
