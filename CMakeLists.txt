@@ -37,10 +37,31 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(mujoco 2.2 REQUIRED)
+include(GNUInstallDirs)
 
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(tools/vfsim)
+
+# cmake --install: the libraries, their headers (include/vfsim/...), the
+# vfsim program, the models and a CMake package (find_package(vfsim)).
+include(CMakePackageConfigHelpers)
+install(TARGETS vfsim_controller vfsim_sim vfsim_render vfsim_tools EXPORT vfsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS vfsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir controller sim sim/render tools/vfsim)
+  file(GLOB headers ${dir}/*.h)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vfsim/${dir})
+endforeach()
+set(VFSIM_INSTALL_MODELS ${CMAKE_INSTALL_DATADIR}/vfsim/models)
+install(DIRECTORY models/ DESTINATION ${VFSIM_INSTALL_MODELS})
+set(VFSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vfsim)
+install(EXPORT vfsimTargets NAMESPACE vfsim:: DESTINATION ${VFSIM_CMAKE_DIR})
+configure_package_config_file(cmake/vfsimConfig.cmake.in ${PROJECT_BINARY_DIR}/vfsimConfig.cmake
+                              INSTALL_DESTINATION ${VFSIM_CMAKE_DIR} PATH_VARS VFSIM_INSTALL_MODELS)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/vfsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/vfsimConfig.cmake ${PROJECT_BINARY_DIR}/vfsimConfigVersion.cmake
+        DESTINATION ${VFSIM_CMAKE_DIR})
 
 include(CTest)
 if(VFSIM_FUZZ)

@@ -7,5 +7,6 @@ add_library(vfsim_controller
   parameter_check.cc
   virtual_fixture.cc
 )
-target_include_directories(vfsim_controller PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vfsim_controller PUBLIC Eigen3::Eigen PRIVATE vfsim_warnings)
+target_include_directories(vfsim_controller PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
+target_link_libraries(vfsim_controller PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:vfsim_warnings>)
+set_target_properties(vfsim_controller PROPERTIES EXPORT_NAME controller)

@@ -8,7 +8,8 @@ add_library(vfsim_sim
   sensor_chain.cc
   velocity_servo.cc
 )
-target_include_directories(vfsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(vfsim_sim PUBLIC vfsim_controller mujoco::mujoco PRIVATE vfsim_warnings)
+target_include_directories(vfsim_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
+target_link_libraries(vfsim_sim PUBLIC vfsim_controller mujoco::mujoco PRIVATE $<BUILD_INTERFACE:vfsim_warnings>)
+set_target_properties(vfsim_sim PROPERTIES EXPORT_NAME sim)
 
 add_subdirectory(render)

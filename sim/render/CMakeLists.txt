@@ -9,5 +9,6 @@ add_library(vfsim_render
   plot.cc
   run_renderer.cc
 )
-target_include_directories(vfsim_render PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OSMESA_INCLUDE_DIR} ${LODEPNG_INCLUDE_DIR})
-target_link_libraries(vfsim_render PUBLIC vfsim_sim PRIVATE ${LODEPNG_LIBRARY} ${CMAKE_DL_LIBS} vfsim_warnings)
+target_include_directories(vfsim_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim> PRIVATE ${OSMESA_INCLUDE_DIR} ${LODEPNG_INCLUDE_DIR})
+target_link_libraries(vfsim_render PUBLIC vfsim_sim PRIVATE ${LODEPNG_LIBRARY} ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:vfsim_warnings>)
+set_target_properties(vfsim_render PROPERTIES EXPORT_NAME render)

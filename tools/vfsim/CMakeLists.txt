@@ -19,11 +19,17 @@ add_library(vfsim_tools
   scenario_schema.cc
   schema.cc
 )
-target_include_directories(vfsim_tools PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(vfsim_tools PUBLIC VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           VFSIM_VERSION="${PROJECT_VERSION}")
+target_include_directories(vfsim_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
+# The source tree (scenarios/paper, results/, models/ while it exists) for the
+# library and, in the build tree only, for the tests; the installed models as
+# the fallback of an installed library.
+target_compile_definitions(vfsim_tools PUBLIC $<BUILD_INTERFACE:VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}">
+                           PRIVATE VFSIM_VERSION="${PROJECT_VERSION}"
+                           VFSIM_INSTALLED_MODELS="${CMAKE_INSTALL_FULL_DATADIR}/vfsim/models")
 target_link_libraries(vfsim_tools PUBLIC vfsim_sim vfsim_render yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
-                      PRIVATE NLopt::nlopt vfsim_warnings)
+                      PRIVATE NLopt::nlopt $<BUILD_INTERFACE:vfsim_warnings>)
+set_target_properties(vfsim_tools PROPERTIES EXPORT_NAME tools)
 
 add_executable(vfsim vfsim_main.cc)
 target_link_libraries(vfsim PRIVATE vfsim_tools CLI11::CLI11 vfsim_warnings)

@@ -18,7 +18,9 @@ namespace fs = std::filesystem;
 
 std::string ModelsDir() {
   if (const char* env = std::getenv("VFSIM_MODELS")) return env;
-  return VFSIM_SOURCE_DIR "/models";
+  std::error_code ec;
+  if (fs::is_directory(VFSIM_SOURCE_DIR "/models", ec)) return VFSIM_SOURCE_DIR "/models";
+  return VFSIM_INSTALLED_MODELS;  // an installed library, its source tree gone
 }
 
 Mat3 RpyToMatrix(const Vec3& rpy) {

@@ -77,7 +77,8 @@ std::shared_ptr<const RobotModel> LoadRobot(const Scenario& s);
 // for rpy = [roll, pitch, yaw].
 Mat3 RpyToMatrix(const Vec3& rpy_rad);
 
-// Where the project's models/ folder is: $VFSIM_MODELS, else the source tree's.
+// Where the project's models/ folder is: $VFSIM_MODELS, else the source
+// tree's, else the installed one (share/vfsim/models).
 std::string ModelsDir();
 
 }  // namespace vfsim

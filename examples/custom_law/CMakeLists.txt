@@ -1,0 +1,19 @@
+# An out-of-tree project against the installed vfsim package:
+#   cmake --install <vfsim build> --prefix PREFIX
+#   cmake -S examples/custom_law -B build-example -DCMAKE_PREFIX_PATH=PREFIX
+#   cmake --build build-example && build-example/spring_law examples/custom_law/spring.yaml
+cmake_minimum_required(VERSION 3.18)
+project(vfsim_custom_law LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(vfsim 0.1 REQUIRED)
+
+# The law alone needs only the controller interface and the fixtures.
+add_library(spring_to_path spring_to_path.cc)
+target_link_libraries(spring_to_path PUBLIC vfsim::controller)
+
+# The program: registers the law, loads a scenario that picks it, runs it
+# through vfsim's closed loop and reads the ticks in memory.
+add_executable(spring_law main.cc)
+target_link_libraries(spring_law PRIVATE spring_to_path vfsim::tools)
