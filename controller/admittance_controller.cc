@@ -1,6 +1,8 @@
 // One controller tick: fixture -> error -> law -> checks -> saturation.
 #include "controller/admittance_controller.h"
 
+#include "controller/path.h"
+
 #include "controller/parameter_check.h"
 
 #include <algorithm>
@@ -105,6 +107,21 @@ bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose&
   if (!fixture.Projections(tcp.q_B, target.q_B, P)) return false;
   std::array<Vec3, VirtualFixture::kMaxUnitsPerKind> axes_C;
   const int k = fixture.FixtureAxes_C(tcp.q_B, target.q_B, &axes_C);
+  if (const Path* path = fixture.path()) {
+    // The path's closest point is the local centre, its tangent the one
+    // linear unit: P_U's linear block t t^T in C, the error to that point.
+    const PathPoint c = path->Closest(tcp.p_B, target);
+    const Vec3 t_C = tcp.q_B.toRotationMatrix().transpose() * c.tangent_B;
+    const Mat3 P_lin = t_C * t_C.transpose();
+    P->P_U.topLeftCorner<3, 3>() = P_lin;
+    P->P_V.topLeftCorner<3, 3>() = Mat3::Identity() - P_lin;
+    *error = ComputeDeviationError(tcp, Pose{c.point_B, target.q_B}, axes_C, k, *P);
+    if (c.beyond_end) {  // past an end: the whole way back to it
+      error->e_V_C.head<3>() = error->e_C.head<3>();
+      error->pos_m = error->e_C.head<3>().norm();
+    }
+    return true;
+  }
   *error = ComputeDeviationError(tcp, target, axes_C, k, *P);
   return true;
 }

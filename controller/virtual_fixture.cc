@@ -100,6 +100,17 @@ VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units,
   }
 }
 
+VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units, const Quat& q_B_tar_nominal,
+                               std::shared_ptr<const Path> path)
+    : VirtualFixture(units, q_B_tar_nominal) {
+  if (!path) return;
+  for (std::size_t i = 0; i < units.size(); ++i)
+    if (units[i].kind == UnitKind::kLinear)
+      throw ParameterError(DirectionKey(i), UnitLabel(units[i], i) + ": a linear unit beside fixture.path",
+                           "angular units only: the path gives the linear one");
+  path_ = std::move(path);
+}
+
 int VirtualFixture::Directions_C(int kind, const Mat3& R_B_tcp, const Mat3& R_B_tar,
                                  std::array<Vec3, kMaxUnitsPerKind>* u_C) const {
   for (int i = 0; i < num_[kind]; ++i) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 namespace vfsim {
 
 enum class UnitKind { kLinear, kAngular };
+class Path;
 
 // The frame a unit's direction is given in. Every tick it is rotated into the
 // control frame C: u_C = R_B_tcp^T R_B_F u_F. A base or target unit stays fixed
@@ -54,6 +56,13 @@ class VirtualFixture {
   // reports.
   explicit VirtualFixture(const std::vector<VirtualUnit>& units,
                           const Quat& q_B_tar_nominal = Quat::Identity());
+  // A path fixture (controller/path.h): the path gives the one linear unit,
+  // its tangent at the TCP's closest point; `units` may only be angular
+  // (throws ParameterError naming the first linear one).
+  VirtualFixture(const std::vector<VirtualUnit>& units, const Quat& q_B_tar_nominal, std::shared_ptr<const Path> path);
+
+  // The path, if this is a path fixture (else null).
+  const Path* path() const { return path_.get(); }
 
   int num_linear() const { return num_[0]; }
   int num_angular() const { return num_[1]; }
@@ -88,6 +97,7 @@ class VirtualFixture {
   std::vector<VirtualUnit> units_;                          // as given
   std::array<std::array<Unit, kMaxUnitsPerKind>, 2> unit_;  // [kind][i]
   std::array<int, 2> num_ = {0, 0};                         // [kind]
+  std::shared_ptr<const Path> path_;                        // shared: a fixture is copied per run
 };
 
 // Orthogonal projector onto span{u[0..n-1]} in R^3 (n <= 3, unit vectors),

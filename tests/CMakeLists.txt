@@ -29,6 +29,7 @@ vfsim_gtest(vfsim_controller_tests LABEL unit LIBS vfsim_controller SOURCES
   controller/admittance_laws_test.cc
   controller/compensation_supervisor_test.cc
   controller/deviation_error_test.cc
+  controller/path_test.cc
   controller/virtual_fixture_test.cc
 )
 # Its own program: it replaces the global operator new to count allocations.
@@ -41,7 +42,8 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/sensor_chain_test.cc
   sim/velocity_servo_test.cc
 )
-vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc tools/law_test.cc)
+vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc tools/law_test.cc
+  tools/fixture_test.cc)
 # One process for the whole suite: its runs are computed once and shared by
 # every finding's test (discovered one by one, each would redo them all).
 add_executable(vfsim_paper_tests paper/paper_regression_test.cc)

@@ -1,5 +1,7 @@
 #include "sim/render/run_renderer.h"
 
+#include "controller/path.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -51,7 +53,13 @@ void SceneDecor::Add(OffscreenRenderer* r, const VirtualFixture& fixture, const 
   const Mat3 R_tcp = rec.tcp_B.q_B.toRotationMatrix();
   const VirtualFixture::DMatrix D = fixture.D_C(rec.tcp_B.q_B, rec.target_B.q_B);
   const int p = fixture.num_linear(), k = fixture.num_angular();
-  if (p == 0) {  // the point is fixed: a small sphere at the target
+  if (const Path* path = fixture.path()) {  // the path, as capsules between its vertices
+    const std::vector<Vec3>& v = path->vertices();
+    const bool moves = path->frame() == UnitFrame::kTarget;
+    for (std::size_t i = 1; i < v.size(); ++i)
+      Connector(r, mjGEOM_CAPSULE, 0.0015, moves ? Vec3(p_tar + R_tar * v[i - 1]) : v[i - 1],
+                moves ? Vec3(p_tar + R_tar * v[i]) : v[i], kLineRgba);
+  } else if (p == 0) {  // the point is fixed: a small sphere at the target
     Shape(r, mjGEOM_SPHERE, Vec3::Constant(0.006), p_tar, Mat3::Identity(), kPlaneRgba);
   } else if (p == 1) {  // an allowed line
     const Vec3 u = R_tcp * D.col(0).head<3>();

@@ -6,6 +6,7 @@
 #include <new>
 
 #include "controller/admittance_controller.h"
+#include "controller/path.h"
 
 namespace {
 long g_allocations = 0;
@@ -53,6 +54,21 @@ TEST(NoAllocation, ControllerTickOfEveryLaw) {
       sink += ctrl.Tick({tcp, target, wrench}).twist_cmd_C.sum();
     }
     EXPECT_EQ(g_allocations - before, 0) << ToString(mode) << (variant == 4 ? ", per block" : "");
+    EXPECT_TRUE(std::isfinite(sink));
+  }
+  {  // A path fixture: the closest point and its tangent every tick.
+    PathSpec spec;
+    spec.waypoints_m = {Vec3(0.6, -0.1, 0.5), Vec3(0.6, 0.1, 0.5), Vec3(0.6, 0.1, 0.6)};
+    spec.smooth = true;
+    AdmittanceController ctrl(VirtualFixture({}, Quat::Identity(), std::make_shared<Path>(spec)), ControllerConfig{});
+    const Pose target{Vec3(0.6, 0, 0.5), Quat::Identity()};
+    Vec6 wrench;
+    wrench << 1, 5, -2, 0.1, 0.2, -0.3;
+    const long before = g_allocations;
+    double sink = 0;
+    for (int i = 0; i < 100; ++i)
+      sink += ctrl.Tick({Pose{Vec3(0.601, -0.1 + 0.002 * i, 0.5), Quat::Identity()}, target, wrench}).twist_cmd_C.sum();
+    EXPECT_EQ(g_allocations - before, 0) << "path fixture";
     EXPECT_TRUE(std::isfinite(sink));
   }
   // The counter works: a vector allocates.

@@ -180,7 +180,8 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     if (!f.pivot_given[i]) f.hand.script[i].pivot_B = start_tcp.p;
   try {
     // The error names the first unit that breaks the fixture.
-    s.fixture = VirtualFixture(f.units, Quat(s.target.R));
+    s.fixture = f.path ? VirtualFixture(f.units, Quat(s.target.R), std::make_shared<Path>(*f.path))
+                       : VirtualFixture(f.units, Quat(s.target.R));
     Validate(s.control);
     s.law_name = f.law;
     s.law = f.law_def;

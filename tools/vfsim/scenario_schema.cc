@@ -77,6 +77,22 @@ void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
   });
 }
 
+void Serialize(Archive* a, PathSpec* p) {
+  EnumField(a, "frame", &p->frame, {{"base", UnitFrame::kBase}, {"target", UnitFrame::kTarget}},
+            "the waypoints' frame: base (the path stays put) or target (it moves with the target)");
+  a->Bool("smooth", &p->smooth, "true: a Catmull-Rom curve through the waypoints; false: the polyline");
+  a->Number("corner_blend_mm", &p->corner_blend_m, 0, 1000, "mm",
+            "a polyline's tangent turns over this much arc length each side of a corner (0: sharp corners)",
+            Conv::kMm);
+  a->List("waypoints", "the path's waypoints, in order: at least 2, consecutive ones apart",
+          [&](Archive* e, int index) {
+            Eigen::VectorXd w(3);
+            e->RequiredNumbers("p_mm", 3, &w, -3000, 3000, "mm", "a waypoint, in the path's frame");
+            if (index >= 0) p->waypoints_m.push_back(Vec3(ToStruct(w[0], Conv::kMm), ToStruct(w[1], Conv::kMm),
+                                                          ToStruct(w[2], Conv::kMm)));
+          });
+}
+
 void Serialize(Archive* a, HandImpedance* h) {
   a->Number("stiffness_N_per_m", &h->stiffness_N_per_m, 1, 1e5, "N/m", "the grip's spring");
   a->Number("damping_Ns_per_m", &h->damping_Ns_per_m, 0, 1e4, "N s/m", "the grip's damper");
@@ -284,6 +300,11 @@ void Serialize(Archive* a, ScenarioFields* s) {
       Serialize(e, &u, index);
       if (index >= 0) s->units.push_back(u);
     });
+    PathSpec path;
+    if (f->OptionalChild("path", "a path fixture (Bettini's): guidance along a polyline or curve, the error the "
+                         "distance to its closest point; units beside it may only be angular",
+                         "none: the units alone", [&](Archive* p) { Serialize(p, &path); }))
+      s->path = path;
     f->Child("bound", "", [&](Archive* b) {
       b->Number("pos_mm", &s->loop.bound_pos_m, 1e-3, 10000, "mm",
                 "a tick whose |e_Vp| passes this is a fixture violation: counted in `safety.fixture_violation`, "

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controller/admittance_controller.h"
+#include "controller/path.h"
 #include "sim/closed_loop.h"
 #include "tools/vfsim/law_registry.h"
 #include "tools/vfsim/schema.h"
@@ -33,6 +34,7 @@ struct ScenarioFields {
   std::optional<Vec6j> joints_rad;
   std::optional<PoseFields> start_tcp;
   std::vector<VirtualUnit> units;
+  std::optional<PathSpec> path;             // fixture.path
   std::string law = "paper";                // control.law
   std::shared_ptr<LawDefinition> law_def;   // its parameters, as read
   ControllerConfig control;

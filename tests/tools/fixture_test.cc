@@ -1,0 +1,62 @@
+// The new fixtures in the closed loop, on their example scenarios
+// (scenarios/examples/): what the geometry promises, measured on the run.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tools/vfsim/experiment.h"
+
+namespace vfsim {
+namespace {
+
+struct Ticks : TickSink {
+  std::vector<TickRecord> all;
+  void OnTick(const TickRecord& r) override { all.push_back(r); }
+};
+
+RunResult RunExample(const std::string& name, Ticks* ticks, const std::vector<std::string>& sets = {}) {
+  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/examples/" + name + ".yaml", "", sets);
+  ClosedLoop loop = MakeClosedLoop(s, *LoadRobot(s));
+  return loop.Run(s.duration_s, ticks);
+}
+
+// The L of path.yaml: 100 mm along y from (621, -50, 548) mm, then 60 mm up,
+// the corner blended over 10 mm each side.
+TEST(PathFixture, TheToolFollowsTheLAroundItsCorner) {
+  Ticks t;
+  const RunResult r = RunExample("path", &t);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  double z_max = 0, y_max = -1, worst_legs = 0, worst_corner = 0, sum = 0;
+  for (const TickRecord& k : t.all) {
+    const Vec3 p = k.tcp_B.p_B - Vec3(0.621, 0, 0.548);
+    z_max = std::max(z_max, p.z());
+    y_max = std::max(y_max, p.y());
+    // Its distance to the corner (0.05, 0).
+    const double from_corner = std::hypot(p.y() - 0.05, p.z());
+    if (from_corner < 0.015) worst_corner = std::max(worst_corner, k.control.error.pos_m);
+    if (from_corner > 0.040) worst_legs = std::max(worst_legs, k.control.error.pos_m);
+    if (from_corner > 0.015) {
+      // Outside the blend the error is the distance to the L (independently:
+      // to each leg as a segment: y in [-0.05, 0.05] at z = 0, z in [0, 0.06] at y = 0.05).
+      const double to_first = (p - Vec3(0, std::clamp(p.y(), -0.05, 0.05), 0)).norm();
+      const double to_second = (p - Vec3(0, 0.05, std::clamp(p.z(), 0.0, 0.06))).norm();
+      EXPECT_NEAR(k.control.error.pos_m, std::min(to_first, to_second), 1e-12) << "t " << k.t_s;
+    }
+    sum += k.control.error.pos_m;
+  }
+  EXPECT_GT(y_max, 0.048) << "reached the corner";
+  EXPECT_GT(z_max, 0.04) << "went up the second leg";
+  EXPECT_LT(z_max, 0.060 + 0.002) << "stopped at the end (within a soft end's give)";
+  // At the corner the blended tangent cuts it, never deeper than the chord
+  // between the blend's ends, 10 mm / sqrt(2) from the corner. After it the
+  // error dies away at autonomous compensation's rate (1 / k_V = 0.2 s, 6 mm
+  // of travel at 30 mm/s): 40 mm on, and on the first leg, the tool is on the
+  // line within the servo's lag.
+  EXPECT_LT(worst_legs, 0.1e-3);
+  EXPECT_LT(worst_corner, 0.010 / std::sqrt(2));
+  EXPECT_LT(sum / t.all.size(), 0.2e-3);
+}
+
+}  // namespace
+}  // namespace vfsim
