@@ -2,6 +2,7 @@
 add_library(vfsim_controller
   admittance_controller.cc
   admittance_laws.cc
+  boundary.cc
   compensation_supervisor.cc
   deviation_error.cc
   parameter_check.cc

@@ -1,6 +1,7 @@
 // Virtual units, D and the projections P_U, P_V (Eq. 1-4).
 #include "controller/virtual_fixture.h"
 
+#include "controller/boundary.h"
 #include "controller/parameter_check.h"
 
 #include <sstream>
@@ -109,6 +110,15 @@ VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units, const Quat
       throw ParameterError(DirectionKey(i), UnitLabel(units[i], i) + ": a linear unit beside fixture.path",
                            "angular units only: the path gives the linear one");
   path_ = std::move(path);
+}
+
+void VirtualFixture::SetBoundaries(std::vector<Boundary> boundaries) {
+  boundaries_ = std::make_shared<const std::vector<Boundary>>(std::move(boundaries));
+}
+
+const std::vector<Boundary>& VirtualFixture::boundaries() const {
+  static const std::vector<Boundary> none;
+  return boundaries_ ? *boundaries_ : none;
 }
 
 int VirtualFixture::Directions_C(int kind, const Mat3& R_B_tcp, const Mat3& R_B_tar,

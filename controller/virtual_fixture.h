@@ -13,6 +13,7 @@ namespace vfsim {
 
 enum class UnitKind { kLinear, kAngular };
 class Path;
+class Boundary;
 
 // The frame a unit's direction is given in. Every tick it is rotated into the
 // control frame C: u_C = R_B_tcp^T R_B_F u_F. A base or target unit stays fixed
@@ -63,6 +64,10 @@ class VirtualFixture {
 
   // The path, if this is a path fixture (else null).
   const Path* path() const { return path_.get(); }
+  // Boundary fixtures (controller/boundary.h) on top of the units or path:
+  // set once, before the fixture is used.
+  void SetBoundaries(std::vector<Boundary> boundaries);
+  const std::vector<Boundary>& boundaries() const;
 
   int num_linear() const { return num_[0]; }
   int num_angular() const { return num_[1]; }
@@ -98,6 +103,7 @@ class VirtualFixture {
   std::array<std::array<Unit, kMaxUnitsPerKind>, 2> unit_;  // [kind][i]
   std::array<int, 2> num_ = {0, 0};                         // [kind]
   std::shared_ptr<const Path> path_;                        // shared: a fixture is copied per run
+  std::shared_ptr<const std::vector<Boundary>> boundaries_; // likewise; null: none
 };
 
 // Orthogonal projector onto span{u[0..n-1]} in R^3 (n <= 3, unit vectors),

@@ -29,6 +29,7 @@ vfsim_gtest(vfsim_controller_tests LABEL unit LIBS vfsim_controller SOURCES
   controller/admittance_laws_test.cc
   controller/compensation_supervisor_test.cc
   controller/deviation_error_test.cc
+  controller/boundary_test.cc
   controller/path_test.cc
   controller/virtual_fixture_test.cc
 )

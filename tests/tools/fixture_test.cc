@@ -58,5 +58,26 @@ TEST(PathFixture, TheToolFollowsTheLAroundItsCorner) {
   EXPECT_LT(sum / t.all.size(), 0.2e-3);
 }
 
+// boundary.yaml: a wall 20 mm along +y from the start, the hand pushing
+// into it with 15 N and then sliding up along it.
+TEST(BoundaryFixture, AHandPushingIntoAWallNeverTakesTheToolPastItByMoreThanTheServosLag) {
+  Ticks t;
+  const RunResult r = RunExample("boundary", &t);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  const double wall_y = 0.020;
+  double y_max = -1, z_min = 1, z_max = -1;
+  for (const TickRecord& k : t.all) {
+    const Vec3 p = k.tcp_B.p_B - Vec3(0.621, 0, 0.548);
+    y_max = std::max(y_max, p.y());
+    if (k.t_s > 3.3) z_min = std::min(z_min, p.z()), z_max = std::max(z_max, p.z());
+  }
+  // The servo's lag: the tool moves at most ~20 mm/s here; in one 5 ms tick
+  // that is 0.1 mm. It stops within that of the wall, having reached it.
+  EXPECT_LT(y_max - wall_y, 0.1e-3);
+  EXPECT_GT(y_max, wall_y - 0.5e-3);
+  // Along the wall it moves freely: the 10 N upward push carries it > 20 mm.
+  EXPECT_GT(z_max - z_min, 0.020);
+}
+
 }  // namespace
 }  // namespace vfsim

@@ -182,6 +182,10 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     // The error names the first unit that breaks the fixture.
     s.fixture = f.path ? VirtualFixture(f.units, Quat(s.target.R), std::make_shared<Path>(*f.path))
                        : VirtualFixture(f.units, Quat(s.target.R));
+    std::vector<Boundary> boundaries;
+    for (std::size_t i = 0; i < f.boundaries.size(); ++i)
+      boundaries.emplace_back(f.boundaries[i], "fixture.boundaries[" + std::to_string(i) + "]");
+    if (!boundaries.empty()) s.fixture.SetBoundaries(std::move(boundaries));
     Validate(s.control);
     s.law_name = f.law;
     s.law = f.law_def;

@@ -93,6 +93,24 @@ void Serialize(Archive* a, PathSpec* p) {
           });
 }
 
+void Serialize(Archive* a, BoundarySpec* b) {
+  EnumField(a, "shape", &b->shape,
+            {{"half_space", BoundaryShape::kHalfSpace}, {"sphere", BoundaryShape::kSphere},
+             {"cylinder", BoundaryShape::kCylinder}},
+            "the region: the half-space (x - point) . normal > 0, the ball, or the infinite cylinder about axis");
+  EnumField(a, "side", &b->side, {{"keep_out", BoundarySide::kKeepOut}, {"keep_in", BoundarySide::kKeepIn}},
+            "keep_out forbids the region, keep_in allows only it");
+  EnumField(a, "frame", &b->frame, {{"base", UnitFrame::kBase}, {"target", UnitFrame::kTarget}},
+            "the frame of point, normal and axis: base, or target (the boundary moves with it)");
+  Vec3Field(a, "point_mm", &b->point_m, -3000, 3000, "mm", "a point of the plane, the centre, or a point of the axis",
+            Conv::kMm);
+  Vec3Field(a, "normal", &b->normal, -1e6, 1e6, "", "half-space: its normal, into the region (any length)");
+  Vec3Field(a, "axis", &b->axis, -1e6, 1e6, "", "cylinder: its axis (any length)");
+  a->Number("radius_mm", &b->radius_m, 0.001, 3000, "mm", "sphere, cylinder: the radius", Conv::kMm);
+  a->Number("influence_mm", &b->influence_m, 0.001, 1000, "mm",
+            "the admittance toward the boundary falls linearly to zero over this distance from it", Conv::kMm);
+}
+
 void Serialize(Archive* a, HandImpedance* h) {
   a->Number("stiffness_N_per_m", &h->stiffness_N_per_m, 1, 1e5, "N/m", "the grip's spring");
   a->Number("damping_Ns_per_m", &h->damping_Ns_per_m, 0, 1e4, "N s/m", "the grip's damper");
@@ -305,6 +323,12 @@ void Serialize(Archive* a, ScenarioFields* s) {
                          "distance to its closest point; units beside it may only be angular",
                          "none: the units alone", [&](Archive* p) { Serialize(p, &path); }))
       s->path = path;
+    f->List("boundaries", "boundary fixtures: regions to keep out of or in, the admittance toward each falling to "
+            "zero at it", [&](Archive* e, int index) {
+              BoundarySpec b;
+              Serialize(e, &b);
+              if (index >= 0) s->boundaries.push_back(b);
+            });
     f->Child("bound", "", [&](Archive* b) {
       b->Number("pos_mm", &s->loop.bound_pos_m, 1e-3, 10000, "mm",
                 "a tick whose |e_Vp| passes this is a fixture violation: counted in `safety.fixture_violation`, "

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controller/admittance_controller.h"
+#include "controller/boundary.h"
 #include "controller/path.h"
 #include "sim/closed_loop.h"
 #include "tools/vfsim/law_registry.h"
@@ -35,6 +36,7 @@ struct ScenarioFields {
   std::optional<PoseFields> start_tcp;
   std::vector<VirtualUnit> units;
   std::optional<PathSpec> path;             // fixture.path
+  std::vector<BoundarySpec> boundaries;     // fixture.boundaries
   std::string law = "paper";                // control.law
   std::shared_ptr<LawDefinition> law_def;   // its parameters, as read
   ControllerConfig control;

@@ -1,0 +1,82 @@
+// The boundary fixtures' geometry and their limit on the commanded velocity.
+#include "controller/boundary.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controller/parameter_check.h"
+
+namespace vfsim {
+
+Boundary::Boundary(const BoundarySpec& spec, const std::string& key) : spec_(spec) {
+  if (spec.frame == UnitFrame::kTcp)
+    throw ParameterError(key + ".frame", "tcp", "base or target: a boundary stays put or moves with the target");
+  if (!spec.point_m.allFinite()) throw ParameterError(key + ".point_mm", "not finite", "finite numbers");
+  if (spec.shape == BoundaryShape::kHalfSpace) {
+    if (!(spec.normal.allFinite() && spec.normal.norm() > 1e-9))
+      throw ParameterError(key + ".normal", "zero length", "a non-zero 3-vector");
+    spec_.normal.normalize();
+  } else {
+    RequireParameter(IsPositive(spec.radius_m), key + ".radius_mm", spec.radius_m * 1e3, "finite, > 0");
+  }
+  if (spec.shape == BoundaryShape::kCylinder) {
+    if (!(spec.axis.allFinite() && spec.axis.norm() > 1e-9))
+      throw ParameterError(key + ".axis", "zero length", "a non-zero 3-vector");
+    spec_.axis.normalize();
+  }
+  RequireParameter(IsPositive(spec.influence_m), key + ".influence_mm", spec.influence_m * 1e3, "finite, > 0");
+}
+
+BoundaryDistance Boundary::At(const Vec3& p_B, const Pose& target) const {
+  // Into the boundary's frame.
+  Mat3 R = Mat3::Identity();
+  Vec3 p = p_B;
+  if (spec_.frame == UnitFrame::kTarget) {
+    R = target.q_B.toRotationMatrix();
+    p = R.transpose() * (p_B - target.p_B);
+  }
+  // g: signed distance, positive inside the region; n: its gradient (into the region).
+  double g = 0;
+  Vec3 n = Vec3::UnitZ();
+  const Vec3 r = p - spec_.point_m;
+  switch (spec_.shape) {
+    case BoundaryShape::kHalfSpace:
+      g = r.dot(spec_.normal);
+      n = spec_.normal;
+      break;
+    case BoundaryShape::kSphere: {
+      const double len = r.norm();
+      g = spec_.radius_m - len;
+      n = len > 1e-12 ? Vec3(-r / len) : Vec3::UnitZ();  // at the centre any direction is as near
+      break;
+    }
+    case BoundaryShape::kCylinder: {
+      const Vec3 radial = r - r.dot(spec_.axis) * spec_.axis;
+      const double len = radial.norm();
+      g = spec_.radius_m - len;
+      n = len > 1e-12 ? Vec3(-radial / len) : spec_.axis.unitOrthogonal();
+      break;
+    }
+  }
+  BoundaryDistance out;
+  if (spec_.side == BoundarySide::kKeepOut) {
+    out.d_m = -g;  // allowed outside the region
+    out.toward_B = R * n;
+  } else {
+    out.d_m = g;  // allowed inside it
+    out.toward_B = -(R * n);
+  }
+  return out;
+}
+
+Vec3 Boundary::Limit(const Vec3& v_B, const Vec3& p_B, const Pose& target, double k_V_per_s) const {
+  const BoundaryDistance b = At(p_B, target);
+  const double toward = v_B.dot(b.toward_B);
+  if (b.d_m < 0)  // past it: away from it at k_V * depth at least
+    return v_B + (std::min(toward, -k_V_per_s * -b.d_m) - toward) * b.toward_B;
+  if (toward <= 0) return v_B;  // moving away: untouched
+  const double scale = std::clamp(b.d_m / spec_.influence_m, 0.0, 1.0);
+  return v_B - (1 - scale) * toward * b.toward_B;
+}
+
+}  // namespace vfsim
