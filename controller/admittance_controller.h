@@ -95,6 +95,10 @@ class AdmittanceController final : public Controller {
 
   // Back to the state at construction (the supervisor's law).
   void Reset() override { supervisor_.Reset(); }
+  bool Error(const Pose& tcp, const Pose& target, DeviationError* error) const override {
+    ProjectionPair P;
+    return EvaluateFixture(fixture_, tcp, target, &P, error);
+  }
 
   const VirtualFixture& fixture() const { return fixture_; }
   const ControllerConfig& config() const { return config_; }

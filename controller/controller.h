@@ -48,6 +48,10 @@ class Controller {
   virtual TickOutput Tick(const TickInput& in) = 0;
   // Back to the state at construction.
   virtual void Reset() {}
+  // The law's fixture error for a TCP against a target, Eq. (10)-(14), without
+  // ticking (no state changes): what the run reports against a moving
+  // target's true pose. False if the law has no such error.
+  virtual bool Error(const Pose& /*tcp*/, const Pose& /*target*/, DeviationError* /*error*/) const { return false; }
 };
 
 }  // namespace vfsim

@@ -99,6 +99,12 @@ void Validate(const LoopConfig& c, const mjModel* m) {
   RequireParameter(c.command_delay_steps >= 0 && c.command_delay_steps <= physics, "loop.command_delay_steps",
                    c.command_delay_steps, "0 .. one second of physics steps");
   Validate(c.sensor);
+  const TargetMotion& tm = c.target_motion;
+  RequireParameter(tm.amplitude_m.allFinite(), "target.motion.amplitude_mm", tm.amplitude_m.norm() * 1e3, "finite");
+  RequireParameter(IsPositive(tm.period_s), "target.motion.period_s", tm.period_s, "finite, > 0");
+  RequireParameter(IsNonNegative(tm.nav_rate_hz), "target.motion.nav_rate_hz", tm.nav_rate_hz, "finite, >= 0");
+  RequireParameter(IsNonNegative(tm.nav_latency_s), "target.motion.nav_latency_s", tm.nav_latency_s, "finite, >= 0");
+  RequireParameter(IsNonNegative(tm.nav_noise_m), "target.motion.nav_noise_mm", tm.nav_noise_m * 1e3, "finite, >= 0");
   RequireParameter(c.inject.target_jump_m.allFinite(), "faults.target_jump_mm", c.inject.target_jump_m.norm() * 1e3,
                    "finite");
 }
@@ -110,6 +116,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       config_(config),
       controller_(std::move(controller)),
       target_B_(target_B),
+      nav_rng_(SubSeed(seed, 4)),
       d_(robot.MakeData()),
       servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
              robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, SubSeed(seed, 3))),
@@ -234,8 +241,12 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   const Transform T_tcp = TcpTransform(robot_, d_.get());
   rec->t_s = t_run;
   rec->tcp_B = ToPose(T_tcp);
-  rec->target_B = target_B_;
-  rec->control = controller_->Tick({rec->tcp_B, target_B_, sensor_.Wrench_C(), t_run});
+  rec->target_true_B = TrueTarget(t_run);
+  rec->target_B = MeasuredTarget(t_run);
+  rec->control = controller_->Tick({rec->tcp_B, rec->target_B, sensor_.Wrench_C(), t_run});
+  rec->error_true = rec->control.error;
+  if (config_.target_motion.measured() && !controller_->Error(rec->tcp_B, rec->target_true_B, &rec->error_true))
+    rec->error_true = rec->control.error;
   rec->q = JointPositions(robot_, d_.get());
   rec->qdot = JointVelocities(robot_, d_.get());
   rec->hand_wrench_B = hand_wrench_B_;
@@ -271,6 +282,28 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   }
   if (safety_.min_sigma < 0 || report.sigma_min < safety_.min_sigma) safety_.min_sigma = report.sigma_min;
   return true;
+}
+
+Pose ClosedLoop::TrueTarget(double t) const {
+  const TargetMotion& m = config_.target_motion;
+  if (!m.moving() || t < 0) return target_B_;
+  Pose p = target_B_;
+  p.p_B += m.amplitude_m * std::sin(2 * kPi * t / m.period_s);
+  return p;
+}
+
+Pose ClosedLoop::MeasuredTarget(double t) {
+  const TargetMotion& m = config_.target_motion;
+  if (!m.measured()) return TrueTarget(t);
+  // The newest sample delivered by t: taken at k / rate <= t - latency.
+  const long k = static_cast<long>(std::floor((t - m.nav_latency_s) * m.nav_rate_hz + 1e-9));
+  if (k != nav_sample_) {
+    nav_sample_ = k;
+    nav_target_B_ = TrueTarget(std::max(0.0, k / m.nav_rate_hz));
+    std::normal_distribution<double> noise(0.0, 1.0);
+    for (int i = 0; i < 3; ++i) nav_target_B_.p_B[i] += m.nav_noise_m * noise(nav_rng_);
+  }
+  return nav_target_B_;
 }
 
 RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<bool>* stop) {

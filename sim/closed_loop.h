@@ -12,6 +12,7 @@
 #include <memory>
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,22 @@ struct SafetyRecord {
   double max_tcp_angular_radps = 0;
 };
 
+// A target that moves, as a patient breathes, and what the controller sees
+// of it: a navigation system's measurement (its rate, latency and noise).
+struct TargetMotion {
+  // True motion: p(t) = p_0 + amplitude_m sin(2 pi t / period_s).
+  Vec3 amplitude_m = Vec3::Zero();
+  double period_s = 4;
+  // Measurement: samples of the true pose at nav_rate_hz (0: the true pose
+  // every tick), each delivered nav_latency_s after it was taken, with white
+  // noise of nav_noise_m per axis (drawn from the seed).
+  double nav_rate_hz = 0;
+  double nav_latency_s = 0;
+  double nav_noise_m = 0;
+  bool moving() const { return amplitude_m.squaredNorm() > 0; }
+  bool measured() const { return nav_rate_hz > 0; }
+};
+
 struct LoopConfig {
   double control_rate_hz = 200;  // the outer loop (Sec. 5)
   double settle_s = 0.1;         // before the clock starts: the servo settles...
@@ -73,6 +90,7 @@ struct LoopConfig {
   DlsConfig dls;
   SensorConfig sensor;           // ...then sensor.tare_s of tare, then t = 0
   FaultInjection inject;
+  TargetMotion target_motion;
 };
 
 // Throws std::invalid_argument naming the field.
@@ -90,7 +108,9 @@ struct TickRecord {
   long tick = 0;
   double t_s = 0;                   // run time of the tick (s)
   TickOutput control;               // the controller's view, in C
-  Pose tcp_B, target_B;
+  Pose tcp_B, target_B;             // target_B: the target as the controller saw it
+  Pose target_true_B;               // where it was (differs with a measured, moving target)
+  DeviationError error_true;        // the fixture's error against the true target
   Vec6 twist_cmd_B = Vec6::Zero();  // the commanded twist in the base frame
   Vec6j q = Vec6j::Zero(), qdot = Vec6j::Zero(), qdot_cmd = Vec6j::Zero();
   Vec6 hand_wrench_B = Vec6::Zero();  // the hand's wrench at the grip, base frame
@@ -170,13 +190,19 @@ class ClosedLoop {
   // The controller tick: fills *rec and the held joint-velocity command.
   // False on a controller fault (the command is then zero).
   bool Tick(double t_run, TickRecord* rec, std::string* detail);
+  // The true target at t_run, and the one the navigation system reports then.
+  Pose TrueTarget(double t_run) const;
+  Pose MeasuredTarget(double t_run);
   void ApplyHand(double t_run);
   long WarningCount() const;
 
   const RobotModel& robot_;
   LoopConfig config_;
   std::unique_ptr<Controller> controller_;
-  Pose target_B_;
+  Pose target_B_;                 // the target at rest (the motion's centre)
+  std::mt19937_64 nav_rng_;       // the navigation system's noise
+  long nav_sample_ = -1;          // the index of the measurement held
+  Pose nav_target_B_;             // and its value
   DataPtr d_;
   VelocityServo servo_;
   CommandDelay delay_;

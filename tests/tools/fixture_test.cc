@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 
 #include "tools/vfsim/experiment.h"
 
@@ -77,6 +78,54 @@ TEST(BoundaryFixture, AHandPushingIntoAWallNeverTakesTheToolPastItByMoreThanTheS
   EXPECT_GT(y_max, wall_y - 0.5e-3);
   // Along the wall it moves freely: the 10 N upward push carries it > 20 mm.
   EXPECT_GT(z_max - z_min, 0.020);
+}
+
+// moving_pivot.yaml: the pivot moves 5 mm sin(2 pi t / 4 s) along z; no hand.
+// Autonomous compensation is a first-order tracker at k_V = 5/s: the TCP
+// follows x_m through k / (s + k), so against the true target the error is
+// |1 - e^{-i w tau} k / (i w + k)| A, tau the measurement's delay.
+double PredictedLag(double tau_s) {
+  const double A = 5e-3, w = 2 * kPi / 4, k = 5;
+  const std::complex<double> H = k / std::complex<double>(k, w), delay = std::exp(std::complex<double>(0, -w * tau_s));
+  return A * std::abs(1.0 - H * delay);
+}
+
+// The largest true-target error after the tracker's transient (2 s = 10 / k_V).
+double SteadyMaxError(const std::vector<std::string>& sets) {
+  Ticks t;
+  const RunResult r = RunExample("moving_pivot", &t, sets);
+  EXPECT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  double worst = 0;
+  for (const TickRecord& k : t.all)
+    if (k.t_s > 2) worst = std::max(worst, k.error_true.pos_m);
+  return worst;
+}
+
+TEST(MovingTarget, AutonomousCompensationTracksABreathingPivotWithTheLagOfAFirstOrderTracker) {
+  // Measured exactly: tau = 0, A w / sqrt(w^2 + k^2) = 1.50 mm; the servo adds a little.
+  const double exact = SteadyMaxError({"target.motion.nav_rate_hz=0"});
+  EXPECT_NEAR(exact, PredictedLag(0), 0.05 * PredictedLag(0));
+  // At 60 Hz, 20 ms late: on average 20 ms + half a sample (8.3 ms) behind,
+  // 1.71 mm; the 0.05 mm noise adds its few tenths of a sigma.
+  const double navigated = SteadyMaxError({});
+  EXPECT_NEAR(navigated, PredictedLag(0.02 + 0.5 / 60), 0.06 * PredictedLag(0.02 + 0.5 / 60));
+  EXPECT_GT(navigated, exact);
+  // A still target is held exactly (the motion is what the error is made of).
+  EXPECT_LT(SteadyMaxError({"target.motion.amplitude_mm=[0,0,0]", "target.motion.nav_noise_mm=0"}), 0.02e-3);
+}
+
+// What the controller sees lags the true target by the navigation's delay.
+TEST(MovingTarget, TheMeasuredTargetIsTheTrueOneOfLatencyAndASampleAgo) {
+  Ticks t;
+  RunExample("moving_pivot", &t, {"target.motion.nav_noise_mm=0", "duration_s=2"});
+  for (const TickRecord& k : t.all) {
+    if (k.t_s < 0.1) continue;
+    const double sample_t = std::floor((k.t_s - 0.02) * 60 + 1e-9) / 60;  // the newest sample taken by t - 20 ms
+    const double z_expected = 5e-3 * std::sin(2 * kPi * sample_t / 4);
+    ASSERT_NEAR(k.target_B.p_B.z() - k.target_true_B.p_B.z() + 5e-3 * std::sin(2 * kPi * k.t_s / 4), z_expected,
+                1e-12)
+        << "t " << k.t_s;
+  }
 }
 
 }  // namespace

@@ -21,6 +21,11 @@ void RunMetrics::Add(const TickRecord& r) {
   max_ori_deg = std::max(max_ori_deg, ori_deg);
   max_hand_force_N = std::max(max_hand_force_N, r.hand_wrench_B.head<3>().norm());
   max_hand_torque_Nm = std::max(max_hand_torque_Nm, r.hand_wrench_B.tail<3>().norm());
+  const double true_pos_mm = r.error_true.pos_m * 1e3, true_ori_deg = r.error_true.ori_rad * 180 / kPi;
+  sum_true_pos_mm += true_pos_mm;
+  sum_true_ori_deg += true_ori_deg;
+  max_true_pos_mm = std::max(max_true_pos_mm, true_pos_mm);
+  max_true_ori_deg = std::max(max_true_ori_deg, true_ori_deg);
 }
 
 const char* TickLog::Header() {
@@ -164,6 +169,18 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
                 {"k_d", s.control.k_d},
                 {"k_V", s.control.k_V_per_s}};
   j["mode"] = ToString(s.control.mode);
+  j["law"] = s.law_name;
+  if (const TargetMotion& tm = s.loop.target_motion; tm.moving()) {
+    // Eq. (19) against where the target was, not where the navigation said.
+    const double n = m.ticks ? static_cast<double>(m.ticks) : 1;
+    j["tracking"] = {{"err_pos_mm", {{"mean", m.sum_true_pos_mm / n}, {"max", m.max_true_pos_mm}}},
+                     {"err_ori_deg", {{"mean", m.sum_true_ori_deg / n}, {"max", m.max_true_ori_deg}}},
+                     {"amplitude_mm", tm.amplitude_m.norm() * 1e3},
+                     {"period_s", tm.period_s},
+                     {"nav_rate_hz", tm.nav_rate_hz},
+                     {"nav_latency_s", tm.nav_latency_s},
+                     {"nav_noise_mm", tm.nav_noise_m * 1e3}};
+  }
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");
   out << j.dump(2) << "\n";

@@ -24,6 +24,8 @@ struct RunMetrics {
   // The farthest the TCP got from where it was at the first tick.
   double max_travel_mm = 0;
   Vec3 first_tcp_B = Vec3::Zero();
+  // Against the true target (a moving one, measured by a navigation system).
+  double sum_true_pos_mm = 0, max_true_pos_mm = 0, sum_true_ori_deg = 0, max_true_ori_deg = 0;
   double mean_pos_mm() const { return ticks ? sum_pos_mm / ticks : 0; }
   double mean_ori_deg() const { return ticks ? sum_ori_deg / ticks : 0; }
   void Add(const TickRecord& r);

@@ -111,6 +111,16 @@ void Serialize(Archive* a, BoundarySpec* b) {
             "the admittance toward the boundary falls linearly to zero over this distance from it", Conv::kMm);
 }
 
+void Serialize(Archive* a, TargetMotion* m) {
+  Vec3Field(a, "amplitude_mm", &m->amplitude_m, -500, 500, "mm", "p(t) = p_0 + amplitude sin(2 pi t / period)",
+            Conv::kMm);
+  a->Number("period_s", &m->period_s, 0.1, 3600, "s", "the motion's period (breathing: 3 .. 6 s)");
+  a->Number("nav_rate_hz", &m->nav_rate_hz, 0, 1000, "Hz (0: exact)",
+            "the navigation system's measurement rate; 0: the controller sees the true target");
+  a->Number("nav_latency_s", &m->nav_latency_s, 0, 1, "s", "each measurement reaches the controller this late");
+  a->Number("nav_noise_mm", &m->nav_noise_m, 0, 10, "mm", "white noise per axis on each measurement", Conv::kMm);
+}
+
 void Serialize(Archive* a, HandImpedance* h) {
   a->Number("stiffness_N_per_m", &h->stiffness_N_per_m, 1, 1e5, "N/m", "the grip's spring");
   a->Number("damping_Ns_per_m", &h->damping_Ns_per_m, 0, 1e4, "N s/m", "the grip's damper");
@@ -295,8 +305,13 @@ void Serialize(Archive* a, ScenarioFields* s) {
                          [&](Archive* p) { Serialize(p, &ee); }))
       s->ee_tcp = ee;
   });
-  a->Child("target", "T_TAR, the fixture's centre (Sec. 5.1); must be reachable",
-           [&](Archive* p) { Serialize(p, &s->target); });
+  a->Child("target", "T_TAR, the fixture's centre (Sec. 5.1); must be reachable", [&](Archive* p) {
+    Serialize(p, &s->target);
+    TargetMotion m = s->loop.target_motion;
+    if (p->OptionalChild("motion", "the target moves (a patient breathing) and a navigation system measures it",
+                         "still", [&](Archive* c) { Serialize(c, &m); }))
+      s->loop.target_motion = m;
+  });
   a->Child("start", "", [&](Archive* st) {
     Eigen::VectorXd seed = s->ik_seed_rad;
     st->Numbers("ik_seed_deg", &seed, -360, 360, "deg", "IK starts here and stays on its branch", Conv::kDeg);
