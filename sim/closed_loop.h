@@ -9,6 +9,7 @@
 #pragma once
 
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <cstdint>
 #include <optional>
@@ -70,8 +71,14 @@ struct TargetMotion {
   double nav_rate_hz = 0;
   double nav_latency_s = 0;
   double nav_noise_m = 0;
-  bool moving() const { return amplitude_m.squaredNorm() > 0; }
-  bool measured() const { return nav_rate_hz > 0; }
+  // Or a recorded track, as a navigation system delivers it: timestamped
+  // offsets of the target from its pose (s, m, base frame), strictly
+  // increasing in time. The rows are the measurements (their own rate): each
+  // reaches the controller nav_latency_s after its time, with the noise; the
+  // true target is the track interpolated linearly, held at its ends.
+  std::vector<std::pair<double, Vec3>> track;
+  bool moving() const { return amplitude_m.squaredNorm() > 0 || !track.empty(); }
+  bool measured() const { return nav_rate_hz > 0 || !track.empty(); }
 };
 
 struct LoopConfig {
@@ -201,7 +208,7 @@ class ClosedLoop {
   std::unique_ptr<Controller> controller_;
   Pose target_B_;                 // the target at rest (the motion's centre)
   std::mt19937_64 nav_rng_;       // the navigation system's noise
-  long nav_sample_ = -1;          // the index of the measurement held
+  long nav_sample_ = std::numeric_limits<long>::min();  // the index of the measurement held (none yet)
   Pose nav_target_B_;             // and its value
   DataPtr d_;
   VelocityServo servo_;

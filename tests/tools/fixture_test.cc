@@ -84,16 +84,16 @@ TEST(BoundaryFixture, AHandPushingIntoAWallNeverTakesTheToolPastItByMoreThanTheS
 // Autonomous compensation is a first-order tracker at k_V = 5/s: the TCP
 // follows x_m through k / (s + k), so against the true target the error is
 // |1 - e^{-i w tau} k / (i w + k)| A, tau the measurement's delay.
-double PredictedLag(double tau_s) {
-  const double A = 5e-3, w = 2 * kPi / 4, k = 5;
+double PredictedLag(double tau_s, double A = 5e-3, double period_s = 4) {
+  const double w = 2 * kPi / period_s, k = 5;
   const std::complex<double> H = k / std::complex<double>(k, w), delay = std::exp(std::complex<double>(0, -w * tau_s));
   return A * std::abs(1.0 - H * delay);
 }
 
 // The largest true-target error after the tracker's transient (2 s = 10 / k_V).
-double SteadyMaxError(const std::vector<std::string>& sets) {
+double SteadyMaxError(const std::vector<std::string>& sets, const std::string& example = "moving_pivot") {
   Ticks t;
-  const RunResult r = RunExample("moving_pivot", &t, sets);
+  const RunResult r = RunExample(example, &t, sets);
   EXPECT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
   double worst = 0;
   for (const TickRecord& k : t.all)
@@ -112,6 +112,20 @@ TEST(MovingTarget, AutonomousCompensationTracksABreathingPivotWithTheLagOfAFirst
   EXPECT_GT(navigated, exact);
   // A still target is held exactly (the motion is what the error is made of).
   EXPECT_LT(SteadyMaxError({"target.motion.amplitude_mm=[0,0,0]", "target.motion.nav_noise_mm=0"}), 0.02e-3);
+}
+
+// moving_pivot_track.yaml: pivot_track.csv, 30 Hz rows of a 4.2 s cycle, 4 mm
+// along z and 1 mm along x (|A| = 4.12 mm), delivered 20 ms late: the same
+// tracker, tau = 20 ms + half a row (16.7 ms). Its slow 0.5 mm drift along y
+// adds under 0.06 mm.
+TEST(MovingTarget, ARecordedTrackIsFollowedWithTheSameLag) {
+  const double predicted = PredictedLag(0.02 + 0.5 / 30, std::hypot(4e-3, 1e-3), 4.2);
+  EXPECT_NEAR(SteadyMaxError({}, "moving_pivot_track"), predicted, 0.1e-3);
+  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/examples/moving_pivot_track.yaml", "", {});
+  EXPECT_EQ(s.loop.target_motion.track.size(), 301u);
+  // The resolved scenario names the track absolutely: it is written elsewhere.
+  EXPECT_EQ(s.resolved["target"]["motion"]["track_csv"].as<std::string>(),
+            VFSIM_SOURCE_DIR "/scenarios/examples/pivot_track.csv");
 }
 
 // What the controller sees lags the true target by the navigation's delay.

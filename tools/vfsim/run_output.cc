@@ -179,7 +179,8 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
                      {"period_s", tm.period_s},
                      {"nav_rate_hz", tm.nav_rate_hz},
                      {"nav_latency_s", tm.nav_latency_s},
-                     {"nav_noise_mm", tm.nav_noise_m * 1e3}};
+                     {"nav_noise_mm", tm.nav_noise_m * 1e3},
+                     {"track_rows", tm.track.size()}};
   }
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write");

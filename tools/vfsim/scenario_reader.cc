@@ -233,6 +233,16 @@ void ScenarioReader::Fail(const std::string& key, const std::string& what,
   throw InputError(Where(first, first.node) + Path(key) + ": " + what + " (allowed: " + allowed + ")");
 }
 
+std::string ScenarioReader::WhereIs(const std::string& key) const {
+  try {
+    Fail(key, "", "");
+  } catch (const InputError& e) {
+    const std::string m = e.what();  // "file:line: key: ..."
+    return m.substr(0, m.find(": " + Path(key)));
+  }
+  return "";
+}
+
 namespace {
 
 std::string Range(double lo, double hi, const std::string& unit) {

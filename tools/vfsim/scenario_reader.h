@@ -82,6 +82,9 @@ class ScenarioReader {
 
   [[noreturn]] void Fail(const std::string& key, const std::string& what,
                          const std::string& allowed) const;
+  // "file:line" of a (dotted) key as Fail would name it, for a message about
+  // a file the key points to.
+  std::string WhereIs(const std::string& key) const;
   const std::string& prefix() const { return prefix_; }
 
  private:

@@ -121,6 +121,14 @@ void Serialize(Archive* a, TargetMotion* m) {
   a->Number("nav_noise_mm", &m->nav_noise_m, 0, 10, "mm", "white noise per axis on each measurement", Conv::kMm);
 }
 
+// target.motion's recorded track: read by the loader (tools/vfsim/scenario.cc).
+void SerializeTrack(Archive* a, std::string* track_csv) {
+  a->Text("track_csv", track_csv,
+          "a recorded track instead of the sine: a CSV `t_s,x_mm,y_mm,z_mm` of the target's offsets, relative to the "
+          "scenario file; its rows are the navigation's samples (its own rate), nav_latency_s and nav_noise_mm apply",
+          "none");
+}
+
 void Serialize(Archive* a, HandImpedance* h) {
   a->Number("stiffness_N_per_m", &h->stiffness_N_per_m, 1, 1e5, "N/m", "the grip's spring");
   a->Number("damping_Ns_per_m", &h->damping_Ns_per_m, 0, 1e4, "N s/m", "the grip's damper");
@@ -309,7 +317,10 @@ void Serialize(Archive* a, ScenarioFields* s) {
     Serialize(p, &s->target);
     TargetMotion m = s->loop.target_motion;
     if (p->OptionalChild("motion", "the target moves (a patient breathing) and a navigation system measures it",
-                         "still", [&](Archive* c) { Serialize(c, &m); }))
+                         "still", [&](Archive* c) {
+                           Serialize(c, &m);
+                           SerializeTrack(c, &s->track_csv);
+                         }))
       s->loop.target_motion = m;
   });
   a->Child("start", "", [&](Archive* st) {

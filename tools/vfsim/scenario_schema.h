@@ -44,6 +44,7 @@ struct ScenarioFields {
   HandSpec hand;
   std::vector<bool> pivot_given;  // per hand.script segment: rotate's pivot_mm stated
   LoopConfig loop;
+  std::string track_csv;  // target.motion.track_csv, as written (read by the loader)
   bool record_ticks = true;
 
   // The paper's TCP at the target (Sec. 5.1) and an IK seed on its branch.

@@ -1,0 +1,2 @@
+target:
+  motion: {track_csv: track_bad_header.csv}

@@ -1,0 +1,2 @@
+target:
+  motion: {track_csv: no_such_track.csv}
