@@ -80,6 +80,26 @@ TEST(BoundaryFixture, AHandPushingIntoAWallNeverTakesTheToolPastItByMoreThanTheS
   EXPECT_GT(z_max - z_min, 0.020);
 }
 
+// remote_centre.yaml: the pointer's tip held at a point while the hand turns
+// the tool at 45 deg/s (c_U_angular 0.5, the sensor's 20 Hz low-pass on). The
+// tip stays within the servo's lag: the flange, |T_ee_tcp| from the tip,
+// swings at w |T_ee_tcp|, and a tick (5 ms) plus the velocity loop's time
+// constant (1 / (2 pi 50 Hz)) of that is how far the tip can drift before
+// the compensation acts.
+TEST(RemoteCentre, TheTipStaysOnThePivotWithinTheServosLagWhileTheHandTurnsTheTool) {
+  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/examples/remote_centre.yaml", "", {});
+  Ticks t;
+  ClosedLoop loop = MakeClosedLoop(s, *LoadRobot(s));
+  const RunResult r = loop.Run(s.duration_s, &t);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  const double lever_m = LoadRobot(s)->T_ee_tcp().p.norm();
+  const double lag_m = 45 * kPi / 180 * lever_m * (1.0 / 200 + 1 / (2 * kPi * 50));
+  double worst = 0;
+  for (const TickRecord& k : t.all) worst = std::max(worst, k.control.error.pos_m);
+  EXPECT_LT(worst, lag_m) << "lever " << lever_m << " m";
+  EXPECT_EQ(r.safety.fixture_violation_ticks, 0);
+}
+
 // moving_pivot.yaml: the pivot moves 5 mm sin(2 pi t / 4 s) along z; no hand.
 // Autonomous compensation is a first-order tracker at k_V = 5/s: the TCP
 // follows x_m through k / (s + k), so against the true target the error is
