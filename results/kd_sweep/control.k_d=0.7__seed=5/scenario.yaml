@@ -20,11 +20,14 @@ fixture:
       frame: base
       direction: [0, 1, 0]
       name: l1
+  boundaries:
+    []
   bound:
     pos_mm: 10
     ori_deg: 10
   stop_on_violation: false
 control:
+  law: paper
   mode: manual
   c_U_linear: 0.005
   c_U_angular: 0.05

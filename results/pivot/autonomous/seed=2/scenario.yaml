@@ -20,11 +20,14 @@ fixture:
       frame: base
       direction: [0, 0, 1]
       name: a1
+  boundaries:
+    []
   bound:
     pos_mm: 10
     ori_deg: 10
   stop_on_violation: false
 control:
+  law: paper
   mode: autonomous
   c_U_linear: 0.005
   c_U_angular: 0.5
