@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 
 #include "tools/vfsim/experiment.h"
 
@@ -57,6 +60,27 @@ TEST(PathFixture, TheToolFollowsTheLAroundItsCorner) {
   EXPECT_LT(worst_legs, 0.1e-3);
   EXPECT_LT(worst_corner, 0.010 / std::sqrt(2));
   EXPECT_LT(sum / t.all.size(), 0.2e-3);
+}
+
+// The summary states a path fixture's D at the start: the first leg's
+// direction (base y), then no angular column (no rotation allowed).
+TEST(PathFixture, TheSummaryStatesThePathsTangentAtTheStartInD) {
+  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/examples/path.yaml", "", {"duration_s=0.05"});
+  const std::string dir = ::testing::TempDir() + "/vfsim_fixture_test_D";
+  const RunOutcome o = RunScenario(s, *LoadRobot(s), dir, nullptr);
+  ASSERT_EQ(o.result.status, RunStatus::kCompleted);
+  std::ifstream in(dir + "/summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string D = text.substr(text.find("\"D_base\""), 200);
+  // Six rows of one column: [0], [1], [0], [0], [0], [0] (up to rounding).
+  int rows = 0;
+  double col[6];
+  for (std::size_t at = D.find('['); rows < 6; ++rows) {
+    at = D.find('[', at + 1);
+    col[rows] = std::strtod(D.c_str() + at + 1, nullptr);
+  }
+  const double expected[6] = {0, 1, 0, 0, 0, 0};
+  for (int r = 0; r < 6; ++r) EXPECT_NEAR(col[r], expected[r], 1e-12) << "row " << r << " of " << D;
 }
 
 // boundary.yaml: a wall 20 mm along +y from the start, the hand pushing

@@ -1,6 +1,8 @@
 // ticks.csv and summary.json.
 #include "tools/vfsim/run_output.h"
 
+#include "controller/path.h"
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -154,12 +156,14 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
   DataPtr d = robot.MakeData();
   const Transform T = ForwardKinematics(robot, s.q0, d.get());
   const VirtualFixture::DMatrix D_C = s.fixture.D_C(Quat(T.R), Quat(s.target.R));
+  std::vector<Vec6> columns;  // base frame; a path's tangent at the start's closest point first
+  if (const Path* path = s.fixture.path())
+    columns.push_back(Stack(path->Closest(T.p, ToPose(s.target)).tangent_B, Vec3::Zero()));
+  for (int c = 0; c < D_C.cols(); ++c) columns.push_back(Rotate6(T.R, D_C.col(c)));
   ordered_json rows = ordered_json::array();
   for (int r = 0; r < 6; ++r) {
     ordered_json row = ordered_json::array();
-    for (int c = 0; c < D_C.cols(); ++c) {
-      row.push_back(Rotate6(T.R, D_C.col(c))[r]);
-    }
+    for (const Vec6& c : columns) row.push_back(c[r]);
     rows.push_back(row);
   }
   j["fixture"] = {{"D_base", rows}};
