@@ -50,7 +50,8 @@ class Controller {
   virtual void Reset() {}
   // The law's fixture error for a TCP against a target, Eq. (10)-(14), without
   // ticking (no state changes): what the run reports against a moving
-  // target's true pose. False if the law has no such error.
+  // target's true pose. False, *error untouched, if the law has no such error
+  // (or its fixture has become degenerate).
   virtual bool Error(const Pose& /*tcp*/, const Pose& /*target*/, DeviationError* /*error*/) const { return false; }
 };
 

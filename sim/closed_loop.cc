@@ -245,9 +245,10 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   rec->target_true_B = TrueTarget(t_run);
   rec->target_B = MeasuredTarget(t_run);
   rec->control = controller_->Tick({rec->tcp_B, rec->target_B, sensor_.Wrench_C(), t_run});
+  // Against the true target when the law saw a measurement of it (a law
+  // without Error() leaves its own error in place).
   rec->error_true = rec->control.error;
-  if (config_.target_motion.measured() && !controller_->Error(rec->tcp_B, rec->target_true_B, &rec->error_true))
-    rec->error_true = rec->control.error;
+  if (config_.target_motion.measured()) controller_->Error(rec->tcp_B, rec->target_true_B, &rec->error_true);
   rec->q = JointPositions(robot_, d_.get());
   rec->qdot = JointVelocities(robot_, d_.get());
   rec->hand_wrench_B = hand_wrench_B_;

@@ -8,7 +8,7 @@
 namespace vfsim {
 
 CommandDelay::CommandDelay(int steps) {
-  if (steps < 0) RequireParameter(false, "loop.command_delay_steps", steps, ">= 0");
+  RequireParameter(steps >= 0, "loop.command_delay_steps", steps, ">= 0");
   line_.assign(static_cast<std::size_t>(steps), Vec6j::Zero());
 }
 

@@ -73,23 +73,26 @@ std::string ResolveTool(const std::string& tool, const ScenarioReader& r) {
 }
 
 // target.motion.track_csv: "t_s,x_mm,y_mm,z_mm", strictly increasing times,
-// offsets within 500 mm; refused with the CSV's own file:line.
+// offsets within 500 mm; refused with the CSV's own file:line and where the
+// scenario named it.
 std::vector<std::pair<double, Vec3>> ReadTrack(const std::string& path, const ScenarioReader& r) {
   std::ifstream in(path);
   std::error_code ec;
   if (!in || fs::is_directory(path, ec))
     r.Fail("target.motion.track_csv", "cannot read " + path, "a CSV file, relative to the scenario file");
+  const std::string named_at = " [read for target.motion.track_csv at " + r.WhereIs("target.motion.track_csv") + "]";
+  const auto refuse = [&](const std::string& message) { throw InputError(message + named_at); };
   const char* kHeader = "t_s,x_mm,y_mm,z_mm";
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kHeader) throw InputError(path + ":1: the header is '" + line + "' (allowed: " + kHeader + ")");
+  if (line != kHeader) refuse(path + ":1: the header is '" + line + "' (allowed: " + kHeader + ")");
   std::vector<std::pair<double, Vec3>> track;
   for (long n = 2; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const std::string where = path + ":" + std::to_string(n) + ": ";
-    if (track.size() >= 1000000) throw InputError(where + "more than 1000000 rows (allowed: at most 1000000)");
+    if (track.size() >= 1000000) refuse(where + "more than 1000000 rows (allowed: at most 1000000)");
     double v[4];
     std::stringstream ss(line);
     std::string cell;
@@ -98,17 +101,16 @@ std::vector<std::pair<double, Vec3>> ReadTrack(const std::string& path, const Sc
       char* end = nullptr;
       if (!std::getline(ss, cell, ',') || (v[i] = std::strtod(cell.c_str(), &end), end == cell.c_str()) || *end ||
           !std::isfinite(v[i]))
-        throw InputError(where + column[i] + ": '" + cell + "' is not a number (allowed: 4 numbers a row, " + kHeader + ")");
+        refuse(where + column[i] + ": '" + cell + "' is not a number (allowed: 4 numbers a row, " + kHeader + ")");
       if (i > 0 && std::abs(v[i]) > 500)
-        throw InputError(where + column[i] + ": " + cell + " is out of range (allowed: -500 .. 500 mm)");
+        refuse(where + column[i] + ": " + cell + " is out of range (allowed: -500 .. 500 mm)");
     }
-    if (std::getline(ss, cell, ','))
-      throw InputError(where + "more than 4 columns (allowed: " + std::string(kHeader) + ")");
+    if (std::getline(ss, cell, ',')) refuse(where + "more than 4 columns (allowed: " + std::string(kHeader) + ")");
     if (!track.empty() && !(v[0] > track.back().first))
-      throw InputError(where + "t_s: " + ShortestDecimal(v[0]) + " is not after the row before (allowed: increasing times)");
+      refuse(where + "t_s: " + ShortestDecimal(v[0]) + " is not after the row before (allowed: increasing times)");
     track.emplace_back(v[0], Vec3(v[1], v[2], v[3]) / 1000);
   }
-  if (track.size() < 2) throw InputError(path + ": " + std::to_string(track.size()) + " rows (allowed: at least 2)");
+  if (track.size() < 2) refuse(path + ": " + std::to_string(track.size()) + " rows (allowed: at least 2)");
   return track;
 }
 
@@ -220,13 +222,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   if (!f.track_csv.empty()) {
     const fs::path given(f.track_csv);
     const fs::path path = given.is_absolute() ? given : fs::path(file).parent_path() / given;
-    try {
-      s.loop.target_motion.track = ReadTrack(path.string(), r);
-    } catch (const InputError& e) {  // say which scenario, and where, named the file
-      const std::string m = e.what();
-      if (m.find(file) != std::string::npos) throw;
-      throw InputError(m + " [read for target.motion.track_csv at " + r.WhereIs("target.motion.track_csv") + "]");
-    }
+    s.loop.target_motion.track = ReadTrack(path.string(), r);
     // The resolved scenario names it absolutely: it is written elsewhere.
     s.resolved["target"]["motion"]["track_csv"] = fs::absolute(path).lexically_normal().string();
   }

@@ -219,28 +219,27 @@ void ScenarioReader::FailAt(const Layer& layer, const YAML::Node& node, const st
   throw InputError(Where(layer, node) + key + ": " + what + " (allowed: " + allowed + ")");
 }
 
-void ScenarioReader::Fail(const std::string& key, const std::string& what,
-                          const std::string& allowed) const {
+// "file:line: " of the layer and node that write key, as messages name it.
+std::string ScenarioReader::Located(const std::string& key) const {
   const Layer* layer = nullptr;
-  const YAML::Node node = Find(key, &layer);
-  if (node.IsDefined()) FailAt(*layer, node, Path(key), what, allowed);
+  if (const YAML::Node node = Find(key, &layer); node.IsDefined()) return Where(*layer, node);
   // A dotted key ("control.thresholds.ori_manual_deg", "fixture.units[1].direction"):
   // the first layer that writes it.
   for (const Layer& l : layers_)
-    if (const YAML::Node n = NodeAt(l.node, key); n.IsDefined()) FailAt(l, n, Path(key), what, allowed);
+    if (const YAML::Node n = NodeAt(l.node, key); n.IsDefined()) return Where(l, n);
   // Not written anywhere: point at the enclosing map of the first layer.
   const Layer& first = layers_.empty() ? Layer{} : layers_.back();
-  throw InputError(Where(first, first.node) + Path(key) + ": " + what + " (allowed: " + allowed + ")");
+  return Where(first, first.node);
+}
+
+void ScenarioReader::Fail(const std::string& key, const std::string& what,
+                          const std::string& allowed) const {
+  throw InputError(Located(key) + Path(key) + ": " + what + " (allowed: " + allowed + ")");
 }
 
 std::string ScenarioReader::WhereIs(const std::string& key) const {
-  try {
-    Fail(key, "", "");
-  } catch (const InputError& e) {
-    const std::string m = e.what();  // "file:line: key: ..."
-    return m.substr(0, m.find(": " + Path(key)));
-  }
-  return "";
+  const std::string at = Located(key);  // "file:line: "
+  return at.substr(0, at.size() - 2);
 }
 
 namespace {

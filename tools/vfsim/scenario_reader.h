@@ -95,6 +95,8 @@ class ScenarioReader {
   YAML::Node Find(const std::string& key, const Layer** layer) const;
   [[noreturn]] void FailAt(const Layer& layer, const YAML::Node& node, const std::string& key,
                            const std::string& what, const std::string& allowed) const;
+  // "file:line: " (or "--set k=v: ") of where key is written, for Fail and WhereIs.
+  std::string Located(const std::string& key) const;
   std::string Path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
 
   std::vector<Layer> layers_;
