@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tools/vfsim/experiment.h"
+#include "tests/tools/test_files.h"
 #include "tools/vfsim/scenario_reader.h"
 
 namespace vfsim {
@@ -16,25 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh folder of the running test's own: ctest runs each test as its own
-// process, two at a time, so a shared folder would be cleared under another.
-std::string Dir() {
-  const std::string d = ::testing::TempDir() + "/vfsim_calibration_test_" +
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  static std::string made;
-  if (made != d) {
-    fs::remove_all(d);
-    fs::create_directories(d);
-    made = d;
-  }
-  return d;
-}
 
-std::string Write(const std::string& name, const std::string& text) {
-  const std::string path = Dir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 // A short stroke along a hard line: the drift off it is servo lag, which
 // falls as the servo's bandwidth rises.
@@ -53,34 +36,34 @@ double MeanPosAt(const std::string& scenario, double bandwidth_hz, std::uint64_t
 // The run at 60 Hz is the data; the fit starts at 120 Hz and must come back
 // to 60 within 2 % (the knob's range is 30 .. 200 Hz).
 TEST(Calibrate, RecoversAKnobsValueFromARunMadeWithIt) {
-  const std::string scenario = Write("stroke.yaml", kStroke);
+  const std::string scenario = WriteTestFile("stroke.yaml", kStroke);
   const double known = 60;
   const double data = MeanPosAt(scenario, known, 1);
   ASSERT_LT(MeanPosAt(scenario, 120, 1), 0.8 * data) << "the metric must tell 60 Hz from 120 Hz";
-  const std::string cal = Write("recover.yaml",
+  const std::string cal = WriteTestFile("recover.yaml",
                                 "protocol: free\nseeds: [1]\nbudget: {evaluations: 40, xtol: 0.0005}\n"
                                 "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, start: 120}\n"
                                 "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: " +
                                     ShortestDecimal(data) + "}\n");
   const Calibration c = LoadCalibration(cal);
   std::ostringstream log;
-  const CalibrationResult r = RunCalibration(c, 2, Dir() + "/out", false, "test", log, nullptr);
+  const CalibrationResult r = RunCalibration(c, 2, TestDir() + "/out", false, "test", log, nullptr);
   ASSERT_EQ(r.values.size(), 1u);
   std::printf("known %.3f Hz, recovered %.3f Hz after %d evaluations\n", known, r.values[0], r.evaluations);
   EXPECT_NEAR(r.values[0], known, 0.02 * known) << log.str();
   EXPECT_LT(r.objective, 1e-3);
-  EXPECT_TRUE(fs::exists(Dir() + "/out/fit.yaml"));
-  EXPECT_TRUE(fs::exists(Dir() + "/out/evaluations.csv"));
-  EXPECT_TRUE(fs::exists(Dir() + "/out/objective.png"));
-  const YAML::Node fit = YAML::LoadFile(Dir() + "/out/fit.yaml");
+  EXPECT_TRUE(fs::exists(TestDir() + "/out/fit.yaml"));
+  EXPECT_TRUE(fs::exists(TestDir() + "/out/evaluations.csv"));
+  EXPECT_TRUE(fs::exists(TestDir() + "/out/objective.png"));
+  const YAML::Node fit = YAML::LoadFile(TestDir() + "/out/fit.yaml");
   EXPECT_NEAR(fit["shared"]["servo"]["bandwidth_hz"].as<double>(), r.values[0], 1e-9);
   EXPECT_EQ(fit["residuals"].size(), 1u);
 }
 
 std::string Refusal(const std::string& text) {
-  Write("stroke.yaml", kStroke);
+  WriteTestFile("stroke.yaml", kStroke);
   try {
-    LoadCalibration(Write("bad.yaml", text));
+    LoadCalibration(WriteTestFile("bad.yaml", text));
   } catch (const InputError& e) {
     return e.what();
   }
@@ -139,7 +122,7 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
 
 // The paper protocol fits on uncompensated rows only.
 TEST(Calibrate, ThePaperProtocolRefusesATargetRunWithCompensation) {
-  Write("manual.yaml",
+  WriteTestFile("manual.yaml",
         "duration_s: 4\nfixture: {units: [{kind: linear, frame: base, direction: [0, 1, 0]}]}\n"
         "control: {mode: manual}\nhand:\n  script:\n    - stroke: {amplitude_mm: 60, speed_mps: 0.06}\n");
   const std::string again = Refusal(

@@ -10,6 +10,7 @@
 #include <mutex>
 
 #include "controller/parameter_check.h"
+#include "tests/tools/test_files.h"
 #include "tools/vfsim/experiment.h"
 #include "tools/vfsim/scenario_schema.h"
 
@@ -55,23 +56,7 @@ void Register() {
   std::call_once(once, [] { RegisterLaw<PushParams, PushAlongY>("push_along_y", "moves the TCP along base y"); });
 }
 
-std::string Write(const std::string& name, const std::string& text) {
-  const std::string dir = ::testing::TempDir() + "/vfsim_law_test_" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
-std::string Refusal(const std::string& file) {
-  try {
-    LoadScenario(file, "", {});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(Laws, ThePapersAreBuiltInAndANameIsTakenOnce) {
   Register();
@@ -84,33 +69,33 @@ TEST(Laws, ThePapersAreBuiltInAndANameIsTakenOnce) {
 TEST(Laws, AScenarioPicksALawAndItsParametersAreReadLikeAnyField) {
   Register();
   const Scenario s = LoadScenario(
-      Write("push.yaml", "control:\n  law: push_along_y\n  push_along_y: {speed_mps: 0.02}\nhand: {enabled: false}\n"),
+      WriteTestFile("push.yaml", "control:\n  law: push_along_y\n  push_along_y: {speed_mps: 0.02}\nhand: {enabled: false}\n"),
       "", {});
   EXPECT_EQ(s.law_name, "push_along_y");
   EXPECT_EQ(s.resolved["control"]["law"].as<std::string>(), "push_along_y");
   EXPECT_EQ(s.resolved["control"]["push_along_y"]["speed_mps"].as<double>(), 0.02);
   // The default comes from the parameter struct.
-  const Scenario d = LoadScenario(Write("default.yaml", "control: {law: push_along_y}\n"), "", {});
+  const Scenario d = LoadScenario(WriteTestFile("default.yaml", "control: {law: push_along_y}\n"), "", {});
   EXPECT_EQ(d.resolved["control"]["push_along_y"]["speed_mps"].as<double>(), PushParams{}.speed_mps);
   // The paper's law writes no block of its own.
-  const Scenario p = LoadScenario(Write("paper.yaml", "{}\n"), "", {});
+  const Scenario p = LoadScenario(WriteTestFile("paper.yaml", "{}\n"), "", {});
   EXPECT_EQ(p.resolved["control"]["law"].as<std::string>(), "paper");
   EXPECT_FALSE(p.resolved["control"]["push_along_y"].IsDefined());
 }
 
 TEST(Laws, BadLawInputIsRefusedNamingFileLineAndKey) {
   Register();
-  std::string f = Write("range.yaml", "control:\n  law: push_along_y\n  push_along_y: {speed_mps: 5}\n");
-  EXPECT_EQ(Refusal(f), f + ":3: control.push_along_y.speed_mps: 5 is out of range (allowed: 0 .. 0.05 m/s)");
-  f = Write("unknown.yaml", "control:\n  law: nope\n");
-  EXPECT_EQ(Refusal(f), f + ":2: control.law: 'nope' is not one of the choices (allowed: paper, push_along_y)");
-  f = Write("other.yaml", "control:\n  push_along_y: {speed_mps: 0.01}\n");
-  EXPECT_NE(Refusal(f).find(f + ":2: control.push_along_y: parameters of law 'push_along_y', but control.law is 'paper'"),
+  std::string f = WriteTestFile("range.yaml", "control:\n  law: push_along_y\n  push_along_y: {speed_mps: 5}\n");
+  EXPECT_EQ(ScenarioRefusal(f), f + ":3: control.push_along_y.speed_mps: 5 is out of range (allowed: 0 .. 0.05 m/s)");
+  f = WriteTestFile("unknown.yaml", "control:\n  law: nope\n");
+  EXPECT_EQ(ScenarioRefusal(f), f + ":2: control.law: 'nope' is not one of the choices (allowed: paper, push_along_y)");
+  f = WriteTestFile("other.yaml", "control:\n  push_along_y: {speed_mps: 0.01}\n");
+  EXPECT_NE(ScenarioRefusal(f).find(f + ":2: control.push_along_y: parameters of law 'push_along_y', but control.law is 'paper'"),
             std::string::npos)
-      << Refusal(f);
+      << ScenarioRefusal(f);
   // The law's own check, mapped to the line of the key it names.
-  f = Write("limit.yaml", "control:\n  law: push_along_y\n  limits: {linear_mps: 0.01}\n  push_along_y:\n    speed_mps: 0.03\n");
-  EXPECT_EQ(Refusal(f), f + ":5: control.push_along_y.speed_mps: above control.limits.linear_mps (allowed: at most "
+  f = WriteTestFile("limit.yaml", "control:\n  law: push_along_y\n  limits: {linear_mps: 0.01}\n  push_along_y:\n    speed_mps: 0.03\n");
+  EXPECT_EQ(ScenarioRefusal(f), f + ":5: control.push_along_y.speed_mps: above control.limits.linear_mps (allowed: at most "
                             "the linear twist limit)");
 }
 
@@ -127,7 +112,7 @@ TEST(Laws, ARegisteredLawIsDocumentedWithItsParameters) {
 TEST(Laws, ACustomLawRunsInTheClosedLoop) {
   Register();
   const Scenario s = LoadScenario(
-      Write("run.yaml", "duration_s: 2\ncontrol:\n  law: push_along_y\n  push_along_y: {speed_mps: 0.02}\n"
+      WriteTestFile("run.yaml", "duration_s: 2\ncontrol:\n  law: push_along_y\n  push_along_y: {speed_mps: 0.02}\n"
                         "hand: {enabled: false}\n"),
       "", {});
   struct Ticks : TickSink {

@@ -8,32 +8,15 @@
 #include <fstream>
 #include <iterator>
 
+#include "tests/tools/test_files.h"
+
 namespace vfsim {
 namespace {
 
-// Into a folder of the running test's own: ctest runs each test as its own
-// process, two at a time, and two tests may write files of the same name.
-std::string Write(const std::string& name, const std::string& text) {
-  const std::string dir = ::testing::TempDir() + "/vfsim_scenario_test_" +
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  std::filesystem::create_directories(dir);
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
-std::string Refusal(const std::string& file, const std::string& name = "",
-                    const std::vector<std::string>& sets = {}) {
-  try {
-    LoadScenario(file, name, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(Scenario, DefaultsAreThePapersSetup) {
-  const Scenario s = LoadScenario(Write("empty.yaml", "{}\n"), "", {});
+  const Scenario s = LoadScenario(WriteTestFile("empty.yaml", "{}\n"), "", {});
   EXPECT_EQ(s.name, "empty");
   EXPECT_EQ(s.duration_s, 20);
   EXPECT_LT((s.target.p - Vec3(0.621, 0, 0.548)).norm(), 1e-12);
@@ -49,7 +32,7 @@ TEST(Scenario, DefaultsAreThePapersSetup) {
 // One fact, one place: an empty scenario gives each library struct exactly
 // its own default-constructed value (the schema reads its defaults from them).
 TEST(Scenario, AnEmptyScenarioGivesEveryStructItsOwnDefaults) {
-  const Scenario s = LoadScenario(Write("empty.yaml", "{}\n"), "", {});
+  const Scenario s = LoadScenario(WriteTestFile("empty.yaml", "{}\n"), "", {});
   const ControllerConfig c;
   EXPECT_EQ(s.control.gains.c_U, c.gains.c_U);
   EXPECT_EQ(s.control.gains.c_V, c.gains.c_V);
@@ -86,7 +69,7 @@ TEST(Scenario, AnEmptyScenarioGivesEveryStructItsOwnDefaults) {
   EXPECT_EQ(s.hand->effort.max_lead_rad, h.effort.max_lead_rad);
   EXPECT_EQ(s.hand->effort.bias_direction_B, h.effort.bias_direction_B);
   // A script segment's defaults are HandSegment's.
-  const Scenario seg = LoadScenario(Write("seg.yaml", "hand: {script: [{stroke: {}}, {rotate: {}}]}\n"), "", {});
+  const Scenario seg = LoadScenario(WriteTestFile("seg.yaml", "hand: {script: [{stroke: {}}, {rotate: {}}]}\n"), "", {});
   const HandSegment d;
   EXPECT_EQ(seg.hand->script[0].amplitude_m, d.amplitude_m);
   EXPECT_EQ(seg.hand->script[0].speed_mps, d.speed_mps);
@@ -96,8 +79,8 @@ TEST(Scenario, AnEmptyScenarioGivesEveryStructItsOwnDefaults) {
 
 // A library's refusal names the key that is wrong, at its line.
 TEST(Scenario, InvertedOrientationThresholdsNameTheOrientationKey) {
-  const std::string f = Write("thr.yaml", "control:\n  mode: combined\n  thresholds:\n    ori_autonomous_deg: 3\n");
-  const std::string msg = Refusal(f);
+  const std::string f = WriteTestFile("thr.yaml", "control:\n  mode: combined\n  thresholds:\n    ori_autonomous_deg: 3\n");
+  const std::string msg = ScenarioRefusal(f);
   EXPECT_NE(msg.find(f + ":4: control.thresholds.ori_autonomous_deg: not below ori_manual_deg"), std::string::npos)
       << msg;
   EXPECT_EQ(msg.find("pos_autonomous"), std::string::npos) << msg;
@@ -106,7 +89,7 @@ TEST(Scenario, InvertedOrientationThresholdsNameTheOrientationKey) {
 }
 
 TEST(Scenario, VariantsOverrideTheBaseAndSetOverridesBoth) {
-  const std::string f = Write("variants.yaml",
+  const std::string f = WriteTestFile("variants.yaml",
                               "base:\n"
                               "  duration_s: 7\n"
                               "  control: {mode: manual, k_d: 0.5, c_V: 0.2}\n"
@@ -124,60 +107,60 @@ TEST(Scenario, VariantsOverrideTheBaseAndSetOverridesBoth) {
   EXPECT_EQ(b.control.k_d, 0.1);
   EXPECT_EQ(b.seed, 42u);
   EXPECT_LT((b.target.p - Vec3(0.6, 0.01, 0.5)).norm(), 1e-12);
-  EXPECT_NE(Refusal(f).find("choose one with --name (allowed: a, b)"), std::string::npos);
-  EXPECT_NE(Refusal(f, "c").find("no scenario named 'c' (allowed: a, b)"), std::string::npos);
+  EXPECT_NE(ScenarioRefusal(f).find("choose one with --name (allowed: a, b)"), std::string::npos);
+  EXPECT_NE(ScenarioRefusal(f, "c").find("no scenario named 'c' (allowed: a, b)"), std::string::npos);
 }
 
 TEST(Scenario, RefusesWithFileLineKeyAndAllowedValues) {
-  const std::string f = Write("bad_mode.yaml", "duration_s: 5\ncontrol:\n  mode: magic\n");
-  EXPECT_EQ(Refusal(f), f + ":3: control.mode: 'magic' is not one of the choices "
+  const std::string f = WriteTestFile("bad_mode.yaml", "duration_s: 5\ncontrol:\n  mode: magic\n");
+  EXPECT_EQ(ScenarioRefusal(f), f + ":3: control.mode: 'magic' is not one of the choices "
                             "(allowed: none, manual, autonomous, combined)");
-  const std::string g = Write("bad_key.yaml", "duration_s: 5\ncontrol:\n  k_dd: 0.9\n");
-  const std::string msg = Refusal(g);
+  const std::string g = WriteTestFile("bad_key.yaml", "duration_s: 5\ncontrol:\n  k_dd: 0.9\n");
+  const std::string msg = ScenarioRefusal(g);
   EXPECT_EQ(msg.rfind(g + ":3: control.k_dd: unknown key (allowed: ", 0), 0u) << msg;
   EXPECT_NE(msg.find("k_d"), std::string::npos);
-  const std::string h = Write("bad_type.yaml", "duration_s: soon\n");
-  EXPECT_EQ(Refusal(h), h + ":1: duration_s: not a number (allowed: 0.01 .. 36000 s)");
-  const std::string i = Write("bad_range.yaml", "\n\ncontrol: {k_d: 1.5}\n");
-  EXPECT_EQ(Refusal(i), i + ":3: control.k_d: 1.5 is out of range (allowed: 0 .. 1)");
-  const std::string j = Write("bad_syntax.yaml", "a: [1, 2\nb: 3\n");
-  EXPECT_NE(Refusal(j).find(j + ":"), std::string::npos);
-  EXPECT_NE(Refusal(j).find("YAML syntax error"), std::string::npos);
-  const std::string k = Write("bad_list.yaml", "target: {p_mm: [1, 2]}\n");
-  EXPECT_NE(Refusal(k).find(k + ":1: target.p_mm: expected a list of 3 numbers"), std::string::npos);
+  const std::string h = WriteTestFile("bad_type.yaml", "duration_s: soon\n");
+  EXPECT_EQ(ScenarioRefusal(h), h + ":1: duration_s: not a number (allowed: 0.01 .. 36000 s)");
+  const std::string i = WriteTestFile("bad_range.yaml", "\n\ncontrol: {k_d: 1.5}\n");
+  EXPECT_EQ(ScenarioRefusal(i), i + ":3: control.k_d: 1.5 is out of range (allowed: 0 .. 1)");
+  const std::string j = WriteTestFile("bad_syntax.yaml", "a: [1, 2\nb: 3\n");
+  EXPECT_NE(ScenarioRefusal(j).find(j + ":"), std::string::npos);
+  EXPECT_NE(ScenarioRefusal(j).find("YAML syntax error"), std::string::npos);
+  const std::string k = WriteTestFile("bad_list.yaml", "target: {p_mm: [1, 2]}\n");
+  EXPECT_NE(ScenarioRefusal(k).find(k + ":1: target.p_mm: expected a list of 3 numbers"), std::string::npos);
 }
 
 TEST(Scenario, RefusesBadSetOverridesNamingThem) {
-  const std::string f = Write("plain.yaml", "duration_s: 5\n");
-  EXPECT_EQ(Refusal(f, "", {"control.k_d=2"}),
+  const std::string f = WriteTestFile("plain.yaml", "duration_s: 5\n");
+  EXPECT_EQ(ScenarioRefusal(f, "", {"control.k_d=2"}),
             "--set control.k_d=2: control.k_d: 2 is out of range (allowed: 0 .. 1)");
-  EXPECT_NE(Refusal(f, "", {"nonsense"}).find("--set nonsense: expected key=value"), std::string::npos);
-  EXPECT_NE(Refusal(f, "", {"contrl.mode=none"}).find("contrl: unknown key"), std::string::npos);
+  EXPECT_NE(ScenarioRefusal(f, "", {"nonsense"}).find("--set nonsense: expected key=value"), std::string::npos);
+  EXPECT_NE(ScenarioRefusal(f, "", {"contrl.mode=none"}).find("contrl: unknown key"), std::string::npos);
 }
 
 TEST(Scenario, RefusesWhatOnlyTheModelCanTell) {
-  const std::string far = Write("far.yaml", "target: {p_mm: [2500, 0, 500]}\n");
-  EXPECT_NE(Refusal(far).find("out of reach"), std::string::npos) << Refusal(far);
-  const std::string model = Write("model.yaml", "robot: {model: /nowhere/pa10.xml}\n");
-  EXPECT_NE(Refusal(model).find(model + ":1: robot.model: /nowhere/pa10.xml: cannot read"), std::string::npos)
-      << Refusal(model);
-  const std::string tool = Write("tool.yaml", "robot: {tool: spoon}\n");
-  EXPECT_NE(Refusal(tool).find("robot.tool: no tool file"), std::string::npos);
-  EXPECT_NE(Refusal(tool).find("pointer"), std::string::npos) << "lists the tools there are";
-  const std::string fixture = Write("fixture.yaml",
+  const std::string far = WriteTestFile("far.yaml", "target: {p_mm: [2500, 0, 500]}\n");
+  EXPECT_NE(ScenarioRefusal(far).find("out of reach"), std::string::npos) << ScenarioRefusal(far);
+  const std::string model = WriteTestFile("model.yaml", "robot: {model: /nowhere/pa10.xml}\n");
+  EXPECT_NE(ScenarioRefusal(model).find(model + ":1: robot.model: /nowhere/pa10.xml: cannot read"), std::string::npos)
+      << ScenarioRefusal(model);
+  const std::string tool = WriteTestFile("tool.yaml", "robot: {tool: spoon}\n");
+  EXPECT_NE(ScenarioRefusal(tool).find("robot.tool: no tool file"), std::string::npos);
+  EXPECT_NE(ScenarioRefusal(tool).find("pointer"), std::string::npos) << "lists the tools there are";
+  const std::string fixture = WriteTestFile("fixture.yaml",
                                     "fixture:\n  units:\n"
                                     "    - {kind: linear, direction: [0, 1, 0]}\n"
                                     "    - {kind: linear, direction: [0, -2, 0], name: again}\n");
-  const std::string msg = Refusal(fixture);
+  const std::string msg = ScenarioRefusal(fixture);
   EXPECT_EQ(msg.rfind(fixture + ":4: fixture.units[1].direction: linear unit 1 'again'", 0), 0u) << msg;
   EXPECT_EQ(msg.find("(allowed:"), msg.rfind("(allowed:")) << "one allowed clause: " << msg;
   EXPECT_NE(msg.find("linearly dependent"), std::string::npos);
-  const std::string band = Write("band.yaml", "control: {thresholds: {pos_manual_mm: 1, pos_autonomous_mm: 2}}\n");
-  EXPECT_NE(Refusal(band).find("control.thresholds.pos_autonomous_mm"), std::string::npos) << Refusal(band);
+  const std::string band = WriteTestFile("band.yaml", "control: {thresholds: {pos_manual_mm: 1, pos_autonomous_mm: 2}}\n");
+  EXPECT_NE(ScenarioRefusal(band).find("control.thresholds.pos_autonomous_mm"), std::string::npos) << ScenarioRefusal(band);
 }
 
 TEST(Scenario, HandScriptsAreReadAndCheckedPerSegment) {
-  const std::string f = Write("hand.yaml",
+  const std::string f = WriteTestFile("hand.yaml",
                               "hand:\n  script:\n"
                               "    - stroke: {amplitude_mm: 100, speed_mps: 0.04, count: 2}\n"
                               "    - rotate: {angle_deg: 90}\n"
@@ -190,17 +173,17 @@ TEST(Scenario, HandScriptsAreReadAndCheckedPerSegment) {
   EXPECT_NEAR(s.hand->script[1].angle_rad, kPi / 2, 1e-15);
   EXPECT_LT((s.hand->script[1].pivot_B - s.target.p).norm(), 1e-9) << "pivots about the start TCP";
   EXPECT_EQ(s.hand->script[2].wrench_B.head<3>(), Vec3(1, 2, 3));
-  const std::string g = Write("bad_hand.yaml", "hand:\n  script:\n    - wiggle: {}\n");
-  EXPECT_EQ(Refusal(g), g + ":3: hand.script[0]: 'wiggle' is not a known kind (allowed: stroke, rotate, hold, push)");
+  const std::string g = WriteTestFile("bad_hand.yaml", "hand:\n  script:\n    - wiggle: {}\n");
+  EXPECT_EQ(ScenarioRefusal(g), g + ":3: hand.script[0]: 'wiggle' is not a known kind (allowed: stroke, rotate, hold, push)");
 }
 
 // The resolved scenario, loaded again, is the same scenario.
 TEST(Scenario, ResolvedScenarioRoundTrips) {
-  const Scenario a = LoadScenario(Write("rt.yaml", "control: {mode: combined, k_V: 3.3}\nsensor: {lowpass_hz: 12.5}\n"),
+  const Scenario a = LoadScenario(WriteTestFile("rt.yaml", "control: {mode: combined, k_V: 3.3}\nsensor: {lowpass_hz: 12.5}\n"),
                                   "", {"seed=9"});
   YAML::Emitter e;
   e << a.resolved;
-  const Scenario b = LoadScenario(Write("rt_resolved.yaml", e.c_str()), "", {});
+  const Scenario b = LoadScenario(WriteTestFile("rt_resolved.yaml", e.c_str()), "", {});
   YAML::Emitter e2;
   e2 << b.resolved;
   EXPECT_EQ(std::string(e.c_str()), std::string(e2.c_str()));
@@ -229,7 +212,7 @@ void CollectKeys(const YAML::Node& node, const std::string& prefix, std::vector<
 
 TEST(Scenario, EveryFieldIsDocumented) {
   const Scenario s = LoadScenario(
-      Write("all.yaml",
+      WriteTestFile("all.yaml",
             "robot: {ee_tcp: {p_mm: [0, 0, 10]}}\n"
             "start: {tcp: {p_mm: [621, 0, 554], rpy_deg: [-90, 0, -90]}}\n"
             "control: {C_U: [1, 1, 1, 1, 1, 1], C_V: [0, 0, 0, 0, 0, 0]}\n"
@@ -263,8 +246,8 @@ const char* kFit =
 // and above nothing else; with any number of --set layers (an insert into
 // the layer list once overwrote the file's own layers with the fit's).
 TEST(Calibration, AScenarioReadsItsFitUnderAnyNumberOfSets) {
-  Write("fit.yaml", kFit);
-  const std::string f = Write("with_fit.yaml",
+  WriteTestFile("fit.yaml", kFit);
+  const std::string f = WriteTestFile("with_fit.yaml",
                               "base:\n  calibration: {file: fit.yaml, experiment: stroke}\n  duration_s: 3\n"
                               "  control: {k_d: 0.5}\nscenarios:\n  a: {control: {c_V: 0.25}}\n");
   for (int n = 0; n <= 6; ++n) {
@@ -284,19 +267,19 @@ TEST(Calibration, AScenarioReadsItsFitUnderAnyNumberOfSets) {
 }
 
 TEST(Calibration, ABadReferenceOrAValueSetTwiceIsRefusedNamingFileLineAndKey) {
-  Write("fit.yaml", kFit);
-  EXPECT_NE(Refusal(Write("twice.yaml", "calibration: {file: fit.yaml, experiment: stroke}\nservo:\n  bandwidth_hz: 50\n"))
+  WriteTestFile("fit.yaml", kFit);
+  EXPECT_NE(ScenarioRefusal(WriteTestFile("twice.yaml", "calibration: {file: fit.yaml, experiment: stroke}\nservo:\n  bandwidth_hz: 50\n"))
                 .find("twice.yaml:3: servo.bandwidth_hz: also set by the calibration at "),
             std::string::npos);
-  EXPECT_NE(Refusal(Write("noexp.yaml", "calibration: {file: fit.yaml, experiment: twist}\n"))
+  EXPECT_NE(ScenarioRefusal(WriteTestFile("noexp.yaml", "calibration: {file: fit.yaml, experiment: twist}\n"))
                 .find("noexp.yaml:1: calibration.experiment: 'twist' is not in"),
             std::string::npos);
-  EXPECT_NE(Refusal(Write("noexp.yaml", "calibration: {file: fit.yaml, experiment: twist}\n")).find("(allowed: stroke, other)"),
+  EXPECT_NE(ScenarioRefusal(WriteTestFile("noexp.yaml", "calibration: {file: fit.yaml, experiment: twist}\n")).find("(allowed: stroke, other)"),
             std::string::npos);
-  EXPECT_NE(Refusal(Write("nofile.yaml", "calibration: {file: missing.yaml, experiment: a}\n")).find("missing.yaml: cannot read"),
+  EXPECT_NE(ScenarioRefusal(WriteTestFile("nofile.yaml", "calibration: {file: missing.yaml, experiment: a}\n")).find("missing.yaml: cannot read"),
             std::string::npos);
-  Write("badfit.yaml", "shared:\n  servo: {bandwith_hz: 77}\nexperiments: {a: {}}\n");
-  EXPECT_NE(Refusal(Write("usesbad.yaml", "calibration: {file: badfit.yaml, experiment: a}\n"))
+  WriteTestFile("badfit.yaml", "shared:\n  servo: {bandwith_hz: 77}\nexperiments: {a: {}}\n");
+  EXPECT_NE(ScenarioRefusal(WriteTestFile("usesbad.yaml", "calibration: {file: badfit.yaml, experiment: a}\n"))
                 .find("badfit.yaml:2: servo.bandwith_hz: unknown key"),
             std::string::npos);
 }
