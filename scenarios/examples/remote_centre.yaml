@@ -4,7 +4,8 @@
 # The hand's part of the twist is limited first and the compensation kept
 # (controller/README.md). At this admittance the pointer's inertia, which
 # the wrist sensor feels, drives the angular admittance loop into a ~40 Hz
-# oscillation (3 mm mean error without a filter); the sensor's 20 Hz low-pass,
+# oscillation (3 mm mean, 12.7 mm max without a filter, counted as a fixture
+# violation); the sensor's 20 Hz low-pass,
 # as the paper's software offers, damps it (scenarios/README.md, "Fixtures").
 duration_s: 8
 sensor: {lowpass_hz: 20}

@@ -124,6 +124,34 @@ TEST(RemoteCentre, TheTipStaysOnThePivotWithinTheServosLagWhileTheHandTurnsTheTo
   EXPECT_EQ(r.safety.fixture_violation_ticks, 0);
 }
 
+// The same case with the raw sensor: the wrist sensor feels the tool's inertia
+// I about the tip (~0.012 kg m^2), so the angular admittance loop
+// w_k+1 = c (tau_hand - I (w_k - w_k-1) / T) has the characteristic
+// z^2 + a z - a with a = c I / T: stable for a < 0.5, i.e. c_U_angular below
+// ~0.2 at 200 Hz (the servo's smoothing moves the onset to 0.26..0.28, see
+// scenarios/README.md). At 0.1 it holds within the lag; at 0.5 it oscillates,
+// and the run must say so: the violation is counted, with its peak.
+TEST(RemoteCentre, WithoutTheSensorFilterTheAdmittanceLoopIsStableOnlyBelowItsInertiaBound) {
+  const auto worst_of = [](const Ticks& t) {
+    double worst = 0;
+    for (const TickRecord& k : t.all) worst = std::max(worst, k.control.error.pos_m);
+    return worst;
+  };
+  Ticks low;
+  const RunResult held = RunExample("remote_centre", &low, {"sensor.lowpass_hz=0", "control.c_U_angular=0.1"});
+  ASSERT_EQ(held.status, RunStatus::kCompleted) << held.fault_detail;
+  EXPECT_LT(worst_of(low), 1e-3);  // the filtered case's lag bound is ~1.1 mm
+  EXPECT_EQ(held.safety.fixture_violation_ticks, 0);
+
+  Ticks high;
+  const RunResult swung = RunExample("remote_centre", &high, {"sensor.lowpass_hz=0", "control.c_U_angular=0.5"});
+  ASSERT_EQ(swung.status, RunStatus::kCompleted) << swung.fault_detail;
+  EXPECT_GT(worst_of(high), 5e-3);
+  EXPECT_GT(swung.safety.fixture_violation_ticks, 0);
+  EXPECT_GE(swung.safety.first_fixture_violation_s, 0);
+  EXPECT_GT(swung.safety.peak_violation_pos_m, 5e-3);
+}
+
 // moving_pivot.yaml: the pivot moves 5 mm sin(2 pi t / 4 s) along z; no hand.
 // Autonomous compensation is a first-order tracker at k_V = 5/s: the TCP
 // follows x_m through k / (s + k), so against the true target the error is
