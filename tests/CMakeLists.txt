@@ -43,7 +43,7 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/sensor_chain_test.cc
   sim/velocity_servo_test.cc
 )
-vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc tools/law_test.cc
+vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc tools/law_test.cc tools/sweep_test.cc
   tools/fixture_test.cc)
 # One process for the whole suite: its runs are computed once and shared by
 # every finding's test (discovered one by one, each would redo them all).
@@ -58,6 +58,7 @@ target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})
 
 vfsim_cli_test(vfsim_cli cli_test.sh cli 300)
 vfsim_cli_test(vfsim_bad_inputs bad_input_test.sh cli 600)
+vfsim_cli_test(vfsim_sweep_cli sweep_test.sh cli 300)
 vfsim_cli_test(vfsim_render_cli render_test.sh render 300)
 vfsim_cli_test(vfsim_layout layout_test.sh unit 30)
 # The generated field table and JSON Schema against the committed ones, and

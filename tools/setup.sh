@@ -18,6 +18,9 @@ VFSIM_PACKAGES=(
   libmujoco-samples     # tests/bench/: MuJoCo's record.cc, the rendering baseline
   clang libclang-rt-14-dev  # tools/test: libFuzzer and its sanitizer runtimes
   python3-jsonschema python3-yaml  # tests/: scenarios/vfsim.schema.json checked by a real validator
+  parallel              # tools/cluster/: the GNU parallel recipe, run for real by the tests (3 local shards)
+  pybind11-dev python3-dev python3-numpy  # python/: the vfsim module for /usr/bin/python3, ticks as NumPy arrays
+  python3-pandas        # python/: ticks as a DataFrame (optional for users; the tests cover it with and without)
 )
 
 vfsim_install_packages() {

@@ -42,8 +42,12 @@ check "another seed, other bytes" bash -c "! cmp -s '$work/a/ticks.csv' '$work/d
 
 "$vfsim" run "$short" --set record.ticks=false -o "$work/a2" > /dev/null
 cp "$work/a/ticks.csv" "$work/a2/ticks.csv"
-"$vfsim" run "$short" --set record.ticks=false -o "$work/a2" > /dev/null
-check "no stale ticks.csv beside a new summary" test ! -e "$work/a2/ticks.csv"
+"$vfsim" run "$short" --set record.ticks=false -o "$work/a2" > /dev/null 2> "$work/a2.err"
+check "a run into a folder vfsim already wrote is refused (exit 2)" test $? -eq 2
+check "and names the folder and the ways out" grep -q -- "-o $work/a2: not empty (allowed: .*--force" "$work/a2.err"
+check "and leaves the folder as it was" test -e "$work/a2/ticks.csv"
+"$vfsim" run "$short" --set record.ticks=false -o "$work/a2" --force > /dev/null
+check "--force: no stale ticks.csv beside a new summary" test ! -e "$work/a2/ticks.csv" -a -e "$work/a2/summary.json"
 
 # A fault: exit 3, the rows up to it, the summary says so.
 "$vfsim" run "$short" --set faults.sensor_nan_at_s=0.5 -o "$work/f" > /dev/null 2>&1
@@ -71,7 +75,7 @@ sleep 0.3
 kill -INT $pid
 wait $pid
 check "Ctrl-C during a sweep exits 3" test $? -eq 3
-check "Ctrl-C during a sweep: sweep.csv lists all 8 points" test "$(tail -n +2 "$work/si/sweep.csv" | wc -l)" -eq 8
+check "Ctrl-C during a sweep: sweep.csv lists all 8 points" test "$(grep -v '^#' "$work/si/sweep.csv" | tail -n +2 | wc -l)" -eq 8
 check "Ctrl-C during a sweep: some completed" grep -q ',completed,' "$work/si/sweep.csv"
 check "Ctrl-C during a sweep: some interrupted or not run" grep -qE ',(interrupted|not_run),' "$work/si/sweep.csv"
 sweep_ok=true

@@ -276,7 +276,7 @@ TEST(Calibration, ABadReferenceOrAValueSetTwiceIsRefusedNamingFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(ScenarioRefusal(WriteTestFile("noexp.yaml", "calibration: {file: fit.yaml, experiment: twist}\n")).find("(allowed: stroke, other)"),
             std::string::npos);
-  EXPECT_NE(ScenarioRefusal(WriteTestFile("nofile.yaml", "calibration: {file: missing.yaml, experiment: a}\n")).find("missing.yaml: cannot read"),
+  EXPECT_NE(ScenarioRefusal(WriteTestFile("nofile.yaml", "calibration: {file: missing.yaml, experiment: a}\n")).find("missing.yaml: no such file"),
             std::string::npos);
   WriteTestFile("badfit.yaml", "shared:\n  servo: {bandwith_hz: 77}\nexperiments: {a: {}}\n");
   EXPECT_NE(ScenarioRefusal(WriteTestFile("usesbad.yaml", "calibration: {file: badfit.yaml, experiment: a}\n"))

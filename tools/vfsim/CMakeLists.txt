@@ -6,7 +6,15 @@ find_package(Threads REQUIRED)
 
 find_package(NLopt REQUIRED)
 
+# The commit the program is built from, looked up at every build.
+set(build_info ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
+add_custom_target(vfsim_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${build_info} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${build_info}
+  COMMENT "vfsim: the build's git commit")
+
 add_library(vfsim_tools
+  ${build_info}
   calibration.cc
   experiment.cc
   law_registry.cc
@@ -18,7 +26,10 @@ add_library(vfsim_tools
   scenario_reader.cc
   scenario_schema.cc
   schema.cc
+  sha256.cc
+  sweep.cc
 )
+add_dependencies(vfsim_tools vfsim_build_info)
 target_include_directories(vfsim_tools PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
 # The source tree (scenarios/paper, results/, models/ while it exists) for the
@@ -33,5 +44,6 @@ set_target_properties(vfsim_tools PROPERTIES EXPORT_NAME tools)
 
 add_executable(vfsim vfsim_main.cc)
 target_link_libraries(vfsim PRIVATE vfsim_tools CLI11::CLI11 vfsim_warnings)
+target_compile_definitions(vfsim PRIVATE VFSIM_VERSION="${PROJECT_VERSION}")
 # build/vfsim, where the README and the scripts say it is.
 set_target_properties(vfsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

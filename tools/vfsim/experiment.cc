@@ -36,23 +36,26 @@ class TeeSink : public TickSink {
 
 }  // namespace
 
-ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot) {
-  std::unique_ptr<Controller> law =
-      s.law ? s.law->Make(s.fixture, s.control) : std::make_unique<AdmittanceController>(s.fixture, s.control);
-  return ClosedLoop(robot, s.loop, std::move(law), ToPose(s.target), s.q0, s.hand, s.seed);
+std::unique_ptr<Controller> MakeLaw(const Scenario& s) {
+  return s.law ? s.law->Make(s.fixture, s.control) : std::make_unique<AdmittanceController>(s.fixture, s.control);
+}
+
+ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot, std::unique_ptr<Controller> law) {
+  return ClosedLoop(robot, s.loop, law ? std::move(law) : MakeLaw(s), ToPose(s.target), s.q0, s.hand, s.seed);
+}
+
+std::string ResolvedScenarioText(const Scenario& s) {
+  YAML::Emitter e;
+  e << s.resolved;
+  return std::string("# Resolved by vfsim " VFSIM_VERSION ": every field, defaults filled.\n"
+                     "# `vfsim run` on this file repeats the run exactly.\n") +
+         e.c_str() + "\n";
 }
 
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also) {
   fs::create_directories(dir);
-  {
-    std::ofstream yaml(dir + "/scenario.yaml");
-    YAML::Emitter e;
-    e << s.resolved;
-    yaml << "# Resolved by vfsim " VFSIM_VERSION ": every field, defaults filled.\n"
-         << "# `vfsim run` on this file repeats the run exactly.\n"
-         << e.c_str() << "\n";
-  }
+  std::ofstream(dir + "/scenario.yaml") << ResolvedScenarioText(s);
   RunOutcome out;
   if (!s.record_ticks) fs::remove(dir + "/ticks.csv");  // no stale log beside a new summary
   {
@@ -68,11 +71,13 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
   return out;
 }
 
-RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop) {
+RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop, TickSink* also,
+                       std::unique_ptr<Controller> law) {
   TickLog log("");
-  ClosedLoop loop = MakeClosedLoop(s, robot);
+  ClosedLoop loop = MakeClosedLoop(s, robot, std::move(law));
+  TeeSink tee(&log, also);
   RunOutcome out;
-  out.result = loop.Run(s.duration_s, &log, stop);
+  out.result = loop.Run(s.duration_s, &tee, stop);
   out.metrics = log.metrics();
   return out;
 }
@@ -144,128 +149,6 @@ RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer
   const RunResult result = loop.Run(duration, renderer, stop);
   renderer->Finish();
   return result;
-}
-
-Vary ParseVary(const std::string& text) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw InputError("--vary " + text + ": expected key=v1,v2,... (allowed: a scenario key and its values)");
-  Vary v{text.substr(0, eq), {}};
-  int depth = 0;
-  std::string cur;
-  for (char c : text.substr(eq + 1)) {
-    if (c == '[' || c == '{') ++depth;
-    if (c == ']' || c == '}') --depth;
-    if (c == ',' && depth == 0) {
-      v.values.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  v.values.push_back(cur);
-  for (const std::string& value : v.values)
-    if (value.empty()) throw InputError("--vary " + text + ": an empty value (allowed: v1,v2,...)");
-  return v;
-}
-
-std::vector<SweepPoint> ExpandSweep(const std::vector<Vary>& varies, int trials, std::uint64_t seed) {
-  std::vector<SweepPoint> points{SweepPoint{}};
-  for (const Vary& v : varies) {
-    std::vector<SweepPoint> next;
-    for (const SweepPoint& p : points)
-      for (const std::string& value : v.values) {
-        SweepPoint q = p;
-        q.overrides.push_back({"--vary", v.key + "=" + value});
-        q.values.push_back(value);
-        q.dir_name += (q.dir_name.empty() ? "" : "__") + v.key + "=" + value;
-        next.push_back(q);
-      }
-    points = next;
-  }
-  std::vector<SweepPoint> out;
-  for (const SweepPoint& p : points)
-    for (int t = 0; t < trials; ++t) {
-      SweepPoint q = p;
-      q.seed = seed + t;
-      q.overrides.push_back({"--trials", "seed=" + std::to_string(q.seed)});
-      q.dir_name += (q.dir_name.empty() ? "" : "__") + std::string("seed=") + std::to_string(q.seed);
-      out.push_back(q);
-    }
-  for (SweepPoint& p : out)  // keep folder names to letters, digits and = . _ -
-    for (char& c : p.dir_name)
-      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '=' || c == '.' || c == '_' || c == '-')) c = '_';
-  return out;
-}
-
-
-std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
-                               const std::vector<std::string>& sets, const std::vector<Vary>& varies,
-                               int trials, int jobs, const std::string& out_dir, bool progress,
-                               const std::atomic<bool>* stop) {
-  // The base seed is the scenario's own, after the user's --set.
-  const std::uint64_t seed = LoadScenario(file, name, sets).seed;
-  const std::vector<SweepPoint> points = ExpandSweep(varies, trials, seed);
-  // Load (and check) every point before anything is written; in parallel, as
-  // each load parses the model and solves IK. The first bad point is reported.
-  std::vector<std::optional<Scenario>> loaded(points.size());
-  std::vector<std::string> errors(points.size());
-  ParallelFor(points.size(), jobs, nullptr, [&](std::size_t i) {
-    try {
-      loaded[i] = LoadScenario(file, name, sets, points[i].overrides);
-    } catch (const InputError& e) {
-      errors[i] = e.what();
-    }
-  });
-  for (const std::string& e : errors)
-    if (!e.empty()) throw InputError(e);
-
-  std::vector<SweepRun> runs;
-  std::map<std::string, std::shared_ptr<const RobotModel>> robots;  // one model per distinct robot
-  std::vector<std::shared_ptr<const RobotModel>> robot_of;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    Scenario& s = *loaded[i];
-    // The resolved `robot` section (model, tool, EE->TCP) is what makes a model.
-    YAML::Emitter robot_section;
-    robot_section << s.resolved["robot"];
-    const std::string key = robot_section.c_str();
-    if (!robots.count(key)) robots[key] = LoadRobot(s);
-    robot_of.push_back(robots[key]);
-    runs.push_back(SweepRun{points[i], std::move(s), {}});
-  }
-  fs::create_directories(out_dir);
-  std::atomic<std::size_t> done{0};
-  std::mutex print;
-  ParallelFor(runs.size(), jobs, stop, [&](std::size_t i) {
-    runs[i].outcome = RunScenario(runs[i].scenario, *robot_of[i], out_dir + "/" + runs[i].point.dir_name, stop);
-    runs[i].ran = true;
-    const std::size_t n = ++done;
-    if (progress) {
-      std::lock_guard<std::mutex> lock(print);
-      std::fprintf(stderr, "\r[%zu/%zu] %s%s %-40s", n, runs.size(), ToString(runs[i].outcome.result.status),
-                   runs[i].outcome.result.safety.fixture_violation_ticks ? " (fixture bound exceeded)" : "",
-                   runs[i].point.dir_name.c_str());
-      std::fflush(stderr);
-    }
-  });
-  if (progress) std::fprintf(stderr, "\n");
-
-  std::ofstream csv(out_dir + "/sweep.csv");
-  csv << "run";
-  for (const Vary& v : varies) csv << "," << v.key;
-  csv << ",seed,status,fixture_violation_ticks,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
-  for (const SweepRun& r : runs) {
-    csv << r.point.dir_name;
-    for (const std::string& v : r.point.values) csv << ",\"" << v << "\"";
-    const RunMetrics& m = r.outcome.metrics;
-    char buf[256];
-    std::snprintf(buf, sizeof buf, ",%llu,%s,%ld,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                  static_cast<unsigned long long>(r.point.seed), ToString(r.outcome.result.status),
-                  r.outcome.result.safety.fixture_violation_ticks, m.mean_pos_mm(), m.max_pos_mm, m.mean_ori_deg(),
-                  m.max_ori_deg, m.t_half_pos_s);
-    csv << (r.ran ? buf : std::string(",") + std::to_string(r.point.seed) + ",not_run,,,,,,\n");
-  }
-  return runs;
 }
 
 }  // namespace vfsim

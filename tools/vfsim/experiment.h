@@ -1,5 +1,5 @@
-// Running scenarios: one into a folder, or a sweep of many in parallel, each
-// with its own mjData and the model shared (read-only) between them.
+// Running a scenario: into a folder, in memory, or for pictures. (Sweeps of
+// many: tools/vfsim/sweep.h.)
 #pragma once
 
 #include <atomic>
@@ -20,7 +20,14 @@ struct RunOutcome {
 
 // The closed loop of a scenario on its model: its fixture and controller,
 // its loop configuration, start, hand and seed. Every run is built here.
-ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot);
+// `law` (null: the scenario's own, MakeLaw) replaces the scenario's law: one
+// made in a program, or in Python (python/).
+ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot, std::unique_ptr<Controller> law = nullptr);
+// The scenario's law: control.law, or the paper's.
+std::unique_ptr<Controller> MakeLaw(const Scenario& s);
+
+// scenario.yaml: the resolved scenario, every field, defaults filled.
+std::string ResolvedScenarioText(const Scenario& s);
 
 // Runs s into dir (created): scenario.yaml (resolved), ticks.csv (if
 // record.ticks), summary.json; and timing.json with the wall time, kept apart
@@ -30,8 +37,10 @@ ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot);
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also = nullptr);
 
-// Runs s with nothing written: the result and the metrics only.
-RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop = nullptr);
+// Runs s with nothing written: the result and the metrics, every tick to
+// `also` (may be null), with `law` in place of the scenario's (null: its own).
+RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop = nullptr,
+                       TickSink* also = nullptr, std::unique_ptr<Controller> law = nullptr);
 
 // Pictures of a run, as the command line asks for them.
 struct RenderRequest {
@@ -54,38 +63,5 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
 // the run at its time.
 RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer* renderer,
                          const RenderRequest& req, const std::atomic<bool>* stop);
-
-// One point of a sweep: its overrides and the name of its folder.
-struct SweepPoint {
-  std::vector<Override> overrides;  // the vary values and the seed, over the user's --set
-  std::vector<std::string> values;  // the vary values, in --vary order
-  std::uint64_t seed = 0;
-  std::string dir_name;
-};
-
-struct Vary {
-  std::string key;
-  std::vector<std::string> values;
-};
-// "key=v1,v2,..."; commas inside [ ] or { } belong to a value.
-Vary ParseVary(const std::string& text);
-
-// The product of the values, `trials` seeds each (seed, seed+1, ...).
-std::vector<SweepPoint> ExpandSweep(const std::vector<Vary>& varies, int trials, std::uint64_t seed);
-
-struct SweepRun {
-  SweepPoint point;
-  Scenario scenario;
-  RunOutcome outcome;
-  bool ran = false;  // false: the sweep was stopped before this point ran
-};
-
-// Loads every point first (bad input: InputError, nothing written), then
-// runs them on `jobs` threads into out_dir/<point>/ and writes out_dir/sweep.csv.
-// `progress`: a line per finished run on stderr.
-std::vector<SweepRun> RunSweep(const std::string& file, const std::string& name,
-                               const std::vector<std::string>& sets, const std::vector<Vary>& varies,
-                               int trials, int jobs, const std::string& out_dir, bool progress,
-                               const std::atomic<bool>* stop);
 
 }  // namespace vfsim

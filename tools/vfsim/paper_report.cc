@@ -3,6 +3,8 @@
 
 #include "tools/vfsim/paper_figures.h"
 #include "tools/vfsim/paper_findings.h"
+#include "tools/vfsim/stats.h"
+#include "tools/vfsim/sweep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,29 +21,6 @@ namespace fs = std::filesystem;
 std::string PaperValuesPath() { return VFSIM_SOURCE_DIR "/scenarios/paper/paper_values.yaml"; }
 
 namespace {
-
-struct Stat {
-  double mean = 0, std = 0;
-  int n = 0;
-};
-
-Stat Of(const std::vector<double>& v) {
-  Stat s;
-  s.n = static_cast<int>(v.size());
-  if (v.empty()) return s;
-  for (double x : v) s.mean += x;
-  s.mean /= s.n;
-  for (double x : v) s.std += (x - s.mean) * (x - s.mean);
-  s.std = s.n > 1 ? std::sqrt(s.std / (s.n - 1)) : 0;
-  return s;
-}
-
-std::string Fmt(const char* f, double a) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
-std::string PlusMinus(const Stat& s, const char* f) { return Fmt(f, s.mean) + " ± " + Fmt(f, s.std); }
 
 struct Row {  // one control law of a table, over its seeds
   Stat pos, ori;
@@ -121,29 +100,6 @@ void WriteRatios(std::ostream& md, const YAML::Node& paper, const std::map<std::
 
 }  // namespace
 
-void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>& varies, std::ostream& out) {
-  std::map<std::vector<std::string>, std::vector<SweepRun>> groups;
-  std::vector<std::vector<std::string>> order;
-  for (const SweepRun& r : runs) {
-    if (!r.ran) continue;
-    if (!groups.count(r.point.values)) order.push_back(r.point.values);
-    groups[r.point.values].push_back(r);
-  }
-  for (const Vary& v : varies) out << v.key << "  ";
-  out << "runs  faults  bound_exceeded  mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
-  for (const auto& key : order) {
-    const std::vector<SweepRun>& g = groups[key];
-    std::vector<double> maxp, maxo;
-    for (const SweepRun& r : g) maxp.push_back(r.outcome.metrics.max_pos_mm), maxo.push_back(r.outcome.metrics.max_ori_deg);
-    const Row row = Summarise(g);
-    int exceeded = 0;
-    for (const SweepRun& r : g) exceeded += r.outcome.result.safety.fixture_violation_ticks > 0;
-    for (const std::string& v : key) out << v << "  ";
-    out << g.size() << "  " << row.faults << "  " << exceeded << "  " << PlusMinus(row.pos, "%.4f") << "  " << PlusMinus(row.ori, "%.5f")
-        << "  " << Fmt("%.4f", Of(maxp).mean) << "  " << Fmt("%.5f", Of(maxo).mean) << "\n";
-  }
-}
-
 namespace {
 
 // The figures of `prefix` (e.g. "figures/fig6"), as Markdown images.
@@ -221,29 +177,42 @@ int Faults(const std::vector<SweepRun>& runs) {
 PaperRuns RunPaperExperiments(const std::string& paper_dir, const YAML::Node& paper, const std::string& out_dir,
                               int trials, int jobs, bool progress, const std::atomic<bool>* stop, std::ostream& log) {
   PaperRuns runs;
+  // Each experiment's folder is the reproduction's own: replaced every time.
+  SweepOptions options;
+  options.jobs = jobs;
+  options.existing = ExistingOutput::kForce;
+  options.progress = options.tty = progress;
+  options.stop = stop;
+  const auto sweep = [&](const std::string& file, const std::string& name, const std::vector<Vary>& varies,
+                         const std::string& dir) {
+    SweepSpec spec;
+    spec.file = paper_dir + "/" + file;
+    spec.name = name;
+    spec.varies = varies;
+    spec.trials = trials;
+    return RunSweep(spec, options, out_dir + "/" + dir);
+  };
   std::string kd_values;
   for (const YAML::Node& v : paper["kd_values"]) kd_values += (kd_values.empty() ? "" : ",") + v.as<std::string>();
-  const std::vector<Vary> kd_vary{ParseVary("control.k_d=" + kd_values)};
   log << "k_d sweep (Sec. 5.1, Fig. 5)\n";
-  runs.kd = RunSweep(paper_dir + "/kd_sweep.yaml", "", {}, kd_vary, trials, jobs, out_dir + "/kd_sweep", progress, stop);
-  PrintSweepTable(runs.kd, kd_vary, log);
+  const SweepResult kd = sweep("kd_sweep.yaml", "", {ParseVary("control.k_d=" + kd_values)}, "kd_sweep");
+  PrintSweepTable(kd.columns, kd.rows, log);
+  runs.kd = kd.runs;
   for (const SweepRun& r : runs.kd) runs.by_kd[r.point.values[0]].push_back(r);
   for (const char* experiment : {"translational", "pivot"}) {
     for (const char* law : kLaws) {
       log << experiment << ", " << law << "\n";
-      const std::vector<SweepRun> rows = RunSweep(paper_dir + "/" + experiment + ".yaml", law, {}, {}, trials, jobs,
-                                                  out_dir + "/" + experiment + "/" + law, progress, stop);
-      runs.tables[experiment][law] = Summarise(rows);
+      const SweepResult rows = sweep(std::string(experiment) + ".yaml", law, {}, std::string(experiment) + "/" + law);
+      runs.tables[experiment][law] = Summarise(rows.runs);
       runs.faults += runs.tables[experiment][law].faults;
     }
   }
   runs.faults += Faults(runs.kd);
   for (const char* law : {"manual", "combined"}) {
     log << "far target (Sec. 6), " << law << "\n";
-    const std::vector<SweepRun> far = RunSweep(paper_dir + "/far_target.yaml", law, {}, {}, trials, jobs,
-                                               out_dir + "/far_target/" + law, progress, stop);
-    runs.faults += Faults(far);
-    for (const SweepRun& r : far)
+    const SweepResult far = sweep("far_target.yaml", law, {}, std::string("far_target/") + law);
+    runs.faults += Faults(far.runs);
+    for (const SweepRun& r : far.runs)
       if (r.ran) runs.far_travel_mm = std::max(runs.far_travel_mm, r.outcome.metrics.max_travel_mm);
   }
   return runs;

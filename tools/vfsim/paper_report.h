@@ -8,12 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "tools/vfsim/experiment.h"
+#include "tools/vfsim/sweep.h"
 
 namespace vfsim {
-
-// Mean +- std of each varied point over its seeds, to `out`.
-void PrintSweepTable(const std::vector<SweepRun>& runs, const std::vector<Vary>& varies, std::ostream& out);
 
 // Runs every experiment into out_dir, renders the figures and videos (if
 // `figures`) and writes out_dir/REPORT.md. Returns false if any run ended in

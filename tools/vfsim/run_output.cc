@@ -3,9 +3,14 @@
 
 #include "controller/path.h"
 
+#include <array>
+#include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "tools/vfsim/build_info.h"
 
 namespace vfsim {
 
@@ -58,32 +63,43 @@ TickLog::~TickLog() {
 
 namespace {
 
-void Put(std::FILE* f, const Vec3& v) { std::fprintf(f, ",%.10g,%.10g,%.10g", v.x(), v.y(), v.z()); }
-void Put(std::FILE* f, const Vec6& v) { Put(f, Vec3(v.head<3>())), Put(f, Vec3(v.tail<3>())); }
-void Put(std::FILE* f, const Quat& q) {
-  std::fprintf(f, ",%.10g,%.10g,%.10g,%.10g", q.w(), q.x(), q.y(), q.z());
+void Put(double** out, const Vec3& v) {
+  for (int i = 0; i < 3; ++i) *(*out)++ = v[i];
+}
+void Put(double** out, const Vec6& v) { Put(out, Vec3(v.head<3>())), Put(out, Vec3(v.tail<3>())); }
+void Put(double** out, const Quat& q) {
+  for (double c : {q.w(), q.x(), q.y(), q.z()}) *(*out)++ = c;
 }
 
 }  // namespace
 
+void TickValues(const TickRecord& r, double* out) {
+  const Mat3 R_B_tcp = r.tcp_B.q_B.toRotationMatrix();  // C-frame vectors to the base
+  *out++ = r.t_s;
+  *out++ = static_cast<double>(r.control.law);
+  Put(&out, r.tcp_B.p_B);
+  Put(&out, r.tcp_B.q_B);
+  Put(&out, r.target_B.p_B);
+  Put(&out, r.target_B.q_B);
+  Put(&out, Rotate6(R_B_tcp, r.control.gamma_C));
+  Put(&out, Rotate6(R_B_tcp, r.control.error.e_V_C));
+  Put(&out, Rotate6(R_B_tcp, r.control.twist_law_C));
+  *out++ = r.control.error.pos_m * 1e3;
+  *out++ = r.control.error.ori_rad * 180 / kPi;
+  Put(&out, r.twist_cmd_B);
+  *out++ = r.control.saturated ? 1 : 0;
+  for (int j = 0; j < kNumJoints; ++j) *out++ = r.q[j];
+  Put(&out, r.hand_wrench_B);
+  Put(&out, r.hand_intended_B.p_B);
+}
+
 void TickLog::OnTick(const TickRecord& r) {
   metrics_.Add(r);
   if (!file_) return;
-  const Mat3 R_B_tcp = r.tcp_B.q_B.toRotationMatrix();  // C-frame vectors to the base
-  std::fprintf(file_, "%.10g,%s", r.t_s, ToString(r.control.law));
-  Put(file_, r.tcp_B.p_B);
-  Put(file_, r.tcp_B.q_B);
-  Put(file_, r.target_B.p_B);
-  Put(file_, r.target_B.q_B);
-  Put(file_, Rotate6(R_B_tcp, r.control.gamma_C));
-  Put(file_, Rotate6(R_B_tcp, r.control.error.e_V_C));
-  Put(file_, Rotate6(R_B_tcp, r.control.twist_law_C));
-  std::fprintf(file_, ",%.10g,%.10g", r.control.error.pos_m * 1e3, r.control.error.ori_rad * 180 / kPi);
-  Put(file_, r.twist_cmd_B);
-  std::fprintf(file_, ",%d", r.control.saturated ? 1 : 0);
-  for (int j = 0; j < kNumJoints; ++j) std::fprintf(file_, ",%.10g", r.q[j]);
-  Put(file_, r.hand_wrench_B);
-  Put(file_, r.hand_intended_B.p_B);
+  std::array<double, kTickColumns> v;
+  TickValues(r, v.data());
+  std::fprintf(file_, "%.10g,%s", v[0], ToString(r.control.law));  // the mode by name
+  for (int c = 2; c < kTickColumns; ++c) std::fprintf(file_, ",%.10g", v[c]);
   std::fputc('\n', file_);
 }
 
@@ -97,11 +113,19 @@ std::string FixtureViolationNote(const RunResult& r, const LoopConfig& loop) {
   return b;
 }
 
-void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
-                  const RunResult& result, const RunMetrics& m) {
+std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunResult& result, const RunMetrics& m) {
   using nlohmann::ordered_json;
   ordered_json j;
   j["vfsim_version"] = VFSIM_VERSION;
+  const auto file_name = [](const std::string& path) {
+    return path.empty() ? ordered_json(nullptr) : ordered_json(std::filesystem::path(path).filename().string());
+  };
+  j["provenance"] = {{"git_commit", GitCommit()},
+                     {"scenario_sha256", s.provenance.scenario_sha256},
+                     {"model", file_name(s.model_path)},
+                     {"model_sha256", s.provenance.model_sha256},
+                     {"tool", file_name(s.tool_path)},
+                     {"tool_sha256", s.tool_path.empty() ? ordered_json(nullptr) : ordered_json(s.provenance.tool_sha256)}};
   j["scenario"] = s.name;
   j["seed"] = s.seed;
   j["status"] = ToString(result.status);
@@ -186,9 +210,14 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
                      {"nav_noise_mm", tm.nav_noise_m * 1e3},
                      {"track_rows", tm.track.size()}};
   }
+  return j.dump(2) + "\n";
+}
+
+void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
+                  const RunResult& result, const RunMetrics& metrics) {
   std::ofstream out(path);
+  out << SummaryJson(s, robot, result, metrics);
   if (!out) throw std::runtime_error(path + ": cannot write");
-  out << j.dump(2) << "\n";
 }
 
 }  // namespace vfsim

@@ -31,6 +31,11 @@ struct RunMetrics {
   void Add(const TickRecord& r);
 };
 
+// ticks.csv's columns (TickLog::Header) as numbers: mode as its ActiveLaw
+// value (ticks.csv writes its name), saturated as 0/1.
+constexpr int kTickColumns = 58;
+void TickValues(const TickRecord& r, double* out);
+
 // A TickSink that streams ticks.csv (if path is not empty) and keeps metrics.
 class TickLog : public TickSink {
  public:
@@ -55,6 +60,7 @@ class TickLog : public TickSink {
 std::string FixtureViolationNote(const RunResult& result, const LoopConfig& loop);
 
 // summary.json: deterministic for a scenario and seed (wall time is not in it).
+std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunResult& result, const RunMetrics& metrics);
 void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
                   const RunResult& result, const RunMetrics& metrics);
 

@@ -2,6 +2,8 @@
 // the fields through the schema, then what needs the model.
 #include "tools/vfsim/scenario.h"
 
+#include "tools/vfsim/sha256.h"
+
 #include <algorithm>
 
 #include <cmath>
@@ -36,7 +38,10 @@ namespace {
 // A scenario file is a few kB: this is far above any real one.
 constexpr std::streamoff kMaxFileBytes = 1 << 20;
 
-YAML::Node ParseFile(const std::string& file) {
+YAML::Node ParseFile(const std::string& file, std::string* sha256 = nullptr) {
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw InputError(file + ": no such file (allowed: an existing YAML file, e.g. scenarios/examples/path.yaml)");
   std::ifstream in(file, std::ios::binary);
   if (!in || fs::is_directory(file)) throw InputError(file + ": cannot read the scenario file");
   in.seekg(0, std::ios::end);
@@ -50,6 +55,7 @@ YAML::Node ParseFile(const std::string& file) {
     const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find('\0')), '\n');
     throw InputError(file + ":" + std::to_string(line) + ": a NUL byte (allowed: a YAML text file)");
   }
+  if (sha256) *sha256 = Sha256Hex(text);
   return LoadYaml(text, file, true);
 }
 
@@ -275,7 +281,8 @@ std::vector<std::string> ScenarioNames(const std::string& file) { return NamesIn
 
 Scenario LoadScenario(const std::string& file, const std::string& name,
                       const std::vector<std::string>& sets, const std::vector<Override>& first) {
-  const YAML::Node root = ParseFile(file);
+  std::string file_sha256;
+  const YAML::Node root = ParseFile(file, &file_sha256);
   if (!root.IsMap()) throw InputError(file + ":1: (top level): expected a map of scenario fields (allowed: see scenarios/README.md)");
   std::vector<Layer> layers;  // highest precedence first
   for (const Override& o : first) layers.push_back(SetOverride(o.assignment, o.flag));
@@ -312,7 +319,11 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
     layers.swap(all);
   }
 
-  return Resolve(file, layers, default_name);
+  Scenario s = Resolve(file, layers, default_name);
+  s.provenance.scenario_sha256 = file_sha256;
+  s.provenance.model_sha256 = Sha256File(s.model_path);
+  if (!s.tool_path.empty()) s.provenance.tool_sha256 = Sha256File(s.tool_path);
+  return s;
 }
 
 std::shared_ptr<const RobotModel> LoadRobot(const Scenario& s) {

@@ -24,6 +24,12 @@
 
 namespace vfsim {
 
+// Where a scenario came from: the SHA-256 of its file as read, of its model's
+// MJCF and of its tool's (empty: no tool). In every summary.json.
+struct Provenance {
+  std::string scenario_sha256, model_sha256, tool_sha256;
+};
+
 struct Scenario {
   std::string name;
   std::string file;          // where it was read from
@@ -52,6 +58,7 @@ struct Scenario {
   // The model, loaded once while checking the scenario (the EE->TCP transform
   // applied); shared read-only by whatever runs it.
   std::shared_ptr<const RobotModel> robot;
+  Provenance provenance;  // empty for a Scenario built by hand
 };
 
 // The names in a file with `scenarios:`; empty for a single-scenario file.

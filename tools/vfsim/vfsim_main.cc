@@ -2,6 +2,8 @@
 // Exit codes: 0 success, 2 bad input, 3 a fault or an interruption, 1 cannot render or internal error.
 #include <CLI/CLI.hpp>
 
+#include <sched.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -9,8 +11,10 @@
 #include <iostream>
 #include <thread>
 
+#include "tools/vfsim/build_info.h"
 #include "tools/vfsim/calibration.h"
 #include "tools/vfsim/experiment.h"
+#include "tools/vfsim/sweep.h"
 #include "tools/vfsim/paper_report.h"
 #include "tools/vfsim/scenario_schema.h"
 
@@ -29,16 +33,28 @@ int ExitFor(vfsim::RunStatus status) {
 }
 
 // Everything the command line sets, for every subcommand.
+// The cores this process may run on: its affinity mask, which Slurm, taskset
+// and containers set (hardware_concurrency counts the whole machine's).
+int Cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 struct Options {
   std::string file, name, out_dir, size = "1280x720";
-  std::vector<std::string> sets, vary_texts;
+  std::vector<std::string> sets, vary_texts, bound_texts, merge_dirs;
   vfsim::RenderRequest render;
-  int trials = 1, jobs = 1;
+  int trials = 1, jobs = Cores();
+  int reproduce_trials = 5;
+  vfsim::Design design;
+  std::string shard = "0/1";
+  bool resume = false, force = false;
   std::string reproduce_dir = VFSIM_SOURCE_DIR "/results";
   bool no_figures = false;
   std::string calibration_file, calibration_dir = "calibration";
   bool write_fit = false;
-  int calibrate_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int calibrate_jobs = Cores();
   bool schema_markdown = false, schema_json = false;
   bool tty = false;
 };
@@ -55,9 +71,8 @@ void AddPictureOptions(CLI::App* cmd, Options* o) {
 
 // What names the scenario, the same for run, render and sweep.
 void AddScenarioOptions(CLI::App* cmd, Options* o, const std::string& set_help) {
-  cmd->add_option("scenario", o->file, "scenario YAML file (fields: `vfsim schema --markdown`)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  // Not CLI::ExistingFile: the loader says what is wrong with the file, in vfsim's words.
+  cmd->add_option("scenario", o->file, "scenario YAML file (fields: `vfsim schema --markdown`)")->required();
   cmd->add_option("--name", o->name, "which scenario of a file that holds several");
   cmd->add_option("--set", o->sets, set_help);
 }
@@ -65,7 +80,8 @@ void AddScenarioOptions(CLI::App* cmd, Options* o, const std::string& set_help) 
 CLI::App* AddRun(CLI::App* app, Options* o) {
   CLI::App* run = app->add_subcommand("run", "Run one scenario");
   AddScenarioOptions(run, o, "override a field: key=value, nested keys with dots (repeatable)");
-  run->add_option("-o,--output", o->out_dir, "output folder (default: runs/<name>)");
+  run->add_option("-o,--output", o->out_dir, "output folder, new or empty (default: runs/<name>)");
+  run->add_flag("--force", o->force, "replace the output folder if vfsim wrote it");
   run->add_option("--video", o->render.video_path, "also render the run to this H.264 .mp4");
   AddPictureOptions(run, o);
   run->footer(
@@ -96,21 +112,51 @@ CLI::App* AddRender(CLI::App* app, Options* o) {
 CLI::App* AddSweep(CLI::App* app, Options* o) {
   CLI::App* sweep = app->add_subcommand("sweep", "Run the product of varied values, several seeds each, in parallel");
   AddScenarioOptions(sweep, o, "override a field for every run: key=value");
-  sweep->add_option("--vary", o->vary_texts, "key=v1,v2,... (repeatable; the product is run)")->required();
-  sweep->add_option("--trials", o->trials, "seeds per point: seed, seed+1, ...")->check(CLI::Range(1, 10000));
-  sweep->add_option("-j,--jobs", o->jobs, "parallel runs")->check(CLI::Range(1, 256));
-  sweep->add_option("-o,--output", o->out_dir, "output folder")->required();
+  sweep->add_option("--vary", o->vary_texts,
+                    "key=v1,v2,... | key=first:step:last | key=linspace(first,last,n); seed=... sets the seeds "
+                    "(repeatable; the product is run)");
+  sweep->add_option("--sample", o->design.samples, "a random design of N points within --bounds, crossed with --vary")
+      ->check(CLI::Range(1, 100000));
+  sweep->add_option("--design", o->design.kind, "the random design: lhs (Latin hypercube) or uniform")
+      ->check(CLI::IsMember({"lhs", "uniform"}))
+      ->capture_default_str();
+  sweep->add_option("--bounds", o->bound_texts, "key=low:high, a dimension of the random design (repeatable)");
+  sweep->add_option("--design-seed", o->design.seed, "seed of the random design")->capture_default_str();
+  sweep->add_option("--trials", o->trials, "seeds per point: seed, seed+1, ...")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  sweep->add_option("-j,--jobs", o->jobs, "parallel runs (default: the cores)")->check(CLI::Range(1, 256))->capture_default_str();
+  sweep->add_option("--shard", o->shard, "run share K of N (0 <= K < N) of the points; gather with `vfsim merge`")
+      ->capture_default_str();
+  sweep->add_option("-o,--output", o->out_dir, "output folder, new or empty")->required();
+  CLI::Option* resume = sweep->add_flag("--resume", o->resume, "finish the sweep in -o: keep the points that completed");
+  sweep->add_flag("--force", o->force, "replace -o if vfsim wrote it")->excludes(resume);
   sweep->footer(
-      "Example:\n"
-      "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0,0.5,0.9 --trials 5 -j 2 -o out/kd");
+      "Examples:\n"
+      "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0:0.1:0.9 --trials 5 -o out/kd\n"
+      "  vfsim sweep scenarios/examples/path.yaml --sample 20 --bounds control.c_U_linear=0.001:0.01 -o out/lhs\n"
+      "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0,0.5 --shard 0/2 -o out/kd.0  # then merge");
   return sweep;
+}
+
+CLI::App* AddMerge(CLI::App* app, Options* o) {
+  CLI::App* merge = app->add_subcommand("merge", "Gather the shard folders of one sweep into what one machine writes");
+  merge->add_option("shards", o->merge_dirs, "the folders of `vfsim sweep ... --shard K/N`, every K once")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("-o,--output", o->out_dir, "output folder, new or empty")->required();
+  merge->add_flag("--force", o->force, "replace -o if vfsim wrote it");
+  merge->footer("Example:\n  vfsim merge out/kd.0 out/kd.1 -o out/kd");
+  return merge;
 }
 
 CLI::App* AddReproduce(CLI::App* app, Options* o) {
   CLI::App* reproduce = app->add_subcommand("reproduce", "Reproduce the paper's experiments, tables and report");
   reproduce->add_option("-o,--output", o->reproduce_dir, "output folder (default: the checkout's results/)");
-  reproduce->add_option("-j,--jobs", o->jobs, "parallel runs")->check(CLI::Range(1, 256));
-  reproduce->add_option("--trials", o->trials, "seeds per row (at least 5 for the report)")->check(CLI::Range(1, 1000));
+  reproduce->add_option("-j,--jobs", o->jobs, "parallel runs (default: the cores)")->check(CLI::Range(1, 256))->capture_default_str();
+  reproduce->add_option("--trials", o->reproduce_trials, "seeds per row (the report needs at least 5)")
+      ->check(CLI::Range(5, 1000))
+      ->capture_default_str();
   reproduce->add_flag("--no-figures", o->no_figures, "tables only: no figures, renders or videos (no OSMesa needed)");
   reproduce->footer("Example:\n  vfsim reproduce -j 2          # writes results/REPORT.md and one folder per experiment");
   return reproduce;
@@ -120,8 +166,7 @@ CLI::App* AddCalibrate(CLI::App* app, Options* o) {
   CLI::App* calibrate = app->add_subcommand(
       "calibrate", "Fit scenario knobs to target errors (NLopt BOBYQA or Nelder-Mead), the runs of each point in parallel");
   calibrate->add_option("calibration", o->calibration_file, "calibration YAML file (scenarios/README.md, \"Calibration\")")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   calibrate->add_option("-o,--output", o->calibration_dir, "output folder: fit.yaml, evaluations.csv, objective.png")
       ->capture_default_str();
   calibrate->add_option("-j,--jobs", o->calibrate_jobs, "parallel runs within each point")
@@ -150,11 +195,18 @@ CLI::App* AddSchema(CLI::App* app, Options* o) {
 int Run(Options& o) {
   vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
   if (o.out_dir.empty()) o.out_dir = "runs/" + s.name;
+  const bool existed = std::filesystem::exists(o.out_dir);
+  vfsim::PrepareOutputDir(o.out_dir, "-o", o.force ? vfsim::ExistingOutput::kForce : vfsim::ExistingOutput::kRefuse);
   const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);  // the one loaded with it
   std::unique_ptr<vfsim::RunRenderer> renderer;
   if (!o.render.video_path.empty()) {
-    vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
-    renderer = vfsim::PrepareRender(s, *robot, &o.render);
+    try {  // a bad picture option or no OSMesa/ffmpeg: no folder left behind either
+      vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
+      renderer = vfsim::PrepareRender(s, *robot, &o.render);
+    } catch (...) {
+      if (!existed) std::filesystem::remove_all(o.out_dir);
+      throw;
+    }
   }
   const vfsim::RunOutcome out = vfsim::RunScenario(s, *robot, o.out_dir, &g_stop, renderer.get());
   if (renderer) renderer->Finish();
@@ -182,17 +234,45 @@ int Render(Options& o) {
   return ExitFor(r.status);
 }
 
-int Sweep(const Options& o) {
-  std::vector<vfsim::Vary> varies;
-  for (const std::string& v : o.vary_texts) varies.push_back(vfsim::ParseVary(v));
-  const auto runs = vfsim::RunSweep(o.file, o.name, o.sets, varies, o.trials, o.jobs, o.out_dir, o.tty, &g_stop);
-  vfsim::PrintSweepTable(runs, varies, std::cout);
-  vfsim::RunStatus worst = vfsim::RunStatus::kCompleted;
-  for (const auto& r : runs) {
-    if (!r.ran) worst = vfsim::RunStatus::kInterrupted;
-    else if (r.outcome.result.status != vfsim::RunStatus::kCompleted) worst = r.outcome.result.status;
-  }
-  return ExitFor(worst);
+// The exit code of a sweep's rows: a fault or an interruption is 3.
+int ExitForRows(const std::vector<vfsim::SweepRow>& rows) {
+  for (const vfsim::SweepRow& r : rows)
+    if (!r.ran || r.status != "completed") return kFault;
+  return kOk;
+}
+
+int Sweep(Options& o) {
+  vfsim::SweepSpec spec;
+  spec.file = o.file;
+  spec.name = o.name;
+  spec.sets = o.sets;
+  for (const std::string& v : o.vary_texts) spec.varies.push_back(vfsim::ParseVary(v));
+  for (const std::string& b : o.bound_texts) spec.design.bounds.push_back(vfsim::ParseBound(b));
+  spec.design.samples = o.design.samples;
+  spec.design.kind = o.design.kind;
+  spec.design.seed = o.design.seed;
+  spec.trials = o.trials;
+  if (spec.varies.empty() && spec.design.samples == 0)
+    throw vfsim::InputError("sweep: nothing varied (allowed: --vary key=values and/or --sample N --bounds key=low:high)");
+  vfsim::SweepOptions options;
+  options.jobs = o.jobs;
+  options.shard = vfsim::ParseShard(o.shard);
+  options.existing = o.resume  ? vfsim::ExistingOutput::kResume
+                     : o.force ? vfsim::ExistingOutput::kForce
+                               : vfsim::ExistingOutput::kRefuse;
+  options.tty = o.tty;
+  options.stop = &g_stop;
+  const vfsim::SweepResult r = vfsim::RunSweep(spec, options, o.out_dir);
+  vfsim::PrintSweepTable(r.columns, r.rows, std::cout);
+  return ExitForRows(r.rows);
+}
+
+int Merge(const Options& o) {
+  std::vector<std::string> columns;
+  const std::vector<vfsim::SweepRow> rows = vfsim::MergeSweeps(
+      o.merge_dirs, o.out_dir, o.force ? vfsim::ExistingOutput::kForce : vfsim::ExistingOutput::kRefuse, &columns);
+  vfsim::PrintSweepTable(columns, rows, std::cout);
+  return ExitForRows(rows);
 }
 
 int Calibrate(const Options& o) {
@@ -231,11 +311,13 @@ int Schema(const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"vfsim: virtual-fixture admittance control of a simulated PA10-6C (Castillo-Cruces & Wahrburg 2009)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("vfsim ") + VFSIM_VERSION + " (commit " + vfsim::GitCommit() + ")");
   app.footer("Exit codes: 0 success, 2 bad input, 3 a run stopped on a fault or was interrupted, 1 cannot render (no OSMesa or ffmpeg) or an internal error.");
   Options o;
   CLI::App* run = AddRun(&app, &o);
   CLI::App* render = AddRender(&app, &o);
   CLI::App* sweep = AddSweep(&app, &o);
+  CLI::App* merge = AddMerge(&app, &o);
   CLI::App* reproduce = AddReproduce(&app, &o);
   CLI::App* calibrate = AddCalibrate(&app, &o);
   CLI::App* schema = AddSchema(&app, &o);
@@ -258,10 +340,11 @@ int main(int argc, char** argv) {
     if (*run) return Run(o);
     if (*render) return Render(o);
     if (*sweep) return Sweep(o);
+    if (*merge) return Merge(o);
     if (*calibrate) return Calibrate(o);
     if (*schema) return Schema(o);
     if (*reproduce)
-      return vfsim::ReproducePaper(o.reproduce_dir, std::max(o.trials, 5), o.jobs, o.tty, &g_stop, std::cout,
+      return vfsim::ReproducePaper(o.reproduce_dir, o.reproduce_trials, o.jobs, o.tty, &g_stop, std::cout,
                                    !o.no_figures)
                  ? kOk
                  : kFault;

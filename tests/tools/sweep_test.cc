@@ -1,0 +1,82 @@
+// The pieces of a sweep that a user's hours depend on: checksums against the
+// standard's own test vectors, ranges, random designs and shards.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "tools/vfsim/sha256.h"
+#include "tools/vfsim/sweep.h"
+
+namespace vfsim {
+namespace {
+
+// FIPS 180-4's examples (NIST CSRC, "SHA256.pdf") and the empty message.
+TEST(Sha256, MatchesTheStandardsTestVectors) {
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(Sha256Hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  // 55 and 56 bytes: the padding's two cases (one block, two blocks).
+  EXPECT_NE(Sha256Hex(std::string(55, 'x')), Sha256Hex(std::string(56, 'x')));
+}
+
+TEST(Sweep, RangesGiveTheValuesAUserMeans) {
+  EXPECT_EQ(ParseVary("control.k_d=0:0.1:0.9").values,
+            (std::vector<std::string>{"0", "0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9"}));
+  EXPECT_EQ(ParseVary("control.k_d=1:-0.5:0").values, (std::vector<std::string>{"1", "0.5", "0"}));
+  EXPECT_EQ(ParseVary("control.k_d=0:0.4:1").values, (std::vector<std::string>{"0", "0.4", "0.8"}));  // last not reached
+  EXPECT_EQ(ParseVary("control.k_d=linspace(0,1,5)").values,
+            (std::vector<std::string>{"0", "0.25", "0.5", "0.75", "1"}));
+  // Lists stay lists, with brackets and colons inside values.
+  EXPECT_EQ(ParseVary("target.p_mm=[1,2,3],[4,5,6]").values, (std::vector<std::string>{"[1,2,3]", "[4,5,6]"}));
+  EXPECT_EQ(ParseVary("robot.tool=a:b:c").values, (std::vector<std::string>{"a:b:c"}));
+  EXPECT_THROW(ParseVary("control.k_d=0:-0.1:1"), InputError);  // steps away from last
+  EXPECT_THROW(ParseVary("control.k_d=linspace(0,1,1)"), InputError);
+  EXPECT_THROW(ParseVary("control.k_d=0,0"), InputError);
+  EXPECT_THROW(ParseVary("seed=1,x"), InputError);
+}
+
+TEST(Sweep, VariedSeedsAreTheTrialsInOneColumn) {
+  SweepSpec spec;
+  spec.varies = {ParseVary("control.k_d=0.3,0.9"), ParseVary("seed=7,2")};
+  EXPECT_EQ(SweepColumns(spec), (std::vector<std::string>{"control.k_d"}));
+  const std::vector<SweepPoint> p = ExpandSweep(spec, 1);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0].dir_name, "control.k_d=0.3__seed=7");
+  EXPECT_EQ(p[1].seed, 2u);
+  EXPECT_EQ(p[3].dir_name, "control.k_d=0.9__seed=2");
+  spec.trials = 2;
+  EXPECT_THROW(ExpandSweep(spec, 1), InputError);
+}
+
+// A Latin hypercube: in every dimension each of the N strata holds one point.
+TEST(Sweep, ALatinHypercubeUsesEveryStratumOnceInEveryDimension) {
+  Design d;
+  d.samples = 50;
+  d.bounds = {{"a", -1, 1}, {"b", 10, 20}, {"c", 0, 1e-3}};
+  const std::vector<std::vector<std::string>> s = SampleDesign(d);
+  ASSERT_EQ(s.size(), 50u);
+  for (std::size_t k = 0; k < d.bounds.size(); ++k) {
+    std::set<int> strata;
+    for (const auto& point : s) {
+      const double u = (std::stod(point[k]) - d.bounds[k].low) / (d.bounds[k].high - d.bounds[k].low);
+      ASSERT_GE(u, 0);
+      ASSERT_LT(u, 1);
+      strata.insert(static_cast<int>(u * 50));
+    }
+    EXPECT_EQ(strata.size(), 50u) << d.bounds[k].key;
+  }
+  EXPECT_EQ(SampleDesign(d), s);  // seeded: the same points again
+  d.seed = 2;
+  EXPECT_NE(SampleDesign(d), s);
+}
+
+TEST(Sweep, ShardsAreKOfNAndBadOnesAreRefused) {
+  EXPECT_EQ(ParseShard("2/5").index, 2);
+  EXPECT_EQ(ParseShard("2/5").count, 5);
+  for (const char* bad : {"5/5", "-1/3", "1/0", "1", "1/2/3", "a/b", "1/2 "}) EXPECT_THROW(ParseShard(bad), InputError) << bad;
+}
+
+}  // namespace
+}  // namespace vfsim

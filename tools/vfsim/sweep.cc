@@ -1,0 +1,565 @@
+// Sweeps: expanding the points, sharding, resuming, running, merging.
+#include "tools/vfsim/sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "tools/vfsim/build_info.h"
+#include "tools/vfsim/parallel.h"
+#include "tools/vfsim/stats.h"
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+// Range and design values: 12 significant digits, so that 0:0.1:0.9 gives
+// 0.3, not 0.30000000000000004.
+std::string RangeValue(double v) {
+  if (std::abs(v) < 1e-12) v = 0;
+  return Fmt("%.12g", v);
+}
+
+bool ParseDouble(const std::string& text, double* v) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  *v = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(*v);
+}
+
+constexpr std::size_t kMaxValues = 100000;
+
+// "first:step:last" or "linspace(first,last,n)"; false if the text is neither.
+bool ParseRange(const std::string& flag_text, const std::string& spec, std::vector<std::string>* values) {
+  const std::string allowed = " (allowed: v1,v2,..., first:step:last with a step toward last, or linspace(first,last,n)"
+                              " with n >= 2; at most 100000 values)";
+  if (spec.rfind("linspace(", 0) == 0) {
+    double a = 0, b = 0, n = 0;
+    std::vector<std::string> parts;
+    if (spec.back() == ')') {
+      std::stringstream in(spec.substr(9, spec.size() - 10));
+      for (std::string p; std::getline(in, p, ',');) parts.push_back(p);
+    }
+    if (parts.size() != 3 || !ParseDouble(parts[0], &a) || !ParseDouble(parts[1], &b) || !ParseDouble(parts[2], &n) ||
+        n < 2 || n != std::floor(n) || n > kMaxValues)
+      throw InputError("--vary " + flag_text + ": not a linspace" + allowed);
+    for (int i = 0; i < n; ++i) values->push_back(RangeValue(i + 1 == n ? b : a + (b - a) * i / (n - 1)));
+    return true;
+  }
+  if (std::count(spec.begin(), spec.end(), ':') != 2 || spec.find_first_of("[{,") != std::string::npos) return false;
+  const std::size_t c1 = spec.find(':'), c2 = spec.find(':', c1 + 1);
+  double a = 0, step = 0, b = 0;
+  if (!ParseDouble(spec.substr(0, c1), &a) || !ParseDouble(spec.substr(c1 + 1, c2 - c1 - 1), &step) ||
+      !ParseDouble(spec.substr(c2 + 1), &b))
+    return false;  // not numbers: a value that happens to hold colons
+  const double count = std::floor((b - a) / step + 1e-9) + 1;
+  if (step == 0 || !(count >= 1) || count > kMaxValues)
+    throw InputError("--vary " + flag_text + ": the range " + spec + " is empty or too long" + allowed);
+  for (long i = 0; i < static_cast<long>(count); ++i) values->push_back(RangeValue(a + step * static_cast<double>(i)));
+  return true;
+}
+
+bool IsSeed(const std::string& key) { return key == "seed"; }
+
+// A uniform double in [0, 1) from the generator's top 53 bits: the same on
+// every standard library (std::uniform_real_distribution is not).
+double Unit(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+
+std::string Sanitised(std::string name) {  // folder names: letters, digits and = . _ -
+  for (char& c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '=' || c == '.' || c == '_' || c == '-')) c = '_';
+  return name;
+}
+
+}  // namespace
+
+Vary ParseVary(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw InputError("--vary " + text + ": expected key=v1,v2,... (allowed: a scenario key and its values)");
+  Vary v{text.substr(0, eq), {}};
+  const std::string spec = text.substr(eq + 1);
+  if (!ParseRange(text, spec, &v.values)) {
+    int depth = 0;
+    std::string cur;
+    for (char c : spec) {
+      if (c == '[' || c == '{') ++depth;
+      if (c == ']' || c == '}') --depth;
+      if (c == ',' && depth == 0) {
+        v.values.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    v.values.push_back(cur);
+  }
+  std::set<std::string> seen;
+  for (const std::string& value : v.values) {
+    if (value.empty()) throw InputError("--vary " + text + ": an empty value (allowed: v1,v2,...)");
+    if (!seen.insert(value).second)
+      throw InputError("--vary " + text + ": " + value + " twice (allowed: each value once)");
+    if (IsSeed(v.key) && value.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError("--vary " + text + ": seed " + value + " (allowed: non-negative whole numbers)");
+  }
+  return v;
+}
+
+Bound ParseBound(const std::string& text) {
+  const auto eq = text.find('='), colon = text.find(':', eq == std::string::npos ? 0 : eq);
+  Bound b;
+  if (eq == std::string::npos || eq == 0 || colon == std::string::npos ||
+      !ParseDouble(text.substr(eq + 1, colon - eq - 1), &b.low) || !ParseDouble(text.substr(colon + 1), &b.high) ||
+      !(b.low < b.high))
+    throw InputError("--bounds " + text + ": expected key=low:high with low < high (allowed: a scenario number key)");
+  b.key = text.substr(0, eq);
+  if (IsSeed(b.key)) throw InputError("--bounds " + text + ": seeds are not sampled (allowed: --vary seed=... or --trials)");
+  return b;
+}
+
+std::vector<std::vector<std::string>> SampleDesign(const Design& d) {
+  std::mt19937_64 g(d.seed);
+  const std::size_t n = static_cast<std::size_t>(d.samples), dims = d.bounds.size();
+  std::vector<std::vector<double>> unit(n, std::vector<double>(dims));
+  for (std::size_t k = 0; k < dims; ++k) {
+    std::vector<std::size_t> strata(n);
+    for (std::size_t i = 0; i < n; ++i) strata[i] = i;
+    for (std::size_t i = n; i > 1; --i) std::swap(strata[i - 1], strata[g() % i]);  // Fisher-Yates
+    for (std::size_t i = 0; i < n; ++i)
+      unit[i][k] = d.kind == "lhs" ? (static_cast<double>(strata[i]) + Unit(g)) / static_cast<double>(n) : Unit(g);
+  }
+  std::vector<std::vector<std::string>> out(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < dims; ++k)
+      out[i].push_back(RangeValue(d.bounds[k].low + (d.bounds[k].high - d.bounds[k].low) * unit[i][k]));
+  return out;
+}
+
+std::vector<std::string> SweepColumns(const SweepSpec& spec) {
+  std::vector<std::string> columns;
+  for (const Vary& v : spec.varies)
+    if (!IsSeed(v.key)) columns.push_back(v.key);
+  for (const Bound& b : spec.design.bounds) columns.push_back(b.key);
+  return columns;
+}
+
+std::vector<SweepPoint> ExpandSweep(const SweepSpec& spec, std::uint64_t base_seed) {
+  std::set<std::string> keys;
+  const Vary* seeds = nullptr;
+  for (const Vary& v : spec.varies) {
+    if (!keys.insert(v.key).second) throw InputError("--vary " + v.key + ": varied twice (allowed: each key once)");
+    if (IsSeed(v.key)) seeds = &v;
+  }
+  for (const Bound& b : spec.design.bounds)
+    if (!keys.insert(b.key).second)
+      throw InputError("--bounds " + b.key + ": already varied (allowed: each key in one --vary or --bounds)");
+  if (seeds && spec.trials != 1)
+    throw InputError("--trials " + std::to_string(spec.trials) +
+                     " with --vary seed=...: the varied seeds are the trials (allowed: one of them)");
+  if ((spec.design.samples > 0) != !spec.design.bounds.empty())
+    throw InputError("--sample and --bounds: a random design needs both (allowed: --sample N --bounds key=low:high ...)");
+  if (spec.design.kind != "lhs" && spec.design.kind != "uniform")
+    throw InputError("--design " + spec.design.kind + " (allowed: lhs, uniform)");
+
+  std::vector<SweepPoint> points{SweepPoint{}};
+  for (const Vary& v : spec.varies) {
+    if (IsSeed(v.key)) continue;
+    std::vector<SweepPoint> next;
+    for (const SweepPoint& p : points)
+      for (const std::string& value : v.values) {
+        SweepPoint q = p;
+        q.overrides.push_back({"--vary", v.key + "=" + value});
+        q.values.push_back(value);
+        q.dir_name += (q.dir_name.empty() ? "" : "__") + v.key + "=" + value;
+        next.push_back(q);
+      }
+    points = next;
+  }
+  if (spec.design.samples > 0) {
+    const std::vector<std::vector<std::string>> samples = SampleDesign(spec.design);
+    std::vector<SweepPoint> next;
+    for (const SweepPoint& p : points)
+      for (const std::vector<std::string>& sample : samples) {
+        SweepPoint q = p;
+        for (std::size_t k = 0; k < sample.size(); ++k) {
+          const std::string& key = spec.design.bounds[k].key;
+          q.overrides.push_back({"--bounds", key + "=" + sample[k]});
+          q.values.push_back(sample[k]);
+          q.dir_name += (q.dir_name.empty() ? "" : "__") + key + "=" + sample[k];
+        }
+        next.push_back(q);
+      }
+    points = next;
+  }
+  std::vector<std::uint64_t> seed_list;
+  if (seeds)
+    for (const std::string& s : seeds->values) seed_list.push_back(std::stoull(s));
+  else
+    for (int t = 0; t < spec.trials; ++t) seed_list.push_back(base_seed + static_cast<std::uint64_t>(t));
+  std::vector<SweepPoint> out;
+  for (const SweepPoint& p : points)
+    for (std::uint64_t seed : seed_list) {
+      SweepPoint q = p;
+      q.seed = seed;
+      q.overrides.push_back({seeds ? "--vary" : "--trials", "seed=" + std::to_string(seed)});
+      q.dir_name = Sanitised(q.dir_name + (q.dir_name.empty() ? "" : "__") + "seed=" + std::to_string(seed));
+      out.push_back(q);
+    }
+  return out;
+}
+
+Shard ParseShard(const std::string& text) {
+  Shard s;
+  int used = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%n", &s.index, &s.count, &used) != 2 || used != static_cast<int>(text.size()) ||
+      s.count < 1 || s.index < 0 || s.index >= s.count)
+    throw InputError("--shard " + text + " (allowed: K/N with 0 <= K < N, e.g. 0/4 .. 3/4)");
+  return s;
+}
+
+void PrepareOutputDir(const std::string& out_dir, const std::string& flag, ExistingOutput existing) {
+  std::error_code ec;
+  if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
+    throw InputError(flag + " " + out_dir + ": not a folder (allowed: a new or empty folder)");
+  if (fs::is_directory(out_dir, ec) && !fs::is_empty(out_dir, ec)) {
+    const bool ours = fs::exists(fs::path(out_dir) / "summary.json") || fs::exists(fs::path(out_dir) / "sweep.json") ||
+                      fs::exists(fs::path(out_dir) / "sweep.csv");
+    if (existing == ExistingOutput::kRefuse)
+      throw InputError(flag + " " + out_dir + ": not empty (allowed: a new or empty folder; --resume to finish the "
+                       "sweep in it, --force to replace it)");
+    if (!ours)
+      throw InputError(flag + " " + out_dir + ": not empty and not a vfsim output folder: nothing replaced (allowed: "
+                       "a new or empty folder, or one vfsim wrote)");
+    if (existing == ExistingOutput::kForce)
+      for (const fs::directory_entry& e : fs::directory_iterator(out_dir)) fs::remove_all(e.path());
+  }
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir))
+    throw InputError(flag + " " + out_dir + ": cannot create the folder: " + ec.message() +
+                     " (allowed: a folder you can write)");
+  const fs::path probe = fs::path(out_dir) / ".vfsim-write-test";
+  if (!std::ofstream(probe)) throw InputError(flag + " " + out_dir + ": cannot write in it (allowed: a folder you can write)");
+  fs::remove(probe, ec);
+}
+
+namespace {
+
+// What identifies a sweep, shard aside: sweep.json.
+ordered_json Manifest(const SweepSpec& spec, const std::vector<std::string>& columns,
+                      const std::vector<SweepPoint>& points, const std::string& provenance) {
+  ordered_json j;
+  j["vfsim_version"] = VFSIM_VERSION;
+  j["git_commit"] = GitCommit();
+  j["provenance"] = provenance;
+  j["scenario"] = spec.file;
+  j["name"] = spec.name;
+  j["sets"] = spec.sets;
+  ordered_json varies = ordered_json::array();
+  for (const Vary& v : spec.varies) varies.push_back({{"key", v.key}, {"values", v.values}});
+  j["vary"] = varies;
+  if (spec.design.samples > 0) {
+    ordered_json bounds = ordered_json::array();
+    for (const Bound& b : spec.design.bounds) bounds.push_back({{"key", b.key}, {"low", b.low}, {"high", b.high}});
+    j["design"] = {{"kind", spec.design.kind}, {"samples", spec.design.samples}, {"seed", spec.design.seed},
+                   {"bounds", bounds}};
+  } else {
+    j["design"] = nullptr;
+  }
+  j["trials"] = spec.trials;
+  j["columns"] = columns;
+  ordered_json list = ordered_json::array();
+  for (const SweepPoint& p : points) list.push_back({{"dir", p.dir_name}, {"values", p.values}, {"seed", p.seed}});
+  j["points"] = list;
+  j["shard"] = nullptr;
+  return j;
+}
+
+void WriteJson(const fs::path& path, const ordered_json& j) {
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+ordered_json ReadJson(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot read");
+  try {
+    return ordered_json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError(path.string() + ": not JSON: " + e.what());
+  }
+}
+
+// The row of a point, from its folder's summary.json (not run if none).
+SweepRow ReadRow(const fs::path& dir, const SweepPoint& p) {
+  SweepRow r;
+  r.point = p;
+  const fs::path summary = dir / p.dir_name / "summary.json";
+  if (!fs::exists(summary)) return r;
+  const ordered_json j = ReadJson(summary);
+  r.ran = true;
+  r.status = j.at("status").get<std::string>();
+  r.fixture_violation_ticks = j.at("safety").at("fixture_violation").at("ticks").get<long>();
+  const ordered_json& m = j.at("metrics");
+  r.mean_pos_mm = m.at("err_pos_mm").at("mean").get<double>();
+  r.max_pos_mm = m.at("err_pos_mm").at("max").get<double>();
+  r.mean_ori_deg = m.at("err_ori_deg").at("mean").get<double>();
+  r.max_ori_deg = m.at("err_ori_deg").at("max").get<double>();
+  r.t_half_pos_s = m.at("t_half_pos_s").get<double>();
+  return r;
+}
+
+void WriteCsv(const fs::path& path, const std::string& provenance, const std::vector<std::string>& columns,
+              const std::vector<SweepRow>& rows) {
+  std::ofstream csv(path);
+  csv << "# " << provenance << "\n";
+  csv << "run";
+  for (const std::string& c : columns) csv << "," << c;
+  csv << ",seed,status,fixture_violation_ticks,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
+  for (const SweepRow& r : rows) {
+    csv << r.point.dir_name;
+    for (const std::string& v : r.point.values) csv << ",\"" << v << "\"";
+    char buf[256];
+    std::snprintf(buf, sizeof buf, ",%llu,%s,%ld,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                  static_cast<unsigned long long>(r.point.seed), r.status.c_str(), r.fixture_violation_ticks,
+                  r.mean_pos_mm, r.max_pos_mm, r.mean_ori_deg, r.max_ori_deg, r.t_half_pos_s);
+    csv << (r.ran ? buf : "," + std::to_string(r.point.seed) + ",not_run,,,,,,\n");
+  }
+  if (!csv) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+// The sweep's provenance line: vfsim and the checksums its points share.
+std::string ProvenanceLine(const std::vector<std::optional<Scenario>>& loaded) {
+  std::set<std::string> models, tools;
+  for (const auto& s : loaded) models.insert(s->provenance.model_sha256), tools.insert(s->provenance.tool_sha256);
+  const Provenance& p = loaded.front()->provenance;
+  const auto one = [](const std::set<std::string>& s) { return s.size() == 1 ? *s.begin() : "varies (see summary.json)"; };
+  return std::string("vfsim ") + VFSIM_VERSION + " commit " + GitCommit() + "; scenario sha256 " + p.scenario_sha256 +
+         "; model sha256 " + one(models) + "; tool sha256 " + one(tools);
+}
+
+// Progress of a sweep on stderr (SweepOptions).
+class Progress {
+ public:
+  Progress(std::size_t total, const SweepOptions& o) : total_(total), on_(o.progress), tty_(o.tty) {}
+  void Done(const SweepRun& r, bool resumed) {
+    if (!on_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    if (resumed) return;
+    ++ran_;
+    const double elapsed = Seconds();
+    const std::string what = std::string(ToString(r.outcome.result.status)) +
+                             (r.outcome.result.safety.fixture_violation_ticks ? " (fixture bound exceeded)" : "");
+    if (tty_) {
+      std::fprintf(stderr, "\r[%zu/%zu] %s, ETA %s %-40s", done_, total_, what.c_str(), Eta(elapsed).c_str(),
+                   r.point.dir_name.c_str());
+    } else {
+      std::fprintf(stderr, "vfsim: [%zu/%zu] %s: %s (%.1f s)\n", done_, total_, r.point.dir_name.c_str(), what.c_str(),
+                   r.outcome.result.wall_time_s);
+      if (elapsed - last_line_s_ >= 30) Periodic(elapsed);
+    }
+    std::fflush(stderr);
+  }
+  void Resumed(std::size_t kept) {
+    if (on_ && kept) std::fprintf(stderr, "vfsim: resuming: %zu of %zu points completed already\n", kept, total_);
+  }
+  void Finish() {
+    if (!on_) return;
+    if (tty_) std::fprintf(stderr, "\n");
+    else Periodic(Seconds());
+  }
+
+ private:
+  double Seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  std::string Eta(double elapsed) const {
+    if (!ran_) return "?";
+    return Fmt("%.0f s", elapsed / static_cast<double>(ran_) * static_cast<double>(total_ - done_));
+  }
+  void Periodic(double elapsed) {
+    last_line_s_ = elapsed;
+    std::fprintf(stderr, "vfsim: %zu/%zu done, %.0f s elapsed, ETA %s\n", done_, total_, elapsed, Eta(elapsed).c_str());
+  }
+  std::size_t total_, done_ = 0, ran_ = 0;
+  bool on_, tty_;
+  double last_line_s_ = 0;
+  std::mutex mutex_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& o, const std::string& out_dir) {
+  // The base seed is the scenario's own, after the user's --set.
+  const std::uint64_t seed = LoadScenario(spec.file, spec.name, spec.sets).seed;
+  const std::vector<SweepPoint> all = ExpandSweep(spec, seed);
+  if (o.shard.count > static_cast<int>(all.size()))
+    throw InputError("--shard " + std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count) + ": only " +
+                     std::to_string(all.size()) + " points (allowed: N up to the number of points)");
+  std::vector<SweepPoint> points;  // this shard's
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(o.shard.count)) == o.shard.index) points.push_back(all[i]);
+  // Load (and check) every point before anything is written; in parallel, as
+  // each load parses the model and solves IK. The first bad point is reported.
+  std::vector<std::optional<Scenario>> loaded(points.size());
+  std::vector<std::string> errors(points.size());
+  ParallelFor(points.size(), o.jobs, nullptr, [&](std::size_t i) {
+    try {
+      loaded[i] = LoadScenario(spec.file, spec.name, spec.sets, points[i].overrides);
+    } catch (const InputError& e) {
+      errors[i] = e.what();
+    }
+  });
+  for (const std::string& e : errors)
+    if (!e.empty()) throw InputError(e);
+
+  SweepResult result;
+  result.columns = SweepColumns(spec);
+  const std::string provenance = ProvenanceLine(loaded);
+  ordered_json manifest = Manifest(spec, result.columns, all, provenance);
+  const fs::path dir(out_dir), manifest_path = dir / "sweep.json";
+  if (o.existing == ExistingOutput::kResume && fs::exists(manifest_path)) {
+    ordered_json old = ReadJson(manifest_path);
+    old["shard"] = nullptr;
+    if (old != manifest)
+      throw InputError("-o " + out_dir + ": holds a different sweep (or one by another vfsim build) than this "
+                       "command's: not resumed (allowed: the same command, or --force to replace it)");
+  }
+  PrepareOutputDir(out_dir, "-o", o.existing);
+  if (o.shard.count > 1) manifest["shard"] = {{"index", o.shard.index}, {"count", o.shard.count}};
+  WriteJson(manifest_path, manifest);
+
+  std::map<std::string, std::shared_ptr<const RobotModel>> robots;  // one model per distinct robot
+  std::vector<std::shared_ptr<const RobotModel>> robot_of;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Scenario& s = *loaded[i];
+    // The resolved `robot` section (model, tool, EE->TCP) is what makes a model.
+    YAML::Emitter robot_section;
+    robot_section << s.resolved["robot"];
+    const std::string key = robot_section.c_str();
+    if (!robots.count(key)) robots[key] = LoadRobot(s);
+    robot_of.push_back(robots[key]);
+    result.runs.push_back(SweepRun{points[i], std::move(s), {}});
+  }
+  // --resume: a point whose summary says completed, beside the same resolved scenario, is kept.
+  std::size_t kept = 0;
+  for (SweepRun& r : result.runs) {
+    const fs::path point = dir / r.point.dir_name;
+    if (o.existing != ExistingOutput::kResume || !fs::exists(point / "summary.json")) continue;
+    std::ifstream in(point / "scenario.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    const ordered_json summary = ReadJson(point / "summary.json");
+    r.resumed = summary.value("status", "") == "completed" && text.str() == ResolvedScenarioText(r.scenario);
+    kept += r.resumed;
+  }
+  Progress progress(result.runs.size(), o);
+  progress.Resumed(kept);
+  ParallelFor(result.runs.size(), o.jobs, o.stop, [&](std::size_t i) {
+    SweepRun& r = result.runs[i];
+    if (!r.resumed) {
+      fs::remove_all(dir / r.point.dir_name);  // nothing of an older attempt stays beside the new run
+      r.outcome = RunScenario(r.scenario, *robot_of[i], (dir / r.point.dir_name).string(), o.stop);
+      r.ran = true;
+    }
+    progress.Done(r, r.resumed);
+  });
+  progress.Finish();
+  for (const SweepRun& r : result.runs) result.rows.push_back(ReadRow(dir, r.point));
+  WriteCsv(dir / "sweep.csv", provenance, result.columns, result.rows);
+  return result;
+}
+
+std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir,
+                                  ExistingOutput existing, std::vector<std::string>* columns) {
+  std::optional<ordered_json> sweep;
+  std::vector<std::string> shard_of;
+  int count = 0;
+  for (const std::string& d : dirs) {
+    ordered_json m = ReadJson(fs::path(d) / "sweep.json");
+    const int n = m["shard"].is_null() ? 1 : m["shard"].value("count", 0);
+    const int k = m["shard"].is_null() ? 0 : m["shard"].value("index", -1);
+    m["shard"] = nullptr;
+    if (!sweep) {
+      sweep = m;
+      count = n;
+      shard_of.assign(static_cast<std::size_t>(std::max(n, 1)), "");
+    } else if (m != *sweep || n != count) {
+      throw InputError(d + ": a shard of another sweep than " + dirs.front() +
+                       " (allowed: the shard folders of one `vfsim sweep ... --shard K/N` command, one vfsim build)");
+    }
+    if (k < 0 || k >= count) throw InputError(d + "/sweep.json: shard " + std::to_string(k) + " (allowed: 0 to N-1)");
+    if (!shard_of[static_cast<std::size_t>(k)].empty())
+      throw InputError(d + ": shard " + std::to_string(k) + "/" + std::to_string(count) + " again (also " +
+                       shard_of[static_cast<std::size_t>(k)] + "; allowed: each shard once)");
+    shard_of[static_cast<std::size_t>(k)] = d;
+  }
+  for (int k = 0; k < count; ++k)
+    if (shard_of[static_cast<std::size_t>(k)].empty())
+      throw InputError("shard " + std::to_string(k) + "/" + std::to_string(count) +
+                       " is missing (allowed: every shard's folder once)");
+  for (const std::string& d : dirs)
+    if (fs::exists(out_dir) && fs::equivalent(d, out_dir))
+      throw InputError("-o " + out_dir + ": is one of the shards (allowed: a new folder)");
+  PrepareOutputDir(out_dir, "-o", existing);
+  const fs::path out(out_dir);
+  std::vector<SweepRow> rows;
+  const ordered_json& points = (*sweep)["points"];
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    SweepPoint p;
+    p.dir_name = points[i]["dir"].get<std::string>();
+    p.values = points[i]["values"].get<std::vector<std::string>>();
+    p.seed = points[i]["seed"].get<std::uint64_t>();
+    const fs::path from = fs::path(shard_of[i % static_cast<std::size_t>(count)]) / p.dir_name;
+    if (fs::exists(from)) fs::copy(from, out / p.dir_name, fs::copy_options::recursive);
+    rows.push_back(ReadRow(out, p));
+  }
+  WriteJson(out / "sweep.json", *sweep);
+  *columns = (*sweep)["columns"].get<std::vector<std::string>>();
+  WriteCsv(out / "sweep.csv", (*sweep)["provenance"].get<std::string>(), *columns, rows);
+  return rows;
+}
+
+void PrintSweepTable(const std::vector<std::string>& columns, const std::vector<SweepRow>& rows, std::ostream& out) {
+  std::map<std::vector<std::string>, std::vector<const SweepRow*>> groups;
+  std::vector<std::vector<std::string>> order;
+  for (const SweepRow& r : rows) {
+    if (!r.ran) continue;
+    if (!groups.count(r.point.values)) order.push_back(r.point.values);
+    groups[r.point.values].push_back(&r);
+  }
+  for (const std::string& c : columns) out << c << "  ";
+  out << "runs  faults  bound_exceeded  mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
+  for (const auto& key : order) {
+    std::vector<double> pos, ori, maxp, maxo;
+    int faults = 0, exceeded = 0;
+    for (const SweepRow* r : groups[key]) {
+      pos.push_back(r->mean_pos_mm), ori.push_back(r->mean_ori_deg);
+      maxp.push_back(r->max_pos_mm), maxo.push_back(r->max_ori_deg);
+      faults += r->status != "completed";
+      exceeded += r->fixture_violation_ticks > 0;
+    }
+    for (const std::string& v : key) out << v << "  ";
+    out << groups[key].size() << "  " << faults << "  " << exceeded << "  " << PlusMinus(Of(pos), "%.4f") << "  "
+        << PlusMinus(Of(ori), "%.5f") << "  " << Fmt("%.4f", Of(maxp).mean) << "  " << Fmt("%.5f", Of(maxo).mean)
+        << "\n";
+  }
+}
+
+}  // namespace vfsim
