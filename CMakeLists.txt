@@ -6,6 +6,8 @@ project(vfsim VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The libraries also go into the Python extension (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -42,6 +44,10 @@ include(GNUInstallDirs)
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(tools/vfsim)
+option(VFSIM_PYTHON "Build the Python package (python/: pybind11, /usr/bin/python3)" ON)
+if(VFSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # cmake --install: the libraries, their headers (include/vfsim/...), the
 # vfsim program, the models and a CMake package (find_package(vfsim)).

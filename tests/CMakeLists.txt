@@ -70,3 +70,10 @@ set_tests_properties(vfsim_schema PROPERTIES LABELS cli TIMEOUT 120)
 if(VFSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The Python package (python/), with Debian's /usr/bin/python3.
+if(TARGET vfsim_python)
+  add_test(NAME vfsim_python COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -v)
+  set_tests_properties(vfsim_python PROPERTIES LABELS cli TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VFSIM=$<TARGET_FILE:vfsim>;VFSIM_SOURCE=${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,210 @@
+"""The Python package as a researcher uses it: scenarios, runs, ticks as NumPy
+arrays and DataFrames, sweeps, and a law written in Python in the 200 Hz loop.
+Run: PYTHONPATH=BUILD/python /usr/bin/python3 -m unittest discover -s python/tests
+(VFSIM and VFSIM_SOURCE name the program and the checkout; tools/test sets them)."""
+import os
+import subprocess
+import sys
+import tempfile
+import textwrap
+import unittest
+
+import numpy as np
+
+import vfsim
+
+SRC = os.environ.get("VFSIM_SOURCE", os.path.join(os.path.dirname(__file__), "..", ".."))
+VFSIM = os.environ.get("VFSIM", os.path.join(SRC, "build", "vfsim"))
+TRANSLATIONAL = os.path.join(SRC, "scenarios", "paper", "translational.yaml")
+
+# The custom-law example's scenario without its C++ law: the TCP starts 5 mm
+# below the line fixture (along base y), the hand strokes along it.
+SPRING = textwrap.dedent("""\
+    duration_s: 4
+    start:
+      tcp: {p_mm: [621, 0, 543], rpy_deg: [-90, 0, -90]}
+    fixture:
+      units:
+        - {kind: linear, frame: base, direction: [0, 1, 0]}
+    hand:
+      script:
+        - hold: {duration_s: 0.5}
+        - stroke: {direction: [0, 1, 0], amplitude_mm: 40, speed_mps: 0.04}
+    """)
+
+
+class SpringLaw(vfsim.Controller):
+    """Guidance along the fixture (Eq. 6) plus a spring k e_V back onto it whose
+    pull is capped at a speed: the C++ example of examples/custom_law/, in numpy."""
+
+    def __init__(self, scenario, k_per_s=3.0, cap_mps=0.002):
+        super().__init__()
+        self.s, self.k, self.cap = scenario, k_per_s, cap_mps
+        self.c_U = scenario.c_U
+
+    def tick(self, inp):
+        out = vfsim.TickOutput()
+        fixture = self.s.fixture(inp)
+        if fixture is None:
+            out.faults = 4  # degenerate fixture
+            return out
+        P_U, _, error = fixture
+        out.error = error
+        hand = self.c_U * (P_U @ inp.wrench)
+        pull = self.k * error.e_V
+        speed = np.linalg.norm(pull[:3])
+        if speed > self.cap:
+            pull *= self.cap / speed
+        out.law = vfsim.ActiveLaw.autonomous
+        out.gamma = inp.wrench
+        out.twist_law = out.twist_cmd = hand + pull
+        return out
+
+
+class PassThrough(vfsim.Controller):
+    """The paper's law, called from Python: the loop must not notice."""
+
+    def __init__(self, scenario):
+        super().__init__()
+        self.inner = vfsim.paper_law(scenario)
+        self.calls = 0
+
+    def tick(self, inp):
+        self.calls += 1
+        return self.inner.tick(inp)
+
+
+def short(name="autonomous", **sets):
+    return vfsim.load(TRANSLATIONAL, name=name, set={"duration_s": 1.5, **sets})
+
+
+class Scenarios(unittest.TestCase):
+    def test_bad_input_is_a_value_error_naming_file_line_and_key(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+            f.write("duration_s: 1\ncontrol: {mode: sideways}\n")
+        with self.assertRaises(ValueError) as e:
+            vfsim.load(f.name)
+        self.assertIn(f"{f.name}:2: control.mode: 'sideways'", str(e.exception))
+        with self.assertRaises(vfsim.InputError):
+            short(**{"control.k_V": -1})
+
+    def test_overrides_from_a_dict_reach_the_resolved_scenario(self):
+        s = short(seed=7, **{"control.k_V": 2.5})
+        self.assertEqual(s.seed, 7)
+        self.assertIn("k_V: 2.5", s.resolved_yaml)
+
+
+class Runs(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.s = short()
+        cls.r = vfsim.run(cls.s)
+
+    def test_ticks_are_numpy_columns_of_ticks_csv(self):
+        self.assertEqual(self.r.columns, vfsim.tick_columns())
+        self.assertEqual(len(self.r.columns), 58)
+        self.assertEqual(self.r.columns[:3], ["t", "mode", "p_tcp_x"])
+        t = self.r.ticks["t"]
+        self.assertIsInstance(t, np.ndarray)
+        self.assertEqual(len(t), self.r.summary["ticks"])
+        self.assertAlmostEqual(float(np.diff(t).mean()), 1 / 200, delta=1e-4)  # the 200 Hz tick, within a step
+
+    def test_the_summary_agrees_with_the_ticks(self):
+        # The C++ metrics against numpy over the same column: two computations.
+        err = self.r.ticks["err_pos_mm"]
+        m = self.r.summary["metrics"]["err_pos_mm"]
+        self.assertAlmostEqual(m["mean"], float(err.mean()), delta=1e-12 + 1e-9 * m["mean"])
+        self.assertEqual(m["max"], float(err.max()))
+        self.assertEqual(self.r.status, "completed")
+        self.assertRegex(self.r.summary["provenance"]["git_commit"], r"^([0-9a-f]{40}(-dirty)?|unknown)$")
+
+    def test_a_run_in_python_is_the_run_of_the_program(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "run")
+            subprocess.run([VFSIM, "run", TRANSLATIONAL, "--name", "autonomous", "--set", "duration_s=1.5", "-o", out],
+                           check=True, stdout=subprocess.DEVNULL)
+            csv = np.genfromtxt(os.path.join(out, "ticks.csv"), delimiter=",", skip_header=1)
+        numeric = [i for i, c in enumerate(self.r.columns) if c != "mode"]
+        np.testing.assert_allclose(self.r.array[:, numeric], csv[:, numeric], rtol=1e-9, atol=1e-15)
+
+    def test_dataframe_is_indexed_by_time(self):
+        df = self.r.dataframe()
+        self.assertEqual(df.index.name, "t")
+        self.assertEqual(len(df), len(self.r.array))
+        self.assertEqual(float(df["err_pos_mm"].max()), self.r.summary["metrics"]["err_pos_mm"]["max"])
+
+    def test_without_pandas_the_arrays_remain_and_dataframe_says_what_to_install(self):
+        code = textwrap.dedent(f"""
+            import sys; sys.modules["pandas"] = None
+            import vfsim
+            r = vfsim.run(vfsim.load({TRANSLATIONAL!r}, name="none", set={{"duration_s": 0.2}}))
+            assert len(r.ticks["t"]) == r.summary["ticks"]
+            try:
+                r.dataframe()
+            except ImportError as e:
+                assert "python3-pandas" in str(e), e
+                print("ok")
+            """)
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=os.environ)
+        self.assertEqual(out.stdout.strip(), "ok", out.stderr)
+
+
+class PythonLaws(unittest.TestCase):
+    def test_the_paper_law_through_python_gives_the_same_run_bit_for_bit(self):
+        s = short(name="manual")
+        law = PassThrough(s)
+        native, through = vfsim.run(s), vfsim.run(s, law=law)
+        self.assertEqual(law.calls, native.summary["ticks"])
+        self.assertTrue(np.array_equal(native.array, through.array))
+        print(f"\ncost per tick: C++ law {native.cost_per_tick_us:.1f} us, through Python "
+              f"{through.cost_per_tick_us:.1f} us (one run each; python/bench_law.py measures properly)")
+
+    def test_a_spring_law_in_python_brings_the_tool_back_no_faster_than_its_cap(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+            f.write(SPRING)
+        s = vfsim.load(f.name)
+        r = vfsim.run(s, law=SpringLaw(s, cap_mps=0.002))
+        self.assertEqual(r.status, "completed")
+        err, t = r.ticks["err_pos_mm"], r.ticks["t"]
+        self.assertAlmostEqual(err[0], 5.0, delta=0.05)  # started 5 mm off the line
+        self.assertLess(err[-1], 0.05)                    # and came back onto it
+        # The fastest approach over 0.1 s windows stays under the 2 mm/s cap
+        # (plus 10 % for the servo's overshoot); 5 mm at 2 mm/s takes >= 2.5 s.
+        w = 20
+        fastest = max((err[i] - err[i + w]) / (t[i + w] - t[i]) for i in range(len(err) - w))
+        self.assertLess(fastest, 2.0 * 1.1)
+        self.assertGreater(fastest, 2.0 * 0.8)  # and it does pull, near the cap
+        self.assertGreater(t[np.argmax(err < 0.5)], 2.0)
+        # Without the spring (the paper's None law) the tool stays off the line.
+        none = vfsim.run(s)
+        self.assertGreater(none.ticks["err_pos_mm"][-1], 4.0)
+
+    def test_a_law_that_raises_stops_the_run_with_the_python_error(self):
+        class Broken(vfsim.Controller):
+            def tick(self, inp):
+                raise RuntimeError("my law is broken")
+        with self.assertRaisesRegex(RuntimeError, "my law is broken"):
+            vfsim.run(short(), law=Broken())
+
+
+class Sweeps(unittest.TestCase):
+    def test_a_sweep_from_python_writes_what_the_program_writes(self):
+        with tempfile.TemporaryDirectory() as d:
+            rows = vfsim.sweep(TRANSLATIONAL, os.path.join(d, "py"), name="autonomous", set={"duration_s": 0.5},
+                               vary={"control.k_V": [2, 5]}, trials=2, jobs=2)
+            subprocess.run([VFSIM, "sweep", TRANSLATIONAL, "--name", "autonomous", "--set", "duration_s=0.5",
+                            "--vary", "control.k_V=2,5", "--trials", "2", "-o", os.path.join(d, "cli")],
+                           check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            with open(os.path.join(d, "py", "sweep.csv")) as a, open(os.path.join(d, "cli", "sweep.csv")) as b:
+                self.assertEqual(a.read(), b.read())
+        self.assertEqual(len(rows), 4)
+        self.assertEqual(list(rows["seed"]), [1, 2, 1, 2])
+        self.assertTrue((rows["status"] == "completed").all())
+        with self.assertRaises(ValueError):  # the same refusal as the program's
+            with tempfile.TemporaryDirectory() as d:
+                open(os.path.join(d, "x"), "w").close()
+                vfsim.sweep(TRANSLATIONAL, d, name="none", vary={"control.k_V": [1]})
+
+
+if __name__ == "__main__":
+    unittest.main()

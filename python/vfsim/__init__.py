@@ -1,0 +1,112 @@
+"""vfsim from Python: load a scenario, run it, read its ticks as NumPy arrays
+(or a pandas DataFrame when pandas is installed), sweep, and write a law in
+Python.
+
+    import vfsim
+    s = vfsim.load("scenarios/paper/translational.yaml", name="autonomous", set={"seed": 2})
+    run = vfsim.run(s)
+    run.summary["metrics"]["err_pos_mm"]["mean"]
+    run.ticks["err_pos_mm"]          # one NumPy array per ticks.csv column
+    run.dataframe()                  # the same as a pandas DataFrame
+
+A law in Python subclasses vfsim.Controller and defines tick(inp) -> TickOutput;
+run(s, law=MyLaw(s)) runs it in the 200 Hz loop (python/README.md).
+"""
+import json
+
+from ._vfsim import (  # noqa: F401  (the package's interface)
+    ActiveLaw,
+    Controller,
+    DeviationError,
+    InputError,
+    Scenario,
+    TickInput,
+    TickOutput,
+    __version__,
+    git_commit,
+    paper_law,
+    tick_columns,
+)
+from . import _vfsim
+
+__all__ = ["load", "run", "sweep", "Run", "Controller", "TickInput", "TickOutput", "DeviationError",
+           "ActiveLaw", "InputError", "Scenario", "paper_law", "tick_columns", "__version__", "git_commit"]
+
+
+def _assignments(set):
+    """--set overrides from a dict {key: value} or a list of "key=value"."""
+    if set is None:
+        return []
+    if isinstance(set, dict):
+        return [f"{k}={_text(v)}" for k, v in set.items()]
+    return list(set)
+
+
+def _text(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_text(x) for x in v) + "]"
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def load(file, name="", set=None):
+    """A scenario, checked as `vfsim run` checks it; bad input raises vfsim.InputError
+    (a ValueError) with the file:line: key message."""
+    return _vfsim.load(str(file), name, _assignments(set))
+
+
+class Run:
+    """A finished run: summary (dict, as summary.json), ticks (dict of NumPy
+    arrays, one per ticks.csv column; mode as its ActiveLaw value), wall_time_s."""
+
+    def __init__(self, summary_json, ticks, wall_time_s):
+        self.summary = json.loads(summary_json)
+        self.array = ticks
+        self.columns = tick_columns()
+        self.ticks = {c: ticks[:, i] for i, c in enumerate(self.columns)}
+        self.wall_time_s = wall_time_s
+
+    @property
+    def status(self):
+        return self.summary["status"]
+
+    @property
+    def cost_per_tick_us(self):
+        """Wall time per 200 Hz tick (physics, servo, sensor, hand and law), microseconds."""
+        return 1e6 * self.wall_time_s / max(1, len(self.array))
+
+    def dataframe(self):
+        """The ticks as a pandas DataFrame, indexed by time (needs pandas)."""
+        try:
+            import pandas
+        except ImportError as e:
+            raise ImportError("Run.dataframe() needs pandas (Debian: apt-get install python3-pandas); "
+                              "Run.ticks has the same columns as NumPy arrays") from e
+        return pandas.DataFrame(self.array, columns=self.columns).set_index("t")
+
+
+def run(scenario, law=None):
+    """Runs a scenario (from load()) in memory; law: a Controller (a Python
+    subclass, or paper_law(s)) in place of the scenario's own."""
+    return Run(*_vfsim.run(scenario, law))
+
+
+def sweep(file, out, vary, name="", set=None, trials=1, jobs=0, resume=False, force=False):
+    """`vfsim sweep` into the folder `out`: vary is {key: [values]} or a list of
+    "key=values" (ranges as on the command line). Returns sweep.csv's rows as a
+    pandas DataFrame when pandas is there, else as a list of dicts."""
+    import csv
+    import os
+
+    if isinstance(vary, dict):
+        vary = [f"{k}=" + ",".join(_text(v) for v in vs) for k, vs in vary.items()]
+    _vfsim.sweep(str(file), name, _assignments(set), list(vary), trials, jobs or os.cpu_count() or 1, str(out),
+                 resume, force)
+    path = os.path.join(str(out), "sweep.csv")
+    try:
+        import pandas
+        return pandas.read_csv(path, comment="#")
+    except ImportError:
+        with open(path) as f:
+            return list(csv.DictReader(line for line in f if not line.startswith("#")))
