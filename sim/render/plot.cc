@@ -40,31 +40,119 @@ std::vector<std::pair<double, double>> ThinSeries(const Series& s) {
 
 namespace {
 
-// A round axis: [lo, hi] widened to multiples of a 1-2-2.5-5 step, about
+// A round step of about (hi - lo) / ticks: 1, 2, 2.5 or 5 times a power of ten.
+double RoundStep(double lo, double hi, int ticks) {
+  const double raw = (hi - lo) / ticks, mag = std::pow(10, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0})
+    if (m * mag >= raw) return m * mag;
+  return 10 * mag;
+}
+
+// The tick labels' format for a step: as many decimals as it needs.
+void Format(double step, char* fmt) {
+  const double mag = std::pow(10, std::floor(std::log10(step) + 1e-9));
+  const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)) + (step / mag == 2.5), 0, 6);
+  std::snprintf(fmt, 20, "%%.%df", decimals);
+}
+
+// A round axis: [lo, hi] widened to multiples of a round step, about
 // `ticks` intervals; the grid lines and the tick label format to match.
 void NiceAxis(double lo, double hi, int ticks, float range[2], int* gridsize, char* fmt) {
-  const double raw = (hi - lo) / ticks, mag = std::pow(10, std::floor(std::log10(raw)));
-  double step = 10 * mag;
-  for (double m : {1.0, 2.0, 2.5, 5.0})
-    if (m * mag >= raw) {
-      step = m * mag;
-      break;
-    }
+  const double step = RoundStep(lo, hi, ticks);
   const double a = std::floor(lo / step + 1e-9) * step, b = std::ceil(hi / step - 1e-9) * step;
   range[0] = static_cast<float>(a);
   range[1] = static_cast<float>(b);
   *gridsize = std::min(static_cast<int>(std::lround((b - a) / step)) + 1, 21);
-  const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)) + (step / mag == 2.5), 0, 6);
-  std::snprintf(fmt, 20, "%%.%df", decimals);
+  Format(step, fmt);
 }
 
 }  // namespace
 
 const float* PlotColour(int i) { return kColours[((i % 8) + 8) % 8]; }
 
-const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::string& heading,
-                                          const std::vector<Panel>& panels) {
-  r->Clear(1, 1, 1);
+LineStyle PlotStyle(int i) {
+  constexpr LineStyle kStyles[3] = {LineStyle::kSolid, LineStyle::kDashed, LineStyle::kDotted};
+  return kStyles[((i % 3) + 3) % 3];
+}
+
+std::vector<double> RoundTicks(double lo, double hi, int about) {
+  const double step = RoundStep(lo, hi, about);
+  std::vector<double> ticks;
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+    ticks.push_back(std::abs(v) < 1e-9 * step ? 0 : v);
+  return ticks;
+}
+
+int XAxis(double lo, double hi, float range[2], char* fmt) {
+  // Round steps (1, 2, 2.5, 3, 4, 5, 6 times a power of ten) from coarse to
+  // fine: the first that ends within 2 % of hi with 4 to 17 intervals ends
+  // the axis there (a 51 s run: 17 steps of 3 s).
+  const double mag = std::pow(10, std::floor(std::log10((hi - lo) / 8)));
+  for (double step : {10 * mag, 6 * mag, 5 * mag, 4 * mag, 3 * mag, 2.5 * mag, 2 * mag, mag, mag / 2}) {
+    const double a = std::floor(lo / step + 1e-9) * step, n = (hi - a) / step;
+    if (std::round(n) >= 4 && std::round(n) <= 17 && std::abs(n - std::round(n)) <= 0.02) {
+      range[0] = static_cast<float>(a);
+      range[1] = static_cast<float>(hi);
+      Format(step, fmt);
+      return static_cast<int>(std::round(n)) + 1;
+    }
+  }
+  int grid = 0;
+  NiceAxis(lo, hi, 8, range, &grid, fmt);  // no step ends there: widened to the next round value
+  return grid;
+}
+
+std::vector<FigureLine> FigureLines(const std::vector<Series>& series) {
+  // mjr_figure draws line 0 last, on top: the list is top first, so the last
+  // series lies over the first (a dashed line over a solid one) and the bands
+  // under all of them.
+  std::vector<FigureLine> lines;
+  double xmin = INFINITY, xmax = -INFINITY;
+  for (const Series& s : series)
+    for (double x : s.x) xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+  for (auto it = series.rbegin(); it != series.rend(); ++it) {
+    const Series& s = *it;
+    const std::vector<std::pair<double, double>> pts = ThinSeries(s);
+    FigureLine line;
+    std::copy(s.rgb, s.rgb + 3, line.rgb);
+    if (s.style == LineStyle::kSolid || pts.size() < 2 || !(xmax > xmin)) {
+      line.points = pts;
+      lines.push_back(line);
+      continue;
+    }
+    // Pieces along x: 24 dashes (on 60 % of each period) or 48 dots (25 %).
+    const bool dashed = s.style == LineStyle::kDashed;
+    const double period = (xmax - xmin) / (dashed ? 24 : 48), on = dashed ? 0.6 : 0.25;
+    const auto phase = [&](double x) { return std::fmod((x - xmin) / period, 1.0); };
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (phase(pts[i].first) < on) {
+        line.points.push_back(pts[i]);
+      } else if (!line.points.empty()) {
+        if (line.points.size() == 1) line.points.push_back(pts[i]);  // a dot needs two points
+        lines.push_back(line);
+        line.points.clear();
+      }
+    }
+    if (line.points.size() >= 2) lines.push_back(line);
+  }
+  for (const Series& s : series) {  // bands under everything
+    const std::size_t n = std::min({s.x.size(), s.lo.size(), s.hi.size()});
+    if (n == 0) continue;
+    FigureLine band;
+    for (int c = 0; c < 3; ++c) band.rgb[c] = 0.78f + 0.22f * s.rgb[c];  // a light tint
+    const std::size_t m = std::min<std::size_t>(n, mjMAXLINEPNT / 2);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t i = m > 1 ? k * (n - 1) / (m - 1) : 0;
+      band.points.emplace_back(s.x[i], k % 2 ? s.hi[i] : s.lo[i]);
+      band.points.emplace_back(s.x[i], k % 2 ? s.lo[i] : s.hi[i]);
+    }
+    lines.push_back(band);
+  }
+  if (lines.size() > mjMAXLINE) lines.resize(mjMAXLINE);
+  return lines;
+}
+
+int DrawHeading(OffscreenRenderer* r, const std::string& heading, const std::vector<Series>& legend) {
   const mjrContext& con = r->context();
   const int W = r->width(), H = r->height();
   const int line = con.charHeight + 6;
@@ -72,23 +160,48 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
   int head = heading.empty() ? 0 : 2 * line;
   if (!heading.empty())
     mjr_label({0, H - head, W, head}, mjFONT_BIG, heading.c_str(), 1, 1, 1, 1, 0.1f, 0.1f, 0.1f, &con);
-  if (panels.empty()) return r->ReadPixels();
+  if (legend.size() < 2) return head;
   // One legend for the figure, under the heading: MuJoCo's own sits over the
-  // data, in bright text meant for a dark screen.
-  const std::vector<Series>& named = panels.front().series;
-  if (panels.front().legend && named.size() > 1) {
-    int total = 0;
-    for (const Series& s : named) total += (static_cast<int>(s.name.size()) + 6) * em;
+  // data, in bright text meant for a dark screen. Rows as wide as the figure
+  // allows, each centred.
+  const auto width_of = [&](const Series& s) { return (static_cast<int>(s.name.size()) + 6) * em; };
+  std::size_t first = 0;
+  while (first < legend.size()) {
+    std::size_t last = first;
+    int total = width_of(legend[first]);
+    while (last + 1 < legend.size() && total + width_of(legend[last + 1]) <= W - 4 * em) total += width_of(legend[++last]);
     int x = std::max(0, (W - total) / 2);
-    for (const Series& s : named) {
+    for (std::size_t i = first; i <= last; ++i) {
+      const Series& s = legend[i];
       const int w = (static_cast<int>(s.name.size()) + 2) * em;
-      mjr_rectangle({x, H - head - line / 2 - 2, 3 * em, 5}, s.rgb[0], s.rgb[1], s.rgb[2], 1);
-      mjr_label({x + 3 * em, H - head - line, w, line}, mjFONT_NORMAL, s.name.c_str(), 1, 1, 1, 1,
-                0.1f, 0.1f, 0.1f, &con);
+      const int y = H - head - line / 2 - 2;
+      if (s.style == LineStyle::kSolid) {
+        mjr_rectangle({x, y, 3 * em, 5}, s.rgb[0], s.rgb[1], s.rgb[2], 1);
+      } else {  // the line's own pattern
+        const int pieces = s.style == LineStyle::kDashed ? 3 : 5, len = s.style == LineStyle::kDashed ? em * 3 / 5 : 4;
+        for (int k = 0; k < pieces; ++k)
+          mjr_rectangle({x + k * 3 * em / pieces, y, len, 5}, s.rgb[0], s.rgb[1], s.rgb[2], 1);
+      }
+      mjr_label({x + 3 * em, H - head - line, w, line}, mjFONT_NORMAL, s.name.c_str(), 1, 1, 1, 1, 0.1f, 0.1f, 0.1f,
+                &con);
       x += w + 4 * em;
     }
     head += line;
+    first = last + 1;
   }
+  return head;
+}
+
+const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::string& heading,
+                                          const std::vector<Panel>& panels) {
+  r->Clear(1, 1, 1);
+  const mjrContext& con = r->context();
+  const int W = r->width(), H = r->height();
+  const int line = con.charHeight + 6;
+  const int em = con.charWidth[static_cast<int>('x')];
+  const bool legend = !panels.empty() && panels.front().legend;
+  const int head = DrawHeading(r, heading, legend ? panels.front().series : std::vector<Series>{});
+  if (panels.empty()) return r->ReadPixels();
   const int ph = (H - head) / static_cast<int>(panels.size());
   auto fig = std::make_unique<mjvFigure>();  // ~800 kB: not on the stack
   for (std::size_t p = 0; p < panels.size(); ++p) {
@@ -109,10 +222,9 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
     std::snprintf(fig->title, sizeof fig->title, "%s", panel.title.c_str());
     std::snprintf(fig->xlabel, sizeof fig->xlabel, "%s", panel.xlabel.c_str());
     double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-    const int nl = std::min<int>(static_cast<int>(panel.series.size()), mjMAXLINE);
-    for (int l = 0; l < nl; ++l) {
-      const Series& s = panel.series[l];
-      const auto pts = ThinSeries(s);
+    const std::vector<FigureLine> lines = FigureLines(panel.series);
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+      const auto& pts = lines[l].points;
       fig->linepnt[l] = static_cast<int>(pts.size());
       for (std::size_t i = 0; i < pts.size(); ++i) {
         fig->linedata[l][2 * i] = static_cast<float>(pts[i].first);
@@ -120,12 +232,11 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
         xmin = std::min(xmin, pts[i].first), xmax = std::max(xmax, pts[i].first);
         ymin = std::min(ymin, pts[i].second), ymax = std::max(ymax, pts[i].second);
       }
-      std::memcpy(fig->linergb[l], s.rgb, sizeof s.rgb);
-      std::snprintf(fig->linename[l], sizeof fig->linename[l], "%s", s.name.c_str());
+      std::memcpy(fig->linergb[l], lines[l].rgb, sizeof lines[l].rgb);
     }
     if (!(xmax > xmin)) xmin -= 0.5, xmax += 0.5;
     if (!(ymax > ymin)) ymin -= 1e-3, ymax += 1e-3;
-    NiceAxis(xmin, xmax, 8, fig->range[0], &fig->gridsize[0], fig->xformat);
+    fig->gridsize[0] = XAxis(xmin, xmax, fig->range[0], fig->xformat);
     NiceAxis(ymin, ymax, std::clamp(rect.height / (4 * con.charHeight), 2, 6), fig->range[1], &fig->gridsize[1],
              fig->yformat);
     std::snprintf(fig->minwidth, sizeof fig->minwidth, "%s", "-00.0000");

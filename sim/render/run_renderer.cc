@@ -34,14 +34,34 @@ Mat3 FrameWithZ(const Vec3& n) {
 
 }  // namespace
 
+namespace {
+
+// The decor's colours, one meaning each; the key in the frame's corner names them.
+constexpr float kAxisRgba[3][4] = {{0.9f, 0.15f, 0.15f, 1}, {0.15f, 0.8f, 0.15f, 1}, {0.2f, 0.3f, 0.95f, 1}};
+constexpr float kLineRgba[4] = {0.1f, 0.85f, 0.95f, 0.7f};
+constexpr float kPlaneRgba[4] = {0.1f, 0.85f, 0.95f, 0.25f};
+constexpr float kAxisFixRgba[4] = {0.95f, 0.25f, 0.85f, 0.8f};
+constexpr float kTraceRgba[4] = {1.0f, 0.85f, 0.1f, 1};
+// Not red: red is the target's x axis. Black: no other decor, link or wall is.
+constexpr float kForceRgba[4] = {0.05f, 0.05f, 0.05f, 1};
+
+}  // namespace
+
+std::vector<SceneDecor::KeyEntry> SceneDecor::Key(const VirtualFixture& fixture) {
+  std::vector<KeyEntry> key{{"target x", kAxisRgba[0]}, {"target y", kAxisRgba[1]}, {"target z", kAxisRgba[2]}};
+  const int p = fixture.num_linear(), k = fixture.num_angular();
+  if (fixture.path()) key.push_back({"the path", kLineRgba});
+  else if (p == 0) key.push_back({"the fixture's point", kLineRgba});
+  else if (p == 1) key.push_back({"the allowed line", kLineRgba});
+  else if (p == 2) key.push_back({"the allowed plane", kLineRgba});
+  if (k > 0 && k < 3) key.push_back({"allowed rotation axes", kAxisFixRgba});
+  key.push_back({"TCP trace", kTraceRgba});
+  key.push_back({"hand force", kForceRgba});
+  return key;
+}
+
 void SceneDecor::Add(OffscreenRenderer* r, const VirtualFixture& fixture, const TickRecord& rec,
                      const std::vector<Vec3>& trace, const Vec3& grip_B) {
-  static const float kAxisRgba[3][4] = {{0.9f, 0.15f, 0.15f, 1}, {0.15f, 0.8f, 0.15f, 1}, {0.2f, 0.3f, 0.95f, 1}};
-  static const float kLineRgba[4] = {0.1f, 0.85f, 0.95f, 0.7f};
-  static const float kPlaneRgba[4] = {0.1f, 0.85f, 0.95f, 0.25f};
-  static const float kAxisFixRgba[4] = {0.95f, 0.25f, 0.85f, 0.8f};
-  static const float kTraceRgba[4] = {1.0f, 0.85f, 0.1f, 1};
-  static const float kForceRgba[4] = {0.95f, 0.1f, 0.1f, 1};
 
   // The target frame: red, green, blue for x, y, z.
   const Vec3 p_tar = rec.target_B.p_B;
@@ -157,6 +177,19 @@ void RunRenderer::RenderFrame(const mjData* d) {
               &renderer_.context());
   mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, renderer_.viewport(), caption.c_str(), nullptr,
               &renderer_.context());
+  // The colour key, top right: a swatch and a name per decor colour.
+  const mjrContext& con = renderer_.context();
+  const std::vector<SceneDecor::KeyEntry> key = SceneDecor::Key(fixture_);
+  const int line = con.charHeight + 4, em = con.charWidth[static_cast<int>('x')];
+  const int w = 24 * em, h = static_cast<int>(key.size()) * line + 8;
+  const int x0 = renderer_.width() - w - 8, y0 = renderer_.height() - h - 8;
+  mjr_rectangle({x0, y0, w, h}, 0.93f, 0.93f, 0.93f, 0.85f);
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    const int y = y0 + h - 4 - static_cast<int>(i + 1) * line;
+    mjr_rectangle({x0 + em, y + line / 2 - 3, 2 * em, 6}, key[i].rgba[0], key[i].rgba[1], key[i].rgba[2], 1);
+    mjr_label({x0 + 4 * em, y, w - 5 * em, line}, mjFONT_NORMAL, key[i].name, 0.93f, 0.93f, 0.93f, 0, 0.1f, 0.1f,
+              0.1f, &con);
+  }
 }
 
 void RunRenderer::Finish() {

@@ -33,6 +33,12 @@ struct SceneDecor {
   // caption line with the title.
   static void Text(const TickRecord& rec, const std::string& title, std::string* labels,
                    std::string* values, std::string* caption);
+  // The colour key of what Add draws for this fixture, in the frame's corner.
+  struct KeyEntry {
+    const char* name;
+    const float* rgba;
+  };
+  static std::vector<KeyEntry> Key(const VirtualFixture& fixture);
 };
 
 // Renders frames of a run: a video at `fps` (frame k at the first physics step

@@ -80,6 +80,56 @@ bad "neither still nor video" "one of --still PNG or --video MP4" render "$short
 bad "run --video, unknown camera" "--camera ceiling" run "$short" -o "$work/b10" --video "$work/b10.mp4" --camera ceiling
 check "bad flags wrote nothing" bash -c "! ls -d '$work'/b[0-9]* >/dev/null 2>&1"
 
+# vfsim plot: any runs, overlaid; a sweep as mean +- std bands over its seeds.
+# count PNG R G B TOL: pixels within TOL of (R, G B); count PNG: non-white ones.
+count() {
+  ffmpeg -v error -i "$1" -f rawvideo -pix_fmt rgb24 - | /usr/bin/python3 -c '
+import sys
+b = sys.stdin.buffer.read(); a = [int(x) for x in sys.argv[1:]]
+px = [b[i:i + 3] for i in range(0, len(b), 3)]
+if a: print(sum(all(abs(p[k] - a[k]) <= a[3] for k in range(3)) for p in px))
+else: print(sum(min(p) < 235 for p in px))' "${@:2}"
+}
+for law in none manual autonomous; do
+  "$vfsim" run "$short" --set control.mode=$law -o "$work/p_$law" > /dev/null
+done
+"$vfsim" plot "$work/p_none" "$work/p_manual" "$work/p_autonomous" -o "$work/runs.png" --kind position > "$work/plot.out"
+check "plot exits 0" test $? -eq 0
+check "plot says what it drew" grep -q "3 series -> $work/runs.png" "$work/plot.out"
+check "plot: 1400x860 by default" test "$(ffprobe -v error -show_entries stream=width,height -of csv=p=0:s=x "$work/runs.png")" = 1400x860
+check "plot: not blank (over 1 % of the pixels drawn)" test "$(count "$work/runs.png")" -gt 12000
+for kind in orientation error force mode; do
+  "$vfsim" plot "$work/p_none" "$work/p_autonomous" -o "$work/k_$kind.png" --kind $kind --size 800x500 > /dev/null
+  check "plot --kind $kind: an 800x500 PNG" test "$(ffprobe -v error -show_entries stream=width,height -of csv=p=0:s=x "$work/k_$kind.png")" = 800x500
+done
+# The first colour's band tint is (199, 224, 238): a sweep of 3 seeds per point
+# fills it; the same runs plotted one by one have only line edges in it.
+"$vfsim" sweep "$short" --vary control.k_V=1,5 --trials 3 -j 2 -o "$work/psweep" > /dev/null 2>&1
+"$vfsim" plot "$work/psweep" -o "$work/bands.png" --kind error > /dev/null
+check "plot of a sweep exits 0" test $? -eq 0
+"$vfsim" plot "$work"/psweep/control.k_V=1__seed=[12] -o "$work/nobands.png" --kind error > /dev/null
+bands=$(count "$work/bands.png" 199 224 238 6)
+edges=$(count "$work/nobands.png" 199 224 238 6)
+echo "     band-tint pixels: sweep $bands, single runs $edges"
+check "plot of a sweep: its bands are there (10x the tint of lines alone, and > 3000 pixels)" \
+  test "$bands" -gt 3000 -a "$bands" -gt $((10 * edges))
+bad_plot() {  # bad_plot "what" "expected message" args...
+  local what=$1 msg=$2; shift 2
+  "$vfsim" plot "$@" > /dev/null 2> "$work/bp.err"
+  local rc=$?
+  check "plot, $what: exits 2" test $rc -eq 2
+  check "plot, $what: says '$msg'" grep -qF -- "$msg" "$work/bp.err"
+}
+bad_plot "no such folder" "$work/absent: no such folder" "$work/absent" -o "$work/bp1.png"
+"$vfsim" run "$short" --set record.ticks=false -o "$work/p_noticks" > /dev/null
+bad_plot "a run without ticks.csv" "no ticks.csv (allowed: a run folder recorded with record.ticks: true" \
+  "$work/p_noticks" -o "$work/bp2.png"
+bad_plot "not a .png" "not a .png file name (allowed: *.png)" "$work/p_none" -o "$work/bp3.jpg"
+bad_plot "an unknown kind" "--kind: speed not in {error,force,mode,orientation,position}" "$work/p_none" -o "$work/bp4.png" --kind speed
+bad_plot "more than 8 series" "(allowed: at most 8, one colour each)" "$work"/p_none "$work"/p_manual "$work"/p_autonomous \
+  "$work"/psweep/control.k_V=*__seed=* -o "$work/bp5.png"
+check "bad plots wrote nothing" bash -c "! ls '$work'/bp[0-9]* > /dev/null 2>&1"
+
 # No OSMesa: a clear message, exit 1; simulation-only commands still work.
 VFSIM_OSMESA_LIBRARY=libOSMesa-missing.so "$vfsim" render "$short" --still "$work/n.png" > /dev/null 2> "$work/n.err"
 check "no OSMesa: exit 1" test $? -eq 1

@@ -22,6 +22,7 @@ add_library(vfsim_tools
   paper_figures.cc
   paper_report.cc
   run_output.cc
+  run_plot.cc
   scenario.cc
   scenario_reader.cc
   scenario_schema.cc

@@ -551,9 +551,12 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   // The objective against the evaluation, and the best so far.
   // Any of the fit's models serves the renderer (plots draw no scene).
   OffscreenRenderer r(robots.models.begin()->second->m(), 1000, 560, RenderLook{false, false, 0, 150});
-  Series all{"objective", {}, {}, {}}, best_so_far{"best so far", {}, {}, {}};
+  Series all, best_so_far;
+  all.name = "objective";
+  best_so_far.name = "best so far";
   std::copy(PlotColour(0), PlotColour(0) + 3, all.rgb);
   std::copy(PlotColour(1), PlotColour(1) + 3, best_so_far.rgb);
+  best_so_far.style = PlotStyle(1);
   double b = INFINITY;
   for (std::size_t i = 0; i < history.size(); ++i) {
     b = std::min(b, history[i].objective);

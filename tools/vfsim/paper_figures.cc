@@ -37,8 +37,12 @@ std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {
       const std::size_t end = std::min(line.find(',', start), line.size());
       char* stop = nullptr;
       const std::string cell = line.substr(start, end - start);
-      const double v = std::strtod(cell.c_str(), &stop);
-      cols[n].push_back(stop && *stop == '\0' && !cell.empty() ? v : NAN);
+      double v = std::strtod(cell.c_str(), &stop);
+      if (!(stop && *stop == '\0' && !cell.empty())) v = NAN;
+      if (n == "mode")  // by name in ticks.csv: as its ActiveLaw number
+        for (ActiveLaw law : {ActiveLaw::kNone, ActiveLaw::kManual, ActiveLaw::kAutonomous})
+          if (cell == ToString(law)) v = static_cast<double>(law);
+      cols[n].push_back(v);
       start = end + 1;
     }
   }
@@ -68,6 +72,7 @@ Series Make(const std::string& name, const std::vector<double>& x, const std::ve
   s.y.resize(y.size());
   for (std::size_t i = 0; i < y.size(); ++i) s.y[i] = scale * (y[i] - (minus ? (*minus)[i] : 0));
   std::copy(PlotColour(colour), PlotColour(colour) + 3, s.rgb);
+  s.style = PlotStyle(colour);
   return s;
 }
 

@@ -16,6 +16,7 @@
 #include "tools/vfsim/experiment.h"
 #include "tools/vfsim/sweep.h"
 #include "tools/vfsim/paper_report.h"
+#include "tools/vfsim/run_plot.h"
 #include "tools/vfsim/scenario_schema.h"
 
 namespace {
@@ -42,7 +43,7 @@ int Cores() {
 }
 
 struct Options {
-  std::string file, name, out_dir, size = "1280x720";
+  std::string file, name, out_dir, size = "1280x720", plot_size = "1400x860";
   std::vector<std::string> sets, vary_texts, bound_texts, merge_dirs;
   vfsim::RenderRequest render;
   int trials = 1, jobs = Cores();
@@ -50,6 +51,7 @@ struct Options {
   vfsim::Design design;
   std::string shard = "0/1";
   bool resume = false, force = false;
+  vfsim::PlotRequest plot;
   std::string reproduce_dir = VFSIM_SOURCE_DIR "/results";
   bool no_figures = false;
   std::string calibration_file, calibration_dir = "calibration";
@@ -148,6 +150,24 @@ CLI::App* AddMerge(CLI::App* app, Options* o) {
   merge->add_flag("--force", o->force, "replace -o if vfsim wrote it");
   merge->footer("Example:\n  vfsim merge out/kd.0 out/kd.1 -o out/kd");
   return merge;
+}
+
+CLI::App* AddPlot(CLI::App* app, Options* o) {
+  CLI::App* plot = app->add_subcommand("plot", "Plot runs' ticks: runs overlaid, a sweep as mean ± std over its seeds");
+  plot->add_option("runs", o->plot.dirs, "run folders (with ticks.csv) and sweep folders (with sweep.json)")->required();
+  plot->add_option("-o,--output", o->plot.out_png, "the figure, a .png")->required();
+  plot->add_option("--kind", o->plot.kind, "what to plot")
+      ->check(CLI::IsMember(vfsim::PlotKinds()))
+      ->capture_default_str();
+  plot->add_option("--title", o->plot.title, "the heading (default: vfsim plot: KIND)");
+  plot->add_option("--size", o->plot_size, "figure size WxH (the paper's figures' size)")->capture_default_str();
+  plot->footer(
+      "Kinds: position (TCP - target, mm), orientation (e_Vr, deg), error (|e_Vp|, |e_Vr|), force (the hand's),\n"
+      "mode (the law at each tick).\n"
+      "Examples:\n"
+      "  vfsim plot runs/none runs/autonomous -o cmp.png --kind position\n"
+      "  vfsim plot out/kd -o kd.png --kind error        # a sweep: one band per k_d over its seeds");
+  return plot;
 }
 
 CLI::App* AddReproduce(CLI::App* app, Options* o) {
@@ -275,6 +295,13 @@ int Merge(const Options& o) {
   return ExitForRows(rows);
 }
 
+int Plot(Options& o) {
+  vfsim::ParseSize(o.plot_size, "--size", &o.plot.width, &o.plot.height);
+  const int n = vfsim::PlotRuns(o.plot);
+  std::printf("%d series -> %s\n", n, o.plot.out_png.c_str());
+  return kOk;
+}
+
 int Calibrate(const Options& o) {
   const vfsim::Calibration c = vfsim::LoadCalibration(o.calibration_file);
   if (o.write_fit && c.output.empty())
@@ -318,6 +345,7 @@ int main(int argc, char** argv) {
   CLI::App* render = AddRender(&app, &o);
   CLI::App* sweep = AddSweep(&app, &o);
   CLI::App* merge = AddMerge(&app, &o);
+  CLI::App* plot = AddPlot(&app, &o);
   CLI::App* reproduce = AddReproduce(&app, &o);
   CLI::App* calibrate = AddCalibrate(&app, &o);
   CLI::App* schema = AddSchema(&app, &o);
@@ -341,6 +369,7 @@ int main(int argc, char** argv) {
     if (*render) return Render(o);
     if (*sweep) return Sweep(o);
     if (*merge) return Merge(o);
+    if (*plot) return Plot(o);
     if (*calibrate) return Calibrate(o);
     if (*schema) return Schema(o);
     if (*reproduce)
