@@ -110,6 +110,15 @@ std::vector<FigureLine> FigureLines(const std::vector<Series>& series) {
   double xmin = INFINITY, xmax = -INFINITY;
   for (const Series& s : series)
     for (double x : s.x) xmin = std::min(xmin, x), xmax = std::max(xmax, x);
+  // MuJoCo's line budget shared out: a solid series and a band take one line,
+  // a dashed or dotted one a line per piece, up to 24 dashes or 48 dots.
+  int fixed = 0, styled = 0;
+  for (const Series& s : series) {
+    fixed += 1 + !s.lo.empty();
+    styled += s.style != LineStyle::kSolid;
+    fixed -= s.style != LineStyle::kSolid;
+  }
+  const int share = styled ? std::max(4, (mjMAXLINE - fixed) / styled - 1) : 0;
   for (auto it = series.rbegin(); it != series.rend(); ++it) {
     const Series& s = *it;
     const std::vector<std::pair<double, double>> pts = ThinSeries(s);
@@ -120,9 +129,9 @@ std::vector<FigureLine> FigureLines(const std::vector<Series>& series) {
       lines.push_back(line);
       continue;
     }
-    // Pieces along x: 24 dashes (on 60 % of each period) or 48 dots (25 %).
+    // Pieces along x: dashes on 60 % of each period, dots on 25 %.
     const bool dashed = s.style == LineStyle::kDashed;
-    const double period = (xmax - xmin) / (dashed ? 24 : 48), on = dashed ? 0.6 : 0.25;
+    const double period = (xmax - xmin) / std::min(dashed ? 24 : 48, share), on = dashed ? 0.6 : 0.25;
     const auto phase = [&](double x) { return std::fmod((x - xmin) / period, 1.0); };
     for (std::size_t i = 0; i < pts.size(); ++i) {
       if (phase(pts[i].first) < on) {

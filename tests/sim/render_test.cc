@@ -117,6 +117,50 @@ TEST(PlotTest, ThinningKeepsEveryPeak) {
   EXPECT_EQ(ThinSeries(few).size(), 3u);
 }
 
+// MuJoCo draws at most mjMAXLINE lines a panel. Seven series, four of them
+// dashed or dotted (Fig. 5), and a band: every series must still be drawn,
+// over the whole x range, the band under them, and the first series on top
+// of none (the last series is line 0, drawn last by mjr_figure).
+TEST(PlotTest, StyledSeriesShareTheLineBudgetAndNoneIsDropped) {
+  std::vector<Series> series(7);
+  for (int l = 0; l < 7; ++l) {
+    for (int i = 0; i <= 2000; ++i) series[l].x.push_back(i * 0.013), series[l].y.push_back(l);
+    std::copy(PlotColour(l), PlotColour(l) + 3, series[l].rgb);
+    series[l].style = PlotStyle(l);
+  }
+  series[0].lo.assign(2001, -0.5);
+  series[0].hi.assign(2001, 0.5);
+  const std::vector<FigureLine> lines = FigureLines(series);
+  ASSERT_LE(lines.size(), static_cast<std::size_t>(mjMAXLINE));
+  for (int l = 0; l < 7; ++l) {
+    double last_x = -1;
+    int pieces = 0;
+    for (const FigureLine& f : lines)
+      if (std::equal(f.rgb, f.rgb + 3, series[l].rgb)) {
+        ++pieces;
+        for (const auto& p : f.points) last_x = std::max(last_x, p.first);
+      }
+    EXPECT_GT(pieces, 0) << "series " << l;
+    EXPECT_GT(last_x, 0.95 * 26) << "series " << l << " stops early";
+    if (series[l].style != LineStyle::kSolid) {
+      EXPECT_GE(pieces, 4) << "series " << l << " not dashed";
+    }
+  }
+  EXPECT_TRUE(std::equal(lines.front().rgb, lines.front().rgb + 3, series[6].rgb));  // on top
+  EXPECT_GT(lines.back().rgb[0], series[0].rgb[0]);  // the band, a lighter tint, at the bottom
+}
+
+TEST(PlotTest, XAxesEndWhereTheDataEnd) {
+  float range[2];
+  char fmt[20];
+  EXPECT_EQ(XAxis(0, 25.995, range, fmt), 14);  // 26 s: 13 steps of 2 s
+  EXPECT_FLOAT_EQ(range[1], 25.995f);
+  EXPECT_EQ(XAxis(0, 50.995, range, fmt), 18);  // the pivot's 51 s: 17 steps of 3 s
+  EXPECT_FLOAT_EQ(range[1], 50.995f);
+  XAxis(0, 7.3, range, fmt);                    // no round step ends there: widened
+  EXPECT_FLOAT_EQ(range[1], 8.0f);
+}
+
 TEST_F(RenderTest, PlotDrawsItsSeriesInTheirColours) {
   OffscreenRenderer r(robot.m(), 640, 400, RenderLook{false, false, 0, 100});
   Panel p{"a title", "time (s)", "error (mm)", {}};
