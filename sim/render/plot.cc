@@ -84,22 +84,34 @@ std::vector<double> RoundTicks(double lo, double hi, int about) {
 }
 
 int XAxis(double lo, double hi, float range[2], char* fmt) {
-  // Round steps (1, 2, 2.5, 3, 4, 5, 6 times a power of ten) from coarse to
-  // fine: the first that ends within 2 % of hi with 4 to 17 intervals ends
-  // the axis there (a 51 s run: 17 steps of 3 s).
+  // Round steps (1, 2, 2.5, 3, 4, 5, 6 times a power of ten) with 4 to 17
+  // intervals: the first, coarse to fine, that ends within 2 % of hi ends the
+  // axis at hi (a 51 s run: 17 steps of 3 s); else the one that overshoots hi
+  // least ends it at its next multiple (25.6 s: at 26, in steps of 2).
   const double mag = std::pow(10, std::floor(std::log10((hi - lo) / 8)));
+  double best_step = 0, best_over = INFINITY;
   for (double step : {10 * mag, 6 * mag, 5 * mag, 4 * mag, 3 * mag, 2.5 * mag, 2 * mag, mag, mag / 2}) {
     const double a = std::floor(lo / step + 1e-9) * step, n = (hi - a) / step;
-    if (std::round(n) >= 4 && std::round(n) <= 17 && std::abs(n - std::round(n)) <= 0.02) {
+    if (std::ceil(n - 0.02) < 4 || std::ceil(n - 0.02) > 17) continue;
+    if (std::abs(n - std::round(n)) <= 0.02) {
       range[0] = static_cast<float>(a);
       range[1] = static_cast<float>(hi);
       Format(step, fmt);
       return static_cast<int>(std::round(n)) + 1;
     }
+    const double over = std::ceil(n) * step - (hi - a);
+    if (over < best_over) best_over = over, best_step = step;
   }
-  int grid = 0;
-  NiceAxis(lo, hi, 8, range, &grid, fmt);  // no step ends there: widened to the next round value
-  return grid;
+  if (best_step == 0) {  // a span no round step fits: MuJoCo's own widening
+    int grid = 0;
+    NiceAxis(lo, hi, 8, range, &grid, fmt);
+    return grid;
+  }
+  const double a = std::floor(lo / best_step + 1e-9) * best_step, n = std::ceil((hi - a) / best_step);
+  range[0] = static_cast<float>(a);
+  range[1] = static_cast<float>(a + n * best_step);
+  Format(best_step, fmt);
+  return static_cast<int>(n) + 1;
 }
 
 std::vector<FigureLine> FigureLines(const std::vector<Series>& series) {

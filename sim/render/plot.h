@@ -53,8 +53,9 @@ struct FigureLine {
 std::vector<FigureLine> FigureLines(const std::vector<Series>& series);
 
 // A panel's x range: the data's own [lo, hi] when a round step divides it
-// within 2 % into 4 to 14 intervals (the grid then falls on round values);
-// otherwise widened to the next round value. Returns the grid lines' count.
+// within 2 % into 4 to 17 intervals (the grid then falls on round values);
+// otherwise ended at the round value just past hi that overshoots least.
+// Returns the grid lines' count.
 int XAxis(double lo, double hi, float range[2], char* fmt);
 
 // Round values inside [lo, hi], about `about` intervals apart.

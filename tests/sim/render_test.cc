@@ -157,8 +157,10 @@ TEST(PlotTest, XAxesEndWhereTheDataEnd) {
   EXPECT_FLOAT_EQ(range[1], 25.995f);
   EXPECT_EQ(XAxis(0, 50.995, range, fmt), 18);  // the pivot's 51 s: 17 steps of 3 s
   EXPECT_FLOAT_EQ(range[1], 50.995f);
-  XAxis(0, 7.3, range, fmt);                    // no round step ends there: widened
-  EXPECT_FLOAT_EQ(range[1], 8.0f);
+  XAxis(0, 25.6, range, fmt);                   // no round step ends there: the least overshoot
+  EXPECT_FLOAT_EQ(range[1], 26.0f);
+  XAxis(0, 7.3, range, fmt);
+  EXPECT_FLOAT_EQ(range[1], 7.5f);
 }
 
 TEST_F(RenderTest, PlotDrawsItsSeriesInTheirColours) {
