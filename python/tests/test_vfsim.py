@@ -103,6 +103,7 @@ class Runs(unittest.TestCase):
     def test_ticks_are_numpy_columns_of_ticks_csv(self):
         self.assertEqual(self.r.columns, vfsim.tick_columns())
         self.assertEqual(len(self.r.columns), 58)
+        self.assertEqual(self.r.array.shape, (self.r.summary["ticks"], 58))  # the values as the names
         self.assertEqual(self.r.columns[:3], ["t", "mode", "p_tcp_x"])
         t = self.r.ticks["t"]
         self.assertIsInstance(t, np.ndarray)

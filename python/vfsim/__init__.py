@@ -95,14 +95,15 @@ def run(scenario, law=None):
 def sweep(file, out, vary, name="", set=None, trials=1, jobs=0, resume=False, force=False):
     """`vfsim sweep` into the folder `out`: vary is {key: [values]} or a list of
     "key=values" (ranges as on the command line). Returns sweep.csv's rows as a
-    pandas DataFrame when pandas is there, else as a list of dicts."""
+    pandas DataFrame when pandas is there, else as a list of dicts. jobs=0: the
+    cores this process may use."""
     import csv
     import os
 
     if isinstance(vary, dict):
         vary = [f"{k}=" + ",".join(_text(v) for v in vs) for k, vs in vary.items()]
-    _vfsim.sweep(str(file), name, _assignments(set), list(vary), trials, jobs or os.cpu_count() or 1, str(out),
-                 resume, force)
+    jobs = jobs or len(os.sched_getaffinity(0))  # the cores this process may use, as the program's -j
+    _vfsim.sweep(str(file), name, _assignments(set), list(vary), trials, jobs, str(out), resume, force)
     path = os.path.join(str(out), "sweep.csv")
     try:
         import pandas

@@ -38,6 +38,11 @@ check "--vary seed: the run used that seed" grep -q '"seed": 9' "$work/seed/cont
 check "--vary seed with --trials 2 is bad input" test $? -eq 2
 check "it says why" grep -q -- "--trials 2 with --vary seed" "$work/seed2.err"
 
+"$vfsim" sweep "$short" --trials 3 -o "$work/seeds_only" > /dev/null 2>&1
+check "a sweep of seeds alone (--trials 3, nothing varied) runs 3" test "$(rows "$work/seeds_only/sweep.csv" | wc -l)" -eq 3
+"$vfsim" sweep "$short" -o "$work/nothing" 2> "$work/nothing.err" > /dev/null
+check "a sweep of nothing is bad input" test $? -eq 2 -a ! -e "$work/nothing"
+
 # Random designs: a Latin hypercube puts one point in each of N strata of every
 # dimension; the same --design-seed gives the same points.
 lhs=(--sample 8 --bounds control.k_V=1:9 --bounds control.c_V=0:0.08 --design-seed 4)

@@ -50,6 +50,16 @@ TEST(Sweep, VariedSeedsAreTheTrialsInOneColumn) {
   EXPECT_THROW(ExpandSweep(spec, 1), InputError);
 }
 
+// Two values a folder name cannot tell apart ("a b" and "a_b" are both a_b)
+// would write one point over the other: refused before anything runs.
+TEST(Sweep, ValuesThatWouldShareAFolderAreRefused) {
+  SweepSpec spec;
+  spec.varies = {ParseVary("robot.tool=a b,a_b")};
+  EXPECT_THROW(ExpandSweep(spec, 1), InputError);
+  spec.varies = {ParseVary("robot.tool=a,b")};
+  EXPECT_EQ(ExpandSweep(spec, 1).size(), 2u);
+}
+
 // A Latin hypercube: in every dimension each of the N strata holds one point.
 TEST(Sweep, ALatinHypercubeUsesEveryStratumOnceInEveryDimension) {
   Design d;

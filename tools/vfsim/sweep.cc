@@ -211,12 +211,18 @@ std::vector<SweepPoint> ExpandSweep(const SweepSpec& spec, std::uint64_t base_se
   else
     for (int t = 0; t < spec.trials; ++t) seed_list.push_back(base_seed + static_cast<std::uint64_t>(t));
   std::vector<SweepPoint> out;
+  std::map<std::string, std::string> folders;  // folder name -> the point it names
   for (const SweepPoint& p : points)
     for (std::uint64_t seed : seed_list) {
       SweepPoint q = p;
       q.seed = seed;
       q.overrides.push_back({seeds ? "--vary" : "--trials", "seed=" + std::to_string(seed)});
-      q.dir_name = Sanitised(q.dir_name + (q.dir_name.empty() ? "" : "__") + "seed=" + std::to_string(seed));
+      const std::string raw = q.dir_name + (q.dir_name.empty() ? "" : "__") + "seed=" + std::to_string(seed);
+      q.dir_name = Sanitised(raw);
+      // Values that differ only in characters a folder name cannot hold would share a folder.
+      if (const auto [it, fresh] = folders.emplace(q.dir_name, raw); !fresh)
+        throw InputError("--vary: " + it->second + " and " + raw + " would both be the folder " + q.dir_name +
+                         " (allowed: values that differ in letters, digits or = . _ -)");
       out.push_back(q);
     }
   return out;

@@ -272,8 +272,9 @@ int Sweep(Options& o) {
   spec.design.kind = o.design.kind;
   spec.design.seed = o.design.seed;
   spec.trials = o.trials;
-  if (spec.varies.empty() && spec.design.samples == 0)
-    throw vfsim::InputError("sweep: nothing varied (allowed: --vary key=values and/or --sample N --bounds key=low:high)");
+  if (spec.varies.empty() && spec.design.samples == 0 && spec.trials == 1)
+    throw vfsim::InputError("sweep: nothing varied (allowed: --vary key=values, --sample N --bounds key=low:high, "
+                            "or --trials N above 1)");
   vfsim::SweepOptions options;
   options.jobs = o.jobs;
   options.shard = vfsim::ParseShard(o.shard);
