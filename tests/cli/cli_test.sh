@@ -143,6 +143,12 @@ check "it writes fit.yaml, evaluations.csv and objective.png" \
   test -s "$work/cal_out/fit.yaml" -a -s "$work/cal_out/evaluations.csv" -a -s "$work/cal_out/objective.png"
 check "evaluations.csv has a row per point and a header" test "$(wc -l < "$work/cal_out/evaluations.csv")" -eq 5
 check "the fit names its command" grep -q "^command: vfsim calibrate" "$work/cal_out/fit.yaml"
+"$vfsim" calibrate "$work/cal.yaml" -j 2 -o "$work/cal_out" > /dev/null 2> "$work/cal_again.err"
+check "a calibration into a folder it already wrote is refused (exit 2)" test $? -eq 2
+check "naming --force" grep -q -- "-o $work/cal_out: not empty (allowed: .*--force" "$work/cal_again.err"
+touch -d 2001-01-01 "$work/cal_out/fit.yaml"
+"$vfsim" calibrate "$work/cal.yaml" -j 2 -o "$work/cal_out" --force > /dev/null
+check "--force: fitted again, a new fit.yaml" test "$(date -r "$work/cal_out/fit.yaml" +%Y)" != 2001
 "$vfsim" calibrate "$work/cal.yaml" --write -o "$work/cal_out2" > /dev/null 2> "$work/cal_w.err"
 check "--write without output: exits 2" test $? -eq 2
 check "before running anything" test ! -e "$work/cal_out2"

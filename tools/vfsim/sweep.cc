@@ -242,8 +242,9 @@ void PrepareOutputDir(const std::string& out_dir, const std::string& flag, Exist
   if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec))
     throw InputError(flag + " " + out_dir + ": not a folder (allowed: a new or empty folder)");
   if (fs::is_directory(out_dir, ec) && !fs::is_empty(out_dir, ec)) {
-    const bool ours = fs::exists(fs::path(out_dir) / "summary.json") || fs::exists(fs::path(out_dir) / "sweep.json") ||
-                      fs::exists(fs::path(out_dir) / "sweep.csv");
+    bool ours = false;
+    for (const char* mark : {"summary.json", "sweep.json", "sweep.csv", "fit.yaml"})
+      ours = ours || fs::exists(fs::path(out_dir) / mark);
     if (existing == ExistingOutput::kRefuse)
       throw InputError(flag + " " + out_dir + ": not empty (allowed: a new or empty folder; --resume to finish the "
                        "sweep in it, --force to replace it)");
@@ -375,7 +376,7 @@ class Progress {
       std::fprintf(stderr, "\r[%zu/%zu] %s, ETA %s %-40s", done_, total_, what.c_str(), Eta(elapsed).c_str(),
                    r.point.dir_name.c_str());
     } else {
-      std::fprintf(stderr, "vfsim: [%zu/%zu] %s: %s (%.1f s)\n", done_, total_, r.point.dir_name.c_str(), what.c_str(),
+      std::fprintf(stderr, "vfsim: [%zu/%zu] %s: %s (%.2f s)\n", done_, total_, r.point.dir_name.c_str(), what.c_str(),
                    r.outcome.result.wall_time_s);
       if (elapsed - last_line_s_ >= 30) Periodic(elapsed);
     }

@@ -87,7 +87,8 @@ enum class ExistingOutput {
 };
 // Checks out_dir before anything is written: creatable (InputError naming
 // `flag` otherwise) and, if not empty, as `existing` says; then creates it.
-// A folder is vfsim's when it holds summary.json, sweep.json or sweep.csv.
+// A folder is vfsim's when it holds summary.json, sweep.json, sweep.csv or
+// fit.yaml (a run, a sweep, a calibration).
 void PrepareOutputDir(const std::string& out_dir, const std::string& flag, ExistingOutput existing);
 
 struct SweepOptions {

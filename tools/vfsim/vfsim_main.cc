@@ -187,12 +187,14 @@ CLI::App* AddCalibrate(CLI::App* app, Options* o) {
       "calibrate", "Fit scenario knobs to target errors (NLopt BOBYQA or Nelder-Mead), the runs of each point in parallel");
   calibrate->add_option("calibration", o->calibration_file, "calibration YAML file (scenarios/README.md, \"Calibration\")")
       ->required();
-  calibrate->add_option("-o,--output", o->calibration_dir, "output folder: fit.yaml, evaluations.csv, objective.png")
+  calibrate->add_option("-o,--output", o->calibration_dir,
+                        "output folder, new or empty: fit.yaml, evaluations.csv, objective.png")
       ->capture_default_str();
   calibrate->add_option("-j,--jobs", o->calibrate_jobs, "parallel runs within each point")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   calibrate->add_flag("--write", o->write_fit, "also write the fit to the file's `output:` (the fit the scenarios read)");
+  calibrate->add_flag("--force", o->force, "replace -o if vfsim wrote it");
   calibrate->footer(
       "Example:\n"
       "  vfsim calibrate scenarios/paper/calibration.yaml -j 2 -o out/fit --write   # refits scenarios/paper/fitted.yaml");
@@ -267,10 +269,8 @@ int Sweep(Options& o) {
   spec.name = o.name;
   spec.sets = o.sets;
   for (const std::string& v : o.vary_texts) spec.varies.push_back(vfsim::ParseVary(v));
+  spec.design = o.design;
   for (const std::string& b : o.bound_texts) spec.design.bounds.push_back(vfsim::ParseBound(b));
-  spec.design.samples = o.design.samples;
-  spec.design.kind = o.design.kind;
-  spec.design.seed = o.design.seed;
   spec.trials = o.trials;
   if (spec.varies.empty() && spec.design.samples == 0 && spec.trials == 1)
     throw vfsim::InputError("sweep: nothing varied (allowed: --vary key=values, --sample N --bounds key=low:high, "
@@ -308,6 +308,7 @@ int Calibrate(const Options& o) {
   if (o.write_fit && c.output.empty())
     throw vfsim::InputError(o.calibration_file + ": --write needs the file's `output:` (allowed: output: FILE.yaml, "
                             "relative to the calibration file)");
+  vfsim::PrepareOutputDir(o.calibration_dir, "-o", o.force ? vfsim::ExistingOutput::kForce : vfsim::ExistingOutput::kRefuse);
   std::string command = "vfsim calibrate " + o.calibration_file + " -j " + std::to_string(o.calibrate_jobs);
   if (o.write_fit) command += " --write";
   try {
