@@ -118,6 +118,18 @@ if command -v parallel > /dev/null; then
   "$vfsim" sweep "$short" "${full[@]}" -o "$work/table" > "$work/table.txt" 2>/dev/null
   check "merged table: identical to the sweep's" cmp "$work/table.txt" "$work/merged.txt"
   for k in 0 1 2; do cp -r "$work/merged.shards/$k" "$work/shard.$k"; done
+  # An interrupted cluster sweep, finished by the same command with --resume.
+  rm -r "$work/merged.shards/1/control.k_V=1__seed=2"
+  "$src/tools/cluster/parallel_sweep.sh" -n 3 -o "$work/merged" --vfsim "$vfsim" -- "$short" "${full[@]}" -j 1 --resume \
+    > /dev/null 2> "$work/merged_resume.err"
+  check "parallel_sweep.sh --resume exits 0" test $? -eq 0
+  check "parallel_sweep.sh --resume: the merge as one machine's" cmp "$work/whole/sweep.csv" "$work/merged/sweep.csv"
+  check "parallel_sweep.sh --resume: reran the missing point only" test "$(grep -c '^vfsim: \[' "$work/merged_resume.err")" -eq 1
+  "$vfsim" sweep "$short" "${full[@]}" -j 1 --shard 1/3 -o "$work/shard.0" --resume > /dev/null 2> "$work/wrongshard.err"
+  check "--resume of shard 1/3 in shard 0's folder is refused" test $? -eq 2
+  check "it says another shard" grep -q "another shard of it" "$work/wrongshard.err"
+  "$vfsim" sweep "$short" "${full[@]}" -j 1 --shard 0/3 -o "$work/shard.0" --resume > /dev/null 2> "$work/rightshard.err"
+  check "--resume of a finished shard runs nothing" bash -c "! grep -q '^vfsim: \[' '$work/rightshard.err'"
 else
   check "GNU parallel is installed (tools/setup.sh)" false
 fi

@@ -34,4 +34,7 @@ parallel --will-cite --halt now,fail=1 "${where[@]}" -q \
   "$vfsim" sweep "$@" --shard "{}/$n" -o "$out.shards/{}" ::: $(seq 0 $((n - 1))) > "$out.shards/tables.txt"
 shards=()
 for ((k = 0; k < n; ++k)); do shards+=("$out.shards/$k"); done
-exec "$vfsim" merge "${shards[@]}" -o "$out"
+# Resuming: the merged folder of the interrupted attempt is replaced (only if vfsim wrote it).
+merge_opts=()
+for a in "$@"; do [[ $a == --resume ]] && merge_opts=(--force); done
+exec "$vfsim" merge "${shards[@]}" -o "$out" "${merge_opts[@]}"

@@ -31,7 +31,10 @@ mkdir -p "$out.shards"
 array=$(sbatch --parsable $extra --job-name=vfsim-sweep --array="0-$((n - 1))" \
   --output="$out.shards/slurm-%a.log" "$here/shard.sbatch" "$vfsim" "$out" "$@")
 array=${array%%;*}  # "id;cluster" on a federation
+# Resuming: the merge replaces the merged folder of the interrupted attempt.
+force=""
+for a in "$@"; do [[ $a == --resume ]] && force=--force; done
 # shellcheck disable=SC2086
 merge=$(sbatch --parsable $extra --job-name=vfsim-merge --dependency="afterok:$array" \
-  --output="$out.shards/slurm-merge.log" "$here/merge.sbatch" "$vfsim" "$out" "$n")
+  --output="$out.shards/slurm-merge.log" "$here/merge.sbatch" "$vfsim" "$out" "$n" $force)
 echo "shards: job $array (array 0-$((n - 1))), merge: job ${merge%%;*} -> $out"

@@ -440,16 +440,12 @@ SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& o, const std::st
   result.columns = SweepColumns(spec);
   const std::string provenance = ProvenanceLine(loaded);
   ordered_json manifest = Manifest(spec, result.columns, all, provenance);
-  const fs::path dir(out_dir), manifest_path = dir / "sweep.json";
-  if (o.existing == ExistingOutput::kResume && fs::exists(manifest_path)) {
-    ordered_json old = ReadJson(manifest_path);
-    old["shard"] = nullptr;
-    if (old != manifest)
-      throw InputError("-o " + out_dir + ": holds a different sweep (or one by another vfsim build) than this "
-                       "command's: not resumed (allowed: the same command, or --force to replace it)");
-  }
-  PrepareOutputDir(out_dir, "-o", o.existing);
   if (o.shard.count > 1) manifest["shard"] = {{"index", o.shard.index}, {"count", o.shard.count}};
+  const fs::path dir(out_dir), manifest_path = dir / "sweep.json";
+  if (o.existing == ExistingOutput::kResume && fs::exists(manifest_path) && ReadJson(manifest_path) != manifest)
+    throw InputError("-o " + out_dir + ": holds a different sweep, another shard of it, or one by another vfsim "
+                     "build than this command's: not resumed (allowed: the same command, or --force to replace it)");
+  PrepareOutputDir(out_dir, "-o", o.existing);
   WriteJson(manifest_path, manifest);
 
   std::map<std::string, std::shared_ptr<const RobotModel>> robots;  // one model per distinct robot
