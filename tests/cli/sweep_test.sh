@@ -103,6 +103,9 @@ check "--resume with other --set is another sweep: refused" test $? -eq 2
 # Progress off a terminal: a line per finished run, and done/total with ETA.
 check "off a terminal: a line per run" test "$(grep -c '^vfsim: \[[0-9]*/6\] control.k_V' "$work/res.err")" -eq 2
 check "off a terminal: done/total, elapsed and ETA" grep -qE '^vfsim: 6/6 done, [0-9]+ s elapsed, ETA [0-9]+ s$' "$work/res.err"
+"$vfsim" sweep "$short" --vary control.k_V=1,2,3 --progress-every 0 -j 1 -o "$work/prog" > /dev/null 2> "$work/prog.err"
+check "--progress-every 0: a periodic line after each run but the last, and one at the end" \
+  test "$(grep -cE '^vfsim: [0-9]/3 done, [0-9]+ s elapsed, ETA [0-9]+ s$' "$work/prog.err")" -eq 3
 
 # Shards on GNU parallel (Debian's `parallel`), by the recipe of tools/cluster/:
 # three local shards merged are byte-identical to the sweep on one machine.

@@ -362,7 +362,8 @@ std::string ProvenanceLine(const std::vector<std::optional<Scenario>>& loaded) {
 // Progress of a sweep on stderr (SweepOptions).
 class Progress {
  public:
-  Progress(std::size_t total, const SweepOptions& o) : total_(total), on_(o.progress), tty_(o.tty) {}
+  Progress(std::size_t total, const SweepOptions& o)
+      : total_(total), on_(o.progress), tty_(o.tty), every_s_(o.progress_every_s) {}
   void Done(const SweepRun& r, bool resumed) {
     if (!on_) return;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -378,7 +379,7 @@ class Progress {
     } else {
       std::fprintf(stderr, "vfsim: [%zu/%zu] %s: %s (%.2f s)\n", done_, total_, r.point.dir_name.c_str(), what.c_str(),
                    r.outcome.result.wall_time_s);
-      if (elapsed - last_line_s_ >= 30) Periodic(elapsed);
+      if (elapsed - last_line_s_ >= every_s_ && done_ < total_) Periodic(elapsed);
     }
     std::fflush(stderr);
   }
@@ -405,7 +406,7 @@ class Progress {
   }
   std::size_t total_, done_ = 0, ran_ = 0;
   bool on_, tty_;
-  double last_line_s_ = 0;
+  double every_s_, last_line_s_ = 0;
   std::mutex mutex_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };

@@ -96,8 +96,10 @@ struct SweepOptions {
   Shard shard;
   ExistingOutput existing = ExistingOutput::kRefuse;
   // Progress on stderr: on a terminal one line kept current; otherwise a
-  // line per finished run and every 30 s one with done/total, elapsed, ETA.
+  // line per finished run and, every `progress_every_s` and at the end, one
+  // with done/total, elapsed, ETA.
   bool progress = true, tty = false;
+  double progress_every_s = 30;
   const std::atomic<bool>* stop = nullptr;
 };
 

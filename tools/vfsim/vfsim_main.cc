@@ -51,6 +51,7 @@ struct Options {
   vfsim::Design design;
   std::string shard = "0/1";
   bool resume = false, force = false;
+  double progress_every_s = 30;
   vfsim::PlotRequest plot;
   std::string reproduce_dir = VFSIM_SOURCE_DIR "/results";
   bool no_figures = false;
@@ -131,6 +132,10 @@ CLI::App* AddSweep(CLI::App* app, Options* o) {
   sweep->add_option("--shard", o->shard, "run share K of N (0 <= K < N) of the points; gather with `vfsim merge`")
       ->capture_default_str();
   sweep->add_option("-o,--output", o->out_dir, "output folder, new or empty")->required();
+  sweep->add_option("--progress-every", o->progress_every_s,
+                    "off a terminal, a done/total/ETA line this often (s), besides a line per run")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
   CLI::Option* resume = sweep->add_flag("--resume", o->resume, "finish the sweep in -o: keep the points that completed");
   sweep->add_flag("--force", o->force, "replace -o if vfsim wrote it")->excludes(resume);
   sweep->footer(
@@ -282,6 +287,7 @@ int Sweep(Options& o) {
                      : o.force ? vfsim::ExistingOutput::kForce
                                : vfsim::ExistingOutput::kRefuse;
   options.tty = o.tty;
+  options.progress_every_s = o.progress_every_s;
   options.stop = &g_stop;
   const vfsim::SweepResult r = vfsim::RunSweep(spec, options, o.out_dir);
   vfsim::PrintSweepTable(r.columns, r.rows, std::cout);
