@@ -176,6 +176,10 @@ check "it names the missing shard" grep -q "shard 2/3 is missing" "$work/m2.err"
 check "merge with a shard twice is refused" test $? -eq 2 -a ! -e "$work/m3"
 "$vfsim" merge "$work/shard.0" "$work/shard.1" "$work/lhs" -o "$work/m4" 2> "$work/m4.err" > /dev/null
 check "merge of another sweep's folder is refused" grep -q "a shard of another sweep" "$work/m4.err"
+mkdir -p "$work/notours" && echo '{"shard": null}' > "$work/notours/sweep.json"
+"$vfsim" merge "$work/notours" -o "$work/m5" 2> "$work/m5.err" > /dev/null
+check "merge of a sweep.json vfsim did not write is bad input, nothing written" test $? -eq 2 -a ! -e "$work/m5"
+check "it names the file" grep -q "notours/sweep.json: not a sweep.json vfsim wrote" "$work/m5.err"
 "$vfsim" sweep "$short" "${full[@]}" --shard 3/3 -o "$work/s33" 2> "$work/s33.err" > /dev/null
 check "--shard 3/3 is bad input" test $? -eq 2 -a ! -e "$work/s33"
 

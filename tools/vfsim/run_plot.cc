@@ -7,12 +7,11 @@
 #include <fstream>
 #include <map>
 
-#include <nlohmann/json.hpp>
-
 #include "sim/render/plot.h"
 #include "sim/robot_model.h"
 #include "tools/vfsim/paper_figures.h"
 #include "tools/vfsim/scenario.h"
+#include "tools/vfsim/sweep.h"
 
 namespace vfsim {
 
@@ -107,20 +106,14 @@ std::vector<Source> ReadSources(const std::vector<std::string>& dirs) {
       sources.push_back({Label(dir), {ReadRun(dir)}});
       continue;
     }
-    nlohmann::json j;
-    try {
-      std::ifstream in(manifest);
-      j = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw InputError(manifest.string() + ": not JSON: " + e.what());
-    }
     // The points in order, grouped by their values: one band each.
-    const std::vector<std::string> columns = j.value("columns", std::vector<std::string>{});
+    std::vector<std::string> columns;
+    const std::vector<SweepPoint> points = ReadSweepPoints(d, &columns);
     std::vector<std::vector<std::string>> order;
     std::map<std::vector<std::string>, Source> groups;
-    for (const auto& p : j.at("points")) {
-      const auto values = p.at("values").get<std::vector<std::string>>();
-      const fs::path run = dir / p.at("dir").get<std::string>();
+    for (const SweepPoint& p : points) {
+      const std::vector<std::string>& values = p.values;
+      const fs::path run = dir / p.dir_name;
       if (!fs::exists(run / "ticks.csv")) continue;  // another shard's, or not run
       if (!groups.count(values)) {
         std::string name;

@@ -311,6 +311,25 @@ ordered_json ReadJson(const fs::path& path) {
   }
 }
 
+// The points of a sweep.json, in order, and its columns; InputError naming
+// the file if it is not one vfsim wrote.
+std::vector<SweepPoint> PointsOf(const ordered_json& manifest, const fs::path& path, std::vector<std::string>* columns) {
+  std::vector<SweepPoint> points;
+  try {
+    *columns = manifest.at("columns").get<std::vector<std::string>>();
+    for (const ordered_json& j : manifest.at("points")) {
+      SweepPoint p;
+      p.dir_name = j.at("dir").get<std::string>();
+      p.values = j.at("values").get<std::vector<std::string>>();
+      p.seed = j.at("seed").get<std::uint64_t>();
+      points.push_back(p);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + ": not a sweep.json vfsim wrote (" + e.what() + ")");
+  }
+  return points;
+}
+
 // The row of a point, from its folder's summary.json (not run if none).
 SweepRow ReadRow(const fs::path& dir, const SweepPoint& p) {
   SweepRow r;
@@ -364,11 +383,11 @@ class Progress {
  public:
   Progress(std::size_t total, const SweepOptions& o)
       : total_(total), on_(o.progress), tty_(o.tty), every_s_(o.progress_every_s) {}
-  void Done(const SweepRun& r, bool resumed) {
+  void Done(const SweepRun& r) {
     if (!on_) return;
     std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
-    if (resumed) return;
+    if (r.resumed) return;
     ++ran_;
     const double elapsed = Seconds();
     const std::string what = std::string(ToString(r.outcome.result.status)) +
@@ -482,12 +501,17 @@ SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& o, const std::st
       r.outcome = RunScenario(r.scenario, *robot_of[i], (dir / r.point.dir_name).string(), o.stop);
       r.ran = true;
     }
-    progress.Done(r, r.resumed);
+    progress.Done(r);
   });
   progress.Finish();
   for (const SweepRun& r : result.runs) result.rows.push_back(ReadRow(dir, r.point));
   WriteCsv(dir / "sweep.csv", provenance, result.columns, result.rows);
   return result;
+}
+
+std::vector<SweepPoint> ReadSweepPoints(const std::string& dir, std::vector<std::string>* columns) {
+  const fs::path path = fs::path(dir) / "sweep.json";
+  return PointsOf(ReadJson(path), path, columns);
 }
 
 std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir,
@@ -521,21 +545,17 @@ std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const st
   for (const std::string& d : dirs)
     if (fs::exists(out_dir) && fs::equivalent(d, out_dir))
       throw InputError("-o " + out_dir + ": is one of the shards (allowed: a new folder)");
+  const std::vector<SweepPoint> points = PointsOf(*sweep, fs::path(dirs.front()) / "sweep.json", columns);
   PrepareOutputDir(out_dir, "-o", existing);
   const fs::path out(out_dir);
   std::vector<SweepRow> rows;
-  const ordered_json& points = (*sweep)["points"];
   for (std::size_t i = 0; i < points.size(); ++i) {
-    SweepPoint p;
-    p.dir_name = points[i]["dir"].get<std::string>();
-    p.values = points[i]["values"].get<std::vector<std::string>>();
-    p.seed = points[i]["seed"].get<std::uint64_t>();
+    const SweepPoint& p = points[i];
     const fs::path from = fs::path(shard_of[i % static_cast<std::size_t>(count)]) / p.dir_name;
     if (fs::exists(from)) fs::copy(from, out / p.dir_name, fs::copy_options::recursive);
     rows.push_back(ReadRow(out, p));
   }
   WriteJson(out / "sweep.json", *sweep);
-  *columns = (*sweep)["columns"].get<std::vector<std::string>>();
   WriteCsv(out / "sweep.csv", (*sweep)["provenance"].get<std::string>(), *columns, rows);
   return rows;
 }

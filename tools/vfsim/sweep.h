@@ -131,6 +131,10 @@ struct SweepResult {
 // threads into out_dir/<point>/ and writes sweep.json and sweep.csv.
 SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& options, const std::string& out_dir);
 
+// The points of a sweep folder's sweep.json, in order, and its value columns
+// (InputError naming the file if it is missing or not one vfsim wrote).
+std::vector<SweepPoint> ReadSweepPoints(const std::string& dir, std::vector<std::string>* columns);
+
 // Gathers shard folders of one sweep (every shard exactly once) into out_dir:
 // the points' folders copied, sweep.json and sweep.csv as one machine writes
 // them. InputError if they are not the shards of one sweep.

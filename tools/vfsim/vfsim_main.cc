@@ -62,6 +62,12 @@ struct Options {
   bool tty = false;
 };
 
+// What -o may hold already, as --resume and --force say (run, merge and
+// calibrate have no --resume).
+vfsim::ExistingOutput Existing(const Options& o) {
+  return o.resume ? vfsim::ExistingOutput::kResume : o.force ? vfsim::ExistingOutput::kForce : vfsim::ExistingOutput::kRefuse;
+}
+
 // The picture options, shared by `render` and `run --video`.
 void AddPictureOptions(CLI::App* cmd, Options* o) {
   cmd->add_option("--size", o->size, "frame size WxH (default 1280x720)");
@@ -223,7 +229,7 @@ int Run(Options& o) {
   vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
   if (o.out_dir.empty()) o.out_dir = "runs/" + s.name;
   const bool existed = std::filesystem::exists(o.out_dir);
-  vfsim::PrepareOutputDir(o.out_dir, "-o", o.force ? vfsim::ExistingOutput::kForce : vfsim::ExistingOutput::kRefuse);
+  vfsim::PrepareOutputDir(o.out_dir, "-o", Existing(o));
   const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);  // the one loaded with it
   std::unique_ptr<vfsim::RunRenderer> renderer;
   if (!o.render.video_path.empty()) {
@@ -283,9 +289,7 @@ int Sweep(Options& o) {
   vfsim::SweepOptions options;
   options.jobs = o.jobs;
   options.shard = vfsim::ParseShard(o.shard);
-  options.existing = o.resume  ? vfsim::ExistingOutput::kResume
-                     : o.force ? vfsim::ExistingOutput::kForce
-                               : vfsim::ExistingOutput::kRefuse;
+  options.existing = Existing(o);
   options.tty = o.tty;
   options.progress_every_s = o.progress_every_s;
   options.stop = &g_stop;
@@ -297,7 +301,7 @@ int Sweep(Options& o) {
 int Merge(const Options& o) {
   std::vector<std::string> columns;
   const std::vector<vfsim::SweepRow> rows = vfsim::MergeSweeps(
-      o.merge_dirs, o.out_dir, o.force ? vfsim::ExistingOutput::kForce : vfsim::ExistingOutput::kRefuse, &columns);
+      o.merge_dirs, o.out_dir, Existing(o), &columns);
   vfsim::PrintSweepTable(columns, rows, std::cout);
   return ExitForRows(rows);
 }
@@ -314,7 +318,7 @@ int Calibrate(const Options& o) {
   if (o.write_fit && c.output.empty())
     throw vfsim::InputError(o.calibration_file + ": --write needs the file's `output:` (allowed: output: FILE.yaml, "
                             "relative to the calibration file)");
-  vfsim::PrepareOutputDir(o.calibration_dir, "-o", o.force ? vfsim::ExistingOutput::kForce : vfsim::ExistingOutput::kRefuse);
+  vfsim::PrepareOutputDir(o.calibration_dir, "-o", Existing(o));
   std::string command = "vfsim calibrate " + o.calibration_file + " -j " + std::to_string(o.calibrate_jobs);
   if (o.write_fit) command += " --write";
   try {
