@@ -200,6 +200,12 @@ const std::vector<std::uint8_t>& OffscreenRenderer::ReadPixels() {
   return rgb_;
 }
 
+int TextWidth(const mjrContext& con, const std::string& text) {
+  int w = 0;
+  for (unsigned char c : text) w += con.charWidth[c < 127 ? c : 'x'];
+  return w;
+}
+
 void WritePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
   const unsigned err = lodepng::encode(path, rgb, width, height, LCT_RGB, 8);
   if (err) throw std::runtime_error(path + ": cannot write PNG: " + lodepng_error_text(err));

@@ -90,6 +90,10 @@ class OffscreenRenderer {
 // RGB (3 bytes a pixel, top row first) to a PNG file. Throws std::runtime_error.
 void WritePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
 
+// A text's width in pixels in the context's normal font (its own character
+// widths; a character outside ASCII counts as an 'x').
+int TextWidth(const mjrContext& con, const std::string& text);
+
 // An H.264 MP4 written by ffmpeg through a pipe, frame by frame. The file
 // appears under its name only when Close() succeeds; until then it is
 // path + ".part", and a failed or abandoned video is removed.

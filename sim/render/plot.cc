@@ -185,12 +185,7 @@ int DrawHeading(OffscreenRenderer* r, const std::string& heading, const std::vec
   // One legend for the figure, under the heading: MuJoCo's own sits over the
   // data, in bright text meant for a dark screen. Rows as wide as the figure
   // allows, each centred.
-  const auto text_w = [&](const std::string& t) {  // the normal font's own widths
-    int w = 0;
-    for (unsigned char c : t) w += c < 127 ? con.charWidth[c] : em;
-    return w;
-  };
-  const auto width_of = [&](const Series& s) { return text_w(s.name) + 7 * em; };
+  const auto width_of = [&](const Series& s) { return TextWidth(con, s.name) + 7 * em; };
   std::size_t first = 0;
   while (first < legend.size()) {
     std::size_t last = first;
@@ -199,7 +194,7 @@ int DrawHeading(OffscreenRenderer* r, const std::string& heading, const std::vec
     int x = std::max(0, (W - total) / 2);
     for (std::size_t i = first; i <= last; ++i) {
       const Series& s = legend[i];
-      const int w = text_w(s.name) + em;
+      const int w = TextWidth(con, s.name) + em;
       const int y = H - head - line / 2 - 2;
       if (s.style == LineStyle::kSolid) {
         mjr_rectangle({x, y, 3 * em, 5}, s.rgb[0], s.rgb[1], s.rgb[2], 1);

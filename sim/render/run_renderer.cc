@@ -2,6 +2,7 @@
 
 #include "controller/path.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -181,7 +182,9 @@ void RunRenderer::RenderFrame(const mjData* d) {
   const mjrContext& con = renderer_.context();
   const std::vector<SceneDecor::KeyEntry> key = SceneDecor::Key(fixture_);
   const int line = con.charHeight + 4, em = con.charWidth[static_cast<int>('x')];
-  const int w = 24 * em, h = static_cast<int>(key.size()) * line + 8;
+  int text_w = 0;  // the longest name: the key must hold it in a small frame too
+  for (const SceneDecor::KeyEntry& k : key) text_w = std::max(text_w, TextWidth(con, k.name));
+  const int w = text_w + 6 * em, h = static_cast<int>(key.size()) * line + 8;
   const int x0 = renderer_.width() - w - 8, y0 = renderer_.height() - h - 8;
   mjr_rectangle({x0, y0, w, h}, 0.93f, 0.93f, 0.93f, 0.85f);
   for (std::size_t i = 0; i < key.size(); ++i) {
