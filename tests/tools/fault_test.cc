@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "tools/vfsim/experiment.h"
-#include "tools/vfsim/paper_figures.h"
+#include "tools/vfsim/run_output.h"
 
 namespace vfsim {
 namespace {

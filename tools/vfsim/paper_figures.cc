@@ -20,35 +20,6 @@ namespace vfsim {
 
 namespace fs = std::filesystem;
 
-std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read (was the run recorded with record.ticks?)");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  {
-    std::stringstream ss(line);
-    for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
-  }
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::size_t start = 0;
-    for (const std::string& n : names) {
-      const std::size_t end = std::min(line.find(',', start), line.size());
-      char* stop = nullptr;
-      const std::string cell = line.substr(start, end - start);
-      double v = std::strtod(cell.c_str(), &stop);
-      if (!(stop && *stop == '\0' && !cell.empty())) v = NAN;
-      if (n == "mode")  // by name in ticks.csv: as its ActiveLaw number
-        for (ActiveLaw law : {ActiveLaw::kNone, ActiveLaw::kManual, ActiveLaw::kAutonomous})
-          if (cell == ToString(law)) v = static_cast<double>(law);
-      cols[n].push_back(v);
-      start = end + 1;
-    }
-  }
-  return cols;
-}
-
 namespace {
 
 constexpr const char* kLaws[] = {"none", "manual", "autonomous"};

@@ -10,11 +10,6 @@
 
 namespace vfsim {
 
-// A ticks.csv by column; `mode` as its ActiveLaw number (0 none, 1 manual,
-// 2 autonomous), any other text as NaN. Throws std::runtime_error naming the
-// file if it cannot be read.
-std::map<std::string, std::vector<double>> ReadTicks(const std::string& path);
-
 // What WritePaperFigures made, relative to the results folder, for REPORT.md.
 struct FigureFiles {
   std::vector<std::pair<std::string, std::string>> figures;  // (caption, png)

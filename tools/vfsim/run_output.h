@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdio>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "sim/closed_loop.h"
 #include "tools/vfsim/scenario.h"
@@ -35,6 +37,11 @@ struct RunMetrics {
 // value (ticks.csv writes its name), saturated as 0/1.
 constexpr int kTickColumns = 58;
 void TickValues(const TickRecord& r, double* out);
+
+// A ticks.csv by column; `mode` as its ActiveLaw number (0 none, 1 manual,
+// 2 autonomous), any other text as NaN. Throws std::runtime_error naming the
+// file if it cannot be read.
+std::map<std::string, std::vector<double>> ReadTicks(const std::string& path);
 
 // A TickSink that streams ticks.csv (if path is not empty) and keeps metrics.
 class TickLog : public TickSink {

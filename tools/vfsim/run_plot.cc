@@ -9,7 +9,7 @@
 
 #include "sim/render/plot.h"
 #include "sim/robot_model.h"
-#include "tools/vfsim/paper_figures.h"
+#include "tools/vfsim/run_output.h"
 #include "tools/vfsim/scenario.h"
 #include "tools/vfsim/sweep.h"
 
