@@ -7,6 +7,7 @@
 # writes fitted.yaml, which the paper's scenarios read.
 protocol: paper
 output: fitted.yaml
+paper_values: paper_values.yaml   # where the targets' `paper:` keys are looked up
 algorithm: bobyqa
 budget: {evaluations: 60, xtol: 0.002}
 seeds: [1, 2, 3]

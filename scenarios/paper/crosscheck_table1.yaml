@@ -4,6 +4,7 @@
 #   vfsim calibrate scenarios/paper/crosscheck_table1.yaml -j 2 -o out/cross1 --write
 protocol: paper
 output: crosscheck_table1.fit.yaml
+paper_values: paper_values.yaml   # where the targets' `paper:` keys are looked up
 algorithm: bobyqa
 budget: {evaluations: 60, xtol: 0.002}
 seeds: [1, 2, 3]

@@ -4,6 +4,7 @@
 #   vfsim calibrate scenarios/paper/crosscheck_table2.yaml -j 2 -o out/cross2 --write
 protocol: paper
 output: crosscheck_table2.fit.yaml
+paper_values: paper_values.yaml   # where the targets' `paper:` keys are looked up
 algorithm: bobyqa
 budget: {evaluations: 60, xtol: 0.002}
 seeds: [1, 2, 3]

@@ -102,9 +102,16 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
       {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, value: 1, paper: table1.none.pos_mm}\n",
        "give the target as value or as paper, one of them"},
-      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      {"protocol: free\npaper_values: " VFSIM_SOURCE_DIR "/scenarios/paper/paper_values.yaml\n"
+       "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, paper: table9.none.pos_mm}\n",
        "targets[0].paper: 'table9.none.pos_mm' is not a number"},
+      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+       "targets:\n  - {scenario: stroke.yaml, paper: table1.none.pos_mm}\n",
+       "targets[0].paper: a paper key needs the file of the paper's values"},
+      {"protocol: free\npaper_values: nowhere.yaml\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+       "targets:\n  - {scenario: stroke.yaml, paper: table1.none.pos_mm}\n",
+       "bad.yaml:2: paper_values: no such file"},
       {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n", "targets: none declared"},
       {"protocol: free\nknobs: []\n" + std::string(kTarget), "knobs: none declared"},
       {"protocol: free\nbudget: {evaluations: 0}\n", "budget.evaluations: 0 is out of range"},

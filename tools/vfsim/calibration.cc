@@ -15,7 +15,6 @@
 
 #include "sim/render/plot.h"
 #include "tools/vfsim/experiment.h"
-#include "tools/vfsim/paper_report.h"
 #include "tools/vfsim/parallel.h"
 #include "tools/vfsim/scenario.h"
 #include "tools/vfsim/scenario_reader.h"
@@ -74,7 +73,9 @@ double Metric(const RunMetrics& m, const std::string& metric) {
   return metric == "mean_pos_mm" ? m.mean_pos_mm() : m.mean_ori_deg();
 }
 
-CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, const YAML::Node& paper) {
+// `paper`: the calibration's paper_values file, read from paper_path ("": none given).
+CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, const YAML::Node& paper,
+                             const std::string& paper_path) {
   CalibrationTarget t;
   const std::string scenario = r.Text("scenario", "");
   if (scenario.empty()) r.Fail("scenario", "missing", "a scenario file, relative to the calibration file");
@@ -93,9 +94,12 @@ CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, cons
     t.value = r.Number("value", 1, 1e-9, 1e9, "the metric's unit");
   } else {
     const std::string key = r.Text("paper", "");
+    if (paper_path.empty())
+      r.Fail("paper", "a paper key needs the file of the paper's values",
+             "paper_values: FILE at the top of the calibration file, e.g. paper_values.yaml");
     const YAML::Node n = NodeAt(paper, key);
     if (!n.IsDefined() || !n.IsScalar())
-      r.Fail("paper", "'" + key + "' is not a number in " + PaperValuesPath(), "e.g. table1.none.pos_mm, table2.none.ori_deg");
+      r.Fail("paper", "'" + key + "' is not a number in " + paper_path, "e.g. table1.none.pos_mm, table2.none.ori_deg");
     t.value = n.as<double>();
   }
   t.weight = r.Number("weight", 1, 0, 1e6, "");
@@ -232,9 +236,23 @@ Calibration LoadCalibration(const std::string& file) {
     c.knobs.push_back(knob);
   }
   if (c.knobs.empty()) r.Fail("knobs", "none declared", "a list of {key, min, max, start, shared}");
-  const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
-  for (ScenarioReader& t : r.List("targets")) c.targets.push_back(ReadTarget(t, file, paper));
-  for (ScenarioReader& t : r.List("checks")) c.checks.push_back(ReadTarget(t, file, paper));
+  YAML::Node paper;  // where targets' `paper:` keys are looked up
+  std::string paper_path = r.Text("paper_values", "");
+  if (!paper_path.empty()) {
+    paper_path = (fs::path(paper_path).is_absolute() ? fs::path(paper_path) : fs::path(file).parent_path() / paper_path)
+                     .lexically_normal()
+                     .string();
+    std::error_code ec;
+    if (!fs::is_regular_file(paper_path, ec))
+      r.Fail("paper_values", "no such file " + paper_path, "a YAML file of the paper's values, relative to this file");
+    try {
+      paper = YAML::LoadFile(paper_path);
+    } catch (const YAML::Exception& e) {
+      r.Fail("paper_values", paper_path + ": " + e.what(), "a YAML file of the paper's values");
+    }
+  }
+  for (ScenarioReader& t : r.List("targets")) c.targets.push_back(ReadTarget(t, file, paper, paper_path));
+  for (ScenarioReader& t : r.List("checks")) c.checks.push_back(ReadTarget(t, file, paper, paper_path));
   if (c.targets.empty()) r.Fail("targets", "none declared", "a list of {scenario, name, metric, value or paper, weight}");
   r.Finish();
 
