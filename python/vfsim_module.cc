@@ -12,10 +12,10 @@
 #include "controller/admittance_controller.h"
 #include "controller/admittance_laws.h"
 #include "controller/controller.h"
-#include "tools/vfsim/build_info.h"
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/run_output.h"
-#include "tools/vfsim/sweep.h"
+#include "tools/scenario/build_info.h"
+#include "tools/experiment/experiment.h"
+#include "tools/experiment/run_output.h"
+#include "tools/experiment/sweep.h"
 
 namespace py = pybind11;
 using namespace vfsim;

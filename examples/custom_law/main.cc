@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "spring_to_path.h"
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/law_registry.h"
+#include "tools/experiment/experiment.h"
+#include "tools/scenario/law_registry.h"
 
 // The law's parameters, declared once: key, default (the struct's), bounds,
 // unit and meaning, for the loader, the resolved scenario.yaml and the docs.

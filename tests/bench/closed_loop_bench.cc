@@ -8,9 +8,9 @@
 #include <cstring>
 #include <vector>
 
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/run_output.h"
-#include "tools/vfsim/scenario.h"
+#include "tools/experiment/experiment.h"
+#include "tools/experiment/run_output.h"
+#include "tools/scenario/scenario.h"
 
 using Clock = std::chrono::steady_clock;
 

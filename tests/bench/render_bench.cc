@@ -19,7 +19,7 @@
 #include <unistd.h>
 
 #include "sim/render/offscreen_renderer.h"
-#include "tools/vfsim/experiment.h"
+#include "tools/experiment/experiment.h"
 
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The architecture as the layout states it: controller/ includes neither
 # MuJoCo nor anything of sim/ or tools/; only sim/ calls MuJoCo (mj_, mjv_,
-# mjr_, mju_ functions); sim/ includes nothing of tools/.
+# mjr_, mju_ functions), not tools/scenario, experiment, paper or vfsim;
+# sim/ includes nothing of tools/.
 # Usage: layout_test.sh VFSIM SOURCE_DIR (VFSIM unused)
 set -uo pipefail
 root=$2
@@ -20,8 +21,10 @@ check() {  # check WHAT PATTERN DIR...
 }
 check "controller/ includes no MuJoCo, sim/ or tools/ header" '#include [<"](mujoco|sim/|tools/)' "$root/controller"
 check "controller/ calls no MuJoCo function" '\bmj[a-z]?_[A-Za-z]+\(' "$root/controller"
-check "tools/vfsim/ calls no MuJoCo function (sim/ does)" '\bmj[a-z]?_[A-Za-z]+\(' "$root/tools/vfsim"
-check "tools/vfsim/ includes no MuJoCo header" '#include [<"]mujoco' "$root/tools/vfsim"
+for dir in scenario experiment paper vfsim; do
+  check "tools/$dir/ calls no MuJoCo function (sim/ does)" '\bmj[a-z]?_[A-Za-z]+\(' "$root/tools/$dir"
+  check "tools/$dir/ includes no MuJoCo header" '#include [<"]mujoco' "$root/tools/$dir"
+done
 check "sim/ includes nothing of tools/" '#include "tools/' "$root/sim"
 # The check would find a call if there were one: the pattern matches sim/'s own.
 if ! grep -rqE '\bmj[a-z]?_[A-Za-z]+\(' "$root/sim"; then

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "tools/vfsim/scenario.h"
+#include "tools/scenario/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/vfsim_fuzz_" + std::to_string(getpid()) + ".yaml";

@@ -6,9 +6,9 @@
 
 #include <map>
 
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/paper_findings.h"
-#include "tools/vfsim/paper_report.h"
+#include "tools/experiment/experiment.h"
+#include "tools/paper/paper_findings.h"
+#include "tools/paper/paper_report.h"
 
 namespace vfsim {
 namespace {

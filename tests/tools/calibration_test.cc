@@ -1,6 +1,6 @@
 // vfsim calibrate: it recovers a knob's known value from a run made with it,
 // and it refuses bad calibration files as the loader refuses scenarios.
-#include "tools/vfsim/calibration.h"
+#include "tools/experiment/calibration.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "tools/vfsim/experiment.h"
+#include "tools/experiment/experiment.h"
 #include "tests/tools/test_files.h"
-#include "tools/vfsim/scenario_reader.h"
+#include "tools/scenario/scenario_reader.h"
 
 namespace vfsim {
 namespace {

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/run_output.h"
+#include "tools/experiment/experiment.h"
+#include "tools/experiment/run_output.h"
 
 namespace vfsim {
 namespace {

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "tools/vfsim/experiment.h"
+#include "tools/experiment/experiment.h"
 
 namespace vfsim {
 namespace {

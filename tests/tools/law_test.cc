@@ -1,7 +1,7 @@
 // control.law: a law registered by name runs in the loop, its parameters are
 // declared through the scenario schema (defaults, bounds, file:line messages,
 // documentation), and bad choices are refused naming the key.
-#include "tools/vfsim/law_registry.h"
+#include "tools/scenario/law_registry.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 
 #include "controller/parameter_check.h"
 #include "tests/tools/test_files.h"
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/scenario_schema.h"
+#include "tools/experiment/experiment.h"
+#include "tools/scenario/scenario_schema.h"
 
 namespace vfsim {
 namespace {

@@ -1,6 +1,6 @@
 // Scenario loading: defaults, variants, --set, and the refusal of bad input
 // with file:line: key: what (allowed: ...).
-#include "tools/vfsim/scenario.h"
+#include "tools/scenario/scenario.h"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 
 #include <set>
 
-#include "tools/vfsim/sha256.h"
-#include "tools/vfsim/sweep.h"
+#include "tools/scenario/sha256.h"
+#include "tools/experiment/sweep.h"
 
 namespace vfsim {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/vfsim/scenario.h"
+#include "tools/scenario/scenario.h"
 
 namespace vfsim {
 

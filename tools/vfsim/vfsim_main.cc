@@ -11,13 +11,13 @@
 #include <iostream>
 #include <thread>
 
-#include "tools/vfsim/build_info.h"
-#include "tools/vfsim/calibration.h"
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/sweep.h"
-#include "tools/vfsim/paper_report.h"
-#include "tools/vfsim/run_plot.h"
-#include "tools/vfsim/scenario_schema.h"
+#include "tools/scenario/build_info.h"
+#include "tools/experiment/calibration.h"
+#include "tools/experiment/experiment.h"
+#include "tools/experiment/sweep.h"
+#include "tools/paper/paper_report.h"
+#include "tools/experiment/run_plot.h"
+#include "tools/scenario/scenario_schema.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // Running a scenario: into a folder, in memory, or for pictures. (Sweeps of
-// many: tools/vfsim/sweep.h.)
+// many: tools/experiment/sweep.h.)
 #pragma once
 
 #include <atomic>
@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "sim/render/run_renderer.h"
-#include "tools/vfsim/run_output.h"
-#include "tools/vfsim/scenario.h"
+#include "tools/experiment/run_output.h"
+#include "tools/scenario/scenario.h"
 
 namespace vfsim {
 

@@ -1,8 +1,8 @@
 // Loading a scenario: the layers (--set, the fit, the variant, the base),
 // the fields through the schema, then what needs the model.
-#include "tools/vfsim/scenario.h"
+#include "tools/scenario/scenario.h"
 
-#include "tools/vfsim/sha256.h"
+#include "tools/scenario/sha256.h"
 
 #include <algorithm>
 
@@ -14,7 +14,7 @@
 
 #include "controller/parameter_check.h"
 #include "sim/kinematics.h"
-#include "tools/vfsim/scenario_schema.h"
+#include "tools/scenario/scenario_schema.h"
 
 namespace vfsim {
 
@@ -153,7 +153,7 @@ Transform ResolveStart(const ScenarioFields& f, const RobotModel& robot, const S
 }
 
 // `calibration: {file, experiment}` in the scenario's own file: the fitted
-// values (tools/vfsim/calibration.h) become two layers, the experiment's over the
+// values (tools/experiment/calibration.h) become two layers, the experiment's over the
 // shared ones, below --set and above the file. A key the calibration sets may
 // not be set in the file as well: one source for each value.
 std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<Layer>& file_layers) {
@@ -196,7 +196,7 @@ std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<
   return layers;
 }
 
-// Reads every field (the schema: tools/vfsim/scenario_schema.cc), then checks
+// Reads every field (the schema: tools/scenario/scenario_schema.cc), then checks
 // and resolves what needs the model.
 Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, const std::string& default_name) {
   Scenario s;

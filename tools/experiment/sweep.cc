@@ -1,5 +1,5 @@
 // Sweeps: expanding the points, sharding, resuming, running, merging.
-#include "tools/vfsim/sweep.h"
+#include "tools/experiment/sweep.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,9 +16,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tools/vfsim/build_info.h"
-#include "tools/vfsim/parallel.h"
-#include "tools/vfsim/stats.h"
+#include "tools/scenario/build_info.h"
+#include "tools/experiment/parallel.h"
+#include "tools/experiment/stats.h"
 
 namespace vfsim {
 

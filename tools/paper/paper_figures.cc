@@ -1,7 +1,7 @@
 // The paper's figures: the runs' data into sim/'s plots (mjr_figure, so the
 // figures need nothing that the renders do not already need) and, for
 // Fig. 10, its 3-D path plot.
-#include "tools/vfsim/paper_figures.h"
+#include "tools/paper/paper_figures.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +13,8 @@
 #include "sim/kinematics.h"
 #include "sim/render/path_plot.h"
 #include "sim/render/plot.h"
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/paper_report.h"
+#include "tools/experiment/experiment.h"
+#include "tools/paper/paper_report.h"
 
 namespace vfsim {
 

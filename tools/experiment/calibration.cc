@@ -1,5 +1,5 @@
 // Fitting scenario knobs to target errors: NLopt over the knobs' unit box.
-#include "tools/vfsim/calibration.h"
+#include "tools/experiment/calibration.h"
 
 #include <nlopt.hpp>
 
@@ -14,10 +14,10 @@
 #include <sstream>
 
 #include "sim/render/plot.h"
-#include "tools/vfsim/experiment.h"
-#include "tools/vfsim/parallel.h"
-#include "tools/vfsim/scenario.h"
-#include "tools/vfsim/scenario_reader.h"
+#include "tools/experiment/experiment.h"
+#include "tools/experiment/parallel.h"
+#include "tools/scenario/scenario.h"
+#include "tools/scenario/scenario_reader.h"
 
 namespace vfsim {
 

@@ -1,6 +1,6 @@
 // Every field of a scenario: key, unit, bounds, meaning; the struct's value
 // is the default. The order here is the order of the resolved scenario.yaml.
-#include "tools/vfsim/scenario_schema.h"
+#include "tools/scenario/scenario_schema.h"
 
 namespace vfsim {
 
@@ -121,7 +121,7 @@ void Serialize(Archive* a, TargetMotion* m) {
   a->Number("nav_noise_mm", &m->nav_noise_m, 0, 10, "mm", "white noise per axis on each measurement", Conv::kMm);
 }
 
-// target.motion's recorded track: read by the loader (tools/vfsim/scenario.cc).
+// target.motion's recorded track: read by the loader (tools/scenario/scenario.cc).
 void SerializeTrack(Archive* a, std::string* track_csv) {
   a->Text("track_csv", track_csv,
           "a recorded track instead of the sine: a CSV `t_s,x_mm,y_mm,z_mm` of the target's offsets, relative to the "
@@ -192,7 +192,7 @@ void SerializeControl(Archive* c, ScenarioFields* s) {
   const std::vector<RegisteredLaw> laws = Laws();
   std::vector<std::string> names;
   for (const RegisteredLaw& l : laws) names.push_back(l.name);
-  c->Choice("law", &s->law, names, "the control law (tools/vfsim/law_registry.h); `paper`: the paper's, by `mode`");
+  c->Choice("law", &s->law, names, "the control law (tools/scenario/law_registry.h); `paper`: the paper's, by `mode`");
   Serialize(c, &s->control);
   for (const RegisteredLaw& l : laws) {
     std::unique_ptr<LawDefinition> def = l.prototype->Fresh();

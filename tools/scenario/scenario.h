@@ -1,5 +1,5 @@
 // A scenario: everything about one run, loaded from YAML with every field
-// checked; each field is declared once in tools/vfsim/scenario_schema.cc, and
+// checked; each field is declared once in tools/scenario/scenario_schema.cc, and
 // scenarios/README.md's table is generated from it (`vfsim schema --markdown`).
 // A file holds one scenario, or a `base` with named `scenarios` that override
 // it. --set key=value overrides any field. Loading also checks what only the
@@ -19,8 +19,8 @@
 #include "controller/admittance_controller.h"
 #include "sim/closed_loop.h"
 #include "sim/robot_model.h"
-#include "tools/vfsim/law_registry.h"
-#include "tools/vfsim/scenario_reader.h"
+#include "tools/scenario/law_registry.h"
+#include "tools/scenario/scenario_reader.h"
 
 namespace vfsim {
 
@@ -46,7 +46,7 @@ struct Scenario {
   // checked once at load.
   VirtualFixture fixture{{}};
   ControllerConfig control;
-  // control.law and its parameters (tools/vfsim/law_registry.h); null: the
+  // control.law and its parameters (tools/scenario/law_registry.h); null: the
   // paper's laws (a Scenario built by hand).
   std::string law_name = "paper";
   std::shared_ptr<const LawDefinition> law;

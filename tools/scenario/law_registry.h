@@ -1,7 +1,7 @@
 // Control laws by name, for `control.law`. A law is a Controller (controller/
 // controller.h) made from the scenario's fixture and common control settings
 // (gains, limits, dead-band: ControllerConfig) and its own parameters, which
-// it declares through the scenario schema (tools/vfsim/schema.h) under
+// it declares through the scenario schema (tools/scenario/schema.h) under
 // `control.<law name>`: the same checks, defaults, documentation and
 // `file:line: key` messages as every other field. The paper's laws are
 // registered as `paper` (control.mode picks which); a program registers its
@@ -16,7 +16,7 @@
 #include "controller/admittance_controller.h"
 #include "controller/controller.h"
 #include "controller/virtual_fixture.h"
-#include "tools/vfsim/schema.h"
+#include "tools/scenario/schema.h"
 
 namespace vfsim {
 

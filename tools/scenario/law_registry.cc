@@ -1,5 +1,5 @@
 // The laws by name; the paper's are built in.
-#include "tools/vfsim/law_registry.h"
+#include "tools/scenario/law_registry.h"
 
 #include <deque>
 #include <mutex>

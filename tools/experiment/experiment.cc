@@ -1,7 +1,7 @@
 // Running one scenario, and sweeps of them.
-#include "tools/vfsim/experiment.h"
+#include "tools/experiment/experiment.h"
 
-#include "tools/vfsim/parallel.h"
+#include "tools/experiment/parallel.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,5 +1,5 @@
 // The paper's findings and their bands.
-#include "tools/vfsim/paper_findings.h"
+#include "tools/paper/paper_findings.h"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-// The scenario format's fields, each declared once (tools/vfsim/schema.h): what a
+// The scenario format's fields, each declared once (tools/scenario/schema.h): what a
 // scenario file says, before the model is consulted. LoadScenario reads a
 // ScenarioFields through Serialize, then resolves what needs the model (the
 // start by IK, the fixture against the target); `vfsim schema` documents it.
@@ -12,8 +12,8 @@
 #include "controller/boundary.h"
 #include "controller/path.h"
 #include "sim/closed_loop.h"
-#include "tools/vfsim/law_registry.h"
-#include "tools/vfsim/schema.h"
+#include "tools/scenario/law_registry.h"
+#include "tools/scenario/schema.h"
 
 namespace vfsim {
 

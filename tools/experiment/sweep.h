@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/vfsim/experiment.h"
+#include "tools/experiment/experiment.h"
 
 namespace vfsim {
 

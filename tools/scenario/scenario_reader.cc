@@ -1,5 +1,5 @@
 // Layered, checked YAML reading.
-#include "tools/vfsim/scenario_reader.h"
+#include "tools/scenario/scenario_reader.h"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>

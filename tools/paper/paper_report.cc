@@ -1,10 +1,10 @@
 // Reproducing the paper: the runs, the tables, REPORT.md.
-#include "tools/vfsim/paper_report.h"
+#include "tools/paper/paper_report.h"
 
-#include "tools/vfsim/paper_figures.h"
-#include "tools/vfsim/paper_findings.h"
-#include "tools/vfsim/stats.h"
-#include "tools/vfsim/sweep.h"
+#include "tools/paper/paper_figures.h"
+#include "tools/paper/paper_findings.h"
+#include "tools/experiment/stats.h"
+#include "tools/experiment/sweep.h"
 
 #include <algorithm>
 #include <cmath>

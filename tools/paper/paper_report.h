@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/vfsim/sweep.h"
+#include "tools/experiment/sweep.h"
 
 namespace vfsim {
 

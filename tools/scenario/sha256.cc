@@ -1,5 +1,5 @@
 // SHA-256 after FIPS 180-4, Sec. 6.2: 64 rounds over 512-bit blocks.
-#include "tools/vfsim/sha256.h"
+#include "tools/scenario/sha256.h"
 
 #include <array>
 #include <cstdint>

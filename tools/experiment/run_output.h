@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sim/closed_loop.h"
-#include "tools/vfsim/scenario.h"
+#include "tools/scenario/scenario.h"
 
 namespace vfsim {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "controller/spatial.h"
-#include "tools/vfsim/scenario_reader.h"
+#include "tools/scenario/scenario_reader.h"
 
 namespace vfsim {
 

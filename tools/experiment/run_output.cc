@@ -1,5 +1,5 @@
 // ticks.csv and summary.json.
-#include "tools/vfsim/run_output.h"
+#include "tools/experiment/run_output.h"
 
 #include "controller/path.h"
 
@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tools/vfsim/build_info.h"
+#include "tools/scenario/build_info.h"
 
 namespace vfsim {
 

@@ -1,5 +1,5 @@
 // `vfsim plot`: folders to series, series to panels, panels to a PNG.
-#include "tools/vfsim/run_plot.h"
+#include "tools/experiment/run_plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include "sim/render/plot.h"
 #include "sim/robot_model.h"
-#include "tools/vfsim/run_output.h"
-#include "tools/vfsim/scenario.h"
-#include "tools/vfsim/sweep.h"
+#include "tools/experiment/run_output.h"
+#include "tools/scenario/scenario.h"
+#include "tools/experiment/sweep.h"
 
 namespace vfsim {
 

@@ -1,6 +1,6 @@
 // The two archives, and the documentation and JSON Schema made from the
 // declarations.
-#include "tools/vfsim/schema.h"
+#include "tools/scenario/schema.h"
 
 #include <nlohmann/json.hpp>
 

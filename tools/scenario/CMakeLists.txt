@@ -1,0 +1,34 @@
+# vfsim_scenario: the scenario format and what reads it. The schema (each
+# field declared once), the layered reader with file:line messages, the
+# loader, the law registry and the provenance (SHA-256, the build's commit).
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The commit the program is built from, looked up at every build.
+set(build_info ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
+add_custom_target(vfsim_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${build_info} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${build_info}
+  COMMENT "vfsim: the build's git commit")
+
+add_library(vfsim_scenario
+  ${build_info}
+  law_registry.cc
+  scenario.cc
+  scenario_reader.cc
+  scenario_schema.cc
+  schema.cc
+  sha256.cc
+)
+add_dependencies(vfsim_scenario vfsim_build_info)
+target_include_directories(vfsim_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
+# The source tree (scenarios/paper, results/, models/ while it exists) for the
+# libraries and, in the build tree only, for the tests; the installed models as
+# the fallback of an installed library.
+target_compile_definitions(vfsim_scenario PUBLIC $<BUILD_INTERFACE:VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}">
+                           PRIVATE VFSIM_VERSION="${PROJECT_VERSION}"
+                           VFSIM_INSTALLED_MODELS="${CMAKE_INSTALL_FULL_DATADIR}/vfsim/models")
+target_link_libraries(vfsim_scenario PUBLIC vfsim_sim yaml-cpp
+                      PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:vfsim_warnings>)
+set_target_properties(vfsim_scenario PROPERTIES EXPORT_NAME scenario)
