@@ -2,6 +2,8 @@
 add_library(vfsim_sim
   closed_loop.cc
   command_delay.cc
+  filters.cc
+  ring_monitor.cc
   hand_agent.cc
   kinematics.cc
   robot_model.cc

@@ -52,6 +52,15 @@ Vec6j ReferenceScale(double max_error, std::uint64_t seed) {
   return scale;
 }
 
+// Each joint's offset uniform in +-max (rad/s); exactly zero for max 0.
+Vec6j ReferenceOffset(double max, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Vec6j offset;
+  for (int j = 0; j < kNumJoints; ++j) offset[j] = max * unit(rng);
+  return offset;
+}
+
 long IntegerRate(double rate, const char* key) {
   const long n = std::lround(rate);
   if (!(std::abs(rate - n) < 1e-6 * rate) || n <= 0) {
@@ -94,9 +103,17 @@ void Validate(const LoopConfig& c, const mjModel* m) {
                    "finite, >= 0 (Hz)");
   RequireParameter(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1,
                    "servo.velocity_scale_error", c.servo.velocity_scale_error, "0 <= value < 1");
+  RequireParameter(IsNonNegative(c.servo.velocity_offset_radps), "servo.velocity_offset_radps",
+                   c.servo.velocity_offset_radps, "finite, >= 0 (rad/s)");
   RequireParameter(IsPositive(c.bound_pos_m), "fixture.bound.pos_mm", c.bound_pos_m * 1e3, "finite, > 0 (mm)");
   RequireParameter(IsPositive(c.bound_ori_rad), "fixture.bound.ori_deg", c.bound_ori_rad * 180 / kPi,
                    "finite, > 0 (deg)");
+  RequireParameter(IsPositive(c.ring.cutoff_hz) && c.ring.cutoff_hz < c.control_rate_hz / 2, "loop.ring.cutoff_hz",
+                   c.ring.cutoff_hz, "finite, > 0, below half the control rate (Hz)");
+  RequireParameter(IsPositive(c.ring.linear_mps), "loop.ring.linear_mps", c.ring.linear_mps, "finite, > 0 (m/s)");
+  RequireParameter(IsPositive(c.ring.angular_radps), "loop.ring.angular_radps", c.ring.angular_radps,
+                   "finite, > 0 (rad/s)");
+  RequireParameter(IsPositive(c.ring.window_s), "loop.ring.window_s", c.ring.window_s, "finite, > 0 (s)");
   RequireParameter(c.command_delay_steps >= 0 && c.command_delay_steps <= physics, "loop.command_delay_steps",
                    c.command_delay_steps, "0 .. one second of physics steps");
   Validate(c.sensor);
@@ -120,16 +137,18 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       nav_rng_(SubSeed(seed, 4)),
       d_(robot.MakeData()),
       servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
-             robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, SubSeed(seed, 3))),
+             robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, SubSeed(seed, 3)),
+             ReferenceOffset(config.servo.velocity_offset_radps, SubSeed(seed, 5))),
       delay_(config.command_delay_steps),
-      sensor_(robot, config.sensor, SubSeed(seed, 1)),
+      sensor_(robot, config.sensor, SubSeed(seed, 1), config.control_rate_hz),
       hand_spec_(std::move(hand)),
-      seed_(seed) {
+      seed_(seed),
+      ring_(config.ring, config.control_rate_hz) {
   if (!controller_) throw std::invalid_argument("ClosedLoop: no controller");
   Validate(config_, robot.m());
   steps_per_s_ = std::lround(1.0 / robot.m()->opt.timestep);
   ticks_per_s_ = std::lround(config_.control_rate_hz);
-  sense_every_step_ = config_.sensor.lowpass_hz > 0;
+  sense_every_step_ = sensor_.samples_every_step();
   // Checked now, not when the hand takes hold after the tare.
   if (hand_spec_) Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections, hand_spec_->effort);
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
@@ -190,11 +209,12 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
     return WarningCount() != warnings ? FaultKind::kSimulationUnstable : FaultKind::kNone;
   }
   // The tare averages every step; a run reads the sensor at its ticks (every
-  // step with the low-pass on). The noise generator advances either way.
+  // step for the tick's mean). The noise generator advances either way.
   if (phase == Phase::kTare || tick || sense_every_step_)
     sensor_.Sample(d_.get());
   else
     sensor_.Skip();
+  if (tick) sensor_.EndTick();
   if (sensor_.non_finite()) {
     *detail = "the F/T sensor returned a non-finite value";
     return FaultKind::kNonFiniteSensor;
@@ -264,6 +284,7 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   JointCommandReport report;
   qdot_cmd_ = TwistToJointVelocity(robot_, J, rec->twist_cmd_B, rec->q, config_.dls, &report);
   rec->qdot_cmd = qdot_cmd_;
+  ring_.Add(rec->twist_cmd_B);
 
   const Vec6 measured = J * rec->qdot;
   safety_.max_tcp_speed_mps = std::max(safety_.max_tcp_speed_mps, measured.head<3>().norm());
@@ -404,6 +425,7 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
     result.stop_final_joint_speed_radps = last;
   }
   result.ticks = tick;
+  safety_.ring = ring_.Record();
   result.safety = safety_;
   result.sim_time_s = static_cast<double>(result.steps) / steps_per_s_;
   result.wall_time_s =

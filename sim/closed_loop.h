@@ -5,7 +5,7 @@
 // TCP pose, and its twist becomes the next joint-velocity command.
 // mj_step1 -> sensors -> controller -> ctrl, xfrc_applied -> mj_step2.
 // The wrench is evaluated only on the steps that read it (the tare, the
-// ticks; every step with the sensor's low-pass on): the physics is the same.
+// ticks; every step for the sensor's mean over a tick): the physics is the same.
 #pragma once
 
 #include <atomic>
@@ -22,6 +22,7 @@
 #include "sim/command_delay.h"
 #include "sim/hand_agent.h"
 #include "sim/kinematics.h"
+#include "sim/ring_monitor.h"
 #include "sim/robot_model.h"
 #include "sim/sensor_chain.h"
 #include "sim/velocity_servo.h"
@@ -57,6 +58,7 @@ struct SafetyRecord {
   double peak_violation_pos_m = 0, peak_violation_ori_rad = 0;  // the largest errors while beyond it
   double max_tcp_speed_mps = 0;   // the measured TCP speed (J qdot), largest at a tick
   double max_tcp_angular_radps = 0;
+  RingRecord ring;                // the commanded twist above the hand's band: did the loop ring?
 };
 
 // A target that moves, as a patient breathes, and what the controller sees
@@ -93,6 +95,8 @@ struct LoopConfig {
   // fault that stops the run.
   double bound_pos_m = 0.010, bound_ori_rad = 10 * kPi / 180;
   bool stop_on_violation = false;
+  // What counts as the loop ringing (RingMonitor): recorded, not a fault.
+  RingLimits ring;
   ServoConfig servo;
   DlsConfig dls;
   SensorConfig sensor;           // ...then sensor.tare_s of tare, then t = 0
@@ -220,10 +224,11 @@ class ClosedLoop {
   Vec6j qdot_cmd_ = Vec6j::Zero();
   Vec6 hand_wrench_B_ = Vec6::Zero();
   SafetyRecord safety_;
+  RingMonitor ring_;
   TickSink* sink_ = nullptr;
   long steps_per_s_ = 0;  // 1 / timestep, an integer (checked)
   long ticks_per_s_ = 0;
-  bool sense_every_step_ = false;  // the sensor's low-pass filters at the physics rate
+  bool sense_every_step_ = false;  // the tick's mean reads every physics step
 };
 
 }  // namespace vfsim

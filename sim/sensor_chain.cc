@@ -22,15 +22,15 @@ void Validate(const SensorConfig& c) {
   RequireParameter(IsNonNegative(c.torque_offset_Nm), "sensor.torque_offset_Nm", c.torque_offset_Nm, "finite, >= 0");
   RequireParameter(IsNonNegative(c.tare_s), "sensor.tare_s", c.tare_s, "finite, >= 0");
   RequireParameter(IsNonNegative(c.lowpass_hz), "sensor.lowpass_hz", c.lowpass_hz, "finite, >= 0 (0 = off)");
+  RequireParameter(c.lowpass_order == 1 || c.lowpass_order == 2, "sensor.lowpass_order", c.lowpass_order, "1 or 2");
 }
 
-SensorChain::SensorChain(const RobotModel& robot, const SensorConfig& config, std::uint64_t seed)
-    : robot_(robot), config_(config), rng_(seed) {
+SensorChain::SensorChain(const RobotModel& robot, const SensorConfig& config, std::uint64_t seed, double tick_rate_hz)
+    : robot_(robot), config_(config), rng_(seed), lowpass_(Butterworth6::Kind::kLowpass, config.lowpass_order, config.lowpass_hz, tick_rate_hz) {
   Validate(config_);
   const mjModel* m = robot.m();
   const double dt = m->opt.timestep;
   gravity_B_ = Vec3(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
-  if (config_.lowpass_hz > 0) lowpass_alpha_ = 1.0 - std::exp(-2 * kPi * config_.lowpass_hz * dt);
   tare_samples_ = std::max(1, static_cast<int>(std::lround(config_.tare_s / dt)));
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int i = 0; i < 3; ++i) offset_ft_[i] = config_.force_offset_N * unit(rng_);
@@ -74,18 +74,23 @@ void SensorChain::Sample(const mjData* d) {
     if (++tare_count_ == tare_samples_) bias_ft_ = tare_sum_ / tare_samples_;
     return;
   }
-  const Vec6 compensated = reading_ft_ - bias_ft_ - weight;
-  // Off, the filter passes the sample exactly (p + 1 * (c - p) is not c in
-  // floating point, and would make a reading depend on the unread one before).
-  if (config_.lowpass_hz > 0)
-    processed_ft_ += lowpass_alpha_ * (compensated - processed_ft_);
-  else
-    processed_ft_ = compensated;
+  compensated_ft_ = reading_ft_ - bias_ft_ - weight;
+  tick_sum_ += compensated_ft_;
+  ++tick_count_;
 }
 
 void SensorChain::Skip() {
-  assert(tared() && config_.lowpass_hz == 0);
+  assert(tared() && !config_.mean_over_tick);
   for (int i = 0; i < 6; ++i) unit_normal_(rng_);
+}
+
+void SensorChain::EndTick() {
+  if (!tared()) return;
+  // Off, the mean of one sample is that sample exactly (sum / 1).
+  const Vec6 tick = config_.mean_over_tick && tick_count_ > 0 ? Vec6(tick_sum_ / tick_count_) : compensated_ft_;
+  tick_sum_.setZero();
+  tick_count_ = 0;
+  processed_ft_ = lowpass_.Filter(tick);
 }
 
 Vec6 SensorChain::Wrench_C() const {

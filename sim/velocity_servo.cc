@@ -28,11 +28,12 @@ ServoGains ServoGainsFromModel(const RobotModel& robot, const Vec6j& q_ref,
 }
 
 VelocityServo::VelocityServo(const ServoGains& gains, const Vec6j& tau_max_Nm, double dt_s,
-                             const Vec6j& reference_scale)
-    : gains_(gains), tau_max_(tau_max_Nm), dt_(dt_s), reference_scale_(reference_scale) {}
+                             const Vec6j& reference_scale, const Vec6j& reference_offset)
+    : gains_(gains), tau_max_(tau_max_Nm), dt_(dt_s), reference_scale_(reference_scale),
+      reference_offset_(reference_offset) {}
 
 Vec6j VelocityServo::Update(const Vec6j& qdot_cmd, const Vec6j& qdot) {
-  const Vec6j error = qdot_cmd.cwiseProduct(reference_scale_) - qdot;
+  const Vec6j error = qdot_cmd.cwiseProduct(reference_scale_) + reference_offset_ - qdot;
   Vec6j tau;
   for (int j = 0; j < kNumJoints; ++j) {
     const double grown = integral_[j] + error[j] * dt_;

@@ -20,6 +20,10 @@ struct ServoConfig {
   // exactly at the velocity it is told. Not published; 0 = exact. The paper
   // scenarios calibrate it on the uncompensated rows (scenarios/paper/README.md).
   double velocity_scale_error = 0.0;
+  // ... and off by a constant offset_j per joint, uniform in +-this (rad/s),
+  // drawn from the seed: a velocity loop whose zero is not exactly zero makes
+  // the arm creep when it is told to stand still (sim/README.md). 0 = none.
+  double velocity_offset_radps = 0.0;
 };
 
 struct ServoGains {
@@ -33,8 +37,9 @@ ServoGains ServoGainsFromModel(const RobotModel& robot, const Vec6j& q_ref,
 
 class VelocityServo {
  public:
+  // The joints move at reference_scale .* qdot_cmd + reference_offset.
   VelocityServo(const ServoGains& gains, const Vec6j& tau_max_Nm, double dt_s,
-                const Vec6j& reference_scale = Vec6j::Ones());
+                const Vec6j& reference_scale = Vec6j::Ones(), const Vec6j& reference_offset = Vec6j::Zero());
 
   // One physics step: torque (N m) for the commanded and measured joint
   // velocities (rad/s). The integrator holds still while the torque is at its
@@ -51,6 +56,7 @@ class VelocityServo {
   Vec6j tau_max_;
   double dt_;
   Vec6j reference_scale_;  // 1 + eps_j
+  Vec6j reference_offset_;  // offset_j (rad/s)
   Vec6j integral_ = Vec6j::Zero();  // integral of the velocity error (rad)
 };
 

@@ -40,6 +40,7 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/hand_agent_test.cc
   sim/kinematics_test.cc
   sim/robot_model_test.cc
+  sim/ring_monitor_test.cc
   sim/sensor_chain_test.cc
   sim/velocity_servo_test.cc
 )

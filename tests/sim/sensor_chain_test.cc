@@ -17,7 +17,13 @@ struct Bench {
     SetJointPositions(robot, testing::PaperJoints(), d.get());
     mj_kinematics(robot.m(), d.get());
   }
+  // `samples` physics steps reading this wrench; the tick ends after them.
   void Feed(SensorChain& chain, const Vec6& tool_on_sensor_ft, int samples = 1) {
+    Samples(chain, tool_on_sensor_ft, samples);
+    chain.EndTick();
+  }
+  // The same without ending the tick.
+  void Samples(SensorChain& chain, const Vec6& tool_on_sensor_ft, int samples = 1) {
     for (int i = 0; i < 3; ++i) {
       d->sensordata[robot.force_sensor_adr() + i] = -tool_on_sensor_ft[i];
       d->sensordata[robot.torque_sensor_adr() + i] = -tool_on_sensor_ft[3 + i];
@@ -84,19 +90,100 @@ TEST(SensorChain, ExpressesTheWrenchAboutTheTcpInTheTcpFrame) {
   EXPECT_LT((chain.Wrench_C() - expected).norm(), 1e-12);
 }
 
-TEST(SensorChain, LowPassHasItsTimeConstant) {
+// Sec. 2's "mean value calculation": the tick's wrench is the mean of the
+// physics-rate samples since the last tick, each compensated on its own.
+TEST(SensorChain, TheTicksWrenchIsTheMeanOfItsSamples) {
+  Bench bench;
+  SensorConfig c = Ideal();
+  c.gravity_compensation = false;
+  c.force_resolution_N = c.torque_resolution_Nm = 0;
+  c.mean_over_tick = true;
+  SensorChain chain(bench.robot, c, 1);
+  bench.Feed(chain, Vec6::Zero(), 1000);  // tare
+  const double f[] = {1, 2, 4, 8, 16, 32, 64};  // a tick of 7 samples: mean 127 / 7
+  for (double v : f) {
+    Vec6 w = Vec6::Zero();
+    w[1] = v;
+    w[5] = -v / 100;
+    bench.Samples(chain, w);
+  }
+  EXPECT_EQ(chain.processed_ft()[1], 0) << "nothing is delivered before the tick ends";
+  chain.EndTick();
+  EXPECT_NEAR(chain.processed_ft()[1], 127.0 / 7, 1e-12);
+  EXPECT_NEAR(chain.processed_ft()[5], -1.27 / 7, 1e-12);
+  // The next tick starts afresh: one sample of 3 N.
+  Vec6 w = Vec6::Zero();
+  w[1] = 3;
+  bench.Feed(chain, w);
+  EXPECT_NEAR(chain.processed_ft()[1], 3, 1e-12);
+  // Without the mean the tick reads its own step's sample only.
+  c.mean_over_tick = false;
+  SensorChain last(bench.robot, c, 1);
+  bench.Feed(last, Vec6::Zero(), 1000);
+  for (double v : f) {
+    Vec6 x = Vec6::Zero();
+    x[1] = v;
+    bench.Samples(last, x);
+  }
+  last.EndTick();
+  EXPECT_EQ(last.processed_ft()[1], 64);
+}
+
+// Sec. 2's "filtering" at the tick rate, against the step responses worked
+// out by hand from the bilinear transform with a prewarped cut-off,
+// K = tan(pi fc / fs). First order: y_n = 1 - p^n / (1 + K), p = (1 - K) / (1 + K).
+TEST(SensorChain, TheFirstOrderLowPassHasTheBilinearStepResponse) {
+  const double fs = 200, fc = 20, K = std::tan(kPi * fc / fs), p = (1 - K) / (1 + K);
+  Butterworth6 lp(Butterworth6::Kind::kLowpass, 1, fc, fs);
+  Vec6 step = Vec6::Ones();
+  for (int n = 0; n < 40; ++n) EXPECT_NEAR(lp.Filter(step)[3], 1 - std::pow(p, n) / (1 + K), 1e-12) << n;
+}
+
+// Second order at fc = 20 Hz, fs = 200 Hz: K = tan(pi / 10) = 0.3249197, and
+// the step response's first samples from the difference equation by hand,
+// b0 = K^2 / (1 + sqrt2 K + K^2) = 0.0674553, b1 = 2 b0, b2 = b0,
+// a1 = 2 (K^2 - 1) / (...) = -1.1429805, a2 = (1 - sqrt2 K + K^2) / (...) = 0.4128016:
+// y0 = b0, y1 = 3 b0 - a1 y0, y2 = 4 b0 - a1 y1 - a2 y0.
+TEST(SensorChain, TheSecondOrderLowPassHasTheButterworthStepAndCutOff) {
+  const double b0 = 0.0674553, a1 = -1.1429805, a2 = 0.4128016;
+  const double y0 = b0, y1 = 3 * b0 - a1 * y0, y2 = 4 * b0 - a1 * y1 - a2 * y0;
+  Butterworth6 lp(Butterworth6::Kind::kLowpass, 2, 20, 200);
+  const Vec6 step = Vec6::Ones();
+  EXPECT_NEAR(lp.Filter(step)[0], y0, 1e-6);
+  EXPECT_NEAR(lp.Filter(step)[0], y1, 1e-6);
+  EXPECT_NEAR(lp.Filter(step)[0], y2, 1e-6);
+  double y = 0;
+  for (int n = 0; n < 200; ++n) y = lp.Filter(step)[0];
+  EXPECT_NEAR(y, 1, 1e-9) << "unit gain at DC";
+  // -3 dB at the cut-off: a 20 Hz sine settles to 1/sqrt2 of its amplitude.
+  Butterworth6 sine(Butterworth6::Kind::kLowpass, 2, 20, 200);
+  double sum_sq = 0;  // over whole periods (10 samples each) once settled: amplitude = rms sqrt2
+  for (int n = 0; n < 2000; ++n) {
+    Vec6 x = Vec6::Constant(std::sin(2 * kPi * 20 * n / 200.0 + 0.3));
+    const double out = sine.Filter(x)[2];
+    if (n >= 1000) sum_sq += out * out;
+  }
+  EXPECT_NEAR(std::sqrt(2 * sum_sq / 1000), 1 / std::sqrt(2.0), 1e-6);
+}
+
+// In the chain: mean, then the filter, once per tick.
+TEST(SensorChain, FiltersTheTicksMeanAtTheTickRate) {
   Bench bench;
   SensorConfig c = Ideal();
   c.gravity_compensation = false;
   c.force_resolution_N = 0;
-  c.lowpass_hz = 10;
-  SensorChain chain(bench.robot, c, 1);
+  c.mean_over_tick = true;
+  c.lowpass_hz = 20;
+  c.lowpass_order = 1;
+  SensorChain chain(bench.robot, c, 1, 200);
   bench.Feed(chain, Vec6::Zero(), 1000);
+  const double K = std::tan(kPi * 20 / 200), p = (1 - K) / (1 + K);
   Vec6 step = Vec6::Zero();
-  step[0] = 1;
-  const int tau_steps = static_cast<int>(std::lround(1538 / (2 * kPi * 10)));  // 24.5
-  bench.Feed(chain, step, tau_steps);
-  EXPECT_NEAR(chain.processed_ft()[0], 1 - std::exp(-1.0), 0.02);
+  step[0] = 2;
+  for (int n = 0; n < 10; ++n) {
+    bench.Feed(chain, step, n % 2 ? 8 : 7);  // ticks of 7 and 8 steps, all at 2 N
+    EXPECT_NEAR(chain.processed_ft()[0], 2 * (1 - std::pow(p, n) / (1 + K)), 1e-12) << n;
+  }
 }
 
 TEST(SensorChain, NoiseHasItsSizeAndFollowsTheSeed) {

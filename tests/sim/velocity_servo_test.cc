@@ -98,3 +98,31 @@ TEST(VelocityServo, TorqueIsLimitedAndTheIntegratorDoesNotWindUp) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// servo.velocity_offset_radps: told to stand still, each joint creeps at its
+// offset (the PI loop tracks the offset reference; gravity and friction are
+// fought by the integrator): after the settling, the joints move at the
+// offsets given, within 2 %.
+TEST(VelocityServo, AnOffsetInTheReferenceMakesTheArmCreepAtIt) {
+  Rig rig;
+  Vec6j offset;
+  offset << 1e-3, -2e-3, 1.5e-3, -1e-3, 2e-3, -3e-3;
+  rig.servo = VelocityServo(ServoGainsFromModel(rig.robot, PaperJoints(), ServoConfig{}, rig.d.get()),
+                            rig.robot.tau_max(), rig.robot.m()->opt.timestep, Vec6j::Ones(), offset);
+  mj_resetData(rig.robot.m(), rig.d.get());
+  SetJointPositions(rig.robot, PaperJoints(), rig.d.get());
+  mj_forward(rig.robot.m(), rig.d.get());
+  const int steps = 1538;  // 1 s
+  Vec6j mean_qdot = Vec6j::Zero();
+  for (int i = 0; i < 2 * steps; ++i) {
+    rig.Step(Vec6j::Zero());
+    if (i >= steps) mean_qdot += JointVelocities(rig.robot, rig.d.get()) / steps;
+  }
+  for (int j = 0; j < kNumJoints; ++j) EXPECT_NEAR(mean_qdot[j], offset[j], 0.02 * std::abs(offset[j])) << j;
+}
+
+}  // namespace
+}  // namespace vfsim

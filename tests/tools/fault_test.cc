@@ -184,12 +184,12 @@ TEST(Faults, AFixtureErrorPastItsBoundIsRecordedAndCanStopTheRun) {
   const long ticks = v["ticks"].get<long>();
   EXPECT_GE(ticks, 16);  // 0.08 s at 200 Hz, and the servo's lag
   EXPECT_LE(ticks, 40);
-  EXPECT_NE(FixtureViolationNote(o.run.result, o.scenario.loop).find("FIXTURE BOUND EXCEEDED"), std::string::npos);
+  EXPECT_NE(RunNote(o.run.result, o.scenario.loop).find("FIXTURE BOUND EXCEEDED"), std::string::npos);
   // A bound it keeps: a clean run, and a clean summary line.
   const Outcome clean =
       RunFault("bound_clean", std::string(far).replace(far.find("fixture:\n"), 9, "fixture:\n  bound: {pos_mm: 20}\n"));
   EXPECT_EQ(clean.summary["safety"]["fixture_violation"]["ticks"].get<long>(), 0);
-  EXPECT_EQ(FixtureViolationNote(clean.run.result, clean.scenario.loop), "");
+  EXPECT_EQ(RunNote(clean.run.result, clean.scenario.loop), "");
   // Stop on it: a fault at the first tick past the bound, the arm stopped.
   const Outcome stop = RunFault("bound_stop", std::string(far).replace(far.find("fixture:\n"), 9,
                                                                        "fixture:\n  stop_on_violation: true\n"));

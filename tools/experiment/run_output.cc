@@ -135,14 +135,26 @@ std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {
   return cols;
 }
 
-std::string FixtureViolationNote(const RunResult& r, const LoopConfig& loop) {
+std::string RunNote(const RunResult& r, const LoopConfig& loop) {
   const SafetyRecord& sf = r.safety;
-  if (sf.fixture_violation_ticks == 0) return "";
+  std::string note;
   char b[256];
-  std::snprintf(b, sizeof b, ", FIXTURE BOUND EXCEEDED (from t = %.3f s, %ld ticks, peak %.3f mm / %.3f deg; bound %g mm / %g deg)",
-                sf.first_fixture_violation_s, sf.fixture_violation_ticks, sf.peak_violation_pos_m * 1e3,
-                sf.peak_violation_ori_rad * 180 / kPi, loop.bound_pos_m * 1e3, loop.bound_ori_rad * 180 / kPi);
-  return b;
+  if (sf.fixture_violation_ticks > 0) {
+    std::snprintf(b, sizeof b, ", FIXTURE BOUND EXCEEDED (from t = %.3f s, %ld ticks, peak %.3f mm / %.3f deg; bound %g mm / %g deg)",
+                  sf.first_fixture_violation_s, sf.fixture_violation_ticks, sf.peak_violation_pos_m * 1e3,
+                  sf.peak_violation_ori_rad * 180 / kPi, loop.bound_pos_m * 1e3, loop.bound_ori_rad * 180 / kPi);
+    note += b;
+  }
+  if (sf.ring.rings) {
+    std::snprintf(b, sizeof b,
+                  ", RINGING (%.2f mm/s, %.4f rad/s rms above %g Hz, near %.0f Hz, in %ld of %ld windows; limit %g mm/s, "
+                  "%g rad/s)",
+                  sf.ring.hf_rms_linear_mps * 1e3, sf.ring.hf_rms_angular_radps, loop.ring.cutoff_hz,
+                  sf.ring.frequency_hz, sf.ring.ringing_windows, sf.ring.windows, loop.ring.linear_mps * 1e3,
+                  loop.ring.angular_radps);
+    note += b;
+  }
+  return note;
 }
 
 std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunResult& result, const RunMetrics& m) {
@@ -205,6 +217,16 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                              {"peak_ori_deg", sf.peak_violation_ori_rad * 180 / kPi},
                              {"bound_pos_mm", s.loop.bound_pos_m * 1e3},
                              {"bound_ori_deg", s.loop.bound_ori_rad * 180 / kPi}}},
+      {"ringing", {{"rings", sf.ring.rings},
+                   {"hf_rms_linear_mps", sf.ring.hf_rms_linear_mps},
+                   {"hf_rms_angular_radps", sf.ring.hf_rms_angular_radps},
+                   {"frequency_hz", sf.ring.frequency_hz},
+                   {"windows", sf.ring.windows},
+                   {"ringing_windows", sf.ring.ringing_windows},
+                   {"cutoff_hz", s.loop.ring.cutoff_hz},
+                   {"limit_linear_mps", s.loop.ring.linear_mps},
+                   {"limit_angular_radps", s.loop.ring.angular_radps},
+                   {"window_s", s.loop.ring.window_s}}},
       {"target_jump_t_s", sf.target_jump_s},
       {"max_tcp_speed_mps", sf.max_tcp_speed_mps},
       {"max_tcp_angular_speed_radps", sf.max_tcp_angular_radps}};

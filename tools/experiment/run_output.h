@@ -61,10 +61,12 @@ class TickLog : public TickSink {
   RunMetrics metrics_;
 };
 
-// "" for a run that kept its fixture's bound; otherwise what a summary line
-// must say: ", FIXTURE BOUND EXCEEDED (from t = .. s, .. ticks, peak .. mm /
-// .. deg; bound .. mm / .. deg)".
-std::string FixtureViolationNote(const RunResult& result, const LoopConfig& loop);
+// What a summary line must say beyond the status: "" for a clean run; for a
+// fixture violation ", FIXTURE BOUND EXCEEDED (from t = .. s, .. ticks, peak
+// .. mm / .. deg; bound .. mm / .. deg)"; for a loop that rang ", RINGING
+// (.. mm/s, .. rad/s rms above .. Hz, near .. Hz, in .. of .. windows; limit
+// .. mm/s, .. rad/s)".
+std::string RunNote(const RunResult& result, const LoopConfig& loop);
 
 // summary.json: deterministic for a scenario and seed (wall time is not in it).
 std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunResult& result, const RunMetrics& metrics);

@@ -340,6 +340,7 @@ SweepRow ReadRow(const fs::path& dir, const SweepPoint& p) {
   r.ran = true;
   r.status = j.at("status").get<std::string>();
   r.fixture_violation_ticks = j.at("safety").at("fixture_violation").at("ticks").get<long>();
+  r.rings = j.at("safety").at("ringing").at("rings").get<bool>();
   const ordered_json& m = j.at("metrics");
   r.mean_pos_mm = m.at("err_pos_mm").at("mean").get<double>();
   r.max_pos_mm = m.at("err_pos_mm").at("max").get<double>();
@@ -355,15 +356,15 @@ void WriteCsv(const fs::path& path, const std::string& provenance, const std::ve
   csv << "# " << provenance << "\n";
   csv << "run";
   for (const std::string& c : columns) csv << "," << c;
-  csv << ",seed,status,fixture_violation_ticks,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
+  csv << ",seed,status,fixture_violation_ticks,rings,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
   for (const SweepRow& r : rows) {
     csv << r.point.dir_name;
     for (const std::string& v : r.point.values) csv << ",\"" << v << "\"";
     char buf[256];
-    std::snprintf(buf, sizeof buf, ",%llu,%s,%ld,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+    std::snprintf(buf, sizeof buf, ",%llu,%s,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g\n",
                   static_cast<unsigned long long>(r.point.seed), r.status.c_str(), r.fixture_violation_ticks,
-                  r.mean_pos_mm, r.max_pos_mm, r.mean_ori_deg, r.max_ori_deg, r.t_half_pos_s);
-    csv << (r.ran ? buf : "," + std::to_string(r.point.seed) + ",not_run,,,,,,\n");
+                  r.rings ? 1 : 0, r.mean_pos_mm, r.max_pos_mm, r.mean_ori_deg, r.max_ori_deg, r.t_half_pos_s);
+    csv << (r.ran ? buf : "," + std::to_string(r.point.seed) + ",not_run,,,,,,,\n");
   }
   if (!csv) throw std::runtime_error(path.string() + ": cannot write");
 }
@@ -391,7 +392,8 @@ class Progress {
     ++ran_;
     const double elapsed = Seconds();
     const std::string what = std::string(ToString(r.outcome.result.status)) +
-                             (r.outcome.result.safety.fixture_violation_ticks ? " (fixture bound exceeded)" : "");
+                             (r.outcome.result.safety.fixture_violation_ticks ? " (fixture bound exceeded)" : "") +
+                             (r.outcome.result.safety.ring.rings ? " (ringing)" : "");
     if (tty_) {
       std::fprintf(stderr, "\r[%zu/%zu] %s, ETA %s %-40s", done_, total_, what.c_str(), Eta(elapsed).c_str(),
                    r.point.dir_name.c_str());
@@ -569,18 +571,19 @@ void PrintSweepTable(const std::vector<std::string>& columns, const std::vector<
     groups[r.point.values].push_back(&r);
   }
   for (const std::string& c : columns) out << c << "  ";
-  out << "runs  faults  bound_exceeded  mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
+  out << "runs  faults  bound_exceeded  ringing  mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
   for (const auto& key : order) {
     std::vector<double> pos, ori, maxp, maxo;
-    int faults = 0, exceeded = 0;
+    int faults = 0, exceeded = 0, ringing = 0;
     for (const SweepRow* r : groups[key]) {
       pos.push_back(r->mean_pos_mm), ori.push_back(r->mean_ori_deg);
       maxp.push_back(r->max_pos_mm), maxo.push_back(r->max_ori_deg);
       faults += r->status != "completed";
       exceeded += r->fixture_violation_ticks > 0;
+      ringing += r->rings;
     }
     for (const std::string& v : key) out << v << "  ";
-    out << groups[key].size() << "  " << faults << "  " << exceeded << "  " << PlusMinus(Of(pos), "%.4f") << "  "
+    out << groups[key].size() << "  " << faults << "  " << exceeded << "  " << ringing << "  " << PlusMinus(Of(pos), "%.4f") << "  "
         << PlusMinus(Of(ori), "%.5f") << "  " << Fmt("%.4f", Of(maxp).mean) << "  " << Fmt("%.5f", Of(maxo).mean)
         << "\n";
   }

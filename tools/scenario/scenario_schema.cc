@@ -172,6 +172,9 @@ void Serialize(Archive* a, ServoConfig* c) {
   a->Number("integral_corner_hz", &c->integral_corner_hz, 0, 100, "Hz", "k_i = k_p · 2π · this");
   a->Number("velocity_scale_error", &c->velocity_scale_error, 0, 0.5, "fraction",
             "each joint moves at (1 ± ε) of the command, drawn from the seed");
+  a->Number("velocity_offset_radps", &c->velocity_offset_radps, 0, 0.1, "rad/s",
+            "each joint's velocity reference is off by a constant, uniform in ± this, drawn from the seed: the arm "
+            "creeps when told to stand still (`sim/README.md`)");
 }
 
 void Serialize(Archive* a, FaultInjection* f) {
@@ -275,8 +278,14 @@ void Serialize(Archive* a, SensorConfig* c) {
   a->Number("force_range_N", &c->force_range_N, 1, 1e5, "N", "beyond: an overload fault");
   a->Number("torque_range_Nm", &c->torque_range_Nm, 0.1, 1e4, "N m", "beyond: an overload fault");
   a->Number("tare_s", &c->tare_s, 0, 10, "s", "bias averaged with the arm still, before t = 0");
-  a->Number("lowpass_hz", &c->lowpass_hz, 0, 700, "Hz (0: off)",
-            "first-order low-pass at the physics rate; 0 off (the sensor is then read only at the ticks)");
+  a->Bool("mean_over_tick", &c->mean_over_tick,
+          "the tick's wrench is the mean of the physics-rate samples since the last tick (Sec. 2's \"mean value "
+          "calculation\"); false: the sample of the tick's step (the sensor is then read only at the ticks)");
+  a->Number("lowpass_hz", &c->lowpass_hz, 0, 100, "Hz (0: off)",
+            "Butterworth low-pass at the controller's rate on the tick's wrench (Sec. 2's \"filtering\"); 0 off");
+  long order = c->lowpass_order;
+  a->Integer("lowpass_order", &order, 1, 2, "", "the low-pass's order: 1 or 2");
+  c->lowpass_order = static_cast<int>(order);
   a->Bool("gravity_compensation", &c->gravity_compensation, "subtract the tool's weight at its orientation");
 }
 
@@ -384,6 +393,18 @@ void Serialize(Archive* a, ScenarioFields* s) {
                "the controller's command reaches the servo this many 1538 Hz steps after its tick (transport: the "
                "LabVIEW-RT cycle and the PA10's bus; `sim/README.md`)");
     c.command_delay_steps = static_cast<int>(delay);
+    l->Child("ring", "whether the loop rang: the commanded twist's RMS above `cutoff_hz` against a limit per "
+             "block; recorded in `safety.ringing` and named on the summary line, not a fault", [&](Archive* r) {
+      r->Number("cutoff_hz", &c.ring.cutoff_hz, 1, 500, "Hz",
+                "above voluntary motion (< 10 Hz) and physiological tremor (8-12 Hz); 4th-order Butterworth high-pass");
+      r->Number("linear_mps", &c.ring.linear_mps, 1e-6, 10, "m/s",
+                "the loop rang if the commanded linear velocity's RMS above the cut-off passes this (2 % of the "
+                "default twist limit)");
+      r->Number("angular_radps", &c.ring.angular_radps, 1e-6, 100, "rad/s", "the same for the angular velocity");
+      r->Number("window_s", &c.ring.window_s, 0.01, 3600, "s",
+                "the RMS is taken per window of this length; the loop rang if it passed a limit in more than half "
+                "of them (sustained, not a step's transient)");
+    });
   });
   a->Child("record", "", [&](Archive* r) { r->Bool("ticks", &s->record_ticks, "write `ticks.csv`"); });
   a->Child("faults", "", [&](Archive* f) { Serialize(f, &s->loop.inject); });

@@ -244,7 +244,7 @@ int Run(Options& o) {
   const vfsim::RunOutcome out = vfsim::RunScenario(s, *robot, o.out_dir, &g_stop, renderer.get());
   if (renderer) renderer->Finish();
   std::printf("%s: %s%s, %ld ticks, mean error %.4f mm / %.5f deg, max %.4f mm / %.5f deg -> %s\n", s.name.c_str(),
-              ToString(out.result.status), vfsim::FixtureViolationNote(out.result, s.loop).c_str(), out.result.ticks,
+              ToString(out.result.status), vfsim::RunNote(out.result, s.loop).c_str(), out.result.ticks,
               out.metrics.mean_pos_mm(), out.metrics.mean_ori_deg(), out.metrics.max_pos_mm, out.metrics.max_ori_deg,
               o.out_dir.c_str());
   if (out.result.status == vfsim::RunStatus::kFault)
