@@ -150,7 +150,9 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
   ticks_per_s_ = std::lround(config_.control_rate_hz);
   sense_every_step_ = sensor_.samples_every_step();
   // Checked now, not when the hand takes hold after the tare.
-  if (hand_spec_) Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections, hand_spec_->effort);
+  if (hand_spec_)
+    Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections, hand_spec_->effort,
+             hand_spec_->perception);
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
   mj_resetData(m, d_.get());
   SetJointPositions(robot, q0, d_.get());
@@ -376,7 +378,8 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
   }
   if (hand_spec_) {
     hand_.emplace(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections,
-                  SubSeed(seed_, 2), SiteTransform(m, d_.get(), robot_.grip_site()), hand_spec_->effort);
+                  SubSeed(seed_, 2), SiteTransform(m, d_.get(), robot_.grip_site()), hand_spec_->effort,
+                  hand_spec_->perception);
   }
 
   const long total = std::lround(duration_s * steps_per_s_);

@@ -112,6 +112,7 @@ struct HandSpec {
   HandImpedance impedance;
   HandImperfections imperfections;
   HandEffort effort;
+  HandPerception perception;
 };
 
 // One controller tick, as the run saw it.

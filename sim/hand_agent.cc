@@ -102,17 +102,24 @@ void Validate(const HandEffort& e) {
   RequireParameter(IsPositive(e.max_lead_m), k + "max_lead_mm", e.max_lead_m * 1e3, "finite, > 0 (mm)");
   RequireParameter(IsPositive(e.max_lead_rad), k + "max_lead_deg", e.max_lead_rad * 180 / kPi, "finite, > 0 (deg)");
   RequireParameter(e.wrist_share >= 0 && e.wrist_share <= 1, k + "wrist_share", e.wrist_share, "0 .. 1");
-  RequireParameter(e.bias_fraction >= 0 && e.bias_fraction <= 1, k + "bias_fraction", e.bias_fraction, "0 .. 1");
+  RequireParameter(IsNonNegative(e.bias_N), k + "bias_N", e.bias_N, "finite, >= 0 (N)");
   RequireParameter(e.bias_direction_B.allFinite() && e.bias_direction_B.norm() > 1e-9, k + "bias_direction",
                    e.bias_direction_B.norm(), "a finite, non-zero 3-vector in the base frame");
 }
 
+void Validate(const HandPerception& p) {
+  RequireParameter(IsNonNegative(p.threshold_m), "hand.perception.threshold_mm", p.threshold_m * 1e3, "finite, >= 0 (mm)");
+  RequireParameter(IsNonNegative(p.threshold_rad), "hand.perception.threshold_deg", p.threshold_rad * 180 / kPi,
+                   "finite, >= 0 (deg)");
+}
+
 void Validate(const std::vector<HandSegment>& script, const HandImpedance& impedance,
-              const HandImperfections& imperfections, const HandEffort& effort) {
+              const HandImperfections& imperfections, const HandEffort& effort, const HandPerception& perception) {
   for (std::size_t i = 0; i < script.size(); ++i) Validate(script[i], static_cast<int>(i));
   Validate(impedance);
   Validate(imperfections);
   Validate(effort);
+  Validate(perception);
 }
 
 Vec3 HandAgent::Wander::At(double t) const {
@@ -121,9 +128,9 @@ Vec3 HandAgent::Wander::At(double t) const {
 
 HandAgent::HandAgent(std::vector<HandSegment> script, const HandImpedance& impedance,
                      const HandImperfections& imp, std::uint64_t seed, const Transform& T_B_grip0,
-                     const HandEffort& effort)
-    : script_(std::move(script)), impedance_(impedance), effort_(effort) {
-  Validate(script_, impedance, imp, effort);
+                     const HandEffort& effort, const HandPerception& perception)
+    : script_(std::move(script)), impedance_(impedance), effort_(effort), perception_(perception) {
+  Validate(script_, impedance, imp, effort, perception);
   effort_.bias_direction_B.normalize();
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), zero_one(0.0, 1.0);
@@ -164,6 +171,7 @@ HandAgent::HandAgent(std::vector<HandSegment> script, const HandImpedance& imped
   tremor_torque_ = {direction(), imp.tremor_torque_Nm * between(0.5, 1.0),
                     between(imp.tremor_hz_min, imp.tremor_hz_max), between(0, 2 * kPi)};
   start_pose_ = T_B_grip0;
+  intended_now_ = T_B_grip0;
 }
 
 int HandAgent::Locate(double t, double* local_t) const {
@@ -205,6 +213,56 @@ Transform HandAgent::Intended(double t, Vec6* twist_B) const {
 
 namespace {
 
+// The part of v across the unit vector u (all of v for u zero).
+Vec3 Across(const Vec3& v, const Vec3& u) { return v - v.dot(u) * u; }
+
+// v limited to the ball of radius r; *beyond: it was outside.
+Vec3 Clip(const Vec3& v, double r, bool* beyond) {
+  const double n = v.norm();
+  *beyond = n > r;
+  return *beyond ? Vec3(v * (r / n)) : v;
+}
+
+}  // namespace
+
+Transform HandAgent::Perceived(int i, const Transform& N, const Vec6& twist_N, const Transform& G,
+                               const Vec6& twist_G, Vec6* twist_int) const {
+  // What the script makes: a stroke's direction (position), a rotation's axis
+  // (orientation) and its tangent at the grip (position); nothing in a hold.
+  Vec3 along_p = Vec3::Zero(), along_r = Vec3::Zero();
+  if (i >= 0 && script_[i].motion == HandMotion::kStroke) along_p = script_[i].direction_B;
+  if (i >= 0 && script_[i].motion == HandMotion::kRotate) {
+    const HandSegment& s = script_[i];
+    along_r = s.axis_B;
+    const Vec3 tangent = s.axis_B.cross(N.p - s.pivot_B);
+    if (tangent.norm() > 1e-9) along_p = tangent.normalized();
+  }
+  // The grip's deviation from the scripted pose across the motion, and the
+  // part of it the hand lets be (up to the threshold).
+  const Vec3 dp = Across(G.p - N.p, along_p);
+  const Vec3 dr = Across(RotationVector(Quat(G.R * N.R.transpose())), along_r);
+  bool beyond_p = false, beyond_r = false;
+  const Vec3 let_p = Clip(dp, perception_.threshold_m, &beyond_p);
+  const Vec3 let_r = Clip(dr, perception_.threshold_rad, &beyond_r);
+  Transform T = N;
+  T.p += let_p;
+  T.R = Eigen::AngleAxisd(let_r.norm(), let_r.norm() > 0 ? Vec3(let_r.normalized()) : Vec3::UnitZ()).toRotationMatrix() * N.R;
+  if (twist_int) {
+    // Across the motion the intention moves with the grip: inside the
+    // threshold wholly; beyond it its point on the threshold's surface, r u
+    // for the grip at n u, moves at (r / n) times the grip's velocity across u.
+    Vec3 v = Across(twist_G.head<3>(), along_p), w = Across(twist_G.tail<3>(), along_r);
+    if (beyond_p) v = perception_.threshold_m / dp.norm() * Across(v, dp.normalized());
+    if (beyond_r) w = perception_.threshold_rad / dr.norm() * Across(w, dr.normalized());
+    *twist_int = twist_N;
+    twist_int->head<3>() += v;
+    twist_int->tail<3>() += w;
+  }
+  return T;
+}
+
+namespace {
+
 // v scaled down to at most `cap` in norm.
 Vec3 Capped(const Vec3& v, double cap) {
   const double n = v.norm();
@@ -223,7 +281,8 @@ double HandAgent::RateFor(int segment, const Transform& T_int, const Transform& 
 
 double HandAgent::WaitRate(const Transform& T_B_grip) const {
   double local = 0;
-  return RateFor(Locate(script_t_, &local), Intended(script_t_), T_B_grip);
+  const int i = Locate(script_t_, &local);
+  return RateFor(i, Perceived(i, Intended(script_t_), Vec6::Zero(), T_B_grip, Vec6::Zero(), nullptr), T_B_grip);
 }
 
 Vec6 HandAgent::WrenchAt(int i, const Transform& T_int, const Vec6& twist_int, double t_run,
@@ -246,11 +305,7 @@ Vec6 HandAgent::WrenchAt(int i, const Transform& T_int, const Vec6& twist_int, d
       tau += r.cross(f_turn);
     }
   }
-  if (effort_.bias_fraction > 0 && f.norm() > 1e-12) {
-    const Vec3 push = f.normalized();
-    const Vec3 across = effort_.bias_direction_B - effort_.bias_direction_B.dot(push) * push;
-    if (across.norm() > 1e-9) f += effort_.bias_fraction * f.norm() * across.normalized();
-  }
+  f += effort_.bias_N * effort_.bias_direction_B;  // the forearm's weight on the handle
   f = Capped(f, effort_.max_force_N);
   tau = Capped(tau, effort_.max_torque_Nm);
   if (i >= 0 && script_[i].motion == HandMotion::kPush) {
@@ -264,9 +319,11 @@ Vec6 HandAgent::WrenchAt(int i, const Transform& T_int, const Vec6& twist_int, d
 
 Vec6 HandAgent::Wrench(double t, const Transform& T_B_grip, const Vec6& twist_grip_B) const {
   double local = 0;
-  Vec6 twist_int;
-  const Transform T_int = Intended(t, &twist_int);
-  return WrenchAt(Locate(t, &local), T_int, twist_int, t, T_B_grip, twist_grip_B);
+  const int i = Locate(t, &local);
+  Vec6 twist_scripted, twist_int;
+  const Transform T_scripted = Intended(t, &twist_scripted);
+  const Transform T_int = Perceived(i, T_scripted, twist_scripted, T_B_grip, twist_grip_B, &twist_int);
+  return WrenchAt(i, T_int, twist_int, t, T_B_grip, twist_grip_B);
 }
 
 Vec6 HandAgent::Step(double dt, double t, const Transform& T_B_grip, const Vec6& twist_grip_B) {
@@ -274,11 +331,13 @@ Vec6 HandAgent::Step(double dt, double t, const Transform& T_B_grip, const Vec6&
   // which the clock waits and the wrench.
   double local = 0;
   const int i = Locate(script_t_, &local);
-  Vec6 twist_int;
-  const Transform T_int = Intended(script_t_, &twist_int);
-  const double rate = RateFor(i, T_int, T_B_grip);
-  const Vec6 w = WrenchAt(i, T_int, twist_int * rate, t, T_B_grip, twist_grip_B);
+  Vec6 twist_scripted, twist_int;
+  const Transform T_scripted = Intended(script_t_, &twist_scripted);
+  const double rate = RateFor(i, Perceived(i, T_scripted, twist_scripted, T_B_grip, twist_grip_B, nullptr), T_B_grip);
+  const Transform T_int = Perceived(i, T_scripted, twist_scripted * rate, T_B_grip, twist_grip_B, &twist_int);
+  const Vec6 w = WrenchAt(i, T_int, twist_int, t, T_B_grip, twist_grip_B);
   script_t_ += rate * dt;
+  intended_now_ = T_int;
   return w;
 }
 

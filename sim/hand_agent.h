@@ -1,14 +1,19 @@
 // The scripted human hand. It holds the handle at the `grip` site through a
 // spring-damper (the hand's impedance) and moves an intended grip pose along
 // its script: strokes back and forth, rotations back and forth about an axis
-// (the pivot), holds and pushes. It adapts as a person does (HandEffort): its
-// effort is capped at comfortable levels, its intention waits for the tool
-// when the tool is held back, it turns a tool mostly with the wrist, and its
-// push has a steady bias across the motion. Its wrench goes onto the handle body as a
-// physical load, so the F/T sensor measures it with the tool's weight and
-// inertia. A real hand is not perfect: a slowly varying off-axis force and
-// torque, physiological tremor, and trial-to-trial variation, all drawn from
-// the seed. Ranges and their basis: sim/README.md.
+// (the pivot), holds and pushes. It does not know where the fixture is: only
+// the motion the script makes (along a stroke, about a rotation's axis) is
+// anchored in space; across it the intention follows the grip, and the hand
+// steers back only what it perceives, the part of the deviation beyond its
+// perception threshold (HandPerception). It adapts as a person does
+// (HandEffort): its effort is capped at comfortable levels, its intention
+// waits for the tool when the tool is held back, it turns a tool mostly with
+// the wrist, and the forearm rests some of its weight on the handle. Its
+// wrench goes onto the handle body as a physical load, so the F/T sensor
+// measures it with the tool's weight and inertia. A real hand is not perfect:
+// a slowly varying off-axis force and torque, physiological tremor, and
+// trial-to-trial variation, all drawn from the seed. Ranges and their basis:
+// sim/README.md.
 #pragma once
 
 #include <cstdint>
@@ -71,33 +76,52 @@ struct HandEffort {
   // The share of a turn's moment about the pivot that the wrist makes as a
   // couple, rather than by pulling the grip around (0: all by the lever).
   double wrist_share = 0.8;
-  // A steady bias of the push: bias_fraction * |push| along bias_direction_B
-  // made perpendicular to the push (base frame; default down, the forearm's
-  // weight resting on the handle).
-  double bias_fraction = 0;
+  // A steady force of bias_N along bias_direction_B (base frame; default
+  // down: the part of the forearm's weight that rests on the handle).
+  double bias_N = 0;
   Vec3 bias_direction_B = -Vec3::UnitZ();
+};
+
+// What a person perceives of where the tool is against where they mean it to
+// be, across the scripted motion: a deviation below the threshold goes
+// unnoticed (the intention follows the grip there); beyond it the hand's
+// stiffness acts on the excess, so the tool is steered back to the threshold,
+// gently (the force grows from zero with the excess). 0: the intention is
+// anchored in space across the motion too. Basis: sim/README.md.
+struct HandPerception {
+  double threshold_m = 0.010;                // position of the grip
+  double threshold_rad = 5 * kPi / 180;      // orientation of the grip
 };
 
 // Throws std::invalid_argument naming the field.
 void Validate(const HandSegment& segment, int index);
 void Validate(const HandEffort& effort);
+void Validate(const HandPerception& perception);
 void Validate(const HandImpedance& impedance);
 void Validate(const HandImperfections& imperfections);
 // All of a hand: every segment, the impedance and the imperfections.
 void Validate(const std::vector<HandSegment>& script, const HandImpedance& impedance,
-              const HandImperfections& imperfections, const HandEffort& effort = {});
+              const HandImperfections& imperfections, const HandEffort& effort = {},
+              const HandPerception& perception = {});
 
 class HandAgent {
  public:
   // T_B_grip0: where the hand takes hold, at script time 0.
   HandAgent(std::vector<HandSegment> script, const HandImpedance& impedance,
             const HandImperfections& imperfections, std::uint64_t seed, const Transform& T_B_grip0,
-            const HandEffort& effort = {});
+            const HandEffort& effort = {}, const HandPerception& perception = {});
 
   // The script's length on its own clock (longer in run time if it waits).
   double duration_s() const { return duration_s_; }
-  // The intended grip pose and its base-frame twist at script time t.
+  // The scripted grip pose and its base-frame twist at script time t: where
+  // the hand means the grip to be, were it where the script began.
   Transform Intended(double t, Vec6* twist_B = nullptr) const;
+  // What the hand means the grip to be with the grip at T_B_grip moving at
+  // twist_grip_B: the scripted pose along the motion, across it the grip's
+  // own pose up to the perception threshold (twist_int: the scripted twist
+  // along the motion, the grip's across it). Segment i as Locate gives it.
+  Transform Perceived(int i, const Transform& T_scripted, const Vec6& twist_scripted, const Transform& T_B_grip,
+                      const Vec6& twist_grip_B, Vec6* twist_int) const;
   // The wrench the hand puts on the handle, [f; tau] at the grip point in the
   // base frame, for the grip's actual pose and base-frame twist, with the
   // script's clock at t (open loop: the clock is the caller's).
@@ -109,7 +133,9 @@ class HandAgent {
   // maximum lead).
   Vec6 Step(double dt, double t, const Transform& T_B_grip, const Vec6& twist_grip_B);
   double script_time_s() const { return script_t_; }
-  Transform IntendedNow() const { return Intended(script_t_); }
+  // Where the hand meant the grip to be at the last Step (the scripted pose
+  // before the first).
+  Transform IntendedNow() const { return intended_now_; }
   // The rate at which the script's clock runs for this grip pose.
   double WaitRate(const Transform& T_B_grip) const;
 
@@ -135,7 +161,9 @@ class HandAgent {
   double duration_s_ = 0;
   HandImpedance impedance_;
   HandEffort effort_;
+  HandPerception perception_;
   double script_t_ = 0;
+  Transform intended_now_;
   Wander off_force_, off_torque_, tremor_force_, tremor_torque_;
 };
 

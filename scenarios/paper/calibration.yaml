@@ -18,7 +18,7 @@ fixed:
 knobs:
   - {key: servo.bandwidth_hz, min: 30, max: 200, start: 120, shared: true}
   - {key: servo.velocity_scale_error, min: 0, max: 0.1, start: 0.03, shared: true}
-  - {key: hand.effort.bias_fraction, min: 0, max: 0.5, start: 0.3, shared: false}
+  - {key: hand.effort.bias_N, min: 0, max: 8, start: 2, shared: false}
 targets:
   - {scenario: translational.yaml, name: none, metric: mean_pos_mm, paper: table1.none.pos_mm}
   - {scenario: translational.yaml, name: none, metric: mean_ori_deg, paper: table1.none.ori_deg}

@@ -11,7 +11,7 @@ shared:
     velocity_scale_error: 0
   hand:
     effort:
-      bias_fraction: 0.5
+      bias_N: 2
 experiments:
   pivot:
     {}

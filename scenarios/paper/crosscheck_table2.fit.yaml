@@ -11,7 +11,7 @@ shared:
     velocity_scale_error: 0.0013365030563090908
   hand:
     effort:
-      bias_fraction: 0.29774831922892275
+      bias_N: 1
 experiments:
   translational:
     {}

@@ -13,11 +13,11 @@ experiments:
   translational:
     hand:
       effort:
-        bias_fraction: 0.5
+        bias_N: 2
   pivot:
     hand:
       effort:
-        bias_fraction: 0.25672321723214275
+        bias_N: 1
 residuals:
   - experiment: translational
     scenario: translational.yaml

@@ -43,6 +43,9 @@ HandSpec PerfectHand(std::vector<HandSegment> script) {
   h.imperfections.off_axis_force_N = h.imperfections.off_axis_torque_Nm = 0;
   h.imperfections.tremor_force_N = h.imperfections.tremor_torque_Nm = 0;
   h.imperfections.variation = 0;
+  // Anchored in space across the motion too (perception thresholds 0): the
+  // hand's equilibria are then the impedance's alone.
+  h.perception.threshold_m = h.perception.threshold_rad = 0;
   return h;
 }
 

@@ -74,7 +74,9 @@ TEST(HandAgent, ImpedancePullsTheGripToWhereTheHandMeansIt) {
   HandSegment hold;
   hold.duration_s = 1;
   const HandImpedance h;
-  const HandAgent hand({hold}, h, None(), 1, Grip0());
+  HandPerception anchored;  // the intention anchored in space (perception: HandPerception tests)
+  anchored.threshold_m = anchored.threshold_rad = 0;
+  const HandAgent hand({hold}, h, None(), 1, Grip0(), HandEffort{}, anchored);
   EXPECT_EQ(hand.Wrench(0.5, Grip0(), Vec6::Zero()), Vec6::Zero());
   Transform off = Grip0();
   off.p += Vec3(0.01, 0, 0);
@@ -223,20 +225,87 @@ TEST(HandEffort, TheWristTurnsTheToolWithTheSameMomentAndLessPull) {
   EXPECT_NEAR((lb.tail<3>() + r2.cross(Vec3(lb.head<3>()))).z(), (la.tail<3>() + r2.cross(Vec3(la.head<3>()))).z(), 1e-12);
 }
 
-// The bias is across the push, the stated fraction of it, in the stated direction.
-TEST(HandEffort, TheBiasIsAcrossThePushAFractionOfIt) {
+// The bias is a force in N (the forearm's weight on the handle), in the
+// stated direction, whatever the push: the push itself is unchanged.
+TEST(HandEffort, TheBiasIsASteadyForceInNewtons) {
   HandEffort e;
-  e.bias_fraction = 0.2;
-  e.bias_direction_B = Vec3(0, 1, -1);  // made perpendicular to the push
+  e.bias_N = 2.5;
+  e.max_force_N = 1e3;  // the cap scales the whole force; here it never binds
+  e.bias_direction_B = Vec3(0, 0, -2);  // normalised
   const HandAgent biased({Stroke(0.15, 0.05)}, HandImpedance{}, None(), 1, Grip0(), e);
-  const HandAgent plain({Stroke(0.15, 0.05)}, HandImpedance{}, None(), 1, Grip0());
-  const double t = 2.0;  // the intention 40-odd mm out along +y, the grip held at the start
-  const Vec3 push = plain.Wrench(t, Grip0(), Vec6::Zero()).head<3>();
-  const Vec3 bias = biased.Wrench(t, Grip0(), Vec6::Zero()).head<3>() - push;
-  ASSERT_GT(push.norm(), 1.0);
-  EXPECT_NEAR(bias.norm(), 0.2 * push.norm(), 1e-9);
-  EXPECT_NEAR(bias.dot(push), 0, 1e-9);
-  EXPECT_GT(-bias.z(), 0.99 * bias.norm()) << "down, the part of [0, 1, -1] across a push along y";
+  HandEffort no_bias = e;
+  no_bias.bias_N = 0;
+  const HandAgent plain({Stroke(0.15, 0.05)}, HandImpedance{}, None(), 1, Grip0(), no_bias);
+  for (double t : {0.0, 2.0, 4.0}) {  // at rest, and the intention 40-odd mm and more out along +y
+    const Vec3 push = plain.Wrench(t, Grip0(), Vec6::Zero()).head<3>();
+    const Vec3 bias = biased.Wrench(t, Grip0(), Vec6::Zero()).head<3>() - push;
+    EXPECT_LT((bias - Vec3(0, 0, -2.5)).norm(), 1e-12) << t;
+  }
+}
+
+// The perception threshold: a grip off the stroke's line by less than it is
+// where the hand means it to be (no force across the line); beyond it the
+// hand pushes back on the excess only, with its stiffness: the force starts
+// from zero at the threshold and grows with the excess, so the tool is
+// steered back gently, to the threshold and not past it. Along the stroke the
+// intention stays anchored to the script.
+TEST(HandPerception, ADeviationBelowTheThresholdGoesUnnoticedBeyondItTheExcessIsSteeredBack) {
+  HandPerception p;
+  p.threshold_m = 0.010;
+  HandImpedance k;
+  HandEffort e;
+  e.max_force_N = 1e3;
+  const HandAgent hand({Stroke(0.15, 0.05)}, k, None(), 1, Grip0(), e, p);
+  const double t = 1.0;
+  const Vec3 along = hand.Intended(t).p - Grip0().p;  // where the script has the grip by then
+  const auto across = [&](double off_m) {
+    Transform g = Grip0();
+    g.p += along + Vec3(0, 0, -off_m);  // on the script along y, off it below
+    return Vec3(hand.Wrench(t, g, Vec6::Zero()).head<3>());
+  };
+  for (double off : {0.0, 0.004, 0.0099}) {
+    EXPECT_LT(std::abs(across(off).z()), 1e-9) << off;
+    EXPECT_EQ(across(off).y(), across(0).y()) << "along the stroke: the script's pull (here its damping)";
+  }
+  EXPECT_NEAR(across(0.012).z(), k.stiffness_N_per_m * 0.002, 1e-9);  // 2 mm beyond: 0.6 N back up
+  EXPECT_NEAR(across(0.020).z(), k.stiffness_N_per_m * 0.010, 1e-9);
+  // Along the stroke the grip held back at the start is pulled along, as before.
+  EXPECT_GT(hand.Wrench(t, Grip0(), Vec6::Zero()).y(), 0.9 * k.stiffness_N_per_m * along.y());
+  // Threshold 0: anchored, the old hand: 4 mm off, 1.2 N back.
+  HandPerception anchored;
+  anchored.threshold_m = 0;
+  const HandAgent old({Stroke(0.15, 0.05)}, k, None(), 1, Grip0(), e, anchored);
+  Transform g = Grip0();
+  g.p += along + Vec3(0, 0, -0.004);
+  EXPECT_NEAR(old.Wrench(t, g, Vec6::Zero()).z(), k.stiffness_N_per_m * 0.004, 1e-9);
+}
+
+// The same for the grip's orientation about axes other than a rotation's
+// own: a tilt of the pointer below the threshold is let be.
+TEST(HandPerception, ATiltBelowTheThresholdGoesUnnoticedAboutTheOtherAxes) {
+  HandSegment rot;
+  rot.motion = HandMotion::kRotate;
+  rot.axis_B = Vec3::UnitZ();
+  rot.pivot_B = Vec3(0.6, 0.0, 0.30);
+  rot.angle_rad = Deg(90);
+  rot.angular_speed_radps = 0.3;
+  HandPerception p;
+  p.threshold_rad = Deg(5);
+  HandImpedance k;
+  HandEffort e;
+  e.max_torque_Nm = 1e3;
+  e.wrist_share = 0;
+  const HandAgent hand({rot}, k, None(), 1, Grip0(), e, p);
+  const double t = 1.0;
+  const Transform N = hand.Intended(t);
+  const auto tilted = [&](double deg) {
+    Transform g = N;
+    g.R = Eigen::AngleAxisd(Deg(deg), Vec3::UnitX()).toRotationMatrix() * N.R;
+    return Vec3(hand.Wrench(t, g, Vec6::Zero()).tail<3>());
+  };
+  EXPECT_LT(std::abs(tilted(3).x()), 1e-9);
+  EXPECT_LT(std::abs(tilted(3).y()), 1e-9);
+  EXPECT_NEAR(-tilted(8).x(), k.rot_stiffness_Nm_per_rad * Deg(3), 1e-6);
 }
 
 }  // namespace

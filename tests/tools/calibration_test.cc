@@ -87,8 +87,8 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
        "bad.yaml:2: knobs[0].key: 'control.c_V' is not a robot, sensor or hand parameter"},
       {"knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, shared: false}\n" + std::string(kTarget),
        "knobs[0].shared: a robot or sensor parameter must be shared"},
-      {"knobs:\n  - {key: hand.effort.bias_fraction, min: 0, max: 0.9}\n" + std::string(kTarget),
-       "knobs[0].min: bounds 0 .. 0.9 leave the documented human range (allowed: within 0 .. 0.5"},
+      {"knobs:\n  - {key: hand.effort.bias_N, min: 0, max: 12}\n" + std::string(kTarget),
+       "knobs[0].min: bounds 0 .. 12 leave the documented human range (allowed: within 0 .. 8"},
       {"knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n",
        ""},  // paper protocol, and stroke.yaml runs with mode none: accepted

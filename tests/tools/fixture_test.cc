@@ -129,8 +129,10 @@ TEST(RemoteCentre, TheTipStaysOnThePivotWithinTheServosLagWhileTheHandTurnsTheTo
 // w_k+1 = c (tau_hand - I (w_k - w_k-1) / T) has the characteristic
 // z^2 + a z - a with a = c I / T: stable for a < 0.5, i.e. c_U_angular below
 // ~0.2 at 200 Hz (the servo's smoothing moves the onset to 0.26..0.28, see
-// scenarios/README.md). At 0.1 it holds within the lag; at 0.5 it oscillates,
-// and the run must say so: the violation is counted, with its peak.
+// scenarios/README.md). At 0.1 it holds within the lag; at 0.5 it oscillates
+// near the tick's Nyquist frequency (the root near z = -1), and the run must
+// say so: the ring diagnostic names it, never a clean run. The paper's
+// processing (the tick's mean and the 20 Hz low-pass) holds it at 0.5.
 TEST(RemoteCentre, WithoutTheSensorFilterTheAdmittanceLoopIsStableOnlyBelowItsInertiaBound) {
   const auto worst_of = [](const Ticks& t) {
     double worst = 0;
@@ -142,14 +144,25 @@ TEST(RemoteCentre, WithoutTheSensorFilterTheAdmittanceLoopIsStableOnlyBelowItsIn
   ASSERT_EQ(held.status, RunStatus::kCompleted) << held.fault_detail;
   EXPECT_LT(worst_of(low), 1e-3);  // the filtered case's lag bound is ~1.1 mm
   EXPECT_EQ(held.safety.fixture_violation_ticks, 0);
+  EXPECT_FALSE(held.safety.ring.rings);
 
   Ticks high;
   const RunResult swung = RunExample("remote_centre", &high, {"sensor.lowpass_hz=0", "control.c_U_angular=0.5"});
   ASSERT_EQ(swung.status, RunStatus::kCompleted) << swung.fault_detail;
   EXPECT_GT(worst_of(high), 5e-3);
-  EXPECT_GT(swung.safety.fixture_violation_ticks, 0);
-  EXPECT_GE(swung.safety.first_fixture_violation_s, 0);
-  EXPECT_GT(swung.safety.peak_violation_pos_m, 5e-3);
+  EXPECT_TRUE(swung.safety.ring.rings);
+  EXPECT_EQ(swung.safety.ring.ringing_windows, swung.safety.ring.windows) << "all the way through";
+  EXPECT_GT(swung.safety.ring.hf_rms_angular_radps, 10 * RingLimits{}.angular_radps);
+  EXPECT_GT(swung.safety.ring.frequency_hz, 60) << "the root near z = -1: towards the 100 Hz Nyquist";
+
+  // Filtered as the paper's software filters, at the same admittance: no ring.
+  Ticks filtered;
+  const RunResult kept = RunExample("remote_centre", &filtered,
+                                    {"sensor.mean_over_tick=true", "sensor.lowpass_hz=20", "control.c_U_angular=0.5"});
+  ASSERT_EQ(kept.status, RunStatus::kCompleted) << kept.fault_detail;
+  EXPECT_FALSE(kept.safety.ring.rings);
+  EXPECT_EQ(kept.safety.ring.ringing_windows, 0);
+  EXPECT_LT(worst_of(filtered), 1e-3);
 }
 
 // moving_pivot.yaml: the pivot moves 5 mm sin(2 pi t / 4 s) along z; no hand.

@@ -240,7 +240,7 @@ namespace {
 const char* kFit =
     "command: test\nobjective: 0\nevaluations: 0\n"
     "shared:\n  servo: {bandwidth_hz: 77}\n"
-    "experiments:\n  stroke:\n    hand: {effort: {bias_fraction: 0.2}}\n  other: {}\n";
+    "experiments:\n  stroke:\n    hand: {effort: {bias_N: 0.2}}\n  other: {}\n";
 
 // A scenario reads a fit's shared values and its experiment's, below --set
 // and above nothing else; with any number of --set layers (an insert into
@@ -255,7 +255,7 @@ TEST(Calibration, AScenarioReadsItsFitUnderAnyNumberOfSets) {
     for (int i = 0; i < n; ++i) sets.push_back("seed=" + std::to_string(i + 1));
     const Scenario s = LoadScenario(f, "a", sets);
     EXPECT_EQ(s.loop.servo.bandwidth_hz, 77) << n << " sets";
-    EXPECT_EQ(s.hand->effort.bias_fraction, 0.2) << n << " sets";
+    EXPECT_EQ(s.hand->effort.bias_N, 0.2) << n << " sets";
     EXPECT_EQ(s.duration_s, 3) << n << " sets: the base is still there";
     EXPECT_EQ(s.control.k_d, 0.5) << n << " sets";
     EXPECT_EQ(s.control.gains.c_V[0], 0.25) << n << " sets: and the variant";

@@ -32,7 +32,9 @@ struct HumanRange {
   double lo, hi;
 };
 const HumanRange kHumanRanges[] = {
-    {"hand.effort.bias_fraction", 0, 0.5},
+    {"hand.effort.bias_N", 0, 8},
+    {"hand.perception.threshold_mm", 2, 20},
+    {"hand.perception.threshold_deg", 2, 10},
     {"hand.effort.wrist_share", 0.5, 1},
     {"hand.effort.max_force_N", 5, 40},
     {"hand.effort.max_torque_Nm", 0.5, 3},

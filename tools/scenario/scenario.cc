@@ -249,7 +249,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     s.law->Make(s.fixture, s.control);  // what only the law can check
     Validate(s.loop, robot->m());
     // Checked whether or not the hand holds on: a disabled hand may carry a fit's values.
-    Validate(f.hand.script, f.hand.impedance, f.hand.imperfections, f.hand.effort);
+    Validate(f.hand.script, f.hand.impedance, f.hand.imperfections, f.hand.effort, f.hand.perception);
   } catch (const ParameterError& e) {
     Refuse(r, e);
   }

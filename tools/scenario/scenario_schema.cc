@@ -156,6 +156,7 @@ void Serialize(Archive* a, HandSpec* h, std::vector<bool>* pivot_given) {
   a->Child("impedance", "", [&](Archive* c) { Serialize(c, &h->impedance); });
   a->Child("imperfections", "", [&](Archive* c) { Serialize(c, &h->imperfections); });
   a->Child("effort", "", [&](Archive* c) { Serialize(c, &h->effort); });
+  a->Child("perception", "", [&](Archive* c) { Serialize(c, &h->perception); });
 }
 
 void Serialize(Archive* a, SupervisorThresholds* t) {
@@ -301,10 +302,17 @@ void Serialize(Archive* a, HandEffort* e) {
   a->Number("wrist_share", &e->wrist_share, 0, 1, "fraction",
             "share of a turn's moment about the pivot made by the wrist as a couple rather than by pulling the grip "
             "around");
-  a->Number("bias_fraction", &e->bias_fraction, 0, 1, "fraction of the push",
-            "a steady bias of the push across it, this fraction of its magnitude");
-  Direction(a, "bias_direction", &e->bias_direction_B,
-            "the bias's direction, made perpendicular to the push (default down: the forearm's weight on the handle)");
+  a->Number("bias_N", &e->bias_N, 0, 50, "N",
+            "a steady force on the handle: the part of the forearm's weight resting on it (`sim/README.md`)");
+  Direction(a, "bias_direction", &e->bias_direction_B, "the bias's direction (default down: the forearm's weight)");
+}
+
+void Serialize(Archive* a, HandPerception* p) {
+  a->Number("threshold_mm", &p->threshold_m, 0, 1000, "mm",
+            "across the scripted motion the hand's intention follows the grip up to this deviation from the "
+            "scripted pose and steers back only the excess (0: anchored in space; `sim/README.md`)",
+            Conv::kMm);
+  a->Number("threshold_deg", &p->threshold_rad, 0, 180, "deg", "the same for the grip's orientation", Conv::kDeg);
 }
 
 void Serialize(Archive* a, ScenarioFields* s) {

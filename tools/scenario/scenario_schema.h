@@ -56,6 +56,7 @@ void Serialize(Archive* a, ScenarioFields* s);
 void Serialize(Archive* a, ControllerConfig* c);
 void Serialize(Archive* a, SensorConfig* c);
 void Serialize(Archive* a, HandEffort* e);
+void Serialize(Archive* a, HandPerception* p);
 
 // Every field of the format, from Serialize over the defaults.
 FieldDoc ScenarioSchema();
