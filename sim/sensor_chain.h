@@ -36,10 +36,12 @@ struct SensorConfig {
   double tare_s = 0.2;         // averaging window at the start, robot still
   // The tick's wrench is the mean of the physics-rate samples since the last
   // tick (7 or 8 at 1538 / 200 Hz); false: the sample of the tick's step.
-  bool mean_over_tick = false;
+  bool mean_over_tick = true;
   // Butterworth low-pass of that order (1 or 2) at the controller's rate,
-  // cut-off lowpass_hz; 0 = off.
-  double lowpass_hz = 0;
+  // cut-off lowpass_hz; 0 = off. 15 Hz, order 2: the highest cut-off at which
+  // every paper experiment stays free of ringing at twice its admittance
+  // (sim/README.md, "Sensor chain").
+  double lowpass_hz = 15;
   int lowpass_order = 2;
   bool gravity_compensation = true;
 };

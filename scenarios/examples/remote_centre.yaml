@@ -3,12 +3,12 @@
 # hand turning the tool about the vertical at 45 deg/s with c_U_angular 0.5.
 # The hand's part of the twist is limited first and the compensation kept
 # (controller/README.md). At this admittance the pointer's inertia, which
-# the wrist sensor feels, drives the angular admittance loop into a ~40 Hz
-# oscillation (3 mm mean, 12.7 mm max without a filter, counted as a fixture
-# violation); the sensor's 20 Hz low-pass,
-# as the paper's software offers, damps it (scenarios/README.md, "Fixtures").
+# the wrist sensor feels, drives the angular admittance loop into an
+# oscillation near the tick's Nyquist frequency without the sensor's processing
+# (named by the ring diagnostic); the paper's processing, the mean over each
+# tick and the 15 Hz low-pass (the sensor's defaults), damps it
+# (scenarios/README.md, "Fixtures").
 duration_s: 8
-sensor: {lowpass_hz: 20}
 robot: {model: pa10.xml, tool: pointer}
 target: {p_mm: [500, 0, 300], rpy_deg: [0, 135, 0]}
 start:

@@ -35,10 +35,14 @@ struct Bench {
   DataPtr d = robot.MakeData();
 };
 
+// The Mini45 without noise or offset, and the raw tick (no mean, no filter):
+// each test turns on what it is about.
 SensorConfig Ideal() {
   SensorConfig c;
   c.force_noise_N = c.torque_noise_Nm = 0;
   c.force_offset_N = c.torque_offset_Nm = 0;
+  c.mean_over_tick = false;
+  c.lowpass_hz = 0;
   return c;
 }
 
@@ -190,6 +194,8 @@ TEST(SensorChain, NoiseHasItsSizeAndFollowsTheSeed) {
   Bench bench;
   SensorConfig c;
   c.gravity_compensation = false;
+  c.mean_over_tick = false;  // the raw samples' noise
+  c.lowpass_hz = 0;
   SensorChain a(bench.robot, c, 11), b(bench.robot, c, 11), other(bench.robot, c, 12);
   double sum_sq = 0;
   const int n = 20000;

@@ -82,13 +82,15 @@ TEST(Faults, AHandPushingFarBeyondTheSensorRangeStopsTheArm) {
   EXPECT_EQ(o.summary["fault"]["kind"], "sensor_overload");
   const double t = o.summary["fault"]["t_s"].get<double>();
   EXPECT_GE(t, 0.5);
-  EXPECT_LT(t, 0.51);  // within a tick or two of the push
-  // The sensor is read at the controller's ticks: the overload is seen on a
-  // tick's step (within one 1538 Hz step after k / 200 s), and ticks 0 .. k-1
-  // are the ones logged.
-  const double k = std::floor(t * 200);
-  EXPECT_LT(t * 200 - k, 200.0 / 1538 + 1e-9);
-  EXPECT_EQ(o.ticks.at("t").size(), static_cast<std::size_t>(k));
+  // The tick's mean reads the sensor at every physics step: the overload is
+  // seen on the step after the push reaches the handle (mj_step2 computes the
+  // sensor), within two 1538 Hz steps of 0.5 s, and every tick before that
+  // step is logged: tick k runs on the first step n with 200 n >= 1538 k.
+  EXPECT_LE(t, 0.5 + 2.0 / 1538 + 1e-9);
+  const long n_fault = std::lround(t * 1538);
+  long before = 0;
+  for (long k = 0; (k * 1538 + 199) / 200 < n_fault; ++k) ++before;
+  EXPECT_EQ(o.ticks.at("t").size(), static_cast<std::size_t>(before));
   ExpectStopped(o);
 }
 
@@ -201,7 +203,8 @@ TEST(Faults, AFixtureErrorPastItsBoundIsRecordedAndCanStopTheRun) {
 
 // Compensation keeps priority under the limits. A remote centre (three
 // angular units, no linear one), autonomous, a hand turning the pointer at
-// 45 deg/s against the 0.5 rad/s limit: the hand's part has no linear
+// 45 deg/s against the 0.5 rad/s limit with c_U_angular 1.0 (its torque alone
+// then asks for more than the limit): the hand's part has no linear
 // component here (hard guidance), so the commanded linear twist is k_V e_Vp
 // whole on every tick, limited or not, until that alone reaches 0.1 m/s.
 // Scaling the whole twist, as before, cut it at 1524 of 1600 limited ticks.
@@ -214,7 +217,7 @@ TEST(Faults, ARemoteCentreKeepsItsCompensationWholeWhileTheHandIsLimited) {
                              "fixture:\n  units:\n    - {kind: angular, frame: base, direction: [1, 0, 0]}\n"
                              "    - {kind: angular, frame: base, direction: [0, 1, 0]}\n"
                              "    - {kind: angular, frame: base, direction: [0, 0, 1]}\n"
-                             "control: {mode: autonomous, c_U_angular: 0.5}\n"
+                             "control: {mode: autonomous, c_U_angular: 1.0}\n"
                              "hand:\n  script:\n    - rotate: {axis: [0, 0, 1], angle_deg: 360, angular_speed_dps: 45}\n");
   const auto& t = o.ticks;
   long limited = 0, checked = 0;
