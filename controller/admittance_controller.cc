@@ -121,9 +121,14 @@ bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose&
       error->e_V_C.head<3>() = error->e_C.head<3>();
       error->pos_m = error->e_C.head<3>().norm();
     }
-    return true;
+  } else {
+    *error = ComputeDeviationError(tcp, target, axes_C, k, *P);
   }
-  *error = ComputeDeviationError(tcp, target, axes_C, k, *P);
+  if (fixture.error_angle() == ErrorAngle::kHalf) {  // Eq. (13) read literally: phi is half the angle
+    error->e_C.tail<3>() *= 0.5;
+    error->e_V_C.tail<3>() *= 0.5;
+    error->ori_rad *= 0.5;
+  }
   return true;
 }
 

@@ -22,6 +22,8 @@ const char* ToString(UnitFrame frame) {
   return "?";
 }
 
+const char* ToString(ErrorAngle a) { return a == ErrorAngle::kFull ? "full" : "half"; }
+
 bool SpanProjector(const std::array<Vec3, 3>& u, int n, Mat3* P) {
   constexpr double tol = VirtualFixture::kIndependenceTolerance;
   switch (n) {

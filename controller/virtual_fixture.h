@@ -21,8 +21,15 @@ class Boundary;
 // the tool (the paper's R_TCP alternative).
 enum class UnitFrame { kBase, kTarget, kTcp };
 
+// Eq. (13)'s angle. The paper writes the error quaternion as
+// [cos phi, e' sin phi] and takes e_r = phi e', which is half the rotation's
+// angle; the usual reading (and the default here) is the whole angle
+// (controller/deviation_error.h). kHalf measures and compensates half of it.
+enum class ErrorAngle { kFull, kHalf };
+
 const char* ToString(UnitKind kind);
 const char* ToString(UnitFrame frame);
+const char* ToString(ErrorAngle angle);
 
 // One virtual unit (Sec. 3): a linear unit l allows translation along its
 // direction, an angular unit a allows rotation about its axis.
@@ -68,6 +75,9 @@ class VirtualFixture {
   // set once, before the fixture is used.
   void SetBoundaries(std::vector<Boundary> boundaries);
   const std::vector<Boundary>& boundaries() const;
+  // Eq. (13)'s reading, for the error this fixture measures.
+  void set_error_angle(ErrorAngle angle) { error_angle_ = angle; }
+  ErrorAngle error_angle() const { return error_angle_; }
 
   int num_linear() const { return num_[0]; }
   int num_angular() const { return num_[1]; }
@@ -104,6 +114,7 @@ class VirtualFixture {
   std::array<int, 2> num_ = {0, 0};                         // [kind]
   std::shared_ptr<const Path> path_;                        // shared: a fixture is copied per run
   std::shared_ptr<const std::vector<Boundary>> boundaries_; // likewise; null: none
+  ErrorAngle error_angle_ = ErrorAngle::kFull;
 };
 
 // Orthogonal projector onto span{u[0..n-1]} in R^3 (n <= 3, unit vectors),

@@ -150,9 +150,11 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
   ticks_per_s_ = std::lround(config_.control_rate_hz);
   sense_every_step_ = sensor_.samples_every_step();
   // Checked now, not when the hand takes hold after the tare.
-  if (hand_spec_)
+  if (hand_spec_) {
+    RequireParameter(IsPositive(hand_spec_->pace), "hand.pace", hand_spec_->pace, "finite, > 0");
     Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections, hand_spec_->effort,
              hand_spec_->perception);
+  }
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
   mj_resetData(m, d_.get());
   SetJointPositions(robot, q0, d_.get());
@@ -377,7 +379,9 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
     if (f != FaultKind::kNone) stop_on(f, 0);
   }
   if (hand_spec_) {
-    hand_.emplace(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections,
+    std::vector<HandSegment> script = hand_spec_->script;
+    for (HandSegment& seg : script) seg.speed_mps *= hand_spec_->pace, seg.angular_speed_radps *= hand_spec_->pace;
+    hand_.emplace(std::move(script), hand_spec_->impedance, hand_spec_->imperfections,
                   SubSeed(seed_, 2), SiteTransform(m, d_.get(), robot_.grip_site()), hand_spec_->effort,
                   hand_spec_->perception);
   }

@@ -109,6 +109,7 @@ void Validate(const LoopConfig& config, const mjModel* m);
 
 struct HandSpec {
   std::vector<HandSegment> script;
+  double pace = 1;  // every stroke's and rotation's peak speed times this
   HandImpedance impedance;
   HandImperfections imperfections;
   HandEffort effort;

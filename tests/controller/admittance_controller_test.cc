@@ -89,6 +89,31 @@ TEST(AdmittanceController, AutonomousCompensationDecaysAsExpMinusKvT) {
 
 // Without compensation the same start never improves: Eq. (6) with no force
 // commands nothing.
+// Eq. (13) read literally (fixture.error_angle: half): the TCP tilted 4 deg
+// off the target about x and 3 mm off the line measures |e_r| = 2 deg, its
+// e_V's angular part half the full reading's, the position untouched, and
+// Eq. (18)'s k_V e_V turns it back at half the rate.
+TEST(EvaluateFixture, TheHalfAngleReadingOfEq13MeasuresHalfTheRotation) {
+  VirtualFixture full = LineAlongBaseY(), half = LineAlongBaseY();
+  half.set_error_angle(ErrorAngle::kHalf);
+  const Pose target = PaperTarget();
+  Pose tcp = target;
+  tcp.p_B += Vec3(0, 0, 0.003);
+  tcp.q_B = AxisAngle(Vec3(1, 0, 0), Deg(4)) * target.q_B;
+  ProjectionPair P;
+  DeviationError ef, eh;
+  ASSERT_TRUE(EvaluateFixture(full, tcp, target, &P, &ef));
+  ASSERT_TRUE(EvaluateFixture(half, tcp, target, &P, &eh));
+  EXPECT_NEAR(ef.ori_rad, Deg(4), 1e-12);
+  EXPECT_NEAR(eh.ori_rad, Deg(2), 1e-12);
+  EXPECT_LT((eh.e_V_C.tail<3>() - 0.5 * ef.e_V_C.tail<3>()).norm(), 1e-15);
+  EXPECT_EQ(eh.e_V_C.head<3>(), ef.e_V_C.head<3>());
+  EXPECT_NEAR(eh.pos_m, 0.003, 1e-12);
+  AdmittanceController a(full, Config(CompensationMode::kAutonomous)), b(half, Config(CompensationMode::kAutonomous));
+  const TickOutput oa = a.Tick({tcp, target, Vec6::Zero(), 0}), ob = b.Tick({tcp, target, Vec6::Zero(), 0});
+  EXPECT_LT((ob.twist_cmd_C.tail<3>() - 0.5 * oa.twist_cmd_C.tail<3>()).norm(), 1e-15);
+}
+
 TEST(AdmittanceController, NoCompensationAndNoForceHoldsStill) {
   const Pose target = PaperTarget();
   AdmittanceController ctrl(LineAlongBaseY(), Config(CompensationMode::kNone));

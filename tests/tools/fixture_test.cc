@@ -229,3 +229,24 @@ TEST(MovingTarget, TheMeasuredTargetIsTheTrueOneOfLatencyAndASampleAgo) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// hand.pace scales every scripted speed: a 60 mm stroke at 0.06 m/s peak
+// lasts 2 pi A / (2 v) = pi s, at pace 2 half of it (the script's own clock).
+TEST(HandPace, APaceOfTwoHalvesTheScriptsLength) {
+  const std::string yaml =
+      "duration_s: 0.05\nfixture: {units: [{kind: linear, frame: base, direction: [0, 1, 0]}]}\n"
+      "hand:\n  imperfections: {variation: 0}\n  script:\n    - stroke: {amplitude_mm: 60, speed_mps: 0.06}\n";
+  const std::string file = ::testing::TempDir() + "/vfsim_pace.yaml";
+  std::ofstream(file) << yaml;
+  for (double pace : {1.0, 2.0}) {
+    const Scenario s = LoadScenario(file, "", {"hand.pace=" + ShortestDecimal(pace)});
+    const RunOutcome o = RunInMemory(s, *LoadRobot(s));
+    EXPECT_NEAR(o.result.hand_script_length_s, kPi / pace, 1e-9) << pace;
+  }
+}
+
+}  // namespace
+}  // namespace vfsim

@@ -243,6 +243,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     for (std::size_t i = 0; i < f.boundaries.size(); ++i)
       boundaries.emplace_back(f.boundaries[i], "fixture.boundaries[" + std::to_string(i) + "]");
     if (!boundaries.empty()) s.fixture.SetBoundaries(std::move(boundaries));
+    s.fixture.set_error_angle(f.error_angle);
     Validate(s.control);
     s.law_name = f.law;
     s.law = f.law_def;

@@ -147,6 +147,8 @@ void Serialize(Archive* a, HandImperfections* m) {
 }
 
 void Serialize(Archive* a, HandSpec* h, std::vector<bool>* pivot_given) {
+  a->Number("pace", &h->pace, 0.1, 10, "×",
+            "the person's pace: every stroke's and rotation's peak speed times this (`sim/README.md`)");
   a->List("script", "segments in order, each one of the kinds below", [&](Archive* e, int index) {
     HandSegment s;
     bool given = false;
@@ -372,6 +374,9 @@ void Serialize(Archive* a, ScenarioFields* s) {
               Serialize(e, &b);
               if (index >= 0) s->boundaries.push_back(b);
             });
+    EnumField(f, "error_angle", &s->error_angle, {{"full", ErrorAngle::kFull}, {"half", ErrorAngle::kHalf}},
+              "Eq. 13: |e_r| is the rotation's whole angle, or half of it as the paper writes the quaternion "
+              "[cos phi, e' sin phi] (measured and compensated alike; `controller/deviation_error.h`)");
     f->Child("bound", "", [&](Archive* b) {
       b->Number("pos_mm", &s->loop.bound_pos_m, 1e-3, 10000, "mm",
                 "a tick whose |e_Vp| passes this is a fixture violation: counted in `safety.fixture_violation`, "

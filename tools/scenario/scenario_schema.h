@@ -37,6 +37,7 @@ struct ScenarioFields {
   std::vector<VirtualUnit> units;
   std::optional<PathSpec> path;             // fixture.path
   std::vector<BoundarySpec> boundaries;     // fixture.boundaries
+  ErrorAngle error_angle = ErrorAngle::kFull;  // fixture.error_angle
   std::string law = "paper";                // control.law
   std::shared_ptr<LawDefinition> law_def;   // its parameters, as read
   ControllerConfig control;
