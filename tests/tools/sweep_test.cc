@@ -5,6 +5,7 @@
 #include <set>
 
 #include "tools/scenario/sha256.h"
+#include "tools/experiment/parallel.h"
 #include "tools/experiment/sweep.h"
 
 namespace vfsim {
@@ -86,6 +87,39 @@ TEST(Sweep, ShardsAreKOfNAndBadOnesAreRefused) {
   EXPECT_EQ(ParseShard("2/5").index, 2);
   EXPECT_EQ(ParseShard("2/5").count, 5);
   for (const char* bad : {"5/5", "-1/3", "1/0", "1", "1/2/3", "a/b", "1/2 "}) EXPECT_THROW(ParseShard(bad), InputError) << bad;
+}
+
+}  // namespace
+}  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// A point that throws does not terminate the program: no further work is
+// handed out, the running calls finish, and the first exception comes back
+// to the caller after the threads have joined.
+TEST(ParallelFor, AWorkThatThrowsSurfacesItsExceptionAfterTheJoin) {
+  for (int jobs : {1, 2}) {
+    std::atomic<int> ran{0};
+    try {
+      ParallelFor(1000, jobs, nullptr, [&](std::size_t i) {
+        ++ran;
+        if (i == 3) throw std::runtime_error("point 3: cannot write summary.json");
+      });
+      FAIL() << "no exception, jobs " << jobs;
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "point 3: cannot write summary.json");
+    }
+    // One thread stops at the failure exactly (with two, how far the other
+    // got before it saw the failure depends on the scheduler).
+    if (jobs == 1) {
+      EXPECT_EQ(ran.load(), 4);
+    }
+  }
+  // Without a failure every index runs once.
+  std::vector<std::atomic<int>> count(100);
+  ParallelFor(count.size(), 2, nullptr, [&](std::size_t i) { ++count[i]; });
+  for (const auto& c : count) EXPECT_EQ(c.load(), 1);
 }
 
 }  // namespace
