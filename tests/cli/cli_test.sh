@@ -45,6 +45,7 @@ cp "$work/a/ticks.csv" "$work/a2/ticks.csv"
 "$vfsim" run "$short" --set record.ticks=false -o "$work/a2" > /dev/null 2> "$work/a2.err"
 check "a run into a folder vfsim already wrote is refused (exit 2)" test $? -eq 2
 check "and names the folder and the ways out" grep -q -- "-o $work/a2: not empty (allowed: .*--force" "$work/a2.err"
+check "offering only what run has (--force, not a sweep's --resume)" bash -c "! grep -q -- --resume '$work/a2.err'"
 check "and leaves the folder as it was" test -e "$work/a2/ticks.csv"
 "$vfsim" run "$short" --set record.ticks=false -o "$work/a2" --force > /dev/null
 check "--force: no stale ticks.csv beside a new summary" test ! -e "$work/a2/ticks.csv" -a -e "$work/a2/summary.json"
@@ -146,6 +147,7 @@ check "the fit names its command" grep -q "^command: vfsim calibrate" "$work/cal
 "$vfsim" calibrate "$work/cal.yaml" -j 2 -o "$work/cal_out" > /dev/null 2> "$work/cal_again.err"
 check "a calibration into a folder it already wrote is refused (exit 2)" test $? -eq 2
 check "naming --force" grep -q -- "-o $work/cal_out: not empty (allowed: .*--force" "$work/cal_again.err"
+check "and not --resume, which calibrate does not have" bash -c "! grep -q -- --resume '$work/cal_again.err'"
 touch -d 2001-01-01 "$work/cal_out/fit.yaml"
 "$vfsim" calibrate "$work/cal.yaml" -j 2 -o "$work/cal_out" --force > /dev/null
 check "--force: fitted again, a new fit.yaml" test "$(date -r "$work/cal_out/fit.yaml" +%Y)" != 2001

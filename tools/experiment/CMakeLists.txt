@@ -8,6 +8,7 @@ find_package(NLopt REQUIRED)
 add_library(vfsim_experiment
   calibration.cc
   experiment.cc
+  output_dir.cc
   run_output.cc
   run_plot.cc
   sweep.cc

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tools/experiment/experiment.h"
+#include "tools/experiment/output_dir.h"
 
 namespace vfsim {
 
@@ -78,18 +79,6 @@ struct Shard {
   int index = 0, count = 1;
 };
 Shard ParseShard(const std::string& text);
-
-// What to do with an output folder that is not empty.
-enum class ExistingOutput {
-  kRefuse,  // bad input
-  kResume,  // the same sweep: skip points that completed with the same resolved scenario
-  kForce,   // a vfsim output folder: emptied first
-};
-// Checks out_dir before anything is written: creatable (InputError naming
-// `flag` otherwise) and, if not empty, as `existing` says; then creates it.
-// A folder is vfsim's when it holds summary.json, sweep.json, sweep.csv or
-// fit.yaml (a run, a sweep, a calibration).
-void PrepareOutputDir(const std::string& out_dir, const std::string& flag, ExistingOutput existing);
 
 struct SweepOptions {
   int jobs = 1;

@@ -229,7 +229,7 @@ int Run(Options& o) {
   vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
   if (o.out_dir.empty()) o.out_dir = "runs/" + s.name;
   const bool existed = std::filesystem::exists(o.out_dir);
-  vfsim::PrepareOutputDir(o.out_dir, "-o", Existing(o));
+  vfsim::PrepareOutputDir(o.out_dir, "-o", Existing(o), /*can_resume=*/false);
   const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);  // the one loaded with it
   std::unique_ptr<vfsim::RunRenderer> renderer;
   if (!o.render.video_path.empty()) {
@@ -318,7 +318,7 @@ int Calibrate(const Options& o) {
   if (o.write_fit && c.output.empty())
     throw vfsim::InputError(o.calibration_file + ": --write needs the file's `output:` (allowed: output: FILE.yaml, "
                             "relative to the calibration file)");
-  vfsim::PrepareOutputDir(o.calibration_dir, "-o", Existing(o));
+  vfsim::PrepareOutputDir(o.calibration_dir, "-o", Existing(o), /*can_resume=*/false);
   std::string command = "vfsim calibrate " + o.calibration_file + " -j " + std::to_string(o.calibrate_jobs);
   if (o.write_fit) command += " --write";
   try {
