@@ -52,12 +52,13 @@ Vec6j ReferenceScale(double max_error, std::uint64_t seed) {
   return scale;
 }
 
-// Each joint's offset uniform in +-max (rad/s); exactly zero for max 0.
-Vec6j ReferenceOffset(double max, std::uint64_t seed) {
+// Each joint's offset uniform in +-fraction of its rated speed (rad/s);
+// exactly zero for fraction 0.
+Vec6j ReferenceOffset(double fraction, const Vec6j& rated_radps, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Vec6j offset;
-  for (int j = 0; j < kNumJoints; ++j) offset[j] = max * unit(rng);
+  for (int j = 0; j < kNumJoints; ++j) offset[j] = fraction * rated_radps[j] * unit(rng);
   return offset;
 }
 
@@ -103,8 +104,8 @@ void Validate(const LoopConfig& c, const mjModel* m) {
                    "finite, >= 0 (Hz)");
   RequireParameter(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1,
                    "servo.velocity_scale_error", c.servo.velocity_scale_error, "0 <= value < 1");
-  RequireParameter(IsNonNegative(c.servo.velocity_offset_radps), "servo.velocity_offset_radps",
-                   c.servo.velocity_offset_radps, "finite, >= 0 (rad/s)");
+  RequireParameter(c.servo.velocity_offset_fraction >= 0 && c.servo.velocity_offset_fraction < 1,
+                   "servo.velocity_offset_fraction", c.servo.velocity_offset_fraction, "0 <= value < 1");
   RequireParameter(IsPositive(c.bound_pos_m), "fixture.bound.pos_mm", c.bound_pos_m * 1e3, "finite, > 0 (mm)");
   RequireParameter(IsPositive(c.bound_ori_rad), "fixture.bound.ori_deg", c.bound_ori_rad * 180 / kPi,
                    "finite, > 0 (deg)");
@@ -138,7 +139,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       d_(robot.MakeData()),
       servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
              robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, SubSeed(seed, 3)),
-             ReferenceOffset(config.servo.velocity_offset_radps, SubSeed(seed, 5))),
+             ReferenceOffset(config.servo.velocity_offset_fraction, robot.qdot_max(), SubSeed(seed, 5))),
       delay_(config.command_delay_steps),
       sensor_(robot, config.sensor, SubSeed(seed, 1), config.control_rate_hz),
       hand_spec_(std::move(hand)),

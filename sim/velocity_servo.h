@@ -20,10 +20,11 @@ struct ServoConfig {
   // exactly at the velocity it is told. Not published; 0 = exact. The paper
   // scenarios calibrate it on the uncompensated rows (scenarios/paper/README.md).
   double velocity_scale_error = 0.0;
-  // ... and off by a constant offset_j per joint, uniform in +-this (rad/s),
-  // drawn from the seed: a velocity loop whose zero is not exactly zero makes
-  // the arm creep when it is told to stand still (sim/README.md). 0 = none.
-  double velocity_offset_radps = 0.0;
+  // ... and off by a constant offset_j per joint, uniform in +-this fraction
+  // of the joint's rated speed, drawn from the seed: a velocity reference
+  // whose zero is a fraction of its full scale off makes the arm creep when it
+  // is told to stand still (sim/README.md). 0 = none.
+  double velocity_offset_fraction = 0.0;
 };
 
 struct ServoGains {

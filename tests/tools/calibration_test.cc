@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tools/experiment/experiment.h"
+#include "tools/experiment/sensitivity.h"
 #include "tests/tools/test_files.h"
 #include "tools/scenario/scenario_reader.h"
 
@@ -139,6 +140,74 @@ TEST(Calibrate, ThePaperProtocolRefusesATargetRunWithCompensation) {
   EXPECT_NE(again.find("control.mode is manual; the paper protocol fits only on the rows without compensation"),
             std::string::npos)
       << again;
+}
+
+}  // namespace
+}  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// A fitted value within 2 % of its range of a bound is flagged: the model
+// could not reach the data inside the range.
+TEST(Calibrate, AValueAtItsBoundIsFlagged) {
+  CalibrationKnob k;
+  k.lo = 30, k.hi = 230;  // 2 % of the range: 4
+  EXPECT_EQ(AtBound(k, 30), "min");
+  EXPECT_EQ(AtBound(k, 33.9), "min");
+  EXPECT_EQ(AtBound(k, 34.1), "");
+  EXPECT_EQ(AtBound(k, 130), "");
+  EXPECT_EQ(AtBound(k, 226.1), "max");
+  EXPECT_EQ(AtBound(k, 230), "max");
+}
+
+// The data made at 60 Hz, the knob's range 90 .. 200 Hz: the fit can only end
+// at 90, and fit.yaml says so.
+TEST(Calibrate, AFitThatCannotReachItsDataEndsAtTheBoundAndSaysSo) {
+  const std::string scenario = WriteTestFile("stroke.yaml", kStroke);
+  const double data = MeanPosAt(scenario, 60, 1);
+  const std::string cal = WriteTestFile("stuck.yaml",
+                                        "protocol: free\nseeds: [1]\nbudget: {evaluations: 12, xtol: 0.001}\n"
+                                        "knobs:\n  - {key: servo.bandwidth_hz, min: 90, max: 200, start: 150}\n"
+                                        "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: " +
+                                            ShortestDecimal(data) + "}\n");
+  std::ostringstream log;
+  const CalibrationResult r = RunCalibration(LoadCalibration(cal), 2, TestDir() + "/out", false, "test", log, nullptr);
+  ASSERT_EQ(r.at_bound.size(), 1u);
+  EXPECT_EQ(r.at_bound[0], "min") << "fitted " << r.values[0];
+  const YAML::Node fit = YAML::LoadFile(TestDir() + "/out/fit.yaml");
+  EXPECT_EQ(fit["parameters"][0]["at_bound"].as<std::string>(), "min");
+  EXPECT_NE(log.str().find("AT ITS BOUND (min)"), std::string::npos) << log.str();
+}
+
+// The sensitivity of one cell to one knob is the central difference of the
+// two runs at v (1 +- 10 %), seeds held: computed here from two separate runs.
+TEST(Calibrate, TheSensitivityOfACellIsTheCentralDifferenceOfTwoSeparateRuns) {
+  const std::string scenario = WriteTestFile("stroke.yaml", kStroke);
+  const double v = 50;  // the servo's default bandwidth
+  const double lo = MeanPosAt(scenario, 0.9 * v, 1), hi = MeanPosAt(scenario, 1.1 * v, 1);
+  const double expected = std::log(hi / lo) / std::log(1.1 / 0.9);
+  ASSERT_GT(std::abs(expected), 0.1) << "the cell must depend on the knob";
+  const std::string cal = WriteTestFile("sens.yaml",
+                                        "protocol: free\nseeds: [1]\nknobs: []\n"
+                                        "sensitivity:\n  - {key: servo.bandwidth_hz}\n"
+                                        "  - {key: servo.velocity_scale_error}\n"
+                                        "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n");
+  std::ostringstream log;
+  const CalibrationResult r = RunCalibration(LoadCalibration(cal), 2, TestDir() + "/out", false, "test", log, nullptr);
+  ASSERT_EQ(r.sensitivity.size(), 2u);
+  const SensitivityCell& s = r.sensitivity[0];
+  EXPECT_EQ(s.key, "servo.bandwidth_hz");
+  EXPECT_EQ(s.value, v);
+  EXPECT_NEAR(s.cell_minus, lo, 1e-12);
+  EXPECT_NEAR(s.cell_plus, hi, 1e-12);
+  EXPECT_NEAR(s.elasticity, expected, 1e-9);
+  EXPECT_EQ(s.how, "central");
+  // 0 as given and no absolute step: not measured, and said so.
+  EXPECT_EQ(r.sensitivity[1].how, "n/a: 0 here");
+  EXPECT_TRUE(std::filesystem::exists(TestDir() + "/out/sensitivity.csv"));
+  EXPECT_TRUE(std::filesystem::exists(TestDir() + "/out/sensitivity.png"));
+  EXPECT_EQ(YAML::LoadFile(TestDir() + "/out/fit.yaml")["sensitivity"].size(), 2u);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ add_library(vfsim_experiment
   calibration.cc
   experiment.cc
   output_dir.cc
+  sensitivity.cc
   run_output.cc
   run_plot.cc
   sweep.cc

@@ -16,8 +16,10 @@
 #include "sim/render/plot.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/parallel.h"
+#include "tools/experiment/sensitivity.h"
 #include "tools/scenario/scenario.h"
 #include "tools/scenario/scenario_reader.h"
+#include "tools/scenario/scenario_schema.h"
 
 namespace vfsim {
 
@@ -25,30 +27,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Documented human ranges of the hand's parameters (sim/README.md, "The
-// hand"): under the paper protocol a hand knob's bounds must lie inside them.
-struct HumanRange {
-  const char* key;
-  double lo, hi;
-};
-const HumanRange kHumanRanges[] = {
-    {"hand.effort.bias_N", 0, 8},
-    {"hand.perception.threshold_mm", 2, 20},
-    {"hand.perception.threshold_deg", 2, 10},
-    {"hand.effort.wrist_share", 0.5, 1},
-    {"hand.effort.max_force_N", 5, 40},
-    {"hand.effort.max_torque_Nm", 0.5, 3},
-    {"hand.effort.max_lead_mm", 10, 100},
-    {"hand.effort.max_lead_deg", 5, 45},
-    {"hand.impedance.stiffness_N_per_m", 100, 1000},
-    {"hand.impedance.damping_Ns_per_m", 5, 40},
-    {"hand.impedance.rot_stiffness_Nm_per_rad", 1, 10},
-    {"hand.impedance.rot_damping_Nms_per_rad", 0.05, 0.5},
-    {"hand.imperfections.off_axis_force_N", 0, 2},
-    {"hand.imperfections.off_axis_torque_Nm", 0, 0.2},
-    {"hand.imperfections.tremor_force_N", 0.05, 0.5},
-    {"hand.imperfections.tremor_torque_Nm", 0, 0.05},
-};
+// The documented human ranges of the hand's parameters, as the scenario
+// schema declares them: under the paper protocol a hand knob's bounds must
+// lie inside them.
+const std::vector<HumanRangeDoc>& HumanRangesOfTheHand() {
+  static const std::vector<HumanRangeDoc> ranges = HumanRanges(ScenarioSchema());
+  return ranges;
+}
 
 bool StartsWith(const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; }
 
@@ -217,12 +202,12 @@ Calibration LoadCalibration(const std::string& file) {
         k.Fail("shared", "a robot or sensor parameter must be shared by every experiment under the paper protocol",
                "true");
       if (kind == KnobKind::kHand) {
-        const HumanRange* range = nullptr;
-        for (const HumanRange& h : kHumanRanges)
+        const HumanRangeDoc* range = nullptr;
+        for (const HumanRangeDoc& h : HumanRangesOfTheHand())
           if (knob.key == h.key) range = &h;
         if (!range) {
           std::string keys;
-          for (const HumanRange& h : kHumanRanges) keys += (keys.empty() ? "" : ", ") + std::string(h.key);
+          for (const HumanRangeDoc& h : HumanRangesOfTheHand()) keys += (keys.empty() ? "" : ", ") + h.key;
           k.Fail("key", "'" + knob.key + "' has no documented human range", keys);
         }
         if (knob.lo < range->lo || knob.hi > range->hi)
@@ -237,7 +222,40 @@ Calibration LoadCalibration(const std::string& file) {
     k.Finish();
     c.knobs.push_back(knob);
   }
-  if (c.knobs.empty()) r.Fail("knobs", "none declared", "a list of {key, min, max, start, shared}");
+  for (ScenarioReader& k : r.List("chosen")) {
+    ChosenValue v;
+    v.key = k.Text("key", "");
+    if (v.key.empty()) k.Fail("key", "missing", "a scenario key, e.g. control.c_V");
+    v.value = k.Number("value", 0, -1e9, 1e9, "the key's unit");
+    v.basis = k.Text("basis", "");
+    if (v.basis.empty()) k.Fail("basis", "missing", "how it was chosen");
+    k.Skip("rows");
+    k.Skip("among");
+    const YAML::Node node = root["chosen"][c.chosen.size()];
+    try {
+      for (const YAML::Node& n : node["rows"]) v.rows.push_back(n.as<std::string>());
+      for (const YAML::Node& n : node["among"]) v.among.push_back(n.as<double>());
+    } catch (const YAML::Exception&) {
+      k.Fail("among", "expected rows: a list of variant names and among: a list of numbers", "e.g. rows: [none], among: [0, 0.05]");
+    }
+    if (v.rows.empty()) k.Fail("rows", "missing", "the variants that use the value, e.g. [none, autonomous]");
+    k.Finish();
+    c.chosen.push_back(v);
+  }
+  for (ScenarioReader& k : r.List("sensitivity")) {
+    SensitivityKnob knob;
+    knob.key = k.Text("key", "");
+    if (knob.key.empty()) k.Fail("key", "missing", "a scenario key, e.g. servo.bandwidth_hz");
+    knob.step = k.Number("step", 0.1, 1e-4, 0.9, "a fraction of the cell's value");
+    knob.step_abs = k.Number("step_abs", 0, 0, 1e9, "the key's unit; 0: none");
+    knob.integer = k.Bool("integer", false);
+    for (const SensitivityKnob& other : c.sensitivity)
+      if (other.key == knob.key) k.Fail("key", "'" + knob.key + "' is listed twice", "each key once");
+    k.Finish();
+    c.sensitivity.push_back(knob);
+  }
+  if (c.knobs.empty() && c.sensitivity.empty())
+    r.Fail("knobs", "none declared", "a list of {key, min, max, start, shared} (or a sensitivity block alone)");
   YAML::Node paper;  // where targets' `paper:` keys are looked up
   std::string paper_path = r.Text("paper_values", "");
   if (!paper_path.empty()) {
@@ -292,7 +310,52 @@ Calibration LoadCalibration(const std::string& file) {
   };
   check(c.targets, "targets");
   check(c.checks, "checks");
+  std::vector<double> start;
+  for (const FitParameter& p : params) start.push_back(c.knobs[static_cast<std::size_t>(p.knob)].start);
+  // A chosen value is what the scenarios of its rows use.
+  for (std::size_t i = 0; i < c.chosen.size(); ++i) {
+    const ChosenValue& v = c.chosen[i];
+    for (const auto* list : {&c.targets, &c.checks})
+      for (const CalibrationTarget& t : *list) {
+        if (std::find(v.rows.begin(), v.rows.end(), t.name) == v.rows.end()) continue;
+        const double used = ScenarioValue(t.scenario, t.name, Sets(c, params, start, t.experiment, c.seeds[0]), v.key);
+        if (used != v.value)
+          throw InputError(where("chosen", i) + t.scenario + " " + t.name + " uses " + v.key + " = " + Fmt(used) +
+                           ", not the chosen " + Fmt(v.value) + " (allowed: the value its scenarios use)");
+      }
+  }
+  // Every sensitivity key is a number of every cell's scenario, and the
+  // values it will be run at load.
+  for (std::size_t k = 0; k < c.sensitivity.size(); ++k) {
+    const SensitivityKnob& knob = c.sensitivity[k];
+    std::vector<const CalibrationTarget*> cells;
+    for (const auto* list : {&c.targets, &c.checks})
+      for (const CalibrationTarget& t : *list) cells.push_back(&t);
+    for (const CalibrationTarget* t : cells) {
+      const std::vector<std::string> sets = Sets(c, params, start, t->experiment, c.seeds[0]);
+      try {
+        const double v = ScenarioValue(t->scenario, t->name, sets, knob.key);
+        std::vector<double> values;
+        if (knob.integer) values = {v - 1, v + 1};
+        else if (v != 0) values = {v * (1 - knob.step), v * (1 + knob.step)};
+        else if (knob.step_abs > 0) values = {knob.step_abs};
+        for (const double w : values) {
+          if (knob.integer && w < 0) continue;
+          std::vector<std::string> at = sets;
+          at.push_back(knob.key + "=" + ShortestDecimal(w));
+          LoadScenario(t->scenario, t->name, at);
+        }
+      } catch (const InputError& e) {
+        throw InputError(where("sensitivity", k) + t->scenario + " " + t->name + ": " + e.what());
+      }
+    }
+  }
   return c;
+}
+
+std::string AtBound(const CalibrationKnob& k, double v) {
+  const double margin = 0.02 * (k.hi - k.lo);
+  return v <= k.lo + margin ? "min" : v >= k.hi - margin ? "max" : "";
 }
 
 namespace {
@@ -419,14 +482,57 @@ void WriteFit(const std::string& path, const Calibration& c, const CalibrationRe
     }
     return seq;
   };
+  YAML::Node parameters(YAML::NodeType::Sequence);  // each fitted value against its range
+  for (std::size_t i = 0; i < res.parameters.size(); ++i) {
+    const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(res.parameters[i].knob)];
+    YAML::Node n(YAML::NodeType::Map);
+    n["key"] = k.key;
+    n["experiment"] = res.parameters[i].experiment;
+    n["value"] = YAML::Load(ShortestDecimal(res.values[i]));
+    n["min"] = YAML::Load(ShortestDecimal(k.lo));
+    n["max"] = YAML::Load(ShortestDecimal(k.hi));
+    n["at_bound"] = res.at_bound[i].empty() ? std::string("no") : res.at_bound[i];
+    parameters.push_back(n);
+  }
+  YAML::Node sensitivity(YAML::NodeType::Sequence);
+  for (const SensitivityCell& sc : res.sensitivity) {
+    YAML::Node n(YAML::NodeType::Map);
+    n["key"] = sc.key;
+    n["experiment"] = sc.cell.experiment;
+    n["name"] = sc.cell.name;
+    n["metric"] = sc.cell.metric;
+    n["value"] = YAML::Load(ShortestDecimal(sc.value));
+    n["minus"] = YAML::Load(ShortestDecimal(sc.minus));
+    n["plus"] = YAML::Load(ShortestDecimal(sc.plus));
+    n["cell_minus"] = YAML::Load(ShortestDecimal(sc.cell_minus));
+    n["cell_plus"] = YAML::Load(ShortestDecimal(sc.cell_plus));
+    n["elasticity"] = YAML::Load(ShortestDecimal(sc.elasticity));
+    n["how"] = sc.how;
+    sensitivity.push_back(n);
+  }
   YAML::Node root(YAML::NodeType::Map);
   root["command"] = command;
   root["objective"] = YAML::Load(ShortestDecimal(res.objective));
   root["evaluations"] = res.evaluations;
   root["shared"] = shared;
   root["experiments"] = experiments;
+  root["parameters"] = parameters;
   root["residuals"] = rows(res.targets);
   root["checks"] = rows(res.checks);
+  if (!res.sensitivity.empty()) root["sensitivity"] = sensitivity;
+  if (!c.chosen.empty()) {
+    YAML::Node chosen(YAML::NodeType::Sequence);
+    for (const ChosenValue& v : c.chosen) {
+      YAML::Node n(YAML::NodeType::Map);
+      n["key"] = v.key;
+      for (const std::string& row : v.rows) n["rows"].push_back(row);
+      n["value"] = YAML::Load(ShortestDecimal(v.value));
+      for (double a : v.among) n["among"].push_back(YAML::Load(ShortestDecimal(a)));
+      n["basis"] = v.basis;
+      chosen.push_back(n);
+    }
+    root["chosen"] = chosen;
+  }
   YAML::Emitter e;
   e << root;
   const std::string tmp = path + ".part";
@@ -494,11 +600,18 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   }
   CalibrationResult res;
   res.parameters = params;
-  log << "calibrating " << n << " parameter(s) on " << c.targets.size() << " target(s), " << c.seeds.size()
-      << " seed(s), " << (algo == nlopt::LN_BOBYQA ? "BOBYQA" : "Nelder-Mead") << ", at most " << c.max_evaluations
-      << " evaluations\n";
+  if (n == 0) {
+    log << "no knobs: the cells at the scenarios' own values\n";
+  } else {
+    log << "calibrating " << n << " parameter(s) on " << c.targets.size() << " target(s), " << c.seeds.size()
+        << " seed(s), " << (algo == nlopt::LN_BOBYQA ? "BOBYQA" : "Nelder-Mead") << ", at most " << c.max_evaluations
+        << " evaluations\n";
+  }
   double best = 0;
-  try {
+  if (n == 0) {
+    history.push_back(Evaluate(c, params, {}, false, jobs, &robots, stop));
+    res.stop_reason = "nothing to fit";
+  } else try {
     const nlopt::result r = opt.optimize(u, best);
     switch (r) {
       case nlopt::SUCCESS: res.stop_reason = "convergence (NLopt success)"; break;
@@ -528,6 +641,16 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   res.evaluations = static_cast<int>(history.size());
   res.targets = final_ev.targets;
   res.checks = final_ev.checks;
+  for (std::size_t i = 0; i < n; ++i) res.at_bound.push_back(AtBound(c.knobs[static_cast<std::size_t>(params[i].knob)], res.values[i]));
+  if (!c.sensitivity.empty()) {
+    res.sensitivity = MeasureSensitivity(
+        c, [&](const std::string& experiment, std::uint64_t seed) { return Sets(c, params, res.values, experiment, seed); },
+        jobs, stop, log);
+    if (stop && stop->load()) {
+      res.stop_reason = "interrupted";
+      return res;  // nothing written
+    }
+  }
 
   fs::create_directories(out_dir);
   {
@@ -546,6 +669,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
     }
   }
   WriteFit(out_dir + "/fit.yaml", c, res, command);
+  if (!res.sensitivity.empty()) WriteSensitivityCsv(out_dir + "/sensitivity.csv", res.sensitivity);
   if (write_output) {
     if (c.output.empty()) throw InputError(c.file + ": --write needs `output:` in the calibration file");
     WriteFit(c.output, c, res, command);
@@ -553,7 +677,11 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   }
   log << "fit after " << res.evaluations << " evaluations (stopped by " << res.stop_reason << "), objective "
       << Fmt(res.objective) << "\n";
-  for (std::size_t i = 0; i < n; ++i) log << "  " << params[i].Label(c) << " = " << Fmt(res.values[i]) << "\n";
+  for (std::size_t i = 0; i < n; ++i)
+    log << "  " << params[i].Label(c) << " = " << Fmt(res.values[i])
+        << (res.at_bound[i].empty() ? "" : "  AT ITS BOUND (" + res.at_bound[i] +
+                                                "): the model cannot reach these rows inside its range")
+        << "\n";
   const auto table = [&](const char* title, const std::vector<TargetResult>& list) {
     if (list.empty()) return;
     log << title << "\n";
@@ -588,6 +716,10 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   Panel p{fs::path(c.file).filename().string() + ": sum of w ln(sim/target)^2", "evaluation", "log10 objective",
           {all, best_so_far}};
   WritePng(out_dir + "/objective.png", r.width(), r.height(), DrawPlot(&r, "vfsim calibrate", {p}));
+  if (!res.sensitivity.empty()) {
+    DrawSensitivityMap(out_dir + "/sensitivity.png", fs::path(c.file).filename().string() + ": sensitivity of each cell",
+                       res.sensitivity);
+  }
   return res;
 }
 

@@ -47,6 +47,28 @@ struct CalibrationTarget {
   double weight = 1;
 };
 
+// A value whose effect on every cell the sensitivity measures: the cells'
+// d ln(cell) / d ln(value) by central differences, each cell about its own
+// scenario's value v (after the fit), at v (1 +- step) with the seeds held.
+struct SensitivityKnob {
+  std::string key;       // a scenario key, dotted
+  double step = 0.1;     // relative
+  double step_abs = 0;   // > 0: a cell whose value is 0 is measured one-sided, 0 -> step_abs
+  bool integer = false;  // a whole number: v +- 1 (relative steps would round away)
+};
+
+// A controller value the paper does not give, chosen by comparing readings
+// each refitted on the None rows (not fitted by the optimiser, which the paper
+// protocol forbids for controller settings): recorded with what it was chosen
+// among, and checked against the scenarios that use it.
+struct ChosenValue {
+  std::string key;                 // e.g. control.c_V
+  std::vector<std::string> rows;   // the variants that use it, e.g. none, autonomous
+  double value = 0;
+  std::vector<double> among;
+  std::string basis;
+};
+
 struct Calibration {
   std::string file;
   std::string protocol = "paper";    // paper | free
@@ -58,6 +80,8 @@ struct Calibration {
   std::vector<CalibrationFixed> fixed;
   std::vector<CalibrationKnob> knobs;
   std::vector<CalibrationTarget> targets, checks;
+  std::vector<SensitivityKnob> sensitivity;  // none: no sensitivity
+  std::vector<ChosenValue> chosen;
 };
 
 // Reads and checks a calibration file: every key, type and bound, that every
@@ -80,20 +104,41 @@ struct TargetResult {
   bool completed = true;
 };
 
+// One cell's response to one sensitivity value.
+struct SensitivityCell {
+  std::string key;
+  CalibrationTarget cell;      // its experiment, scenario, name and metric
+  double value = 0;            // the cell's own value of the key (its scenario's, after the fit)
+  double minus = 0, plus = 0;  // the values run (minus == value for a one-sided step)
+  double cell_minus = 0, cell_plus = 0;  // the cell's means over the seeds there
+  double elasticity = 0;       // d ln(cell) / d ln(value); for a one-sided step from 0, ln(plus run / 0 run)
+  std::string how;             // "central", "from 0" (one-sided, absolute step), or why not measured
+};
+
 struct CalibrationResult {
   std::vector<FitParameter> parameters;
   std::vector<double> values;  // per parameter, as applied (integers rounded)
+  std::vector<std::string> at_bound;  // per parameter: "" or "min" / "max" (within 2 % of its range)
   double objective = 0;
   int evaluations = 0;
   std::string stop_reason;
   std::vector<TargetResult> targets, checks;
+  std::vector<SensitivityCell> sensitivity;  // knob by knob, cell by cell
 };
+
+// Whether a fitted value lies within 2 % of its range of a bound: "min",
+// "max" or "". A knob at its bound says the model cannot reach the rows
+// inside its range: a mechanism is missing (or is not needed, at a zero).
+std::string AtBound(const CalibrationKnob& knob, double value);
 
 // Fits c with `jobs` threads per evaluation and writes into out_dir:
 // fit.yaml (the values, the residuals of targets and checks, the command),
 // evaluations.csv (every point, its objective and each target's value) and
 // objective.png (the objective against the evaluation; skipped, with a
-// RenderError after everything else is written, where OSMesa is missing).
+// RenderError after everything else is written, where OSMesa is missing);
+// with a `sensitivity` block also sensitivity.csv and sensitivity.png (a heat
+// map), and the cells' sensitivities in fit.yaml. A file without knobs and
+// with a sensitivity block fits nothing: it measures at the scenarios' values.
 // `write_output`: also write fit.yaml to c.output. Objective: the weighted
 // sum of squared log ratios sim/target.
 CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::string& out_dir, bool write_output,

@@ -170,7 +170,7 @@ std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<
   const YAML::Node fit = ParseFile(path.string());
   const Layer whole{fit, path.string()};
   ScenarioReader fr({whole}, "", scratch);
-  for (const char* k : {"shared", "experiments", "residuals", "checks"}) fr.Skip(k);
+  for (const char* k : {"shared", "experiments", "parameters", "residuals", "checks", "chosen", "sensitivity"}) fr.Skip(k);
   fr.Integer("evaluations", 0, 0, 1L << 40);
   fr.Text("command", "");
   fr.Number("objective", 0, 0, 1e300, "");

@@ -131,24 +131,33 @@ void SerializeTrack(Archive* a, std::string* track_csv) {
 
 void Serialize(Archive* a, HandImpedance* h) {
   a->Number("stiffness_N_per_m", &h->stiffness_N_per_m, 1, 1e5, "N/m", "the grip's spring");
+  a->HumanRange("stiffness_N_per_m", 100, 1000, "a relaxed to moderately co-contracted arm holding a handle");
   a->Number("damping_Ns_per_m", &h->damping_Ns_per_m, 0, 1e4, "N s/m", "the grip's damper");
+  a->HumanRange("damping_Ns_per_m", 5, 40, "the arm's damping at those stiffnesses");
   a->Number("rot_stiffness_Nm_per_rad", &h->rot_stiffness_Nm_per_rad, 0.01, 1e3, "N m/rad", "the wrist's spring");
+  a->HumanRange("rot_stiffness_Nm_per_rad", 1, 10, "wrist and fingers on a grip");
   a->Number("rot_damping_Nms_per_rad", &h->rot_damping_Nms_per_rad, 0, 1e2, "N m s/rad", "the wrist's damper");
+  a->HumanRange("rot_damping_Nms_per_rad", 0.05, 0.5, "the wrist's damping at those stiffnesses");
 }
 
 void Serialize(Archive* a, HandImperfections* m) {
   a->Number("off_axis_force_N", &m->off_axis_force_N, 0, 50, "N", "peak of a slow force across the motion");
+  a->HumanRange("off_axis_force_N", 0, 2, "pushing along a line is never exactly along it");
   a->Number("off_axis_torque_Nm", &m->off_axis_torque_Nm, 0, 5, "N m", "peak of a slow torque across the rotation axis");
+  a->HumanRange("off_axis_torque_Nm", 0, 0.2, "likewise for a turn");
   RangeField(a, "drift_hz", &m->drift_hz_min, &m->drift_hz_max, 0.001, 5, "Hz", "how slowly those wander, [min, max]");
   RangeField(a, "tremor_hz", &m->tremor_hz_min, &m->tremor_hz_max, 0.1, 50, "Hz", "the tremor's band, [min, max]");
   a->Number("tremor_force_N", &m->tremor_force_N, 0, 20, "N", "physiological tremor");
+  a->HumanRange("tremor_force_N", 0.05, 0.5, "physiological tremor at 8-12 Hz");
   a->Number("tremor_torque_Nm", &m->tremor_torque_Nm, 0, 2, "N m", "physiological tremor");
+  a->HumanRange("tremor_torque_Nm", 0, 0.05, "likewise, as a torque");
   a->Number("variation", &m->variation, 0, 0.9, "fraction", "trial-to-trial ± on amplitude, speed and impedance");
 }
 
 void Serialize(Archive* a, HandSpec* h, std::vector<bool>* pivot_given) {
   a->Number("pace", &h->pace, 0.1, 10, "×",
             "the person's pace: every stroke's and rotation's peak speed times this (`sim/README.md`)");
+  a->HumanRange("pace", 0.7, 1.4, "a calm hands-on motion, person to person (ours)");
   a->List("script", "segments in order, each one of the kinds below", [&](Archive* e, int index) {
     HandSegment s;
     bool given = false;
@@ -175,9 +184,9 @@ void Serialize(Archive* a, ServoConfig* c) {
   a->Number("integral_corner_hz", &c->integral_corner_hz, 0, 100, "Hz", "k_i = k_p · 2π · this");
   a->Number("velocity_scale_error", &c->velocity_scale_error, 0, 0.5, "fraction",
             "each joint moves at (1 ± ε) of the command, drawn from the seed");
-  a->Number("velocity_offset_radps", &c->velocity_offset_radps, 0, 0.1, "rad/s",
-            "each joint's velocity reference is off by a constant, uniform in ± this, drawn from the seed: the arm "
-            "creeps when told to stand still (`sim/README.md`)");
+  a->Number("velocity_offset_fraction", &c->velocity_offset_fraction, 0, 0.05, "fraction of the rated speed",
+            "each joint's velocity reference is off by a constant, uniform in ± this fraction of the joint's rated "
+            "speed, drawn from the seed: the arm creeps when told to stand still (`sim/README.md`)");
 }
 
 void Serialize(Archive* a, FaultInjection* f) {
@@ -295,17 +304,23 @@ void Serialize(Archive* a, SensorConfig* c) {
 void Serialize(Archive* a, HandEffort* e) {
   a->Number("max_force_N", &e->max_force_N, 1, 200, "N",
             "cap on the hand's own force (impedance, wrist, bias; not a scripted `push`)");
+  a->HumanRange("max_force_N", 5, 40, "~15 % of one-handed push/pull strength, sustainable (Rohmert 1960)");
   a->Number("max_torque_Nm", &e->max_torque_Nm, 0.05, 10, "N m", "cap on the hand's own torque");
+  a->HumanRange("max_torque_Nm", 0.5, 3, "~15 % of forearm pronation/supination strength (Mital 1988)");
   a->Number("max_lead_mm", &e->max_lead_m, 1, 500, "mm",
             "the intention waits for the tool: the script's clock slows once the intended grip leads the actual one "
             "by half this, and stops at it (strokes and rotations)",
             Conv::kMm);
+  a->HumanRange("max_lead_mm", 10, 100, "how far a person's intention runs ahead of a held-back tool (ours)");
   a->Number("max_lead_deg", &e->max_lead_rad, 1, 180, "deg", "the same for the grip's orientation", Conv::kDeg);
+  a->HumanRange("max_lead_deg", 5, 45, "likewise for a turn (ours)");
   a->Number("wrist_share", &e->wrist_share, 0, 1, "fraction",
             "share of a turn's moment about the pivot made by the wrist as a couple rather than by pulling the grip "
             "around");
+  a->HumanRange("wrist_share", 0.5, 1, "\"the act of rotating rather demands applied moments than forces\" (Sec. 4.2)");
   a->Number("bias_N", &e->bias_N, 0, 50, "N",
             "a steady force on the handle: the part of the forearm's weight resting on it (`sim/README.md`)");
+  a->HumanRange("bias_N", 0, 8, "up to half the forearm and hand's weight, 2.2 % of a 75 kg body (Winter's tables)");
   Direction(a, "bias_direction", &e->bias_direction_B, "the bias's direction (default down: the forearm's weight)");
 }
 
@@ -314,7 +329,9 @@ void Serialize(Archive* a, HandPerception* p) {
             "across the scripted motion the hand's intention follows the grip up to this deviation from the "
             "scripted pose and steers back only the excess (0: anchored in space; `sim/README.md`)",
             Conv::kMm);
+  a->HumanRange("threshold_mm", 2, 20, "hand localisation SD 0.9-1.0 cm (proprioception; van Beers et al. 1998)");
   a->Number("threshold_deg", &p->threshold_rad, 0, 180, "deg", "the same for the grip's orientation", Conv::kDeg);
+  a->HumanRange("threshold_deg", 2, 10, "wrist position sense: 4.6 deg variable, 5.9 deg absolute error (Marini 2016)");
 }
 
 void Serialize(Archive* a, ScenarioFields* s) {

@@ -155,6 +155,30 @@ void DocArchive::Number(const char* key, double* v, double lo, double hi, const 
   f.default_text = ShortestDecimal(FileValue(*v, conv));
 }
 
+void DocArchive::HumanRange(const char* key, double lo, double hi, const char* basis) {
+  for (auto it = node_->children.rbegin(); it != node_->children.rend(); ++it) {
+    if (it->key != key) continue;
+    it->human = true, it->human_lo = lo, it->human_hi = hi, it->human_basis = basis;
+    return;
+  }
+}
+
+namespace {
+
+void CollectHuman(const FieldDoc& f, const std::string& path, std::vector<HumanRangeDoc>* out) {
+  if (f.human) out->push_back({path, f.human_lo, f.human_hi, f.unit, f.human_basis});
+  if (f.kind == FieldDoc::Kind::kMap)
+    for (const FieldDoc& c : f.children) CollectHuman(c, path.empty() ? c.key : path + "." + c.key, out);
+}
+
+}  // namespace
+
+std::vector<HumanRangeDoc> HumanRanges(const FieldDoc& root) {
+  std::vector<HumanRangeDoc> out;
+  CollectHuman(root, "", &out);
+  return out;
+}
+
 void DocArchive::Integer(const char* key, long* v, long lo, long hi, const char* unit, const char* doc) {
   FieldDoc& f = Add(FieldDoc::Kind::kInteger, key, doc, unit);
   f.lo = static_cast<double>(lo), f.hi = static_cast<double>(hi);
@@ -313,7 +337,9 @@ void Rows(const FieldDoc& f, const std::string& path, std::ostringstream& os) {
       for (const FieldDoc& alt : f.children) Rows(alt, path + "." + alt.key, os);
       break;
     case FieldDoc::Kind::kExternal: row(path, ""); break;
-    default: row(path, Bounds(f));
+    default:
+      row(path, Bounds(f) + (f.human ? "; human " + ShortestDecimal(f.human_lo) + " .. " + ShortestDecimal(f.human_hi)
+                                       : std::string()));
   }
 }
 

@@ -67,6 +67,11 @@ class Archive {
   virtual void OneOf(const std::vector<Alternative>& alternatives) = 0;
   // A key another part of the program reads (documented with a pointer to it).
   virtual void External(const char* key, const char* doc, const char* shape) = 0;
+  // The documented human range of the number just declared as `key` (a hand
+  // parameter), in the file's unit, and where it comes from: what the paper
+  // protocol lets a fit use and what the human-range study samples. Only the
+  // documentation records it.
+  virtual void HumanRange(const char* /*key*/, double /*lo*/, double /*hi*/, const char* /*basis*/) {}
 
   // Reading only: is the key written anywhere; refuse it with the key named.
   virtual bool reading() const = 0;
@@ -143,7 +148,19 @@ struct FieldDoc {
   std::vector<std::string> choices;  // kChoice
   std::string default_text;          // the default as the file would write it
   std::vector<FieldDoc> children;    // kMap, kList (the element), kOneOf (alternatives)
+  bool human = false;                // a documented human range (Archive::HumanRange)
+  double human_lo = 0, human_hi = 0;
+  std::string human_basis;
 };
+
+// A documented human range, by its dotted key.
+struct HumanRangeDoc {
+  std::string key;
+  double lo = 0, hi = 0;
+  std::string unit, basis;
+};
+// Every human range declared under `root`, in declaration order.
+std::vector<HumanRangeDoc> HumanRanges(const FieldDoc& root);
 
 // Collects the declarations.
 class DocArchive final : public Archive {
@@ -167,6 +184,7 @@ class DocArchive final : public Archive {
   void List(const char* key, const char* doc, const std::function<void(Archive*, int)>& element) override;
   void OneOf(const std::vector<Alternative>& alternatives) override;
   void External(const char* key, const char* doc, const char* shape) override;
+  void HumanRange(const char* key, double lo, double hi, const char* basis) override;
   bool reading() const override { return false; }
   bool Has(const char*) const override { return false; }
   [[noreturn]] void Fail(const std::string& key, const std::string& what, const std::string& allowed) const override;
