@@ -1,7 +1,8 @@
 # Sec. 6's safety argument: a fixture defined by mistake on a target far from
 # the tool (100 mm), nobody pushing. Manual compensation, and the threshold
 # combination (which starts in manual and stays there this far off), must
-# wait for the user: the TCP does not move. The default sensor and dead-band.
+# wait for the user: the TCP does not move; autonomous compensation sets off
+# for the target by itself. The default sensor and dead-band.
 base:
   duration_s: 20
   calibration: {file: fitted.yaml, experiment: translational}
@@ -16,3 +17,4 @@ base:
 scenarios:
   manual:   {control: {mode: manual}}
   combined: {control: {mode: combined}}
+  autonomous: {control: {mode: autonomous}}

@@ -4,6 +4,7 @@ add_library(vfsim_paper
   paper_figures.cc
   paper_findings.cc
   paper_report.cc
+  paper_runs.cc
 )
 target_compile_definitions(vfsim_paper PRIVATE VFSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vfsim_paper PUBLIC vfsim_experiment PRIVATE $<BUILD_INTERFACE:vfsim_warnings>)

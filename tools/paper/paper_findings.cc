@@ -1,11 +1,20 @@
-// The paper's findings and their bands.
+// The paper's findings: each sentence, its measure and its band.
 #include "tools/paper/paper_findings.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <functional>
+#include <numeric>
+#include <optional>
 
 namespace vfsim {
 
 namespace {
+
+double Mean(const std::vector<double>& v) {
+  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
 
 std::string Fmt3(double v) {
   char b[32];
@@ -13,74 +22,358 @@ std::string Fmt3(double v) {
   return b;
 }
 
+std::vector<double> Ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> r(v.size());
+  for (std::size_t i = 0; i < order.size();) {  // ties share their mean rank
+    std::size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    for (std::size_t k = i; k <= j; ++k) r[order[k]] = 0.5 * static_cast<double>(i + j);
+    i = j + 1;
+  }
+  return r;
+}
+
+using Value = std::optional<double>;
+
+// What a finding needs of the simulation, and of the paper.
+struct Inputs {
+  const PaperSim& sim;
+  const YAML::Node& paper;
+  const RowRuns* Row(const std::string& experiment, const std::string& law) const {
+    const auto e = sim.rows.find(experiment);
+    if (e == sim.rows.end()) return nullptr;
+    const auto r = e->second.find(law);
+    return r == e->second.end() || r->second.pos_mm.empty() ? nullptr : &r->second;
+  }
+  // sim: row a's mean error over row b's (pos or ori).
+  Value Ratio(const std::string& experiment, const std::string& a, const std::string& b, bool pos) const {
+    const RowRuns *ra = Row(experiment, a), *rb = Row(experiment, b);
+    if (!ra || !rb) return std::nullopt;
+    return pos ? ra->pos() / rb->pos() : ra->ori() / rb->ori();
+  }
+  // The paper's: table's row a over row b.
+  std::string PaperRatio(const char* table, const char* a, const char* b, bool pos) const {
+    const char* q = pos ? "pos_mm" : "ori_deg";
+    return Fmt3(paper[table][a][q].as<double>() / paper[table][b][q].as<double>());
+  }
+  // The mean over the seeds both rows ran of the correlation of their series.
+  Value SeriesCorrelation(const std::string& experiment, const std::string& a, const std::string& b, bool pos) const {
+    const RowRuns *ra = Row(experiment, a), *rb = Row(experiment, b);
+    if (!ra || !rb) return std::nullopt;
+    const auto& sa = pos ? ra->pos_series : ra->ori_series;
+    const auto& sb = pos ? rb->pos_series : rb->ori_series;
+    std::vector<double> r;
+    for (std::size_t s = 0; s < std::min(sa.size(), sb.size()); ++s) r.push_back(Correlation(sa[s], sb[s]));
+    if (r.empty()) return std::nullopt;
+    return Mean(r);
+  }
+  // The mean over the seeds of the rank correlation of a row's series with time.
+  Value Trend(const std::string& experiment, const std::string& law, bool pos) const {
+    const RowRuns* r = Row(experiment, law);
+    if (!r) return std::nullopt;
+    std::vector<double> rho;
+    for (const auto& s : pos ? r->pos_series : r->ori_series) rho.push_back(TrendCorrelation(s));
+    if (rho.empty()) return std::nullopt;
+    return Mean(rho);
+  }
+  const KdRun* Kd(double k) const {
+    const auto it = sim.kd.find(k);
+    return it == sim.kd.end() ? nullptr : &it->second;
+  }
+};
+
+struct Definition {
+  const char *id, *section, *quote, *measure;
+  double lo, hi;
+  std::function<std::string(const Inputs&)> paper;
+  std::function<Value(const Inputs&)> value;
+};
+
+constexpr double kInf = 1e300;
+
+std::function<std::string(const Inputs&)> Words(const char* words) {
+  return [words](const Inputs&) { return std::string(words); };
+}
+
+const std::vector<Definition>& Definitions() {
+  static const std::vector<Definition> defs = {
+      // Sec. 5.1, Fig. 5: manual compensation from 6 mm off the line, by k_d.
+      {"kd.zero_keeps_the_error", "5.1, Fig. 5", "No error compensation occurred when k_d = 0.",
+       "k_d = 0: the position error at the end over the one at the start", 0.9, 1.1, Words("no compensation"),
+       [](const Inputs& in) -> Value {
+         const KdRun* k = in.Kd(0);
+         if (!k) return std::nullopt;
+         return k->last_mm / k->first_mm;
+       }},
+      {"kd.faster_as_kd_grows", "5.1, Fig. 5",
+       "Increasing the value of k_d yielded a faster compensation of the position error.",
+       "steps up in k_d whose final position error does not fall", 0, 0, Words("faster with every increase"),
+       [](const Inputs& in) -> Value {
+         if (in.sim.kd.size() < 2) return std::nullopt;
+         int rises = 0;
+         double last = kInf;
+         for (const auto& [k, run] : in.sim.kd) rises += run.last_mm >= last, last = run.last_mm;
+         return rises;
+       }},
+      {"kd.position_reduced_with_kd", "5.1, Fig. 5",
+       "the position error was reduced when incrementing the value of k_d",
+       "steps up in k_d whose mean position error does not fall", 0, 0, Words("reduced with every increase"),
+       [](const Inputs& in) -> Value {
+         if (in.sim.kd.size() < 2) return std::nullopt;
+         int rises = 0;
+         double last = kInf;
+         for (const auto& [k, run] : in.sim.kd) rises += run.mean_pos_mm >= last, last = run.mean_pos_mm;
+         return rises;
+       }},
+      {"kd.orientation_deviated_considerably", "5.1, Fig. 5",
+       "Notice that the end-effector orientation deviated considerably from the desired one despite the values of "
+       "k_d.",
+       "the smallest mean orientation error over k_d, over Table I's autonomous one (what compensation leaves)", 2,
+       kInf,
+       [](const Inputs& in) {
+         return Fmt3(in.paper["table1"]["manual"]["ori_deg"].as<double>() /
+                     in.paper["table1"]["autonomous"]["ori_deg"].as<double>()) + " (Table I manual / autonomous)";
+       },
+       [](const Inputs& in) -> Value {
+         const RowRuns* a = in.Row("translational", "autonomous");
+         if (in.sim.kd.empty() || !a) return std::nullopt;
+         double least = kInf;
+         for (const auto& [k, run] : in.sim.kd) least = std::min(least, run.mean_ori_deg);
+         return least / a->ori();
+       }},
+      {"kd.orientation_not_influenced", "5.1, Fig. 5",
+       "the orientation components were not influenced by k_d during translational movements",
+       "the largest over the smallest mean orientation error over k_d", 1, 1.5, Words("not influenced"),
+       [](const Inputs& in) -> Value {
+         if (in.sim.kd.size() < 2) return std::nullopt;
+         double lo = kInf, hi = 0;
+         for (const auto& [k, run] : in.sim.kd) lo = std::min(lo, run.mean_ori_deg), hi = std::max(hi, run.mean_ori_deg);
+         return hi / lo;
+       }},
+      {"kd.notable_up_to_0.9", "5.1, Fig. 5", "A notable enhancement in performance occurred for values up to k_d = 0.9",
+       "what k_d = 0.9 removes of the mean position error beyond k_d = 0.7, as a share of k_d = 0's", 0.1, kInf,
+       Words("notable enhancement up to 0.9"),
+       [](const Inputs& in) -> Value {
+         const KdRun *a = in.Kd(0.7), *b = in.Kd(0.9), *z = in.Kd(0);
+         if (!a || !b || !z) return std::nullopt;
+         return (a->mean_pos_mm - b->mean_pos_mm) / z->mean_pos_mm;
+       }},
+      {"kd.little_gain_past_0.9", "5.1, Fig. 5", "while higher values produced no significant improvement",
+       "what k_d = 0.99 removes of the final position error beyond k_d = 0.9, as a share of the start's", 0, 0.05,
+       Words("no significant improvement"),
+       [](const Inputs& in) -> Value {
+         const KdRun *a = in.Kd(0.9), *b = in.Kd(0.99), *z = in.Kd(0);
+         if (!a || !b || !z) return std::nullopt;
+         return (a->last_mm - b->last_mm) / z->first_mm;
+       }},
+
+      // Sec. 5.2.1, Figs. 6-8, Table I: the translational fixture.
+      {"translational.manual_pos_far_below_none", "5.2.1, Table I",
+       "Table I shows the mean position and orientation error for the three cases (manual: 0.1006 mm, none: 6.4582 mm)",
+       "manual's mean position error over none's", 0, 0.1,
+       [](const Inputs& in) { return in.PaperRatio("table1", "manual", "none", true); },
+       [](const Inputs& in) { return in.Ratio("translational", "manual", "none", true); }},
+      {"translational.autonomous_pos_far_below_none", "5.2.1, Table I",
+       "Table I shows the mean position and orientation error for the three cases (autonomous: 0.1012 mm, none: "
+       "6.4582 mm)",
+       "autonomous's mean position error over none's", 0, 0.1,
+       [](const Inputs& in) { return in.PaperRatio("table1", "autonomous", "none", true); },
+       [](const Inputs& in) { return in.Ratio("translational", "autonomous", "none", true); }},
+      {"translational.manual_autonomous_position_same_order", "5.2.1, Fig. 6",
+       "Both the manual and autonomous controllers exhibited a similar behavior relating to the position; i.e., both "
+       "had a position error of the same order.",
+       "manual's mean position error over autonomous's", 1.0 / 3, 3,
+       [](const Inputs& in) { return in.PaperRatio("table1", "manual", "autonomous", true); },
+       [](const Inputs& in) { return in.Ratio("translational", "manual", "autonomous", true); }},
+      {"translational.orientation_great_difference", "5.2.1, Fig. 7",
+       "However, it is in the orientation error where a great difference arose.",
+       "manual's mean orientation error over autonomous's", 2, kInf,
+       [](const Inputs& in) { return in.PaperRatio("table1", "manual", "autonomous", false); },
+       [](const Inputs& in) { return in.Ratio("translational", "manual", "autonomous", false); }},
+      {"translational.manual_ori_about_none", "5.2.1, Fig. 7, Table I",
+       "While the orientation error behavior of the manual compensation looked very similar to the case in which no "
+       "compensation at all occurred",
+       "manual's mean orientation error over none's", 0.5, 2,
+       [](const Inputs& in) { return in.PaperRatio("table1", "manual", "none", false); },
+       [](const Inputs& in) { return in.Ratio("translational", "manual", "none", false); }},
+      {"translational.manual_ori_follows_none", "5.2.1, Fig. 7",
+       "While the orientation error behavior of the manual compensation looked very similar to the case in which no "
+       "compensation at all occurred",
+       "the correlation of manual's and none's orientation error over time (same seed)", 0.5, 1,
+       Words("looked very similar"),
+       [](const Inputs& in) { return in.SeriesCorrelation("translational", "manual", "none", false); }},
+      {"translational.autonomous_ori_several_fold", "5.2.1, Fig. 7, Table I",
+       "the error was strongly reduced when applying autonomous error compensation",
+       "autonomous's mean orientation error over none's", 0, 0.5,
+       [](const Inputs& in) { return in.PaperRatio("table1", "autonomous", "none", false); },
+       [](const Inputs& in) { return in.Ratio("translational", "autonomous", "none", false); }},
+
+      // Sec. 5.2.2, Figs. 10-11, Table II: the pivot.
+      {"pivot.decoupled_as_in_translation", "5.2.2, Table II",
+       "the decoupling of position and orientation during manual compensation occurred in a similar way as in the "
+       "translational case",
+       "manual over none, orientation, divided by the same for position: what manual compensates of the motion's "
+       "own kind against the other",
+       0, 0.1,
+       [](const Inputs& in) {
+         const YAML::Node t = in.paper["table2"];
+         return Fmt3((t["manual"]["ori_deg"].as<double>() / t["none"]["ori_deg"].as<double>()) /
+                     (t["manual"]["pos_mm"].as<double>() / t["none"]["pos_mm"].as<double>()));
+       },
+       [](const Inputs& in) -> Value {
+         const Value o = in.Ratio("pivot", "manual", "none", false), p = in.Ratio("pivot", "manual", "none", true);
+         if (!o || !p) return std::nullopt;
+         return *o / *p;
+       }},
+      {"pivot.none_manual_strong_deviations", "5.2.2, Fig. 10",
+       "in the cases of no compensation and manual compensation the position of the TCP presented strong deviations "
+       "from the reference pivot point",
+       "the smaller of none's and manual's mean position error, over autonomous's", 3, kInf,
+       [](const Inputs& in) {
+         const YAML::Node t = in.paper["table2"];
+         return Fmt3(std::min(t["none"]["pos_mm"].as<double>(), t["manual"]["pos_mm"].as<double>()) /
+                     t["autonomous"]["pos_mm"].as<double>());
+       },
+       [](const Inputs& in) -> Value {
+         const Value a = in.Ratio("pivot", "none", "autonomous", true), b = in.Ratio("pivot", "manual", "autonomous", true);
+         if (!a || !b) return std::nullopt;
+         return std::min(*a, *b);
+       }},
+      {"pivot.none_manual_same_pattern", "5.2.2, Fig. 10", "both of them having the same patron",
+       "the correlation of none's and manual's position error over time (same seed)", 0.5, 1,
+       Words("the same pattern"),
+       [](const Inputs& in) { return in.SeriesCorrelation("pivot", "none", "manual", true); }},
+      {"pivot.manual_pos_about_none", "5.2.2, Fig. 10, Table II",
+       "in the cases of no compensation and manual compensation the position of the TCP presented strong deviations "
+       "from the reference pivot point, both of them having the same patron",
+       "manual's mean position error over none's", 0.5, 2,
+       [](const Inputs& in) { return in.PaperRatio("table2", "manual", "none", true); },
+       [](const Inputs& in) { return in.Ratio("pivot", "manual", "none", true); }},
+      {"pivot.autonomous_pos_several_fold", "5.2.2, Fig. 10, Table II",
+       "Autonomous compensation, on the contrary, reduced the position error.",
+       "autonomous's mean position error over none's", 0, 0.5,
+       [](const Inputs& in) { return in.PaperRatio("table2", "autonomous", "none", true); },
+       [](const Inputs& in) { return in.Ratio("pivot", "autonomous", "none", true); }},
+      {"pivot.manual_ori_far_below_none", "5.2.2, Fig. 11, Table II",
+       "The orientation error was reduced in a similar manner in both manual and autonomous compensation",
+       "manual's mean orientation error over none's", 0, 0.1,
+       [](const Inputs& in) { return in.PaperRatio("table2", "manual", "none", false); },
+       [](const Inputs& in) { return in.Ratio("pivot", "manual", "none", false); }},
+      {"pivot.autonomous_ori_far_below_none", "5.2.2, Fig. 11, Table II",
+       "The orientation error was reduced in a similar manner in both manual and autonomous compensation",
+       "autonomous's mean orientation error over none's", 0, 0.1,
+       [](const Inputs& in) { return in.PaperRatio("table2", "autonomous", "none", false); },
+       [](const Inputs& in) { return in.Ratio("pivot", "autonomous", "none", false); }},
+      {"pivot.manual_autonomous_ori_similar", "5.2.2, Fig. 11, Table II",
+       "The orientation error was reduced in a similar manner in both manual and autonomous compensation",
+       "manual's mean orientation error over autonomous's", 1.0 / 3, 3,
+       [](const Inputs& in) { return in.PaperRatio("table2", "manual", "autonomous", false); },
+       [](const Inputs& in) { return in.Ratio("pivot", "manual", "autonomous", false); }},
+      {"pivot.none_ori_increases", "5.2.2, Fig. 11",
+       "while the error continuously increased when no compensation was executed",
+       "the rank correlation of none's orientation error with time", 0.8, 1, Words("continuously increased"),
+       [](const Inputs& in) { return in.Trend("pivot", "none", false); }},
+
+      // Sec. 5 and 6: soft guidance, and the far target.
+      {"sec5.soft_guidance_allows_deviation", "5",
+       "Any soft guidance level, 0 < c_V < 1, would allow deviations along the non-preferred subspace.",
+       "Table I's uncompensated mean position error under soft guidance (the none row's c_V) over hard (c_V = 0)", 2,
+       kInf, Words("soft guidance allows deviations"),
+       [](const Inputs& in) { return in.Ratio("translational", "none", "none_hard", true); }},
+      {"sec6.far_target_autonomous_moves", "6",
+       "the robot would automatically begin to compensate for the error, producing an unexpected and even more "
+       "undesirable movement",
+       "a target 100 mm away under autonomous compensation, nobody pushing: the farthest the TCP travelled (mm) in "
+       "20 s",
+       50, kInf, Words("the robot begins to move"),
+       [](const Inputs& in) -> Value {
+         const auto it = in.sim.far_travel_mm.find("autonomous");
+         if (it == in.sim.far_travel_mm.end()) return std::nullopt;
+         return it->second;
+       }},
+      {"sec6.far_target_manual_waits", "6",
+       "This is not the case if manual compensation is active, where the controller redefines the VF and the robot "
+       "waits until the user compensates the error himself/herself.",
+       "the same target under manual compensation: the farthest the TCP travelled (mm)", 0, 0.1,
+       Words("the robot waits"),
+       [](const Inputs& in) -> Value {
+         const auto it = in.sim.far_travel_mm.find("manual");
+         if (it == in.sim.far_travel_mm.end()) return std::nullopt;
+         return it->second;
+       }},
+      {"sec6.combined_manual_above_threshold", "6",
+       "by establishing an error threshold above which the manual compensator becomes active",
+       "the same target under the threshold combination: the farthest the TCP travelled (mm)", 0, 0.1,
+       Words("manual above the threshold: the robot waits"),
+       [](const Inputs& in) -> Value {
+         const auto it = in.sim.far_travel_mm.find("combined");
+         if (it == in.sim.far_travel_mm.end()) return std::nullopt;
+         return it->second;
+       }},
+      {"sec6.combined_autonomous_below_threshold", "6",
+       "Once the preferred subspace is reached, i.e., the error is below the threshold value, autonomous compensation "
+       "becomes active.",
+       "Table I's set-up under the threshold combination: the larger of its mean position and orientation errors "
+       "over autonomous's, as a factor either way",
+       1, 2, Words("autonomous below the threshold"),
+       [](const Inputs& in) -> Value {
+         const Value p = in.Ratio("translational", "combined", "autonomous", true),
+                     o = in.Ratio("translational", "combined", "autonomous", false);
+         if (!p || !o) return std::nullopt;
+         return std::max({*p, 1 / *p, *o, 1 / *o});
+       }},
+      {"sec6.autonomous_compensates_the_other_kind", "6",
+       "while doing movements of one type, possible deviation error of the other type is automatically compensated",
+       "in the pivot (a rotation), autonomous's mean position error over manual's", 0, 0.5,
+       [](const Inputs& in) { return in.PaperRatio("table2", "autonomous", "manual", true); },
+       [](const Inputs& in) { return in.Ratio("pivot", "autonomous", "manual", true); }},
+  };
+  return defs;
+}
+
 }  // namespace
 
-std::vector<Finding> PaperFindings(const PaperSim& sim, const YAML::Node& paper) {
-  std::vector<Finding> out;
-  const auto add = [&](std::string id, std::string section, std::string claim, double value, double lo, double hi,
-                       std::string paper_measure) {
-    out.push_back({std::move(id), std::move(section), std::move(claim), value, lo, hi, std::move(paper_measure),
-                   value >= lo && value <= hi});
-  };
-  // A ratio to the uncompensated row, sim and paper.
-  const auto ratio = [&](const char* table, const char* experiment, const char* law, bool pos, std::string id,
-                         std::string section, std::string claim, double lo, double hi) {
-    if (!sim.tables.count(experiment)) return;
-    const auto& rows = sim.tables.at(experiment);
-    const double s = pos ? rows.at(law).pos_mm / rows.at("none").pos_mm : rows.at(law).ori_deg / rows.at("none").ori_deg;
-    const char* q = pos ? "pos_mm" : "ori_deg";
-    const double p = paper[table][law][q].as<double>() / paper[table]["none"][q].as<double>();
-    add(std::move(id), std::move(section), std::move(claim), s, lo, hi, Fmt3(p));
-  };
-  // Bands from the paper's ratios: "far below" under 0.1 (paper 0.016-0.020),
-  // "several-fold" under 0.5 (paper 0.14-0.27), "about where none has it"
-  // 0.5 .. 2 (paper 1.10-1.15).
-  struct RatioFinding {
-    const char *table, *experiment, *law;
-    bool pos;
-    const char *id, *section, *claim;
-    double lo, hi;
-  };
-  static const RatioFinding kRatios[] = {
-      {"table1", "translational", "manual", true, "translational.manual_pos_far_below_none", "5.2.1, Table I",
-       "manual compensation brings the position error far below none's", 0, 0.1},
-      {"table1", "translational", "autonomous", true, "translational.autonomous_pos_far_below_none", "5.2.1, Table I",
-       "so does autonomous compensation, to the same order as manual", 0, 0.1},
-      {"table1", "translational", "manual", false, "translational.manual_ori_about_none", "5.2.1, Table I",
-       "manual compensation leaves the orientation error about where none has it", 0.5, 2},
-      {"table1", "translational", "autonomous", false, "translational.autonomous_ori_several_fold", "5.2.1, Table I",
-       "autonomous compensation cuts the orientation error several-fold", 0, 0.5},
-      {"table2", "pivot", "manual", true, "pivot.manual_pos_about_none", "5.2.2, Table II",
-       "in the pivot, manual compensation leaves the position error about where none has it", 0.5, 2},
-      {"table2", "pivot", "autonomous", true, "pivot.autonomous_pos_several_fold", "5.2.2, Table II",
-       "autonomous compensation cuts the pivot's position error several-fold", 0, 0.5},
-      {"table2", "pivot", "manual", false, "pivot.manual_ori_far_below_none", "5.2.2, Table II",
-       "manual compensation brings the pivot's orientation error far below none's", 0, 0.1},
-      {"table2", "pivot", "autonomous", false, "pivot.autonomous_ori_far_below_none", "5.2.2, Table II",
-       "so does autonomous compensation", 0, 0.1},
-  };
-  for (const RatioFinding& f : kRatios) ratio(f.table, f.experiment, f.law, f.pos, f.id, f.section, f.claim, f.lo, f.hi);
-  if (!sim.kd_first_last_mm.empty() && sim.kd_first_last_mm.count(0.0)) {
-    const auto& kd = sim.kd_first_last_mm;
-    const auto [first0, last0] = kd.at(0.0);
-    add("kd.zero_keeps_the_error", "5.1, Fig. 5", "no compensation at k_d = 0: the 6 mm offset stays (final / first)",
-        last0 / first0, 0.9, 1.1, "no compensation");
-    int rises = 0;
-    double last = 1e300;
-    for (const auto& [k, fl] : kd) {
-      rises += fl.second >= last;
-      last = fl.second;
-    }
-    add("kd.faster_as_kd_grows", "5.1, Fig. 5", "a larger k_d compensates faster: steps up in k_d whose final error does not fall",
-        rises, 0, 0, "faster with every increase");
-    if (kd.count(0.9) && kd.count(0.99))
-      add("kd.little_gain_past_0.9", "5.1, Fig. 5",
-          "little gain past k_d = 0.9: what 0.99 removes more, as a share of the start error",
-          (kd.at(0.9).second - kd.at(0.99).second) / first0, 0, 0.05, "no significant improvement");
+double RowRuns::pos() const { return Mean(pos_mm); }
+double RowRuns::ori() const { return Mean(ori_deg); }
+
+double Correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  if (n < 2) return 0;
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < n; ++i) ma += a[i], mb += b[i];
+  ma /= static_cast<double>(n), mb /= static_cast<double>(n);
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) * (a[i] - ma);
+    sbb += (b[i] - mb) * (b[i] - mb);
   }
-  if (sim.far_target_travel_mm >= 0)
-    add("sec6.far_target_waits", "6", "a far target under manual or combined, nobody pushing: the robot waits (TCP travel, mm)",
-        sim.far_target_travel_mm, 0, 0.1, "the robot waits until the user compensates");
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
+}
+
+double TrendCorrelation(const std::vector<double>& a) {
+  std::vector<double> t(a.size());
+  std::iota(t.begin(), t.end(), 0.0);
+  return Correlation(Ranks(a), t);
+}
+
+std::vector<std::string> PaperFindingIds() {
+  std::vector<std::string> ids;
+  for (const Definition& d : Definitions()) ids.push_back(d.id);
+  return ids;
+}
+
+std::vector<Finding> PaperFindings(const PaperSim& sim, const YAML::Node& paper) {
+  const Inputs in{sim, paper};
+  std::vector<Finding> out;
+  for (const Definition& d : Definitions()) {
+    const Value v = d.value(in);
+    if (!v) continue;
+    out.push_back({d.id, d.section, d.quote, d.measure, *v, d.lo, d.hi, d.paper(in), *v >= d.lo && *v <= d.hi});
+  }
   return out;
 }
 

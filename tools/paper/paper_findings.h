@@ -1,7 +1,9 @@
-// The paper's qualitative findings (Sec. 5-6), each as a ratio or a measure
-// with the band that says it holds, taken from the paper's own numbers
-// (scenarios use scenarios/paper/paper_values.yaml). Defined once: REPORT.md
-// lists each as held or not held, and tests/paper asserts each.
+// Every checkable claim the paper makes about its results (Sec. 5-6): each
+// sentence that states a number, a ratio, an ordering, a shape ("continuously
+// increased", "the same pattern") or a comparison ("similar", "considerably")
+// is a finding, with the sentence quoted, the measure that tests it and the
+// band in which it holds. Defined once: REPORT.md lists every one as held or
+// not, and tests/paper asserts every one (tests/paper/paper_regression_test.cc).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -12,32 +14,54 @@
 
 namespace vfsim {
 
-struct PaperCell {
-  double pos_mm = 0, ori_deg = 0;  // means over seeds of each run's mean error
+// One row of a table (an experiment run with one law), over its seeds.
+struct RowRuns {
+  std::vector<double> pos_mm, ori_deg;  // each seed's mean error (Eq. 19)
+  // Each seed's error over the run, sampled every kSeriesEvery ticks (10 Hz).
+  std::vector<std::vector<double>> pos_series, ori_series;
+  static constexpr int kSeriesEvery = 20;
+  double pos() const;  // means over the seeds
+  double ori() const;
 };
 
-// What the simulation gave, means over seeds.
+// The k_d sweep (Fig. 5) at one k_d: means over the seeds.
+struct KdRun {
+  double first_mm = 0, last_mm = 0;  // the position error at the first and the last tick
+  double mean_pos_mm = 0, mean_ori_deg = 0;
+};
+
+// What the simulation gave.
 struct PaperSim {
-  // "translational" / "pivot" -> "none" / "manual" / "autonomous".
-  std::map<std::string, std::map<std::string, PaperCell>> tables;
-  // k_d -> the first and the last position error of the k_d sweep.
-  std::map<double, std::pair<double, double>> kd_first_last_mm;
-  // Sec. 6: the farthest the TCP travelled in the far-target runs (manual
-  // and combined, nobody pushing); negative: not run.
-  double far_target_travel_mm = -1;
+  // "translational", "pivot" -> "none", "manual", "autonomous", and the rows
+  // some findings need beside them ("combined", "none_hard").
+  std::map<std::string, std::map<std::string, RowRuns>> rows;
+  std::map<double, KdRun> kd;  // k_d -> its runs
+  // Sec. 6's far target, nobody pushing: "manual", "combined", "autonomous"
+  // -> the farthest the TCP got from where it started (mm), over the seeds.
+  std::map<std::string, double> far_travel_mm;
 };
 
 struct Finding {
-  std::string id;       // e.g. translational.manual_pos_far_below_none
-  std::string section;  // where the paper says it
-  std::string claim;    // what it says, in words
+  std::string id;       // e.g. pivot.none_manual_same_pattern
+  std::string section;  // where the paper says it, e.g. "5.2.2, Fig. 10"
+  std::string quote;    // the paper's sentence (or the part of it tested)
+  std::string measure;  // what `value` is, in words
   double value = 0;     // the simulation's measure
-  double lo = 0, hi = 0;
-  std::string paper;    // the paper's own measure, or its words
+  double lo = 0, hi = 0;  // it holds within [lo, hi]
+  std::string paper;    // the paper's own measure where its numbers give one, else its words
   bool holds = false;
 };
 
-// Every finding whose inputs `sim` has, in the paper's order.
+// The ids of every finding, in the paper's order (whatever the simulation gave).
+std::vector<std::string> PaperFindingIds();
+
+// Every finding whose inputs `sim` has, in the paper's order; `paper` is
+// scenarios/paper/paper_values.yaml.
 std::vector<Finding> PaperFindings(const PaperSim& sim, const YAML::Node& paper);
+
+// Pearson's correlation of two series over their common length (0 if either
+// is constant), and Spearman's rank correlation of a series against time.
+double Correlation(const std::vector<double>& a, const std::vector<double>& b);
+double TrendCorrelation(const std::vector<double>& a);
 
 }  // namespace vfsim

@@ -3,6 +3,8 @@
 
 #include "tools/paper/paper_figures.h"
 #include "tools/paper/paper_findings.h"
+#include "tools/paper/paper_runs.h"
+#include "tools/experiment/sensitivity.h"
 #include "tools/experiment/stats.h"
 #include "tools/experiment/sweep.h"
 
@@ -22,50 +24,29 @@ std::string PaperValuesPath() { return VFSIM_SOURCE_DIR "/scenarios/paper/paper_
 
 namespace {
 
-struct Row {  // one control law of a table, over its seeds
-  Stat pos, ori;
-  int faults = 0;
-  // The worst seed's share of ticks the twist limits, or a joint's speed
-  // limit, held the command back; the largest hand force and torque.
-  double twist_limited = 0, speed_limited = 0, hand_force_N = 0, hand_torque_Nm = 0;
-};
-
-Row Summarise(const std::vector<SweepRun>& runs) {
-  std::vector<double> pos, ori;
-  Row r;
-  for (const SweepRun& run : runs) {
-    if (!run.ran) {
-      ++r.faults;  // counted as not completed
-      continue;
-    }
-    pos.push_back(run.outcome.metrics.mean_pos_mm());
-    ori.push_back(run.outcome.metrics.mean_ori_deg());
-    r.faults += run.outcome.result.status != RunStatus::kCompleted;
-    const double ticks = std::max(1L, run.outcome.result.ticks);
-    r.twist_limited = std::max(r.twist_limited, run.outcome.result.safety.twist_limited_ticks / ticks);
-    r.speed_limited = std::max(r.speed_limited, run.outcome.result.safety.speed_limited_ticks / ticks);
-    r.hand_force_N = std::max(r.hand_force_N, run.outcome.metrics.max_hand_force_N);
-    r.hand_torque_Nm = std::max(r.hand_torque_Nm, run.outcome.metrics.max_hand_torque_Nm);
-  }
-  r.pos = Of(pos);
-  r.ori = Of(ori);
-  return r;
-}
-
 const char* kLaws[] = {"none", "manual", "autonomous"};
 
 bool Within2x(double sim, double paper) { return sim >= paper / 2 && sim <= paper * 2; }
 
+// "no (0.0012 rad/s)" or "**3 of 5 seeds** (...)": the loop's high-frequency
+// RMS (the larger block's, against its limit) and whether any seed rang.
+std::string RingCell(const PaperRow& r) {
+  const RingLimits limits;
+  const bool angular = r.ring_angular_radps / limits.angular_radps >= r.ring_linear_mps / limits.linear_mps;
+  const std::string rms = angular ? Fmt("%.4f rad/s", r.ring_angular_radps) : Fmt("%.2f mm/s", 1e3 * r.ring_linear_mps);
+  return r.ringing ? "**" + std::to_string(r.ringing) + " seed(s)** (" + rms + ")" : "no (" + rms + ")";
+}
+
 // The table; counts the predicted cells (manual, autonomous) within 2x.
-void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, const std::map<std::string, Row>& sim,
+void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, const std::map<std::string, PaperRow>& sim,
                 int* predicted_within, int* predicted) {
   md << "### " << title << "\n\n"
      << "| Control | pos. paper (mm) | pos. sim (mm) | sim/paper | ori. paper (deg) | ori. sim (deg) | sim/paper | "
-        "twist-limited ticks | joint-speed-limited ticks | peak hand force / torque |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+        "twist-limited ticks | joint-speed-limited ticks | peak hand force / torque | ringing |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const char* law : kLaws) {
     const double pp = paper[law]["pos_mm"].as<double>(), po = paper[law]["ori_deg"].as<double>();
-    const Row& r = sim.at(law);
+    const PaperRow& r = sim.at(law);
     const bool fitted = std::string(law) == "none";
     const auto mark = [&](double s, double p) {
       if (fitted) return std::string(" (fit)");
@@ -78,13 +59,13 @@ void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, co
        << Fmt("%.2f", r.pos.mean / pp) << mark(r.pos.mean, pp) << " | " << Fmt("%.4f", po) << " | "
        << PlusMinus(r.ori, "%.4f") << " | " << Fmt("%.2f", r.ori.mean / po) << mark(r.ori.mean, po) << " | "
        << Fmt("%.1f %%", 100 * r.twist_limited) << " | " << Fmt("%.1f %%", 100 * r.speed_limited) << " | "
-       << Fmt("%.1f N", r.hand_force_N) << " / " << Fmt("%.2f N·m", r.hand_torque_Nm) << " |\n";
+       << Fmt("%.1f N", r.hand_force_N) << " / " << Fmt("%.2f N·m", r.hand_torque_Nm) << " | " << RingCell(r) << " |\n";
   }
   md << "\n";
 }
 
 // The paper's findings as ratios to the uncompensated row, paper beside sim.
-void WriteRatios(std::ostream& md, const YAML::Node& paper, const std::map<std::string, Row>& sim) {
+void WriteRatios(std::ostream& md, const YAML::Node& paper, const std::map<std::string, PaperRow>& sim) {
   md << "| ratio to none | paper | sim |\n|---|---|---|\n";
   for (const char* law : {"manual", "autonomous"})
     for (const char* q : {"pos", "ori"}) {
@@ -115,20 +96,36 @@ std::string Images(const FigureFiles& f, const std::vector<std::string>& prefixe
 
 namespace {
 
-// The committed fit and the cross-checks: their values and residuals.
-void WriteFitFile(std::ostream& md, const std::string& path) {
+// The committed fit and the cross-checks: their values, each against its
+// range (a value within 2 % of a bound flagged), and residuals.
+void WriteFitFile(std::ostream& md, const std::string& path, const YAML::Node& calibration) {
   const YAML::Node fit = YAML::LoadFile(path);
   md << "`" << fs::path(path).filename().string() << "`, written by `" << fit["command"].as<std::string>()
      << "` (" << fit["evaluations"].as<int>() << " evaluations, objective " << Fmt("%.4f", fit["objective"].as<double>())
      << ").\n\n";
-  md << "| value | where | fitted |\n|---|---|---|\n";
-  const auto rows = [&](const YAML::Node& values, const std::string& where) {
-    for (const auto& [key, node] : LeafNodes(values))
-      md << "| `" << key << "` | " << where << " | " << Fmt("%.4g", node.as<double>()) << " |\n";
-  };
-  rows(fit["shared"], "every experiment");
-  for (auto it = fit["experiments"].begin(); it != fit["experiments"].end(); ++it)
-    rows(it->second, it->first.as<std::string>());
+  md << "| value | where | how | range | value | at a bound |\n|---|---|---|---|---|---|\n";
+  for (const YAML::Node& f : calibration["fixed"])
+    md << "| `" << f["key"].as<std::string>() << "` | every experiment | fixed: " << f["basis"].as<std::string>()
+       << " | | " << Fmt("%.4g", f["value"].as<double>()) << " | |\n";
+  for (const YAML::Node& p : fit["parameters"]) {
+    const std::string experiment = p["experiment"].as<std::string>();
+    const std::string bound = p["at_bound"].as<std::string>();
+    md << "| `" << p["key"].as<std::string>() << "` | " << (experiment.empty() ? "every experiment" : experiment)
+       << " | fitted | " << ShortestDecimal(p["min"].as<double>()) << " .. " << ShortestDecimal(p["max"].as<double>())
+       << " | " << Fmt("%.4g", p["value"].as<double>()) << " | "
+       << (bound == "no" ? "no"
+                         : "**at its " + bound + "**: the model cannot reach this row inside its range "
+                           "(`scenarios/paper/DISCUSSION.md` says which mechanism)")
+       << " |\n";
+  }
+  for (const YAML::Node& v : fit["chosen"]) {
+    std::string rows, among;
+    for (const YAML::Node& r : v["rows"]) rows += (rows.empty() ? "" : ", ") + r.as<std::string>();
+    for (const YAML::Node& a : v["among"]) among += (among.empty() ? "" : ", ") + a.as<std::string>();
+    md << "| `" << v["key"].as<std::string>() << "` | " << rows << " | chosen on the None rows: "
+       << v["basis"].as<std::string>() << " | among " << among << " | " << Fmt("%.4g", v["value"].as<double>())
+       << " | |\n";
+  }
   md << "\n";
   md << "| row | metric | paper | sim | sim/paper | fitted or predicted |\n|---|---|---|---|---|---|\n";
   for (const char* list : {"residuals", "checks"})
@@ -145,94 +142,39 @@ void WriteFitFile(std::ostream& md, const std::string& path) {
 void WriteCalibration(std::ostream& md, const std::string& paper_dir) {
   md << "## Calibration\n\n"
      << "Fitted on the None rows only (`scenarios/paper/calibration.yaml`, protocol `paper`, enforced by "
-        "`vfsim calibrate`): robot and servo values shared by both experiments, the hand's bias per experiment "
-        "within its human range, no controller setting. The paper's scenarios read the result, ";
-  WriteFitFile(md, paper_dir + "/fitted.yaml");
-  for (const char* cross : {"crosscheck_table1.fit.yaml", "crosscheck_table2.fit.yaml"}) {
-    const std::string path = paper_dir + "/" + cross;
+        "`vfsim calibrate`): robot and servo values shared by both experiments, the hand's within their documented "
+        "human ranges, no controller setting fitted; the one controller value the paper leaves open, the c_V of "
+        "no and autonomous compensation, chosen among candidates each refitted on the None rows. The paper's "
+        "scenarios read the result, ";
+  WriteFitFile(md, paper_dir + "/fitted.yaml", YAML::LoadFile(paper_dir + "/calibration.yaml"));
+  for (const char* cross : {"crosscheck_table1", "crosscheck_table2"}) {
+    const std::string path = paper_dir + "/" + cross + ".fit.yaml";
     if (!fs::exists(path)) continue;
     md << "**Cross-check**: the same knobs, the hand's bias shared, fitted on one table's None row and used to "
           "predict the other's: ";
-    WriteFitFile(md, path);
+    WriteFitFile(md, path, YAML::LoadFile(paper_dir + "/" + cross + ".yaml"));
   }
 }
 
 namespace {
 
-// Every run of the reproduction, by experiment.
-struct PaperRuns {
-  std::vector<SweepRun> kd;                                   // Fig. 5
-  std::map<std::string, std::map<std::string, Row>> tables;  // experiment -> law -> row
-  std::map<std::string, std::vector<SweepRun>> by_kd;         // the k_d sweep's runs by value
-  int faults = 0;
-  double far_travel_mm = 0;  // Sec. 6: the farthest the TCP went towards a far target
-};
-
-int Faults(const std::vector<SweepRun>& runs) {
-  int n = 0;
-  for (const SweepRun& r : runs) n += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
-  return n;
-}
-
-PaperRuns RunPaperExperiments(const std::string& paper_dir, const YAML::Node& paper, const std::string& out_dir,
-                              int trials, int jobs, bool progress, const std::atomic<bool>* stop, std::ostream& log) {
-  PaperRuns runs;
-  // Each experiment's folder is the reproduction's own: replaced every time.
-  SweepOptions options;
-  options.jobs = jobs;
-  options.existing = ExistingOutput::kForce;
-  options.progress = options.tty = progress;
-  options.stop = stop;
-  const auto sweep = [&](const std::string& file, const std::string& name, const std::vector<Vary>& varies,
-                         const std::string& dir) {
-    SweepSpec spec;
-    spec.file = paper_dir + "/" + file;
-    spec.name = name;
-    spec.varies = varies;
-    spec.trials = trials;
-    return RunSweep(spec, options, out_dir + "/" + dir);
-  };
-  std::string kd_values;
-  for (const YAML::Node& v : paper["kd_values"]) kd_values += (kd_values.empty() ? "" : ",") + v.as<std::string>();
-  log << "k_d sweep (Sec. 5.1, Fig. 5)\n";
-  const SweepResult kd = sweep("kd_sweep.yaml", "", {ParseVary("control.k_d=" + kd_values)}, "kd_sweep");
-  PrintSweepTable(kd.columns, kd.rows, log);
-  runs.kd = kd.runs;
-  for (const SweepRun& r : runs.kd) runs.by_kd[r.point.values[0]].push_back(r);
-  for (const char* experiment : {"translational", "pivot"}) {
-    for (const char* law : kLaws) {
-      log << experiment << ", " << law << "\n";
-      const SweepResult rows = sweep(std::string(experiment) + ".yaml", law, {}, std::string(experiment) + "/" + law);
-      runs.tables[experiment][law] = Summarise(rows.runs);
-      runs.faults += runs.tables[experiment][law].faults;
-    }
-  }
-  runs.faults += Faults(runs.kd);
-  for (const char* law : {"manual", "combined"}) {
-    log << "far target (Sec. 6), " << law << "\n";
-    const SweepResult far = sweep("far_target.yaml", law, {}, std::string("far_target/") + law);
-    runs.faults += Faults(far.runs);
-    for (const SweepRun& r : far.runs)
-      if (r.ran) runs.far_travel_mm = std::max(runs.far_travel_mm, r.outcome.metrics.max_travel_mm);
-  }
-  return runs;
-}
-
 void WriteTables(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, const FigureFiles& figs) {
   md << "## Tables I and II\n\n";
   int within = 0, predicted = 0;
-  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], runs.tables["translational"], &within,
+  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], runs.rows["translational"], &within,
              &predicted);
-  WriteRatios(md, paper["table1"], runs.tables["translational"]);
+  WriteRatios(md, paper["table1"], runs.rows["translational"]);
   md << Images(figs, {"figures/fig4_", "figures/fig6_", "figures/fig7_", "figures/fig8_"});
-  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], runs.tables["pivot"], &within,
+  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], runs.rows["pivot"], &within,
              &predicted);
-  WriteRatios(md, paper["table2"], runs.tables["pivot"]);
+  WriteRatios(md, paper["table2"], runs.rows["pivot"]);
   md << "**Predicted cells within 2× of the paper: " << within << " of " << predicted
      << ".** The None rows are fitted (`scenarios/paper/calibration.yaml`, below); the manual and autonomous rows "
         "are predictions. ✓ within 2×, ✗ not. The limited-tick columns are the worst seed's share of ticks at which "
         "the controller's twist limits, or a joint's speed limit, held the command back (the paper's runs must stay "
-        "under 5 %); the peak hand force and torque are the largest over the seeds.\n\n";
+        "under 5 %); the peak hand force and torque are the largest over the seeds. *Ringing*: the seeds whose "
+        "commanded twist carried more than 2 % of the twist limit (2 mm/s, 0.01 rad/s) as RMS above 20 Hz in most "
+        "0.5 s windows (`loop.ring`), and the largest such RMS over the seeds; no paper run may ring.\n\n";
   md << Images(figs, {"figures/fig9_", "figures/fig10_", "figures/fig11_"});
 }
 
@@ -250,7 +192,7 @@ void WriteKdSweep(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, co
       if (r.outcome.metrics.t_half_pos_s < 0) ++never;
       else half.push_back(r.outcome.metrics.t_half_pos_s);
     }
-    const Row row = Summarise(g);
+    const PaperRow row = Summarise(g);
     md << "| " << v.as<std::string>() << " | "
        << (half.empty() ? std::string("never") : PlusMinus(Of(half), "%.2f") + (never ? " (" + std::to_string(never) + " never)" : ""))
        << " | " << PlusMinus(Of(last), "%.3f") << " | " << PlusMinus(row.pos, "%.3f") << " | "
@@ -260,34 +202,123 @@ void WriteKdSweep(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, co
 }
 
 void WriteFindings(std::ostream& md, const YAML::Node& paper, const PaperRuns& runs, int trials) {
-  PaperSim sim;
-  for (const auto& [experiment, rows] : runs.tables)
-    for (const auto& [law, row] : rows) sim.tables[experiment][law] = {row.pos.mean, row.ori.mean};
-  for (const auto& [kd_text, g] : runs.by_kd) {
-    double first = 0, last = 0;
-    for (const SweepRun& r : g) {
-      first += r.outcome.metrics.first_pos_mm / static_cast<double>(g.size());
-      last += r.outcome.metrics.last_pos_mm / static_cast<double>(g.size());
-    }
-    sim.kd_first_last_mm[std::stod(kd_text)] = {first, last};
-  }
-  sim.far_target_travel_mm = runs.far_travel_mm;
-  const std::vector<Finding> findings = PaperFindings(sim, paper);
+  const std::vector<Finding> findings = PaperFindings(runs.sim, paper);
   int held = 0;
   for (const Finding& f : findings) held += f.holds;
   md << "## The paper's findings (Sec. 5–6)\n\n"
-     << held << " of " << findings.size() << " hold. Each is tested in `tests/paper/` with the same band, and "
-        "one that does not hold fails there, unless it is a deviation argued from evidence (`deviations` in "
+     << "**" << held << " of " << findings.size() << " hold.** Every sentence of Sec. 5 and 6 that states a number, "
+        "a ratio, an ordering, a shape or a comparison is a finding (`tools/paper/paper_findings.cc`; the sentences "
+        "read and left out, and why, in `scenarios/paper/README.md`). Each is tested in `tests/paper/` with the same "
+        "band, and one that does not hold fails there, unless it is a deviation argued from evidence (`deviations` in "
         "`scenarios/paper/paper_values.yaml`, the argument in `scenarios/paper/README.md`), which is then tested to "
-        "still not hold, with its evidence.\n\n"
-     << "| finding | paper | sim | band | held |\n|---|---|---|---|---|\n";
-  for (const Finding& f : findings)
-    md << "| " << f.claim << " (Sec. " << f.section << "; `" << f.id << "`) | " << f.paper << " | "
-       << Fmt("%.3f", f.value) << " | " << ShortestDecimal(f.lo) << " .. " << ShortestDecimal(f.hi) << " | "
-       << (f.holds ? "held" : "**not held**") << " |\n";
-  md << "\nSec. 6, the far target: " << trials << " seeds each of manual and combined "
+        "still not hold. Ratios are of the rows' means over "
+     << trials << " seeds; correlations and trends are per seed, then averaged.\n\n"
+     << "| # | the paper (Sec.) | measure | paper | sim | band | held |\n|---|---|---|---|---|---|---|\n";
+  int n = 0;
+  for (const Finding& f : findings) {
+    const std::string band = f.hi >= 1e299 ? "≥ " + ShortestDecimal(f.lo)
+                             : f.lo == f.hi ? "= " + ShortestDecimal(f.lo)
+                                            : Fmt("%.3g", f.lo) + " .. " + Fmt("%.3g", f.hi);
+    md << "| " << ++n << " | “" << f.quote << "” (" << f.section << "; `" << f.id << "`) | " << f.measure << " | "
+       << f.paper << " | " << Fmt("%.3f", f.value) << " | " << band << " | "
+       << (f.holds ? "held" : paper["deviations"][f.id] ? "**not held** (argued)" : "**not held**") << " |\n";
+  }
+  const auto travel = [&](const char* law) {
+    const auto it = runs.sim.far_travel_mm.find(law);
+    return it == runs.sim.far_travel_mm.end() ? -1.0 : it->second;
+  };
+  md << "\nSec. 6, the far target: " << trials << " seeds each of manual, combined and autonomous "
      << "(`scenarios/paper/far_target.yaml`), the target 100 mm away, nobody pushing, the default sensor and "
-        "dead-band; the TCP travelled at most " << Fmt("%.4f", runs.far_travel_mm) << " mm in 20 s.\n\n";
+        "dead-band; in 20 s the TCP travelled at most " << Fmt("%.4f", travel("manual")) << " mm (manual), "
+     << Fmt("%.4f", travel("combined")) << " mm (combined) and " << Fmt("%.1f", travel("autonomous"))
+     << " mm (autonomous).\n\n";
+}
+
+// The committed sensitivity study (scenarios/paper/sensitivity.fit.yaml):
+// the table, and its heat map among the figures.
+void WriteSensitivity(std::ostream& md, const std::string& paper_dir, const std::string& out_dir, bool figures,
+                      std::ostream& log) {
+  const std::string path = paper_dir + "/sensitivity.fit.yaml";
+  if (!fs::exists(path)) return;
+  const YAML::Node fit = YAML::LoadFile(path);
+  const std::vector<SensitivityCell> cells = ReadSensitivity(fit);
+  if (cells.empty()) return;
+  md << "## Sensitivity\n\n"
+     << "How much each of the 12 cells moves with each value a reader could doubt, fitted and fixed alike: "
+        "d ln(cell) / d ln(value) by central differences (±10 %; the delay ±1 step) about the cell's own value as "
+        "fitted, the seeds held (`scenarios/paper/sensitivity.yaml`, written by `"
+     << fit["command"].as<std::string>()
+     << "`). 1 means the cell grows in proportion; \"from 0\": the value is 0 as fitted, and the entry is "
+        "ln(cell at the step / cell at 0) for the step given; n/a: the cell's own value is 0 (c_V under manual).\n\n";
+  std::vector<std::string> keys, columns;
+  std::map<std::pair<std::string, std::string>, const SensitivityCell*> at;
+  const auto column = [](const SensitivityCell& c) {
+    return c.cell.experiment.substr(0, 5) + " " + c.cell.name.substr(0, 4) + " " + (c.cell.metric == "mean_pos_mm" ? "pos" : "ori");
+  };
+  for (const SensitivityCell& c : cells) {
+    if (std::find(keys.begin(), keys.end(), c.key) == keys.end()) keys.push_back(c.key);
+    if (std::find(columns.begin(), columns.end(), column(c)) == columns.end()) columns.push_back(column(c));
+    at[{c.key, column(c)}] = &c;
+  }
+  md << "| value (as fitted) |";
+  for (const std::string& c : columns) md << " " << c << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < columns.size(); ++i) md << "---|";
+  md << "\n";
+  for (const std::string& k : keys) {
+    md << "| `" << k << "` |";
+    for (const std::string& c : columns) {
+      const SensitivityCell* s = at.count({k, c}) ? at[{k, c}] : nullptr;
+      md << " " << (!s || s->how.rfind("n/a", 0) == 0 ? std::string("n/a")
+                                                      : Fmt("%+.2f", s->elasticity) + (s->how == "from 0" ? "°" : ""))
+         << " |";
+    }
+    md << "\n";
+  }
+  md << "\n° from 0, one-sided.\n\n";
+  if (figures) {
+    try {
+      DrawSensitivityMap(out_dir + "/figures/sensitivity.png", "Sensitivity of the 12 cells, d ln(cell) / d ln(value)",
+                         cells);
+      md << "![Sensitivity heat map](figures/sensitivity.png)\n\n*The table above as a heat map*\n\n";
+      log << "  figures/sensitivity.png\n";
+    } catch (const RenderError& e) {
+      md << "(The heat map was not drawn: " << e.what() << ")\n\n";
+    }
+  }
+}
+
+// Each predicted cell over the documented human range of the hand.
+void WriteHumanRange(std::ostream& md, const YAML::Node& paper, const std::vector<HumanBand>& bands,
+                     const PaperRuns& runs, int samples) {
+  md << "## The human range\n\n"
+     << "The paper reports one trial of one person. The predicted rows run again over every hand parameter's "
+        "documented human range (the `human` ranges of `scenarios/README.md`'s field table): a seeded Latin "
+        "hypercube of " << samples << " people, one trial each, robot and sensor as fitted. Each cell's 5–95 % band "
+        "over them, beside the paper's value.\n\n"
+     << "| row | metric | paper | sim (the fit, mean of the seeds) | 5 % | median | 95 % | paper inside the band | "
+        "within 2× or inside |\n|---|---|---|---|---|---|---|---|---|\n";
+  int met = 0, cells = 0;
+  for (const HumanBand& b : bands) {
+    const char* table = b.experiment == "translational" ? "table1" : "table2";
+    const PaperRow& row = runs.rows.at(b.experiment).at(b.law);
+    for (int pos = 1; pos >= 0; --pos) {
+      const std::vector<double>& v = pos ? b.pos_mm : b.ori_deg;
+      const double p = paper[table][b.law][pos ? "pos_mm" : "ori_deg"].as<double>();
+      const double sim = pos ? row.pos.mean : row.ori.mean;
+      const double lo = Quantile(v, 0.05), mid = Quantile(v, 0.5), hi = Quantile(v, 0.95);
+      const bool inside = p >= lo && p <= hi, ok = inside || Within2x(sim, p);
+      ++cells, met += ok;
+      const char* f = pos ? "%.4f" : "%.4f";
+      md << "| " << b.experiment << " " << b.law << " | " << (pos ? "pos (mm)" : "ori (deg)") << " | " << Fmt(f, p)
+         << " | " << Fmt(f, sim) << " | " << Fmt(f, lo) << " | " << Fmt(f, mid) << " | " << Fmt(f, hi) << " | "
+         << (inside ? "yes" : "no") << " | " << (ok ? "✓" : "✗") << " |\n";
+    }
+  }
+  int faults = 0, ringing = 0;
+  for (const HumanBand& b : bands) faults += b.faults, ringing += b.ringing;
+  md << "\n**Predicted cells within 2× of the paper or inside their human-range band: " << met << " of " << cells
+     << ".** Runs of the study that faulted: " << faults << "; that rang: " << ringing << ".\n\n";
 }
 
 }  // namespace
@@ -297,7 +328,11 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
   const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
   fs::create_directories(out_dir);
-  PaperRuns runs = RunPaperExperiments(paper_dir, paper, out_dir, trials, jobs, progress, stop, log);
+  PaperRuns runs = RunPaperMatrix(paper_dir, trials, jobs, out_dir, progress, stop, log);
+  const int people = 32;
+  std::vector<HumanBand> bands;
+  if (!(stop && stop->load())) bands = RunHumanRange(paper_dir, people, jobs, out_dir + "/human_range", progress, stop, log);
+  for (const HumanBand& b : bands) runs.faults += b.faults;
 
   FigureFiles figs;
   std::string render_error;
@@ -323,7 +358,9 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   WriteTables(md, paper, runs, figs);
   WriteKdSweep(md, paper, runs, figs);
   WriteFindings(md, paper, runs, trials);
+  if (!bands.empty()) WriteHumanRange(md, paper, bands, runs, people);
   WriteCalibration(md, paper_dir);
+  WriteSensitivity(md, paper_dir, out_dir, figures && render_error.empty(), log);
   if (!figs.videos.empty()) {
     md << "## Videos\n\nRendered offscreen (OSMesa), 854x480 at 30 fps of simulated time, the scenarios' first "
           "seed:\n\n";

@@ -1,0 +1,180 @@
+// The paper's runs: the matrix, each group as a sweep, and what the findings read.
+#include "tools/paper/paper_runs.h"
+
+#include <algorithm>
+#include <string>
+
+#include "tools/experiment/run_output.h"
+#include "tools/scenario/scenario_schema.h"
+
+namespace vfsim {
+
+const std::vector<PaperGroup>& PaperMatrix() {
+  static const std::vector<PaperGroup> m = {
+      {"kd", "", "kd_sweep.yaml", "kd_sweep", false},
+      {"translational", "none", "translational.yaml", "translational/none", true},
+      {"translational", "manual", "translational.yaml", "translational/manual", true},
+      {"translational", "autonomous", "translational.yaml", "translational/autonomous", true},
+      // Sec. 6's threshold combination on Table I's set-up, and Sec. 5's soft
+      // guidance against hard: what two findings compare the table with.
+      {"translational", "combined", "translational.yaml", "translational/combined", false},
+      {"translational", "none_hard", "translational.yaml", "translational/none_hard", false},
+      {"pivot", "none", "pivot.yaml", "pivot/none", true},
+      {"pivot", "manual", "pivot.yaml", "pivot/manual", true},
+      {"pivot", "autonomous", "pivot.yaml", "pivot/autonomous", true},
+      {"far_target", "manual", "far_target.yaml", "far_target/manual", false},
+      {"far_target", "combined", "far_target.yaml", "far_target/combined", false},
+      {"far_target", "autonomous", "far_target.yaml", "far_target/autonomous", false},
+  };
+  return m;
+}
+
+PaperRow Summarise(const std::vector<SweepRun>& runs) {
+  std::vector<double> pos, ori;
+  PaperRow r;
+  for (const SweepRun& run : runs) {
+    if (!run.ran) {
+      ++r.faults;  // counted as not completed
+      continue;
+    }
+    const RunResult& res = run.outcome.result;
+    pos.push_back(run.outcome.metrics.mean_pos_mm());
+    ori.push_back(run.outcome.metrics.mean_ori_deg());
+    r.faults += res.status != RunStatus::kCompleted;
+    const double ticks = static_cast<double>(std::max(1L, res.ticks));
+    r.twist_limited = std::max(r.twist_limited, res.safety.twist_limited_ticks / ticks);
+    r.speed_limited = std::max(r.speed_limited, res.safety.speed_limited_ticks / ticks);
+    r.hand_force_N = std::max(r.hand_force_N, run.outcome.metrics.max_hand_force_N);
+    r.hand_torque_Nm = std::max(r.hand_torque_Nm, run.outcome.metrics.max_hand_torque_Nm);
+    r.ringing += res.safety.ring.rings;
+    r.ring_angular_radps = std::max(r.ring_angular_radps, res.safety.ring.hf_rms_angular_radps);
+    r.ring_linear_mps = std::max(r.ring_linear_mps, res.safety.ring.hf_rms_linear_mps);
+    r.fixture_violations += res.safety.fixture_violation_ticks;
+  }
+  r.pos = Of(pos);
+  r.ori = Of(ori);
+  return r;
+}
+
+namespace {
+
+// A run's error series, every RowRuns::kSeriesEvery ticks, from its ticks.csv.
+void AddSeries(const std::string& ticks_csv, RowRuns* row) {
+  const std::map<std::string, std::vector<double>> t = ReadTicks(ticks_csv);
+  std::vector<double> pos, ori;
+  const std::vector<double>&p = t.at("err_pos_mm"), &o = t.at("err_ori_deg");
+  for (std::size_t i = 0; i < p.size(); i += RowRuns::kSeriesEvery) pos.push_back(p[i]), ori.push_back(o[i]);
+  row->pos_series.push_back(std::move(pos));
+  row->ori_series.push_back(std::move(ori));
+}
+
+}  // namespace
+
+PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, const std::string& out_dir,
+                         bool progress, const std::atomic<bool>* stop, std::ostream& log) {
+  PaperRuns runs;
+  const YAML::Node paper = YAML::LoadFile(paper_dir + "/paper_values.yaml");
+  // Each group's folder is the reproduction's own: replaced every time.
+  SweepOptions options;
+  options.jobs = jobs;
+  options.existing = ExistingOutput::kForce;
+  options.progress = options.tty = progress;
+  options.stop = stop;
+  for (const PaperGroup& g : PaperMatrix()) {
+    SweepSpec spec;
+    spec.file = paper_dir + "/" + g.file;
+    spec.name = g.law;
+    spec.trials = trials;
+    if (g.experiment == "kd") {
+      std::string values;
+      for (const YAML::Node& v : paper["kd_values"]) values += (values.empty() ? "" : ",") + v.as<std::string>();
+      spec.varies = {ParseVary("control.k_d=" + values)};
+      log << "k_d sweep (Sec. 5.1, Fig. 5)\n";
+    } else {
+      log << g.experiment << ", " << g.law << "\n";
+    }
+    const std::string dir = out_dir + "/" + g.dir;
+    const SweepResult result = RunSweep(spec, options, dir);
+    if (g.experiment == "kd") {
+      PrintSweepTable(result.columns, result.rows, log);
+      for (const SweepRun& r : result.runs) runs.by_kd[r.point.values[0]].push_back(r);
+      for (const auto& [text, group] : runs.by_kd) {
+        KdRun k;
+        int n = 0;
+        for (const SweepRun& r : group) {
+          if (!r.ran) continue;
+          ++n;
+          k.first_mm += r.outcome.metrics.first_pos_mm, k.last_mm += r.outcome.metrics.last_pos_mm;
+          k.mean_pos_mm += r.outcome.metrics.mean_pos_mm(), k.mean_ori_deg += r.outcome.metrics.mean_ori_deg();
+        }
+        if (n == 0) continue;
+        k.first_mm /= n, k.last_mm /= n, k.mean_pos_mm /= n, k.mean_ori_deg /= n;
+        runs.sim.kd[std::stod(text)] = k;
+      }
+    } else if (g.experiment == "far_target") {
+      double travel = 0;
+      for (const SweepRun& r : result.runs)
+        if (r.ran) travel = std::max(travel, r.outcome.metrics.max_travel_mm);
+      runs.sim.far_travel_mm[g.law] = travel;
+    } else {
+      RowRuns& row = runs.sim.rows[g.experiment][g.law];
+      for (const SweepRun& r : result.runs) {
+        if (!r.ran) continue;
+        row.pos_mm.push_back(r.outcome.metrics.mean_pos_mm());
+        row.ori_deg.push_back(r.outcome.metrics.mean_ori_deg());
+        if (r.scenario.record_ticks) AddSeries(dir + "/" + r.point.dir_name + "/ticks.csv", &row);
+      }
+    }
+    runs.rows[g.experiment][g.law] = Summarise(result.runs);
+    for (const SweepRun& r : result.runs) runs.faults += !r.ran || r.outcome.result.status != RunStatus::kCompleted;
+  }
+  return runs;
+}
+
+std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, int jobs, const std::string& out_dir,
+                                     bool progress, const std::atomic<bool>* stop, std::ostream& log) {
+  SweepOptions options;
+  options.jobs = jobs;
+  options.existing = ExistingOutput::kForce;
+  options.progress = options.tty = progress;
+  options.stop = stop;
+  Design design;
+  design.samples = samples;
+  design.kind = "lhs";
+  design.seed = 1;
+  for (const HumanRangeDoc& h : HumanRanges(ScenarioSchema())) design.bounds.push_back({h.key, h.lo, h.hi});
+  std::vector<HumanBand> bands;
+  for (const PaperGroup& g : PaperMatrix()) {
+    if (!g.table || g.law == "none") continue;  // the predicted rows
+    log << "human range: " << g.experiment << ", " << g.law << " (" << samples << " people)\n";
+    SweepSpec spec;
+    spec.file = paper_dir + "/" + g.file;
+    spec.name = g.law;
+    spec.sets = {"record.ticks=false"};
+    spec.design = design;
+    spec.trials = 1;
+    const SweepResult result = RunSweep(spec, options, out_dir + "/" + g.dir);
+    HumanBand b{g.experiment, g.law, {}, {}, 0, 0};
+    for (const SweepRun& r : result.runs) {
+      if (!r.ran || r.outcome.result.status != RunStatus::kCompleted) {
+        ++b.faults;
+        continue;
+      }
+      b.pos_mm.push_back(r.outcome.metrics.mean_pos_mm());
+      b.ori_deg.push_back(r.outcome.metrics.mean_ori_deg());
+      b.ringing += r.outcome.result.safety.ring.rings;
+    }
+    bands.push_back(std::move(b));
+  }
+  return bands;
+}
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(at);
+  return i + 1 < v.size() ? v[i] + (at - static_cast<double>(i)) * (v[i + 1] - v[i]) : v.back();
+}
+
+}  // namespace vfsim

@@ -1,0 +1,72 @@
+// The paper's experiment matrix, declared once, and running it: the k_d
+// sweep (Sec. 5.1), the translational and pivot tables (Sec. 5.2) with the
+// rows the findings compare them with, and Sec. 6's far target. `vfsim
+// reproduce` runs it into results/ and tests/paper into a scratch folder, and
+// both read the same PaperSim.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "tools/experiment/stats.h"
+#include "tools/experiment/sweep.h"
+#include "tools/paper/paper_findings.h"
+
+namespace vfsim {
+
+// One group of runs: a scenario file of scenarios/paper/ and its variant.
+struct PaperGroup {
+  std::string experiment;  // the PaperSim row's experiment, or "kd" / "far_target"
+  std::string law;         // the variant: "none", "manual", ... ("" for the k_d sweep)
+  std::string file;        // in scenarios/paper/
+  std::string dir;         // its folder under the results, e.g. "translational/none"
+  bool table = false;      // a row of Table I or II
+};
+// Every group, in the order they run and are reported.
+const std::vector<PaperGroup>& PaperMatrix();
+
+// A row as REPORT.md shows it, over its seeds.
+struct PaperRow {
+  Stat pos, ori;
+  int faults = 0;
+  // The worst seed's share of ticks at which the twist limits, or a joint's
+  // speed limit, held the command back; the largest hand force and torque.
+  double twist_limited = 0, speed_limited = 0, hand_force_N = 0, hand_torque_Nm = 0;
+  int ringing = 0;              // seeds whose loop rang
+  double ring_angular_radps = 0, ring_linear_mps = 0;  // the largest high-frequency RMS over the seeds
+  long fixture_violations = 0;  // ticks past the fixture's bound, over the seeds
+};
+
+struct PaperRuns {
+  PaperSim sim;
+  std::map<std::string, std::map<std::string, PaperRow>> rows;  // every group's, by experiment and law
+  std::map<std::string, std::vector<SweepRun>> by_kd;          // the k_d sweep's runs by value
+  int faults = 0;
+};
+
+// Runs every group with `trials` seeds into out_dir/<group dir>/ (each
+// folder replaced), `jobs` at a time.
+PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, const std::string& out_dir,
+                         bool progress, const std::atomic<bool>* stop, std::ostream& log);
+
+// The row of a group's runs.
+PaperRow Summarise(const std::vector<SweepRun>& runs);
+
+// The predicted rows over the documented human range of the hand: a seeded
+// Latin hypercube of every hand parameter with a human range (the scenario
+// schema's), `samples` points, one trial each, the rest of the scenario as
+// fitted. Each predicted cell's spread over the people the ranges allow.
+struct HumanBand {
+  std::string experiment, law;
+  std::vector<double> pos_mm, ori_deg;  // each sample's mean error
+  int faults = 0, ringing = 0;
+};
+std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, int jobs, const std::string& out_dir,
+                                     bool progress, const std::atomic<bool>* stop, std::ostream& log);
+// The q-quantile (0..1) of v, linearly interpolated.
+double Quantile(std::vector<double> v, double q);
+
+}  // namespace vfsim
