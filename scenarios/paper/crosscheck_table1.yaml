@@ -1,6 +1,7 @@
 # Cross-check: the knobs of calibration.yaml, the hand's bias shared by both
-# experiments, fitted on Table 1's None row alone; Table 2's None row is
-# predicted (checks). Not read by any scenario; REPORT.md shows the result.
+# experiments, fitted on Table 1's None row alone; the other table's None
+# row is predicted (checks). Not read by any scenario; REPORT.md shows the
+# result.
 #   vfsim calibrate scenarios/paper/crosscheck_table1.yaml -j 2 -o out/cross1 --write
 protocol: paper
 output: crosscheck_table1.fit.yaml
@@ -13,8 +14,7 @@ fixed:
     value: 11
     basis: "as in calibration.yaml"
 knobs:
-  - {key: servo.bandwidth_hz, min: 30, max: 200, start: 120, shared: true}
-  - {key: servo.velocity_scale_error, min: 0, max: 0.1, start: 0.03, shared: true}
+  - {key: servo.bandwidth_hz, min: 30, max: 250, start: 150, shared: true}
   - {key: hand.effort.bias_N, min: 0, max: 8, start: 2, shared: true}
 targets:
   - {scenario: translational.yaml, name: none, metric: mean_pos_mm, paper: table1.none.pos_mm}

@@ -13,19 +13,27 @@ table2:  # Sec. 5.2.2, rotational VF: a 360 deg pivot about base z
 # faster compensation as k_d grows, no significant improvement past 0.9.
 kd_values: [0, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99]
 gains: {k_d: 0.9, k_V: 5}
-# The one finding the simulation does not reproduce, with the evidence that
-# no reading in reach gives it together with the others
-# (scenarios/paper/README.md, "Table I's manual orientation"). tests/paper
-# asserts that it still does not hold (so that a model that reproduces it
-# says so) and that both halves of the evidence still stand; REPORT.md lists
-# it as not held.
+# The findings the simulation does not reproduce, with the evidence that no
+# mechanism in reach gives them together with the paper's other rows
+# (scenarios/paper/README.md, "The findings not reproduced"). tests/paper
+# asserts that each still does not hold (so that a model that reproduces it
+# says so) and that its evidence still stands; REPORT.md lists them as not held.
 deviations:
   translational.manual_ori_about_none: >-
     Under hard guidance, with e_V in SI units, manual compensation can only
     turn the tool toward the fixture, so its orientation error in translation
-    is what the arm's own imperfections leave; every such source in the model
-    (servo lag, transport delay, per-joint velocity-gain error) that gives
-    Table I's 0.35 deg also drives the uncompensated pivot at least 6x past
-    Table II's 3.2 mm (the model's ratio of the two is 0.008-0.019 deg/mm, the
-    paper's 0.110). Read with e_V in millimetres inside Eq. 15 the finding
+    is what the arm's own imperfections leave. Each arm-side source in the
+    model that would give Table I's 0.35 deg fails another row first: a
+    velocity-gain error drives the uncompensated pivot far off its point (the
+    model's ratio of the two is 0.008-0.013 deg/mm, the paper's 0.110), and a
+    velocity offset drifts the uncompensated translation's orientation too
+    (none above 1.5x the paper's wherever manual comes within 2x; manual/none
+    stays below 0.5). Read with e_V in millimetres inside Eq. 15 the finding
     holds, but k_d then no longer grades the compensation of Sec. 5.1 (Fig. 5).
+  pivot.none_ori_increases: >-
+    The uncompensated pivot's orientation error follows the turn's speed (the
+    servo's lag), up and back, rather than growing steadily. The mechanism
+    that makes it grow and stay, the forearm's weight leaking through soft
+    guidance, overshoots the paper's mean (above 1.25x from 0.5 N on) before
+    the growth is steady (rank correlation with time below 0.8): the None
+    rows' fit sets it to 0.

@@ -89,10 +89,19 @@ TEST(PaperScenarios, StayInsideTheirLimitsAndNoneRings) {
   }
 }
 
-// The evidence behind the deviations (scenarios/paper/README.md, "Table I's
-// manual orientation"): a row's mean errors over the seeds with overrides.
+// The evidence behind the deviations (scenarios/paper/README.md, "The
+// findings not reproduced"): a row's mean errors over the seeds with overrides.
 struct Mean {
   double pos_mm = 0, ori_deg = 0;
+};
+
+// The orientation error every RowRuns::kSeriesEvery ticks, as the findings sample it.
+struct SeriesRecorder : TickSink {
+  std::vector<double> ori_deg;
+  long n = 0;
+  void OnTick(const TickRecord& r) override {
+    if (n++ % RowRuns::kSeriesEvery == 0) ori_deg.push_back(r.control.error.ori_rad * 180 / kPi);
+  }
 };
 
 Mean RunRow(const std::string& file, const std::string& name, std::vector<std::string> sets) {
@@ -110,23 +119,63 @@ Mean RunRow(const std::string& file, const std::string& name, std::vector<std::s
 }
 
 // Under hard guidance manual compensation never leaves more orientation error
-// in translation than the arm's own imperfections make; those imperfections
-// also move the uncompensated pivot off its point. The paper's ratio of the
-// two, Table I manual orientation over Table II position without
-// compensation, is 0.349 / 3.176 = 0.110 deg/mm. For each arm-side source in
-// the model at sizes that give Table I's manual orientation its order
-// (a per-joint velocity-gain error, a velocity reference offset), the model's
-// ratio stays below half of that: no amount of it gives both.
-TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutTableIIsDrift) {
-  const double paper = Paper()["table1"]["manual"]["ori_deg"].as<double>() /
-                       Paper()["table2"]["none"]["pos_mm"].as<double>();
-  for (const std::string e : {"servo.velocity_scale_error=0.03", "servo.velocity_scale_error=0.08",
-                              "servo.velocity_offset_fraction=0.0002", "servo.velocity_offset_fraction=0.0005"}) {
-    const Mean t1 = RunRow("translational.yaml", "manual", {e});
-    const Mean t2 = RunRow("pivot.yaml", "none", {e, "control.c_V=0"});
+// in translation than the arm's own imperfections make. The arm-side sources
+// in reach each fail one of the paper's other rows first:
+// - a per-joint velocity-gain error moves the uncompensated pivot off its
+//   point: the model's ratio of Table I's manual orientation to Table II's
+//   uncompensated position (hard guidance) stays below half the paper's,
+//   0.349 / 3.176 = 0.110 deg/mm, at any size;
+// - a velocity reference offset (the arm creeping) drifts the uncompensated
+//   translation's orientation as well: wherever it brings Table I's manual
+//   orientation within 2x of the paper's, Table I's None orientation is more
+//   than 1.5x the paper's, which the None rows' fit refuses.
+TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutFailingAnotherRow) {
+  const YAML::Node t1 = Paper()["table1"];
+  const double paper = t1["manual"]["ori_deg"].as<double>() / Paper()["table2"]["none"]["pos_mm"].as<double>();
+  for (const std::string e : {"servo.velocity_scale_error=0.03", "servo.velocity_scale_error=0.08"}) {
+    const Mean manual = RunRow("translational.yaml", "manual", {e});
+    const Mean pivot = RunRow("pivot.yaml", "none", {e, "control.c_V=0"});
     std::printf("%s: Table I manual %.4f deg, Table II none (hard) %.3f mm: %.4f deg/mm, paper %.3f\n", e.c_str(),
-                t1.ori_deg, t2.pos_mm, t1.ori_deg / t2.pos_mm, paper);
-    EXPECT_LT(t1.ori_deg / t2.pos_mm, paper / 2) << e;
+                manual.ori_deg, pivot.pos_mm, manual.ori_deg / pivot.pos_mm, paper);
+    EXPECT_LT(manual.ori_deg / pivot.pos_mm, paper / 2) << e;
+  }
+  for (const std::string e : {"servo.velocity_offset_fraction=0.0001", "servo.velocity_offset_fraction=0.0002"}) {
+    const Mean manual = RunRow("translational.yaml", "manual", {e});
+    const Mean none = RunRow("translational.yaml", "none", {e});
+    std::printf("%s: Table I manual %.4f deg (paper %.4f), none %.4f deg (paper %.4f)\n", e.c_str(), manual.ori_deg,
+                t1["manual"]["ori_deg"].as<double>(), none.ori_deg, t1["none"]["ori_deg"].as<double>());
+    if (manual.ori_deg >= t1["manual"]["ori_deg"].as<double>() / 2) {
+      EXPECT_GT(none.ori_deg, 1.5 * t1["none"]["ori_deg"].as<double>()) << e;
+    }
+    EXPECT_LT(manual.ori_deg / none.ori_deg, 0.55) << e << ": manual would then leave it about where none does";
+  }
+}
+
+// The uncompensated pivot's orientation error "continuously increased": in
+// the model it follows the turn's speed (the servo's lag), up and back. What
+// makes it grow and stay (the forearm's weight leaking through soft guidance)
+// overshoots the paper's mean before the growth is steady: with 0.5 to 2 N on
+// the pointer the rank correlation with time stays below 0.8 while the mean
+// orientation error passes 1.25x the paper's, which the None rows' fit
+// refuses (it fits the bias at 0).
+TEST(PaperDeviation, WhatWouldMakeThePivotsOrientationGrowOvershootsItsNoneRow) {
+  const double paper = Paper()["table2"]["none"]["ori_deg"].as<double>();
+  for (const char* bias : {"0.5", "1", "2"}) {
+    RowRuns row;
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      const Scenario s = LoadScenario(kDir + "/pivot.yaml", "none",
+                                      {std::string("hand.effort.bias_N=") + bias, "seed=" + std::to_string(seed)});
+      SeriesRecorder rec;
+      const RunOutcome o = RunInMemory(s, *LoadRobot(s), nullptr, &rec);
+      row.ori_deg.push_back(o.metrics.mean_ori_deg());
+      row.ori_series.push_back(rec.ori_deg);
+    }
+    double trend = 0;
+    for (const auto& series : row.ori_series) trend += TrendCorrelation(series) / kSeeds;
+    std::printf("bias %s N: Table II none orientation %.3f deg (paper %.3f), rank correlation with time %.2f\n", bias,
+                row.ori(), paper, trend);
+    EXPECT_LT(trend, 0.8) << bias;
+    EXPECT_GT(row.ori(), 1.25 * paper) << bias;
   }
 }
 

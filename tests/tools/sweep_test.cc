@@ -5,6 +5,7 @@
 #include <set>
 
 #include "tools/scenario/sha256.h"
+#include "tools/experiment/csv.h"
 #include "tools/experiment/parallel.h"
 #include "tools/experiment/sweep.h"
 
@@ -120,6 +121,23 @@ TEST(ParallelFor, AWorkThatThrowsSurfacesItsExceptionAfterTheJoin) {
   std::vector<std::atomic<int>> count(100);
   ParallelFor(count.size(), 2, nullptr, [&](std::size_t i) { ++count[i]; });
   for (const auto& c : count) EXPECT_EQ(c.load(), 1);
+}
+
+}  // namespace
+}  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// RFC 4180: a field with a comma, a quote or a line break is quoted and its
+// quotes doubled; sweep.csv's value columns are always quoted.
+TEST(Csv, FieldsAreEscapedAsRfc4180Says) {
+  EXPECT_EQ(CsvField("servo.bandwidth_hz"), "servo.bandwidth_hz");
+  EXPECT_EQ(CsvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(CsvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(CsvField("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(CsvQuoted("[0, 1, 0]"), "\"[0, 1, 0]\"");
+  EXPECT_EQ(CsvQuoted("x\"y"), "\"x\"\"y\"");
 }
 
 }  // namespace

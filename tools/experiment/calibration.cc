@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "sim/render/plot.h"
+#include "tools/experiment/csv.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/parallel.h"
 #include "tools/experiment/sensitivity.h"
@@ -656,9 +657,10 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   {
     std::ofstream csv(out_dir + "/evaluations.csv");
     csv << "evaluation";
-    for (const FitParameter& p : params) csv << "," << p.Label(c);
+    for (const FitParameter& p : params) csv << "," << CsvField(p.Label(c));
     csv << ",objective";
-    for (const TargetResult& t : final_ev.targets) csv << "," << t.target.experiment << "." << t.target.name << "." << t.target.metric;
+    for (const TargetResult& t : final_ev.targets)
+      csv << "," << CsvField(t.target.experiment + "." + t.target.name + "." + t.target.metric);
     csv << "\n";
     for (std::size_t i = 0; i < history.size(); ++i) {
       csv << i + 1;

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+
+#include <nlohmann/json.hpp>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -66,8 +68,8 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
     out.metrics = log.metrics();
   }  // ticks.csv is complete before the summary says so
   WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
-  std::ofstream(dir + "/timing.json") << "{\n  \"wall_time_s\": " << out.result.wall_time_s
-                                      << ",\n  \"sim_time_s\": " << out.result.sim_time_s << "\n}\n";
+  const nlohmann::ordered_json timing = {{"wall_time_s", out.result.wall_time_s}, {"sim_time_s", out.result.sim_time_s}};
+  std::ofstream(dir + "/timing.json") << timing.dump(2) << "\n";
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/render/heat_map.h"
+#include "tools/experiment/csv.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/parallel.h"
 #include "tools/scenario/scenario_reader.h"
@@ -158,9 +159,10 @@ void WriteSensitivityCsv(const std::string& path, const std::vector<SensitivityC
   std::ofstream csv(path);
   csv << "key,experiment,name,metric,value,minus,plus,cell_minus,cell_plus,elasticity,how\n";
   for (const SensitivityCell& s : cells)
-    csv << s.key << "," << s.cell.experiment << "," << s.cell.name << "," << s.cell.metric << "," << ShortestDecimal(s.value)
+    csv << CsvField(s.key) << "," << CsvField(s.cell.experiment) << "," << CsvField(s.cell.name) << "," << s.cell.metric
+        << "," << ShortestDecimal(s.value)
         << "," << ShortestDecimal(s.minus) << "," << ShortestDecimal(s.plus) << "," << ShortestDecimal(s.cell_minus) << ","
-        << ShortestDecimal(s.cell_plus) << "," << ShortestDecimal(s.elasticity) << "," << s.how << "\n";
+        << ShortestDecimal(s.cell_plus) << "," << ShortestDecimal(s.elasticity) << "," << CsvField(s.how) << "\n";
   if (!csv) throw std::runtime_error(path + ": cannot write");
 }
 

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tools/scenario/build_info.h"
+#include "tools/experiment/csv.h"
 #include "tools/experiment/parallel.h"
 #include "tools/experiment/stats.h"
 
@@ -330,11 +331,11 @@ void WriteCsv(const fs::path& path, const std::string& provenance, const std::ve
   std::ofstream csv(path);
   csv << "# " << provenance << "\n";
   csv << "run";
-  for (const std::string& c : columns) csv << "," << c;
+  for (const std::string& c : columns) csv << "," << CsvField(c);
   csv << ",seed,status,fixture_violation_ticks,rings,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
   for (const SweepRow& r : rows) {
     csv << r.point.dir_name;
-    for (const std::string& v : r.point.values) csv << ",\"" << v << "\"";
+    for (const std::string& v : r.point.values) csv << "," << CsvQuoted(v);
     char buf[256];
     std::snprintf(buf, sizeof buf, ",%llu,%s,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g\n",
                   static_cast<unsigned long long>(r.point.seed), r.status.c_str(), r.fixture_violation_ticks,
