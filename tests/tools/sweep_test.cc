@@ -142,3 +142,25 @@ TEST(Csv, FieldsAreEscapedAsRfc4180Says) {
 
 }  // namespace
 }  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// A design's points are folders named by their number in it, however many
+// keys it samples (17 keys of values would pass the file system's 255
+// characters); their values are the points' own, in sweep.csv's columns.
+TEST(Sweep, ADesignsFoldersAreNumberedAndItsValuesKept) {
+  SweepSpec spec;
+  spec.design.samples = 12;
+  for (int k = 0; k < 17; ++k)
+    spec.design.bounds.push_back({"hand.impedance.a_rather_long_key_number_" + std::to_string(k), 1, 2});
+  const std::vector<SweepPoint> p = ExpandSweep(spec, 1);
+  ASSERT_EQ(p.size(), 12u);
+  EXPECT_EQ(p[0].dir_name, "sample=00__seed=1");
+  EXPECT_EQ(p[11].dir_name, "sample=11__seed=1");
+  EXPECT_EQ(p[3].values.size(), 17u);
+  EXPECT_EQ(p[3].values, SampleDesign(spec.design)[3]);
+}
+
+}  // namespace
+}  // namespace vfsim

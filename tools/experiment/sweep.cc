@@ -192,16 +192,22 @@ std::vector<SweepPoint> ExpandSweep(const SweepSpec& spec, std::uint64_t base_se
   }
   if (spec.design.samples > 0) {
     const std::vector<std::vector<std::string>> samples = SampleDesign(spec.design);
+    // A sample's folder is named by its number in the design (its values are
+    // in sweep.csv and its scenario.yaml): a name of every sampled value
+    // would pass the file system's 255 characters for a dozen keys.
+    const int width = static_cast<int>(std::to_string(samples.size() - 1).size());
     std::vector<SweepPoint> next;
     for (const SweepPoint& p : points)
-      for (const std::vector<std::string>& sample : samples) {
+      for (std::size_t i = 0; i < samples.size(); ++i) {
         SweepPoint q = p;
-        for (std::size_t k = 0; k < sample.size(); ++k) {
+        for (std::size_t k = 0; k < samples[i].size(); ++k) {
           const std::string& key = spec.design.bounds[k].key;
-          q.overrides.push_back({"--bounds", key + "=" + sample[k]});
-          q.values.push_back(sample[k]);
-          q.dir_name += (q.dir_name.empty() ? "" : "__") + key + "=" + sample[k];
+          q.overrides.push_back({"--bounds", key + "=" + samples[i][k]});
+          q.values.push_back(samples[i][k]);
         }
+        std::string number = std::to_string(i);
+        number.insert(0, static_cast<std::size_t>(width) - number.size(), '0');
+        q.dir_name += (q.dir_name.empty() ? "" : "__") + std::string("sample=") + number;
         next.push_back(q);
       }
     points = next;
@@ -220,6 +226,10 @@ std::vector<SweepPoint> ExpandSweep(const SweepSpec& spec, std::uint64_t base_se
       q.overrides.push_back({seeds ? "--vary" : "--trials", "seed=" + std::to_string(seed)});
       const std::string raw = q.dir_name + (q.dir_name.empty() ? "" : "__") + "seed=" + std::to_string(seed);
       q.dir_name = Sanitised(raw);
+      if (q.dir_name.size() > 240)
+        throw InputError("--vary: the folder name " + q.dir_name.substr(0, 60) + "... is " +
+                         std::to_string(q.dir_name.size()) +
+                         " characters long (allowed: up to 240; vary fewer keys at once, or sample them with --bounds)");
       // Values that differ only in characters a folder name cannot hold would share a folder.
       if (const auto [it, fresh] = folders.emplace(q.dir_name, raw); !fresh)
         throw InputError("--vary: " + it->second + " and " + raw + " would both be the folder " + q.dir_name +
