@@ -7,6 +7,7 @@
 # and why the others are not fitted.
 #   vfsim calibrate scenarios/paper/calibration.yaml -j 2 -o out/fit --write
 # writes fitted.yaml, which the paper's scenarios read.
+kind: calibration
 protocol: paper
 output: fitted.yaml
 paper_values: paper_values.yaml   # where the targets' `paper:` keys are looked up

@@ -1,5 +1,6 @@
 # Written by vfsim 0.1.0 calibrate from crosscheck_table1.yaml. Scenarios read `shared` and their experiment's values through
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
+kind: fit
 command: vfsim calibrate scenarios/paper/crosscheck_table1.yaml -j 2 --write
 objective: 0.04803507390124204
 evaluations: 42

@@ -3,6 +3,7 @@
 # row is predicted (checks). Not read by any scenario; REPORT.md shows the
 # result.
 #   vfsim calibrate scenarios/paper/crosscheck_table2.yaml -j 2 -o out/cross2 --write
+kind: calibration
 protocol: paper
 output: crosscheck_table2.fit.yaml
 paper_values: paper_values.yaml   # where the targets' `paper:` keys are looked up

@@ -1,6 +1,7 @@
 # The paper's numbers (Castillo-Cruces & Wahrburg, Robotica 2009), read by the
 # regression tests (tests/paper/) and by `vfsim reproduce` for REPORT.md.
 # Mean position (mm) and orientation (deg) error, Eq. (19).
+kind: paper_values
 table1:  # Sec. 5.2.1, translational VF along base y
   none:       {pos_mm: 6.4582, ori_deg: 0.3044}
   manual:     {pos_mm: 0.1006, ori_deg: 0.3492}

@@ -4,6 +4,7 @@
 # scenario value as fitted (fitted.yaml), the seeds held. Nothing is fitted.
 # REPORT.md shows the table and a heat map.
 #   vfsim calibrate scenarios/paper/sensitivity.yaml -j 2 -o out/sens --write
+kind: calibration
 protocol: paper
 output: sensitivity.fit.yaml
 paper_values: paper_values.yaml

@@ -124,12 +124,23 @@ check "a sweep with three --set keeps the file's hand" grep -q "amplitude_mm: 40
 
 # vfsim calibrate as a user meets it: a bad file exits 2 naming file:line:key
 # and writes nothing; a small fit exits 0 and writes its three files.
-printf 'protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 20}\n' > "$work/bad_cal.yaml"
+printf 'kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 20}\n' > "$work/bad_cal.yaml"
 "$vfsim" calibrate "$work/bad_cal.yaml" -o "$work/bad_cal_out" 2> "$work/bad_cal.err"
 check "a bad calibration file exits 2" test $? -eq 2
-check "it names file, line and key" grep -q "bad_cal.yaml:3: knobs\[0\].max: not above min" "$work/bad_cal.err"
+check "it names file, line and key" grep -q "bad_cal.yaml:4: knobs\[0\].max: not above min" "$work/bad_cal.err"
 check "and writes nothing" test ! -e "$work/bad_cal_out"
+# Each command refuses another command's file, naming the command that reads it.
+"$vfsim" run "$src/scenarios/paper/calibration.yaml" -o "$work/wrong_kind" > /dev/null 2> "$work/wrong_kind.err"
+check "vfsim run on a calibration file exits 2" test $? -eq 2
+check "naming vfsim calibrate" grep -q "calibration.yaml:[0-9]*: kind: calibration: this is a calibration file, read by \`vfsim calibrate\`" "$work/wrong_kind.err"
+"$vfsim" calibrate "$short" -o "$work/wrong_kind2" > /dev/null 2> "$work/wrong_kind2.err"
+check "vfsim calibrate on a scenario exits 2" test $? -eq 2
+check "naming vfsim run" grep -q "kind: missing: a file without \`kind:\` is a scenario, read by \`vfsim run\`" "$work/wrong_kind2.err"
+"$vfsim" run "$src/scenarios/paper/fitted.yaml" -o "$work/wrong_kind3" > /dev/null 2> "$work/wrong_kind3.err"
+check "vfsim run on a fit names what reads it" grep -q "kind: fit: this is a fit file, read by a scenario's \`calibration: {file, experiment}\`" "$work/wrong_kind3.err"
+check "and nothing is written" test ! -e "$work/wrong_kind" -a ! -e "$work/wrong_kind2" -a ! -e "$work/wrong_kind3"
 cat > "$work/cal.yaml" <<YAML
+kind: calibration
 protocol: free
 seeds: [1]
 budget: {evaluations: 4}

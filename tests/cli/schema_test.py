@@ -49,14 +49,15 @@ def load(path):
 
 
 def scenario_files():
-    """Committed scenarios: every YAML under scenarios/ but the calibration
-    files and the fits (their own formats, see scenarios/README.md)."""
-    for p in sorted((ROOT / "scenarios").rglob("*.yaml")):
-        if p.name in ("calibration.yaml", "fitted.yaml", "paper_values.yaml") or p.name.endswith(".fit.yaml"):
-            continue
-        if p.name.startswith("crosscheck_"):
-            continue
-        yield p
+    """Every YAML file under scenarios/: one glob, as an editor maps it to the
+    schema. vfsim's other files (calibration, fit, paper values) say their
+    kind and the schema lets them be."""
+    yield from sorted((ROOT / "scenarios").rglob("*.yaml"))
+
+
+def kind_of(path):
+    doc = load(path)
+    return doc.get("kind", "scenario") if isinstance(doc, dict) else "scenario"
 
 
 class GeneratedDocs(unittest.TestCase):
@@ -87,6 +88,17 @@ class JsonSchema(unittest.TestCase):
 
     def errors(self, doc):
         return sorted(e.message for e in self.validator.iter_errors(doc))
+
+    def test_every_file_under_scenarios_says_what_it_is(self):
+        kinds = {str(p.relative_to(ROOT)): kind_of(p) for p in scenario_files()}
+        self.assertEqual(kinds["scenarios/paper/calibration.yaml"], "calibration")
+        self.assertEqual(kinds["scenarios/paper/fitted.yaml"], "fit")
+        self.assertEqual(kinds["scenarios/paper/paper_values.yaml"], "paper_values")
+        self.assertEqual(kinds["scenarios/paper/translational.yaml"], "scenario")
+        for f, k in kinds.items():
+            self.assertIn(k, ("scenario", "calibration", "fit", "paper_values"), f)
+        # A scenario with a kind that is not one is refused by the schema.
+        self.assertNotEqual(self.errors({"kind": "calibrations", "duration_s": 2}), [])
 
     def test_every_committed_scenario_validates(self):
         files = list(scenario_files())

@@ -42,7 +42,7 @@ TEST(Calibrate, RecoversAKnobsValueFromARunMadeWithIt) {
   const double data = MeanPosAt(scenario, known, 1);
   ASSERT_LT(MeanPosAt(scenario, 120, 1), 0.8 * data) << "the metric must tell 60 Hz from 120 Hz";
   const std::string cal = WriteTestFile("recover.yaml",
-                                "protocol: free\nseeds: [1]\nbudget: {evaluations: 40, xtol: 0.0005}\n"
+                                "kind: calibration\nprotocol: free\nseeds: [1]\nbudget: {evaluations: 40, xtol: 0.0005}\n"
                                 "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, start: 120}\n"
                                 "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: " +
                                     ShortestDecimal(data) + "}\n");
@@ -77,45 +77,47 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
   struct Case {
     std::string text, expect;
   } cases[] = {
-      {"protocol: lax\n", "bad.yaml:1: protocol: "},
-      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 200, max: 30}\n" + std::string(kTarget),
-       "bad.yaml:3: knobs[0].max: not above min"},
-      {"protocol: free\nknobs:\n  - {key: servo.bandwith_hz, min: 30, max: 200}\n" + std::string(kTarget),
+      {"kind: calibration\nprotocol: lax\n", "bad.yaml:2: protocol: "},
+      {"protocol: free\n" + std::string(kTarget), "bad.yaml:1: kind: missing: a file without `kind:` is a scenario"},
+      {"kind: fit\nprotocol: free\n", "bad.yaml:1: kind: fit: this is a fit file, read by a scenario's"},
+      {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 200, max: 30}\n" + std::string(kTarget),
+       "bad.yaml:4: knobs[0].max: not above min"},
+      {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwith_hz, min: 30, max: 200}\n" + std::string(kTarget),
        "servo.bandwith_hz: unknown key"},
-      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 0.01, max: 200}\n" + std::string(kTarget),
+      {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 0.01, max: 200}\n" + std::string(kTarget),
        "servo.bandwidth_hz: 0.01 is out of range"},
-      {"knobs:\n  - {key: control.c_V, min: 0, max: 0.2}\n" + std::string(kTarget),
-       "bad.yaml:2: knobs[0].key: 'control.c_V' is not a robot, sensor or hand parameter"},
-      {"knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, shared: false}\n" + std::string(kTarget),
+      {"kind: calibration\nknobs:\n  - {key: control.c_V, min: 0, max: 0.2}\n" + std::string(kTarget),
+       "bad.yaml:3: knobs[0].key: 'control.c_V' is not a robot, sensor or hand parameter"},
+      {"kind: calibration\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, shared: false}\n" + std::string(kTarget),
        "knobs[0].shared: a robot or sensor parameter must be shared"},
-      {"knobs:\n  - {key: hand.effort.bias_N, min: 0, max: 12}\n" + std::string(kTarget),
+      {"kind: calibration\nknobs:\n  - {key: hand.effort.bias_N, min: 0, max: 12}\n" + std::string(kTarget),
        "knobs[0].min: bounds 0 .. 12 leave the documented human range (allowed: within 0 .. 8"},
-      {"knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      {"kind: calibration\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n",
        ""},  // paper protocol, and stroke.yaml runs with mode none: accepted
-      {"knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      {"kind: calibration\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n"
        "seeds: [1, -2]\n",
        "seeds: not a whole number 0 .. 2^53: -2"},
-      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: nowhere.yaml, value: 1}\n",
-       "bad.yaml:5: targets[0].scenario: no such file"},
-      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+       "bad.yaml:6: targets[0].scenario: no such file"},
+      {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, value: 1, paper: table1.none.pos_mm}\n",
        "give the target as value or as paper, one of them"},
-      {"protocol: free\npaper_values: " VFSIM_SOURCE_DIR "/scenarios/paper/paper_values.yaml\n"
+      {"kind: calibration\nprotocol: free\npaper_values: " VFSIM_SOURCE_DIR "/scenarios/paper/paper_values.yaml\n"
        "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, paper: table9.none.pos_mm}\n",
        "targets[0].paper: 'table9.none.pos_mm' is not a number"},
-      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, paper: table1.none.pos_mm}\n",
        "targets[0].paper: a paper key needs the file of the paper's values"},
-      {"protocol: free\npaper_values: nowhere.yaml\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      {"kind: calibration\nprotocol: free\npaper_values: nowhere.yaml\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, paper: table1.none.pos_mm}\n",
-       "bad.yaml:2: paper_values: no such file"},
-      {"protocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n", "targets: none declared"},
-      {"protocol: free\nknobs: []\n" + std::string(kTarget), "knobs: none declared"},
-      {"protocol: free\nbudget: {evaluations: 0}\n", "budget.evaluations: 0 is out of range"},
+       "bad.yaml:3: paper_values: no such file"},
+      {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n", "targets: none declared"},
+      {"kind: calibration\nprotocol: free\nknobs: []\n" + std::string(kTarget), "knobs: none declared"},
+      {"kind: calibration\nprotocol: free\nbudget: {evaluations: 0}\n", "budget.evaluations: 0 is out of range"},
   };
   for (const Case& c : cases) {
     const std::string got = Refusal(c.text);
@@ -134,9 +136,9 @@ TEST(Calibrate, ThePaperProtocolRefusesATargetRunWithCompensation) {
         "duration_s: 4\nfixture: {units: [{kind: linear, frame: base, direction: [0, 1, 0]}]}\n"
         "control: {mode: manual}\nhand:\n  script:\n    - stroke: {amplitude_mm: 60, speed_mps: 0.06}\n");
   const std::string again = Refusal(
-      "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      "kind: calibration\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
       "targets:\n  - {scenario: manual.yaml, metric: mean_pos_mm, value: 1}\n");
-  EXPECT_NE(again.find("bad.yaml:4: targets[0]: "), std::string::npos) << again;
+  EXPECT_NE(again.find("bad.yaml:5: targets[0]: "), std::string::npos) << again;
   EXPECT_NE(again.find("control.mode is manual; the paper protocol fits only on the rows without compensation"),
             std::string::npos)
       << again;
@@ -167,7 +169,7 @@ TEST(Calibrate, AFitThatCannotReachItsDataEndsAtTheBoundAndSaysSo) {
   const std::string scenario = WriteTestFile("stroke.yaml", kStroke);
   const double data = MeanPosAt(scenario, 60, 1);
   const std::string cal = WriteTestFile("stuck.yaml",
-                                        "protocol: free\nseeds: [1]\nbudget: {evaluations: 12, xtol: 0.001}\n"
+                                        "kind: calibration\nprotocol: free\nseeds: [1]\nbudget: {evaluations: 12, xtol: 0.001}\n"
                                         "knobs:\n  - {key: servo.bandwidth_hz, min: 90, max: 200, start: 150}\n"
                                         "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: " +
                                             ShortestDecimal(data) + "}\n");
@@ -189,7 +191,7 @@ TEST(Calibrate, TheSensitivityOfACellIsTheCentralDifferenceOfTwoSeparateRuns) {
   const double expected = std::log(hi / lo) / std::log(1.1 / 0.9);
   ASSERT_GT(std::abs(expected), 0.1) << "the cell must depend on the knob";
   const std::string cal = WriteTestFile("sens.yaml",
-                                        "protocol: free\nseeds: [1]\nknobs: []\n"
+                                        "kind: calibration\nprotocol: free\nseeds: [1]\nknobs: []\n"
                                         "sensitivity:\n  - {key: servo.bandwidth_hz}\n"
                                         "  - {key: servo.velocity_scale_error}\n"
                                         "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n");

@@ -238,7 +238,7 @@ namespace vfsim {
 namespace {
 
 const char* kFit =
-    "command: test\nobjective: 0\nevaluations: 0\n"
+    "kind: fit\ncommand: test\nobjective: 0\nevaluations: 0\n"
     "shared:\n  servo: {bandwidth_hz: 77}\n"
     "experiments:\n  stroke:\n    hand: {effort: {bias_N: 0.2}}\n  other: {}\n";
 
@@ -278,9 +278,9 @@ TEST(Calibration, ABadReferenceOrAValueSetTwiceIsRefusedNamingFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(ScenarioRefusal(WriteTestFile("nofile.yaml", "calibration: {file: missing.yaml, experiment: a}\n")).find("missing.yaml: no such file"),
             std::string::npos);
-  WriteTestFile("badfit.yaml", "shared:\n  servo: {bandwith_hz: 77}\nexperiments: {a: {}}\n");
+  WriteTestFile("badfit.yaml", "kind: fit\nshared:\n  servo: {bandwith_hz: 77}\nexperiments: {a: {}}\n");
   EXPECT_NE(ScenarioRefusal(WriteTestFile("usesbad.yaml", "calibration: {file: badfit.yaml, experiment: a}\n"))
-                .find("badfit.yaml:2: servo.bandwith_hz: unknown key"),
+                .find("badfit.yaml:3: servo.bandwith_hz: unknown key"),
             std::string::npos);
 }
 

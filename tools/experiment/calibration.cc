@@ -19,6 +19,7 @@
 #include "tools/experiment/parallel.h"
 #include "tools/experiment/sensitivity.h"
 #include "tools/scenario/scenario.h"
+#include "tools/scenario/file_kind.h"
 #include "tools/scenario/scenario_reader.h"
 #include "tools/scenario/scenario_schema.h"
 
@@ -135,10 +136,12 @@ Calibration LoadCalibration(const std::string& file) {
   if (text.size() > (1u << 20)) throw InputError(file + ": over 1 MiB (allowed: a calibration file of at most 1 MiB)");
   const YAML::Node root = LoadYaml(text, file, true);
   if (!root.IsMap()) throw InputError(file + ":1: (top level): expected a map (allowed: protocol, knobs, targets, ...)");
+  RequireKind(root, file, FileKind::kCalibration);
   Calibration c;
   c.file = file;
   YAML::Node resolved(YAML::NodeType::Map);
   ScenarioReader r({Layer{root, file}}, "", resolved);
+  r.Skip("kind");
   c.protocol = r.Choice("protocol", "paper", {"paper", "free"});
   c.algorithm = r.Choice("algorithm", "bobyqa", {"bobyqa", "neldermead"});
   ScenarioReader b = r.Child("budget");
@@ -271,6 +274,7 @@ Calibration LoadCalibration(const std::string& file) {
     } catch (const YAML::Exception& e) {
       r.Fail("paper_values", paper_path + ": " + e.what(), "a YAML file of the paper's values");
     }
+    RequireKind(paper, paper_path, FileKind::kPaperValues);
   }
   for (ScenarioReader& t : r.List("targets")) c.targets.push_back(ReadTarget(t, file, paper, paper_path));
   for (ScenarioReader& t : r.List("checks")) c.checks.push_back(ReadTarget(t, file, paper, paper_path));
@@ -512,6 +516,7 @@ void WriteFit(const std::string& path, const Calibration& c, const CalibrationRe
     sensitivity.push_back(n);
   }
   YAML::Node root(YAML::NodeType::Map);
+  root["kind"] = ToString(FileKind::kFit);
   root["command"] = command;
   root["objective"] = YAML::Load(ShortestDecimal(res.objective));
   root["evaluations"] = res.evaluations;
@@ -720,7 +725,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   WritePng(out_dir + "/objective.png", r.width(), r.height(), DrawPlot(&r, "vfsim calibrate", {p}));
   if (!res.sensitivity.empty()) {
     DrawSensitivityMap(out_dir + "/sensitivity.png", fs::path(c.file).filename().string() + ": sensitivity of each cell",
-                       res.sensitivity);
+                       res.sensitivity, *robots.models.begin()->second);
   }
   return res;
 }

@@ -166,7 +166,8 @@ void WriteSensitivityCsv(const std::string& path, const std::vector<SensitivityC
   if (!csv) throw std::runtime_error(path + ": cannot write");
 }
 
-void DrawSensitivityMap(const std::string& png, const std::string& title, const std::vector<SensitivityCell>& cells) {
+void DrawSensitivityMap(const std::string& png, const std::string& title, const std::vector<SensitivityCell>& cells,
+                        const RobotModel& robot) {
   if (cells.empty()) return;
   HeatMap map;
   map.heading = title;
@@ -180,12 +181,22 @@ void DrawSensitivityMap(const std::string& png, const std::string& title, const 
   map.values.assign(map.rows.size(), std::vector<double>(map.columns.size(), NAN));
   for (const SensitivityCell& s : cells)
     if (s.how.rfind("n/a", 0) != 0) map.values[row_of[s.key]][col_of[CellName(s.cell)]] = s.elasticity;
-  // Any cell's model serves the renderer: the map draws no scene.
-  const Scenario any = LoadScenario(cells.front().cell.scenario, cells.front().cell.name, {});
-  const auto robot = LoadRobot(any);
-  const int width = std::max(1400, 300 + 120 * static_cast<int>(map.columns.size()));
+  // Columns as wide as their widest line of label, rows' labels as wide as
+  // theirs: measured in the font first.
+  int column = 0, label = 0;
+  {
+    OffscreenRenderer probe(robot.m(), 64, 64, RenderLook{false, false, 0, 150});
+    for (const std::string& c : map.columns) {
+      std::string rest = c;
+      for (std::size_t cut; (cut = rest.find(" / ")) != std::string::npos; rest = rest.substr(cut + 3))
+        column = std::max(column, TextWidth(probe.context(), rest.substr(0, cut)));
+      column = std::max(column, TextWidth(probe.context(), rest));
+    }
+    for (const std::string& k : map.rows) label = std::max(label, TextWidth(probe.context(), k));
+  }
+  const int width = std::max(1400, label + 60 + (column + 24) * static_cast<int>(map.columns.size()));
   const int height = 200 + 44 * static_cast<int>(map.rows.size());
-  OffscreenRenderer r(robot->m(), width, height, RenderLook{false, false, 0, 150});
+  OffscreenRenderer r(robot.m(), width, height, RenderLook{false, false, 0, 150});
   WritePng(png, r.width(), r.height(), DrawHeatMap(&r, map));
 }
 

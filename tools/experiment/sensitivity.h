@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "sim/robot_model.h"
 #include "tools/experiment/calibration.h"
 
 namespace vfsim {
@@ -39,8 +40,10 @@ std::vector<SensitivityCell> ReadSensitivity(const YAML::Node& fit);
 void WriteSensitivityCsv(const std::string& path, const std::vector<SensitivityCell>& cells);
 
 // The heat map: a row per knob, a column per cell, d ln(cell) / d ln(knob)
-// as colour (blue falling, red rising, full at +-2) and number. RenderError
-// if this machine cannot render.
-void DrawSensitivityMap(const std::string& png, const std::string& title, const std::vector<SensitivityCell>& cells);
+// as colour (blue falling, red rising, full at +-2) and number; `robot`: any
+// model, for the renderer's context (the map draws no scene). RenderError if
+// this machine cannot render.
+void DrawSensitivityMap(const std::string& png, const std::string& title, const std::vector<SensitivityCell>& cells,
+                        const RobotModel& robot);
 
 }  // namespace vfsim

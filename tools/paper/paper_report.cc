@@ -278,8 +278,9 @@ void WriteSensitivity(std::ostream& md, const std::string& paper_dir, const std:
   md << "\n° from 0, one-sided.\n\n";
   if (figures) {
     try {
+      const auto robot = LoadRobot(LoadScenario(paper_dir + "/pivot.yaml", "none", {}));
       DrawSensitivityMap(out_dir + "/figures/sensitivity.png", "Sensitivity of the 12 cells, d ln(cell) / d ln(value)",
-                         cells);
+                         cells, *robot);
       md << "![Sensitivity heat map](figures/sensitivity.png)\n\n*The table above as a heat map*\n\n";
       log << "  figures/sensitivity.png\n";
     } catch (const RenderError& e) {

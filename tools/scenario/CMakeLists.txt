@@ -13,6 +13,7 @@ add_custom_target(vfsim_build_info
 
 add_library(vfsim_scenario
   ${build_info}
+  file_kind.cc
   law_registry.cc
   scenario.cc
   scenario_reader.cc

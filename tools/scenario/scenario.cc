@@ -2,6 +2,7 @@
 // the fields through the schema, then what needs the model.
 #include "tools/scenario/scenario.h"
 
+#include "tools/scenario/file_kind.h"
 #include "tools/scenario/sha256.h"
 
 #include <algorithm>
@@ -168,8 +169,10 @@ std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<
   c.Finish();
   const fs::path path = fs::path(given).is_absolute() ? fs::path(given) : fs::path(file).parent_path() / given;
   const YAML::Node fit = ParseFile(path.string());
+  RequireKind(fit, path.string(), FileKind::kFit);
   const Layer whole{fit, path.string()};
   ScenarioReader fr({whole}, "", scratch);
+  fr.Skip("kind");
   for (const char* k : {"shared", "experiments", "parameters", "residuals", "checks", "chosen", "sensitivity"}) fr.Skip(k);
   fr.Integer("evaluations", 0, 0, 1L << 40);
   fr.Text("command", "");
@@ -285,6 +288,7 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   std::string file_sha256;
   const YAML::Node root = ParseFile(file, &file_sha256);
   if (!root.IsMap()) throw InputError(file + ":1: (top level): expected a map of scenario fields (allowed: see scenarios/README.md)");
+  RequireKind(root, file, FileKind::kScenario);
   std::vector<Layer> layers;  // highest precedence first
   for (const Override& o : first) layers.push_back(SetOverride(o.assignment, o.flag));
   for (const std::string& set : sets) layers.push_back(SetOverride(set));
@@ -297,8 +301,9 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
     if (!root["scenarios"][name]) throw InputError(file + ": no scenario named '" + name + "' (allowed: " + list + ")");
     for (auto it = root.begin(); it != root.end(); ++it) {
       const std::string k = it->first.as<std::string>();
-      if (k != "base" && k != "scenarios")
-        throw InputError(Where(Layer{root, file}, it->first) + k + ": unknown key beside 'scenarios' (allowed: base, scenarios)");
+      if (k != "base" && k != "scenarios" && k != "kind")
+        throw InputError(Where(Layer{root, file}, it->first) + k +
+                         ": unknown key beside 'scenarios' (allowed: kind, base, scenarios)");
     }
     layers.push_back(Layer{root["scenarios"][name], file});
     if (root["base"]) layers.push_back(Layer{root["base"], file});

@@ -335,6 +335,8 @@ void Serialize(Archive* a, HandPerception* p) {
 }
 
 void Serialize(Archive* a, ScenarioFields* s) {
+  a->Choice("kind", &s->kind, {"scenario"},
+            "what the file is; may be left out (vfsim's other files say theirs: calibration, fit, paper_values)");
   a->External("calibration", "a fit's values: `{file, experiment}` (see above)",
               R"({"type": "object", "properties": {"file": {"type": "string"}, "experiment": {"type": "string"}},
                   "required": ["file", "experiment"], "additionalProperties": false})");

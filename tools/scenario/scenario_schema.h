@@ -24,6 +24,7 @@ struct PoseFields {
 };
 
 struct ScenarioFields {
+  std::string kind = "scenario";  // what the file is (tools/scenario/file_kind.h)
   std::string name;  // default: the file stem or the variant's name (set before reading)
   double duration_s = 20;
   long seed = 1;

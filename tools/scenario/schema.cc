@@ -437,9 +437,16 @@ std::string SchemaJson(const FieldDoc& root) {
         {{"type", "object"},
          {"required", {"scenarios"}},
          {"properties",
-          {{"base", {{"$ref", "#/$defs/scenario"}}},
+          {{"kind", {{"const", "scenario"}}},
+           {"base", {{"$ref", "#/$defs/scenario"}}},
            {"scenarios", {{"type", "object"}, {"additionalProperties", {{"$ref", "#/$defs/scenario"}}}}}}},
-         {"additionalProperties", false}}}}};
+         {"additionalProperties", false}},
+        // vfsim's other files under scenarios/, each saying its kind: their
+        // own formats (scenarios/README.md), not a scenario's.
+        {{"type", "object"},
+         {"description", "another vfsim file: a calibration file, a fit or a paper's values (scenarios/README.md)"},
+         {"required", {"kind"}},
+         {"properties", {{"kind", {{"enum", {"calibration", "fit", "paper_values"}}}}}}}}}};
   return doc.dump(2) + "\n";
 }
 

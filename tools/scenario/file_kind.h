@@ -1,0 +1,23 @@
+// The kinds of YAML file vfsim reads, each told by its top-level `kind:`
+// (a scenario may leave it out): scenarios, calibration files (vfsim
+// calibrate), the fits they write (read by scenarios' `calibration:`) and a
+// paper's published values (read by calibration files' `paper_values:` and
+// the report). A command handed another command's file says which command
+// reads it, instead of refusing its keys one by one.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace vfsim {
+
+enum class FileKind { kScenario, kCalibration, kFit, kPaperValues };
+const char* ToString(FileKind kind);  // as `kind:` writes it
+
+// Refuses (InputError naming the file, the line, the kind and what reads it)
+// a file whose `kind:` is not `expected`, or is not a kind at all. A file
+// without `kind:` is a scenario.
+void RequireKind(const YAML::Node& root, const std::string& file, FileKind expected);
+
+}  // namespace vfsim
