@@ -258,7 +258,7 @@ ordered_json Manifest(const SweepSpec& spec, const std::vector<std::string>& col
   j["vfsim_version"] = VFSIM_VERSION;
   j["git_commit"] = GitCommit();
   j["provenance"] = provenance;
-  j["scenario"] = spec.file;
+  j["scenario"] = spec.recorded_file.empty() ? spec.file : spec.recorded_file;
   j["name"] = spec.name;
   j["sets"] = spec.sets;
   ordered_json varies = ordered_json::array();
@@ -360,7 +360,9 @@ std::string ProvenanceLine(const std::vector<std::optional<Scenario>>& loaded) {
   std::set<std::string> models, tools;
   for (const auto& s : loaded) models.insert(s->provenance.model_sha256), tools.insert(s->provenance.tool_sha256);
   const Provenance& p = loaded.front()->provenance;
-  const auto one = [](const std::set<std::string>& s) { return s.size() == 1 ? *s.begin() : "varies (see summary.json)"; };
+  const auto one = [](const std::set<std::string>& s) {
+    return s.size() != 1 ? "varies (see summary.json)" : s.begin()->empty() ? "none (no tool)" : *s.begin();
+  };
   return std::string("vfsim ") + VFSIM_VERSION + " commit " + GitCommit() + "; scenario sha256 " + p.scenario_sha256 +
          "; model sha256 " + one(models) + "; tool sha256 " + one(tools);
 }

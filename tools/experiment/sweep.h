@@ -52,6 +52,10 @@ struct Design {
 std::vector<std::vector<std::string>> SampleDesign(const Design& d);
 
 struct SweepSpec {
+  // sweep.json's name for the scenario file; empty: `file` as given. A
+  // program that runs a file of its own (the reproduction) names it relative
+  // to the repository, so that no path of the machine is written.
+  std::string recorded_file;
   std::string file, name;         // the scenario, and which of a file's
   std::vector<std::string> sets;  // --set, for every point
   std::vector<Vary> varies;

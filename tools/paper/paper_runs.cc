@@ -83,6 +83,7 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
   for (const PaperGroup& g : PaperMatrix()) {
     SweepSpec spec;
     spec.file = paper_dir + "/" + g.file;
+    spec.recorded_file = "scenarios/paper/" + g.file;
     spec.name = g.law;
     spec.trials = trials;
     if (g.experiment == "kd") {
@@ -149,6 +150,7 @@ std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, 
     log << "human range: " << g.experiment << ", " << g.law << " (" << samples << " people)\n";
     SweepSpec spec;
     spec.file = paper_dir + "/" + g.file;
+    spec.recorded_file = "scenarios/paper/" + g.file;
     spec.name = g.law;
     spec.sets = {"record.ticks=false"};
     spec.design = design;
