@@ -1,5 +1,6 @@
 # Resolved by vfsim 0.1.0: every field, defaults filled.
 # `vfsim run` on this file repeats the run exactly.
+kind: scenario
 name: kd_sweep
 duration_s: 26
 seed: 4
@@ -22,6 +23,7 @@ fixture:
       name: l1
   boundaries:
     []
+  error_angle: full
   bound:
     pos_mm: 10
     ori_deg: 10
@@ -49,6 +51,7 @@ control:
     angular_radps: 0.5
 hand:
   enabled: true
+  pace: 1
   script:
     - stroke:
         direction: [0, 1, 0]
@@ -79,8 +82,11 @@ hand:
     max_lead_mm: 100
     max_lead_deg: 20
     wrist_share: 0.8
-    bias_fraction: 0.5
+    bias_N: 4.091006891522426
     bias_direction: [-0, -0, -1]
+  perception:
+    threshold_mm: 10
+    threshold_deg: 5
 sensor:
   force_noise_N: 0.125
   torque_noise_Nm: 0.0026595744680851063
@@ -91,17 +97,25 @@ sensor:
   force_range_N: 290
   torque_range_Nm: 10
   tare_s: 0.2
-  lowpass_hz: 0
+  mean_over_tick: true
+  lowpass_hz: 15
+  lowpass_order: 2
   gravity_compensation: true
 servo:
-  bandwidth_hz: 132.34630687189858
+  bandwidth_hz: 250
   integral_corner_hz: 10
-  velocity_scale_error: 4.641774111177266e-05
+  velocity_scale_error: 0
+  velocity_offset_fraction: 0
 loop:
   control_rate_hz: 200
   settle_s: 0.1
   fault_stop_s: 0.5
   command_delay_steps: 11
+  ring:
+    cutoff_hz: 20
+    linear_mps: 0.002
+    angular_radps: 0.01
+    window_s: 0.5
 record:
   ticks: true
 faults:
