@@ -55,7 +55,7 @@ endif()
 # cmake --install: the libraries, their headers (include/vfsim/...), the
 # vfsim program, the models and a CMake package (find_package(vfsim)).
 include(CMakePackageConfigHelpers)
-install(TARGETS vfsim_controller vfsim_sim vfsim_render vfsim_scenario vfsim_experiment vfsim_paper vfsim_tools
+install(TARGETS vfsim_controller vfsim_sim vfsim_render vfsim_scenario vfsim_experiment vfsim_calibration vfsim_paper vfsim_tools
         EXPORT vfsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS vfsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,6 +14,7 @@ add_library(spring_to_path spring_to_path.cc)
 target_link_libraries(spring_to_path PUBLIC vfsim::controller)
 
 # The program: registers the law, loads a scenario that picks it, runs it
-# through vfsim's closed loop and reads the ticks in memory.
+# through vfsim's closed loop and reads the ticks in memory: the scenario
+# layer and the runs, neither the calibration (NLopt) nor the paper's code.
 add_executable(spring_law main.cc)
-target_link_libraries(spring_law PRIVATE spring_to_path vfsim::tools)
+target_link_libraries(spring_law PRIVATE spring_to_path vfsim::scenario vfsim::experiment)

@@ -7,5 +7,5 @@ add_library(vfsim_paper
   paper_runs.cc
 )
 target_compile_definitions(vfsim_paper PRIVATE VFSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vfsim_paper PUBLIC vfsim_experiment PRIVATE $<BUILD_INTERFACE:vfsim_warnings>)
+target_link_libraries(vfsim_paper PUBLIC vfsim_calibration PRIVATE $<BUILD_INTERFACE:vfsim_warnings>)
 set_target_properties(vfsim_paper PROPERTIES EXPORT_NAME paper)

@@ -3,9 +3,9 @@
 find_package(CLI11 REQUIRED)
 
 # vfsim::tools: every library of the program, for code written against the
-# package before the libraries were split (an alias of the three).
+# package before the libraries were split (an alias of them all).
 add_library(vfsim_tools INTERFACE)
-target_link_libraries(vfsim_tools INTERFACE vfsim_scenario vfsim_experiment vfsim_paper)
+target_link_libraries(vfsim_tools INTERFACE vfsim_scenario vfsim_experiment vfsim_calibration vfsim_paper)
 set_target_properties(vfsim_tools PROPERTIES EXPORT_NAME tools)
 
 add_executable(vfsim vfsim_main.cc)
