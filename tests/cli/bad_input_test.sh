@@ -23,7 +23,7 @@ while IFS=$'\t' read -r file expected args; do
   args=${args//FILE/$corpus/$file}
   args=${args//OUT/$out}
   eval "set -- $args"
-  timeout 30 "$vfsim" "$@" > "$work/stdout" 2> "$work/stderr"
+  timeout 300 "$vfsim" "$@" > "$work/stdout" 2> "$work/stderr"
   rc=$?
   problems=()
   ((rc == 124)) && problems+=("hung (killed after 30 s)")

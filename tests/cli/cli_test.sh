@@ -59,8 +59,8 @@ check "every tick before the fault is logged" test "$(wc -l < "$work/f/ticks.csv
 # Ctrl-C: the complete rows and an interrupted summary.
 "$vfsim" run "$short" --set duration_s=600 --set record.ticks=true -o "$work/i" > /dev/null 2>&1 &
 pid=$!
-for _ in $(seq 50); do [ -s "$work/i/ticks.csv" ] && break; sleep 0.1; done
-sleep 0.5
+# Waits for the state, not for a time: rows logged (however busy the machine).
+while kill -0 $pid 2>/dev/null && [ "$(wc -l < "$work/i/ticks.csv" 2>/dev/null || echo 0)" -lt 10 ]; do sleep 0.05; done
 kill -INT $pid
 wait $pid
 check "Ctrl-C exits 3" test $? -eq 3
@@ -71,8 +71,8 @@ check "Ctrl-C leaves only complete rows" bash -c "tail -c 1 '$work/i/ticks.csv' 
 # interrupted, the rest listed as not run; no run folder without a summary.
 "$vfsim" sweep "$short" --set duration_s=120 --vary control.k_V=1,2,3,4,5,6,7,8 -j 2 -o "$work/si" > /dev/null 2>&1 &
 pid=$!
-for _ in $(seq 100); do compgen -G "$work/si/*/summary.json" > /dev/null && break; sleep 0.05; done
-sleep 0.3
+# Ctrl-C once a point's summary says completed (its run finished), whatever that takes.
+while kill -0 $pid 2>/dev/null && ! grep -qs '"status": "completed"' "$work"/si/*/summary.json; do sleep 0.05; done
 kill -INT $pid
 wait $pid
 check "Ctrl-C during a sweep exits 3" test $? -eq 3

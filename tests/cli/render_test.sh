@@ -45,9 +45,9 @@ check "same ticks.csv with and without --video" cmp -s "$work/plain/ticks.csv" "
 setsid "$vfsim" run "$short" --set duration_s=600 -o "$work/ci" --video "$work/ci.mp4" --size 160x120 \
   > /dev/null 2>&1 &
 pid=$!
-# Until 1.25 s of simulated time is logged (under ASan that takes a while).
-for _ in $(seq 600); do
-  [ -s "$work/ci/ticks.csv" ] && [ "$(wc -l < "$work/ci/ticks.csv")" -gt 250 ] && break
+# Until 1.25 s of simulated time is logged, however long that takes (ASan, a
+# busy machine): the state, not a time.
+while kill -0 "$pid" 2>/dev/null && [ "$(wc -l < "$work/ci/ticks.csv" 2>/dev/null || echo 0)" -le 250 ]; do
   sleep 0.05
 done
 kill -INT -- -"$pid"
