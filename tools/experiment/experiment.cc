@@ -105,18 +105,18 @@ bool EndsWith(const std::string& s, const std::string& tail) {
 
 std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& robot, RenderRequest* req) {
   if (!req->video_path.empty() && !EndsWith(req->video_path, ".mp4"))
-    throw InputError("--video " + req->video_path + ": not an .mp4 file name (allowed: *.mp4)");
+    throw InputError(req->names.video + " " + req->video_path + ": not an .mp4 file name (allowed: *.mp4)");
   if (!req->still_path.empty() && !EndsWith(req->still_path, ".png"))
-    throw InputError("--still " + req->still_path + ": not a .png file name (allowed: *.png)");
+    throw InputError(req->names.still + " " + req->still_path + ": not a .png file name (allowed: *.png)");
   if (!(req->fps >= 1 && req->fps <= 240))
-    throw InputError("--fps " + ShortestDecimal(req->fps) + " (allowed: 1 to 240)");
+    throw InputError(req->names.fps + " " + ShortestDecimal(req->fps) + " (allowed: 1 to 240)");
   if (!req->video_path.empty() && (req->frame.width % 2 || req->frame.height % 2))
-    throw InputError("--size " + std::to_string(req->frame.width) + "x" + std::to_string(req->frame.height) +
+    throw InputError(req->names.size + " " + std::to_string(req->frame.width) + "x" + std::to_string(req->frame.height) +
                      ": a video needs an even width and height (allowed: e.g. 1280x720)");
   if (!req->still_path.empty()) {
     if (req->still_at_s < 0) req->still_at_s = s.duration_s;
     if (req->still_at_s > s.duration_s)
-      throw InputError("--at " + ShortestDecimal(req->still_at_s) + " (allowed: 0 to the scenario's duration_s, " +
+      throw InputError(req->names.at + " " + ShortestDecimal(req->still_at_s) + " (allowed: 0 to the scenario's duration_s, " +
                        ShortestDecimal(s.duration_s) + ")");
     // The last state a run shows is one step before its end.
     req->still_at_s = std::min(req->still_at_s, s.duration_s - robot.m()->opt.timestep);
@@ -127,7 +127,7 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
     if (std::find(names.begin(), names.end(), req->frame.camera) == names.end()) {
       std::string allowed;
       for (const std::string& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
-      throw InputError("--camera " + req->frame.camera + " (allowed: " + allowed + ")");
+      throw InputError(req->names.camera + " " + req->frame.camera + " (allowed: " + allowed + ")");
     }
   }
   for (const std::string* path : {&req->video_path, &req->still_path}) {

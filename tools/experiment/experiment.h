@@ -42,20 +42,27 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
 RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop = nullptr,
                        TickSink* also = nullptr, std::unique_ptr<Controller> law = nullptr);
 
-// Pictures of a run, as the command line asks for them.
+// What the caller calls each field of a RenderRequest, for the messages
+// that refuse it: the command line's flags, Python's keywords, ...
+struct RenderFieldNames {
+  std::string video = "video", still = "still", at = "at", fps = "fps", size = "size", camera = "camera";
+};
+
+// Pictures of a run.
 struct RenderRequest {
   std::string video_path;    // .mp4; empty: no video
   std::string still_path;    // .png; empty: no still
   double still_at_s = -1;    // run time of the still (s); < 0: the end of the run
   double fps = 30;
   FrameOptions frame;
+  RenderFieldNames names;    // in messages
 };
 
 // "WxH", e.g. "1280x720": InputError naming `flag` and the allowed range.
 void ParseSize(const std::string& text, const std::string& flag, int* width, int* height);
 
 // Checks the request against the scenario and the model (InputError naming
-// the flag and the allowed values), then makes the renderer: RenderError if
+// the field as req->names calls it, and the allowed values), then makes the renderer: RenderError if
 // this machine cannot render (no OSMesa, no ffmpeg). Nothing is written yet.
 std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& robot, RenderRequest* req);
 

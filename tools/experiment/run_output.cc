@@ -1,8 +1,6 @@
 // ticks.csv and summary.json.
 #include "tools/experiment/run_output.h"
 
-#include "controller/path.h"
-
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -208,7 +206,7 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
       {"limited_ticks", sf.limited_ticks},
       {"joint_limit", event(sf.joint_limit_ticks, sf.first_joint_limit_s)},
       {"joint_limit_first_joint", sf.first_limit_joint < 0 ? ordered_json(nullptr)
-                                                           : ordered_json(RobotModel::kJointNames[sf.first_limit_joint])},
+                                                           : ordered_json(robot.kJointNames[sf.first_limit_joint])},
       {"near_singular", event(sf.near_singular_ticks, sf.first_near_singular_s)},
       {"min_jacobian_sigma", sf.min_sigma},
       {"fixture_violation", {{"ticks", sf.fixture_violation_ticks},
@@ -230,18 +228,11 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
       {"target_jump_t_s", sf.target_jump_s},
       {"max_tcp_speed_mps", sf.max_tcp_speed_mps},
       {"max_tcp_angular_speed_radps", sf.max_tcp_angular_radps}};
-  // D in the base frame at t = 0, the TCP on its start pose.
-  DataPtr d = robot.MakeData();
-  const Transform T = ForwardKinematics(robot, s.q0, d.get());
-  const VirtualFixture::DMatrix D_C = s.fixture.D_C(Quat(T.R), Quat(s.target.R));
-  std::vector<Vec6> columns;  // base frame; a path's tangent at the start's closest point first
-  if (const Path* path = s.fixture.path())
-    columns.push_back(Stack(path->Closest(T.p, ToPose(s.target)).tangent_B, Vec3::Zero()));
-  for (int c = 0; c < D_C.cols(); ++c) columns.push_back(Rotate6(T.R, D_C.col(c)));
+  // D in the base frame at t = 0, the TCP on its start pose (the loader's).
   ordered_json rows = ordered_json::array();
   for (int r = 0; r < 6; ++r) {
     ordered_json row = ordered_json::array();
-    for (const Vec6& c : columns) row.push_back(c[r]);
+    for (const Vec6& c : s.fixture_D_start_B) row.push_back(c[r]);
     rows.push_back(row);
   }
   j["fixture"] = {{"D_base", rows}};

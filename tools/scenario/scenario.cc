@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "controller/parameter_check.h"
+#include "controller/path.h"
 #include "sim/kinematics.h"
 #include "tools/scenario/scenario_schema.h"
 
@@ -247,6 +248,14 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
       boundaries.emplace_back(f.boundaries[i], "fixture.boundaries[" + std::to_string(i) + "]");
     if (!boundaries.empty()) s.fixture.SetBoundaries(std::move(boundaries));
     s.fixture.set_error_angle(f.error_angle);
+    {  // the TCP where the arm starts: forward kinematics at q0
+      DataPtr d = robot->MakeData();
+      const Transform T = ForwardKinematics(*robot, s.q0, d.get());
+      const VirtualFixture::DMatrix D_C = s.fixture.D_C(Quat(T.R), Quat(s.target.R));
+      if (const Path* path = s.fixture.path())
+        s.fixture_D_start_B.push_back(Stack(path->Closest(T.p, ToPose(s.target)).tangent_B, Vec3::Zero()));
+      for (int c = 0; c < D_C.cols(); ++c) s.fixture_D_start_B.push_back(Rotate6(T.R, D_C.col(c)));
+    }
     Validate(s.control);
     s.law_name = f.law;
     s.law = f.law_def;

@@ -45,6 +45,10 @@ struct Scenario {
   // The fixture's units about the target (fixture.units()), built and
   // checked once at load.
   VirtualFixture fixture{{}};
+  // D's columns (Eq. 2) in the base frame with the TCP at its start, a path
+  // fixture's tangent at the start's closest point first: summary.json's
+  // fixture.D_base. Computed at load; empty for a Scenario built by hand.
+  std::vector<Vec6> fixture_D_start_B;
   ControllerConfig control;
   // control.law and its parameters (tools/scenario/law_registry.h); null: the
   // paper's laws (a Scenario built by hand).

@@ -45,7 +45,7 @@ int Cores() {
 struct Options {
   std::string file, name, out_dir, size = "1280x720", plot_size = "1400x860";
   std::vector<std::string> sets, vary_texts, bound_texts, merge_dirs;
-  vfsim::RenderRequest render;
+  vfsim::RenderRequest render{{}, {}, -1, 30, {}, {"--video", "--still", "--at", "--fps", "--size", "--camera"}};
   int trials = 1, jobs = Cores();
   int reproduce_trials = 5;
   vfsim::Design design;
