@@ -54,12 +54,12 @@ class TickArray : public TickSink {
  public:
   void OnTick(const TickRecord& r) override {
     const std::size_t n = values_.size();
-    values_.resize(n + kTickColumns);
+    values_.resize(n + static_cast<std::size_t>(TickColumnCount()));
     TickValues(r, values_.data() + n);
   }
   py::array_t<double> Take() {
-    const py::ssize_t rows = static_cast<py::ssize_t>(values_.size() / kTickColumns);
-    py::array_t<double> a({rows, static_cast<py::ssize_t>(kTickColumns)});
+    const py::ssize_t rows = static_cast<py::ssize_t>(values_.size() / static_cast<std::size_t>(TickColumnCount()));
+    py::array_t<double> a({rows, static_cast<py::ssize_t>(TickColumnCount())});
     std::copy(values_.begin(), values_.end(), a.mutable_data());
     return a;
   }
@@ -67,13 +67,6 @@ class TickArray : public TickSink {
  private:
   std::vector<double> values_;
 };
-
-std::vector<std::string> TickColumnNames() {
-  std::vector<std::string> names;
-  std::stringstream header(TickLog::Header());
-  for (std::string n; std::getline(header, n, ',');) names.push_back(n.back() == '\n' ? n.substr(0, n.size() - 1) : n);
-  return names;
-}
 
 // run(scenario, law=None) -> (summary JSON text, ticks array)
 py::tuple Run(const Scenario& s, py::object law) {
@@ -173,7 +166,7 @@ PYBIND11_MODULE(_vfsim, m) {
       "paper_law", [](const Scenario& s) { return MakeLaw(s); },
       "The scenario's own law (the paper's, by control.mode), to call or to wrap");
 
-  m.def("tick_columns", &TickColumnNames);
+  m.def("tick_columns", [] { return TickColumnNames(); });
   m.def("run", &Run, py::arg("scenario"), py::arg("law") = py::none());
 
   m.def(

@@ -102,8 +102,7 @@ class Runs(unittest.TestCase):
 
     def test_ticks_are_numpy_columns_of_ticks_csv(self):
         self.assertEqual(self.r.columns, vfsim.tick_columns())
-        self.assertEqual(len(self.r.columns), 58)
-        self.assertEqual(self.r.array.shape, (self.r.summary["ticks"], 58))  # the values as the names
+        self.assertEqual(self.r.array.shape, (self.r.summary["ticks"], len(self.r.columns)))  # the values as the names
         self.assertEqual(self.r.columns[:3], ["t", "mode", "p_tcp_x"])
         t = self.r.ticks["t"]
         self.assertIsInstance(t, np.ndarray)
@@ -124,6 +123,8 @@ class Runs(unittest.TestCase):
             out = os.path.join(d, "run")
             subprocess.run([VFSIM, "run", TRANSLATIONAL, "--name", "autonomous", "--set", "duration_s=1.5", "-o", out],
                            check=True, stdout=subprocess.DEVNULL)
+            with open(os.path.join(out, "ticks.csv")) as f:
+                self.assertEqual(f.readline().rstrip("\n").split(","), vfsim.tick_columns())
             csv = np.genfromtxt(os.path.join(out, "ticks.csv"), delimiter=",", skip_header=1)
         numeric = [i for i, c in enumerate(self.r.columns) if c != "mode"]
         np.testing.assert_allclose(self.r.array[:, numeric], csv[:, numeric], rtol=1e-9, atol=1e-15)

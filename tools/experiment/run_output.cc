@@ -36,71 +36,25 @@ void RunMetrics::Add(const TickRecord& r) {
   max_true_ori_deg = std::max(max_true_ori_deg, true_ori_deg);
 }
 
-const char* TickLog::Header() {
-  return "t,mode,"
-         "p_tcp_x,p_tcp_y,p_tcp_z,q_tcp_w,q_tcp_x,q_tcp_y,q_tcp_z,"
-         "p_tar_x,p_tar_y,p_tar_z,q_tar_w,q_tar_x,q_tar_y,q_tar_z,"
-         "gamma_fx,gamma_fy,gamma_fz,gamma_tx,gamma_ty,gamma_tz,"
-         "ev_px,ev_py,ev_pz,ev_rx,ev_ry,ev_rz,"
-         "xd_vx,xd_vy,xd_vz,xd_wx,xd_wy,xd_wz,"
-         "err_pos_mm,err_ori_deg,"
-         "xc_vx,xc_vy,xc_vz,xc_wx,xc_wy,xc_wz,saturated,"
-         "q_s1,q_s2,q_e1,q_e2,q_w1,q_w2,"
-         "hand_fx,hand_fy,hand_fz,hand_tx,hand_ty,hand_tz,"
-         "hand_p_x,hand_p_y,hand_p_z\n";
-}
-
 TickLog::TickLog(const std::string& csv_path) {
   if (csv_path.empty()) return;
   file_ = std::fopen(csv_path.c_str(), "w");
   if (!file_) throw std::runtime_error(csv_path + ": cannot write");
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
-  std::fputs(Header(), file_);
+  std::fputs(TickHeader().c_str(), file_);
 }
 
 TickLog::~TickLog() {
   if (file_) std::fclose(file_);
 }
 
-namespace {
-
-void Put(double** out, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) *(*out)++ = v[i];
-}
-void Put(double** out, const Vec6& v) { Put(out, Vec3(v.head<3>())), Put(out, Vec3(v.tail<3>())); }
-void Put(double** out, const Quat& q) {
-  for (double c : {q.w(), q.x(), q.y(), q.z()}) *(*out)++ = c;
-}
-
-}  // namespace
-
-void TickValues(const TickRecord& r, double* out) {
-  const Mat3 R_B_tcp = r.tcp_B.q_B.toRotationMatrix();  // C-frame vectors to the base
-  *out++ = r.t_s;
-  *out++ = static_cast<double>(r.control.law);
-  Put(&out, r.tcp_B.p_B);
-  Put(&out, r.tcp_B.q_B);
-  Put(&out, r.target_B.p_B);
-  Put(&out, r.target_B.q_B);
-  Put(&out, Rotate6(R_B_tcp, r.control.gamma_C));
-  Put(&out, Rotate6(R_B_tcp, r.control.error.e_V_C));
-  Put(&out, Rotate6(R_B_tcp, r.control.twist_law_C));
-  *out++ = r.control.error.pos_m * 1e3;
-  *out++ = r.control.error.ori_rad * 180 / kPi;
-  Put(&out, r.twist_cmd_B);
-  *out++ = r.control.saturated ? 1 : 0;
-  for (int j = 0; j < kNumJoints; ++j) *out++ = r.q[j];
-  Put(&out, r.hand_wrench_B);
-  Put(&out, r.hand_intended_B.p_B);
-}
-
 void TickLog::OnTick(const TickRecord& r) {
   metrics_.Add(r);
   if (!file_) return;
-  std::array<double, kTickColumns> v;
-  TickValues(r, v.data());
-  std::fprintf(file_, "%.10g,%s", v[0], ToString(r.control.law));  // the mode by name
-  for (int c = 2; c < kTickColumns; ++c) std::fprintf(file_, ",%.10g", v[c]);
+  values_.resize(static_cast<std::size_t>(TickColumnCount()));
+  TickValues(r, values_.data());
+  std::fprintf(file_, "%.10g,%s", values_[0], ToString(r.control.law));  // the mode by name
+  for (std::size_t c = 2; c < values_.size(); ++c) std::fprintf(file_, ",%.10g", values_[c]);
   std::fputc('\n', file_);
 }
 

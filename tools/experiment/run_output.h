@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/closed_loop.h"
+#include "tools/experiment/tick_columns.h"
 #include "tools/scenario/scenario.h"
 
 namespace vfsim {
@@ -33,10 +34,6 @@ struct RunMetrics {
   void Add(const TickRecord& r);
 };
 
-// ticks.csv's columns (TickLog::Header) as numbers: mode as its ActiveLaw
-// value (ticks.csv writes its name), saturated as 0/1.
-constexpr int kTickColumns = 58;
-void TickValues(const TickRecord& r, double* out);
 
 // A ticks.csv by column; `mode` as its ActiveLaw number (0 none, 1 manual,
 // 2 autonomous), any other text as NaN. Throws std::runtime_error naming the
@@ -54,11 +51,10 @@ class TickLog : public TickSink {
   void OnTick(const TickRecord& r) override;
   const RunMetrics& metrics() const { return metrics_; }
 
-  static const char* Header();
-
  private:
   std::FILE* file_ = nullptr;
   RunMetrics metrics_;
+  std::vector<double> values_;  // one tick's columns (tools/experiment/tick_columns.h)
 };
 
 // What a summary line must say beyond the status: "" for a clean run; for a

@@ -15,6 +15,7 @@
 #include "tools/experiment/calibration.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/sweep.h"
+#include "tools/experiment/tick_columns.h"
 #include "tools/paper/paper_report.h"
 #include "tools/experiment/run_plot.h"
 #include "tools/scenario/scenario_schema.h"
@@ -58,7 +59,7 @@ struct Options {
   std::string calibration_file, calibration_dir = "calibration";
   bool write_fit = false;
   int calibrate_jobs = Cores();
-  bool schema_markdown = false, schema_json = false;
+  bool schema_markdown = false, schema_json = false, schema_ticks = false;
   bool tty = false;
 };
 
@@ -217,10 +218,13 @@ CLI::App* AddSchema(CLI::App* app, Options* o) {
   CLI::Option* md = schema->add_flag("--markdown", o->schema_markdown, "the field table of scenarios/README.md");
   CLI::Option* js = schema->add_flag("--json", o->schema_json,
                                      "a JSON Schema (draft 2020-12) for editors: scenarios/vfsim.schema.json");
+  CLI::Option* ticks = schema->add_flag("--ticks", o->schema_ticks, "the columns of ticks.csv, as scenarios/README.md's table");
   md->excludes(js);
+  ticks->excludes(md)->excludes(js);
   schema->footer(
       "Examples:\n"
       "  vfsim schema --markdown\n"
+      "  vfsim schema --ticks\n"
       "  vfsim schema --json > scenarios/vfsim.schema.json   # the committed copy; tests compare them");
   return schema;
 }
@@ -336,9 +340,13 @@ int Calibrate(const Options& o) {
 }
 
 int Schema(const Options& o) {
-  if (!o.schema_markdown && !o.schema_json) {
-    std::fprintf(stderr, "vfsim schema: one of --markdown or --json is required\n");
+  if (!o.schema_markdown && !o.schema_json && !o.schema_ticks) {
+    std::fprintf(stderr, "vfsim schema: one of --markdown, --json or --ticks is required\n");
     return kBadInput;
+  }
+  if (o.schema_ticks) {
+    std::cout << vfsim::TickColumnsMarkdown();
+    return kOk;
   }
   const vfsim::FieldDoc root = vfsim::ScenarioSchema();
   std::cout << (o.schema_json ? vfsim::SchemaJson(root) : vfsim::SchemaMarkdown(root));
