@@ -14,29 +14,6 @@
 
 namespace vfsim {
 
-const char* ToString(CompensationMode mode) {
-  switch (mode) {
-    case CompensationMode::kNone: return "none";
-    case CompensationMode::kManual: return "manual";
-    case CompensationMode::kAutonomous: return "autonomous";
-    case CompensationMode::kCombined: return "combined";
-  }
-  return "?";
-}
-
-const char* ToString(ManualCoupling c) {
-  return c == ManualCoupling::kCoupled ? "coupled" : "per_block";
-}
-
-const char* ToString(ManualErrorUnits u) {
-  switch (u) {
-    case ManualErrorUnits::kSi: return "si";
-    case ManualErrorUnits::kMmRad: return "mm_rad";
-    case ManualErrorUnits::kMmDeg: return "mm_deg";
-  }
-  return "?";
-}
-
 Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated) {
   const double v = twist.head<3>().norm();
   const double w = twist.tail<3>().norm();

@@ -22,7 +22,12 @@ enum class CompensationMode {
   kAutonomous,  // Eq. (18)
   kCombined,    // Sec. 6: manual above a threshold, autonomous below
 };
-const char* ToString(CompensationMode mode);
+inline constexpr EnumName<CompensationMode> kCompensationModeNames[] = {
+    {CompensationMode::kNone, "none"},
+    {CompensationMode::kManual, "manual"},
+    {CompensationMode::kAutonomous, "autonomous"},
+    {CompensationMode::kCombined, "combined"}};
+inline const char* ToString(CompensationMode mode) { return NameIn(kCompensationModeNames, mode); }
 
 // Safety limits on the commanded twist. The hand's part of the twist is scaled
 // by one factor so that neither the linear nor the angular part exceeds its
@@ -51,13 +56,17 @@ Vec6 SaturateTwist(const Vec6& hand, const Vec6& compensation, const TwistLimits
 // Manual compensation as one 6-D D_e (Eq. 15 as written) or per block (what
 // the paper's results show; see ManualCompensationPerBlock).
 enum class ManualCoupling { kCoupled, kPerBlock };
-const char* ToString(ManualCoupling coupling);
+inline constexpr EnumName<ManualCoupling> kManualCouplingNames[] = {{ManualCoupling::kCoupled, "coupled"},
+                                                                     {ManualCoupling::kPerBlock, "per_block"}};
+inline const char* ToString(ManualCoupling coupling) { return NameIn(kManualCouplingNames, coupling); }
 
 // The units of e_V inside Eq. (15): SI (m, rad), or what a controller working
 // in millimetres (and degrees) would feed it. Only the error term's weight in
 // D_e changes: 1000 x for mm, 180/pi x for degrees.
 enum class ManualErrorUnits { kSi, kMmRad, kMmDeg };
-const char* ToString(ManualErrorUnits units);
+inline constexpr EnumName<ManualErrorUnits> kManualErrorUnitsNames[] = {
+    {ManualErrorUnits::kSi, "si"}, {ManualErrorUnits::kMmRad, "mm_rad"}, {ManualErrorUnits::kMmDeg, "mm_deg"}};
+inline const char* ToString(ManualErrorUnits units) { return NameIn(kManualErrorUnitsNames, units); }
 
 struct ControllerConfig {
   CompensationMode mode = CompensationMode::kNone;

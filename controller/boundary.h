@@ -7,6 +7,7 @@
 // it is replaced by a pull back at the compensation's rate, k_V times the depth.
 #pragma once
 
+#include "controller/enum_names.h"
 #include "controller/spatial.h"
 #include "controller/virtual_fixture.h"
 
@@ -14,6 +15,10 @@ namespace vfsim {
 
 enum class BoundaryShape { kHalfSpace, kSphere, kCylinder };
 enum class BoundarySide { kKeepOut, kKeepIn };
+inline constexpr EnumName<BoundaryShape> kBoundaryShapeNames[] = {
+    {BoundaryShape::kHalfSpace, "half_space"}, {BoundaryShape::kSphere, "sphere"}, {BoundaryShape::kCylinder, "cylinder"}};
+inline constexpr EnumName<BoundarySide> kBoundarySideNames[] = {{BoundarySide::kKeepOut, "keep_out"},
+                                                                 {BoundarySide::kKeepIn, "keep_in"}};
 
 struct BoundarySpec {
   BoundaryShape shape = BoundaryShape::kHalfSpace;

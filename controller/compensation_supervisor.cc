@@ -9,15 +9,6 @@
 
 namespace vfsim {
 
-const char* ToString(ActiveLaw law) {
-  switch (law) {
-    case ActiveLaw::kNone: return "none";
-    case ActiveLaw::kManual: return "manual";
-    case ActiveLaw::kAutonomous: return "autonomous";
-  }
-  return "?";
-}
-
 namespace {
 
 void CheckPair(const char* low_key, double low, const char* high_key, double high) {

@@ -5,12 +5,15 @@
 // the threshold cannot make the law chatter.
 #pragma once
 
+#include "controller/enum_names.h"
 #include "controller/spatial.h"
 
 namespace vfsim {
 
 enum class ActiveLaw { kNone, kManual, kAutonomous };
-const char* ToString(ActiveLaw law);
+inline constexpr EnumName<ActiveLaw> kActiveLawNames[] = {
+    {ActiveLaw::kNone, "none"}, {ActiveLaw::kManual, "manual"}, {ActiveLaw::kAutonomous, "autonomous"}};
+inline const char* ToString(ActiveLaw law) { return NameIn(kActiveLawNames, law); }
 
 struct SupervisorThresholds {
   // Manual takes over when |e_Vp| > pos_manual_m OR |e_Vr| > ori_manual_rad.

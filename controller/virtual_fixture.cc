@@ -9,21 +9,6 @@
 
 namespace vfsim {
 
-const char* ToString(UnitKind kind) {
-  return kind == UnitKind::kLinear ? "linear" : "angular";
-}
-
-const char* ToString(UnitFrame frame) {
-  switch (frame) {
-    case UnitFrame::kBase: return "base";
-    case UnitFrame::kTarget: return "target";
-    case UnitFrame::kTcp: return "tcp";
-  }
-  return "?";
-}
-
-const char* ToString(ErrorAngle a) { return a == ErrorAngle::kFull ? "full" : "half"; }
-
 bool SpanProjector(const std::array<Vec3, 3>& u, int n, Mat3* P) {
   constexpr double tol = VirtualFixture::kIndependenceTolerance;
   switch (n) {

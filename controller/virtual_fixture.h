@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/enum_names.h"
 #include "controller/spatial.h"
 
 namespace vfsim {
@@ -27,9 +28,13 @@ enum class UnitFrame { kBase, kTarget, kTcp };
 // (controller/deviation_error.h). kHalf measures and compensates half of it.
 enum class ErrorAngle { kFull, kHalf };
 
-const char* ToString(UnitKind kind);
-const char* ToString(UnitFrame frame);
-const char* ToString(ErrorAngle angle);
+inline constexpr EnumName<UnitKind> kUnitKindNames[] = {{UnitKind::kLinear, "linear"}, {UnitKind::kAngular, "angular"}};
+inline constexpr EnumName<UnitFrame> kUnitFrameNames[] = {
+    {UnitFrame::kBase, "base"}, {UnitFrame::kTarget, "target"}, {UnitFrame::kTcp, "tcp"}};
+inline constexpr EnumName<ErrorAngle> kErrorAngleNames[] = {{ErrorAngle::kFull, "full"}, {ErrorAngle::kHalf, "half"}};
+inline const char* ToString(UnitKind kind) { return NameIn(kUnitKindNames, kind); }
+inline const char* ToString(UnitFrame frame) { return NameIn(kUnitFrameNames, frame); }
+inline const char* ToString(ErrorAngle angle) { return NameIn(kErrorAngleNames, angle); }
 
 // One virtual unit (Sec. 3): a linear unit l allows translation along its
 // direction, an angular unit a allows rotation about its axis.

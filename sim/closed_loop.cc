@@ -13,27 +13,6 @@
 
 namespace vfsim {
 
-const char* ToString(RunStatus s) {
-  switch (s) {
-    case RunStatus::kCompleted: return "completed";
-    case RunStatus::kFault: return "fault";
-    case RunStatus::kInterrupted: return "interrupted";
-  }
-  return "?";
-}
-
-const char* ToString(FaultKind f) {
-  switch (f) {
-    case FaultKind::kNone: return "none";
-    case FaultKind::kNonFiniteSensor: return "non_finite_sensor";
-    case FaultKind::kSensorOverload: return "sensor_overload";
-    case FaultKind::kSimulationUnstable: return "simulation_unstable";
-    case FaultKind::kController: return "controller_fault";
-    case FaultKind::kFixtureViolation: return "fixture_violation";
-  }
-  return "?";
-}
-
 std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream) {
   // SplitMix64 of (seed, stream): decorrelated streams from one user seed.
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);

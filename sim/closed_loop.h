@@ -147,8 +147,16 @@ class TickSink {
 enum class RunStatus { kCompleted, kFault, kInterrupted };
 enum class FaultKind { kNone, kNonFiniteSensor, kSensorOverload, kSimulationUnstable, kController,
                        kFixtureViolation };
-const char* ToString(RunStatus status);
-const char* ToString(FaultKind fault);
+inline constexpr EnumName<RunStatus> kRunStatusNames[] = {
+    {RunStatus::kCompleted, "completed"}, {RunStatus::kFault, "fault"}, {RunStatus::kInterrupted, "interrupted"}};
+inline constexpr EnumName<FaultKind> kFaultKindNames[] = {{FaultKind::kNone, "none"},
+                                                          {FaultKind::kNonFiniteSensor, "non_finite_sensor"},
+                                                          {FaultKind::kSensorOverload, "sensor_overload"},
+                                                          {FaultKind::kSimulationUnstable, "simulation_unstable"},
+                                                          {FaultKind::kController, "controller_fault"},
+                                                          {FaultKind::kFixtureViolation, "fixture_violation"}};
+inline const char* ToString(RunStatus status) { return NameIn(kRunStatusNames, status); }
+inline const char* ToString(FaultKind fault) { return NameIn(kFaultKindNames, fault); }
 
 struct RunResult {
   RunStatus status = RunStatus::kCompleted;

@@ -12,16 +12,6 @@
 
 namespace vfsim {
 
-const char* ToString(HandMotion motion) {
-  switch (motion) {
-    case HandMotion::kHold: return "hold";
-    case HandMotion::kStroke: return "stroke";
-    case HandMotion::kRotate: return "rotate";
-    case HandMotion::kPush: return "push";
-  }
-  return "?";
-}
-
 namespace {
 
 // The cosine profile's angular rate: peak rate = amplitude * w / 2.
@@ -45,9 +35,7 @@ Vec3 Perpendicular(const Vec3& v, const Vec3& axis) {
 
 void Validate(const HandSegment& s, int i) {
   // The scenario's keys, values in the file's units.
-  const char* kinds[] = {"hold", "push", "stroke", "rotate"};
-  const int kind = s.motion == HandMotion::kHold ? 0 : s.motion == HandMotion::kPush ? 1 : s.motion == HandMotion::kStroke ? 2 : 3;
-  const std::string key = "hand.script[" + std::to_string(i) + "]." + kinds[kind] + ".";
+  const std::string key = "hand.script[" + std::to_string(i) + "]." + ToString(s.motion) + ".";
   switch (s.motion) {
     case HandMotion::kHold:
     case HandMotion::kPush:

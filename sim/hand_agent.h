@@ -19,12 +19,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "controller/enum_names.h"
 #include "sim/robot_model.h"
 
 namespace vfsim {
 
 enum class HandMotion { kHold, kStroke, kRotate, kPush };
-const char* ToString(HandMotion motion);
+inline constexpr EnumName<HandMotion> kHandMotionNames[] = {
+    {HandMotion::kHold, "hold"}, {HandMotion::kStroke, "stroke"}, {HandMotion::kRotate, "rotate"}, {HandMotion::kPush, "push"}};
+inline const char* ToString(HandMotion motion) { return NameIn(kHandMotionNames, motion); }
 
 struct HandSegment {
   HandMotion motion = HandMotion::kHold;

@@ -37,6 +37,7 @@ vfsim_gtest(vfsim_controller_tests LABEL unit LIBS vfsim_controller SOURCES
 vfsim_gtest(vfsim_controller_alloc_test LABEL unit LIBS vfsim_controller SOURCES controller/no_allocation_test.cc)
 vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/closed_loop_test.cc
+  sim/enum_names_test.cc
   sim/hand_agent_test.cc
   sim/kinematics_test.cc
   sim/robot_model_test.cc

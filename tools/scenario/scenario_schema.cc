@@ -14,10 +14,8 @@ void Serialize(Archive* a, PoseFields* p) {
 }
 
 void Serialize(Archive* a, VirtualUnit* u, int index) {
-  EnumField(a, "kind", &u->kind, {{"linear", UnitKind::kLinear}, {"angular", UnitKind::kAngular}}, "l or a of Eq. 1");
-  EnumField(a, "frame", &u->frame,
-            {{"base", UnitFrame::kBase}, {"target", UnitFrame::kTarget}, {"tcp", UnitFrame::kTcp}},
-            "the frame `direction` is given in");
+  EnumField(a, "kind", &u->kind, kUnitKindNames, "l or a of Eq. 1");
+  EnumField(a, "frame", &u->frame, kUnitFrameNames, "the frame `direction` is given in");
   if (a->reading() && !a->Has("direction")) a->Fail("direction", "missing", "a 3-vector in the unit's frame");
   Eigen::VectorXd d = u->direction;
   a->RequiredNumbers("direction", 3, &d, -1e6, 1e6, "", "a non-zero 3-vector, any length");
@@ -40,7 +38,7 @@ void Count(Archive* a, int* count) {
 
 void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
   a->OneOf({
-      {"stroke", "out along `direction` by the amplitude (± for the side) and back, cosine profile with that peak speed",
+      {ToString(HandMotion::kStroke), "out along `direction` by the amplitude (± for the side) and back, cosine profile with that peak speed",
        [&](Archive* r) {
          s->motion = HandMotion::kStroke;
          Direction(r, "direction", &s->direction_B, "the stroke's direction");
@@ -49,7 +47,7 @@ void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
          r->Number("speed_mps", &s->speed_mps, 1e-4, 2, "m/s", "peak speed");
          Count(r, &s->count);
        }},
-      {"rotate", "turn about `axis` through the pivot and back", [&](Archive* r) {
+      {ToString(HandMotion::kRotate), "turn about `axis` through the pivot and back", [&](Archive* r) {
          s->motion = HandMotion::kRotate;
          Direction(r, "axis", &s->axis_B, "the rotation axis");
          Eigen::VectorXd pivot = s->pivot_B;
@@ -61,11 +59,11 @@ void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
          r->Number("angular_speed_dps", &s->angular_speed_radps, 0.01, 720, "deg/s", "peak angular speed", Conv::kDeg);
          Count(r, &s->count);
        }},
-      {"hold", "keep the grip where it is", [&](Archive* r) {
+      {ToString(HandMotion::kHold), "keep the grip where it is", [&](Archive* r) {
          s->motion = HandMotion::kHold;
          r->Number("duration_s", &s->duration_s, 1e-3, 36000, "s", "how long");
        }},
-      {"push", "push with a fixed wrench on top of the impedance (beyond the sensor's range, for fault drills)",
+      {ToString(HandMotion::kPush), "push with a fixed wrench on top of the impedance (beyond the sensor's range, for fault drills)",
        [&](Archive* r) {
          s->motion = HandMotion::kPush;
          r->Number("duration_s", &s->duration_s, 1e-3, 36000, "s", "how long");
@@ -78,8 +76,9 @@ void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
 }
 
 void Serialize(Archive* a, PathSpec* p) {
-  EnumField(a, "frame", &p->frame, {{"base", UnitFrame::kBase}, {"target", UnitFrame::kTarget}},
-            "the waypoints' frame: base (the path stays put) or target (it moves with the target)");
+  EnumField(a, "frame", &p->frame, kUnitFrameNames,
+            "the waypoints' frame: base (the path stays put) or target (it moves with the target)",
+            {UnitFrame::kBase, UnitFrame::kTarget});
   a->Bool("smooth", &p->smooth, "true: a Catmull-Rom curve through the waypoints; false: the polyline");
   a->Number("corner_blend_mm", &p->corner_blend_m, 0, 1000, "mm",
             "a polyline's tangent turns over this much arc length each side of a corner (0: sharp corners)",
@@ -94,14 +93,13 @@ void Serialize(Archive* a, PathSpec* p) {
 }
 
 void Serialize(Archive* a, BoundarySpec* b) {
-  EnumField(a, "shape", &b->shape,
-            {{"half_space", BoundaryShape::kHalfSpace}, {"sphere", BoundaryShape::kSphere},
-             {"cylinder", BoundaryShape::kCylinder}},
+  EnumField(a, "shape", &b->shape, kBoundaryShapeNames,
             "the region: the half-space (x - point) . normal > 0, the ball, or the infinite cylinder about axis");
-  EnumField(a, "side", &b->side, {{"keep_out", BoundarySide::kKeepOut}, {"keep_in", BoundarySide::kKeepIn}},
+  EnumField(a, "side", &b->side, kBoundarySideNames,
             "keep_out forbids the region, keep_in allows only it");
-  EnumField(a, "frame", &b->frame, {{"base", UnitFrame::kBase}, {"target", UnitFrame::kTarget}},
-            "the frame of point, normal and axis: base, or target (the boundary moves with it)");
+  EnumField(a, "frame", &b->frame, kUnitFrameNames,
+            "the frame of point, normal and axis: base, or target (the boundary moves with it)",
+            {UnitFrame::kBase, UnitFrame::kTarget});
   Vec3Field(a, "point_mm", &b->point_m, -3000, 3000, "mm", "a point of the plane, the centre, or a point of the axis",
             Conv::kMm);
   Vec3Field(a, "normal", &b->normal, -1e6, 1e6, "", "half-space: its normal, into the region (any length)");
@@ -239,12 +237,7 @@ Vec6j ScenarioFields::PaperIkSeed() {
 }
 
 void Serialize(Archive* a, ControllerConfig* c) {
-  EnumField(a, "mode", &c->mode,
-            {{"none", CompensationMode::kNone},
-             {"manual", CompensationMode::kManual},
-             {"autonomous", CompensationMode::kAutonomous},
-             {"combined", CompensationMode::kCombined}},
-            "Eq. 6, 16, 18, or Sec. 6's threshold combination");
+  EnumField(a, "mode", &c->mode, kCompensationModeNames, "Eq. 6, 16, 18, or Sec. 6's threshold combination");
   double c_U_lin = c->gains.c_U[0], c_U_ang = c->gains.c_U[3], c_V = c->gains.c_V[0];
   a->Number("c_U_linear", &c_U_lin, 0, 1, "(m/s)/N", "c_U on the linear components");
   a->Number("c_U_angular", &c_U_ang, 0, 1, "(rad/s)/(N m)", "c_U on the angular components");
@@ -257,12 +250,10 @@ void Serialize(Archive* a, ControllerConfig* c) {
   if (a->OptionalNumbers("C_V", 6, &d, 0, 1, "per component, Eq. 7", "Eq. 7's diagonal, instead of c_V", "c_V"))
     c->gains.c_V = d;
   a->Number("k_d", &c->k_d, 0, 1, "", "Eq. 15");
-  EnumField(a, "manual_coupling", &c->manual_coupling,
-            {{"coupled", ManualCoupling::kCoupled}, {"per_block", ManualCoupling::kPerBlock}},
+  EnumField(a, "manual_coupling", &c->manual_coupling, kManualCouplingNames,
             "one 6-D D_e (Eq. 15 as written) or one per linear/angular block (what the paper's results show; "
             "`controller/README.md`)");
-  EnumField(a, "manual_error_units", &c->manual_error_units,
-            {{"si", ManualErrorUnits::kSi}, {"mm_rad", ManualErrorUnits::kMmRad}, {"mm_deg", ManualErrorUnits::kMmDeg}},
+  EnumField(a, "manual_error_units", &c->manual_error_units, kManualErrorUnitsNames,
             "the units of e_V inside Eq. 15: a controller working in mm (and degrees) weights the error term 1000× "
             "(and 57.3×) more in D_e");
   a->Number("k_V", &c->k_V_per_s, 0, 1000, "1/s", "Eq. 18");
@@ -393,7 +384,7 @@ void Serialize(Archive* a, ScenarioFields* s) {
               Serialize(e, &b);
               if (index >= 0) s->boundaries.push_back(b);
             });
-    EnumField(f, "error_angle", &s->error_angle, {{"full", ErrorAngle::kFull}, {"half", ErrorAngle::kHalf}},
+    EnumField(f, "error_angle", &s->error_angle, kErrorAngleNames,
               "Eq. 13: |e_r| is the rotation's whole angle, or half of it as the paper writes the quaternion "
               "[cos phi, e' sin phi] (measured and compensated alike; `controller/deviation_error.h`)");
     f->Child("bound", "", [&](Archive* b) {

@@ -6,12 +6,15 @@
 // documentation (`vfsim schema --markdown`) and the JSON Schema (`--json`).
 #pragma once
 
+#include <algorithm>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "controller/enum_names.h"
 #include "controller/spatial.h"
 #include "tools/scenario/scenario_reader.h"
 
@@ -98,6 +101,17 @@ void EnumField(Archive* a, const char* key, E* v, const std::vector<std::pair<st
   a->Choice(key, &text, allowed, doc);
   for (const auto& [name, value] : names)
     if (name == text) *v = value;
+}
+
+// An enum by its table of names (controller/enum_names.h), all of them or
+// only those in `only`.
+template <typename E, std::size_t N>
+void EnumField(Archive* a, const char* key, E* v, const EnumName<E> (&table)[N], const char* doc,
+               std::initializer_list<E> only = {}) {
+  std::vector<std::pair<std::string, E>> names;
+  for (const EnumName<E>& e : table)
+    if (only.size() == 0 || std::find(only.begin(), only.end(), e.value) != only.end()) names.push_back({e.name, e.value});
+  EnumField(a, key, v, names, doc);
 }
 
 // Reads through a ScenarioReader (which owns the checks and the messages).
