@@ -199,6 +199,36 @@ TEST(Faults, AFixtureErrorPastItsBoundIsRecordedAndCanStopTheRun) {
   EXPECT_EQ(stop.summary["fault"]["kind"], "fixture_violation");
   EXPECT_EQ(stop.ticks.at("t").size(), 1u) << "the tick that crossed it is logged";
   ExpectStopped(stop);
+  // summary.json's reader (sweeps, --resume, merge) reads what its writer wrote.
+  const SummaryDigest read = ReadSummary(::testing::TempDir() + "/vfsim_fault_bound_stop/out/summary.json");
+  EXPECT_EQ(read.status, RunStatus::kFault);
+  EXPECT_EQ(read.fixture_violation_ticks, stop.summary["safety"]["fixture_violation"]["ticks"].get<long>());
+  EXPECT_EQ(read.fixture_violation_ticks, 1);
+  EXPECT_EQ(read.max_pos_mm, stop.summary["metrics"]["err_pos_mm"]["max"].get<double>());
+  const SummaryDigest ok = ReadSummary(::testing::TempDir() + "/vfsim_fault_bound/out/summary.json");
+  EXPECT_EQ(ok.status, RunStatus::kCompleted);
+  EXPECT_EQ(ok.fixture_violation_ticks, ticks);
+  EXPECT_NEAR(ok.max_pos_mm, 15, 0.01);
+}
+
+// A summary vfsim did not write (a status it does not know, a key missing) is
+// refused naming the file, not read as zeros.
+TEST(Summary, ASummaryVfsimDidNotWriteIsRefusedNamingTheFile) {
+  const Outcome o = RunFault("summary", "duration_s: 0.2\nhand: {enabled: false}\n");
+  const std::string text = o.summary.dump();
+  EXPECT_EQ(ParseSummary(text, "a.json").status, RunStatus::kCompleted);
+  std::string unknown = text;
+  unknown.replace(unknown.find("\"completed\""), 11, "\"finished\"");
+  try {
+    ParseSummary(unknown, "a.json");
+    ADD_FAILURE() << "an unknown status was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a.json: status \"finished\""), std::string::npos) << e.what();
+  }
+  std::string missing = text;
+  missing.replace(missing.find("\"metrics\""), 9, "\"metricz\"");
+  EXPECT_THROW(ParseSummary(missing, "b.json"), InputError);
+  EXPECT_THROW(ReadSummary(::testing::TempDir() + "/no such folder/summary.json"), InputError);
 }
 
 // Compensation keeps priority under the limits. A remote centre (three

@@ -6,12 +6,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "tools/scenario/build_info.h"
+#include "tools/scenario/scenario_reader.h"
 
 namespace vfsim {
 
@@ -217,6 +219,37 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
   std::ofstream out(path);
   out << SummaryJson(s, robot, result, metrics);
   if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+SummaryDigest ParseSummary(const std::string& text, const std::string& name) {
+  using nlohmann::ordered_json;
+  SummaryDigest d;
+  try {
+    const ordered_json j = ordered_json::parse(text);
+    const std::string status = j.at("status").get<std::string>();
+    const std::optional<RunStatus> known = ValueIn(kRunStatusNames, status.c_str());
+    if (!known) throw InputError(name + ": status \"" + status + "\" is not one vfsim writes");
+    d.status = *known;
+    d.fixture_violation_ticks = j.at("safety").at("fixture_violation").at("ticks").get<long>();
+    d.rings = j.at("safety").at("ringing").at("rings").get<bool>();
+    const ordered_json& m = j.at("metrics");
+    d.mean_pos_mm = m.at("err_pos_mm").at("mean").get<double>();
+    d.max_pos_mm = m.at("err_pos_mm").at("max").get<double>();
+    d.mean_ori_deg = m.at("err_ori_deg").at("mean").get<double>();
+    d.max_ori_deg = m.at("err_ori_deg").at("max").get<double>();
+    d.t_half_pos_s = m.at("t_half_pos_s").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(name + ": not a summary.json vfsim wrote (" + e.what() + ")");
+  }
+  return d;
+}
+
+SummaryDigest ReadSummary(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw InputError(path + ": cannot read");
+  return ParseSummary(text.str(), path);
 }
 
 }  // namespace vfsim

@@ -69,4 +69,18 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
 void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
                   const RunResult& result, const RunMetrics& metrics);
 
+// What other commands read back from a summary.json (sweep.csv's columns,
+// --resume, merge): summary.json's one reader, beside its one writer.
+struct SummaryDigest {
+  RunStatus status = RunStatus::kCompleted;
+  long fixture_violation_ticks = 0;
+  bool rings = false;
+  double mean_pos_mm = 0, max_pos_mm = 0, mean_ori_deg = 0, max_ori_deg = 0, t_half_pos_s = -1;
+};
+// InputError naming the file if it cannot be read or is not a summary vfsim
+// wrote (a key missing, a status it does not know).
+SummaryDigest ReadSummary(const std::string& path);
+// The same from the text SummaryJson wrote; `name` is the file named in errors.
+SummaryDigest ParseSummary(const std::string& text, const std::string& name);
+
 }  // namespace vfsim

@@ -322,17 +322,8 @@ SweepRow ReadRow(const fs::path& dir, const SweepPoint& p) {
   r.point = p;
   const fs::path summary = dir / p.dir_name / "summary.json";
   if (!fs::exists(summary)) return r;
-  const ordered_json j = ReadJson(summary);
   r.ran = true;
-  r.status = j.at("status").get<std::string>();
-  r.fixture_violation_ticks = j.at("safety").at("fixture_violation").at("ticks").get<long>();
-  r.rings = j.at("safety").at("ringing").at("rings").get<bool>();
-  const ordered_json& m = j.at("metrics");
-  r.mean_pos_mm = m.at("err_pos_mm").at("mean").get<double>();
-  r.max_pos_mm = m.at("err_pos_mm").at("max").get<double>();
-  r.mean_ori_deg = m.at("err_ori_deg").at("mean").get<double>();
-  r.max_ori_deg = m.at("err_ori_deg").at("max").get<double>();
-  r.t_half_pos_s = m.at("t_half_pos_s").get<double>();
+  r.summary = ReadSummary(summary.string());
   return r;
 }
 
@@ -347,9 +338,10 @@ void WriteCsv(const fs::path& path, const std::string& provenance, const std::ve
     csv << r.point.dir_name;
     for (const std::string& v : r.point.values) csv << "," << CsvQuoted(v);
     char buf[256];
+    const SummaryDigest& d = r.summary;
     std::snprintf(buf, sizeof buf, ",%llu,%s,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                  static_cast<unsigned long long>(r.point.seed), r.status.c_str(), r.fixture_violation_ticks,
-                  r.rings ? 1 : 0, r.mean_pos_mm, r.max_pos_mm, r.mean_ori_deg, r.max_ori_deg, r.t_half_pos_s);
+                  static_cast<unsigned long long>(r.point.seed), ToString(d.status), d.fixture_violation_ticks,
+                  d.rings ? 1 : 0, d.mean_pos_mm, d.max_pos_mm, d.mean_ori_deg, d.max_ori_deg, d.t_half_pos_s);
     csv << (r.ran ? buf : "," + std::to_string(r.point.seed) + ",not_run,,,,,,,\n");
   }
   if (!csv) throw std::runtime_error(path.string() + ": cannot write");
@@ -478,8 +470,8 @@ SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& o, const std::st
     std::ifstream in(point / "scenario.yaml");
     std::stringstream text;
     text << in.rdbuf();
-    const ordered_json summary = ReadJson(point / "summary.json");
-    r.resumed = summary.value("status", "") == "completed" && text.str() == ResolvedScenarioText(r.scenario);
+    r.resumed = ReadSummary((point / "summary.json").string()).status == RunStatus::kCompleted &&
+                text.str() == ResolvedScenarioText(r.scenario);
     kept += r.resumed;
   }
   Progress progress(result.runs.size(), o);
@@ -564,11 +556,12 @@ void PrintSweepTable(const std::vector<std::string>& columns, const std::vector<
     std::vector<double> pos, ori, maxp, maxo;
     int faults = 0, exceeded = 0, ringing = 0;
     for (const SweepRow* r : groups[key]) {
-      pos.push_back(r->mean_pos_mm), ori.push_back(r->mean_ori_deg);
-      maxp.push_back(r->max_pos_mm), maxo.push_back(r->max_ori_deg);
-      faults += r->status != "completed";
-      exceeded += r->fixture_violation_ticks > 0;
-      ringing += r->rings;
+      const SummaryDigest& d = r->summary;
+      pos.push_back(d.mean_pos_mm), ori.push_back(d.mean_ori_deg);
+      maxp.push_back(d.max_pos_mm), maxo.push_back(d.max_ori_deg);
+      faults += d.status != RunStatus::kCompleted;
+      exceeded += d.fixture_violation_ticks > 0;
+      ringing += d.rings;
     }
     for (const std::string& v : key) out << v << "  ";
     out << groups[key].size() << "  " << faults << "  " << exceeded << "  " << ringing << "  " << PlusMinus(Of(pos), "%.4f") << "  "

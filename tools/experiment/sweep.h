@@ -100,10 +100,7 @@ struct SweepOptions {
 struct SweepRow {
   SweepPoint point;
   bool ran = false;  // false: no summary (not run)
-  std::string status;
-  long fixture_violation_ticks = 0;
-  bool rings = false;
-  double mean_pos_mm = 0, max_pos_mm = 0, mean_ori_deg = 0, max_ori_deg = 0, t_half_pos_s = -1;
+  SummaryDigest summary;
 };
 
 struct SweepRun {

@@ -274,7 +274,7 @@ int Render(Options& o) {
 // The exit code of a sweep's rows: a fault or an interruption is 3.
 int ExitForRows(const std::vector<vfsim::SweepRow>& rows) {
   for (const vfsim::SweepRow& r : rows)
-    if (!r.ran || r.status != "completed") return kFault;
+    if (!r.ran || r.summary.status != vfsim::RunStatus::kCompleted) return kFault;
   return kOk;
 }
 
