@@ -68,9 +68,7 @@ CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, cons
   CalibrationTarget t;
   const std::string scenario = r.Text("scenario", "");
   if (scenario.empty()) r.Fail("scenario", "missing", "a scenario file, relative to the calibration file");
-  t.scenario = (fs::path(scenario).is_absolute() ? fs::path(scenario) : fs::path(cal_file).parent_path() / scenario)
-                   .lexically_normal()
-                   .string();
+  t.scenario = PathBeside(cal_file, scenario);
   std::error_code ec;
   if (!fs::is_regular_file(t.scenario, ec)) r.Fail("scenario", "no such file " + t.scenario, "a scenario file");
   t.name = r.Text("name", "");
@@ -129,12 +127,7 @@ std::vector<FitParameter> Parameters(const Calibration& c) {
 }
 
 Calibration LoadCalibration(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::error_code ec;
-  if (!in || fs::is_directory(file, ec)) throw InputError(file + ": cannot read the calibration file");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.size() > (1u << 20)) throw InputError(file + ": over 1 MiB (allowed: a calibration file of at most 1 MiB)");
-  const YAML::Node root = LoadYaml(text, file, true);
+  const YAML::Node root = ReadYamlFile(file, "calibration file");
   if (!root.IsMap()) throw InputError(file + ":1: (top level): expected a map (allowed: protocol, knobs, targets, ...)");
   RequireKind(root, file, FileKind::kCalibration);
   Calibration c;
@@ -150,7 +143,7 @@ Calibration LoadCalibration(const std::string& file) {
   b.Finish();
   const std::string output = r.Text("output", "");
   if (!output.empty())
-    c.output = (fs::path(output).is_absolute() ? fs::path(output) : fs::path(file).parent_path() / output).lexically_normal().string();
+    c.output = PathBeside(file, output);
   r.Skip("seeds");  // a list of any length: read here
   {
     const YAML::Node seeds = root["seeds"];
@@ -263,9 +256,7 @@ Calibration LoadCalibration(const std::string& file) {
   YAML::Node paper;  // where targets' `paper:` keys are looked up
   std::string paper_path = r.Text("paper_values", "");
   if (!paper_path.empty()) {
-    paper_path = (fs::path(paper_path).is_absolute() ? fs::path(paper_path) : fs::path(file).parent_path() / paper_path)
-                     .lexically_normal()
-                     .string();
+    paper_path = PathBeside(file, paper_path);
     std::error_code ec;
     if (!fs::is_regular_file(paper_path, ec))
       r.Fail("paper_values", "no such file " + paper_path, "a YAML file of the paper's values, relative to this file");

@@ -37,28 +37,8 @@ Mat3 RpyToMatrix(const Vec3& rpy) {
 
 namespace {
 
-// A scenario file is a few kB: this is far above any real one.
-constexpr std::streamoff kMaxFileBytes = 1 << 20;
-
 YAML::Node ParseFile(const std::string& file, std::string* sha256 = nullptr) {
-  std::error_code ec;
-  if (!fs::exists(file, ec))
-    throw InputError(file + ": no such file (allowed: an existing YAML file, e.g. scenarios/examples/path.yaml)");
-  std::ifstream in(file, std::ios::binary);
-  if (!in || fs::is_directory(file)) throw InputError(file + ": cannot read the scenario file");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size > kMaxFileBytes)
-    throw InputError(file + ": " + std::to_string(size) + " bytes (allowed: a scenario file of at most 1 MiB)");
-  in.seekg(0);
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.read(text.data(), size);
-  if (text.find('\0') != std::string::npos) {
-    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find('\0')), '\n');
-    throw InputError(file + ":" + std::to_string(line) + ": a NUL byte (allowed: a YAML text file)");
-  }
-  if (sha256) *sha256 = Sha256Hex(text);
-  return LoadYaml(text, file, true);
+  return ReadYamlFile(file, "scenario file", sha256);
 }
 
 Transform ToTransform(const PoseFields& p) { return Transform{RpyToMatrix(p.rpy_rad), p.p_m}; }
@@ -69,7 +49,7 @@ std::string ResolveTool(const std::string& tool, const ScenarioReader& r) {
   const fs::path given = tool.size() > 4 && tool.substr(tool.size() - 4) == ".xml"
                              ? fs::path(tool)
                              : fs::path("tools") / (tool + ".xml");
-  const fs::path path = given.is_absolute() ? given : fs::path(ModelsDir()) / given;
+  const fs::path path = ResolvedPath(given.string(), ModelsDir());
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     std::string names = "none";
@@ -168,7 +148,7 @@ std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<
   if (given.empty()) c.Fail("file", "missing", "a fit written by vfsim calibrate, relative to the scenario file");
   if (experiment.empty()) c.Fail("experiment", "missing", "an experiment named in the fit's `experiments`");
   c.Finish();
-  const fs::path path = fs::path(given).is_absolute() ? fs::path(given) : fs::path(file).parent_path() / given;
+  const fs::path path = PathBeside(file, given);
   const YAML::Node fit = ParseFile(path.string());
   RequireKind(fit, path.string(), FileKind::kFit);
   const Layer whole{fit, path.string()};
@@ -216,7 +196,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   s.name = f.name;
   s.duration_s = f.duration_s;
   s.seed = static_cast<std::uint64_t>(f.seed);
-  s.model_path = fs::path(f.model).is_absolute() ? f.model : (fs::path(ModelsDir()) / f.model).string();
+  s.model_path = ResolvedPath(f.model, ModelsDir());
   s.tool_path = ResolveTool(f.tool, r);
   if (f.ee_tcp) s.ee_tcp = ToTransform(*f.ee_tcp);
   std::shared_ptr<const RobotModel> robot;
@@ -230,8 +210,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   s.control = f.control;
   s.loop = f.loop;
   if (!f.track_csv.empty()) {
-    const fs::path given(f.track_csv);
-    const fs::path path = given.is_absolute() ? given : fs::path(file).parent_path() / given;
+    const fs::path path = PathBeside(file, f.track_csv);
     s.loop.target_motion.track = ReadTrack(path.string(), r);
     // The resolved scenario names it absolutely: it is written elsewhere.
     s.resolved["target"]["motion"]["track_csv"] = fs::absolute(path).lexically_normal().string();

@@ -4,10 +4,15 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+
+#include "tools/scenario/sha256.h"
 
 namespace vfsim {
 
@@ -428,6 +433,42 @@ void ScenarioReader::Finish() {
       if (!known_.count(k)) FailAt(l, it->first, Path(k), "unknown key", list.empty() ? "none" : list);
     }
   }
+}
+
+namespace {
+// A scenario or calibration file is a few kB: this is far above any real one.
+constexpr std::streamoff kMaxFileBytes = 1 << 20;
+
+}  // namespace
+
+YAML::Node ReadYamlFile(const std::string& file, const char* what, std::string* sha256) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec))
+    throw InputError(file + ": no such file (allowed: an existing YAML file, e.g. scenarios/examples/path.yaml)");
+  std::ifstream in(file, std::ios::binary);
+  if (!in || std::filesystem::is_directory(file)) throw InputError(file + ": cannot read the " + what);
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > kMaxFileBytes)
+    throw InputError(file + ": " + std::to_string(size) + " bytes (allowed: a " + what + " of at most 1 MiB)");
+  in.seekg(0);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), size);
+  if (text.find('\0') != std::string::npos) {
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find('\0')), '\n');
+    throw InputError(file + ":" + std::to_string(line) + ": a NUL byte (allowed: a YAML text file)");
+  }
+  if (sha256) *sha256 = Sha256Hex(text);
+  return LoadYaml(text, file, true);
+}
+
+std::string ResolvedPath(const std::string& given, const std::string& dir) {
+  const std::filesystem::path p(given);
+  return (p.is_absolute() ? p : std::filesystem::path(dir) / p).lexically_normal().string();
+}
+
+std::string PathBeside(const std::string& file, const std::string& given) {
+  return ResolvedPath(given, std::filesystem::path(file).parent_path().string());
 }
 
 }  // namespace vfsim

@@ -31,6 +31,18 @@ class InputError : public std::runtime_error {
 // several documents, nesting deeper than 32 levels.
 YAML::Node LoadYaml(const std::string& text, const std::string& source, bool with_lines);
 
+// A YAML file a user wrote, read and checked as LoadYaml does: InputError if
+// it is missing, unreadable, over 1 MiB or holds a NUL byte; `what` names it
+// in those messages ("scenario file"). `sha256`: the text's checksum.
+YAML::Node ReadYamlFile(const std::string& file, const char* what = "file", std::string* sha256 = nullptr);
+
+// A path a file gives: as given if absolute, else relative to `dir`
+// (normalised lexically: no "." or ".." left that the text did not need).
+std::string ResolvedPath(const std::string& given, const std::string& dir);
+// The same relative to the directory of `file`: how every path written in a
+// scenario, calibration or fit file is read.
+std::string PathBeside(const std::string& file, const std::string& given);
+
 struct Layer {
   YAML::Node node;     // a map (or undefined)
   std::string source;  // the file, or "--set key=value"
