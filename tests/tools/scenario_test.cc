@@ -1,11 +1,13 @@
 // Scenario loading: defaults, variants, --set, and the refusal of bad input
 // with file:line: key: what (allowed: ...).
+#include "tools/scenario/fit_file.h"
 #include "tools/scenario/scenario.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iterator>
 
 #include "tests/tools/test_files.h"
@@ -278,10 +280,59 @@ TEST(Calibration, ABadReferenceOrAValueSetTwiceIsRefusedNamingFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(ScenarioRefusal(WriteTestFile("nofile.yaml", "calibration: {file: missing.yaml, experiment: a}\n")).find("missing.yaml: no such file"),
             std::string::npos);
-  WriteTestFile("badfit.yaml", "kind: fit\nshared:\n  servo: {bandwith_hz: 77}\nexperiments: {a: {}}\n");
+  WriteTestFile("badfit.yaml", "kind: fit\ncommand: x\nobjective: 0\nevaluations: 0\nshared:\n"
+                               "  servo: {bandwith_hz: 77}\nexperiments: {a: {}}\n");
   EXPECT_NE(ScenarioRefusal(WriteTestFile("usesbad.yaml", "calibration: {file: badfit.yaml, experiment: a}\n"))
-                .find("badfit.yaml:3: servo.bandwith_hz: unknown key"),
+                .find("badfit.yaml:6: servo.bandwith_hz: unknown key"),
             std::string::npos);
+}
+
+// fit.yaml's one reader gives back what its one writer wrote: each committed
+// fit, read and written again, is the same text (from `kind:` on: the opening
+// comment is not read back).
+TEST(FitFile, EachCommittedFitReadsBackAndWritesTheSameText) {
+  for (const char* name : {"fitted.yaml", "crosscheck_table1.fit.yaml", "crosscheck_table2.fit.yaml",
+                           "sensitivity.fit.yaml"}) {
+    const std::string path = std::string(VFSIM_SOURCE_DIR) + "/scenarios/paper/" + name;
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const FitFile fit = ReadFit(path);
+    const std::string again = FitYaml(fit);
+    const std::string a = text.str(), b = again;
+    ASSERT_NE(a.find("\nkind: fit"), std::string::npos) << name;
+    EXPECT_EQ(a.substr(a.find("\nkind: fit")), b.substr(b.find("\nkind: fit"))) << name;
+    EXPECT_FALSE(fit.residuals.empty()) << name;
+  }
+  const FitFile s = ReadFit(std::string(VFSIM_SOURCE_DIR) + "/scenarios/paper/sensitivity.fit.yaml");
+  EXPECT_FALSE(s.sensitivity.empty());
+  const FitFile f = ReadFit(std::string(VFSIM_SOURCE_DIR) + "/scenarios/paper/fitted.yaml");
+  EXPECT_FALSE(f.chosen.empty());
+  EXPECT_FALSE(f.parameters.empty());
+}
+
+// A file that is not a fit vfsim wrote is refused with its line and key.
+TEST(FitFile, AFitWithAKeyUnknownOrMissingIsRefusedNamingFileLineAndKey) {
+  const std::string head = "kind: fit\ncommand: x\nobjective: 0\nevaluations: 3\nshared: {}\nexperiments: {a: {}}\n";
+  EXPECT_EQ(ReadFit(WriteTestFile("ok.fit.yaml", head)).evaluations, 3);
+  const auto refusal = [](const std::string& file) {
+    try {
+      ReadFit(file);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(read)");
+  };
+  EXPECT_NE(refusal(WriteTestFile("extra.fit.yaml", head + "residual: []\n")).find("extra.fit.yaml:7: residual: unknown key"),
+            std::string::npos);
+  EXPECT_NE(refusal(WriteTestFile("nocommand.fit.yaml", "kind: fit\nobjective: 0\nevaluations: 0\nshared: {}\nexperiments: {}\n"))
+                .find("command: missing"),
+            std::string::npos);
+  EXPECT_NE(refusal(WriteTestFile("badbound.fit.yaml",
+                                  head + "parameters:\n  - {key: k, experiment: '', value: 1, min: 0, max: 2, at_bound: top}\n"))
+                .find("badbound.fit.yaml:8: parameters[0].at_bound"),
+            std::string::npos);
+  EXPECT_NE(refusal(WriteTestFile("notfit.fit.yaml", "kind: calibration\n")).find("vfsim calibrate"), std::string::npos);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "tools/experiment/sensitivity.h"
 #include "tools/scenario/scenario.h"
 #include "tools/scenario/file_kind.h"
+#include "tools/scenario/fit_file.h"
 #include "tools/scenario/scenario_reader.h"
 #include "tools/scenario/scenario_schema.h"
 
@@ -435,115 +436,44 @@ Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& param
   return ev;
 }
 
-void WriteFit(const std::string& path, const Calibration& c, const CalibrationResult& res, const std::string& command) {
-  YAML::Node shared(YAML::NodeType::Map), experiments(YAML::NodeType::Map);
-  const auto put = [](YAML::Node node, const std::string& dotted, double v) {
-    std::vector<std::string> parts;
-    std::stringstream ss(dotted);
-    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-      if (!node[parts[i]]) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      node.reset(node[parts[i]]);
-    }
-    node[parts.back()] = YAML::Load(ShortestDecimal(v));
-  };
-  for (const CalibrationFixed& f : c.fixed) put(shared, f.key, f.value);
+// The fit file (tools/scenario/fit_file.h) of a result.
+FitFile FitOf(const Calibration& c, const CalibrationResult& res, const std::string& command) {
+  FitFile fit;
+  fit.calibration = fs::path(c.file).filename().string();
+  fit.seeds = c.seeds;
+  fit.command = command;
+  fit.objective = res.objective;
+  fit.evaluations = res.evaluations;
+  for (const CalibrationFixed& f : c.fixed) SetValue(fit.shared, f.key, f.value);
   for (std::size_t i = 0; i < res.parameters.size(); ++i) {
     const FitParameter& p = res.parameters[i];
-    const std::string& key = c.knobs[static_cast<std::size_t>(p.knob)].key;
+    const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(p.knob)];
     if (p.experiment.empty()) {
-      put(shared, key, res.values[i]);
+      SetValue(fit.shared, k.key, res.values[i]);
     } else {
-      if (!experiments[p.experiment]) experiments[p.experiment] = YAML::Node(YAML::NodeType::Map);
-      put(experiments[p.experiment], key, res.values[i]);
+      if (!fit.experiments[p.experiment]) fit.experiments[p.experiment] = YAML::Node(YAML::NodeType::Map);
+      SetValue(fit.experiments[p.experiment], k.key, res.values[i]);
     }
+    fit.parameters.push_back({k.key, p.experiment, res.values[i], k.lo, k.hi,
+                              res.at_bound[i].empty() ? std::string("no") : res.at_bound[i]});
   }
   // An experiment with checks only has no values of its own, but is named.
   for (const TargetResult& t : res.checks)
-    if (!experiments[t.target.experiment]) experiments[t.target.experiment] = YAML::Node(YAML::NodeType::Map);
+    if (!fit.experiments[t.target.experiment]) fit.experiments[t.target.experiment] = YAML::Node(YAML::NodeType::Map);
   const auto rows = [](const std::vector<TargetResult>& list) {
-    YAML::Node seq(YAML::NodeType::Sequence);
-    for (const TargetResult& r : list) {
-      YAML::Node n(YAML::NodeType::Map);
-      n["experiment"] = r.target.experiment;
-      n["scenario"] = fs::path(r.target.scenario).filename().string();
-      n["name"] = r.target.name;
-      n["metric"] = r.target.metric;
-      n["target"] = YAML::Load(ShortestDecimal(r.target.value));
-      n["sim"] = YAML::Load(ShortestDecimal(r.sim));
-      n["sim_std"] = YAML::Load(ShortestDecimal(r.sim_std));
-      n["ratio"] = YAML::Load(ShortestDecimal(r.sim / r.target.value));
-      n["completed"] = r.completed;
-      seq.push_back(n);
-    }
-    return seq;
+    std::vector<FitFile::Row> out;
+    for (const TargetResult& r : list)
+      out.push_back({r.target.experiment, fs::path(r.target.scenario).filename().string(), r.target.name,
+                     r.target.metric, r.target.value, r.sim, r.sim_std, r.sim / r.target.value, r.completed});
+    return out;
   };
-  YAML::Node parameters(YAML::NodeType::Sequence);  // each fitted value against its range
-  for (std::size_t i = 0; i < res.parameters.size(); ++i) {
-    const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(res.parameters[i].knob)];
-    YAML::Node n(YAML::NodeType::Map);
-    n["key"] = k.key;
-    n["experiment"] = res.parameters[i].experiment;
-    n["value"] = YAML::Load(ShortestDecimal(res.values[i]));
-    n["min"] = YAML::Load(ShortestDecimal(k.lo));
-    n["max"] = YAML::Load(ShortestDecimal(k.hi));
-    n["at_bound"] = res.at_bound[i].empty() ? std::string("no") : res.at_bound[i];
-    parameters.push_back(n);
-  }
-  YAML::Node sensitivity(YAML::NodeType::Sequence);
-  for (const SensitivityCell& sc : res.sensitivity) {
-    YAML::Node n(YAML::NodeType::Map);
-    n["key"] = sc.key;
-    n["experiment"] = sc.cell.experiment;
-    n["name"] = sc.cell.name;
-    n["metric"] = sc.cell.metric;
-    n["value"] = YAML::Load(ShortestDecimal(sc.value));
-    n["minus"] = YAML::Load(ShortestDecimal(sc.minus));
-    n["plus"] = YAML::Load(ShortestDecimal(sc.plus));
-    n["cell_minus"] = YAML::Load(ShortestDecimal(sc.cell_minus));
-    n["cell_plus"] = YAML::Load(ShortestDecimal(sc.cell_plus));
-    n["elasticity"] = YAML::Load(ShortestDecimal(sc.elasticity));
-    n["how"] = sc.how;
-    sensitivity.push_back(n);
-  }
-  YAML::Node root(YAML::NodeType::Map);
-  root["kind"] = ToString(FileKind::kFit);
-  root["command"] = command;
-  root["objective"] = YAML::Load(ShortestDecimal(res.objective));
-  root["evaluations"] = res.evaluations;
-  root["shared"] = shared;
-  root["experiments"] = experiments;
-  root["parameters"] = parameters;
-  root["residuals"] = rows(res.targets);
-  root["checks"] = rows(res.checks);
-  if (!res.sensitivity.empty()) root["sensitivity"] = sensitivity;
-  if (!c.chosen.empty()) {
-    YAML::Node chosen(YAML::NodeType::Sequence);
-    for (const ChosenValue& v : c.chosen) {
-      YAML::Node n(YAML::NodeType::Map);
-      n["key"] = v.key;
-      for (const std::string& row : v.rows) n["rows"].push_back(row);
-      n["value"] = YAML::Load(ShortestDecimal(v.value));
-      for (double a : v.among) n["among"].push_back(YAML::Load(ShortestDecimal(a)));
-      n["basis"] = v.basis;
-      chosen.push_back(n);
-    }
-    root["chosen"] = chosen;
-  }
-  YAML::Emitter e;
-  e << root;
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp);
-    out << "# Written by vfsim " VFSIM_VERSION " calibrate from " << fs::path(c.file).filename().string()
-        << ". Scenarios read `shared` and their experiment's values through\n"
-        << "# `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds "
-        << "[";
-    for (std::size_t i = 0; i < c.seeds.size(); ++i) out << (i ? ", " : "") << c.seeds[i];
-    out << "]).\n" << e.c_str() << "\n";
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-  }
-  fs::rename(tmp, path);
+  fit.residuals = rows(res.targets);
+  fit.checks = rows(res.checks);
+  for (const SensitivityCell& sc : res.sensitivity)
+    fit.sensitivity.push_back({sc.key, sc.cell.experiment, sc.cell.name, sc.cell.metric, sc.value, sc.minus, sc.plus,
+                               sc.cell_minus, sc.cell_plus, sc.elasticity, sc.how});
+  for (const ChosenValue& v : c.chosen) fit.chosen.push_back({v.key, v.rows, v.value, v.among, v.basis});
+  return fit;
 }
 
 }  // namespace
@@ -666,11 +596,11 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
       csv << "\n";
     }
   }
-  WriteFit(out_dir + "/fit.yaml", c, res, command);
+  WriteFit(out_dir + "/fit.yaml", FitOf(c, res, command));
   if (!res.sensitivity.empty()) WriteSensitivityCsv(out_dir + "/sensitivity.csv", res.sensitivity);
   if (write_output) {
     if (c.output.empty()) throw InputError(c.file + ": --write needs `output:` in the calibration file");
-    WriteFit(c.output, c, res, command);
+    WriteFit(c.output, FitOf(c, res, command));
     log << "wrote " << c.output << "\n";
   }
   log << "fit after " << res.evaluations << " evaluations (stopped by " << res.stop_reason << "), objective "

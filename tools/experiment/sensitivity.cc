@@ -135,21 +135,21 @@ std::string CellName(const CalibrationTarget& t) {
 
 }  // namespace
 
-std::vector<SensitivityCell> ReadSensitivity(const YAML::Node& fit) {
+std::vector<SensitivityCell> SensitivityOf(const FitFile& fit) {
   std::vector<SensitivityCell> cells;
-  for (const YAML::Node& n : fit["sensitivity"]) {
+  for (const FitFile::Sensitivity& n : fit.sensitivity) {
     SensitivityCell c;
-    c.key = n["key"].as<std::string>();
-    c.cell.experiment = n["experiment"].as<std::string>();
-    c.cell.name = n["name"].as<std::string>();
-    c.cell.metric = n["metric"].as<std::string>();
-    c.value = n["value"].as<double>();
-    c.minus = n["minus"].as<double>();
-    c.plus = n["plus"].as<double>();
-    c.cell_minus = n["cell_minus"].as<double>();
-    c.cell_plus = n["cell_plus"].as<double>();
-    c.elasticity = n["elasticity"].as<double>();
-    c.how = n["how"].as<std::string>();
+    c.key = n.key;
+    c.cell.experiment = n.experiment;
+    c.cell.name = n.name;
+    c.cell.metric = n.metric;
+    c.value = n.value;
+    c.minus = n.minus;
+    c.plus = n.plus;
+    c.cell_minus = n.cell_minus;
+    c.cell_plus = n.cell_plus;
+    c.elasticity = n.elasticity;
+    c.how = n.how;
     cells.push_back(c);
   }
   return cells;

@@ -12,10 +12,9 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
 #include "sim/robot_model.h"
 #include "tools/experiment/calibration.h"
+#include "tools/scenario/fit_file.h"
 
 namespace vfsim {
 
@@ -33,8 +32,8 @@ double ScenarioValue(const std::string& scenario, const std::string& name, const
 std::vector<SensitivityCell> MeasureSensitivity(const Calibration& c, const FitSets& sets, int jobs,
                                                 const std::atomic<bool>* stop, std::ostream& log);
 
-// The cells' sensitivities as fit.yaml holds them (its `sensitivity` list).
-std::vector<SensitivityCell> ReadSensitivity(const YAML::Node& fit);
+// The cells' sensitivities a fit file holds (its `sensitivity` list).
+std::vector<SensitivityCell> SensitivityOf(const FitFile& fit);
 
 // sensitivity.csv: a line per knob and cell.
 void WriteSensitivityCsv(const std::string& path, const std::vector<SensitivityCell>& cells);

@@ -99,41 +99,35 @@ namespace {
 // The committed fit and the cross-checks: their values, each against its
 // range (a value within 2 % of a bound flagged), and residuals.
 void WriteFitFile(std::ostream& md, const std::string& path, const YAML::Node& calibration) {
-  const YAML::Node fit = YAML::LoadFile(path);
-  md << "`" << fs::path(path).filename().string() << "`, written by `" << fit["command"].as<std::string>()
-     << "` (" << fit["evaluations"].as<int>() << " evaluations, objective " << Fmt("%.4f", fit["objective"].as<double>())
-     << ").\n\n";
+  const FitFile fit = ReadFit(path);
+  md << "`" << fs::path(path).filename().string() << "`, written by `" << fit.command << "` (" << fit.evaluations
+     << " evaluations, objective " << Fmt("%.4f", fit.objective) << ").\n\n";
   md << "| value | where | how | range | value | at a bound |\n|---|---|---|---|---|---|\n";
   for (const YAML::Node& f : calibration["fixed"])
     md << "| `" << f["key"].as<std::string>() << "` | every experiment | fixed: " << f["basis"].as<std::string>()
        << " | | " << Fmt("%.4g", f["value"].as<double>()) << " | |\n";
-  for (const YAML::Node& p : fit["parameters"]) {
-    const std::string experiment = p["experiment"].as<std::string>();
-    const std::string bound = p["at_bound"].as<std::string>();
-    md << "| `" << p["key"].as<std::string>() << "` | " << (experiment.empty() ? "every experiment" : experiment)
-       << " | fitted | " << ShortestDecimal(p["min"].as<double>()) << " .. " << ShortestDecimal(p["max"].as<double>())
-       << " | " << Fmt("%.4g", p["value"].as<double>()) << " | "
-       << (bound == "no" ? "no"
-                         : "**at its " + bound + "**: the model cannot reach this row inside its range "
-                           "(`scenarios/paper/DISCUSSION.md` says which mechanism)")
+  for (const FitFile::Parameter& p : fit.parameters) {
+    md << "| `" << p.key << "` | " << (p.experiment.empty() ? "every experiment" : p.experiment) << " | fitted | "
+       << ShortestDecimal(p.min) << " .. " << ShortestDecimal(p.max) << " | " << Fmt("%.4g", p.value) << " | "
+       << (p.at_bound == "no" ? "no"
+                              : "**at its " + p.at_bound + "**: the model cannot reach this row inside its range "
+                                "(`scenarios/paper/DISCUSSION.md` says which mechanism)")
        << " |\n";
   }
-  for (const YAML::Node& v : fit["chosen"]) {
+  for (const FitFile::Chosen& v : fit.chosen) {
     std::string rows, among;
-    for (const YAML::Node& r : v["rows"]) rows += (rows.empty() ? "" : ", ") + r.as<std::string>();
-    for (const YAML::Node& a : v["among"]) among += (among.empty() ? "" : ", ") + a.as<std::string>();
-    md << "| `" << v["key"].as<std::string>() << "` | " << rows << " | chosen on the None rows: "
-       << v["basis"].as<std::string>() << " | among " << among << " | " << Fmt("%.4g", v["value"].as<double>())
-       << " | |\n";
+    for (const std::string& r : v.rows) rows += (rows.empty() ? "" : ", ") + r;
+    for (double a : v.among) among += (among.empty() ? "" : ", ") + ShortestDecimal(a);
+    md << "| `" << v.key << "` | " << rows << " | chosen on the None rows: " << v.basis << " | among " << among
+       << " | " << Fmt("%.4g", v.value) << " | |\n";
   }
   md << "\n";
   md << "| row | metric | paper | sim | sim/paper | fitted or predicted |\n|---|---|---|---|---|---|\n";
-  for (const char* list : {"residuals", "checks"})
-    for (const YAML::Node& r : fit[list])
-      md << "| " << r["experiment"].as<std::string>() << " " << r["name"].as<std::string>() << " | "
-         << r["metric"].as<std::string>() << " | " << Fmt("%.4f", r["target"].as<double>()) << " | "
-         << Fmt("%.4f", r["sim"].as<double>()) << " | " << Fmt("%.2f", r["ratio"].as<double>()) << " | "
-         << (std::string(list) == "residuals" ? "fitted" : "predicted") << " |\n";
+  for (const auto* list : {&fit.residuals, &fit.checks})
+    for (const FitFile::Row& r : *list)
+      md << "| " << r.experiment << " " << r.name << " | " << r.metric << " | " << Fmt("%.4f", r.target) << " | "
+         << Fmt("%.4f", r.sim) << " | " << Fmt("%.2f", r.ratio) << " | "
+         << (list == &fit.residuals ? "fitted" : "predicted") << " |\n";
   md << "\n";
 }
 
@@ -240,14 +234,14 @@ void WriteSensitivity(std::ostream& md, const std::string& paper_dir, const std:
                       std::ostream& log) {
   const std::string path = paper_dir + "/sensitivity.fit.yaml";
   if (!fs::exists(path)) return;
-  const YAML::Node fit = YAML::LoadFile(path);
-  const std::vector<SensitivityCell> cells = ReadSensitivity(fit);
+  const FitFile fit = ReadFit(path);
+  const std::vector<SensitivityCell> cells = SensitivityOf(fit);
   if (cells.empty()) return;
   md << "## Sensitivity\n\n"
      << "How much each of the 12 cells moves with each value a reader could doubt, fitted and fixed alike: "
         "d ln(cell) / d ln(value) by central differences (±10 %; the delay ±1 step) about the cell's own value as "
         "fitted, the seeds held (`scenarios/paper/sensitivity.yaml`, written by `"
-     << fit["command"].as<std::string>()
+     << fit.command
      << "`). 1 means the cell grows in proportion; \"from 0\": the value is 0 as fitted, and the entry is "
         "ln(cell at the step / cell at 0) for the step given; n/a: the cell's own value is 0 (c_V under manual).\n\n";
   std::vector<std::string> keys, columns;

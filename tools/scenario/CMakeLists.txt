@@ -14,6 +14,7 @@ add_custom_target(vfsim_build_info
 add_library(vfsim_scenario
   ${build_info}
   file_kind.cc
+  fit_file.cc
   law_registry.cc
   scenario.cc
   scenario_reader.cc

@@ -3,6 +3,7 @@
 #include "tools/scenario/scenario.h"
 
 #include "tools/scenario/file_kind.h"
+#include "tools/scenario/fit_file.h"
 #include "tools/scenario/sha256.h"
 
 #include <algorithm>
@@ -148,24 +149,14 @@ std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<
   if (given.empty()) c.Fail("file", "missing", "a fit written by vfsim calibrate, relative to the scenario file");
   if (experiment.empty()) c.Fail("experiment", "missing", "an experiment named in the fit's `experiments`");
   c.Finish();
-  const fs::path path = PathBeside(file, given);
-  const YAML::Node fit = ParseFile(path.string());
-  RequireKind(fit, path.string(), FileKind::kFit);
-  const Layer whole{fit, path.string()};
-  ScenarioReader fr({whole}, "", scratch);
-  fr.Skip("kind");
-  for (const char* k : {"shared", "experiments", "parameters", "residuals", "checks", "chosen", "sensitivity"}) fr.Skip(k);
-  fr.Integer("evaluations", 0, 0, 1L << 40);
-  fr.Text("command", "");
-  fr.Number("objective", 0, 0, 1e300, "");
-  fr.Finish();
+  const std::string path = PathBeside(file, given);
+  const FitFile fit = ReadFit(path);
   std::string names;
-  const YAML::Node exps = fit["experiments"];
-  if (exps.IsMap())
-    for (auto it = exps.begin(); it != exps.end(); ++it) names += (names.empty() ? "" : ", ") + it->first.as<std::string>();
-  if (!exps.IsMap() || !exps[experiment])
-    c.Fail("experiment", "'" + experiment + "' is not in " + path.string(), names.empty() ? "none" : names);
-  std::vector<Layer> layers{Layer{exps[experiment], path.string()}, Layer{fit["shared"], path.string()}};
+  for (auto it = fit.experiments.begin(); it != fit.experiments.end(); ++it)
+    names += (names.empty() ? "" : ", ") + it->first.as<std::string>();
+  if (!fit.experiments[experiment])
+    c.Fail("experiment", "'" + experiment + "' is not in " + path, names.empty() ? "none" : names);
+  std::vector<Layer> layers{Layer{fit.experiments[experiment], path}, Layer{fit.shared, path}};
   for (const Layer& l : layers) {
     for (const auto& [key, node] : LeafNodes(l.node))
       for (const Layer& f : file_layers)
