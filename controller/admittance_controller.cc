@@ -43,41 +43,20 @@ Vec6 SaturateTwist(const Vec6& hand, const Vec6& compensation, const TwistLimits
 
 namespace {
 
-void CheckDiagonal(const char* key, const Vec6& diagonal, double max) {
-  for (int i = 0; i < 6; ++i) {
-    const double c = diagonal[i];
-    if (!std::isfinite(c) || c < 0 || c > max) {
-      std::ostringstream k;
-      k << key << "[" << i << "]";
-      std::ostringstream allowed;
-      allowed << "finite, 0 <= value";
-      if (std::isfinite(max)) allowed << " <= " << max;
-      RequireParameter(false, k.str(), c, allowed.str());
-    }
-  }
-}
-
 bool QuaternionUsable(const Quat& q) { return std::abs(q.squaredNorm() - 1.0) < 1e-3; }
 
 }  // namespace
 
-void Validate(const ControllerConfig& c) {
-  CheckDiagonal("control.C_U", c.gains.c_U, INFINITY);
-  CheckDiagonal("control.C_V", c.gains.c_V, 1.0);
-  RequireParameter(c.k_d >= 0 && c.k_d <= 1, "control.k_d", c.k_d, "0 <= k_d <= 1");
-  RequireParameter(IsNonNegative(c.k_V_per_s), "control.k_V", c.k_V_per_s, "finite, k_V >= 0 (1/s)");
-  RequireParameter(IsNonNegative(c.deadband.force_N), "control.deadband.force_N", c.deadband.force_N, "finite, >= 0 (N)");
-  RequireParameter(IsNonNegative(c.deadband.torque_Nm), "control.deadband.torque_Nm", c.deadband.torque_Nm,
-                   "finite, >= 0 (N m)");
-  RequireParameter(IsPositive(c.limits.linear_mps), "control.limits.linear_mps", c.limits.linear_mps, "finite, > 0 (m/s)");
-  RequireParameter(IsPositive(c.limits.angular_radps), "control.limits.angular_radps", c.limits.angular_radps,
-                   "finite, > 0 (rad/s)");
-  Validate(c.thresholds);
+bool Usable(const ControllerConfig& c) {
+  const auto gains = [](const Vec6& g) { return g.allFinite() && (g.array() >= 0).all(); };
+  return gains(c.gains.c_U) && gains(c.gains.c_V) && c.k_d >= 0 && c.k_d <= 1 && IsNonNegative(c.k_V_per_s) &&
+         IsNonNegative(c.deadband.force_N) && IsNonNegative(c.deadband.torque_Nm) &&
+         IsPositive(c.limits.linear_mps) && IsPositive(c.limits.angular_radps);
 }
 
 AdmittanceController::AdmittanceController(VirtualFixture fixture, const ControllerConfig& config)
     : fixture_(std::move(fixture)), config_(config), supervisor_(config.thresholds) {
-  Validate(config_);
+  VFSIM_DEMAND(Usable(config_), "gains finite and >= 0, 0 <= k_d <= 1, limits > 0");
 }
 
 bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose& target, ProjectionPair* P,

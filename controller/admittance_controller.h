@@ -83,8 +83,9 @@ struct ControllerConfig {
   TwistLimits limits;
 };
 
-// Throws std::invalid_argument naming the field and the allowed values.
-void Validate(const ControllerConfig& config);
+// What the laws can work with: gains, k_V and dead-bands finite and >= 0,
+// 0 <= k_d <= 1, limits > 0. The scenario's bounds are narrower (the schema's).
+bool Usable(const ControllerConfig& config);
 
 // The fixture at a tick, for any law: Eq. (3)-(4)'s projections rotated into
 // C and the deviation error, Eq. (10)-(14). False when units in different
@@ -95,7 +96,7 @@ bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose&
 // The paper's laws (Eq. 6, 16, 18 and Sec. 6's combination), chosen by mode.
 class AdmittanceController final : public Controller {
  public:
-  // Validates config (throws std::invalid_argument).
+  // InvariantError unless Usable(config).
   AdmittanceController(VirtualFixture fixture, const ControllerConfig& config);
 
   // One controller tick. Does not allocate and does not throw: a fault becomes

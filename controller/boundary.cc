@@ -9,22 +9,20 @@
 namespace vfsim {
 
 Boundary::Boundary(const BoundarySpec& spec, const std::string& key) : spec_(spec) {
-  if (spec.frame == UnitFrame::kTcp)
-    throw ParameterError(key + ".frame", "tcp", "base or target: a boundary stays put or moves with the target");
-  if (!spec.point_m.allFinite()) throw ParameterError(key + ".point_mm", "not finite", "finite numbers");
+  // Each field's bounds are the schema's; the geometry is judged here.
+  VFSIM_DEMAND(spec.frame != UnitFrame::kTcp && spec.point_m.allFinite() && IsPositive(spec.influence_m) &&
+                   (spec.shape == BoundaryShape::kHalfSpace || IsPositive(spec.radius_m)),
+               "a base or target frame, a finite point, radius and influence > 0");
   if (spec.shape == BoundaryShape::kHalfSpace) {
     if (!(spec.normal.allFinite() && spec.normal.norm() > 1e-9))
       throw ParameterError(key + ".normal", "zero length", "a non-zero 3-vector");
     spec_.normal.normalize();
-  } else {
-    RequireParameter(IsPositive(spec.radius_m), key + ".radius_mm", spec.radius_m * 1e3, "finite, > 0");
   }
   if (spec.shape == BoundaryShape::kCylinder) {
     if (!(spec.axis.allFinite() && spec.axis.norm() > 1e-9))
       throw ParameterError(key + ".axis", "zero length", "a non-zero 3-vector");
     spec_.axis.normalize();
   }
-  RequireParameter(IsPositive(spec.influence_m), key + ".influence_mm", spec.influence_m * 1e3, "finite, > 0");
 }
 
 BoundaryDistance Boundary::At(const Vec3& p_B, const Pose& target) const {

@@ -25,9 +25,6 @@ struct SupervisorThresholds {
   double ori_autonomous_rad = 1 * kPi / 180;
 };
 
-// Throws ParameterError naming the scenario key unless
-// 0 <= *_autonomous < *_manual, all finite.
-void Validate(const SupervisorThresholds& thresholds);
 
 class CompensationSupervisor {
  public:

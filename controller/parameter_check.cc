@@ -11,6 +11,10 @@ ParameterError::ParameterError(std::string key, std::string what, std::string al
       problem_(std::move(what)),
       allowed_(std::move(allowed)) {}
 
+void InvariantFailed(const char* condition, const char* function, const std::string& detail) {
+  throw InvariantError(std::string(function) + ": invariant broken: " + condition + (detail.empty() ? "" : " (" + detail + ")"));
+}
+
 void RequireParameter(bool ok, const std::string& key, double value, const std::string& allowed) {
   if (ok) return;
   std::ostringstream os;

@@ -25,6 +25,21 @@ class ParameterError : public std::invalid_argument {
 // Throws ParameterError(key, "value is not allowed", allowed) unless ok.
 void RequireParameter(bool ok, const std::string& key, double value, const std::string& allowed);
 
+// A broken invariant: the caller passed what the library cannot work with.
+// User input never reaches a library unchecked (the scenario loader judges
+// it, once, by the schema's bounds and its checks across fields), so this
+// is a bug in the caller, not bad input: it names the condition and where.
+// Thrown rather than aborting, so that a Python session or a sweep reports it.
+class InvariantError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+[[noreturn]] void InvariantFailed(const char* condition, const char* function, const std::string& detail);
+#define VFSIM_DEMAND(condition, detail) \
+  do {                                  \
+    if (!(condition)) ::vfsim::InvariantFailed(#condition, __func__, detail); \
+  } while (false)
+
 inline bool IsPositive(double v) { return std::isfinite(v) && v > 0; }
 inline bool IsNonNegative(double v) { return std::isfinite(v) && v >= 0; }
 

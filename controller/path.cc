@@ -23,8 +23,8 @@ std::string WaypointKey(std::size_t i) { return "fixture.path.waypoints[" + std:
 }  // namespace
 
 Path::Path(const PathSpec& spec) : frame_(spec.frame) {
-  if (spec.frame == UnitFrame::kTcp)
-    throw ParameterError("fixture.path.frame", "tcp", "base or target: a path stays put or moves with the target");
+  VFSIM_DEMAND(spec.frame != UnitFrame::kTcp && IsNonNegative(spec.corner_blend_m),
+               "a base or target frame, a corner blend >= 0");
   if (spec.waypoints_m.size() < 2)
     throw ParameterError("fixture.path.waypoints", std::to_string(spec.waypoints_m.size()) + " waypoints",
                          "at least 2");
@@ -34,8 +34,6 @@ Path::Path(const PathSpec& spec) : frame_(spec.frame) {
       throw ParameterError(WaypointKey(i), "the same point as the waypoint before it",
                            "consecutive waypoints at least 0.001 mm apart");
   }
-  RequireParameter(IsNonNegative(spec.corner_blend_m), "fixture.path.corner_blend_mm", spec.corner_blend_m * 1e3,
-                   "finite, >= 0");
   const std::vector<Vec3>& w = spec.waypoints_m;
   if (spec.smooth) {
     // End tangents by reflection: the curve starts and ends along its chords.

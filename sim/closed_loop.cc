@@ -41,15 +41,7 @@ Vec6j ReferenceOffset(double fraction, const Vec6j& rated_radps, std::uint64_t s
   return offset;
 }
 
-long IntegerRate(double rate, const char* key) {
-  const long n = std::lround(rate);
-  if (!(std::abs(rate - n) < 1e-6 * rate) || n <= 0) {
-    std::ostringstream os;
-    os << rate << " Hz is not a whole number";
-    throw ParameterError(key, os.str(), "a positive whole number of Hz");
-  }
-  return n;
-}
+bool WholeHz(double rate) { return std::isfinite(rate) && rate >= 1 && std::abs(rate - std::lround(rate)) < 1e-6 * rate; }
 
 // mj_step2, with or without its acceleration-stage sensors (mj_sensorAcc,
 // whose mj_rnePostConstraint is most of a step's cost beyond the dynamics).
@@ -71,40 +63,19 @@ void Step2(const mjModel* m, mjData* d, bool sensors) {
 
 }  // namespace
 
-void Validate(const LoopConfig& c, const mjModel* m) {
-  const long physics = IntegerRate(1.0 / m->opt.timestep, "robot.model");
-  const long control = IntegerRate(c.control_rate_hz, "loop.control_rate_hz");
-  RequireParameter(control <= physics, "loop.control_rate_hz", c.control_rate_hz,
-                   "a whole number of Hz up to the physics rate, " + std::to_string(physics) + " Hz");
-  RequireParameter(IsNonNegative(c.settle_s), "loop.settle_s", c.settle_s, "finite, >= 0 (s)");
-  RequireParameter(IsNonNegative(c.fault_stop_s), "loop.fault_stop_s", c.fault_stop_s, "finite, >= 0 (s)");
-  RequireParameter(IsPositive(c.servo.bandwidth_hz), "servo.bandwidth_hz", c.servo.bandwidth_hz, "finite, > 0 (Hz)");
-  RequireParameter(IsNonNegative(c.servo.integral_corner_hz), "servo.integral_corner_hz", c.servo.integral_corner_hz,
-                   "finite, >= 0 (Hz)");
-  RequireParameter(c.servo.velocity_scale_error >= 0 && c.servo.velocity_scale_error < 1,
-                   "servo.velocity_scale_error", c.servo.velocity_scale_error, "0 <= value < 1");
-  RequireParameter(c.servo.velocity_offset_fraction >= 0 && c.servo.velocity_offset_fraction < 1,
-                   "servo.velocity_offset_fraction", c.servo.velocity_offset_fraction, "0 <= value < 1");
-  RequireParameter(IsPositive(c.bound_pos_m), "fixture.bound.pos_mm", c.bound_pos_m * 1e3, "finite, > 0 (mm)");
-  RequireParameter(IsPositive(c.bound_ori_rad), "fixture.bound.ori_deg", c.bound_ori_rad * 180 / kPi,
-                   "finite, > 0 (deg)");
-  RequireParameter(IsPositive(c.ring.cutoff_hz) && c.ring.cutoff_hz < c.control_rate_hz / 2, "loop.ring.cutoff_hz",
-                   c.ring.cutoff_hz, "finite, > 0, below half the control rate (Hz)");
-  RequireParameter(IsPositive(c.ring.linear_mps), "loop.ring.linear_mps", c.ring.linear_mps, "finite, > 0 (m/s)");
-  RequireParameter(IsPositive(c.ring.angular_radps), "loop.ring.angular_radps", c.ring.angular_radps,
-                   "finite, > 0 (rad/s)");
-  RequireParameter(IsPositive(c.ring.window_s), "loop.ring.window_s", c.ring.window_s, "finite, > 0 (s)");
-  RequireParameter(c.command_delay_steps >= 0 && c.command_delay_steps <= physics, "loop.command_delay_steps",
-                   c.command_delay_steps, "0 .. one second of physics steps");
-  Validate(c.sensor);
+bool Usable(const LoopConfig& c, const mjModel* m) {
+  const double physics = 1.0 / m->opt.timestep;
   const TargetMotion& tm = c.target_motion;
-  RequireParameter(tm.amplitude_m.allFinite(), "target.motion.amplitude_mm", tm.amplitude_m.norm() * 1e3, "finite");
-  RequireParameter(IsPositive(tm.period_s), "target.motion.period_s", tm.period_s, "finite, > 0");
-  RequireParameter(IsNonNegative(tm.nav_rate_hz), "target.motion.nav_rate_hz", tm.nav_rate_hz, "finite, >= 0");
-  RequireParameter(IsNonNegative(tm.nav_latency_s), "target.motion.nav_latency_s", tm.nav_latency_s, "finite, >= 0");
-  RequireParameter(IsNonNegative(tm.nav_noise_m), "target.motion.nav_noise_mm", tm.nav_noise_m * 1e3, "finite, >= 0");
-  RequireParameter(c.inject.target_jump_m.allFinite(), "faults.target_jump_mm", c.inject.target_jump_m.norm() * 1e3,
-                   "finite");
+  return WholeHz(physics) && WholeHz(c.control_rate_hz) && c.control_rate_hz <= physics + 0.5 &&
+         IsNonNegative(c.settle_s) && IsNonNegative(c.fault_stop_s) && IsPositive(c.servo.bandwidth_hz) &&
+         IsNonNegative(c.servo.integral_corner_hz) && c.servo.velocity_scale_error >= 0 &&
+         c.servo.velocity_scale_error < 1 && c.servo.velocity_offset_fraction >= 0 &&
+         c.servo.velocity_offset_fraction < 1 && IsPositive(c.bound_pos_m) && IsPositive(c.bound_ori_rad) &&
+         IsPositive(c.ring.cutoff_hz) && c.ring.cutoff_hz < c.control_rate_hz / 2 && IsPositive(c.ring.linear_mps) &&
+         IsPositive(c.ring.angular_radps) && IsPositive(c.ring.window_s) && c.command_delay_steps >= 0 &&
+         c.command_delay_steps <= std::lround(physics) && tm.amplitude_m.allFinite() && IsPositive(tm.period_s) &&
+         IsNonNegative(tm.nav_rate_hz) && IsNonNegative(tm.nav_latency_s) && IsNonNegative(tm.nav_noise_m) &&
+         c.inject.target_jump_m.allFinite();
 }
 
 ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
@@ -124,16 +95,17 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       hand_spec_(std::move(hand)),
       seed_(seed),
       ring_(config.ring, config.control_rate_hz) {
-  if (!controller_) throw std::invalid_argument("ClosedLoop: no controller");
-  Validate(config_, robot.m());
+  VFSIM_DEMAND(controller_ != nullptr, "a controller");
+  VFSIM_DEMAND(Usable(config_, robot.m()), "see Usable(LoopConfig) in sim/closed_loop.h");
   steps_per_s_ = std::lround(1.0 / robot.m()->opt.timestep);
   ticks_per_s_ = std::lround(config_.control_rate_hz);
   sense_every_step_ = sensor_.samples_every_step();
   // Checked now, not when the hand takes hold after the tare.
-  if (hand_spec_) {
-    RequireParameter(IsPositive(hand_spec_->pace), "hand.pace", hand_spec_->pace, "finite, > 0");
-    Validate(hand_spec_->script, hand_spec_->impedance, hand_spec_->imperfections, hand_spec_->effort,
-             hand_spec_->perception);
+  if (hand_spec_) {  // demanded now, not when the hand takes hold after the tare
+    const HandSpec& h = *hand_spec_;
+    VFSIM_DEMAND(IsPositive(h.pace), "a pace > 0");
+    for (const HandSegment& segment : h.script) VFSIM_DEMAND(Usable(segment), ToString(segment.motion));
+    VFSIM_DEMAND(Usable(h.impedance, h.imperfections, h.effort, h.perception), "see Usable in sim/hand_agent.h");
   }
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
   mj_resetData(m, d_.get());

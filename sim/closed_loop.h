@@ -104,8 +104,12 @@ struct LoopConfig {
   TargetMotion target_motion;
 };
 
-// Throws std::invalid_argument naming the field.
-void Validate(const LoopConfig& config, const mjModel* m);
+// What the loop can run: whole-Hz physics and control rates, the control
+// rate up to the physics rate, a command delay of at most a second, the
+// ring monitor's cut-off below half the control rate, times, rates and
+// bounds finite and > 0 (or >= 0 where 0 means off). The constructor
+// demands it (InvariantError); the scenario's bounds are the schema's.
+bool Usable(const LoopConfig& config, const mjModel* m);
 
 struct HandSpec {
   std::vector<HandSegment> script;

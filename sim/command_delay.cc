@@ -8,7 +8,7 @@
 namespace vfsim {
 
 CommandDelay::CommandDelay(int steps) {
-  RequireParameter(steps >= 0, "loop.command_delay_steps", steps, ">= 0");
+  VFSIM_DEMAND(steps >= 0, "a delay of >= 0 steps");
   line_.assign(static_cast<std::size_t>(steps), Vec6j::Zero());
 }
 

@@ -33,81 +33,30 @@ Vec3 Perpendicular(const Vec3& v, const Vec3& axis) {
 
 }  // namespace
 
-void Validate(const HandSegment& s, int i) {
-  // The scenario's keys, values in the file's units.
-  const std::string key = "hand.script[" + std::to_string(i) + "]." + ToString(s.motion) + ".";
+bool Usable(const HandSegment& s) {
   switch (s.motion) {
     case HandMotion::kHold:
-    case HandMotion::kPush:
-      RequireParameter(IsPositive(s.duration_s), key + "duration_s", s.duration_s, "finite, > 0 (s)");
-      RequireParameter(s.wrench_B.allFinite(), key + "force_N", s.wrench_B.norm(), "finite");
-      break;
+    case HandMotion::kPush: return IsPositive(s.duration_s) && s.wrench_B.allFinite();
     case HandMotion::kStroke:
-      RequireParameter(s.direction_B.allFinite() && s.direction_B.norm() > 1e-9, key + "direction",
-              s.direction_B.norm(), "a finite, non-zero 3-vector");
-      RequireParameter(IsPositive(std::abs(s.amplitude_m)), key + "amplitude_mm", s.amplitude_m * 1e3, "finite, non-zero");
-      RequireParameter(IsPositive(s.speed_mps), key + "speed_mps", s.speed_mps, "finite, > 0 (m/s)");
-      RequireParameter(s.count >= 1, key + "count", s.count, ">= 1");
-      break;
+      return s.direction_B.allFinite() && s.direction_B.norm() > 1e-9 && std::isfinite(s.amplitude_m) &&
+             s.amplitude_m != 0 && IsPositive(s.speed_mps) && s.count >= 1;
     case HandMotion::kRotate:
-      RequireParameter(s.axis_B.allFinite() && s.axis_B.norm() > 1e-9, key + "axis", s.axis_B.norm(),
-              "a finite, non-zero 3-vector");
-      RequireParameter(s.pivot_B.allFinite(), key + "pivot_mm", s.pivot_B.norm() * 1e3, "finite");
-      RequireParameter(IsPositive(std::abs(s.angle_rad)), key + "angle_deg", s.angle_rad * 180 / kPi, "finite, non-zero");
-      RequireParameter(IsPositive(s.angular_speed_radps), key + "angular_speed_dps", s.angular_speed_radps * 180 / kPi,
-              "finite, > 0 (deg/s)");
-      RequireParameter(s.count >= 1, key + "count", s.count, ">= 1");
-      break;
+      return s.axis_B.allFinite() && s.axis_B.norm() > 1e-9 && s.pivot_B.allFinite() && std::isfinite(s.angle_rad) &&
+             s.angle_rad != 0 && IsPositive(s.angular_speed_radps) && s.count >= 1;
   }
+  return false;
 }
 
-void Validate(const HandImpedance& h) {
-  RequireParameter(IsPositive(h.stiffness_N_per_m), "hand.impedance.stiffness_N_per_m", h.stiffness_N_per_m, "finite, > 0");
-  RequireParameter(IsNonNegative(h.damping_Ns_per_m), "hand.impedance.damping_Ns_per_m", h.damping_Ns_per_m, "finite, >= 0");
-  RequireParameter(IsPositive(h.rot_stiffness_Nm_per_rad), "hand.impedance.rot_stiffness_Nm_per_rad",
-          h.rot_stiffness_Nm_per_rad, "finite, > 0");
-  RequireParameter(IsNonNegative(h.rot_damping_Nms_per_rad), "hand.impedance.rot_damping_Nms_per_rad",
-          h.rot_damping_Nms_per_rad, "finite, >= 0");
-}
-
-void Validate(const HandImperfections& p) {
-  const char* k = "hand.imperfections.";
-  RequireParameter(IsNonNegative(p.off_axis_force_N), std::string(k) + "off_axis_force_N", p.off_axis_force_N, "finite, >= 0");
-  RequireParameter(IsNonNegative(p.off_axis_torque_Nm), std::string(k) + "off_axis_torque_Nm", p.off_axis_torque_Nm, "finite, >= 0");
-  RequireParameter(IsNonNegative(p.tremor_force_N), std::string(k) + "tremor_force_N", p.tremor_force_N, "finite, >= 0");
-  RequireParameter(IsNonNegative(p.tremor_torque_Nm), std::string(k) + "tremor_torque_Nm", p.tremor_torque_Nm, "finite, >= 0");
-  RequireParameter(IsPositive(p.drift_hz_min) && p.drift_hz_max >= p.drift_hz_min, std::string(k) + "drift_hz",
-          p.drift_hz_min, "[min, max], finite, 0 < min <= max");
-  RequireParameter(IsPositive(p.tremor_hz_min) && p.tremor_hz_max >= p.tremor_hz_min, std::string(k) + "tremor_hz",
-          p.tremor_hz_min, "[min, max], finite, 0 < min <= max");
-  RequireParameter(IsNonNegative(p.variation) && p.variation < 1, std::string(k) + "variation", p.variation, "0 <= variation < 1");
-}
-
-void Validate(const HandEffort& e) {
-  const std::string k = "hand.effort.";
-  RequireParameter(IsPositive(e.max_force_N), k + "max_force_N", e.max_force_N, "finite, > 0 (N)");
-  RequireParameter(IsPositive(e.max_torque_Nm), k + "max_torque_Nm", e.max_torque_Nm, "finite, > 0 (N m)");
-  RequireParameter(IsPositive(e.max_lead_m), k + "max_lead_mm", e.max_lead_m * 1e3, "finite, > 0 (mm)");
-  RequireParameter(IsPositive(e.max_lead_rad), k + "max_lead_deg", e.max_lead_rad * 180 / kPi, "finite, > 0 (deg)");
-  RequireParameter(e.wrist_share >= 0 && e.wrist_share <= 1, k + "wrist_share", e.wrist_share, "0 .. 1");
-  RequireParameter(IsNonNegative(e.bias_N), k + "bias_N", e.bias_N, "finite, >= 0 (N)");
-  RequireParameter(e.bias_direction_B.allFinite() && e.bias_direction_B.norm() > 1e-9, k + "bias_direction",
-                   e.bias_direction_B.norm(), "a finite, non-zero 3-vector in the base frame");
-}
-
-void Validate(const HandPerception& p) {
-  RequireParameter(IsNonNegative(p.threshold_m), "hand.perception.threshold_mm", p.threshold_m * 1e3, "finite, >= 0 (mm)");
-  RequireParameter(IsNonNegative(p.threshold_rad), "hand.perception.threshold_deg", p.threshold_rad * 180 / kPi,
-                   "finite, >= 0 (deg)");
-}
-
-void Validate(const std::vector<HandSegment>& script, const HandImpedance& impedance,
-              const HandImperfections& imperfections, const HandEffort& effort, const HandPerception& perception) {
-  for (std::size_t i = 0; i < script.size(); ++i) Validate(script[i], static_cast<int>(i));
-  Validate(impedance);
-  Validate(imperfections);
-  Validate(effort);
-  Validate(perception);
+bool Usable(const HandImpedance& h, const HandImperfections& p, const HandEffort& e, const HandPerception& q) {
+  return IsPositive(h.stiffness_N_per_m) && IsNonNegative(h.damping_Ns_per_m) && IsPositive(h.rot_stiffness_Nm_per_rad) &&
+         IsNonNegative(h.rot_damping_Nms_per_rad) && IsNonNegative(p.off_axis_force_N) &&
+         IsNonNegative(p.off_axis_torque_Nm) && IsNonNegative(p.tremor_force_N) && IsNonNegative(p.tremor_torque_Nm) &&
+         IsPositive(p.drift_hz_min) && p.drift_hz_max >= p.drift_hz_min && IsPositive(p.tremor_hz_min) &&
+         p.tremor_hz_max >= p.tremor_hz_min && IsNonNegative(p.variation) && p.variation < 1 &&
+         IsPositive(e.max_force_N) && IsPositive(e.max_torque_Nm) && IsPositive(e.max_lead_m) &&
+         IsPositive(e.max_lead_rad) && e.wrist_share >= 0 && e.wrist_share <= 1 && IsNonNegative(e.bias_N) &&
+         e.bias_direction_B.allFinite() && e.bias_direction_B.norm() > 1e-9 && IsNonNegative(q.threshold_m) &&
+         IsNonNegative(q.threshold_rad);
 }
 
 Vec3 HandAgent::Wander::At(double t) const {
@@ -118,7 +67,9 @@ HandAgent::HandAgent(std::vector<HandSegment> script, const HandImpedance& imped
                      const HandImperfections& imp, std::uint64_t seed, const Transform& T_B_grip0,
                      const HandEffort& effort, const HandPerception& perception)
     : script_(std::move(script)), impedance_(impedance), effort_(effort), perception_(perception) {
-  Validate(script_, impedance, imp, effort, perception);
+  for (const HandSegment& segment : script_) VFSIM_DEMAND(Usable(segment), ToString(segment.motion));
+  VFSIM_DEMAND(Usable(impedance, imp, effort, perception),
+               "springs > 0, damping and imperfections >= 0, bands 0 < min <= max, variation < 1, a bias direction");
   effort_.bias_direction_B.normalize();
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), zero_one(0.0, 1.0);

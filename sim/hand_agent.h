@@ -96,16 +96,16 @@ struct HandPerception {
   double threshold_rad = 5 * kPi / 180;      // orientation of the grip
 };
 
-// Throws std::invalid_argument naming the field.
-void Validate(const HandSegment& segment, int index);
-void Validate(const HandEffort& effort);
-void Validate(const HandPerception& perception);
-void Validate(const HandImpedance& impedance);
-void Validate(const HandImperfections& imperfections);
-// All of a hand: every segment, the impedance and the imperfections.
-void Validate(const std::vector<HandSegment>& script, const HandImpedance& impedance,
-              const HandImperfections& imperfections, const HandEffort& effort = {},
-              const HandPerception& perception = {});
+// What a segment must be for the agent to follow it: a duration, speed and
+// count > 0, a non-zero direction or axis and amplitude or angle, all
+// finite. The agent's constructor demands it (InvariantError); the scenario
+// loader refuses a file's segment that is not, naming its key.
+bool Usable(const HandSegment& segment);
+// The same for the rest of a hand: springs > 0, damping, imperfections and
+// thresholds >= 0, frequency bands 0 < min <= max, variation < 1, efforts
+// > 0, a wrist share in [0, 1], a non-zero bias direction.
+bool Usable(const HandImpedance& impedance, const HandImperfections& imperfections, const HandEffort& effort,
+            const HandPerception& perception);
 
 class HandAgent {
  public:

@@ -11,23 +11,14 @@
 namespace vfsim {
 
 
-void Validate(const SensorConfig& c) {
-  RequireParameter(IsPositive(c.force_range_N), "sensor.force_range_N", c.force_range_N, "finite, > 0");
-  RequireParameter(IsPositive(c.torque_range_Nm), "sensor.torque_range_Nm", c.torque_range_Nm, "finite, > 0");
-  RequireParameter(IsNonNegative(c.force_resolution_N), "sensor.force_resolution_N", c.force_resolution_N, "finite, >= 0");
-  RequireParameter(IsNonNegative(c.torque_resolution_Nm), "sensor.torque_resolution_Nm", c.torque_resolution_Nm, "finite, >= 0");
-  RequireParameter(IsNonNegative(c.force_noise_N), "sensor.force_noise_N", c.force_noise_N, "finite, >= 0");
-  RequireParameter(IsNonNegative(c.torque_noise_Nm), "sensor.torque_noise_Nm", c.torque_noise_Nm, "finite, >= 0");
-  RequireParameter(IsNonNegative(c.force_offset_N), "sensor.force_offset_N", c.force_offset_N, "finite, >= 0");
-  RequireParameter(IsNonNegative(c.torque_offset_Nm), "sensor.torque_offset_Nm", c.torque_offset_Nm, "finite, >= 0");
-  RequireParameter(IsNonNegative(c.tare_s), "sensor.tare_s", c.tare_s, "finite, >= 0");
-  RequireParameter(IsNonNegative(c.lowpass_hz), "sensor.lowpass_hz", c.lowpass_hz, "finite, >= 0 (0 = off)");
-  RequireParameter(c.lowpass_order == 1 || c.lowpass_order == 2, "sensor.lowpass_order", c.lowpass_order, "1 or 2");
-}
-
 SensorChain::SensorChain(const RobotModel& robot, const SensorConfig& config, std::uint64_t seed, double tick_rate_hz)
     : robot_(robot), config_(config), rng_(seed), lowpass_(Butterworth6::Kind::kLowpass, config.lowpass_order, config.lowpass_hz, tick_rate_hz) {
-  Validate(config_);
+  const SensorConfig& c = config_;
+  VFSIM_DEMAND(IsPositive(c.force_range_N) && IsPositive(c.torque_range_Nm) && IsNonNegative(c.force_resolution_N) &&
+                   IsNonNegative(c.torque_resolution_Nm) && IsNonNegative(c.force_noise_N) &&
+                   IsNonNegative(c.torque_noise_Nm) && IsNonNegative(c.force_offset_N) &&
+                   IsNonNegative(c.torque_offset_Nm) && IsNonNegative(c.tare_s),
+               "ranges > 0; resolutions, noise, offsets and the tare finite and >= 0");
   const mjModel* m = robot.m();
   const double dt = m->opt.timestep;
   gravity_B_ = Vec3(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);

@@ -46,9 +46,6 @@ struct SensorConfig {
   bool gravity_compensation = true;
 };
 
-// Throws std::invalid_argument naming the field.
-void Validate(const SensorConfig& config);
-
 class SensorChain {
  public:
   // tick_rate_hz: the controller's rate, at which EndTick runs and the

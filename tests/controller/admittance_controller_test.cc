@@ -230,42 +230,39 @@ TEST(AdmittanceController, DependentMixedFrameUnitsFaultTheTick) {
   EXPECT_EQ(out.twist_cmd_C, Vec6::Zero());
 }
 
-std::string RefusalOf(const ControllerConfig& c) {
-  try {
-    AdmittanceController ctrl(VirtualFixture({}), c);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(AdmittanceController, RefusesBadConfigNamingTheKey) {
-  // The error names the scenario's key (the loader maps it to file:line).
+// The laws judge no user input (the scenario loader does, by the schema's
+// bounds): they demand what their arithmetic needs, and a configuration
+// without it is a caller's bug, an InvariantError naming the condition.
+TEST(AdmittanceController, DemandsOnlyWhatItsArithmeticNeeds) {
+  const auto broken = [](const ControllerConfig& c) {
+    try {
+      AdmittanceController ctrl(VirtualFixture({}), c);
+    } catch (const InvariantError& e) {
+      EXPECT_NE(std::string(e.what()).find("invariant broken: Usable(config_)"), std::string::npos) << e.what();
+      return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(broken(Config(CompensationMode::kManual)));
   ControllerConfig c = Config(CompensationMode::kManual);
-  c.k_d = 1.5;
-  EXPECT_NE(RefusalOf(c).find("control.k_d: 1.5 is not allowed (allowed: 0 <= k_d <= 1)"), std::string::npos)
-      << RefusalOf(c);
-  c = Config(CompensationMode::kManual);
-  c.gains.c_V[4] = 1.2;
-  EXPECT_NE(RefusalOf(c).find("control.C_V[4]"), std::string::npos) << RefusalOf(c);
-  c = Config(CompensationMode::kManual);
   c.gains.c_U[0] = -0.1;
-  EXPECT_NE(RefusalOf(c).find("control.C_U[0]"), std::string::npos);
+  EXPECT_TRUE(broken(c));
   c = Config(CompensationMode::kAutonomous);
   c.k_V_per_s = NAN;
-  EXPECT_NE(RefusalOf(c).find("control.k_V"), std::string::npos);
+  EXPECT_TRUE(broken(c));
   c = Config(CompensationMode::kNone);
-  c.limits.angular_radps = 0;
-  EXPECT_NE(RefusalOf(c).find("control.limits.angular_radps"), std::string::npos);
-  c = Config(CompensationMode::kCombined);
-  c.thresholds.ori_autonomous_rad = 2 * c.thresholds.ori_manual_rad;
-  try {
-    Validate(c);
-    ADD_FAILURE() << "inverted orientation thresholds accepted";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.key(), "control.thresholds.ori_autonomous_deg");
-    EXPECT_EQ(e.allowed(), "finite, 0 <= ori_autonomous_deg < ori_manual_deg");
-  }
+  c.limits.angular_radps = 0;  // the limits divide
+  EXPECT_TRUE(broken(c));
+  c = Config(CompensationMode::kManual);
+  c.k_d = 1.5;
+  EXPECT_TRUE(broken(c));
+  // Beyond the scenario's bounds but within the arithmetic's: the schema's
+  // c_V <= 1 and k_V <= 1000 are the only bounds a user meets.
+  c = Config(CompensationMode::kManual);
+  c.gains.c_V[4] = 1.2;
+  c.k_V_per_s = 5000;
+  EXPECT_TRUE(Usable(c));
+  EXPECT_FALSE(broken(c));
 }
 
 }  // namespace

@@ -92,19 +92,21 @@ TEST(Boundary, DegenerateBoundariesAreRefusedNamingTheKey) {
   b.normal = Vec3::Zero();
   EXPECT_EQ(KeyOf(b), "fixture.boundaries[2].normal");
   b = BoundarySpec{};
-  b.shape = BoundaryShape::kSphere;
-  b.radius_m = 0;
-  EXPECT_EQ(KeyOf(b), "fixture.boundaries[2].radius_mm");
-  b = BoundarySpec{};
   b.shape = BoundaryShape::kCylinder;
   b.axis = Vec3::Zero();
   EXPECT_EQ(KeyOf(b), "fixture.boundaries[2].axis");
+  // A field's own bounds are the schema's (tcp is not a frame it offers a
+  // boundary, a radius is at least 0.001 mm): past them, a caller's bug.
   b = BoundarySpec{};
   b.frame = UnitFrame::kTcp;
-  EXPECT_EQ(KeyOf(b), "fixture.boundaries[2].frame");
+  EXPECT_THROW(Boundary(b, "fixture.boundaries[2]"), InvariantError);
+  b = BoundarySpec{};
+  b.shape = BoundaryShape::kSphere;
+  b.radius_m = 0;
+  EXPECT_THROW(Boundary(b, "fixture.boundaries[2]"), InvariantError);
   b = BoundarySpec{};
   b.influence_m = 0;
-  EXPECT_EQ(KeyOf(b), "fixture.boundaries[2].influence_mm");
+  EXPECT_THROW(Boundary(b, "fixture.boundaries[2]"), InvariantError);
 }
 
 }  // namespace

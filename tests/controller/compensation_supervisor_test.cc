@@ -1,5 +1,6 @@
 // Sec. 6's threshold combination: switching and hysteresis.
 #include "controller/compensation_supervisor.h"
+#include "controller/parameter_check.h"
 
 #include <gtest/gtest.h>
 
@@ -63,21 +64,30 @@ TEST(CompensationSupervisor, NonFiniteErrorGoesManual) {
   EXPECT_EQ(s.current(), ActiveLaw::kManual);
 }
 
-TEST(CompensationSupervisor, RefusesThresholdsWithoutABand) {
+// Inverted thresholds (it would switch on every tick between them) are a
+// caller's bug; a scenario's are refused at load, with their keys
+// (tests/bad_inputs: thresholds_inverted, thresholds_ori_inverted).
+TEST(CompensationSupervisor, DemandsThresholdsThatDoNotInvert) {
   SupervisorThresholds t = Thresholds();
-  t.pos_autonomous_m = t.pos_manual_m;
+  t.pos_autonomous_m = 2 * t.pos_manual_m;
   try {
     CompensationSupervisor s(t);
-    FAIL() << "accepted an empty band";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("pos_autonomous_m"), std::string::npos) << e.what();
+    FAIL() << "accepted inverted thresholds";
+  } catch (const InvariantError& e) {
+    EXPECT_NE(std::string(e.what()).find("0 <= autonomous <= manual"), std::string::npos) << e.what();
   }
   t = Thresholds();
   t.ori_autonomous_rad = -0.1;
-  EXPECT_THROW(CompensationSupervisor{t}, std::invalid_argument);
+  EXPECT_THROW(CompensationSupervisor{t}, InvariantError);
   t = Thresholds();
   t.ori_manual_rad = INFINITY;
-  EXPECT_THROW(CompensationSupervisor{t}, std::invalid_argument);
+  EXPECT_THROW(CompensationSupervisor{t}, InvariantError);
+  // An empty band works (without hysteresis): autonomous below, manual above.
+  t = Thresholds();
+  t.pos_autonomous_m = t.pos_manual_m;
+  CompensationSupervisor s(t);
+  EXPECT_EQ(s.Update(0.5 * t.pos_manual_m, 0), ActiveLaw::kAutonomous);
+  EXPECT_EQ(s.Update(1.5 * t.pos_manual_m, 0), ActiveLaw::kManual);
 }
 
 }  // namespace

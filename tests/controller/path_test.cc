@@ -128,8 +128,8 @@ TEST(Path, DegeneratePathsAreRefusedNamingTheKey) {
   p.waypoints_m.insert(p.waypoints_m.begin() + 2, Vec3(0.1, 0, 0));
   EXPECT_EQ(KeyOf(p), "fixture.path.waypoints[2].p_mm");
   p = L();
-  p.frame = UnitFrame::kTcp;
-  EXPECT_EQ(KeyOf(p), "fixture.path.frame");
+  p.frame = UnitFrame::kTcp;  // not a frame the schema offers a path
+  EXPECT_THROW(Path{p}, InvariantError);
   p = L();
   p.waypoints_m[1].x() = NAN;
   EXPECT_EQ(KeyOf(p), "fixture.path.waypoints[1].p_mm");

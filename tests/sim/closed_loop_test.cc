@@ -2,6 +2,8 @@
 // a push, gravity compensation, and faults.
 #include "sim/closed_loop.h"
 
+#include "controller/parameter_check.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -365,7 +367,7 @@ TEST(CommandDelay, AStepCommandComesOutExactlyTheDelayLater) {
       EXPECT_EQ(out[2], n >= 5 + d ? 0.3 : 0.0) << "delay " << d << ", step " << n;
     }
   }
-  EXPECT_THROW(CommandDelay(-1), std::invalid_argument);
+  EXPECT_THROW(CommandDelay(-1), InvariantError);
 }
 
 // The servo's torques of every physics step of the run proper.

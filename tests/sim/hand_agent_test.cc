@@ -134,26 +134,23 @@ TEST(HandAgent, SameSeedSameHandOtherSeedOtherHand) {
   EXPECT_NE(a.duration_s(), c.duration_s()) << "trial-to-trial variation of the stroke";
 }
 
-TEST(HandAgent, RefusesBadScriptsNamingTheField) {
+// The agent demands a script it can follow (a scenario's is judged at load,
+// with its keys: tests/bad_inputs hand_*); anything else is a caller's bug.
+TEST(HandAgent, DemandsAScriptItCanFollow) {
   HandSegment s;
   s.motion = HandMotion::kStroke;
-  s.speed_mps = -1;
-  try {
-    HandAgent({HandSegment{}, s}, HandImpedance{}, None(), 1, Grip0());
-    FAIL();
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.key(), "hand.script[1].stroke.speed_mps");  // the scenario's key
-    EXPECT_NE(e.problem().find("-1"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(Usable(s));
+  s.speed_mps = -1;  // the profile divides by it
+  EXPECT_FALSE(Usable(s));
+  EXPECT_THROW(HandAgent({HandSegment{}, s}, HandImpedance{}, None(), 1, Grip0()), InvariantError);
+  s = HandSegment{};
+  s.motion = HandMotion::kRotate;
+  s.axis_B = Vec3::Zero();  // normalised
+  EXPECT_FALSE(Usable(s));
   HandImperfections p = None();
   p.tremor_hz_min = 12;
-  p.tremor_hz_max = 8;
-  try {
-    HandAgent({}, HandImpedance{}, p, 1, Grip0());
-    ADD_FAILURE() << "an inverted tremor band accepted";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.key(), "hand.imperfections.tremor_hz");  // the scenario's key, not the struct's field
-  }
+  p.tremor_hz_max = 8;  // a uniform draw in [min, max]
+  EXPECT_THROW(HandAgent({}, HandImpedance{}, p, 1, Grip0()), InvariantError);
 }
 
 }  // namespace

@@ -108,6 +108,48 @@ std::vector<std::pair<double, Vec3>> ReadTrack(const std::string& path, const Sc
   r.Fail(e.key(), e.problem(), e.allowed());
 }
 
+// "a non-zero 3-vector" for a key that holds one.
+void RequireNonZero(const ScenarioReader& r, const std::string& key, const Vec3& v, const char* what) {
+  if (!(v.norm() > 1e-9)) r.Fail(key, "zero length", std::string("a non-zero 3-vector") + what);
+}
+
+// What the schema cannot say field by field, judged once, here: values
+// against each other and against the model, in the file's keys and units.
+// (Each field's own bounds are the schema's; the libraries only demand what
+// their arithmetic needs, which these and the schema's bounds imply.)
+void CheckAcrossFields(const ScenarioFields& f, const mjModel* m, const ScenarioReader& r) {
+  const double physics_hz = 1.0 / m->opt.timestep;
+  const long physics = std::lround(physics_hz);
+  if (std::abs(physics_hz - physics) > 1e-6 * physics_hz)
+    r.Fail("robot.model", "a physics rate of " + ShortestDecimal(physics_hz) + " Hz",
+           "an MJCF whose timestep is 1 / a whole number of Hz (models/README.md)");
+  const double rate = f.loop.control_rate_hz;
+  if (std::abs(rate - std::lround(rate)) > 1e-6 * rate || std::lround(rate) > physics)
+    r.Fail("loop.control_rate_hz", ShortestDecimal(rate) + " Hz",
+           "a whole number of Hz up to the physics rate, " + std::to_string(physics) + " Hz");
+  if (f.loop.command_delay_steps > physics)
+    r.Fail("loop.command_delay_steps", std::to_string(f.loop.command_delay_steps) + " steps",
+           "0 .. one second of physics steps, " + std::to_string(physics));
+  if (!(f.loop.ring.cutoff_hz < rate / 2))
+    r.Fail("loop.ring.cutoff_hz", ShortestDecimal(f.loop.ring.cutoff_hz) + " Hz is not below half the control rate",
+           "below " + ShortestDecimal(rate / 2) + " Hz");
+  const SupervisorThresholds& t = f.control.thresholds;
+  if (!(t.pos_autonomous_m < t.pos_manual_m))
+    r.Fail("control.thresholds.pos_autonomous_mm", "not below pos_manual_mm",
+           "finite, 0 <= pos_autonomous_mm < pos_manual_mm");
+  if (!(t.ori_autonomous_rad < t.ori_manual_rad))
+    r.Fail("control.thresholds.ori_autonomous_deg", "not below ori_manual_deg",
+           "finite, 0 <= ori_autonomous_deg < ori_manual_deg");
+  // Whether or not the hand holds on: a disabled hand may carry a fit's values.
+  for (std::size_t i = 0; i < f.hand.script.size(); ++i) {
+    const HandSegment& g = f.hand.script[i];
+    const std::string key = "hand.script[" + std::to_string(i) + "]." + ToString(g.motion) + ".";
+    if (g.motion == HandMotion::kStroke) RequireNonZero(r, key + "direction", g.direction_B, " in the base frame");
+    if (g.motion == HandMotion::kRotate) RequireNonZero(r, key + "axis", g.axis_B, " in the base frame");
+  }
+  RequireNonZero(r, "hand.effort.bias_direction", f.hand.effort.bias_direction_B, " in the base frame");
+}
+
 // The start: joint angles as given, or the TCP pose (the target unless
 // stated) solved by IK. Returns the start TCP.
 Transform ResolveStart(const ScenarioFields& f, const RobotModel& robot, const ScenarioReader& r, Scenario* s) {
@@ -197,6 +239,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     r.Fail("robot.model", e.what(), "an MJCF file of the PA10-6C; see models/README.md");
   }
   s.target = ToTransform(f.target);
+  CheckAcrossFields(f, robot->m(), r);
   const Transform start_tcp = ResolveStart(f, *robot, r, &s);
   s.control = f.control;
   s.loop = f.loop;
@@ -226,13 +269,9 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
         s.fixture_D_start_B.push_back(Stack(path->Closest(T.p, ToPose(s.target)).tangent_B, Vec3::Zero()));
       for (int c = 0; c < D_C.cols(); ++c) s.fixture_D_start_B.push_back(Rotate6(T.R, D_C.col(c)));
     }
-    Validate(s.control);
     s.law_name = f.law;
     s.law = f.law_def;
     s.law->Make(s.fixture, s.control);  // what only the law can check
-    Validate(s.loop, robot->m());
-    // Checked whether or not the hand holds on: a disabled hand may carry a fit's values.
-    Validate(f.hand.script, f.hand.impedance, f.hand.imperfections, f.hand.effort, f.hand.perception);
   } catch (const ParameterError& e) {
     Refuse(r, e);
   }

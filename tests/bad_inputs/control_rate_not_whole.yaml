@@ -1,0 +1,1 @@
+loop: {control_rate_hz: 200.5}

@@ -1,0 +1,3 @@
+hand:
+  effort:
+    bias_direction: [0, 0, 0]

@@ -1,0 +1,3 @@
+hand:
+  script:
+    - rotate: {angle_deg: 0}

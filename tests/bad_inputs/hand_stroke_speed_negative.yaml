@@ -1,0 +1,3 @@
+hand:
+  script:
+    - stroke: {speed_mps: -1}

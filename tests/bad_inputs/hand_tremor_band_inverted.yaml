@@ -1,0 +1,3 @@
+hand:
+  imperfections:
+    tremor_hz: [12, 8]
