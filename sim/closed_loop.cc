@@ -1,6 +1,8 @@
 // The stepping loop: 1538 Hz physics and servo, 200 Hz controller.
 #include "sim/closed_loop.h"
 
+#include "controller/number_format.h"
+
 #include "controller/parameter_check.h"
 
 #include <algorithm>
@@ -182,10 +184,8 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
   if (tick && !Tick(t_run, tick, detail)) return FaultKind::kController;
   if (tick && config_.stop_on_violation && safety_.fixture_violation_ticks > 0) {
     qdot_cmd_.setZero();
-    char b[160];
-    std::snprintf(b, sizeof b, "the deviation error passed the fixture's bound (%.3f mm, %.3f deg)",
-                  tick->control.error.pos_m * 1e3, tick->control.error.ori_rad * 180 / kPi);
-    *detail = b;
+    *detail = "the deviation error passed the fixture's bound (" + Fixed(tick->control.error.pos_m * 1e3, 3) + " mm, " +
+              Fixed(tick->control.error.ori_rad * 180 / kPi, 3) + " deg)";
     return FaultKind::kFixtureViolation;
   }
   const Vec6j tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));

@@ -30,6 +30,7 @@ vfsim_gtest(vfsim_controller_tests LABEL unit LIBS vfsim_controller SOURCES
   controller/compensation_supervisor_test.cc
   controller/deviation_error_test.cc
   controller/boundary_test.cc
+  controller/number_format_test.cc
   controller/path_test.cc
   controller/virtual_fixture_test.cc
 )

@@ -1,6 +1,8 @@
 // Heat maps: coloured cells with their numbers.
 #include "sim/render/heat_map.h"
 
+#include "controller/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -60,12 +62,8 @@ const std::vector<std::uint8_t>& DrawHeatMap(OffscreenRenderer* r, const HeatMap
                            : NAN;
       float rgb[3];
       HeatColour(v, map.full, rgb);
-      char text[32];
-      if (std::isfinite(v))
-        std::snprintf(text, sizeof text, "%+.2f", v);
-      else
-        std::snprintf(text, sizeof text, "n/a");
-      mjr_label({left + c * cw + 1, y + 1, cw - 2, ch - 2}, mjFONT_NORMAL, text, rgb[0], rgb[1], rgb[2], 1, 0.1f, 0.1f,
+      const std::string text = std::isfinite(v) ? SignedFixed(v, 2) : "n/a";
+      mjr_label({left + c * cw + 1, y + 1, cw - 2, ch - 2}, mjFONT_NORMAL, text.c_str(), rgb[0], rgb[1], rgb[2], 1, 0.1f, 0.1f,
                 0.1f, &con);
     }
   }

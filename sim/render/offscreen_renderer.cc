@@ -2,6 +2,8 @@
 // through a pipe to ffmpeg.
 #include "sim/render/offscreen_renderer.h"
 
+#include "controller/number_format.h"
+
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 #include <lodepng.h>
@@ -229,8 +231,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   if (width % 2 || height % 2)
     throw std::invalid_argument("video size " + std::to_string(width) + "x" + std::to_string(height) +
                                 " (allowed: even width and height, for H.264's 4:2:0)");
-  char rate[32];
-  std::snprintf(rate, sizeof rate, "%.9g", fps);
+  const std::string rate = Significant(fps, 9);
   // veryfast/CRF 28: small files, and the encoder keeps up with the renderer
   // on two cores. yuv420p: what players expect of an MP4.
   // setsid: ffmpeg in a session of its own, so that a Ctrl-C at the terminal

@@ -2,6 +2,8 @@
 // the heading, legend and tick labels in 2-D, as the line plots have them.
 #include "sim/render/path_plot.h"
 
+#include "controller/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -131,17 +133,13 @@ const std::vector<std::uint8_t>& DrawPathPlot(OffscreenRenderer* r, const mjData
   }
   for (int axis = 0; axis < 3; ++axis) {
     const double span = hi[axis] - lo[axis];
-    char fmt[8];
     const std::vector<double> ticks = RoundTicks(lo[axis] + 0.12 * span, hi[axis] - 0.12 * span, 5);
     const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : span;
     const int decimals = std::clamp(-static_cast<int>(std::floor(std::log10(step) + 1e-9)), 0, 4);
-    std::snprintf(fmt, sizeof fmt, "%%.%df", decimals);
     for (double v : ticks) {
       Vec3 p = edge_start[axis];
       p[axis] = v;
-      char buf[32];
-      std::snprintf(buf, sizeof buf, fmt, v);
-      text(p, buf, 2);
+      text(p, Fixed(v, decimals).c_str(), 2);
     }
     Vec3 mid = edge_start[axis];
     mid[axis] = lo[axis] + 0.5 * span;

@@ -1,5 +1,7 @@
 #include "sim/render/run_renderer.h"
 
+#include "controller/number_format.h"
+
 #include "controller/path.h"
 
 #include <algorithm>
@@ -106,12 +108,10 @@ void SceneDecor::Add(OffscreenRenderer* r, const VirtualFixture& fixture, const 
 
 void SceneDecor::Text(const TickRecord& rec, const std::string& title, std::string* labels,
                       std::string* values, std::string* caption) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%.3f s\n%s\n%.4f mm\n%.4f deg\n%.2f N", rec.t_s < 0 ? 0.0 : rec.t_s,
-                ToString(rec.control.law), rec.control.error.pos_m * 1e3, rec.control.error.ori_rad * 180 / kPi,
-                rec.hand_wrench_B.head<3>().norm());
   *labels = "t\nlaw\n|e_Vp|\n|e_Vr|\nhand force";
-  *values = buf;
+  *values = Fixed(rec.t_s < 0 ? 0.0 : rec.t_s, 3) + " s\n" + ToString(rec.control.law) + "\n" +
+            Fixed(rec.control.error.pos_m * 1e3, 4) + " mm\n" + Fixed(rec.control.error.ori_rad * 180 / kPi, 4) +
+            " deg\n" + Fixed(rec.hand_wrench_B.head<3>().norm(), 2) + " N";
   *caption = "vfsim" + (title.empty() ? std::string() : "  " + title);
 }
 

@@ -40,7 +40,6 @@ const std::vector<HumanRangeDoc>& HumanRangesOfTheHand() {
 
 bool StartsWith(const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; }
 
-std::string Fmt(double v) { return ShortestDecimal(v); }
 
 double Apply(const CalibrationKnob& k, double v) { return k.integer ? std::round(v) : v; }
 
@@ -48,12 +47,12 @@ double Apply(const CalibrationKnob& k, double v) { return k.integer ? std::round
 std::vector<std::string> Sets(const Calibration& c, const std::vector<FitParameter>& params,
                               const std::vector<double>& x, const std::string& experiment, std::uint64_t seed) {
   std::vector<std::string> sets;
-  for (const CalibrationFixed& f : c.fixed) sets.push_back(f.key + "=" + Fmt(f.value));
+  for (const CalibrationFixed& f : c.fixed) sets.push_back(f.key + "=" + ShortestDecimal(f.value));
   for (std::size_t i = 0; i < params.size(); ++i) {
     const FitParameter& p = params[i];
     if (!p.experiment.empty() && p.experiment != experiment) continue;
     const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(p.knob)];
-    sets.push_back(k.key + "=" + Fmt(Apply(k, x[i])));
+    sets.push_back(k.key + "=" + ShortestDecimal(Apply(k, x[i])));
   }
   sets.push_back("seed=" + std::to_string(seed));
   return sets;
@@ -209,8 +208,8 @@ Calibration LoadCalibration(const std::string& file) {
           k.Fail("key", "'" + knob.key + "' has no documented human range", keys);
         }
         if (knob.lo < range->lo || knob.hi > range->hi)
-          k.Fail("min", "bounds " + Fmt(knob.lo) + " .. " + Fmt(knob.hi) + " leave the documented human range",
-                 "within " + Fmt(range->lo) + " .. " + Fmt(range->hi) + " (sim/README.md)");
+          k.Fail("min", "bounds " + ShortestDecimal(knob.lo) + " .. " + ShortestDecimal(knob.hi) + " leave the documented human range",
+                 "within " + ShortestDecimal(range->lo) + " .. " + ShortestDecimal(range->hi) + " (sim/README.md)");
       }
     }
     for (const CalibrationKnob& other : c.knobs)
@@ -317,8 +316,8 @@ Calibration LoadCalibration(const std::string& file) {
         if (std::find(v.rows.begin(), v.rows.end(), t.name) == v.rows.end()) continue;
         const double used = ScenarioValue(t.scenario, t.name, Sets(c, params, start, t.experiment, c.seeds[0]), v.key);
         if (used != v.value)
-          throw InputError(where("chosen", i) + t.scenario + " " + t.name + " uses " + v.key + " = " + Fmt(used) +
-                           ", not the chosen " + Fmt(v.value) + " (allowed: the value its scenarios use)");
+          throw InputError(where("chosen", i) + t.scenario + " " + t.name + " uses " + v.key + " = " + ShortestDecimal(used) +
+                           ", not the chosen " + ShortestDecimal(v.value) + " (allowed: the value its scenarios use)");
       }
   }
   // Every sensitivity key is a number of every cell's scenario, and the
@@ -501,8 +500,8 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
     if (stop && stop->load()) throw nlopt::forced_stop();
     Evaluation ev = Evaluate(c, params, to_x(u), false, jobs, &robots, stop);
     history.push_back(ev);
-    log << "  [" << history.size() << "/" << c.max_evaluations << "] objective " << Fmt(ev.objective);
-    for (std::size_t i = 0; i < n; ++i) log << "  " << params[i].Label(c) << "=" << Fmt(ev.x[i]);
+    log << "  [" << history.size() << "/" << c.max_evaluations << "] objective " << ShortestDecimal(ev.objective);
+    for (std::size_t i = 0; i < n; ++i) log << "  " << params[i].Label(c) << "=" << ShortestDecimal(ev.x[i]);
     log << "\n";
     return ev.objective;
   };
@@ -590,9 +589,9 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
     csv << "\n";
     for (std::size_t i = 0; i < history.size(); ++i) {
       csv << i + 1;
-      for (double x : history[i].x) csv << "," << Fmt(x);
-      csv << "," << Fmt(history[i].objective);
-      for (const TargetResult& t : history[i].targets) csv << "," << Fmt(t.sim);
+      for (double x : history[i].x) csv << "," << ShortestDecimal(x);
+      csv << "," << ShortestDecimal(history[i].objective);
+      for (const TargetResult& t : history[i].targets) csv << "," << ShortestDecimal(t.sim);
       csv << "\n";
     }
   }
@@ -604,9 +603,9 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
     log << "wrote " << c.output << "\n";
   }
   log << "fit after " << res.evaluations << " evaluations (stopped by " << res.stop_reason << "), objective "
-      << Fmt(res.objective) << "\n";
+      << ShortestDecimal(res.objective) << "\n";
   for (std::size_t i = 0; i < n; ++i)
-    log << "  " << params[i].Label(c) << " = " << Fmt(res.values[i])
+    log << "  " << params[i].Label(c) << " = " << ShortestDecimal(res.values[i])
         << (res.at_bound[i].empty() ? "" : "  AT ITS BOUND (" + res.at_bound[i] +
                                                 "): the model cannot reach these rows inside its range")
         << "\n";
@@ -614,11 +613,10 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
     if (list.empty()) return;
     log << title << "\n";
     for (const TargetResult& t : list) {
-      char b[256];
-      std::snprintf(b, sizeof b, "  %-14s %-10s %-13s target %9.4f  sim %9.4f +- %.4f  (%.2fx)%s\n", t.target.experiment.c_str(),
-                    t.target.name.c_str(), t.target.metric.c_str(), t.target.value, t.sim, t.sim_std,
-                    t.sim / t.target.value, t.completed ? "" : "  NOT COMPLETED");
-      log << b;
+      log << "  " << LeftAligned(t.target.experiment, 14) << " " << LeftAligned(t.target.name, 10) << " "
+          << LeftAligned(t.target.metric, 13) << " target " << RightAligned(Fixed(t.target.value, 4), 9) << "  sim "
+          << RightAligned(Fixed(t.sim, 4), 9) << " +- " << Fixed(t.sim_std, 4) << "  ("
+          << Fixed(t.sim / t.target.value, 2) << "x)" << (t.completed ? "" : "  NOT COMPLETED") << "\n";
     }
   };
   table("targets:", res.targets);

@@ -55,9 +55,20 @@ void TickLog::OnTick(const TickRecord& r) {
   if (!file_) return;
   values_.resize(static_cast<std::size_t>(TickColumnCount()));
   TickValues(r, values_.data());
-  std::fprintf(file_, "%.10g,%s", values_[0], ToString(r.control.law));  // the mode by name
-  for (std::size_t c = 2; c < values_.size(); ++c) std::fprintf(file_, ",%.10g", values_[c]);
-  std::fputc('\n', file_);
+  // A line at a time, each value as "%.10g" (at most 17 characters, and the
+  // mode's name: the buffer holds any line).
+  line_.resize(values_.size() * 24 + 32);
+  char* const first = line_.data();
+  char* const last = first + line_.size();
+  char* p = SignificantTo(first, last, values_[0], 10);
+  *p++ = ',';
+  for (const char* m = ToString(r.control.law); *m;) *p++ = *m++;  // the mode by name
+  for (std::size_t c = 2; c < values_.size(); ++c) {
+    *p++ = ',';
+    p = SignificantTo(p, last, values_[c], 10);
+  }
+  *p++ = '\n';
+  std::fwrite(first, 1, static_cast<std::size_t>(p - first), file_);
 }
 
 std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {
@@ -92,22 +103,17 @@ std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {
 std::string RunNote(const RunResult& r, const LoopConfig& loop) {
   const SafetyRecord& sf = r.safety;
   std::string note;
-  char b[256];
-  if (sf.fixture_violation_ticks > 0) {
-    std::snprintf(b, sizeof b, ", FIXTURE BOUND EXCEEDED (from t = %.3f s, %ld ticks, peak %.3f mm / %.3f deg; bound %g mm / %g deg)",
-                  sf.first_fixture_violation_s, sf.fixture_violation_ticks, sf.peak_violation_pos_m * 1e3,
-                  sf.peak_violation_ori_rad * 180 / kPi, loop.bound_pos_m * 1e3, loop.bound_ori_rad * 180 / kPi);
-    note += b;
-  }
-  if (sf.ring.rings) {
-    std::snprintf(b, sizeof b,
-                  ", RINGING (%.2f mm/s, %.4f rad/s rms above %g Hz, near %.0f Hz, in %ld of %ld windows; limit %g mm/s, "
-                  "%g rad/s)",
-                  sf.ring.hf_rms_linear_mps * 1e3, sf.ring.hf_rms_angular_radps, loop.ring.cutoff_hz,
-                  sf.ring.frequency_hz, sf.ring.ringing_windows, sf.ring.windows, loop.ring.linear_mps * 1e3,
-                  loop.ring.angular_radps);
-    note += b;
-  }
+  if (sf.fixture_violation_ticks > 0)
+    note += ", FIXTURE BOUND EXCEEDED (from t = " + Fixed(sf.first_fixture_violation_s, 3) + " s, " +
+            std::to_string(sf.fixture_violation_ticks) + " ticks, peak " + Fixed(sf.peak_violation_pos_m * 1e3, 3) +
+            " mm / " + Fixed(sf.peak_violation_ori_rad * 180 / kPi, 3) + " deg; bound " +
+            Significant(loop.bound_pos_m * 1e3) + " mm / " + Significant(loop.bound_ori_rad * 180 / kPi) + " deg)";
+  if (sf.ring.rings)
+    note += ", RINGING (" + Fixed(sf.ring.hf_rms_linear_mps * 1e3, 2) + " mm/s, " +
+            Fixed(sf.ring.hf_rms_angular_radps, 4) + " rad/s rms above " + Significant(loop.ring.cutoff_hz) +
+            " Hz, near " + Fixed(sf.ring.frequency_hz, 0) + " Hz, in " + std::to_string(sf.ring.ringing_windows) +
+            " of " + std::to_string(sf.ring.windows) + " windows; limit " + Significant(loop.ring.linear_mps * 1e3) +
+            " mm/s, " + Significant(loop.ring.angular_radps) + " rad/s)";
   return note;
 }
 

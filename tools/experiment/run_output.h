@@ -55,6 +55,7 @@ class TickLog : public TickSink {
   std::FILE* file_ = nullptr;
   RunMetrics metrics_;
   std::vector<double> values_;  // one tick's columns (tools/experiment/tick_columns.h)
+  std::vector<char> line_;      // their text
 };
 
 // What a summary line must say beyond the status: "" for a clean run; for a

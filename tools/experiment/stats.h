@@ -3,9 +3,10 @@
 #pragma once
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
+
+#include "controller/number_format.h"
 
 namespace vfsim {
 
@@ -25,12 +26,9 @@ inline Stat Of(const std::vector<double>& v) {
   return s;
 }
 
-inline std::string Fmt(const char* f, double a) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
+// "mean ± std", each with `decimals` decimals.
+inline std::string PlusMinus(const Stat& s, int decimals) {
+  return Fixed(s.mean, decimals) + " ± " + Fixed(s.std, decimals);
 }
-
-inline std::string PlusMinus(const Stat& s, const char* f) { return Fmt(f, s.mean) + " ± " + Fmt(f, s.std); }
 
 }  // namespace vfsim

@@ -32,7 +32,7 @@ namespace {
 // 0.3, not 0.30000000000000004.
 std::string RangeValue(double v) {
   if (std::abs(v) < 1e-12) v = 0;
-  return Fmt("%.12g", v);
+  return Significant(v, 12);
 }
 
 bool ParseDouble(const std::string& text, double* v) {
@@ -337,12 +337,16 @@ void WriteCsv(const fs::path& path, const std::string& provenance, const std::ve
   for (const SweepRow& r : rows) {
     csv << r.point.dir_name;
     for (const std::string& v : r.point.values) csv << "," << CsvQuoted(v);
-    char buf[256];
     const SummaryDigest& d = r.summary;
-    std::snprintf(buf, sizeof buf, ",%llu,%s,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                  static_cast<unsigned long long>(r.point.seed), ToString(d.status), d.fixture_violation_ticks,
-                  d.rings ? 1 : 0, d.mean_pos_mm, d.max_pos_mm, d.mean_ori_deg, d.max_ori_deg, d.t_half_pos_s);
-    csv << (r.ran ? buf : "," + std::to_string(r.point.seed) + ",not_run,,,,,,,\n");
+    csv << "," << r.point.seed;
+    if (!r.ran) {
+      csv << ",not_run,,,,,,,\n";
+      continue;
+    }
+    csv << "," << ToString(d.status) << "," << d.fixture_violation_ticks << "," << (d.rings ? 1 : 0);
+    for (double v : {d.mean_pos_mm, d.max_pos_mm, d.mean_ori_deg, d.max_ori_deg, d.t_half_pos_s})
+      csv << "," << Significant(v);
+    csv << "\n";
   }
   if (!csv) throw std::runtime_error(path.string() + ": cannot write");
 }
@@ -378,8 +382,8 @@ class Progress {
       std::fprintf(stderr, "\r[%zu/%zu] %s, ETA %s %-40s", done_, total_, what.c_str(), Eta(elapsed).c_str(),
                    r.point.dir_name.c_str());
     } else {
-      std::fprintf(stderr, "vfsim: [%zu/%zu] %s: %s (%.2f s)\n", done_, total_, r.point.dir_name.c_str(), what.c_str(),
-                   r.outcome.result.wall_time_s);
+      std::fprintf(stderr, "vfsim: [%zu/%zu] %s: %s (%s s)\n", done_, total_, r.point.dir_name.c_str(), what.c_str(),
+                   Fixed(r.outcome.result.wall_time_s, 2).c_str());
       if (elapsed - last_line_s_ >= every_s_ && done_ < total_) Periodic(elapsed);
     }
     std::fflush(stderr);
@@ -399,11 +403,12 @@ class Progress {
   }
   std::string Eta(double elapsed) const {
     if (!ran_) return "?";
-    return Fmt("%.0f s", elapsed / static_cast<double>(ran_) * static_cast<double>(total_ - done_));
+    return Fixed(elapsed / static_cast<double>(ran_) * static_cast<double>(total_ - done_), 0) + " s";
   }
   void Periodic(double elapsed) {
     last_line_s_ = elapsed;
-    std::fprintf(stderr, "vfsim: %zu/%zu done, %.0f s elapsed, ETA %s\n", done_, total_, elapsed, Eta(elapsed).c_str());
+    std::fprintf(stderr, "vfsim: %zu/%zu done, %s s elapsed, ETA %s\n", done_, total_, Fixed(elapsed, 0).c_str(),
+                 Eta(elapsed).c_str());
   }
   std::size_t total_, done_ = 0, ran_ = 0;
   bool on_, tty_;
@@ -564,8 +569,8 @@ void PrintSweepTable(const std::vector<std::string>& columns, const std::vector<
       ringing += d.rings;
     }
     for (const std::string& v : key) out << v << "  ";
-    out << groups[key].size() << "  " << faults << "  " << exceeded << "  " << ringing << "  " << PlusMinus(Of(pos), "%.4f") << "  "
-        << PlusMinus(Of(ori), "%.5f") << "  " << Fmt("%.4f", Of(maxp).mean) << "  " << Fmt("%.5f", Of(maxo).mean)
+    out << groups[key].size() << "  " << faults << "  " << exceeded << "  " << ringing << "  " << PlusMinus(Of(pos), 4) << "  "
+        << PlusMinus(Of(ori), 5) << "  " << Fixed(Of(maxp).mean, 4) << "  " << Fixed(Of(maxo).mean, 5)
         << "\n";
   }
 }

@@ -1,6 +1,8 @@
 // The paper's findings: each sentence, its measure and its band.
 #include "tools/paper/paper_findings.h"
 
+#include "controller/number_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,12 +16,6 @@ namespace {
 
 double Mean(const std::vector<double>& v) {
   return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-
-std::string Fmt3(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", v);
-  return b;
 }
 
 std::vector<double> Ranks(const std::vector<double>& v) {
@@ -57,7 +53,7 @@ struct Inputs {
   // The paper's: table's row a over row b.
   std::string PaperRatio(const char* table, const char* a, const char* b, bool pos) const {
     const char* q = pos ? "pos_mm" : "ori_deg";
-    return Fmt3(paper[table][a][q].as<double>() / paper[table][b][q].as<double>());
+    return Fixed(paper[table][a][q].as<double>() / paper[table][b][q].as<double>(), 3);
   }
   // The mean over the seeds both rows ran of the correlation of their series.
   Value SeriesCorrelation(const std::string& experiment, const std::string& a, const std::string& b, bool pos) const {
@@ -134,8 +130,8 @@ const std::vector<Definition>& Definitions() {
        "the smallest mean orientation error over k_d, over Table I's autonomous one (what compensation leaves)", 2,
        kInf,
        [](const Inputs& in) {
-         return Fmt3(in.paper["table1"]["manual"]["ori_deg"].as<double>() /
-                     in.paper["table1"]["autonomous"]["ori_deg"].as<double>()) + " (Table I manual / autonomous)";
+         return Fixed(in.paper["table1"]["manual"]["ori_deg"].as<double>() /
+                     in.paper["table1"]["autonomous"]["ori_deg"].as<double>(), 3) + " (Table I manual / autonomous)";
        },
        [](const Inputs& in) -> Value {
          const RowRuns* a = in.Row("translational", "autonomous");
@@ -220,8 +216,8 @@ const std::vector<Definition>& Definitions() {
        0, 0.1,
        [](const Inputs& in) {
          const YAML::Node t = in.paper["table2"];
-         return Fmt3((t["manual"]["ori_deg"].as<double>() / t["none"]["ori_deg"].as<double>()) /
-                     (t["manual"]["pos_mm"].as<double>() / t["none"]["pos_mm"].as<double>()));
+         return Fixed((t["manual"]["ori_deg"].as<double>() / t["none"]["ori_deg"].as<double>()) /
+                     (t["manual"]["pos_mm"].as<double>() / t["none"]["pos_mm"].as<double>()), 3);
        },
        [](const Inputs& in) -> Value {
          const Value o = in.Ratio("pivot", "manual", "none", false), p = in.Ratio("pivot", "manual", "none", true);
@@ -234,8 +230,8 @@ const std::vector<Definition>& Definitions() {
        "the smaller of none's and manual's mean position error, over autonomous's", 3, kInf,
        [](const Inputs& in) {
          const YAML::Node t = in.paper["table2"];
-         return Fmt3(std::min(t["none"]["pos_mm"].as<double>(), t["manual"]["pos_mm"].as<double>()) /
-                     t["autonomous"]["pos_mm"].as<double>());
+         return Fixed(std::min(t["none"]["pos_mm"].as<double>(), t["manual"]["pos_mm"].as<double>()) /
+                     t["autonomous"]["pos_mm"].as<double>(), 3);
        },
        [](const Inputs& in) -> Value {
          const Value a = in.Ratio("pivot", "none", "autonomous", true), b = in.Ratio("pivot", "manual", "autonomous", true);

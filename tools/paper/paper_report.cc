@@ -33,7 +33,7 @@ bool Within2x(double sim, double paper) { return sim >= paper / 2 && sim <= pape
 std::string RingCell(const PaperRow& r) {
   const RingLimits limits;
   const bool angular = r.ring_angular_radps / limits.angular_radps >= r.ring_linear_mps / limits.linear_mps;
-  const std::string rms = angular ? Fmt("%.4f rad/s", r.ring_angular_radps) : Fmt("%.2f mm/s", 1e3 * r.ring_linear_mps);
+  const std::string rms = angular ? (Fixed(r.ring_angular_radps, 4) + " rad/s") : (Fixed(1e3 * r.ring_linear_mps, 2) + " mm/s");
   return r.ringing ? "**" + std::to_string(r.ringing) + " seed(s)** (" + rms + ")" : "no (" + rms + ")";
 }
 
@@ -55,11 +55,11 @@ void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, co
       *predicted_within += in;
       return std::string(in ? " ✓" : " ✗");
     };
-    md << "| " << law << " | " << Fmt("%.4f", pp) << " | " << PlusMinus(r.pos, "%.4f") << " | "
-       << Fmt("%.2f", r.pos.mean / pp) << mark(r.pos.mean, pp) << " | " << Fmt("%.4f", po) << " | "
-       << PlusMinus(r.ori, "%.4f") << " | " << Fmt("%.2f", r.ori.mean / po) << mark(r.ori.mean, po) << " | "
-       << Fmt("%.1f %%", 100 * r.twist_limited) << " | " << Fmt("%.1f %%", 100 * r.speed_limited) << " | "
-       << Fmt("%.1f N", r.hand_force_N) << " / " << Fmt("%.2f N·m", r.hand_torque_Nm) << " | " << RingCell(r) << " |\n";
+    md << "| " << law << " | " << Fixed(pp, 4) << " | " << PlusMinus(r.pos, 4) << " | "
+       << Fixed(r.pos.mean / pp, 2) << mark(r.pos.mean, pp) << " | " << Fixed(po, 4) << " | "
+       << PlusMinus(r.ori, 4) << " | " << Fixed(r.ori.mean / po, 2) << mark(r.ori.mean, po) << " | "
+       << (Fixed(100 * r.twist_limited, 1) + " %") << " | " << (Fixed(100 * r.speed_limited, 1) + " %") << " | "
+       << (Fixed(r.hand_force_N, 1) + " N") << " / " << (Fixed(r.hand_torque_Nm, 2) + " N·m") << " | " << RingCell(r) << " |\n";
   }
   md << "\n";
 }
@@ -73,8 +73,8 @@ void WriteRatios(std::ostream& md, const YAML::Node& paper, const std::map<std::
       const double p = paper[law][key].as<double>() / paper["none"][key].as<double>();
       const Stat& a = q[0] == 'p' ? sim.at(law).pos : sim.at(law).ori;
       const Stat& b = q[0] == 'p' ? sim.at("none").pos : sim.at("none").ori;
-      md << "| " << law << ", " << (q[0] == 'p' ? "position" : "orientation") << " | " << Fmt("%.3f", p)
-         << " | " << Fmt("%.3f", a.mean / b.mean) << " |\n";
+      md << "| " << law << ", " << (q[0] == 'p' ? "position" : "orientation") << " | " << Fixed(p, 3)
+         << " | " << Fixed(a.mean / b.mean, 3) << " |\n";
     }
   md << "\n";
 }
@@ -101,14 +101,14 @@ namespace {
 void WriteFitFile(std::ostream& md, const std::string& path, const YAML::Node& calibration) {
   const FitFile fit = ReadFit(path);
   md << "`" << fs::path(path).filename().string() << "`, written by `" << fit.command << "` (" << fit.evaluations
-     << " evaluations, objective " << Fmt("%.4f", fit.objective) << ").\n\n";
+     << " evaluations, objective " << Fixed(fit.objective, 4) << ").\n\n";
   md << "| value | where | how | range | value | at a bound |\n|---|---|---|---|---|---|\n";
   for (const YAML::Node& f : calibration["fixed"])
     md << "| `" << f["key"].as<std::string>() << "` | every experiment | fixed: " << f["basis"].as<std::string>()
-       << " | | " << Fmt("%.4g", f["value"].as<double>()) << " | |\n";
+       << " | | " << Significant(f["value"].as<double>(), 4) << " | |\n";
   for (const FitFile::Parameter& p : fit.parameters) {
     md << "| `" << p.key << "` | " << (p.experiment.empty() ? "every experiment" : p.experiment) << " | fitted | "
-       << ShortestDecimal(p.min) << " .. " << ShortestDecimal(p.max) << " | " << Fmt("%.4g", p.value) << " | "
+       << ShortestDecimal(p.min) << " .. " << ShortestDecimal(p.max) << " | " << Significant(p.value, 4) << " | "
        << (p.at_bound == "no" ? "no"
                               : "**at its " + p.at_bound + "**: the model cannot reach this row inside its range "
                                 "(`scenarios/paper/DISCUSSION.md` says which mechanism)")
@@ -119,14 +119,14 @@ void WriteFitFile(std::ostream& md, const std::string& path, const YAML::Node& c
     for (const std::string& r : v.rows) rows += (rows.empty() ? "" : ", ") + r;
     for (double a : v.among) among += (among.empty() ? "" : ", ") + ShortestDecimal(a);
     md << "| `" << v.key << "` | " << rows << " | chosen on the None rows: " << v.basis << " | among " << among
-       << " | " << Fmt("%.4g", v.value) << " | |\n";
+       << " | " << Significant(v.value, 4) << " | |\n";
   }
   md << "\n";
   md << "| row | metric | paper | sim | sim/paper | fitted or predicted |\n|---|---|---|---|---|---|\n";
   for (const auto* list : {&fit.residuals, &fit.checks})
     for (const FitFile::Row& r : *list)
-      md << "| " << r.experiment << " " << r.name << " | " << r.metric << " | " << Fmt("%.4f", r.target) << " | "
-         << Fmt("%.4f", r.sim) << " | " << Fmt("%.2f", r.ratio) << " | "
+      md << "| " << r.experiment << " " << r.name << " | " << r.metric << " | " << Fixed(r.target, 4) << " | "
+         << Fixed(r.sim, 4) << " | " << Fixed(r.ratio, 2) << " | "
          << (list == &fit.residuals ? "fitted" : "predicted") << " |\n";
   md << "\n";
 }
@@ -188,9 +188,9 @@ void WriteKdSweep(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, co
     }
     const PaperRow row = Summarise(g);
     md << "| " << v.as<std::string>() << " | "
-       << (half.empty() ? std::string("never") : PlusMinus(Of(half), "%.2f") + (never ? " (" + std::to_string(never) + " never)" : ""))
-       << " | " << PlusMinus(Of(last), "%.3f") << " | " << PlusMinus(row.pos, "%.3f") << " | "
-       << PlusMinus(row.ori, "%.4f") << " |\n";
+       << (half.empty() ? std::string("never") : PlusMinus(Of(half), 2) + (never ? " (" + std::to_string(never) + " never)" : ""))
+       << " | " << PlusMinus(Of(last), 3) << " | " << PlusMinus(row.pos, 3) << " | "
+       << PlusMinus(row.ori, 4) << " |\n";
   }
   md << "\n" << Images(figs, {"figures/fig5_"});
 }
@@ -212,9 +212,9 @@ void WriteFindings(std::ostream& md, const YAML::Node& paper, const PaperRuns& r
   for (const Finding& f : findings) {
     const std::string band = f.hi >= 1e299 ? "≥ " + ShortestDecimal(f.lo)
                              : f.lo == f.hi ? "= " + ShortestDecimal(f.lo)
-                                            : Fmt("%.3g", f.lo) + " .. " + Fmt("%.3g", f.hi);
+                                            : Significant(f.lo, 3) + " .. " + Significant(f.hi, 3);
     md << "| " << ++n << " | “" << f.quote << "” (" << f.section << "; `" << f.id << "`) | " << f.measure << " | "
-       << f.paper << " | " << Fmt("%.3f", f.value) << " | " << band << " | "
+       << f.paper << " | " << Fixed(f.value, 3) << " | " << band << " | "
        << (f.holds ? "held" : paper["deviations"][f.id] ? "**not held** (argued)" : "**not held**") << " |\n";
   }
   const auto travel = [&](const char* law) {
@@ -223,8 +223,8 @@ void WriteFindings(std::ostream& md, const YAML::Node& paper, const PaperRuns& r
   };
   md << "\nSec. 6, the far target: " << trials << " seeds each of manual, combined and autonomous "
      << "(`scenarios/paper/far_target.yaml`), the target 100 mm away, nobody pushing, the default sensor and "
-        "dead-band; in 20 s the TCP travelled at most " << Fmt("%.4f", travel("manual")) << " mm (manual), "
-     << Fmt("%.4f", travel("combined")) << " mm (combined) and " << Fmt("%.1f", travel("autonomous"))
+        "dead-band; in 20 s the TCP travelled at most " << Fixed(travel("manual"), 4) << " mm (manual), "
+     << Fixed(travel("combined"), 4) << " mm (combined) and " << Fixed(travel("autonomous"), 1)
      << " mm (autonomous).\n\n";
 }
 
@@ -264,7 +264,7 @@ void WriteSensitivity(std::ostream& md, const std::string& paper_dir, const std:
     for (const std::string& c : columns) {
       const SensitivityCell* s = at.count({k, c}) ? at[{k, c}] : nullptr;
       md << " " << (!s || s->how.rfind("n/a", 0) == 0 ? std::string("n/a")
-                                                      : Fmt("%+.2f", s->elasticity) + (s->how == "from 0" ? "°" : ""))
+                                                      : SignedFixed(s->elasticity, 2) + (s->how == "from 0" ? "°" : ""))
          << " |";
     }
     md << "\n";
@@ -304,9 +304,8 @@ void WriteHumanRange(std::ostream& md, const YAML::Node& paper, const std::vecto
       const double lo = Quantile(v, 0.05), mid = Quantile(v, 0.5), hi = Quantile(v, 0.95);
       const bool inside = p >= lo && p <= hi, ok = inside || Within2x(sim, p);
       ++cells, met += ok;
-      const char* f = pos ? "%.4f" : "%.4f";
-      md << "| " << b.experiment << " " << b.law << " | " << (pos ? "pos (mm)" : "ori (deg)") << " | " << Fmt(f, p)
-         << " | " << Fmt(f, sim) << " | " << Fmt(f, lo) << " | " << Fmt(f, mid) << " | " << Fmt(f, hi) << " | "
+      md << "| " << b.experiment << " " << b.law << " | " << (pos ? "pos (mm)" : "ori (deg)") << " | " << Fixed(p, 4)
+         << " | " << Fixed(sim, 4) << " | " << Fixed(lo, 4) << " | " << Fixed(mid, 4) << " | " << Fixed(hi, 4) << " | "
          << (inside ? "yes" : "no") << " | " << (ok ? "✓" : "✗") << " |\n";
     }
   }

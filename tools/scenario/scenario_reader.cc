@@ -16,15 +16,6 @@
 
 namespace vfsim {
 
-std::string ShortestDecimal(double v) {
-  char buf[32];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
 std::string Where(const Layer& layer, const YAML::Node& node) {
   if (layer.from_set) return layer.source + ": ";
   std::ostringstream os;

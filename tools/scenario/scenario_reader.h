@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "controller/number_format.h"
 #include "controller/spatial.h"
 
 namespace vfsim {
@@ -116,9 +117,6 @@ class ScenarioReader {
   YAML::Node out_;
   std::set<std::string> known_;
 };
-
-// The shortest decimal that reads back as exactly v.
-std::string ShortestDecimal(double v);
 
 // "file:line: " for a node of a layer (or "--set k=v: ").
 std::string Where(const Layer& layer, const YAML::Node& node);

@@ -42,9 +42,7 @@ double ToStruct(double file_value, Conv conv) {
 double FileValue(double v, Conv conv) {
   if (conv == Conv::kNone) return v;
   const double f = conv == Conv::kMm ? v * 1000 : v / kDegToRad;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", f);
-  return std::strtod(buf, nullptr);
+  return std::strtod(Significant(f, 12).c_str(), nullptr);
 }
 
 void Vec3Field(Archive* a, const char* key, Vec3* v, double lo, double hi, const char* unit, const char* doc,

@@ -247,13 +247,16 @@ int Run(Options& o) {
   }
   const vfsim::RunOutcome out = vfsim::RunScenario(s, *robot, o.out_dir, &g_stop, renderer.get());
   if (renderer) renderer->Finish();
-  std::printf("%s: %s%s, %ld ticks, mean error %.4f mm / %.5f deg, max %.4f mm / %.5f deg -> %s\n", s.name.c_str(),
-              ToString(out.result.status), vfsim::RunNote(out.result, s.loop).c_str(), out.result.ticks,
-              out.metrics.mean_pos_mm(), out.metrics.mean_ori_deg(), out.metrics.max_pos_mm, out.metrics.max_ori_deg,
-              o.out_dir.c_str());
+  using vfsim::Fixed;
+  const vfsim::RunMetrics& m = out.metrics;
+  std::printf("%s\n", (s.name + ": " + ToString(out.result.status) + vfsim::RunNote(out.result, s.loop) + ", " +
+                       std::to_string(out.result.ticks) + " ticks, mean error " + Fixed(m.mean_pos_mm(), 4) + " mm / " +
+                       Fixed(m.mean_ori_deg(), 5) + " deg, max " + Fixed(m.max_pos_mm, 4) + " mm / " +
+                       Fixed(m.max_ori_deg, 5) + " deg -> " + o.out_dir)
+                          .c_str());
   if (out.result.status == vfsim::RunStatus::kFault)
-    std::fprintf(stderr, "fault at t = %.4f s: %s: %s\n", out.result.fault_time_s, ToString(out.result.fault),
-                 out.result.fault_detail.c_str());
+    std::fprintf(stderr, "fault at t = %s s: %s: %s\n", Fixed(out.result.fault_time_s, 4).c_str(),
+                 ToString(out.result.fault), out.result.fault_detail.c_str());
   return ExitFor(out.result.status);
 }
 
@@ -267,7 +270,8 @@ int Render(Options& o) {
     std::printf("%s: %s, %ld frames -> %s\n", s.name.c_str(), ToString(r.status), renderer->frames(),
                 o.render.video_path.c_str());
   else
-    std::printf("%s: still at t = %.4f s -> %s\n", s.name.c_str(), o.render.still_at_s, o.render.still_path.c_str());
+    std::printf("%s: still at t = %s s -> %s\n", s.name.c_str(), vfsim::Fixed(o.render.still_at_s, 4).c_str(),
+                o.render.still_path.c_str());
   return ExitFor(r.status);
 }
 
