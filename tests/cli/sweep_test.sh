@@ -220,5 +220,22 @@ check "sweep --help: -j defaults to the cores" grep -qE -- "-j,--jobs INT:INT in
 check "reproduce --help: -j defaults to the cores" \
   bash -c "'$vfsim' reproduce --help | grep -qE -- '-j,--jobs INT:INT in \[1 - 256\]=$(nproc)'"
 
+# A point that cannot be written (here a file-size limit, which binds root as
+# it binds anyone; a full disk is the same error) stops the sweep with exit 1
+# naming the file, after the running points finish; the others stay complete,
+# the failed one has no summary.json, and --resume runs only it.
+(trap '' XFSZ; ulimit -f 64; exec "$vfsim" sweep "$short" --vary duration_s=0.1,2 -j 2 -o "$work/full") \
+  2> "$work/full.err" > /dev/null
+check "a point that cannot write its ticks.csv: exit 1" test $? -eq 1
+check "naming the file and why" grep -q "duration_s=2__seed=1/ticks.csv: cannot write (File too large)" "$work/full.err"
+check "not as an internal error" bash -c "! grep -q 'internal error' '$work/full.err'"
+check "the other point's folder is complete" grep -q '"status": "completed"' "$work/full/duration_s=0.1__seed=1/summary.json"
+check "with its 20 ticks" test "$(grep -vc '^t,' "$work/full/duration_s=0.1__seed=1/ticks.csv")" -eq 20
+check "the failed point has no summary" test ! -e "$work/full/duration_s=2__seed=1/summary.json"
+"$vfsim" sweep "$short" --vary duration_s=0.1,2 -j 2 -o "$work/full" --resume 2> "$work/full2.err" > /dev/null
+check "--resume then completes it" test $? -eq 0
+check "running only the failed point" grep -q "resuming: 1 of 2 points completed already" "$work/full2.err"
+check "whose ticks are whole (400)" test "$(grep -vc '^t,' "$work/full/duration_s=2__seed=1/ticks.csv")" -eq 400
+
 echo "$passes passed, $fails failed"
 exit $((fails > 0))

@@ -21,6 +21,7 @@
 #include "tools/scenario/scenario.h"
 #include "tools/scenario/file_kind.h"
 #include "tools/scenario/fit_file.h"
+#include "tools/scenario/text_file.h"
 #include "tools/scenario/scenario_reader.h"
 #include "tools/scenario/scenario_schema.h"
 
@@ -580,7 +581,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
 
   fs::create_directories(out_dir);
   {
-    std::ofstream csv(out_dir + "/evaluations.csv");
+    std::ostringstream csv;
     csv << "evaluation";
     for (const FitParameter& p : params) csv << "," << CsvField(p.Label(c));
     csv << ",objective";
@@ -594,6 +595,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
       for (const TargetResult& t : history[i].targets) csv << "," << ShortestDecimal(t.sim);
       csv << "\n";
     }
+    WriteTextFile(out_dir + "/evaluations.csv", csv.str());
   }
   WriteFit(out_dir + "/fit.yaml", FitOf(c, res, command));
   if (!res.sensitivity.empty()) WriteSensitivityCsv(out_dir + "/sensitivity.csv", res.sensitivity);

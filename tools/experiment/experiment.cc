@@ -2,6 +2,7 @@
 #include "tools/experiment/experiment.h"
 
 #include "tools/experiment/parallel.h"
+#include "tools/scenario/text_file.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -57,7 +58,7 @@ std::string ResolvedScenarioText(const Scenario& s) {
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also) {
   fs::create_directories(dir);
-  std::ofstream(dir + "/scenario.yaml") << ResolvedScenarioText(s);
+  WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
   RunOutcome out;
   if (!s.record_ticks) fs::remove(dir + "/ticks.csv");  // no stale log beside a new summary
   {
@@ -66,10 +67,11 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
     TeeSink tee(&log, also);
     out.result = loop.Run(s.duration_s, &tee, stop);
     out.metrics = log.metrics();
-  }  // ticks.csv is complete before the summary says so
+    log.Close();  // ticks.csv is complete (or the run says it is not) before the summary says so
+  }
   WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
   const nlohmann::ordered_json timing = {{"wall_time_s", out.result.wall_time_s}, {"sim_time_s", out.result.sim_time_s}};
-  std::ofstream(dir + "/timing.json") << timing.dump(2) << "\n";
+  WriteTextFile(dir + "/timing.json", timing.dump(2) + "\n");
   return out;
 }
 

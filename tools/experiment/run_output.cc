@@ -3,17 +3,20 @@
 
 #include <array>
 #include <cmath>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "tools/scenario/build_info.h"
 #include "tools/scenario/scenario_reader.h"
+#include "tools/scenario/text_file.h"
 
 namespace vfsim {
 
@@ -38,16 +41,29 @@ void RunMetrics::Add(const TickRecord& r) {
   max_true_ori_deg = std::max(max_true_ori_deg, true_ori_deg);
 }
 
-TickLog::TickLog(const std::string& csv_path) {
+TickLog::TickLog(const std::string& csv_path) : path_(csv_path) {
   if (csv_path.empty()) return;
+  errno = 0;
   file_ = std::fopen(csv_path.c_str(), "w");
-  if (!file_) throw std::runtime_error(csv_path + ": cannot write");
+  if (!file_) CannotWrite(csv_path);
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
   std::fputs(TickHeader().c_str(), file_);
 }
 
 TickLog::~TickLog() {
-  if (file_) std::fclose(file_);
+  if (file_) std::fclose(file_);  // unwinding: the error that got here is the one to report
+}
+
+void TickLog::Close() {
+  if (!file_) return;
+  std::FILE* f = std::exchange(file_, nullptr);
+  errno = 0;
+  const bool failed = std::ferror(f) != 0;
+  const int write_errno = errno;
+  if (std::fclose(f) != 0 || failed) {
+    if (failed && write_errno) errno = write_errno;
+    CannotWrite(path_);
+  }
 }
 
 void TickLog::OnTick(const TickRecord& r) {
@@ -222,9 +238,7 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
 
 void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
                   const RunResult& result, const RunMetrics& metrics) {
-  std::ofstream out(path);
-  out << SummaryJson(s, robot, result, metrics);
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  WriteTextFile(path, SummaryJson(s, robot, result, metrics));
 }
 
 SummaryDigest ParseSummary(const std::string& text, const std::string& name) {

@@ -50,8 +50,12 @@ class TickLog : public TickSink {
 
   void OnTick(const TickRecord& r) override;
   const RunMetrics& metrics() const { return metrics_; }
+  // Flushes and closes the CSV; OutputError naming it if any of it could not
+  // be written (a full disk, a file-size limit). The destructor only closes.
+  void Close();
 
  private:
+  std::string path_;
   std::FILE* file_ = nullptr;
   RunMetrics metrics_;
   std::vector<double> values_;  // one tick's columns (tools/experiment/tick_columns.h)

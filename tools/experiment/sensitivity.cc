@@ -1,6 +1,8 @@
 // Central differences of the cells in the logarithms, seeds held.
 #include "tools/experiment/sensitivity.h"
 
+#include "tools/scenario/text_file.h"
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -156,14 +158,14 @@ std::vector<SensitivityCell> SensitivityOf(const FitFile& fit) {
 }
 
 void WriteSensitivityCsv(const std::string& path, const std::vector<SensitivityCell>& cells) {
-  std::ofstream csv(path);
+  std::ostringstream csv;
   csv << "key,experiment,name,metric,value,minus,plus,cell_minus,cell_plus,elasticity,how\n";
   for (const SensitivityCell& s : cells)
     csv << CsvField(s.key) << "," << CsvField(s.cell.experiment) << "," << CsvField(s.cell.name) << "," << s.cell.metric
         << "," << ShortestDecimal(s.value)
         << "," << ShortestDecimal(s.minus) << "," << ShortestDecimal(s.plus) << "," << ShortestDecimal(s.cell_minus) << ","
         << ShortestDecimal(s.cell_plus) << "," << ShortestDecimal(s.elasticity) << "," << CsvField(s.how) << "\n";
-  if (!csv) throw std::runtime_error(path + ": cannot write");
+  WriteTextFile(path, csv.str());
 }
 
 void DrawSensitivityMap(const std::string& png, const std::string& title, const std::vector<SensitivityCell>& cells,

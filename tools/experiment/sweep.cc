@@ -20,6 +20,7 @@
 #include "tools/experiment/csv.h"
 #include "tools/experiment/parallel.h"
 #include "tools/experiment/stats.h"
+#include "tools/scenario/text_file.h"
 
 namespace vfsim {
 
@@ -281,11 +282,7 @@ ordered_json Manifest(const SweepSpec& spec, const std::vector<std::string>& col
   return j;
 }
 
-void WriteJson(const fs::path& path, const ordered_json& j) {
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
-}
+void WriteJson(const fs::path& path, const ordered_json& j) { WriteTextFile(path.string(), j.dump(2) + "\n"); }
 
 ordered_json ReadJson(const fs::path& path) {
   std::ifstream in(path);
@@ -329,7 +326,7 @@ SweepRow ReadRow(const fs::path& dir, const SweepPoint& p) {
 
 void WriteCsv(const fs::path& path, const std::string& provenance, const std::vector<std::string>& columns,
               const std::vector<SweepRow>& rows) {
-  std::ofstream csv(path);
+  std::ostringstream csv;
   csv << "# " << provenance << "\n";
   csv << "run";
   for (const std::string& c : columns) csv << "," << CsvField(c);
@@ -348,7 +345,7 @@ void WriteCsv(const fs::path& path, const std::string& provenance, const std::ve
       csv << "," << Significant(v);
     csv << "\n";
   }
-  if (!csv) throw std::runtime_error(path.string() + ": cannot write");
+  WriteTextFile(path.string(), csv.str());
 }
 
 // The sweep's provenance line: vfsim and the checksums its points share.

@@ -7,6 +7,7 @@
 #include "tools/experiment/sensitivity.h"
 #include "tools/experiment/stats.h"
 #include "tools/experiment/sweep.h"
+#include "tools/scenario/text_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -338,7 +339,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
     }
   }
 
-  std::ofstream md(out_dir + "/REPORT.md");
+  std::ostringstream md;
   md << "# Reproduction of Castillo-Cruces & Wahrburg (2009)\n\n"
      << "Written by `vfsim reproduce` (vfsim " VFSIM_VERSION "), " << trials
      << " seeds per row, mean ± standard deviation over the seeds of each run's mean error (Eq. 19). "
@@ -363,7 +364,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   }
   std::ifstream discussion(paper_dir + "/DISCUSSION.md");
   if (discussion) md << discussion.rdbuf();
-  md.close();
+  WriteTextFile(out_dir + "/REPORT.md", md.str());
   log << "wrote " << out_dir << "/REPORT.md\n";
   if (!render_error.empty()) throw RenderError(render_error + " (the tables are in REPORT.md)");
   return runs.faults == 0;

@@ -21,6 +21,7 @@ add_library(vfsim_scenario
   scenario_schema.cc
   schema.cc
   sha256.cc
+  text_file.cc
 )
 add_dependencies(vfsim_scenario vfsim_build_info)
 target_include_directories(vfsim_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

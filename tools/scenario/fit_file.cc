@@ -9,6 +9,7 @@
 
 #include "tools/scenario/file_kind.h"
 #include "tools/scenario/scenario_reader.h"
+#include "tools/scenario/text_file.h"
 
 namespace vfsim {
 
@@ -184,11 +185,7 @@ std::string FitYaml(const FitFile& fit) {
 
 void WriteFit(const std::string& path, const FitFile& fit) {
   const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp);
-    out << FitYaml(fit);
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-  }
+  WriteTextFile(tmp, FitYaml(fit));
   fs::rename(tmp, path);
 }
 

@@ -19,6 +19,7 @@
 #include "tools/paper/paper_report.h"
 #include "tools/experiment/run_plot.h"
 #include "tools/scenario/scenario_schema.h"
+#include "tools/scenario/text_file.h"
 
 namespace {
 
@@ -406,6 +407,9 @@ int main(int argc, char** argv) {
     return kBadInput;
   } catch (const vfsim::RenderError& e) {
     std::fprintf(stderr, "vfsim: cannot render: %s\n", e.what());
+    return kInternal;
+  } catch (const vfsim::OutputError& e) {  // a full disk, a file-size limit: named, not "internal"
+    std::fprintf(stderr, "vfsim: %s\n", e.what());
     return kInternal;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vfsim: internal error: %s\n", e.what());
