@@ -41,6 +41,15 @@ Vec6 SaturateTwist(const Vec6& hand, const Vec6& compensation, const TwistLimits
   return s * hand + c;
 }
 
+Vec6 SafetyNet(const Vec6& twist, const Vec6& compensation, const TwistLimits& limits, bool* limited) {
+  constexpr double kRounding = 1 + 1e-9;
+  *limited = !(twist.head<3>().norm() <= limits.linear_mps * kRounding &&
+               twist.tail<3>().norm() <= limits.angular_radps * kRounding);
+  if (!*limited) return twist;
+  bool saturated = false;
+  return SaturateTwist(twist - compensation, compensation, limits, &saturated);
+}
+
 namespace {
 
 bool QuaternionUsable(const Quat& q) { return std::abs(q.squaredNorm() - 1.0) < 1e-3; }
@@ -163,6 +172,8 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
     return out;
   }
   out.twist_cmd_C = SaturateTwist(hand, compensation, config_.limits, &out.saturated);
+  bool compensation_scaled = false;  // the part of it with priority, as SaturateTwist kept it
+  out.compensation_C = SaturateTwist(compensation, config_.limits, &compensation_scaled);
   return out;
 }
 

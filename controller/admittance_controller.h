@@ -53,6 +53,13 @@ Vec6 SaturateTwist(const Vec6& twist, const TwistLimits& limits, bool* saturated
 // scaled.
 Vec6 SaturateTwist(const Vec6& hand, const Vec6& compensation, const TwistLimits& limits, bool* saturated);
 
+// The safety net under any law (sim/closed_loop.cc): a twist within the
+// limits (to rounding, 1e-9 of a limit) passes unchanged, so a law that
+// limits itself, as the paper's does, is not touched; one beyond them is
+// limited as SaturateTwist limits the paper's, its `compensation` part (the
+// law's compensation_C) first. *limited: the net changed it.
+Vec6 SafetyNet(const Vec6& twist, const Vec6& compensation, const TwistLimits& limits, bool* limited);
+
 // Manual compensation as one 6-D D_e (Eq. 15 as written) or per block (what
 // the paper's results show; see ManualCompensationPerBlock).
 enum class ManualCoupling { kCoupled, kPerBlock };
@@ -105,10 +112,6 @@ class AdmittanceController final : public Controller {
 
   // Back to the state at construction (the supervisor's law).
   void Reset() override { supervisor_.Reset(); }
-  bool Error(const Pose& tcp, const Pose& target, DeviationError* error) const override {
-    ProjectionPair P;
-    return EvaluateFixture(fixture_, tcp, target, &P, error);
-  }
 
   const VirtualFixture& fixture() const { return fixture_; }
   const ControllerConfig& config() const { return config_; }

@@ -19,6 +19,8 @@ inline constexpr EnumName<BoundaryShape> kBoundaryShapeNames[] = {
     {BoundaryShape::kHalfSpace, "half_space"}, {BoundaryShape::kSphere, "sphere"}, {BoundaryShape::kCylinder, "cylinder"}};
 inline constexpr EnumName<BoundarySide> kBoundarySideNames[] = {{BoundarySide::kKeepOut, "keep_out"},
                                                                  {BoundarySide::kKeepIn, "keep_in"}};
+inline const char* ToString(BoundaryShape shape) { return NameIn(kBoundaryShapeNames, shape); }
+inline const char* ToString(BoundarySide side) { return NameIn(kBoundarySideNames, side); }
 
 struct BoundarySpec {
   BoundaryShape shape = BoundaryShape::kHalfSpace;

@@ -4,6 +4,14 @@
 // knows this interface. A law may keep state between ticks (Sec. 6's
 // supervisor does); Tick must not allocate or throw: a fault is a bit in the
 // output, with a zero commanded twist.
+//
+// A law only commands; the simulator measures. The loop computes every error
+// it reports (ticks.csv, summary.json, the fixture bound) from the TCP, the
+// target and the scenario's fixture, whatever the law returns; an error the
+// law reports is compared with it (law_error_mismatch in the summary). And
+// one safety net holds under every law: the loop limits the twist to the
+// scenario's limits (the law's compensation_C first), the joint speeds to
+// the arm's, and stops the run on a non-finite twist as the law's fault.
 #pragma once
 
 #include <cstdint>
@@ -32,11 +40,16 @@ struct TickInput {
 
 struct TickOutput {
   ActiveLaw law = ActiveLaw::kNone;        // the mode that ran this tick (a custom law picks the nearest)
-  DeviationError error;                    // Eq. (10)-(14), (19): the run's metrics are made of it
+  // The law's own Eq. (10)-(14), (19), if it reports one (NotReported if it
+  // does not): checked against the loop's measurement, never used for it.
+  DeviationError error = DeviationError::NotReported();
   Vec6 gamma_C = Vec6::Zero();             // the wrench fed to the law (dead-band applied), before Eq. (17)
   Vec6 gamma_e_C = Vec6::Zero();           // the wrench the law used: Eq. (17)'s gamma_e under manual, else gamma
   Vec6 twist_law_C = Vec6::Zero();         // the law's twist, before saturation (m/s, rad/s)
   Vec6 twist_cmd_C = Vec6::Zero();         // the commanded twist, saturated; zero on a fault
+  // The part of twist_cmd_C that has priority under the limits (Eq. 18's
+  // k_V e_V): the loop's safety net keeps it first when it limits a twist.
+  Vec6 compensation_C = Vec6::Zero();
   bool saturated = false;                  // the twist limits scaled it
   std::uint32_t faults = kFaultNone;       // TickFault bits
 };
@@ -44,15 +57,11 @@ struct TickOutput {
 class Controller {
  public:
   virtual ~Controller() = default;
-  // One tick. No allocation, no exception.
+  // One tick. No allocation, no exception (the loop stops a law that throws
+  // and records it as the law's fault).
   virtual TickOutput Tick(const TickInput& in) = 0;
   // Back to the state at construction.
   virtual void Reset() {}
-  // The law's fixture error for a TCP against a target, Eq. (10)-(14), without
-  // ticking (no state changes): what the run reports against a moving
-  // target's true pose. False, *error untouched, if the law has no such error
-  // (or its fixture has become degenerate).
-  virtual bool Error(const Pose& /*tcp*/, const Pose& /*target*/, DeviationError* /*error*/) const { return false; }
 };
 
 }  // namespace vfsim

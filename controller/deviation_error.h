@@ -24,6 +24,9 @@
 // so a 360-degree pivot about the allowed axis shows no error anywhere.
 #pragma once
 
+#include <cmath>
+#include <limits>
+
 #include <array>
 
 #include "controller/spatial.h"
@@ -50,6 +53,15 @@ struct DeviationError {
   Vec6 e_V_C = Vec6::Zero();  // Eq. (14): e_V = P_V e, in C (m, rad)
   double pos_m = 0;           // Eq. (19): |e_Vp| (m)
   double ori_rad = 0;         // Eq. (19): |e_Vr| (rad)
+
+  // What a law that does not report its error leaves in TickOutput: NaN
+  // magnitudes (any error a law assigns, zero included, is a report).
+  static DeviationError NotReported() {
+    DeviationError e;
+    e.pos_m = e.ori_rad = std::numeric_limits<double>::quiet_NaN();
+    return e;
+  }
+  bool reported() const { return !std::isnan(pos_m) || !std::isnan(ori_rad); }
 };
 
 // Eq. (10)-(14), (19). tcp and target poses in B with unit quaternions;

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <sstream>
 
 #include "controller/admittance_controller.h"
@@ -29,7 +30,19 @@ Quat FromWxyz(const Eigen::Vector4d& v) { return Quat(v[0], v[1], v[2], v[3]); }
 // A Python subclass of Controller: Tick dispatches to its `tick` method.
 class PyController : public Controller {
  public:
-  TickOutput Tick(const TickInput& in) override { PYBIND11_OVERRIDE_PURE_NAME(TickOutput, Controller, "tick", Tick, in); }
+  // A tick that returns anything but a TickOutput is the law's fault, named
+  // as such (the loop records what a law throws), not a cast error.
+  TickOutput Tick(const TickInput& in) override {
+    py::gil_scoped_acquire gil;
+    const py::function tick = py::get_override(static_cast<const Controller*>(this), "tick");
+    if (!tick) throw std::runtime_error("the law defines no tick(self, inp)");
+    const py::object out = tick(in);
+    if (!py::isinstance<TickOutput>(out))
+      throw std::runtime_error("tick returned " +
+                               (out.is_none() ? std::string("None") : py::str(py::type::of(out).attr("__name__")).cast<std::string>()) +
+                               ", not a vfsim.TickOutput");
+    return out.cast<TickOutput>();
+  }
   void Reset() override { PYBIND11_OVERRIDE_NAME(void, Controller, "reset", Reset, ); }
 };
 
@@ -38,11 +51,19 @@ class PyController : public Controller {
 class Borrowed : public Controller {
  public:
   Borrowed(Controller* law, py::object keep) : law_(law), keep_(std::move(keep)) {}
-  TickOutput Tick(const TickInput& in) override { return law_->Tick(in); }
-  void Reset() override { law_->Reset(); }
-  bool Error(const Pose& tcp, const Pose& target, DeviationError* e) const override {
-    return law_->Error(tcp, target, e);
+  // Ctrl-C in Python's law is the user's, not the law's fault: the run ends
+  // interrupted (the loop polls `interrupt`) and run() raises it again.
+  TickOutput Tick(const TickInput& in) override {
+    try {
+      return law_->Tick(in);
+    } catch (py::error_already_set& e) {
+      if (!e.matches(PyExc_KeyboardInterrupt)) throw;
+      interrupt->store(true);
+      return TickOutput{};
+    }
   }
+  void Reset() override { law_->Reset(); }
+  std::atomic<bool>* interrupt = nullptr;
 
  private:
   Controller* law_;
@@ -70,13 +91,21 @@ class TickArray : public TickSink {
 
 // run(scenario, law=None) -> (summary JSON text, ticks array)
 py::tuple Run(const Scenario& s, py::object law) {
-  std::unique_ptr<Controller> borrowed;
-  if (!law.is_none()) borrowed = std::make_unique<Borrowed>(law.cast<Controller*>(), law);
+  std::unique_ptr<Borrowed> borrowed;
+  std::atomic<bool> interrupted{false};
+  if (!law.is_none()) {
+    borrowed = std::make_unique<Borrowed>(law.cast<Controller*>(), law);
+    borrowed->interrupt = &interrupted;
+  }
   const std::shared_ptr<const RobotModel> robot = LoadRobot(s);
   TickArray ticks;
   RunOutcome out;
   if (borrowed) {
-    out = RunInMemory(s, *robot, nullptr, &ticks, std::move(borrowed));  // the law needs the GIL: kept
+    out = RunInMemory(s, *robot, &interrupted, &ticks, std::move(borrowed));  // the law needs the GIL: kept
+    if (interrupted) {
+      PyErr_SetNone(PyExc_KeyboardInterrupt);
+      throw py::error_already_set();
+    }
   } else {
     py::gil_scoped_release free;  // C++ only: other Python threads may run
     out = RunInMemory(s, *robot, nullptr, &ticks);
@@ -154,6 +183,7 @@ PYBIND11_MODULE(_vfsim, m) {
       .def_readwrite("gamma", &TickOutput::gamma_C)
       .def_readwrite("twist_law", &TickOutput::twist_law_C)
       .def_readwrite("twist_cmd", &TickOutput::twist_cmd_C)
+      .def_readwrite("compensation", &TickOutput::compensation_C)
       .def_readwrite("saturated", &TickOutput::saturated)
       .def_readwrite("faults", &TickOutput::faults);
 

@@ -81,11 +81,12 @@ bool Usable(const LoopConfig& c, const mjModel* m) {
 }
 
 ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
-                       std::unique_ptr<Controller> controller, const Pose& target_B, const Vec6j& q0,
-                       std::optional<HandSpec> hand, std::uint64_t seed)
+                       std::unique_ptr<Controller> controller, VirtualFixture fixture, const Pose& target_B,
+                       const Vec6j& q0, std::optional<HandSpec> hand, std::uint64_t seed)
     : robot_(robot),
       config_(config),
       controller_(std::move(controller)),
+      fixture_(std::move(fixture)),
       target_B_(target_B),
       nav_rng_(SubSeed(seed, 4)),
       d_(robot.MakeData()),
@@ -109,6 +110,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
     for (const HandSegment& segment : h.script) VFSIM_DEMAND(Usable(segment), ToString(segment.motion));
     VFSIM_DEMAND(Usable(h.impedance, h.imperfections, h.effort, h.perception), "see Usable in sim/hand_agent.h");
   }
+  safety_.boundaries.resize(fixture_.boundaries().size());
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
   mj_resetData(m, d_.get());
   SetJointPositions(robot, q0, d_.get());
@@ -181,7 +183,8 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
     *detail = "the F/T sensor exceeded its range";
     return FaultKind::kSensorOverload;
   }
-  if (tick && !Tick(t_run, tick, detail)) return FaultKind::kController;
+  if (tick)
+    if (const FaultKind f = Tick(t_run, tick, detail); f != FaultKind::kNone) return f;
   if (tick && config_.stop_on_violation && safety_.fixture_violation_ticks > 0) {
     qdot_cmd_.setZero();
     *detail = "the deviation error passed the fixture's bound (" + Fixed(tick->control.error.pos_m * 1e3, 3) + " mm, " +
@@ -208,7 +211,7 @@ void Note(long* count, double* first, double t) {
 
 }  // namespace
 
-bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
+FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   const FaultInjection& inj = config_.inject;
   if (inj.target_jump_at_s >= 0 && t_run >= inj.target_jump_at_s && safety_.target_jump_s < 0) {
     target_B_.p_B += inj.target_jump_m;
@@ -220,22 +223,79 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   rec->tcp_B = ToPose(T_tcp);
   rec->target_true_B = TrueTarget(t_run);
   rec->target_B = MeasuredTarget(t_run);
-  rec->control = controller_->Tick({rec->tcp_B, rec->target_B, sensor_.Wrench_C(), t_run});
-  // Against the true target when the law saw a measurement of it (a law
-  // without Error() leaves its own error in place).
-  rec->error_true = rec->control.error;
-  if (config_.target_motion.measured()) controller_->Error(rec->tcp_B, rec->target_true_B, &rec->error_true);
+  // A law must not throw (controller.h); one that does is the law's fault,
+  // stopped and recorded like any other, not the end of the run's log.
+  bool law_threw = false;
+  std::string threw;
+  try {
+    rec->control = controller_->Tick({rec->tcp_B, rec->target_B, sensor_.Wrench_C(), t_run});
+  } catch (const std::exception& e) {
+    rec->control = TickOutput{};
+    law_threw = true;
+    threw = e.what();
+    threw = threw.substr(0, threw.find('\n'));  // a Python error's first line, without its traceback
+  }
   rec->q = JointPositions(robot_, d_.get());
   rec->qdot = JointVelocities(robot_, d_.get());
   rec->hand_wrench_B = hand_wrench_B_;
   if (hand_) rec->hand_intended_B = ToPose(hand_->IntendedNow());
-  if (rec->control.faults != kFaultNone) {
+  const auto stop = [&](FaultKind fault, const std::string& why) {
     qdot_cmd_.setZero();
     rec->qdot_cmd = qdot_cmd_;
-    *detail = "the controller flagged a fault (bits " + std::to_string(rec->control.faults) + ")";
-    return false;
+    *detail = why;
+    return fault;
+  };
+  if (law_threw)
+    return stop(FaultKind::kController, "the law threw at t = " + Fixed(t_run, 3) + " s: " + threw);
+  // The simulator measures: the fixture's error from the poses, whatever the
+  // law did (the paper's law computes the same, with the same normalised poses).
+  const Pose tcp{rec->tcp_B.p_B, rec->tcp_B.q_B.normalized()};
+  ProjectionPair P;
+  if (!EvaluateFixture(fixture_, tcp, Pose{rec->target_B.p_B, rec->target_B.q_B.normalized()}, &P, &rec->error))
+    return stop(FaultKind::kFixtureDegenerate, "the fixture's units became dependent at t = " + Fixed(t_run, 3) + " s");
+  rec->error_true = rec->error;
+  if (config_.target_motion.measured())
+    EvaluateFixture(fixture_, tcp, Pose{rec->target_true_B.p_B, rec->target_true_B.q_B.normalized()}, &P,
+                    &rec->error_true);
+  if (const DeviationError& told = rec->control.error; told.reported()) {
+    ++safety_.law_error_reported_ticks;
+    const double gap_pos = std::abs(told.pos_m - rec->error.pos_m), gap_ori = std::abs(told.ori_rad - rec->error.ori_rad);
+    // A NaN gap (one half reported) counts as beyond.
+    if (!(gap_pos <= kLawErrorTolerance_m && gap_ori <= kLawErrorTolerance_rad))
+      Note(&safety_.law_error_mismatch_ticks, &safety_.first_law_error_mismatch_s, t_run);
+    if (!(gap_pos <= safety_.max_law_error_gap_pos_m)) safety_.max_law_error_gap_pos_m = gap_pos;
+    if (!(gap_ori <= safety_.max_law_error_gap_ori_rad)) safety_.max_law_error_gap_ori_rad = gap_ori;
   }
-  rec->twist_cmd_B = Rotate6(T_tcp.R, rec->control.twist_cmd_C);
+  if (rec->control.faults != kFaultNone) {
+    std::string what;
+    const std::pair<std::uint32_t, const char*> bits[] = {{kFaultNonFiniteInput, "non-finite input"},
+                                                          {kFaultBadQuaternion, "an orientation far from unit length"},
+                                                          {kFaultDegenerateFixture, "a degenerate fixture"},
+                                                          {kFaultNonFiniteOutput, "non-finite twist"}};
+    for (const auto& [bit, name] : bits)
+      if (rec->control.faults & bit) what += (what.empty() ? "" : ", ") + std::string(name);
+    if (what.empty()) what = "a fault (bits " + std::to_string(rec->control.faults) + ")";
+    return stop(FaultKind::kController, "the law flagged " + what + " at t = " + Fixed(t_run, 3) + " s");
+  }
+  if (!rec->control.twist_cmd_C.allFinite() || !rec->control.compensation_C.allFinite())
+    return stop(FaultKind::kController, "non-finite twist at t = " + Fixed(t_run, 3) + " s");
+
+  for (std::size_t i = 0; i < fixture_.boundaries().size(); ++i) {
+    const double d = fixture_.boundaries()[i].At(tcp.p_B, rec->target_B).d_m;
+    SafetyRecord::BoundaryContact& c = safety_.boundaries[i];
+    c.closest_m = std::min(c.closest_m, d);
+    if (d <= 0) {
+      Note(&c.ticks, &c.first_t_s, t_run);
+      c.deepest_m = std::max(c.deepest_m, -d);
+    }
+  }
+
+  // One safety net under every law: the scenario's twist limits (the law's
+  // compensation first), then the joints' speed limits.
+  const Vec6 twist_C =
+      SafetyNet(rec->control.twist_cmd_C, rec->control.compensation_C, config_.twist_limits, &rec->net_limited);
+  if (rec->net_limited) Note(&safety_.net_limited_ticks, &safety_.first_net_limited_s, t_run);
+  rec->twist_cmd_B = Rotate6(T_tcp.R, twist_C);
   const Mat6j J = TcpJacobian(robot_, d_.get());
   JointCommandReport report;
   qdot_cmd_ = TwistToJointVelocity(robot_, J, rec->twist_cmd_B, rec->q, config_.dls, &report);
@@ -245,22 +305,23 @@ bool ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   const Vec6 measured = J * rec->qdot;
   safety_.max_tcp_speed_mps = std::max(safety_.max_tcp_speed_mps, measured.head<3>().norm());
   safety_.max_tcp_angular_radps = std::max(safety_.max_tcp_angular_radps, measured.tail<3>().norm());
-  if (rec->control.saturated) Note(&safety_.twist_limited_ticks, &safety_.first_twist_limited_s, t_run);
+  const bool twist_limited = rec->control.saturated || rec->net_limited;
+  if (twist_limited) Note(&safety_.twist_limited_ticks, &safety_.first_twist_limited_s, t_run);
   if (report.speed_limited) Note(&safety_.speed_limited_ticks, &safety_.first_speed_limited_s, t_run);
-  safety_.limited_ticks += rec->control.saturated || report.speed_limited;
+  safety_.limited_ticks += twist_limited || report.speed_limited;
   if (report.at_joint_limit) {
     if (safety_.joint_limit_ticks == 0) safety_.first_limit_joint = report.limiting_joint;
     Note(&safety_.joint_limit_ticks, &safety_.first_joint_limit_s, t_run);
   }
   if (report.damped) Note(&safety_.near_singular_ticks, &safety_.first_near_singular_s, t_run);
-  const DeviationError& e = rec->control.error;
+  const DeviationError& e = rec->error;
   if (e.pos_m > config_.bound_pos_m || e.ori_rad > config_.bound_ori_rad) {
     Note(&safety_.fixture_violation_ticks, &safety_.first_fixture_violation_s, t_run);
     safety_.peak_violation_pos_m = std::max(safety_.peak_violation_pos_m, e.pos_m);
     safety_.peak_violation_ori_rad = std::max(safety_.peak_violation_ori_rad, e.ori_rad);
   }
   if (safety_.min_sigma < 0 || report.sigma_min < safety_.min_sigma) safety_.min_sigma = report.sigma_min;
-  return true;
+  return FaultKind::kNone;
 }
 
 Pose ClosedLoop::TrueTarget(double t) const {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "controller/admittance_controller.h"
+#include "controller/boundary.h"
 #include "controller/controller.h"
 #include "sim/command_delay.h"
 #include "sim/hand_agent.h"
@@ -59,7 +60,31 @@ struct SafetyRecord {
   double max_tcp_speed_mps = 0;   // the measured TCP speed (J qdot), largest at a tick
   double max_tcp_angular_radps = 0;
   RingRecord ring;                // the commanded twist above the hand's band: did the loop ring?
+  // The law's own error against the loop's measurement, on ticks where the
+  // law reported one: ticks beyond the tolerance, the first, the largest gap.
+  long law_error_reported_ticks = 0;
+  long law_error_mismatch_ticks = 0;
+  double first_law_error_mismatch_s = -1;
+  double max_law_error_gap_pos_m = 0, max_law_error_gap_ori_rad = 0;
+  // The safety net limited the law's twist (beyond the limits it commanded).
+  long net_limited_ticks = 0;
+  double first_net_limited_s = -1;
+  // Per boundary of the fixture, in order: ticks at or past it, the first,
+  // the deepest it was passed and the closest the TCP came (m; negative
+  // past it).
+  struct BoundaryContact {
+    long ticks = 0;
+    double first_t_s = -1;
+    double deepest_m = 0;
+    double closest_m = std::numeric_limits<double>::infinity();
+  };
+  std::vector<BoundaryContact> boundaries;
 };
+
+// A law's reported error counts as differing from the measured one beyond
+// these (m, rad): far above the rounding of the same computation, far below
+// any error a table reports.
+inline constexpr double kLawErrorTolerance_m = 1e-6, kLawErrorTolerance_rad = 1e-6;
 
 // A target that moves, as a patient breathes, and what the controller sees
 // of it: a navigation system's measurement (its rate, latency and noise).
@@ -95,6 +120,9 @@ struct LoopConfig {
   // fault that stops the run.
   double bound_pos_m = 0.010, bound_ori_rad = 10 * kPi / 180;
   bool stop_on_violation = false;
+  // The safety net's twist limits (the scenario's control.limits), applied
+  // after every law.
+  TwistLimits twist_limits;
   // What counts as the loop ringing (RingMonitor): recorded, not a fault.
   RingLimits ring;
   ServoConfig servo;
@@ -124,11 +152,13 @@ struct HandSpec {
 struct TickRecord {
   long tick = 0;
   double t_s = 0;                   // run time of the tick (s)
-  TickOutput control;               // the controller's view, in C
+  TickOutput control;               // what the law returned (its twists in C, its own error if any)
   Pose tcp_B, target_B;             // target_B: the target as the controller saw it
   Pose target_true_B;               // where it was (differs with a measured, moving target)
-  DeviationError error_true;        // the fixture's error against the true target
-  Vec6 twist_cmd_B = Vec6::Zero();  // the commanded twist in the base frame
+  DeviationError error;             // measured by the loop: the fixture's error against target_B
+  DeviationError error_true;        // measured by the loop: against the true target
+  Vec6 twist_cmd_B = Vec6::Zero();  // the commanded twist in the base frame (after the safety net)
+  bool net_limited = false;         // the safety net limited the law's twist
   Vec6j q = Vec6j::Zero(), qdot = Vec6j::Zero(), qdot_cmd = Vec6j::Zero();
   Vec6 hand_wrench_B = Vec6::Zero();  // the hand's wrench at the grip, base frame
   Pose hand_intended_B;             // where the hand means the grip to be
@@ -150,15 +180,16 @@ class TickSink {
 
 enum class RunStatus { kCompleted, kFault, kInterrupted };
 enum class FaultKind { kNone, kNonFiniteSensor, kSensorOverload, kSimulationUnstable, kController,
-                       kFixtureViolation };
+                       kFixtureViolation, kFixtureDegenerate };
 inline constexpr EnumName<RunStatus> kRunStatusNames[] = {
     {RunStatus::kCompleted, "completed"}, {RunStatus::kFault, "fault"}, {RunStatus::kInterrupted, "interrupted"}};
 inline constexpr EnumName<FaultKind> kFaultKindNames[] = {{FaultKind::kNone, "none"},
                                                           {FaultKind::kNonFiniteSensor, "non_finite_sensor"},
                                                           {FaultKind::kSensorOverload, "sensor_overload"},
                                                           {FaultKind::kSimulationUnstable, "simulation_unstable"},
-                                                          {FaultKind::kController, "controller_fault"},
-                                                          {FaultKind::kFixtureViolation, "fixture_violation"}};
+                                                          {FaultKind::kController, "law_fault"},
+                                                          {FaultKind::kFixtureViolation, "fixture_violation"},
+                                                          {FaultKind::kFixtureDegenerate, "fixture_degenerate"}};
 inline const char* ToString(RunStatus status) { return NameIn(kRunStatusNames, status); }
 inline const char* ToString(FaultKind fault) { return NameIn(kFaultKindNames, fault); }
 
@@ -178,6 +209,15 @@ struct RunResult {
   // How far the hand's script's clock got, and its length (-1: no hand): the
   // clock runs slower than the run's while the hand waits for the tool.
   double hand_script_s = -1, hand_script_length_s = -1;
+  // Whether the hand's script finished; if not, whether its clock stalled
+  // (waited more than kScriptStallS in all, the fixture holding the tool)
+  // and whether the run was shorter than the script anyway.
+  bool hand_script_finished() const { return hand_script_s < 0 || hand_script_s >= hand_script_length_s - 1e-9; }
+  bool hand_script_stalled() const {
+    return !hand_script_finished() && hand_script_s < sim_time_s - kScriptStallS;
+  }
+  bool duration_shorter_than_script() const { return hand_script_length_s > sim_time_s + 1e-9; }
+  static constexpr double kScriptStallS = 0.1;
   double stop_max_joint_speed_radps = -1;
   double stop_final_joint_speed_radps = -1;
 };
@@ -188,14 +228,16 @@ std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream);
 class ClosedLoop {
  public:
   // Puts the arm at q0 (rad) and holds it there. `hand` empty: nobody holds
-  // the handle.
+  // the handle. `fixture`: what the loop measures every error against (the
+  // scenario's), whatever the law does with it.
   ClosedLoop(const RobotModel& robot, const LoopConfig& config, std::unique_ptr<Controller> controller,
-             const Pose& target_B, const Vec6j& q0, std::optional<HandSpec> hand, std::uint64_t seed);
-  // The paper's laws.
+             VirtualFixture fixture, const Pose& target_B, const Vec6j& q0, std::optional<HandSpec> hand,
+             std::uint64_t seed);
+  // The paper's laws, measured against their own fixture.
   ClosedLoop(const RobotModel& robot, const LoopConfig& config, AdmittanceController controller,
              const Pose& target_B, const Vec6j& q0, std::optional<HandSpec> hand, std::uint64_t seed)
-      : ClosedLoop(robot, config, std::make_unique<AdmittanceController>(std::move(controller)), target_B, q0,
-                   std::move(hand), seed) {}
+      : ClosedLoop(robot, config, std::make_unique<AdmittanceController>(controller), controller.fixture(),
+                   target_B, q0, std::move(hand), seed) {}
 
   // Settles, tares, then runs for duration_s, calling sink on every tick.
   // `stop` (may be null) is polled every tick: set, the run ends interrupted.
@@ -213,8 +255,8 @@ class ClosedLoop {
   // acceleration-stage sensors there); otherwise it is left out.
   FaultKind Step(Phase phase, double t_run, TickRecord* tick, bool sense_next, std::string* detail);
   // The controller tick: fills *rec and the held joint-velocity command.
-  // False on a controller fault (the command is then zero).
-  bool Tick(double t_run, TickRecord* rec, std::string* detail);
+  // A fault of the law or of the fixture (the command is then zero), or kNone.
+  FaultKind Tick(double t_run, TickRecord* rec, std::string* detail);
   // The true target at t_run, and the one the navigation system reports then.
   Pose TrueTarget(double t_run) const;
   Pose MeasuredTarget(double t_run);
@@ -224,6 +266,7 @@ class ClosedLoop {
   const RobotModel& robot_;
   LoopConfig config_;
   std::unique_ptr<Controller> controller_;
+  VirtualFixture fixture_;        // what every error is measured against
   Pose target_B_;                 // the target at rest (the motion's centre)
   std::mt19937_64 nav_rng_;       // the navigation system's noise
   long nav_sample_ = std::numeric_limits<long>::min();  // the index of the measurement held (none yet)

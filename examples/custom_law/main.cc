@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     std::vector<double> t, err_mm;
     void OnTick(const vfsim::TickRecord& r) override {
       t.push_back(r.t_s);
-      err_mm.push_back(r.control.error.pos_m * 1e3);
+      err_mm.push_back(r.error.pos_m * 1e3);
     }
   } ticks;
   vfsim::ClosedLoop loop = vfsim::MakeClosedLoop(s, *vfsim::LoadRobot(s));

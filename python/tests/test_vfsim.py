@@ -181,12 +181,36 @@ class PythonLaws(unittest.TestCase):
         none = vfsim.run(s)
         self.assertGreater(none.ticks["err_pos_mm"][-1], 4.0)
 
-    def test_a_law_that_raises_stops_the_run_with_the_python_error(self):
+    def test_a_law_that_raises_is_the_laws_fault_with_the_python_error(self):
         class Broken(vfsim.Controller):
             def tick(self, inp):
-                raise RuntimeError("my law is broken")
-        with self.assertRaisesRegex(RuntimeError, "my law is broken"):
-            vfsim.run(short(), law=Broken())
+                if inp.t > 0.1:
+                    raise RuntimeError("my law is broken")
+                return vfsim.TickOutput()
+        r = vfsim.run(short(), law=Broken())
+        self.assertEqual(r.status, "fault")
+        self.assertEqual(r.summary["fault"]["kind"], "law_fault")
+        self.assertIn("RuntimeError: my law is broken", r.summary["fault"]["detail"])
+        # It threw on the first tick after 0.1 s (the 21st, on the first step
+        # at or after t = 0.1 s); that tick and the 20 before it are kept.
+        t_fault = r.summary["fault"]["t_s"]
+        self.assertTrue(0.1 < t_fault < 0.1 + 1 / 1538, t_fault)
+        self.assertEqual(len(r.ticks["t"]), 21)
+        self.assertEqual(r.ticks["t"][-1], t_fault)
+
+    def test_a_tick_that_returns_no_tick_output_is_named_as_the_laws(self):
+        class ReturnsNone(vfsim.Controller):
+            def tick(self, inp):
+                pass
+        class ReturnsList(vfsim.Controller):
+            def tick(self, inp):
+                return [0.0] * 6
+        for law, what in ((ReturnsNone(), "tick returned None, not a vfsim.TickOutput"),
+                          (ReturnsList(), "tick returned list, not a vfsim.TickOutput")):
+            r = vfsim.run(short(), law=law)
+            self.assertEqual(r.summary["fault"]["kind"], "law_fault")
+            self.assertIn(what, r.summary["fault"]["detail"])
+            self.assertIn("at t = 0.000 s", r.summary["fault"]["detail"])
 
 
 class Sweeps(unittest.TestCase):

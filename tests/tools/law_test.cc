@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -12,6 +13,7 @@
 #include "controller/parameter_check.h"
 #include "tests/tools/test_files.h"
 #include "tools/experiment/experiment.h"
+#include "tools/experiment/run_output.h"
 #include "tools/scenario/scenario_schema.h"
 
 namespace vfsim {
@@ -128,10 +130,108 @@ TEST(Laws, ACustomLawRunsInTheClosedLoop) {
   // 0.02 m/s for ~2 s: 40 mm, short by the servo's lag (tens of ms: < 1.5 mm).
   EXPECT_NEAR(moved.y(), 0.02 * t, 1.5e-3) << moved.transpose();
   EXPECT_LT(std::hypot(moved.x(), moved.z()), 0.5e-3) << moved.transpose();
-  // The run's errors are the fixture's: with no units it holds the target
-  // point, so the position error is the distance to it.
+  // The run's errors are the fixture's, measured by the loop: with no units
+  // it holds the target point, so the position error is the distance to it.
+  // The law reports the same, so nothing is flagged.
   const TickRecord& last = ticks.all.back();
-  EXPECT_NEAR(last.control.error.pos_m, (last.tcp_B.p_B - last.target_B.p_B).norm(), 1e-12);
+  EXPECT_NEAR(last.error.pos_m, (last.tcp_B.p_B - last.target_B.p_B).norm(), 1e-12);
+  EXPECT_EQ(r.safety.law_error_reported_ticks, 400);
+  EXPECT_EQ(r.safety.law_error_mismatch_ticks, 0);
+}
+
+// Laws that misbehave, each in one way, for the loop's own checks.
+class Misbehaving final : public Controller {
+ public:
+  enum class Way { kLiesAboutItsError, kCommandsOneMetrePerSecond, kNonFiniteTwist, kThrows };
+  explicit Misbehaving(Way way) : way_(way) {}
+  TickOutput Tick(const TickInput& in) override {
+    TickOutput out;
+    const Mat3 R_B_tcp = in.tcp.q_B.toRotationMatrix();
+    const double speed = way_ == Way::kCommandsOneMetrePerSecond ? 1.0 : 0.02;
+    out.twist_law_C = out.twist_cmd_C = Stack(R_B_tcp.transpose() * Vec3(0, speed, 0), Vec3::Zero());
+    if (way_ == Way::kLiesAboutItsError) out.error = DeviationError{};  // "no error", whatever it does
+    if (way_ == Way::kNonFiniteTwist && in.t_s >= 0.5) out.twist_cmd_C[1] = std::nan("");
+    if (way_ == Way::kThrows && in.t_s >= 0.5) throw std::runtime_error("out of cheese");
+    return out;
+  }
+
+ private:
+  Way way_;
+};
+
+struct Ticks : TickSink {
+  std::vector<TickRecord> all;
+  void OnTick(const TickRecord& r) override { all.push_back(r); }
+};
+
+RunOutcome RunMisbehaving(Misbehaving::Way way, Ticks* ticks, const std::string& extra = "") {
+  const Scenario s = LoadScenario(
+      WriteTestFile("misbehaving.yaml", "duration_s: 1\nhand: {enabled: false}\n" + extra), "", {});
+  return RunInMemory(s, *LoadRobot(s), nullptr, ticks, std::make_unique<Misbehaving>(way));
+}
+
+// A law that says it holds the target while it drifts 20 mm/s away is
+// measured as drifting, and its report is flagged, not used.
+TEST(Laws, ALawThatReportsNoErrorWhileItDriftsIsMeasuredAndFlagged) {
+  Ticks ticks;
+  const RunOutcome out =
+      RunMisbehaving(Misbehaving::Way::kLiesAboutItsError, &ticks, "fixture: {bound: {pos_mm: 5}}\n");
+  const RunResult& r = out.result;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  const TickRecord& last = ticks.all.back();
+  EXPECT_EQ(last.control.error.pos_m, 0.0);  // what it said
+  EXPECT_NEAR(last.error.pos_m, (last.tcp_B.p_B - last.target_B.p_B).norm(), 1e-12);
+  EXPECT_GT(last.error.pos_m, 0.015);  // ~20 mm after 1 s, less the servo's lag
+  EXPECT_EQ(r.safety.law_error_reported_ticks, 200);
+  // Every tick but the first few (the arm still at the target within 1 um).
+  EXPECT_GT(r.safety.law_error_mismatch_ticks, 190);
+  EXPECT_LT(r.safety.first_law_error_mismatch_s, 0.05);
+  EXPECT_GT(r.safety.max_law_error_gap_pos_m, 0.015);
+  // The run's numbers are the measured ones; 5 mm is passed after ~0.25 s.
+  EXPECT_GT(out.metrics.mean_pos_mm(), 5.0);
+  EXPECT_GT(r.safety.fixture_violation_ticks, 100);
+  const std::string note = RunNote(r, LoopConfig{});
+  EXPECT_NE(note.find("LAW ERROR MISMATCH"), std::string::npos) << note;
+  EXPECT_NE(note.find("FIXTURE BOUND EXCEEDED"), std::string::npos) << note;
+}
+
+// The scenario's twist limit (0.05 m/s by default) holds under any law.
+TEST(Laws, TheSafetyNetHoldsALawThatCommandsOneMetrePerSecond) {
+  Ticks ticks;
+  const RunResult r = RunMisbehaving(Misbehaving::Way::kCommandsOneMetrePerSecond, &ticks).result;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  EXPECT_EQ(r.safety.net_limited_ticks, 200);
+  EXPECT_EQ(r.safety.first_net_limited_s, 0.0);
+  const Scenario s = LoadScenario(WriteTestFile("defaults.yaml", "{}\n"), "", {});
+  const double limit = s.control.limits.linear_mps;
+  for (const TickRecord& t : ticks.all) {
+    EXPECT_TRUE(t.net_limited);
+    EXPECT_LE(t.twist_cmd_B.head<3>().norm(), limit * (1 + 1e-9));
+  }
+  // Measured (J qdot), with the servo's overshoot: well under 1 m/s.
+  EXPECT_LT(r.safety.max_tcp_speed_mps, limit * 1.2);
+  const Vec3 moved = ticks.all.back().tcp_B.p_B - ticks.all.front().tcp_B.p_B;
+  EXPECT_LT(moved.norm(), limit * 1.0 * 1.05);
+  EXPECT_NE(RunNote(r, LoopConfig{}).find("LIMITED BY THE SAFETY NET"), std::string::npos);
+}
+
+// A NaN in the law's twist, or an exception out of it, is the law's fault:
+// named so, at its time, the motion stopped and the ticks before it kept.
+TEST(Laws, ALawsNonFiniteTwistOrExceptionIsTheLawsFault) {
+  for (const auto& [way, detail] :
+       {std::pair{Misbehaving::Way::kNonFiniteTwist, std::string("non-finite twist at t = 0.500 s")},
+        std::pair{Misbehaving::Way::kThrows, std::string("the law threw at t = 0.500 s: out of cheese")}}) {
+    Ticks ticks;
+    const RunResult r = RunMisbehaving(way, &ticks).result;
+    EXPECT_EQ(r.status, RunStatus::kFault);
+    EXPECT_EQ(r.fault, FaultKind::kController);
+    EXPECT_STREQ(ToString(r.fault), "law_fault");
+    EXPECT_EQ(r.fault_detail, detail);
+    EXPECT_NEAR(r.fault_time_s, 0.5, 1e-9);
+    ASSERT_GE(ticks.all.size(), 100u);
+    EXPECT_GE(r.stop_max_joint_speed_radps, 0);  // the stop phase ran
+    EXPECT_LT(r.stop_final_joint_speed_radps, 1e-3);
+  }
 }
 
 }  // namespace

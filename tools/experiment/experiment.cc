@@ -44,7 +44,8 @@ std::unique_ptr<Controller> MakeLaw(const Scenario& s) {
 }
 
 ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot, std::unique_ptr<Controller> law) {
-  return ClosedLoop(robot, s.loop, law ? std::move(law) : MakeLaw(s), ToPose(s.target), s.q0, s.hand, s.seed);
+  return ClosedLoop(robot, s.loop, law ? std::move(law) : MakeLaw(s), s.fixture, ToPose(s.target), s.q0, s.hand,
+                    s.seed);
 }
 
 std::string ResolvedScenarioText(const Scenario& s) {

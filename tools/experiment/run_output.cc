@@ -21,8 +21,8 @@
 namespace vfsim {
 
 void RunMetrics::Add(const TickRecord& r) {
-  const double pos_mm = r.control.error.pos_m * 1e3;
-  const double ori_deg = r.control.error.ori_rad * 180 / kPi;
+  const double pos_mm = r.error.pos_m * 1e3;
+  const double ori_deg = r.error.ori_rad * 180 / kPi;
   if (ticks == 0) first_pos_mm = pos_mm, first_tcp_B = r.tcp_B.p_B;
   max_travel_mm = std::max(max_travel_mm, (r.tcp_B.p_B - first_tcp_B).norm() * 1e3);
   if (t_half_pos_s < 0 && ticks > 0 && first_pos_mm > 0 && pos_mm <= 0.5 * first_pos_mm) t_half_pos_s = r.t_s;
@@ -124,6 +124,23 @@ std::string RunNote(const RunResult& r, const LoopConfig& loop) {
             std::to_string(sf.fixture_violation_ticks) + " ticks, peak " + Fixed(sf.peak_violation_pos_m * 1e3, 3) +
             " mm / " + Fixed(sf.peak_violation_ori_rad * 180 / kPi, 3) + " deg; bound " +
             Significant(loop.bound_pos_m * 1e3) + " mm / " + Significant(loop.bound_ori_rad * 180 / kPi) + " deg)";
+  if (sf.law_error_mismatch_ticks > 0)
+    note += ", LAW ERROR MISMATCH (the law's own error differs from the measured one on " +
+            std::to_string(sf.law_error_mismatch_ticks) + " of " + std::to_string(sf.law_error_reported_ticks) +
+            " ticks, from t = " + Fixed(sf.first_law_error_mismatch_s, 3) + " s, by up to " +
+            Fixed(sf.max_law_error_gap_pos_m * 1e3, 3) + " mm / " + Fixed(sf.max_law_error_gap_ori_rad * 180 / kPi, 3) +
+            " deg)";
+  if (sf.net_limited_ticks > 0)
+    note += ", LIMITED BY THE SAFETY NET (the law commanded beyond the twist limits on " +
+            std::to_string(sf.net_limited_ticks) + " ticks, from t = " + Fixed(sf.first_net_limited_s, 3) + " s)";
+  if (r.status == RunStatus::kCompleted && !r.hand_script_finished()) {
+    if (r.hand_script_stalled())
+      note += ", HAND SCRIPT STALLED at " + Fixed(r.hand_script_s, 1) + " of " + Fixed(r.hand_script_length_s, 1) +
+              " s (its clock waits while the tool lags the hand)";
+    if (r.duration_shorter_than_script())
+      note += ", duration_s " + Significant(r.sim_time_s) + " s is shorter than the hand script (" +
+              Fixed(r.hand_script_length_s, 1) + " s)";
+  }
   if (sf.ring.rings)
     note += ", RINGING (" + Fixed(sf.ring.hf_rms_linear_mps * 1e3, 2) + " mm/s, " +
             Fixed(sf.ring.hf_rms_angular_radps, 4) + " rad/s rms above " + Significant(loop.ring.cutoff_hz) +
@@ -178,6 +195,17 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
   const auto event = [](long ticks, double first) {
     return ordered_json{{"ticks", ticks}, {"first_t_s", first}};
   };
+  ordered_json contacts = ordered_json::array();
+  for (std::size_t i = 0; i < sf.boundaries.size(); ++i) {
+    const SafetyRecord::BoundaryContact& c = sf.boundaries[i];
+    const BoundarySpec& b = s.fixture.boundaries()[i].spec();
+    contacts.push_back({{"shape", ToString(b.shape)},
+                        {"side", ToString(b.side)},
+                        {"contact_ticks", c.ticks},
+                        {"first_contact_t_s", c.first_t_s},
+                        {"deepest_mm", c.deepest_m * 1e3},
+                        {"closest_mm", std::isfinite(c.closest_m) ? ordered_json(c.closest_m * 1e3) : ordered_json(nullptr)}});
+  }
   j["safety"] = {
       {"twist_limited", event(sf.twist_limited_ticks, sf.first_twist_limited_s)},
       {"joint_speed_limited", event(sf.speed_limited_ticks, sf.first_speed_limited_s)},
@@ -205,7 +233,24 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                    {"window_s", s.loop.ring.window_s}}},
       {"target_jump_t_s", sf.target_jump_s},
       {"max_tcp_speed_mps", sf.max_tcp_speed_mps},
-      {"max_tcp_angular_speed_radps", sf.max_tcp_angular_radps}};
+      {"max_tcp_angular_speed_radps", sf.max_tcp_angular_radps},
+      // What the simulator measured against what the law said (the errors
+      // above are the measured ones), and where the safety net stepped in.
+      {"law_error", {{"reported_ticks", sf.law_error_reported_ticks},
+                     {"mismatch_ticks", sf.law_error_mismatch_ticks},
+                     {"first_mismatch_t_s", sf.first_law_error_mismatch_s},
+                     {"max_gap_pos_mm", sf.max_law_error_gap_pos_m * 1e3},
+                     {"max_gap_ori_deg", sf.max_law_error_gap_ori_rad * 180 / kPi},
+                     {"tolerance_pos_mm", kLawErrorTolerance_m * 1e3},
+                     {"tolerance_ori_deg", kLawErrorTolerance_rad * 180 / kPi}}},
+      {"safety_net_limited", event(sf.net_limited_ticks, sf.first_net_limited_s)},
+      {"boundaries", contacts}};
+  if (result.hand_script_length_s >= 0)
+    j["hand_script"] = {{"progress_s", result.hand_script_s},
+                        {"length_s", result.hand_script_length_s},
+                        {"finished", result.hand_script_finished()},
+                        {"stalled", result.hand_script_stalled()},
+                        {"duration_shorter_than_script", result.duration_shorter_than_script()}};
   // D in the base frame at t = 0, the TCP on its start pose (the loader's).
   ordered_json rows = ordered_json::array();
   for (int r = 0; r < 6; ++r) {

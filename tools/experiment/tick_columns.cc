@@ -45,22 +45,22 @@ const std::vector<TickColumnGroup>& TickColumnGroups() {
       {{"gamma_fx", "gamma_fy", "gamma_fz", "gamma_tx", "gamma_ty", "gamma_tz"}, "gamma_f*, gamma_t*", "N, N·m",
        "the wrench fed to the law, at the TCP, before Eq. 17",
        [](const TickRecord& r, double* o) { PutC(&o, r, r.control.gamma_C); }},
-      {{"ev_px", "ev_py", "ev_pz", "ev_rx", "ev_ry", "ev_rz"}, "ev_p*, ev_r*", "m, rad", "e_V, Eq. 14",
-       [](const TickRecord& r, double* o) { PutC(&o, r, r.control.error.e_V_C); }},
+      {{"ev_px", "ev_py", "ev_pz", "ev_rx", "ev_ry", "ev_rz"}, "ev_p*, ev_r*", "m, rad", "e_V, Eq. 14, as the simulator measures it (whatever the law reports)",
+       [](const TickRecord& r, double* o) { PutC(&o, r, r.error.e_V_C); }},
       {{"xd_vx", "xd_vy", "xd_vz", "xd_wx", "xd_wy", "xd_wz"}, "xd_v*, xd_w*", "m/s, rad/s",
        "the law's twist before saturation", [](const TickRecord& r, double* o) { PutC(&o, r, r.control.twist_law_C); }},
-      {{"err_pos_mm", "err_ori_deg"}, "err_pos_mm, err_ori_deg", "mm, deg", "Eq. 19",
+      {{"err_pos_mm", "err_ori_deg"}, "err_pos_mm, err_ori_deg", "mm, deg", "Eq. 19, measured",
        [](const TickRecord& r, double* o) {
-         o[0] = r.control.error.pos_m * 1e3;
-         o[1] = r.control.error.ori_rad * 180 / kPi;
+         o[0] = r.error.pos_m * 1e3;
+         o[1] = r.error.ori_rad * 180 / kPi;
        }},
       {{"xc_vx", "xc_vy", "xc_vz", "xc_wx", "xc_wy", "xc_wz"}, "xc_v*, xc_w*", "m/s, rad/s",
-       "the commanded twist after saturation", [](const TickRecord& r, double* o) {
+       "the commanded twist, after saturation and the safety net", [](const TickRecord& r, double* o) {
          Put(&o, Vec3(r.twist_cmd_B.head<3>()));
          Put(&o, Vec3(r.twist_cmd_B.tail<3>()));
        }},
-      {{"saturated"}, "saturated", "0 or 1", "whether the twist limits scaled it",
-       [](const TickRecord& r, double* o) { *o = r.control.saturated ? 1 : 0; }},
+      {{"saturated"}, "saturated", "0 or 1", "whether the twist limits scaled it (the law's, or the safety net's)",
+       [](const TickRecord& r, double* o) { *o = r.control.saturated || r.net_limited ? 1 : 0; }},
       {{"q_s1", "q_s2", "q_e1", "q_e2", "q_w1", "q_w2"}, "q_s1 … q_w2", "rad", "joint positions",
        [](const TickRecord& r, double* o) {
          for (int j = 0; j < kNumJoints; ++j) o[j] = r.q[j];

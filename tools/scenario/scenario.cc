@@ -243,6 +243,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   const Transform start_tcp = ResolveStart(f, *robot, r, &s);
   s.control = f.control;
   s.loop = f.loop;
+  s.loop.twist_limits = s.control.limits;  // the safety net holds every law to the scenario's limits
   if (!f.track_csv.empty()) {
     const fs::path path = PathBeside(file, f.track_csv);
     s.loop.target_motion.track = ReadTrack(path.string(), r);
