@@ -10,6 +10,8 @@
 #include <fstream>
 #include <mutex>
 
+#include <nlohmann/json.hpp>
+
 #include "controller/parameter_check.h"
 #include "tests/tools/test_files.h"
 #include "tools/experiment/experiment.h"
@@ -193,6 +195,64 @@ TEST(Laws, ALawThatReportsNoErrorWhileItDriftsIsMeasuredAndFlagged) {
   const std::string note = RunNote(r, LoopConfig{});
   EXPECT_NE(note.find("LAW ERROR MISMATCH"), std::string::npos) << note;
   EXPECT_NE(note.find("FIXTURE BOUND EXCEEDED"), std::string::npos) << note;
+}
+
+// A law that ignores a boundary goes through it; the summary says which
+// boundary, when, and how deep: 20 mm/s from y = 0 past a wall at y = 5 mm.
+TEST(Laws, TheSummaryRecordsEachBoundarysContacts) {
+  Ticks ticks;
+  const std::string boundaries =
+      "fixture:\n  boundaries:\n"
+      "    - {shape: half_space, side: keep_out, point_mm: [0, 5, 0], normal: [0, 1, 0]}\n"
+      "    - {shape: sphere, side: keep_in, point_mm: [621, 0, 548], radius_mm: 100}\n";
+  const RunOutcome out = RunMisbehaving(Misbehaving::Way::kLiesAboutItsError, &ticks, boundaries);
+  const SafetyRecord& sf = out.result.safety;
+  ASSERT_EQ(sf.boundaries.size(), 2u);
+  const double moved = ticks.all.back().tcp_B.p_B.y() - ticks.all.front().tcp_B.p_B.y();
+  EXPECT_GT(sf.boundaries[0].ticks, 100);
+  EXPECT_NEAR(sf.boundaries[0].first_t_s, 0.25, 0.05);  // 5 mm at 20 mm/s, plus the servo's lag
+  EXPECT_NEAR(sf.boundaries[0].deepest_m, moved - 0.005, 1e-4);
+  EXPECT_EQ(sf.boundaries[1].ticks, 0);  // never left the 100 mm ball
+  EXPECT_EQ(sf.boundaries[1].first_t_s, -1);
+  EXPECT_NEAR(sf.boundaries[1].closest_m, 0.1 - moved, 1e-4);
+  const Scenario s = LoadScenario(
+      WriteTestFile("misbehaving.yaml", "duration_s: 1\nhand: {enabled: false}\n" + boundaries), "", {});
+  const nlohmann::json j = nlohmann::json::parse(SummaryJson(s, *LoadRobot(s), out.result, out.metrics));
+  const nlohmann::json& wall = j["safety"]["boundaries"][0];
+  EXPECT_EQ(wall["shape"], "half_space");
+  EXPECT_EQ(wall["side"], "keep_out");
+  EXPECT_EQ(wall["contact_ticks"], sf.boundaries[0].ticks);
+  EXPECT_NEAR(wall["deepest_mm"].get<double>(), (moved - 0.005) * 1e3, 0.1);
+}
+
+// A hand whose stroke the fixture blocks waits for the tool: its script's
+// clock stalls, and a run shorter than the script is said to be so.
+TEST(Laws, TheSummaryLineFlagsAStalledOrUnfinishedHandScript) {
+  const auto run = [](const std::string& extra) {
+    const Scenario s = LoadScenario(
+        WriteTestFile("stall.yaml",
+                      "fixture:\n  units: [{kind: linear, frame: base, direction: [0, 1, 0]}]\n"
+                      "control: {mode: none, c_V: 0}\n" + extra),
+        "", {});
+    const RunResult r = RunInMemory(s, *LoadRobot(s)).result;
+    return std::pair{r, RunNote(r, s.loop)};
+  };
+  // Across the line (x), 200 mm at 0.1 m/s (6.3 s) in 8 s: the fixture holds
+  // the tool, the hand's clock stops once it leads by its 0.1 m.
+  const auto [blocked, blocked_note] =
+      run("duration_s: 8\nhand:\n  script: [{stroke: {direction: [1, 0, 0], amplitude_mm: 200, speed_mps: 0.1}}]\n");
+  ASSERT_EQ(blocked.status, RunStatus::kCompleted) << blocked.fault_detail;
+  EXPECT_FALSE(blocked.hand_script_finished());
+  EXPECT_TRUE(blocked.hand_script_stalled()) << blocked.sim_time_s << " " << blocked.hand_script_s << " of " << blocked.hand_script_length_s;
+  EXPECT_NE(blocked_note.find("HAND SCRIPT STALLED at"), std::string::npos) << blocked_note;
+  // Along it, a 20 s script in a 3 s run: not stalled, but unfinished.
+  const auto [short_run, short_note] =
+      run("duration_s: 3\nhand:\n  script: [{hold: {duration_s: 20}}]\n");
+  EXPECT_FALSE(short_run.hand_script_stalled());
+  EXPECT_TRUE(short_run.duration_shorter_than_script());
+  EXPECT_NE(short_note.find("duration_s 3 s is shorter than the hand script (20.0 s)"), std::string::npos)
+      << short_note;
+  EXPECT_EQ(short_note.find("STALLED"), std::string::npos) << short_note;
 }
 
 // The scenario's twist limit (0.05 m/s by default) holds under any law.
