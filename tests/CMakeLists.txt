@@ -64,6 +64,18 @@ vfsim_cli_test(vfsim_bad_inputs bad_input_test.sh cli 600)
 vfsim_cli_test(vfsim_sweep_cli sweep_test.sh cli 300)
 vfsim_cli_test(vfsim_render_cli render_test.sh render 300)
 vfsim_cli_test(vfsim_layout layout_test.sh unit 30)
+
+# Law plugins built as a user builds one (vfsim_plugin only: headers, no
+# library): the example's spring law, and one marked for another version.
+add_library(vfsim_test_spring_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/custom_law/plugin.cc
+            ${PROJECT_SOURCE_DIR}/examples/custom_law/spring_to_path.cc)
+add_library(vfsim_test_other_version_plugin MODULE plugins/other_version.cc)
+foreach(plugin vfsim_test_spring_plugin vfsim_test_other_version_plugin)
+  target_link_libraries(${plugin} PRIVATE vfsim_plugin)
+endforeach()
+add_test(NAME vfsim_plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE:vfsim_test_spring_plugin> $<TARGET_FILE:vfsim_test_other_version_plugin>)
+set_tests_properties(vfsim_plugins PROPERTIES LABELS cli TIMEOUT 300)
 # The generated field table and JSON Schema against the committed ones, and
 # the schema through Debian's python3-jsonschema (Debian's own Python, always).
 add_test(NAME vfsim_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.py

@@ -2,6 +2,7 @@
 #   cmake --install <vfsim build> --prefix PREFIX
 #   cmake -S examples/custom_law -B build-example -DCMAKE_PREFIX_PATH=PREFIX
 #   cmake --build build-example && build-example/spring_law examples/custom_law/spring.yaml
+#   PREFIX/bin/vfsim run --plugin build-example/libspring_to_path_plugin.so examples/custom_law/spring.yaml
 cmake_minimum_required(VERSION 3.18)
 project(vfsim_custom_law LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -18,3 +19,9 @@ target_link_libraries(spring_to_path PUBLIC vfsim::controller)
 # layer and the runs, neither the calibration (NLopt) nor the paper's code.
 add_executable(spring_law main.cc)
 target_link_libraries(spring_law PRIVATE spring_to_path vfsim::scenario vfsim::experiment)
+
+# The same law as a plugin for every vfsim command (run, sweep, render,
+# calibrate, Python): a module built against vfsim::plugin alone, the headers;
+# the code it calls is the program's.
+add_library(spring_to_path_plugin MODULE plugin.cc spring_to_path.cc)
+target_link_libraries(spring_to_path_plugin PRIVATE vfsim::plugin)

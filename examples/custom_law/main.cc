@@ -7,16 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "spring_params.h"
 #include "spring_to_path.h"
 #include "tools/experiment/experiment.h"
 #include "tools/scenario/law_registry.h"
-
-// The law's parameters, declared once: key, default (the struct's), bounds,
-// unit and meaning, for the loader, the resolved scenario.yaml and the docs.
-void Serialize(vfsim::Archive* a, SpringParams* p) {
-  a->Number("stiffness_per_s", &p->stiffness_per_s, 0, 100, "1/s", "the spring: pull = k e_V");
-  a->Number("max_pull_mps", &p->max_pull_mps, 1e-4, 0.1, "m/s", "the pull's linear speed is capped here");
-}
 
 int main(int argc, char** argv) {
   if (argc < 2) {

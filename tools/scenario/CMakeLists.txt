@@ -15,6 +15,7 @@ add_library(vfsim_scenario
   ${build_info}
   file_kind.cc
   fit_file.cc
+  law_plugins.cc
   law_registry.cc
   scenario.cc
   scenario_reader.cc
@@ -32,6 +33,16 @@ target_include_directories(vfsim_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
 target_compile_definitions(vfsim_scenario PUBLIC $<BUILD_INTERFACE:VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}">
                            PRIVATE VFSIM_VERSION="${PROJECT_VERSION}"
                            VFSIM_INSTALLED_MODELS="${CMAKE_INSTALL_FULL_DATADIR}/vfsim/models")
-target_link_libraries(vfsim_scenario PUBLIC vfsim_sim yaml-cpp
+target_link_libraries(vfsim_scenario PUBLIC vfsim_sim yaml-cpp ${CMAKE_DL_LIBS}
                       PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:vfsim_warnings>)
 set_target_properties(vfsim_scenario PROPERTIES EXPORT_NAME scenario)
+
+# vfsim::plugin: what a law plugin builds against (tools/scenario/law_plugin.h):
+# the headers and the version it is built for, no library: the code it calls
+# is the host's (the vfsim program exports it; so does the Python module).
+add_library(vfsim_plugin INTERFACE)
+target_include_directories(vfsim_plugin INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
+target_link_libraries(vfsim_plugin INTERFACE Eigen3::Eigen)
+target_compile_definitions(vfsim_plugin INTERFACE VFSIM_PLUGIN_BUILT_FOR="${PROJECT_VERSION}")
+set_target_properties(vfsim_plugin PROPERTIES EXPORT_NAME plugin)

@@ -29,11 +29,27 @@ std::mutex& Mutex() {
 std::deque<RegisteredLaw>& Registry() {
   static std::deque<RegisteredLaw> laws{
       {"paper", "the paper's laws: Eq. 6 (none), 16 (manual), 18 (autonomous) or Sec. 6's combination, by `mode`",
-       std::make_shared<PaperLaws>()}};
+       std::make_shared<PaperLaws>(), ""}};
   return laws;
 }
 
+// The plugin registering now (PluginRegistration), under Mutex().
+std::string& Registering() {
+  static std::string path;
+  return path;
+}
+
 }  // namespace
+
+PluginRegistration::PluginRegistration(const std::string& plugin_path) {
+  std::lock_guard<std::mutex> lock(Mutex());
+  Registering() = plugin_path;
+}
+
+PluginRegistration::~PluginRegistration() {
+  std::lock_guard<std::mutex> lock(Mutex());
+  Registering().clear();
+}
 
 void RegisterLaw(const std::string& name, const std::string& doc, std::unique_ptr<LawDefinition> prototype) {
   if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
@@ -42,7 +58,7 @@ void RegisterLaw(const std::string& name, const std::string& doc, std::unique_pt
   std::lock_guard<std::mutex> lock(Mutex());
   for (const RegisteredLaw& l : Registry())
     if (l.name == name) throw std::invalid_argument("law '" + name + "' is registered already");
-  Registry().push_back({name, doc, std::shared_ptr<const LawDefinition>(std::move(prototype))});
+  Registry().push_back({name, doc, std::shared_ptr<const LawDefinition>(std::move(prototype)), Registering()});
 }
 
 std::vector<RegisteredLaw> Laws() {

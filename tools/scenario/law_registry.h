@@ -66,6 +66,16 @@ struct RegisteredLaw {
   std::string name;  // control.law
   std::string doc;   // one line, for the documentation
   std::shared_ptr<const LawDefinition> prototype;
+  std::string plugin;  // the plugin that registered it (its canonical path), or empty
+};
+
+// While one lives, the laws registered are the plugin's (LoadPlugin's).
+class PluginRegistration {
+ public:
+  explicit PluginRegistration(const std::string& plugin_path);
+  ~PluginRegistration();
+  PluginRegistration(const PluginRegistration&) = delete;
+  PluginRegistration& operator=(const PluginRegistration&) = delete;
 };
 
 // Adds a law (before scenarios are loaded; not thread-safe against loading).

@@ -4,6 +4,7 @@
 
 #include "tools/scenario/file_kind.h"
 #include "tools/scenario/fit_file.h"
+#include "tools/scenario/law_plugins.h"
 #include "tools/scenario/sha256.h"
 
 #include <algorithm>
@@ -302,6 +303,25 @@ std::vector<std::string> NamesIn(const YAML::Node& root, const std::string& file
 
 std::vector<std::string> ScenarioNames(const std::string& file) { return NamesIn(ParseFile(file), file); }
 
+// control.plugin, from the layer that decides it, loaded (when the command
+// line allows it) before the schema, which offers the registered laws to
+// control.law, reads the scenario.
+void LoadScenarioPlugin(const std::vector<Layer>& layers) {
+  for (const Layer& l : layers) {
+    // IsDefined first: a layer may be an undefined node, whose type throws.
+    const YAML::Node control = l.node.IsDefined() && l.node.IsMap() ? l.node["control"] : YAML::Node();
+    if (!control.IsDefined() || !control.IsMap() || !control["plugin"]) continue;
+    const YAML::Node v = control["plugin"];
+    if (!v.IsScalar() || v.Scalar().empty())
+      throw InputError(Where(l, v) + "control.plugin: expected a path (allowed: a law plugin's .so, relative to the file)");
+    const std::string path = fs::absolute(l.from_set ? fs::path(v.Scalar()) : fs::path(PathBeside(l.source, v.Scalar())))
+                                 .lexically_normal()
+                                 .string();
+    LoadPlugin(path, Where(l, v) + "control.plugin");
+    return;
+  }
+}
+
 Scenario LoadScenario(const std::string& file, const std::string& name,
                       const std::vector<std::string>& sets, const std::vector<Override>& first) {
   std::string file_sha256;
@@ -344,7 +364,14 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
     layers.swap(all);
   }
 
+  LoadScenarioPlugin(layers);
   Scenario s = Resolve(file, layers, default_name);
+  // A plugin's law: the resolved scenario names the plugin, absolutely (it
+  // is written elsewhere), so that `vfsim run` on it (allowed) repeats the run.
+  if (const RegisteredLaw* law = FindLaw(s.law_name); law && !law->plugin.empty()) {
+    s.plugin_path = law->plugin;
+    s.resolved["control"]["plugin"] = law->plugin;
+  }
   s.provenance.scenario_sha256 = file_sha256;
   s.provenance.model_sha256 = Sha256File(s.model_path);
   if (!s.tool_path.empty()) s.provenance.tool_sha256 = Sha256File(s.tool_path);

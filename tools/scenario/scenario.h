@@ -53,6 +53,7 @@ struct Scenario {
   // control.law and its parameters (tools/scenario/law_registry.h); null: the
   // paper's laws (a Scenario built by hand).
   std::string law_name = "paper";
+  std::string plugin_path;  // control.plugin, absolute (empty: none); loaded by LoadScenario
   std::shared_ptr<const LawDefinition> law;
   std::optional<HandSpec> hand;
   LoopConfig loop;

@@ -206,6 +206,10 @@ void SerializeControl(Archive* c, ScenarioFields* s) {
   std::vector<std::string> names;
   for (const RegisteredLaw& l : laws) names.push_back(l.name);
   c->Choice("law", &s->law, names, "the control law (tools/scenario/law_registry.h); `paper`: the paper's, by `mode`");
+  c->External("plugin",
+              "a law built as a shared library (tools/scenario/law_plugin.h), relative to the file; loaded before "
+              "`law` is read, and only when the command line allows it: `--plugin PATH` or $VFSIM_PLUGINS",
+              R"({"type": "string"})");
   Serialize(c, &s->control);
   for (const RegisteredLaw& l : laws) {
     std::unique_ptr<LawDefinition> def = l.prototype->Fresh();

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Law plugins in the vfsim program: the example's spring law loaded with
+# --plugin runs through run, sweep, render and schema; a scenario file that
+# names a plugin loads it only when the command line allows it; a plugin
+# marked for another version is refused before any of its code runs.
+# Usage: plugin_test.sh BUILD/vfsim SOURCE_DIR SPRING_PLUGIN OTHER_VERSION_PLUGIN
+source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
+spring=$3
+other=$4
+scenario="$src/examples/custom_law/spring.yaml"
+unset VFSIM_PLUGINS
+
+# Without the plugin the law is not a choice.
+"$vfsim" run "$scenario" -o "$work/none" > /dev/null 2> "$work/none.err"
+check "without --plugin: bad input (exit 2)" test $? -eq 2
+check "naming the key and the laws there are" grep -q "spring.yaml:11: control.law: 'spring_to_path' is not one of the choices (allowed: paper)" "$work/none.err"
+
+# With it, the law runs and does what it promises (examples/custom_law/README.md).
+"$vfsim" run --plugin "$spring" "$scenario" -o "$work/run" > "$work/run.out" 2>&1
+check "run --plugin: completed (exit 0)" test $? -eq 0
+check "the summary names the law" grep -q '"law": "spring_to_path"' "$work/run/summary.json"
+first=$(awk -F, 'NR==2 {print $0}' "$work/run/ticks.csv" | head -1)
+col=$(head -1 "$work/run/ticks.csv" | tr ',' '\n' | grep -n '^err_pos_mm$' | cut -d: -f1)
+e0=$(awk -F, -v c="$col" 'NR==2 {print $c}' "$work/run/ticks.csv")
+e1=$(awk -F, -v c="$col" 'END {print $c}' "$work/run/ticks.csv")
+check "the spring brought the tool from 5 mm off the line (measured: $e0 mm)" awk "BEGIN {exit !($e0 > 4.9 && $e0 < 5.1)}"
+check "to within 0.1 mm of it (measured: $e1 mm)" awk "BEGIN {exit !($e1 < 0.1)}"
+check "its own error agrees with the measured one" grep -q '"mismatch_ticks": 0' "$work/run/summary.json"
+
+# The run folder's scenario.yaml names the plugin absolutely and repeats the run.
+check "the resolved scenario names the plugin" grep -q "plugin: $(realpath "$spring")" "$work/run/scenario.yaml"
+"$vfsim" run --plugin "$spring" "$work/run/scenario.yaml" -o "$work/again" > /dev/null 2>&1
+check "it repeats the run, tick for tick" cmp -s "$work/run/ticks.csv" "$work/again/ticks.csv"
+
+# A file that names the plugin: not loaded on the file's word alone.
+named="$work/named.yaml"
+sed "s|^control:|control:\n  plugin: $(basename "$spring")|" "$scenario" > "$named"
+cp "$spring" "$work/"
+"$vfsim" run "$named" -o "$work/refused" > /dev/null 2> "$work/refused.err"
+check "control.plugin alone: bad input (exit 2)" test $? -eq 2
+check "naming file, line and key, and how to allow it" \
+  grep -q "named.yaml:11: control.plugin: .*loading a plugin runs its code, so a scenario file alone never loads one (allowed: name it on the command line, \`--plugin" "$work/refused.err"
+check "and writes nothing" test ! -e "$work/refused"
+VFSIM_PLUGINS="/nowhere.so:$work/$(basename "$spring")" "$vfsim" run "$named" -o "$work/allowed" > /dev/null 2>&1
+check "allowed by \$VFSIM_PLUGINS: completed" grep -q '"law": "spring_to_path"' "$work/allowed/summary.json"
+"$vfsim" run --plugin "$work/$(basename "$spring")" "$named" -o "$work/allowed2" > /dev/null 2>&1
+check "allowed by --plugin: completed" grep -q '"law": "spring_to_path"' "$work/allowed2/summary.json"
+
+# A sweep over the law's own parameter, in parallel.
+"$vfsim" sweep --plugin "$spring" "$scenario" --vary control.spring_to_path.max_pull_mps=0.001,0.003 -j 2 \
+  -o "$work/sweep" > /dev/null 2>&1
+check "sweep --plugin: exit 0" test $? -eq 0
+check "two points, each completed" test "$(grep -c '"status": "completed"' "$work"/sweep/*/summary.json | grep -c ':1')" -eq 2
+check "each with its cap" grep -q "max_pull_mps: 0.003" "$work/sweep/control.spring_to_path.max_pull_mps=0.003__seed=1/scenario.yaml"
+
+# The schema lists the plugin's fields.
+"$vfsim" schema --plugin "$spring" --markdown > "$work/schema.md"
+check "schema --plugin lists its parameters" grep -q '| `control.spring_to_path.max_pull_mps` | 0.005 | m/s |' "$work/schema.md"
+
+# Another version: refused from its mark, its code never run.
+"$vfsim" run --plugin "$other" "$scenario" -o "$work/other" > /dev/null 2> "$work/other.err"
+check "a plugin for another version: bad input (exit 2)" test $? -eq 2
+check "saying which versions" grep -q -- "--plugin: .*: built for vfsim 0.0.0-other, this is vfsim .* (allowed: a plugin built against the same vfsim version; rebuild it)" "$work/other.err"
+check "none of its code ran" bash -c "! grep -q 'my code ran' '$work/other.err'"
+echo "not a library" > "$work/fake.so"
+"$vfsim" run --plugin "$work/fake.so" "$scenario" -o "$work/fake" > /dev/null 2> "$work/fake.err"
+check "a file that is no plugin: bad input naming it" grep -q "fake.so: not a vfsim law plugin" "$work/fake.err"
+"$vfsim" run --plugin "$work/missing.so" "$scenario" -o "$work/missing" > /dev/null 2> "$work/missing.err"
+check "a missing plugin: bad input" grep -q "missing.so: no such file" "$work/missing.err"
+
+echo "$passes passed, $fails failed"
+exit $((fails > 0))

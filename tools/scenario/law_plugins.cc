@@ -1,0 +1,140 @@
+// Law plugins: the allow-list and dlopen.
+#include "tools/scenario/law_plugins.h"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+
+#include "tools/scenario/law_registry.h"
+#include "tools/scenario/scenario_reader.h"
+
+namespace vfsim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Plugins {
+  std::mutex mutex;
+  std::vector<std::string> allowed, loaded;
+};
+
+Plugins& State() {
+  static Plugins p;
+  return p;
+}
+
+std::string Canonical(const std::string& path) {
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(fs::absolute(path), ec);
+  return ec ? fs::absolute(path).lexically_normal().string() : c.string();
+}
+
+bool Contains(const std::vector<std::string>& v, const std::string& s) {
+  for (const std::string& x : v)
+    if (x == s) return true;
+  return false;
+}
+
+bool AllowedLocked(const Plugins& p, const std::string& canonical) {
+  if (Contains(p.allowed, canonical)) return true;
+  const char* env = std::getenv(kPluginAllowEnv);
+  if (!env) return false;
+  std::string list = env;
+  for (std::size_t start = 0; start <= list.size();) {
+    const std::size_t end = std::min(list.find(':', start), list.size());
+    const std::string entry = list.substr(start, end - start);
+    if (!entry.empty() && Canonical(entry) == canonical) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+using RegisterFn = const char* (*)(const char*);
+
+// VFSIM_PLUGIN_MARK of tools/scenario/law_plugin.h (which a host does not
+// include: it needs VFSIM_PLUGIN_BUILT_FOR).
+constexpr const char* kMark = "vfsim law plugin, built for vfsim ";
+
+}  // namespace
+
+void AllowPlugin(const std::string& path) {
+  Plugins& p = State();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  const std::string c = Canonical(path);
+  if (!Contains(p.allowed, c)) p.allowed.push_back(c);
+}
+
+bool PluginAllowed(const std::string& path) {
+  Plugins& p = State();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  return AllowedLocked(p, Canonical(path));
+}
+
+void LoadPlugin(const std::string& path, const std::string& where) {
+  Plugins& p = State();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  const std::string c = Canonical(path);
+  if (Contains(p.loaded, c)) return;
+  if (!AllowedLocked(p, c))
+    throw InputError(where + ": " + path +
+                     ": loading a plugin runs its code, so a scenario file alone never loads one (allowed: name it on "
+                     "the command line, `--plugin " + path + "`, or add it to $" + kPluginAllowEnv + ")");
+  if (!fs::is_regular_file(c)) throw InputError(where + ": " + path + ": no such file (allowed: a law plugin, .so)");
+  // The version it was built for, read from the file before it is loaded.
+  std::string bytes;
+  {
+    std::ifstream in(c, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::size_t mark = bytes.find(kMark);
+  if (mark == std::string::npos)
+    throw InputError(where + ": " + path +
+                     ": not a vfsim law plugin (allowed: a library made with VFSIM_LAW_PLUGIN, "
+                     "tools/scenario/law_plugin.h)");
+  const std::size_t from = mark + std::strlen(kMark), end = bytes.find('\0', from);
+  const std::string built_for = bytes.substr(from, std::min<std::size_t>(end, from + 64) - from);
+  if (built_for != VFSIM_VERSION)
+    throw InputError(where + ": " + path + ": built for vfsim " + built_for + ", this is vfsim " + VFSIM_VERSION +
+                     " (allowed: a plugin built against the same vfsim version; rebuild it)");
+  void* handle = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = dlerror();
+    throw InputError(where + ": " + path + ": cannot be loaded (" + (why ? why : "unknown") +
+                     ") (allowed: a law plugin built against this vfsim's package)");
+  }
+  const auto fn = reinterpret_cast<RegisterFn>(dlsym(handle, "vfsim_plugin_register"));
+  if (!fn) {
+    dlclose(handle);  // none of its code has run
+    throw InputError(where + ": " + path +
+                     ": not a vfsim law plugin, it exports no vfsim_plugin_register (allowed: a library made with "
+                     "VFSIM_LAW_PLUGIN, tools/scenario/law_plugin.h)");
+  }
+  const char* refused = nullptr;
+  try {
+    const PluginRegistration its_laws(c);
+    refused = fn(VFSIM_VERSION);
+  } catch (const std::exception& e) {
+    // Its laws may be half registered: the library stays loaded.
+    p.loaded.push_back(c);
+    throw InputError(where + ": " + path + ": its registration failed: " + e.what());
+  }
+  if (refused)  // its mark and its code disagree: it registered nothing
+    throw InputError(where + ": " + path + ": built for vfsim " + std::string(refused) + ", this is vfsim " +
+                     VFSIM_VERSION + " (allowed: a plugin built against the same vfsim version; rebuild it)");
+  p.loaded.push_back(c);
+}
+
+std::vector<std::string> LoadedPlugins() {
+  Plugins& p = State();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  return p.loaded;
+}
+
+}  // namespace vfsim

@@ -1,0 +1,444 @@
+// vfsim's command line: run one scenario, sweep many, or reproduce the
+// paper's experiments. Exit codes: 0 success, 2 bad input, 3 a fault or an
+// interruption, 1 cannot render or internal error.
+#include "tools/vfsim/cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <sched.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "tools/scenario/build_info.h"
+#include "tools/scenario/law_plugins.h"
+#include "tools/experiment/calibration.h"
+#include "tools/experiment/experiment.h"
+#include "tools/experiment/sweep.h"
+#include "tools/experiment/tick_columns.h"
+#include "tools/paper/paper_report.h"
+#include "tools/experiment/run_plot.h"
+#include "tools/scenario/scenario_schema.h"
+#include "tools/scenario/text_file.h"
+
+namespace {
+
+// Ctrl-C asks the running loops to stop at their next tick; they leave every
+// complete row and a summary saying they were interrupted. A signal handler
+// can only reach a flag with static storage: this one, and nothing else.
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+
+constexpr int kOk = 0, kInternal = 1, kBadInput = 2, kFault = 3;
+
+int ExitFor(vfsim::RunStatus status) {
+  return status == vfsim::RunStatus::kCompleted ? kOk : kFault;
+}
+
+// Everything the command line sets, for every subcommand.
+// The cores this process may run on: its affinity mask, which Slurm, taskset
+// and containers set (hardware_concurrency counts the whole machine's).
+int Cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+struct Options {
+  std::string file, name, out_dir, size = "1280x720", plot_size = "1400x860";
+  std::vector<std::string> sets, vary_texts, bound_texts, merge_dirs;
+  vfsim::RenderRequest render{{}, {}, -1, 30, {}, {"--video", "--still", "--at", "--fps", "--size", "--camera"}};
+  int trials = 1, jobs = Cores();
+  int reproduce_trials = 5;
+  vfsim::Design design;
+  std::string shard = "0/1";
+  bool resume = false, force = false;
+  double progress_every_s = 30;
+  vfsim::PlotRequest plot;
+  std::string reproduce_dir = VFSIM_SOURCE_DIR "/results";
+  bool no_figures = false;
+  std::string calibration_file, calibration_dir = "calibration";
+  bool write_fit = false;
+  int calibrate_jobs = Cores();
+  bool schema_markdown = false, schema_json = false, schema_ticks = false;
+  bool tty = false;
+  std::vector<std::string> plugins;
+};
+
+// --plugin, for every command that reads scenarios: allowed and loaded
+// before anything is read, so its laws are choices of control.law.
+void AddPluginOption(CLI::App* cmd, Options* o) {
+  cmd->add_option("--plugin", o->plugins,
+                  "load a law plugin (.so, tools/scenario/law_plugin.h) and allow scenario files to name it in "
+                  "control.plugin (repeatable; $VFSIM_PLUGINS: more paths allowed, colon-separated)")
+      ->allow_extra_args(false);  // one path each: the scenario may follow
+}
+
+// What -o may hold already, as --resume and --force say (run, merge and
+// calibrate have no --resume).
+vfsim::ExistingOutput Existing(const Options& o) {
+  return o.resume ? vfsim::ExistingOutput::kResume : o.force ? vfsim::ExistingOutput::kForce : vfsim::ExistingOutput::kRefuse;
+}
+
+// The picture options, shared by `render` and `run --video`.
+void AddPictureOptions(CLI::App* cmd, Options* o) {
+  cmd->add_option("--size", o->size, "frame size WxH (default 1280x720)");
+  cmd->add_option("--fps", o->render.fps, "video frames per second of simulated time (default 30)");
+  cmd->add_option("--camera", o->render.frame.camera,
+                  "a camera of the model: overview (default), side, translational, pivot, or free");
+  cmd->add_flag("--shadows", o->render.frame.look.shadows, "cast shadows (slow under software GL)");
+  cmd->add_flag("--reflections", o->render.frame.look.reflections, "reflect on the floor (slow likewise)");
+}
+
+// What names the scenario, the same for run, render and sweep.
+void AddScenarioOptions(CLI::App* cmd, Options* o, const std::string& set_help) {
+  // Not CLI::ExistingFile: the loader says what is wrong with the file, in vfsim's words.
+  cmd->add_option("scenario", o->file, "scenario YAML file (fields: `vfsim schema --markdown`)")->required();
+  cmd->add_option("--name", o->name, "which scenario of a file that holds several");
+  cmd->add_option("--set", o->sets, set_help);
+  AddPluginOption(cmd, o);
+}
+
+CLI::App* AddRun(CLI::App* app, Options* o) {
+  CLI::App* run = app->add_subcommand("run", "Run one scenario");
+  AddScenarioOptions(run, o, "override a field: key=value, nested keys with dots (repeatable)");
+  run->add_option("-o,--output", o->out_dir, "output folder, new or empty (default: runs/<name>)");
+  run->add_flag("--force", o->force, "replace the output folder if vfsim wrote it");
+  run->add_option("--video", o->render.video_path, "also render the run to this H.264 .mp4");
+  AddPictureOptions(run, o);
+  run->footer(
+      "Examples:\n"
+      "  vfsim run scenarios/paper/translational.yaml --name autonomous -o out/auto\n"
+      "  vfsim run scenarios/paper/translational.yaml --name none --set control.c_V=0.1 --set seed=7\n"
+      "  vfsim run out/auto/scenario.yaml -o out/again      # repeats a run exactly");
+  return run;
+}
+
+CLI::App* AddRender(CLI::App* app, Options* o) {
+  CLI::App* render = app->add_subcommand("render", "Render a scenario offscreen: a still or a video (no result folder)");
+  AddScenarioOptions(render, o, "override a field: key=value (repeatable)");
+  CLI::Option* still = render->add_option("--still", o->render.still_path, "write one PNG frame");
+  render->add_option("--at", o->render.still_at_s, "run time of the still, s (default: the end)")
+      ->needs(still)
+      ->check(CLI::Range(0.0, 36000.0));
+  CLI::Option* video = render->add_option("--video", o->render.video_path, "write an H.264 .mp4 of the run");
+  still->excludes(video);
+  AddPictureOptions(render, o);
+  render->footer(
+      "Examples:\n"
+      "  vfsim render scenarios/paper/pivot.yaml --name autonomous --still pivot.png --at 4 --camera pivot\n"
+      "  vfsim render scenarios/paper/translational.yaml --name none --video none.mp4 --size 640x480");
+  return render;
+}
+
+CLI::App* AddSweep(CLI::App* app, Options* o) {
+  CLI::App* sweep = app->add_subcommand("sweep", "Run the product of varied values, several seeds each, in parallel");
+  AddScenarioOptions(sweep, o, "override a field for every run: key=value");
+  sweep->add_option("--vary", o->vary_texts,
+                    "key=v1,v2,... | key=first:step:last | key=linspace(first,last,n); seed=... sets the seeds "
+                    "(repeatable; the product is run)");
+  sweep->add_option("--sample", o->design.samples, "a random design of N points within --bounds, crossed with --vary")
+      ->check(CLI::Range(1, 100000));
+  sweep->add_option("--design", o->design.kind, "the random design: lhs (Latin hypercube) or uniform")
+      ->check(CLI::IsMember({"lhs", "uniform"}))
+      ->capture_default_str();
+  sweep->add_option("--bounds", o->bound_texts, "key=low:high, a dimension of the random design (repeatable)");
+  sweep->add_option("--design-seed", o->design.seed, "seed of the random design")->capture_default_str();
+  sweep->add_option("--trials", o->trials, "seeds per point: seed, seed+1, ...")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  sweep->add_option("-j,--jobs", o->jobs, "parallel runs (default: the cores)")->check(CLI::Range(1, 256))->capture_default_str();
+  sweep->add_option("--shard", o->shard, "run share K of N (0 <= K < N) of the points; gather with `vfsim merge`")
+      ->capture_default_str();
+  sweep->add_option("-o,--output", o->out_dir, "output folder, new or empty")->required();
+  sweep->add_option("--progress-every", o->progress_every_s,
+                    "off a terminal, a done/total/ETA line this often (s), besides a line per run")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
+  CLI::Option* resume = sweep->add_flag("--resume", o->resume, "finish the sweep in -o: keep the points that completed");
+  sweep->add_flag("--force", o->force, "replace -o if vfsim wrote it")->excludes(resume);
+  sweep->footer(
+      "Examples:\n"
+      "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0:0.1:0.9 --trials 5 -o out/kd\n"
+      "  vfsim sweep scenarios/examples/path.yaml --sample 20 --bounds control.c_U_linear=0.001:0.01 -o out/lhs\n"
+      "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0,0.5 --shard 0/2 -o out/kd.0  # then merge");
+  return sweep;
+}
+
+CLI::App* AddMerge(CLI::App* app, Options* o) {
+  CLI::App* merge = app->add_subcommand("merge", "Gather the shard folders of one sweep into what one machine writes");
+  merge->add_option("shards", o->merge_dirs, "the folders of `vfsim sweep ... --shard K/N`, every K once")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("-o,--output", o->out_dir, "output folder, new or empty")->required();
+  merge->add_flag("--force", o->force, "replace -o if vfsim wrote it");
+  merge->footer("Example:\n  vfsim merge out/kd.0 out/kd.1 -o out/kd");
+  return merge;
+}
+
+CLI::App* AddPlot(CLI::App* app, Options* o) {
+  CLI::App* plot = app->add_subcommand("plot", "Plot runs' ticks: runs overlaid, a sweep as mean ± std over its seeds");
+  plot->add_option("runs", o->plot.dirs, "run folders (with ticks.csv) and sweep folders (with sweep.json)")->required();
+  plot->add_option("-o,--output", o->plot.out_png, "the figure, a .png")->required();
+  plot->add_option("--kind", o->plot.kind, "what to plot")
+      ->check(CLI::IsMember(vfsim::PlotKinds()))
+      ->capture_default_str();
+  plot->add_option("--title", o->plot.title, "the heading (default: vfsim plot: KIND)");
+  plot->add_option("--size", o->plot_size, "figure size WxH (the paper's figures' size)")->capture_default_str();
+  plot->footer(
+      "Kinds: position (TCP - target, mm), orientation (e_Vr, deg), error (|e_Vp|, |e_Vr|), force (the hand's),\n"
+      "mode (the law at each tick).\n"
+      "Examples:\n"
+      "  vfsim plot runs/none runs/autonomous -o cmp.png --kind position\n"
+      "  vfsim plot out/kd -o kd.png --kind error        # a sweep: one band per k_d over its seeds");
+  return plot;
+}
+
+CLI::App* AddReproduce(CLI::App* app, Options* o) {
+  CLI::App* reproduce = app->add_subcommand("reproduce", "Reproduce the paper's experiments, tables and report");
+  reproduce->add_option("-o,--output", o->reproduce_dir, "output folder (default: the checkout's results/)");
+  reproduce->add_option("-j,--jobs", o->jobs, "parallel runs (default: the cores)")->check(CLI::Range(1, 256))->capture_default_str();
+  reproduce->add_option("--trials", o->reproduce_trials, "seeds per row (the report needs at least 5)")
+      ->check(CLI::Range(5, 1000))
+      ->capture_default_str();
+  reproduce->add_flag("--no-figures", o->no_figures, "tables only: no figures, renders or videos (no OSMesa needed)");
+  reproduce->footer("Example:\n  vfsim reproduce -j 2          # writes results/REPORT.md and one folder per experiment");
+  return reproduce;
+}
+
+CLI::App* AddCalibrate(CLI::App* app, Options* o) {
+  CLI::App* calibrate = app->add_subcommand(
+      "calibrate", "Fit scenario knobs to target errors (NLopt BOBYQA or Nelder-Mead), the runs of each point in parallel");
+  calibrate->add_option("calibration", o->calibration_file, "calibration YAML file (scenarios/README.md, \"Calibration\")")
+      ->required();
+  calibrate->add_option("-o,--output", o->calibration_dir,
+                        "output folder, new or empty: fit.yaml, evaluations.csv, objective.png")
+      ->capture_default_str();
+  calibrate->add_option("-j,--jobs", o->calibrate_jobs, "parallel runs within each point")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  calibrate->add_flag("--write", o->write_fit, "also write the fit to the file's `output:` (the fit the scenarios read)");
+  calibrate->add_flag("--force", o->force, "replace -o if vfsim wrote it");
+  AddPluginOption(calibrate, o);
+  calibrate->footer(
+      "Example:\n"
+      "  vfsim calibrate scenarios/paper/calibration.yaml -j 2 -o out/fit --write   # refits scenarios/paper/fitted.yaml");
+  return calibrate;
+}
+
+CLI::App* AddSchema(CLI::App* app, Options* o) {
+  CLI::App* schema = app->add_subcommand("schema", "Print the scenario format: every field, default, unit and bounds");
+  CLI::Option* md = schema->add_flag("--markdown", o->schema_markdown, "the field table of scenarios/README.md");
+  CLI::Option* js = schema->add_flag("--json", o->schema_json,
+                                     "a JSON Schema (draft 2020-12) for editors: scenarios/vfsim.schema.json");
+  CLI::Option* ticks = schema->add_flag("--ticks", o->schema_ticks, "the columns of ticks.csv, as scenarios/README.md's table");
+  md->excludes(js);
+  ticks->excludes(md)->excludes(js);
+  AddPluginOption(schema, o);
+  schema->footer(
+      "Examples:\n"
+      "  vfsim schema --markdown\n"
+      "  vfsim schema --ticks\n"
+      "  vfsim schema --json > scenarios/vfsim.schema.json   # the committed copy; tests compare them");
+  return schema;
+}
+
+int Run(Options& o) {
+  vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
+  if (o.out_dir.empty()) o.out_dir = "runs/" + s.name;
+  const bool existed = std::filesystem::exists(o.out_dir);
+  vfsim::PrepareOutputDir(o.out_dir, "-o", Existing(o), /*can_resume=*/false);
+  const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);  // the one loaded with it
+  std::unique_ptr<vfsim::RunRenderer> renderer;
+  if (!o.render.video_path.empty()) {
+    try {  // a bad picture option or no OSMesa/ffmpeg: no folder left behind either
+      vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
+      renderer = vfsim::PrepareRender(s, *robot, &o.render);
+    } catch (...) {
+      if (!existed) std::filesystem::remove_all(o.out_dir);
+      throw;
+    }
+  }
+  const vfsim::RunOutcome out = vfsim::RunScenario(s, *robot, o.out_dir, &g_stop, renderer.get());
+  if (renderer) renderer->Finish();
+  using vfsim::Fixed;
+  const vfsim::RunMetrics& m = out.metrics;
+  std::printf("%s\n", (s.name + ": " + ToString(out.result.status) + vfsim::RunNote(out.result, s.loop) + ", " +
+                       std::to_string(out.result.ticks) + " ticks, mean error " + Fixed(m.mean_pos_mm(), 4) + " mm / " +
+                       Fixed(m.mean_ori_deg(), 5) + " deg, max " + Fixed(m.max_pos_mm, 4) + " mm / " +
+                       Fixed(m.max_ori_deg, 5) + " deg -> " + o.out_dir)
+                          .c_str());
+  if (out.result.status == vfsim::RunStatus::kFault)
+    std::fprintf(stderr, "fault at t = %s s: %s: %s\n", Fixed(out.result.fault_time_s, 4).c_str(),
+                 ToString(out.result.fault), out.result.fault_detail.c_str());
+  return ExitFor(out.result.status);
+}
+
+int Render(Options& o) {
+  vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
+  const vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
+  const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);
+  const std::unique_ptr<vfsim::RunRenderer> renderer = vfsim::PrepareRender(s, *robot, &o.render);
+  const vfsim::RunResult r = vfsim::RenderScenario(s, *robot, renderer.get(), o.render, &g_stop);
+  if (!o.render.video_path.empty())
+    std::printf("%s: %s, %ld frames -> %s\n", s.name.c_str(), ToString(r.status), renderer->frames(),
+                o.render.video_path.c_str());
+  else
+    std::printf("%s: still at t = %s s -> %s\n", s.name.c_str(), vfsim::Fixed(o.render.still_at_s, 4).c_str(),
+                o.render.still_path.c_str());
+  return ExitFor(r.status);
+}
+
+// The exit code of a sweep's rows: a fault or an interruption is 3.
+int ExitForRows(const std::vector<vfsim::SweepRow>& rows) {
+  for (const vfsim::SweepRow& r : rows)
+    if (!r.ran || r.summary.status != vfsim::RunStatus::kCompleted) return kFault;
+  return kOk;
+}
+
+int Sweep(Options& o) {
+  vfsim::SweepSpec spec;
+  spec.file = o.file;
+  spec.name = o.name;
+  spec.sets = o.sets;
+  for (const std::string& v : o.vary_texts) spec.varies.push_back(vfsim::ParseVary(v));
+  spec.design = o.design;
+  for (const std::string& b : o.bound_texts) spec.design.bounds.push_back(vfsim::ParseBound(b));
+  spec.trials = o.trials;
+  if (spec.varies.empty() && spec.design.samples == 0 && spec.trials == 1)
+    throw vfsim::InputError("sweep: nothing varied (allowed: --vary key=values, --sample N --bounds key=low:high, "
+                            "or --trials N above 1)");
+  vfsim::SweepOptions options;
+  options.jobs = o.jobs;
+  options.shard = vfsim::ParseShard(o.shard);
+  options.existing = Existing(o);
+  options.tty = o.tty;
+  options.progress_every_s = o.progress_every_s;
+  options.stop = &g_stop;
+  const vfsim::SweepResult r = vfsim::RunSweep(spec, options, o.out_dir);
+  vfsim::PrintSweepTable(r.columns, r.rows, std::cout);
+  return ExitForRows(r.rows);
+}
+
+int Merge(const Options& o) {
+  std::vector<std::string> columns;
+  const std::vector<vfsim::SweepRow> rows = vfsim::MergeSweeps(
+      o.merge_dirs, o.out_dir, Existing(o), &columns);
+  vfsim::PrintSweepTable(columns, rows, std::cout);
+  return ExitForRows(rows);
+}
+
+int Plot(Options& o) {
+  vfsim::ParseSize(o.plot_size, "--size", &o.plot.width, &o.plot.height);
+  const int n = vfsim::PlotRuns(o.plot);
+  std::printf("%d series -> %s\n", n, o.plot.out_png.c_str());
+  return kOk;
+}
+
+int Calibrate(const Options& o) {
+  const vfsim::Calibration c = vfsim::LoadCalibration(o.calibration_file);
+  if (o.write_fit && c.output.empty())
+    throw vfsim::InputError(o.calibration_file + ": --write needs the file's `output:` (allowed: output: FILE.yaml, "
+                            "relative to the calibration file)");
+  vfsim::PrepareOutputDir(o.calibration_dir, "-o", Existing(o), /*can_resume=*/false);
+  std::string command = "vfsim calibrate " + o.calibration_file + " -j " + std::to_string(o.calibrate_jobs);
+  if (o.write_fit) command += " --write";
+  try {
+    const vfsim::CalibrationResult r =
+        vfsim::RunCalibration(c, o.calibrate_jobs, o.calibration_dir, o.write_fit, command, std::cout, &g_stop);
+    if (r.stop_reason == "interrupted") {
+      std::fprintf(stderr, "vfsim: calibration interrupted after %d evaluations: nothing written\n", r.evaluations);
+      return kFault;
+    }
+  } catch (const vfsim::RenderError& e) {
+    std::fprintf(stderr, "vfsim: cannot render the objective's plot: %s (the fit is written)\n", e.what());
+    return kInternal;
+  }
+  return kOk;
+}
+
+int Schema(const Options& o) {
+  if (!o.schema_markdown && !o.schema_json && !o.schema_ticks) {
+    std::fprintf(stderr, "vfsim schema: one of --markdown, --json or --ticks is required\n");
+    return kBadInput;
+  }
+  if (o.schema_ticks) {
+    std::cout << vfsim::TickColumnsMarkdown();
+    return kOk;
+  }
+  const vfsim::FieldDoc root = vfsim::ScenarioSchema();
+  std::cout << (o.schema_json ? vfsim::SchemaJson(root) : vfsim::SchemaMarkdown(root));
+  return kOk;
+}
+
+}  // namespace
+
+namespace vfsim {
+
+int Main(int argc, char** argv) {
+  CLI::App app{"vfsim: virtual-fixture admittance control of a simulated PA10-6C (Castillo-Cruces & Wahrburg 2009)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("vfsim ") + VFSIM_VERSION + " (commit " + vfsim::GitCommit() + ")");
+  app.footer("Exit codes: 0 success, 2 bad input, 3 a run stopped on a fault or was interrupted, 1 cannot render (no OSMesa or ffmpeg) or an internal error.");
+  Options o;
+  CLI::App* run = AddRun(&app, &o);
+  CLI::App* render = AddRender(&app, &o);
+  CLI::App* sweep = AddSweep(&app, &o);
+  CLI::App* merge = AddMerge(&app, &o);
+  CLI::App* plot = AddPlot(&app, &o);
+  CLI::App* reproduce = AddReproduce(&app, &o);
+  CLI::App* calibrate = AddCalibrate(&app, &o);
+  CLI::App* schema = AddSchema(&app, &o);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  if (*render && o.render.still_path.empty() && o.render.video_path.empty()) {
+    std::fprintf(stderr, "vfsim render: one of --still PNG or --video MP4 is required\n");
+    return kBadInput;
+  }
+  // A video's ffmpeg that dies must not kill vfsim with SIGPIPE: the write fails instead.
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  o.tty = isatty(fileno(stderr));
+  try {
+    for (const std::string& p : o.plugins) {
+      vfsim::AllowPlugin(p);
+      vfsim::LoadPlugin(p, "--plugin");
+    }
+    if (*run) return Run(o);
+    if (*render) return Render(o);
+    if (*sweep) return Sweep(o);
+    if (*merge) return Merge(o);
+    if (*plot) return Plot(o);
+    if (*calibrate) return Calibrate(o);
+    if (*schema) return Schema(o);
+    if (*reproduce)
+      return vfsim::ReproducePaper(o.reproduce_dir, o.reproduce_trials, o.jobs, o.tty, &g_stop, std::cout,
+                                   !o.no_figures)
+                 ? kOk
+                 : kFault;
+  } catch (const vfsim::InputError& e) {
+    std::fprintf(stderr, "vfsim: %s\n", e.what());
+    return kBadInput;
+  } catch (const vfsim::RenderError& e) {
+    std::fprintf(stderr, "vfsim: cannot render: %s\n", e.what());
+    return kInternal;
+  } catch (const vfsim::OutputError& e) {  // a full disk, a file-size limit: named, not "internal"
+    std::fprintf(stderr, "vfsim: %s\n", e.what());
+    return kInternal;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vfsim: internal error: %s\n", e.what());
+    return kInternal;
+  }
+  return kInternal;
+}
+
+}  // namespace vfsim
