@@ -7,7 +7,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <dlfcn.h>
+
 #include <atomic>
+#include <optional>
 #include <sstream>
 
 #include "controller/admittance_controller.h"
@@ -15,6 +18,8 @@
 #include "controller/controller.h"
 #include "tools/scenario/build_info.h"
 #include "tools/experiment/experiment.h"
+#include "tools/experiment/output_dir.h"
+#include "tools/scenario/law_plugins.h"
 #include "tools/experiment/run_output.h"
 #include "tools/experiment/sweep.h"
 
@@ -47,28 +52,88 @@ class PyController : public Controller {
 };
 
 // The loop owns its law; a Python law stays owned by Python. This hands the
-// loop a borrowed one and keeps the Python object alive for the run.
+// loop a borrowed one and keeps the Python object alive for the run. Runs
+// release the GIL (a sweep's threads run their physics in parallel); a tick
+// of a Python law takes it, and no Python object outlives it unguarded.
 class Borrowed : public Controller {
  public:
-  Borrowed(Controller* law, py::object keep) : law_(law), keep_(std::move(keep)) {}
+  Borrowed(py::object law, std::atomic<bool>* interrupt) : keep_(std::move(law)), interrupt_(interrupt) {
+    law_ = keep_.cast<Controller*>();
+  }
+  ~Borrowed() override {
+    py::gil_scoped_acquire gil;
+    keep_ = py::object();
+  }
   // Ctrl-C in Python's law is the user's, not the law's fault: the run ends
-  // interrupted (the loop polls `interrupt`) and run() raises it again.
+  // interrupted (the loop polls `interrupt`) and the caller raises it again.
+  // Any other Python error is the law's: the loop records its first line.
   TickOutput Tick(const TickInput& in) override {
+    py::gil_scoped_acquire gil;
     try {
       return law_->Tick(in);
     } catch (py::error_already_set& e) {
-      if (!e.matches(PyExc_KeyboardInterrupt)) throw;
-      interrupt->store(true);
+      if (!e.matches(PyExc_KeyboardInterrupt)) throw std::runtime_error(e.what());
+      interrupt_->store(true);
       return TickOutput{};
     }
   }
-  void Reset() override { law_->Reset(); }
-  std::atomic<bool>* interrupt = nullptr;
+  void Reset() override {
+    py::gil_scoped_acquire gil;
+    law_->Reset();
+  }
 
  private:
-  Controller* law_;
   py::object keep_;
+  Controller* law_ = nullptr;
+  std::atomic<bool>* interrupt_;
 };
+
+// What the summary calls a Python law: its `name` attribute, else its class's.
+std::string LawName(const py::object& law) {
+  if (py::hasattr(law, "name")) return py::str(law.attr("name"));
+  return py::str(py::type::of(law).attr("__name__"));
+}
+
+// A Python law for one run (`law`: a Controller) or for each of a sweep's
+// points (`factory`: called with the point's Scenario, returns a Controller).
+CodeLaw PythonLaw(py::object law_or_factory, bool factory, std::atomic<bool>* interrupt) {
+  CodeLaw c;
+  c.from = "python";
+  if (!factory) {
+    if (!py::isinstance<Controller>(law_or_factory))
+      throw py::type_error("law: a vfsim.Controller (a subclass with tick(self, inp)), not " +
+                           std::string(py::str(py::type::of(law_or_factory).attr("__name__"))));
+    c.name = LawName(law_or_factory);
+    // One run: the same object (its state is the caller's to see afterwards).
+    auto shared = std::make_shared<py::object>(law_or_factory);
+    c.make = [shared, interrupt](const Scenario&) -> std::unique_ptr<Controller> {
+      py::gil_scoped_acquire gil;
+      return std::make_unique<Borrowed>(*shared, interrupt);
+    };
+    return c;
+  }
+  if (!PyCallable_Check(law_or_factory.ptr()))
+    throw py::type_error("law: a factory, called with each point's Scenario and returning a vfsim.Controller");
+  c.name = "";  // the caller's (vfsim.sweep's law_name)
+  auto shared = std::make_shared<py::object>(law_or_factory);
+  c.make = [shared, interrupt](const Scenario& s) -> std::unique_ptr<Controller> {
+    py::gil_scoped_acquire gil;
+    py::object law = (*shared)(s);
+    if (!py::isinstance<Controller>(law))
+      throw std::runtime_error("the law factory returned " + std::string(py::str(py::type::of(law).attr("__name__"))) +
+                               ", not a vfsim.Controller");
+    return std::make_unique<Borrowed>(law, interrupt);
+  };
+  return c;
+}
+
+// Python's Ctrl-C, held while C++ ran, raised now.
+void RaiseIfInterrupted(const std::atomic<bool>& interrupted) {
+  if (!interrupted) return;
+  PyErr_SetNone(PyExc_KeyboardInterrupt);
+  throw py::error_already_set();
+}
+
 
 // Every tick's ticks.csv columns, kept in memory.
 class TickArray : public TickSink {
@@ -89,28 +154,28 @@ class TickArray : public TickSink {
   std::vector<double> values_;
 };
 
-// run(scenario, law=None) -> (summary JSON text, ticks array)
-py::tuple Run(const Scenario& s, py::object law) {
-  std::unique_ptr<Borrowed> borrowed;
+// run(scenario, law=None, out="") -> (summary JSON text, ticks array, wall s).
+// out: the run folder `vfsim run -o` writes, with the law's name in it.
+py::tuple Run(const Scenario& s, py::object law, const std::string& out_dir, bool force) {
   std::atomic<bool> interrupted{false};
-  if (!law.is_none()) {
-    borrowed = std::make_unique<Borrowed>(law.cast<Controller*>(), law);
-    borrowed->interrupt = &interrupted;
-  }
+  std::optional<CodeLaw> code;
+  if (!law.is_none()) code = PythonLaw(law, false, &interrupted);
   const std::shared_ptr<const RobotModel> robot = LoadRobot(s);
   TickArray ticks;
   RunOutcome out;
-  if (borrowed) {
-    out = RunInMemory(s, *robot, &interrupted, &ticks, std::move(borrowed));  // the law needs the GIL: kept
-    if (interrupted) {
-      PyErr_SetNone(PyExc_KeyboardInterrupt);
-      throw py::error_already_set();
+  Scenario named = s;
+  if (code) named.law_name = code->name, named.law_from = code->from;
+  {
+    py::gil_scoped_release free;  // other Python threads may run; the law's ticks take the GIL
+    if (out_dir.empty()) {
+      out = RunInMemory(s, *robot, &interrupted, &ticks, code ? code->make(s) : nullptr);
+    } else {
+      PrepareOutputDir(out_dir, "out", force ? ExistingOutput::kForce : ExistingOutput::kRefuse, /*can_resume=*/false);
+      out = RunScenario(s, *robot, out_dir, &interrupted, &ticks, code ? &*code : nullptr);
     }
-  } else {
-    py::gil_scoped_release free;  // C++ only: other Python threads may run
-    out = RunInMemory(s, *robot, nullptr, &ticks);
   }
-  return py::make_tuple(SummaryJson(s, *robot, out.result, out.metrics), ticks.Take(), out.result.wall_time_s);
+  RaiseIfInterrupted(interrupted);
+  return py::make_tuple(SummaryJson(named, *robot, out.result, out.metrics), ticks.Take(), out.result.wall_time_s);
 }
 
 }  // namespace
@@ -197,13 +262,49 @@ PYBIND11_MODULE(_vfsim, m) {
       "The scenario's own law (the paper's, by control.mode), to call or to wrap");
 
   m.def("tick_columns", [] { return TickColumnNames(); });
-  m.def("run", &Run, py::arg("scenario"), py::arg("law") = py::none());
+  m.def("run", &Run, py::arg("scenario"), py::arg("law") = py::none(), py::arg("out") = "", py::arg("force") = false);
+  m.def(
+      "render",
+      [](const Scenario& s, py::object law, const std::string& video, const std::string& still, double at,
+         const std::string& size, double fps, const std::string& camera) {
+        RenderRequest req;
+        req.video_path = video, req.still_path = still, req.still_at_s = at, req.fps = fps, req.frame.camera = camera;
+        ParseSize(size, "size", &req.frame.width, &req.frame.height);
+        if (video.empty() == still.empty() && video.empty())
+          throw InputError("render: video= or still= (or both: allowed: a .mp4 and/or a .png path)");
+        std::atomic<bool> interrupted{false};
+        std::optional<CodeLaw> code;
+        if (!law.is_none()) code = PythonLaw(law, false, &interrupted);
+        const std::shared_ptr<const RobotModel> robot = LoadRobot(s);
+        std::unique_ptr<RunRenderer> renderer = PrepareRender(s, *robot, &req);
+        RunResult r;
+        {
+          py::gil_scoped_release free;
+          r = RenderScenario(s, *robot, renderer.get(), req, &interrupted, code ? &*code : nullptr);
+        }
+        RaiseIfInterrupted(interrupted);
+        return std::string(ToString(r.status));
+      },
+      py::arg("scenario"), py::arg("law"), py::arg("video"), py::arg("still"), py::arg("at"), py::arg("size"),
+      py::arg("fps"), py::arg("camera"));
+  m.def(
+      "load_plugin",
+      [](const std::string& path) {
+        // The plugin calls vfsim's code, which is in this module: its symbols
+        // become global (Python loads extension modules with RTLD_LOCAL).
+        Dl_info self;
+        if (dladdr(reinterpret_cast<void*>(&LawName), &self) && self.dli_fname)
+          dlopen(self.dli_fname, RTLD_NOW | RTLD_NOLOAD | RTLD_GLOBAL);
+        AllowPlugin(path);
+        LoadPlugin(path, "load_plugin(" + path + ")");
+      },
+      py::arg("path"));
 
   m.def(
       "sweep",
       [](const std::string& file, const std::string& name, const std::vector<std::string>& sets,
          const std::vector<std::string>& varies, int trials, int jobs, const std::string& out_dir, bool resume,
-         bool force) {
+         bool force, py::object law, const std::string& law_name) {
         SweepSpec spec;
         spec.file = file;
         spec.name = name;
@@ -214,8 +315,21 @@ PYBIND11_MODULE(_vfsim, m) {
         o.jobs = jobs;
         o.existing = resume ? ExistingOutput::kResume : force ? ExistingOutput::kForce : ExistingOutput::kRefuse;
         o.progress = false;
-        RunSweep(spec, o, out_dir);
+        std::atomic<bool> interrupted{false};
+        o.stop = &interrupted;
+        std::optional<CodeLaw> code;
+        if (!law.is_none()) {
+          code = PythonLaw(law, true, &interrupted);
+          code->name = law_name;
+          o.law = &*code;
+        }
+        {
+          py::gil_scoped_release free;  // the points' threads take the GIL for a Python law's ticks only
+          RunSweep(spec, o, out_dir);
+        }
+        RaiseIfInterrupted(interrupted);
       },
       py::arg("file"), py::arg("name"), py::arg("sets"), py::arg("vary"), py::arg("trials"), py::arg("jobs"),
-      py::arg("out_dir"), py::arg("resume"), py::arg("force"), py::call_guard<py::gil_scoped_release>());
+      py::arg("out_dir"), py::arg("resume"), py::arg("force"), py::arg("law") = py::none(),
+      py::arg("law_name") = "");
 }

@@ -90,5 +90,5 @@ endif()
 if(TARGET vfsim_python)
   add_test(NAME vfsim_python COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/python/tests -v)
   set_tests_properties(vfsim_python PROPERTIES LABELS cli TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VFSIM=$<TARGET_FILE:vfsim>;VFSIM_SOURCE=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VFSIM=$<TARGET_FILE:vfsim>;VFSIM_SOURCE=${PROJECT_SOURCE_DIR};VFSIM_TEST_PLUGIN=$<TARGET_FILE:vfsim_test_spring_plugin>")
 endif()

@@ -213,6 +213,104 @@ class PythonLaws(unittest.TestCase):
             self.assertIn("at t = 0.000 s", r.summary["fault"]["detail"])
 
 
+def spring_file(d, text=SPRING):
+    path = os.path.join(d, "spring.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+class PythonLawsWithEverything(unittest.TestCase):
+    """A Python law gets what a C++ one has: a run folder vfsim plot draws,
+    sweeps, renders, and its name in every summary."""
+
+    def test_a_python_laws_run_folder_names_it_and_vfsim_plot_draws_it(self):
+        with tempfile.TemporaryDirectory() as d:
+            s = vfsim.load(spring_file(d))
+            r = vfsim.run(s, law=SpringLaw(s), out=os.path.join(d, "run"))
+            self.assertEqual(r.summary["law"], "SpringLaw")
+            self.assertEqual(r.summary["law_from"], "python")
+            import json
+            with open(os.path.join(d, "run", "summary.json")) as f:
+                on_disk = json.load(f)
+            self.assertEqual(on_disk["law"], "SpringLaw")
+            # The folder's ticks are the ones returned (ticks.csv: 10 significant
+            # digits), and the spring worked.
+            ticks = np.genfromtxt(os.path.join(d, "run", "ticks.csv"), delimiter=",", names=True)
+            np.testing.assert_allclose(ticks["err_pos_mm"], r.ticks["err_pos_mm"], rtol=1e-9, atol=1e-12)
+            self.assertLess(ticks["err_pos_mm"][-1], 0.1)
+            out = subprocess.run([VFSIM, "plot", os.path.join(d, "run"), "-o", os.path.join(d, "p.png"),
+                                  "--kind", "error"], capture_output=True, text=True)
+            self.assertEqual(out.returncode, 0, out.stderr)
+            self.assertIn("1 series", out.stdout)
+            self.assertGreater(os.path.getsize(os.path.join(d, "p.png")), 1000)
+            # A law may name itself; a used folder is refused, replaced with force.
+            class Named(SpringLaw):
+                name = "capped_spring"
+            with self.assertRaisesRegex(vfsim.InputError, "out .*run"):
+                vfsim.run(s, law=Named(s), out=os.path.join(d, "run"))
+            r = vfsim.run(s, law=Named(s), out=os.path.join(d, "run"), force=True)
+            self.assertEqual(r.summary["law"], "capped_spring")
+
+    def test_a_sweep_builds_a_python_law_for_each_point(self):
+        with tempfile.TemporaryDirectory() as d:
+            made = []
+
+            def factory(s):
+                made.append(s.duration_s)
+                return SpringLaw(s, cap_mps=0.002)
+            vfsim.sweep(spring_file(d), os.path.join(d, "sw"), vary={"duration_s": [3, 4]}, jobs=2, law=factory,
+                        law_name="spring")
+            self.assertEqual(sorted(made), [3, 4])
+            import json
+            for point in ("duration_s=3__seed=1", "duration_s=4__seed=1"):
+                with open(os.path.join(d, "sw", point, "summary.json")) as f:
+                    summary = json.load(f)
+                self.assertEqual((summary["status"], summary["law"], summary["law_from"]),
+                                 ("completed", "spring", "python"))
+                # The spring brought the tool back (the scenario's own law leaves it 5 mm off).
+                self.assertLess(summary["metrics"]["err_pos_last_mm"], 0.5)
+
+    def test_a_python_law_renders(self):
+        with tempfile.TemporaryDirectory() as d:
+            s = vfsim.load(spring_file(d))
+            png = os.path.join(d, "end.png")
+            try:
+                status = vfsim.render(s, law=SpringLaw(s), still=png, at=1.0, size="320x240")
+            except RuntimeError as e:  # no OSMesa on this machine: the render tests say so
+                self.skipTest(str(e))
+            self.assertEqual(status, "completed")
+            with open(png, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            with self.assertRaisesRegex(vfsim.InputError, "video= or still="):
+                vfsim.render(s, law=SpringLaw(s))
+
+    def test_a_law_that_is_no_controller_is_a_type_error(self):
+        with self.assertRaisesRegex(TypeError, "law: a vfsim.Controller"):
+            vfsim.run(short(), law=lambda inp: None)
+
+
+@unittest.skipUnless(os.environ.get("VFSIM_TEST_PLUGIN"), "VFSIM_TEST_PLUGIN: a law plugin (tests/CMakeLists.txt)")
+class Plugins(unittest.TestCase):
+    def test_a_cpp_law_plugin_runs_from_python(self):
+        plugin = os.environ["VFSIM_TEST_PLUGIN"]
+        with tempfile.TemporaryDirectory() as d:
+            named = spring_file(d, SPRING + "control:\n  law: spring_to_path\n  plugin: %s\n" % plugin)
+            env = dict(os.environ)
+            env.pop("VFSIM_PLUGINS", None)
+            # A file alone does not load it (in a fresh interpreter: nothing loaded yet).
+            code = f"import vfsim\ntry:\n    vfsim.load({named!r})\nexcept vfsim.InputError as e:\n    print(e)"
+            out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+            self.assertIn("a scenario file alone never loads one", out.stdout, out.stderr)
+            self.assertIn("vfsim.load_plugin", out.stdout)
+            vfsim.load_plugin(plugin)
+            s = vfsim.load(named)
+            self.assertEqual(s.law_name, "spring_to_path")
+            r = vfsim.run(s)
+            self.assertEqual((r.status, r.summary["law"]), ("completed", "spring_to_path"))
+            self.assertLess(r.ticks["err_pos_mm"][-1], 0.5)
+
+
 class Sweeps(unittest.TestCase):
     def test_a_sweep_from_python_writes_what_the_program_writes(self):
         with tempfile.TemporaryDirectory() as d:

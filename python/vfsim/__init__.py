@@ -29,7 +29,7 @@ from ._vfsim import (  # noqa: F401  (the package's interface)
 )
 from . import _vfsim
 
-__all__ = ["load", "run", "sweep", "Run", "Controller", "TickInput", "TickOutput", "DeviationError",
+__all__ = ["load", "run", "sweep", "render", "load_plugin", "Run", "Controller", "TickInput", "TickOutput", "DeviationError",
            "ActiveLaw", "InputError", "Scenario", "paper_law", "tick_columns", "__version__", "git_commit"]
 
 
@@ -86,24 +86,51 @@ class Run:
         return pandas.DataFrame(self.array, columns=self.columns).set_index("t")
 
 
-def run(scenario, law=None):
-    """Runs a scenario (from load()) in memory; law: a Controller (a Python
-    subclass, or paper_law(s)) in place of the scenario's own."""
-    return Run(*_vfsim.run(scenario, law))
+def run(scenario, law=None, out=None, force=False):
+    """Runs a scenario (from load()); law: a Controller (a Python subclass, or
+    paper_law(s)) in place of the scenario's own, named in the summary by its
+    `name` attribute or its class. out: also write the run folder `vfsim run
+    -o` writes (scenario.yaml, ticks.csv, summary.json), new or empty, or
+    replaced with force=True if vfsim wrote it; `vfsim plot` draws it."""
+    return Run(*_vfsim.run(scenario, law, "" if out is None else str(out), force))
 
 
-def sweep(file, out, vary, name="", set=None, trials=1, jobs=0, resume=False, force=False):
+def render(scenario, law=None, video=None, still=None, at=-1, size="1280x720", fps=30, camera="overview"):
+    """`vfsim render`, with a Python law if given: video= an .mp4 of the run,
+    still= a .png at run time at (s; -1: the end), or both. Returns the run's
+    status."""
+    return _vfsim.render(scenario, law, "" if video is None else str(video), "" if still is None else str(still),
+                         at, size, fps, camera)
+
+
+def load_plugin(path):
+    """Loads a C++ law plugin (tools/scenario/law_plugin.h) and allows scenario
+    files to name it in control.plugin, as `vfsim --plugin PATH` does."""
+    _vfsim.load_plugin(str(path))
+
+
+def sweep(file, out, vary, name="", set=None, trials=1, jobs=0, resume=False, force=False, law=None, law_name=None):
     """`vfsim sweep` into the folder `out`: vary is {key: [values]} or a list of
     "key=values" (ranges as on the command line). Returns sweep.csv's rows as a
     pandas DataFrame when pandas is there, else as a list of dicts. jobs=0: the
-    cores this process may use."""
+    cores this process may use.
+
+    law: a factory, called with each point's Scenario, that returns a new
+    Controller for it (a Controller class taking the scenario works); named in
+    the summaries law_name, else the factory's `name` or `__name__`. The points
+    run in jobs threads: their physics in parallel, their Python ticks one at a
+    time under the GIL, so a Python law's sweep gains from jobs only as far as
+    the physics dominates (python/README.md)."""
     import csv
     import os
 
     if isinstance(vary, dict):
         vary = [f"{k}=" + ",".join(_text(v) for v in vs) for k, vs in vary.items()]
     jobs = jobs or len(os.sched_getaffinity(0))  # the cores this process may use, as the program's -j
-    _vfsim.sweep(str(file), name, _assignments(set), list(vary), trials, jobs, str(out), resume, force)
+    if law is not None and law_name is None:
+        law_name = getattr(law, "name", getattr(law, "__name__", type(law).__name__))
+    _vfsim.sweep(str(file), name, _assignments(set), list(vary), trials, jobs, str(out), resume, force, law,
+                 law_name or "")
     path = os.path.join(str(out), "sweep.csv")
     try:
         import pandas

@@ -39,7 +39,7 @@ cp "$spring" "$work/"
 "$vfsim" run "$named" -o "$work/refused" > /dev/null 2> "$work/refused.err"
 check "control.plugin alone: bad input (exit 2)" test $? -eq 2
 check "naming file, line and key, and how to allow it" \
-  grep -q "named.yaml:11: control.plugin: .*loading a plugin runs its code, so a scenario file alone never loads one (allowed: name it on the command line, \`--plugin" "$work/refused.err"
+  grep -q "named.yaml:11: control.plugin: .*loading a plugin runs its code, so a scenario file alone never loads one (allowed: \`--plugin .*\` on the command line, vfsim.load_plugin(path) in Python, or the path in \$VFSIM_PLUGINS)" "$work/refused.err"
 check "and writes nothing" test ! -e "$work/refused"
 VFSIM_PLUGINS="/nowhere.so:$work/$(basename "$spring")" "$vfsim" run "$named" -o "$work/allowed" > /dev/null 2>&1
 check "allowed by \$VFSIM_PLUGINS: completed" grep -q '"law": "spring_to_path"' "$work/allowed/summary.json"

@@ -56,15 +56,17 @@ std::string ResolvedScenarioText(const Scenario& s) {
          e.c_str() + "\n";
 }
 
-RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
-                       const std::atomic<bool>* stop, TickSink* also) {
+RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std::string& dir,
+                       const std::atomic<bool>* stop, TickSink* also, const CodeLaw* law) {
+  Scenario s = given;  // what the summary calls the law
+  if (law) s.law_name = law->name, s.law_from = law->from;
   fs::create_directories(dir);
   WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
   RunOutcome out;
   if (!s.record_ticks) fs::remove(dir + "/ticks.csv");  // no stale log beside a new summary
   {
     TickLog log(s.record_ticks ? dir + "/ticks.csv" : "");
-    ClosedLoop loop = MakeClosedLoop(s, robot);
+    ClosedLoop loop = MakeClosedLoop(s, robot, law ? law->make(given) : nullptr);
     TeeSink tee(&log, also);
     out.result = loop.Run(s.duration_s, &tee, stop);
     out.metrics = log.metrics();
@@ -145,8 +147,8 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
 }
 
 RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer* renderer,
-                         const RenderRequest& req, const std::atomic<bool>* stop) {
-  ClosedLoop loop = MakeClosedLoop(s, robot);
+                         const RenderRequest& req, const std::atomic<bool>* stop, const CodeLaw* law) {
+  ClosedLoop loop = MakeClosedLoop(s, robot, law ? law->make(s) : nullptr);
   // A still alone needs the run only up to its time, and one step past it.
   const double duration = req.video_path.empty() && !req.still_path.empty()
                               ? std::min(s.duration_s, req.still_at_s + 2 * robot.m()->opt.timestep)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,13 +30,22 @@ std::unique_ptr<Controller> MakeLaw(const Scenario& s);
 // scenario.yaml: the resolved scenario, every field, defaults filled.
 std::string ResolvedScenarioText(const Scenario& s);
 
+// A law given in code in place of the scenario's (a program's, Python's):
+// how to make one for a run of a scenario, and what the summary calls it.
+struct CodeLaw {
+  std::function<std::unique_ptr<Controller>(const Scenario&)> make;
+  std::string name;  // the summary's "law"
+  std::string from;  // the summary's "law_from" (e.g. "python"): scenario.yaml alone does not repeat the run
+};
+
 // Runs s into dir (created): scenario.yaml (resolved), ticks.csv (if
 // record.ticks), summary.json; and timing.json with the wall time, kept apart
 // so that the other files are byte-identical for the same scenario and seed.
 // `also` (may be null) sees every tick and state too: a renderer. It only
-// reads, so the files are the same with it or without it.
+// reads, so the files are the same with it or without it. `law` (may be
+// null) replaces the scenario's.
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
-                       const std::atomic<bool>* stop, TickSink* also = nullptr);
+                       const std::atomic<bool>* stop, TickSink* also = nullptr, const CodeLaw* law = nullptr);
 
 // Runs s with nothing written: the result and the metrics, every tick to
 // `also` (may be null), with `law` in place of the scenario's (null: its own).
@@ -69,6 +79,6 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
 // Runs s with only the renderer watching (no result folder); a still stops
 // the run at its time.
 RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer* renderer,
-                         const RenderRequest& req, const std::atomic<bool>* stop);
+                         const RenderRequest& req, const std::atomic<bool>* stop, const CodeLaw* law = nullptr);
 
 }  // namespace vfsim

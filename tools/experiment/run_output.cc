@@ -266,6 +266,8 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                 {"k_V", s.control.k_V_per_s}};
   j["mode"] = ToString(s.control.mode);
   j["law"] = s.law_name;
+  if (!s.law_from.empty()) j["law_from"] = s.law_from;
+  if (!s.plugin_path.empty()) j["law_plugin"] = s.plugin_path;
   if (const TargetMotion& tm = s.loop.target_motion; tm.moving()) {
     // Eq. (19) against where the target was, not where the navigation said.
     const double n = m.ticks ? static_cast<double>(m.ticks) : 1;

@@ -482,7 +482,7 @@ SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& o, const std::st
     SweepRun& r = result.runs[i];
     if (!r.resumed) {
       fs::remove_all(dir / r.point.dir_name);  // nothing of an older attempt stays beside the new run
-      r.outcome = RunScenario(r.scenario, *robot_of[i], (dir / r.point.dir_name).string(), o.stop);
+      r.outcome = RunScenario(r.scenario, *robot_of[i], (dir / r.point.dir_name).string(), o.stop, nullptr, o.law);
       r.ran = true;
     }
     progress.Done(r);

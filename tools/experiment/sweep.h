@@ -94,6 +94,7 @@ struct SweepOptions {
   bool progress = true, tty = false;
   double progress_every_s = 30;
   const std::atomic<bool>* stop = nullptr;
+  const CodeLaw* law = nullptr;  // in place of the scenario's (Python's vfsim.sweep(law=...)); null: its own
 };
 
 // A line of sweep.csv: a point, as its summary.json says.

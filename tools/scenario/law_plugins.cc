@@ -84,8 +84,9 @@ void LoadPlugin(const std::string& path, const std::string& where) {
   if (Contains(p.loaded, c)) return;
   if (!AllowedLocked(p, c))
     throw InputError(where + ": " + path +
-                     ": loading a plugin runs its code, so a scenario file alone never loads one (allowed: name it on "
-                     "the command line, `--plugin " + path + "`, or add it to $" + kPluginAllowEnv + ")");
+                     ": loading a plugin runs its code, so a scenario file alone never loads one (allowed: `--plugin " +
+                     path + "` on the command line, vfsim.load_plugin(path) in Python, or the path in $" +
+                     kPluginAllowEnv + ")");
   if (!fs::is_regular_file(c)) throw InputError(where + ": " + path + ": no such file (allowed: a law plugin, .so)");
   // The version it was built for, read from the file before it is loaded.
   std::string bytes;

@@ -53,7 +53,8 @@ struct Scenario {
   // control.law and its parameters (tools/scenario/law_registry.h); null: the
   // paper's laws (a Scenario built by hand).
   std::string law_name = "paper";
-  std::string plugin_path;  // control.plugin, absolute (empty: none); loaded by LoadScenario
+  std::string plugin_path;  // the plugin of the law (absolute; empty: none), loaded by LoadScenario
+  std::string law_from;     // a law given in code in its place: where from ("python"); empty: the scenario's
   std::shared_ptr<const LawDefinition> law;
   std::optional<HandSpec> hand;
   LoopConfig loop;
