@@ -32,6 +32,13 @@ check "no .part left behind" test ! -e "$work/v.mp4.part"
 "$vfsim" render "$short" --video "$work/v30.mp4" --size 160x120 > /dev/null
 check "2 s at the default 30 fps is 60 frames" test "$(frames "$work/v30.mp4")" -eq 60
 
+# A still and a video from one run: the still at its time, the video whole.
+"$vfsim" render "$short" --video "$work/both.mp4" --still "$work/both.png" --at 1 --size 160x120 > "$work/both.out"
+check "--still with --video exits 0" test $? -eq 0
+check "the video is whole (2 s at 30 fps)" test "$(frames "$work/both.mp4")" -eq 60
+check "the still is the one --still alone makes" bash -c "'$vfsim' render '$short' --still '$work/alone.png' --at 1 --size 160x120 > /dev/null && cmp -s '$work/alone.png' '$work/both.png'"
+check "both are reported" test "$(grep -c -- '->' "$work/both.out")" -eq 2
+
 # Rendering does not change the simulation.
 "$vfsim" run "$short" -o "$work/plain" > /dev/null
 "$vfsim" run "$short" -o "$work/filmed" --video "$work/filmed.mp4" --size 320x240 > /dev/null
@@ -75,7 +82,6 @@ bad "still not a .png" "(allowed: *.png)" render "$short" --still "$work/b5.jpg"
 bad "video not an .mp4" "(allowed: *.mp4)" render "$short" --video "$work/b6.avi"
 bad "still after the run" "--at 9 (allowed: 0 to the scenario's duration_s, 2)" render "$short" --still "$work/b7.png" --at 9
 bad "fps out of range" "--fps 0 (allowed: 1 to 240)" render "$short" --video "$work/b8.mp4" --fps 0
-bad "still and video at once" "excludes" render "$short" --still "$work/b9.png" --video "$work/b9.mp4"
 bad "neither still nor video" "one of --still PNG or --video MP4" render "$short"
 bad "run --video, unknown camera" "--camera ceiling" run "$short" -o "$work/b10" --video "$work/b10.mp4" --camera ceiling
 check "bad flags wrote nothing" bash -c "! ls -d '$work'/b[0-9]* >/dev/null 2>&1"

@@ -25,6 +25,14 @@ check "linspace(2,3,3) is 2 2.5 3" test "$(col "$work/lin/sweep.csv" 2)" = "2 2.
 check "a zero step is bad input (exit 2)" test $? -eq 2
 check "it names the flag and the forms allowed" grep -q -- "--vary control.k_V=1:0:2: .*allowed: v1,v2,..., first:step:last" "$work/r0.err"
 check "and writes nothing" test ! -e "$work/r0"
+"$vfsim" sweep "$short" --vary control.k_V=0:1 -o "$work/r01" 2> "$work/r01.err" > /dev/null
+check "first:last without a step: bad input (exit 2)" test $? -eq 2
+check "it shows the range form with a step" grep -q -- "--vary control.k_V=0:1: a range needs its step (allowed: first:step:last, e.g. control.k_V=0:0.1:1" "$work/r01.err"
+mkdir -p "$work/used" && touch "$work/used/x"
+"$vfsim" run "$short" -o "$work/used" 2> "$work/used.err" > /dev/null
+check "run into a used folder: bad input (exit 2)" test $? -eq 2
+check "run's refusal offers --force, not --resume (run has none)" \
+  bash -c "grep -q -- '--force to replace it' '$work/used.err' && ! grep -q -- '--resume' '$work/used.err'"
 
 # --vary seed: the trial seeds themselves, one seed column, plain folder names.
 "$vfsim" sweep "$short" --vary control.k_V=5 --vary seed=3,9 -o "$work/seed" > /dev/null 2>&1
@@ -133,9 +141,25 @@ if command -v parallel > /dev/null; then
   check "it says another shard" grep -q "another shard of it" "$work/wrongshard.err"
   "$vfsim" sweep "$short" "${full[@]}" -j 1 --shard 0/3 -o "$work/shard.0" --resume > /dev/null 2> "$work/rightshard.err"
   check "--resume of a finished shard runs nothing" bash -c "! grep -q '^vfsim: \[' '$work/rightshard.err'"
+  # A point lost from a shard: the merge names it and writes nothing, or
+  # merges it as not_run when asked.
+  rm -r "$work/shard.1/control.k_V=1__seed=2"
+  "$vfsim" merge "$work/shard.0" "$work/shard.1" "$work/shard.2" -o "$work/lost" > /dev/null 2> "$work/lost.err"
+  check "merge with a point missing: bad input (exit 2)" test $? -eq 2
+  check "it names the point and the ways on" \
+    grep -q "1 of 6 points have no summary.json: .*shard.1/control.k_V=1__seed=2 (allowed: run their shard again with \`vfsim sweep ... --resume\`, or \`--allow-missing\` to merge them as not_run)" "$work/lost.err"
+  check "and writes nothing" test ! -e "$work/lost"
+  "$vfsim" merge "$work/shard.0" "$work/shard.1" "$work/shard.2" -o "$work/lost" --allow-missing > /dev/null 2>&1
+  check "--allow-missing: exit 3 (a point did not run)" test $? -eq 3
+  check "--allow-missing: the point is a not_run row" grep -q '^control.k_V=1__seed=2,"1",2,not_run,' "$work/lost/sweep.csv"
 else
   check "GNU parallel is installed (tools/setup.sh)" false
 fi
+for script in parallel_sweep slurm_sweep; do
+  "$src/tools/cluster/$script.sh" --help > "$work/$script.help" 2>&1
+  check "$script.sh --help: exit 0" test $? -eq 0
+  check "$script.sh --help: its usage" grep -q "^Usage: tools/cluster/$script.sh -n N -o OUT" "$work/$script.help"
+done
 
 # The Slurm route with a stand-in sbatch that runs each job at once, the array's
 # tasks with the variables Slurm sets: the scripts' plumbing, not Slurm itself.

@@ -8,6 +8,8 @@
 #   system, as on a cluster) and have vfsim at PATH. Without it, the shards
 #   run here, N at a time. A failed shard fails the whole; rerun this same
 #   command with --resume among the sweep options to finish it.
+#   A law plugin goes among the sweep options, --plugin PATH: every shard
+#   loads it (on other hosts, at the same path). -h, --help: this text.
 set -euo pipefail
 n="" out="" logins="" vfsim="$(cd "$(dirname "$0")/../.." && pwd)/build/vfsim"
 while (($#)); do
@@ -16,8 +18,9 @@ while (($#)); do
     -o) out=$2; shift 2 ;;
     --sshloginfile) logins=$2; shift 2 ;;
     --vfsim) vfsim=$2; shift 2 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; break ;;
-    *) echo "parallel_sweep.sh: unknown option $1 (allowed: -n N -o OUT [--sshloginfile FILE] [--vfsim PATH] -- SCENARIO ...)" >&2; exit 2 ;;
+    *) echo "parallel_sweep.sh: unknown option $1 (allowed: -n N -o OUT [--sshloginfile FILE] [--vfsim PATH] -- SCENARIO ...; --help)" >&2; exit 2 ;;
   esac
 done
 if [[ ! $n =~ ^[1-9][0-9]*$ || -z $out || $# -lt 1 ]]; then

@@ -8,6 +8,8 @@
 #   --cpus-per-task: each shard runs on the cores Slurm gives it). Prints the
 #   two job ids. A shard that failed: resubmit with --resume among the sweep
 #   options; completed points are kept.
+#   A law plugin goes among the sweep options, --plugin PATH: every shard
+#   loads it (on other hosts, at the same path). -h, --help: this text.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 n="" out="" extra="" vfsim="$(cd "$here/../.." && pwd)/build/vfsim"
@@ -17,8 +19,9 @@ while (($#)); do
     -o) out=$2; shift 2 ;;
     --vfsim) vfsim=$2; shift 2 ;;
     --sbatch) extra=$2; shift 2 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; exit 0 ;;
     --) shift; break ;;
-    *) echo "slurm_sweep.sh: unknown option $1 (allowed: -n N -o OUT [--vfsim PATH] [--sbatch OPTIONS] -- SCENARIO ...)" >&2; exit 2 ;;
+    *) echo "slurm_sweep.sh: unknown option $1 (allowed: -n N -o OUT [--vfsim PATH] [--sbatch OPTIONS] -- SCENARIO ...; --help)" >&2; exit 2 ;;
   esac
 done
 if [[ ! $n =~ ^[1-9][0-9]*$ || -z $out || $# -lt 1 ]]; then

@@ -96,6 +96,15 @@ Vary ParseVary(const std::string& text) {
   Vary v{text.substr(0, eq), {}};
   const std::string spec = text.substr(eq + 1);
   if (!ParseRange(text, spec, &v.values)) {
+    // Two numbers with a colon look like a range missing its step.
+    if (const auto colon = spec.find(':'); colon != std::string::npos && spec.find(':', colon + 1) == std::string::npos &&
+                                           spec.find_first_of(",[{") == std::string::npos) {
+      double a = 0, b = 0;
+      if (ParseDouble(spec.substr(0, colon), &a) && ParseDouble(spec.substr(colon + 1), &b))
+        throw InputError("--vary " + text + ": a range needs its step (allowed: first:step:last, e.g. " + v.key + "=" +
+                         spec.substr(0, colon) + ":" + ShortestDecimal((b - a) / 10) + ":" + spec.substr(colon + 1) +
+                         ", or linspace(first,last,n), or v1,v2,...)");
+    }
     int depth = 0;
     std::string cur;
     for (char c : spec) {
@@ -499,7 +508,7 @@ std::vector<SweepPoint> ReadSweepPoints(const std::string& dir, std::vector<std:
 }
 
 std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir,
-                                  ExistingOutput existing, std::vector<std::string>* columns) {
+                                  ExistingOutput existing, std::vector<std::string>* columns, bool allow_missing) {
   std::optional<ordered_json> sweep;
   std::vector<std::string> shard_of;
   int count = 0;
@@ -530,6 +539,21 @@ std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const st
     if (fs::exists(out_dir) && fs::equivalent(d, out_dir))
       throw InputError("-o " + out_dir + ": is one of the shards (allowed: a new folder)");
   const std::vector<SweepPoint> points = PointsOf(*sweep, fs::path(dirs.front()) / "sweep.json", columns);
+  // Every point's summary, or the merge says which are missing before writing anything.
+  std::vector<std::string> missing;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const fs::path from = fs::path(shard_of[i % static_cast<std::size_t>(count)]) / points[i].dir_name;
+    if (!fs::exists(from / "summary.json")) missing.push_back(from.string());
+  }
+  if (!missing.empty() && !allow_missing) {
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 5; ++i) list += (i ? ", " : "") + missing[i];
+    if (missing.size() > 5) list += ", ... (" + std::to_string(missing.size()) + " in all)";
+    throw InputError(std::to_string(missing.size()) + " of " + std::to_string(points.size()) +
+                     " points have no summary.json: " + list +
+                     " (allowed: run their shard again with `vfsim sweep ... --resume`, or `--allow-missing` to "
+                     "merge them as not_run)");
+  }
   PrepareOutputDir(out_dir, "-o", existing);
   const fs::path out(out_dir);
   std::vector<SweepRow> rows;

@@ -129,9 +129,12 @@ std::vector<SweepPoint> ReadSweepPoints(const std::string& dir, std::vector<std:
 
 // Gathers shard folders of one sweep (every shard exactly once) into out_dir:
 // the points' folders copied, sweep.json and sweep.csv as one machine writes
-// them. InputError if they are not the shards of one sweep.
+// them. InputError if they are not the shards of one sweep, or if a point
+// has no summary.json (a shard interrupted or lost), naming the points,
+// unless allow_missing: then they are rows `not_run`.
 std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const std::string& out_dir,
-                                  ExistingOutput existing, std::vector<std::string>* columns);
+                                  ExistingOutput existing, std::vector<std::string>* columns,
+                                  bool allow_missing = false);
 
 // Mean +- std of each point's runs over its seeds, to `out`.
 void PrintSweepTable(const std::vector<std::string>& columns, const std::vector<SweepRow>& rows, std::ostream& out);

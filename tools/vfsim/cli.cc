@@ -56,7 +56,7 @@ struct Options {
   int reproduce_trials = 5;
   vfsim::Design design;
   std::string shard = "0/1";
-  bool resume = false, force = false;
+  bool resume = false, force = false, allow_missing = false;
   double progress_every_s = 30;
   vfsim::PlotRequest plot;
   std::string reproduce_dir = VFSIM_SOURCE_DIR "/results";
@@ -125,8 +125,7 @@ CLI::App* AddRender(CLI::App* app, Options* o) {
   render->add_option("--at", o->render.still_at_s, "run time of the still, s (default: the end)")
       ->needs(still)
       ->check(CLI::Range(0.0, 36000.0));
-  CLI::Option* video = render->add_option("--video", o->render.video_path, "write an H.264 .mp4 of the run");
-  still->excludes(video);
+  render->add_option("--video", o->render.video_path, "write an H.264 .mp4 of the run (with --still: both, one run)");
   AddPictureOptions(render, o);
   render->footer(
       "Examples:\n"
@@ -176,6 +175,8 @@ CLI::App* AddMerge(CLI::App* app, Options* o) {
       ->check(CLI::ExistingDirectory);
   merge->add_option("-o,--output", o->out_dir, "output folder, new or empty")->required();
   merge->add_flag("--force", o->force, "replace -o if vfsim wrote it");
+  merge->add_flag("--allow-missing", o->allow_missing,
+                  "merge points without a summary.json (an interrupted shard) as not_run rows, exit 3");
   merge->footer("Example:\n  vfsim merge out/kd.0 out/kd.1 -o out/kd");
   return merge;
 }
@@ -287,7 +288,7 @@ int Render(Options& o) {
   if (!o.render.video_path.empty())
     std::printf("%s: %s, %ld frames -> %s\n", s.name.c_str(), ToString(r.status), renderer->frames(),
                 o.render.video_path.c_str());
-  else
+  if (!o.render.still_path.empty())
     std::printf("%s: still at t = %s s -> %s\n", s.name.c_str(), vfsim::Fixed(o.render.still_at_s, 4).c_str(),
                 o.render.still_path.c_str());
   return ExitFor(r.status);
@@ -327,7 +328,7 @@ int Sweep(Options& o) {
 int Merge(const Options& o) {
   std::vector<std::string> columns;
   const std::vector<vfsim::SweepRow> rows = vfsim::MergeSweeps(
-      o.merge_dirs, o.out_dir, Existing(o), &columns);
+      o.merge_dirs, o.out_dir, Existing(o), &columns, o.allow_missing);
   vfsim::PrintSweepTable(columns, rows, std::cout);
   return ExitForRows(rows);
 }
