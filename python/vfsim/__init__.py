@@ -95,7 +95,7 @@ def run(scenario, law=None, out=None, force=False):
     return Run(*_vfsim.run(scenario, law, "" if out is None else str(out), force))
 
 
-def render(scenario, law=None, video=None, still=None, at=-1, size="1280x720", fps=30, camera="overview"):
+def render(scenario, law=None, video=None, still=None, at=-1, size="1280x720", fps=30, camera="workspace"):
     """`vfsim render`, with a Python law if given: video= an .mp4 of the run,
     still= a .png at run time at (s; -1: the end), or both. Returns the run's
     status."""

@@ -5,6 +5,7 @@ find_path(LODEPNG_INCLUDE_DIR lodepng.h REQUIRED)    # liblodepng-dev
 find_library(LODEPNG_LIBRARY lodepng REQUIRED)
 add_library(vfsim_render
   offscreen_renderer.cc
+  camera_view.cc
   heat_map.cc
   path_plot.cc
   plot.cc

@@ -2,6 +2,7 @@
 
 #include "controller/number_format.h"
 
+#include "controller/boundary.h"
 #include "controller/path.h"
 
 #include <algorithm>
@@ -47,6 +48,10 @@ constexpr float kAxisFixRgba[4] = {0.95f, 0.25f, 0.85f, 0.8f};
 constexpr float kTraceRgba[4] = {1.0f, 0.85f, 0.1f, 1};
 // Not red: red is the target's x axis. Black: no other decor, link or wall is.
 constexpr float kForceRgba[4] = {0.05f, 0.05f, 0.05f, 1};
+// Boundaries: rose where the tool may not go (not the handle's orange), green where it must stay.
+constexpr float kKeepOutRgba[4] = {0.95f, 0.2f, 0.3f, 0.25f};
+constexpr float kKeepInRgba[4] = {0.3f, 0.9f, 0.3f, 0.2f};
+constexpr float kBoundaryHalfSize = 0.2f;  // m of an infinite plane or cylinder drawn either side of the target
 
 }  // namespace
 
@@ -58,6 +63,10 @@ std::vector<SceneDecor::KeyEntry> SceneDecor::Key(const VirtualFixture& fixture)
   else if (p == 1) key.push_back({"the allowed line", kLineRgba});
   else if (p == 2) key.push_back({"the allowed plane", kLineRgba});
   if (k > 0 && k < 3) key.push_back({"allowed rotation axes", kAxisFixRgba});
+  bool keep_out = false, keep_in = false;
+  for (const Boundary& b : fixture.boundaries()) (b.spec().side == BoundarySide::kKeepOut ? keep_out : keep_in) = true;
+  if (keep_out) key.push_back({"keep-out boundary", kKeepOutRgba});
+  if (keep_in) key.push_back({"keep-in boundary", kKeepInRgba});
   key.push_back({"TCP trace", kTraceRgba});
   key.push_back({"hand force", kForceRgba});
   return key;
@@ -99,6 +108,27 @@ void SceneDecor::Add(OffscreenRenderer* r, const VirtualFixture& fixture, const 
               p_tar + 0.6f * kFixtureHalfLength * a, kAxisFixRgba);
   }
 
+  // Every boundary, translucent, where it stands now: a plane as a square
+  // about the target's foot on it, a ball, a cylinder about the target's foot
+  // on its axis (the region is infinite; kBoundaryHalfSize of it is drawn).
+  for (const Boundary& b : fixture.boundaries()) {
+    const BoundarySpec& s = b.spec();
+    const bool moves = s.frame == UnitFrame::kTarget;
+    const Vec3 point = moves ? Vec3(p_tar + R_tar * s.point_m) : s.point_m;
+    const float* rgba = s.side == BoundarySide::kKeepOut ? kKeepOutRgba : kKeepInRgba;
+    if (s.shape == BoundaryShape::kHalfSpace) {
+      const Vec3 n = (moves ? Vec3(R_tar * s.normal) : s.normal).normalized();
+      const Vec3 foot = p_tar - (p_tar - point).dot(n) * n;
+      Shape(r, mjGEOM_BOX, Vec3(kBoundaryHalfSize, kBoundaryHalfSize, 0.0008), foot, FrameWithZ(n), rgba);
+    } else if (s.shape == BoundaryShape::kSphere) {
+      Shape(r, mjGEOM_SPHERE, Vec3::Constant(s.radius_m), point, Mat3::Identity(), rgba);
+    } else {
+      const Vec3 a = (moves ? Vec3(R_tar * s.axis) : s.axis).normalized();
+      const Vec3 foot = point + (p_tar - point).dot(a) * a;
+      Shape(r, mjGEOM_CYLINDER, Vec3(s.radius_m, s.radius_m, kBoundaryHalfSize), foot, FrameWithZ(a), rgba);
+    }
+  }
+
   for (std::size_t i = 1; i < trace.size(); ++i)
     Connector(r, mjGEOM_LINE, 3, trace[i - 1], trace[i], kTraceRgba);
 
@@ -120,7 +150,15 @@ RunRenderer::RunRenderer(const RobotModel& robot, const VirtualFixture& fixture,
       fixture_(fixture),
       options_(options),
       renderer_(robot.m(), options.width, options.height, options.look),
-      camera_(renderer_.Camera(options.camera)) {}
+      camera_(renderer_.Camera(options.camera)) {
+  if (options.view) {
+    camera_.type = mjCAMERA_FREE;
+    for (int i = 0; i < 3; ++i) camera_.lookat[i] = options.view->lookat[i];
+    camera_.distance = options.view->distance_m;
+    camera_.azimuth = options.view->azimuth_deg;
+    camera_.elevation = options.view->elevation_deg;
+  }
+}
 
 void RunRenderer::StartVideo(const std::string& mp4_path, double fps) {
   if (!(fps >= 1 && fps <= 240)) throw std::invalid_argument("fps " + std::to_string(fps) + " (allowed: 1 to 240)");

@@ -11,6 +11,7 @@
 
 #include "controller/virtual_fixture.h"
 #include "sim/closed_loop.h"
+#include "sim/render/camera_view.h"
 #include "sim/render/offscreen_renderer.h"
 
 namespace vfsim {
@@ -18,6 +19,7 @@ namespace vfsim {
 struct FrameOptions {
   int width = 1280, height = 720;
   std::string camera = "overview";  // a camera of the model, or "free"
+  std::optional<FreeView> view;     // a free camera's view (camera "free"); none: MuJoCo's default
   RenderLook look;
   std::string title;                // shown top left, e.g. the scenario's name
 };

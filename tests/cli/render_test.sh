@@ -32,6 +32,23 @@ check "no .part left behind" test ! -e "$work/v.mp4.part"
 "$vfsim" render "$short" --video "$work/v30.mp4" --size 160x120 > /dev/null
 check "2 s at the default 30 fps is 60 frames" test "$(frames "$work/v30.mp4")" -eq 60
 
+# A free camera aimed from the command line, and the default workspace camera.
+"$vfsim" render "$short" --still "$work/aim.png" --at 1 --size 160x120 --camera free --look-at 0.62,0,0.55 \
+  --distance 0.8 --azimuth 90 --elevation -10 > /dev/null
+check "--camera free --look-at --distance --azimuth --elevation: exit 0" test $? -eq 0
+"$vfsim" render "$short" --still "$work/aim2.png" --at 1 --size 160x120 --camera free --look-at 0.62,0,0.55 \
+  --distance 0.8 --azimuth 180 --elevation -10 > /dev/null
+check "another azimuth, another picture" bash -c "! cmp -s '$work/aim.png' '$work/aim2.png'"
+"$vfsim" render "$short" --still "$work/ws.png" --at 1 --size 160x120 > /dev/null
+"$vfsim" render "$short" --still "$work/ws2.png" --at 1 --size 160x120 --camera workspace > /dev/null
+check "the default camera is the workspace's" cmp -s "$work/ws.png" "$work/ws2.png"
+"$vfsim" render "$short" --still "$work/bad.png" --camera overview --azimuth 10 > /dev/null 2> "$work/aimbad.err"
+check "aiming a model's camera: bad input (exit 2)" test $? -eq 2
+check "it says what aims what" grep -q -- "--look-at, --distance, --azimuth and --elevation aim a free camera, not the model's camera overview (allowed: --camera free or workspace)" "$work/aimbad.err"
+"$vfsim" render "$short" --still "$work/bad.png" --camera free --elevation 120 > /dev/null 2> "$work/elbad.err"
+check "an elevation past the pole: bad input naming the range" grep -q -- "--elevation 120 (allowed: -90 to 90 deg)" "$work/elbad.err"
+check "and nothing written" test ! -e "$work/bad.png"
+
 # A still and a video from one run: the still at its time, the video whole.
 "$vfsim" render "$short" --video "$work/both.mp4" --still "$work/both.png" --at 1 --size 160x120 > "$work/both.out"
 check "--still with --video exits 0" test $? -eq 0
@@ -76,7 +93,7 @@ bad() {  # bad "what" "expected message" args...
 bad "tiny size" "--size 8x8 (allowed: WxH" render "$short" --still "$work/b1.png" --size 8x8
 bad "size not WxH" "--size big (allowed: WxH" render "$short" --still "$work/b2.png" --size big
 bad "odd video size" "even width and height" render "$short" --video "$work/b3.mp4" --size 321x240
-bad "unknown camera" "--camera ceiling (allowed: free, overview, side, translational, pivot)" \
+bad "unknown camera" "--camera ceiling (allowed: workspace, free, overview, side, translational, pivot)" \
   render "$short" --still "$work/b4.png" --camera ceiling
 bad "still not a .png" "(allowed: *.png)" render "$short" --still "$work/b5.jpg"
 bad "video not an .mp4" "(allowed: *.mp4)" render "$short" --video "$work/b6.avi"

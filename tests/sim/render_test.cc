@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 #include <lodepng.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
 
+#include "controller/boundary.h"
+#include "sim/render/camera_view.h"
 #include "sim/render/plot.h"
+#include "sim/render/run_renderer.h"
 #include "sim/robot_model.h"
 
 namespace vfsim {
@@ -89,6 +93,89 @@ TEST_F(RenderTest, BadSizeAndUnknownCameraAreRefusedByName) {
               std::string::npos)
         << e.what();
   }
+}
+
+// The workspace camera: every point of the workspace inside the picture,
+// and the workspace filling a good part of it (not 5 % of it, as a camera
+// placed for the whole arm shows a 30 cm stroke).
+TEST(CameraViewTest, TheWorkspaceFillsThePictureAndStaysInIt) {
+  const double fovy = 45, aspect = 16.0 / 9.0;
+  // The translational experiment's: the target, a 150 mm stroke along y and back.
+  const std::vector<Vec3> stroke{Vec3(0.621, 0, 0.548), Vec3(0.621, 0.15, 0.548), Vec3(0.621, -0.15, 0.548)};
+  // Azimuth 90 looks along the stroke (foreshortened): in the picture, not spanning it.
+  for (const double azimuth : {138.0, 90.0, 200.0}) {
+    for (const double elevation : {-23.0, -60.0, 10.0}) {
+      const FreeView v = FrameWorkspace(stroke, fovy, aspect, azimuth, elevation);
+      double lo_x = 1, hi_x = -1, lo_y = 1, hi_y = -1;
+      for (const Vec3& p : stroke) {
+        double x = 0, y = 0;
+        ASSERT_TRUE(ProjectToPicture(v, fovy, aspect, p, &x, &y));
+        EXPECT_LT(std::abs(x), 0.95) << azimuth << " " << elevation;
+        EXPECT_LT(std::abs(y), 0.95) << azimuth << " " << elevation;
+        lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x), lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+      }
+      // Seen obliquely (48 deg off the stroke at azimuth 138) it spans a
+      // quarter of the picture's width or more (2 units; the 20 cm minimum
+      // radius keeps some of the arm in view, and a 16:9 picture leaves
+      // room at the sides); the overview camera, 1.9 m away, a tenth.
+      if (azimuth != 90.0) {
+        EXPECT_GT(hi_x - lo_x, 0.5) << azimuth << " " << elevation;
+      }
+    }
+  }
+  // A wide workspace: the distance grows with it, and it still fits.
+  const std::vector<Vec3> wide{Vec3(0.2, -0.8, 0.3), Vec3(0.9, 0.8, 0.9)};
+  const FreeView w = FrameWorkspace(wide, fovy, aspect, 138, -23);
+  for (const Vec3& p : wide) {
+    double x = 0, y = 0;
+    ASSERT_TRUE(ProjectToPicture(w, fovy, aspect, p, &x, &y));
+    EXPECT_LT(std::abs(x), 1.0);
+    EXPECT_LT(std::abs(y), 1.0);
+  }
+  EXPECT_GT(w.distance_m, FrameWorkspace(stroke, fovy, aspect, 138, -23).distance_m);
+}
+
+// Every boundary is drawn where it is: a ball as a sphere of its radius, a
+// plane as a thin square through the target's foot on it, a cylinder along its axis.
+TEST_F(RenderTest, BoundariesAreDrawnAsTranslucentShapes) {
+  OffscreenRenderer r(robot.m(), 64, 64);
+  DataPtr d = robot.MakeData();
+  mj_forward(robot.m(), d.get());
+  BoundarySpec ball, wall, tube;
+  ball.shape = BoundaryShape::kSphere, ball.side = BoundarySide::kKeepIn;
+  ball.point_m = Vec3(0.6, 0, 0.5), ball.radius_m = 0.1;
+  wall.point_m = Vec3(0, 0.05, 0), wall.normal = Vec3(0, 2, 0);
+  tube.shape = BoundaryShape::kCylinder, tube.point_m = Vec3(0.6, 0, 0), tube.axis = Vec3(0, 0, 1), tube.radius_m = 0.03;
+  VirtualFixture fixture({});
+  fixture.SetBoundaries({Boundary(ball, "b0"), Boundary(wall, "b1"), Boundary(tube, "b2")});
+  TickRecord rec;
+  rec.target_B.p_B = Vec3(0.62, 0, 0.55);
+  mjvCamera cam = r.Camera("overview");
+  r.BeginScene(d.get(), &cam);
+  const int before = r.scene()->ngeom;
+  SceneDecor::Add(&r, fixture, rec, {}, Vec3::Zero());
+  std::vector<const mjvGeom*> translucent;
+  for (int i = before; i < r.scene()->ngeom; ++i)
+    if (r.scene()->geoms[i].rgba[3] < 0.5f) translucent.push_back(&r.scene()->geoms[i]);
+  // The fixture's point (no units) is a small translucent sphere too: 4 in all.
+  ASSERT_EQ(translucent.size(), 4u);
+  const mjvGeom& s = *translucent[1];
+  EXPECT_EQ(s.type, mjGEOM_SPHERE);
+  EXPECT_FLOAT_EQ(s.size[0], 0.1f);
+  EXPECT_FLOAT_EQ(s.pos[0], 0.6f);
+  const mjvGeom& plane = *translucent[2];
+  EXPECT_EQ(plane.type, mjGEOM_BOX);
+  EXPECT_NEAR(plane.pos[1], 0.05, 1e-6);  // on the plane y = 0.05
+  EXPECT_NEAR(plane.pos[0], 0.62, 1e-6);  // at the target's foot on it
+  EXPECT_NEAR(std::abs(plane.mat[5]), 1.0, 1e-6);  // its thin axis (z column) along the normal, y
+  const mjvGeom& cyl = *translucent[3];
+  EXPECT_EQ(cyl.type, mjGEOM_CYLINDER);
+  EXPECT_FLOAT_EQ(cyl.size[0], 0.03f);
+  EXPECT_NEAR(cyl.pos[2], 0.55, 1e-6);  // about the target's height on its axis
+  // The key names both kinds.
+  std::string names;
+  for (const SceneDecor::KeyEntry& k : SceneDecor::Key(fixture)) names += std::string(k.name) + ";";
+  EXPECT_NE(names.find("keep-out boundary;keep-in boundary;"), std::string::npos) << names;
 }
 
 TEST(PlotTest, ThinningKeepsEveryPeak) {

@@ -1,10 +1,15 @@
 // Running one scenario, and sweeps of them.
 #include "tools/experiment/experiment.h"
 
+#include "controller/boundary.h"
+#include "controller/path.h"
+#include "sim/kinematics.h"
+#include "sim/render/camera_view.h"
 #include "tools/experiment/parallel.h"
 #include "tools/scenario/text_file.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -128,11 +133,36 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
   }
   if (req->frame.title.empty()) req->frame.title = s.name;
   {  // the camera, before any OSMesa: a bad name is bad input on any machine
-    const std::vector<std::string> names = OffscreenRenderer::CameraNames(robot.m());
+    std::vector<std::string> names = OffscreenRenderer::CameraNames(robot.m());
+    names.insert(names.begin(), kWorkspaceCamera);
     if (std::find(names.begin(), names.end(), req->frame.camera) == names.end()) {
       std::string allowed;
       for (const std::string& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
       throw InputError(req->names.camera + " " + req->frame.camera + " (allowed: " + allowed + ")");
+    }
+    const bool free = req->frame.camera == "free" || req->frame.camera == kWorkspaceCamera;
+    const bool aimed = req->look_at || req->distance_m || req->azimuth_deg || req->elevation_deg;
+    if (aimed && !free)
+      throw InputError(req->names.look_at + ", " + req->names.distance + ", " + req->names.azimuth + " and " +
+                       req->names.elevation + " aim a free camera, not the model's camera " + req->frame.camera +
+                       " (allowed: " + req->names.camera + " free or " + kWorkspaceCamera + ")");
+    if (req->distance_m && !(*req->distance_m > 0.01 && *req->distance_m <= 100))
+      throw InputError(req->names.distance + " " + ShortestDecimal(*req->distance_m) + " (allowed: 0.01 to 100 m)");
+    if (req->elevation_deg && !(*req->elevation_deg >= -90 && *req->elevation_deg <= 90))
+      throw InputError(req->names.elevation + " " + ShortestDecimal(*req->elevation_deg) + " (allowed: -90 to 90 deg)");
+    if (req->azimuth_deg && !std::isfinite(*req->azimuth_deg))
+      throw InputError(req->names.azimuth + ": not a number (allowed: degrees)");
+    if (req->look_at && !req->look_at->allFinite())
+      throw InputError(req->names.look_at + ": not numbers (allowed: X,Y,Z in m)");
+    if (free) {
+      FreeView v;
+      const double azimuth = req->azimuth_deg.value_or(v.azimuth_deg), elevation = req->elevation_deg.value_or(v.elevation_deg);
+      v = FrameWorkspace(WorkspacePoints(s, robot), robot.m()->vis.global.fovy,
+                         static_cast<double>(req->frame.width) / req->frame.height, azimuth, elevation);
+      if (req->look_at) v.lookat = *req->look_at;
+      if (req->distance_m) v.distance_m = *req->distance_m;
+      req->frame.view = v;
+      req->frame.camera = "free";
     }
   }
   for (const std::string* path : {&req->video_path, &req->still_path}) {
@@ -144,6 +174,28 @@ std::unique_ptr<RunRenderer> PrepareRender(const Scenario& s, const RobotModel& 
   if (!req->video_path.empty()) r->StartVideo(req->video_path, req->fps);
   if (!req->still_path.empty()) r->RequestStill(req->still_path, req->still_at_s);
   return r;
+}
+
+std::vector<Vec3> WorkspacePoints(const Scenario& s, const RobotModel& robot) {
+  DataPtr d = robot.MakeData();
+  const Transform start = ForwardKinematics(robot, s.q0, d.get());
+  std::vector<Vec3> points{s.target.p, start.p};
+  if (s.hand) {
+    Vec3 at = start.p;  // a stroke goes out and back: its far end
+    for (const HandSegment& seg : s.hand->script)
+      if (seg.motion == HandMotion::kStroke) points.push_back(at + seg.amplitude_m * seg.direction_B.normalized());
+  }
+  const Mat3 R_tar = s.target.R;
+  if (const Path* path = s.fixture.path()) {
+    for (const Vec3& v : path->vertices()) points.push_back(path->frame() == UnitFrame::kTarget ? Vec3(s.target.p + R_tar * v) : v);
+  }
+  for (const Boundary& b : s.fixture.boundaries()) {
+    const BoundarySpec& spec = b.spec();
+    const Vec3 p = spec.frame == UnitFrame::kTarget ? Vec3(s.target.p + R_tar * spec.point_m) : spec.point_m;
+    // A plane or an axis: its foot nearest the target; a ball: its centre.
+    if (spec.shape == BoundaryShape::kSphere) points.push_back(p);
+  }
+  return points;
 }
 
 RunResult RenderScenario(const Scenario& s, const RobotModel& robot, RunRenderer* renderer,

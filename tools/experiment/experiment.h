@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,8 +56,13 @@ RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::at
 // What the caller calls each field of a RenderRequest, for the messages
 // that refuse it: the command line's flags, Python's keywords, ...
 struct RenderFieldNames {
-  std::string video = "video", still = "still", at = "at", fps = "fps", size = "size", camera = "camera";
+  std::string video = "video", still = "still", at = "at", fps = "fps", size = "size", camera = "camera",
+              look_at = "look_at", distance = "distance", azimuth = "azimuth", elevation = "elevation";
 };
+
+// The camera that frames the scenario's workspace (the target, the start,
+// the hand's strokes, the fixture and its boundaries): the default.
+inline constexpr const char* kWorkspaceCamera = "workspace";
 
 // Pictures of a run.
 struct RenderRequest {
@@ -65,8 +71,16 @@ struct RenderRequest {
   double still_at_s = -1;    // run time of the still (s); < 0: the end of the run
   double fps = 30;
   FrameOptions frame;
+  // A free camera's view, each part given or not: with camera "free" the
+  // rest is the workspace's framing; with "workspace" these override it.
+  std::optional<Vec3> look_at;  // m, base frame
+  std::optional<double> distance_m, azimuth_deg, elevation_deg;
   RenderFieldNames names;    // in messages
 };
+
+// What the workspace camera frames: the target, the start TCP, the far ends
+// of the hand's strokes, the drawn fixture and the boundaries' centres.
+std::vector<Vec3> WorkspacePoints(const Scenario& s, const RobotModel& robot);
 
 // "WxH", e.g. "1280x720": InputError naming `flag` and the allowed range.
 void ParseSize(const std::string& text, const std::string& flag, int* width, int* height);

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "tools/scenario/build_info.h"
@@ -51,7 +52,13 @@ int Cores() {
 struct Options {
   std::string file, name, out_dir, size = "1280x720", plot_size = "1400x860";
   std::vector<std::string> sets, vary_texts, bound_texts, merge_dirs;
-  vfsim::RenderRequest render{{}, {}, -1, 30, {}, {"--video", "--still", "--at", "--fps", "--size", "--camera"}};
+  vfsim::RenderRequest render = [] {
+    vfsim::RenderRequest r;
+    r.frame.camera = vfsim::kWorkspaceCamera;
+    r.names = {"--video", "--still", "--at", "--fps", "--size", "--camera", "--look-at", "--distance", "--azimuth",
+               "--elevation"};
+    return r;
+  }();
   int trials = 1, jobs = Cores();
   int reproduce_trials = 5;
   vfsim::Design design;
@@ -67,7 +74,15 @@ struct Options {
   bool schema_markdown = false, schema_json = false, schema_ticks = false;
   bool tty = false;
   std::vector<std::string> plugins;
+  std::vector<double> look_at;
+  std::optional<double> distance, azimuth, elevation;
 };
+
+// The free camera's options, into the request.
+void AimCamera(const Options& o, vfsim::RenderRequest* req) {
+  if (o.look_at.size() == 3) req->look_at = vfsim::Vec3(o.look_at[0], o.look_at[1], o.look_at[2]);
+  req->distance_m = o.distance, req->azimuth_deg = o.azimuth, req->elevation_deg = o.elevation;
+}
 
 // --plugin, for every command that reads scenarios: allowed and loaded
 // before anything is read, so its laws are choices of control.law.
@@ -89,7 +104,14 @@ void AddPictureOptions(CLI::App* cmd, Options* o) {
   cmd->add_option("--size", o->size, "frame size WxH (default 1280x720)");
   cmd->add_option("--fps", o->render.fps, "video frames per second of simulated time (default 30)");
   cmd->add_option("--camera", o->render.frame.camera,
-                  "a camera of the model: overview (default), side, translational, pivot, or free");
+                  "workspace (default: frames the target, the start, the strokes and the boundaries), free (aimed "
+                  "with the four options below), or a camera of the model: overview, side, translational, pivot");
+  cmd->add_option("--look-at", o->look_at, "a free camera's point looked at, X,Y,Z in m (base frame)")
+      ->delimiter(',')
+      ->expected(3);
+  cmd->add_option("--distance", o->distance, "a free camera's distance from it, m");
+  cmd->add_option("--azimuth", o->azimuth, "a free camera's heading about z, deg (default 138: the overview's)");
+  cmd->add_option("--elevation", o->elevation, "a free camera's elevation, deg (negative: from above; default -23)");
   cmd->add_flag("--shadows", o->render.frame.look.shadows, "cast shadows (slow under software GL)");
   cmd->add_flag("--reflections", o->render.frame.look.reflections, "reflect on the floor (slow likewise)");
 }
@@ -258,6 +280,7 @@ int Run(Options& o) {
   if (!o.render.video_path.empty()) {
     try {  // a bad picture option or no OSMesa/ffmpeg: no folder left behind either
       vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
+      AimCamera(o, &o.render);
       renderer = vfsim::PrepareRender(s, *robot, &o.render);
     } catch (...) {
       if (!existed) std::filesystem::remove_all(o.out_dir);
@@ -283,6 +306,7 @@ int Render(Options& o) {
   vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
   const vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
   const std::shared_ptr<const vfsim::RobotModel> robot = vfsim::LoadRobot(s);
+  AimCamera(o, &o.render);
   const std::unique_ptr<vfsim::RunRenderer> renderer = vfsim::PrepareRender(s, *robot, &o.render);
   const vfsim::RunResult r = vfsim::RenderScenario(s, *robot, renderer.get(), o.render, &g_stop);
   if (!o.render.video_path.empty())
