@@ -41,14 +41,13 @@ std::string ReadFile(const std::string& path) {
   return ss.str();
 }
 
-[[noreturn]] void Missing(const std::string& path, const char* what, const std::string& name) {
-  throw ModelError(path + ": the model has no " + what + " named '" + name + "'");
-}
-
-int Id(const mjModel* m, int type, const char* what, const std::string& name,
-       const std::string& path) {
+// `key`: the robot.names key that names the element, for the message.
+int Id(const mjModel* m, int type, const char* what, const std::string& name, const std::string& path,
+       const std::string& key) {
   const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) Missing(path, what, name);
+  if (id < 0)
+    throw ModelError(path + ": the model has no " + what + " named '" + name + "'" +
+                     (key.empty() ? " (the tool's TCP site: models/README.md)" : " (robot.names." + key + ")"));
   return id;
 }
 
@@ -63,7 +62,8 @@ Transform SiteTransform(const mjModel*, const mjData* d, int site) {
   return T;
 }
 
-RobotModel::RobotModel(const std::string& model_path, const std::string& tool_path) : path_(model_path) {
+RobotModel::RobotModel(const std::string& model_path, const std::string& tool_path, RobotNames names)
+    : path_(model_path), names_(std::move(names)) {
   static std::once_flag quiet;
   std::call_once(quiet, [] {
     mju_user_warning = QuietWarning;
@@ -107,46 +107,51 @@ void RobotModel::Load(const std::string& model_path, const std::string& tool_pat
 void RobotModel::ReadJoints() {
   const mjModel* m = model_.get();
   const std::string& p = path_;
+  const RobotNames& n = names_;
   for (int j = 0; j < kNumJoints; ++j) {
-    const int joint = Id(m, mjOBJ_JOINT, "joint", kJointNames[j], p);
-    if (m->jnt_type[joint] != mjJNT_HINGE) throw ModelError(p + ": joint " + kJointNames[j] + " is not a hinge");
-    if (!m->jnt_limited[joint]) throw ModelError(p + ": joint " + kJointNames[j] + " has no range");
+    const std::string& name = n.joints[j];
+    const std::string key = "joints[" + std::to_string(j) + "]";
+    const int joint = Id(m, mjOBJ_JOINT, "joint", name, p, key);
+    if (m->jnt_type[joint] != mjJNT_HINGE) throw ModelError(p + ": joint " + name + " is not a hinge");
+    if (!m->jnt_limited[joint]) throw ModelError(p + ": joint " + name + " has no range");
     qpos_adr_[j] = m->jnt_qposadr[joint];
     dof_adr_[j] = m->jnt_dofadr[joint];
     q_min_[j] = m->jnt_range[2 * joint];
     q_max_[j] = m->jnt_range[2 * joint + 1];
-    actuator_[j] = Id(m, mjOBJ_ACTUATOR, "actuator", kJointNames[j], p);
+    actuator_[j] = Id(m, mjOBJ_ACTUATOR, "actuator", n.actuators[j], p, "actuators[" + std::to_string(j) + "]");
     if (m->actuator_trnid[2 * actuator_[j]] != joint || !m->actuator_ctrllimited[actuator_[j]])
-      throw ModelError(p + ": actuator " + kJointNames[j] + " must drive joint " + kJointNames[j] +
-                       " with a ctrlrange");
+      throw ModelError(p + ": actuator " + n.actuators[j] + " must drive joint " + name + " with a ctrlrange");
     tau_max_[j] = std::min(-m->actuator_ctrlrange[2 * actuator_[j]],
                            m->actuator_ctrlrange[2 * actuator_[j] + 1]);
   }
   if (m->nq != kNumJoints || m->nv != kNumJoints)
-    throw ModelError(p + ": expected 6 degrees of freedom, found " + std::to_string(m->nv));
+    throw ModelError(p + ": expected 6 degrees of freedom, found " + std::to_string(m->nv) +
+                     " (allowed: an arm of six hinge joints)");
 
-  const int speed = Id(m, mjOBJ_NUMERIC, "custom numeric", "joint_speed_limit", p);
+  const int speed = Id(m, mjOBJ_NUMERIC, "custom numeric", n.speed_limits, p, "speed_limits");
   if (m->numeric_size[speed] != kNumJoints)
-    throw ModelError(p + ": numeric 'joint_speed_limit' needs 6 values");
+    throw ModelError(p + ": numeric '" + n.speed_limits + "' needs 6 values");
   for (int j = 0; j < kNumJoints; ++j) qdot_max_[j] = m->numeric_data[m->numeric_adr[speed] + j];
 }
 
 void RobotModel::ReadSitesAndSensors() {
   const mjModel* m = model_.get();
   const std::string& p = path_;
-  flange_site_ = Id(m, mjOBJ_SITE, "site", "flange", p);
-  tcp_site_ = Id(m, mjOBJ_SITE, "site", "tcp", p);  // only for T_ee_tcp
-  ft_site_ = Id(m, mjOBJ_SITE, "site", "ft", p);
-  grip_site_ = Id(m, mjOBJ_SITE, "site", "grip", p);
-  handle_body_ = Id(m, mjOBJ_BODY, "body", "handle", p);
-  tool_side_body_ = Id(m, mjOBJ_BODY, "body", "tool_side", p);
+  const RobotNames& n = names_;
+  flange_site_ = Id(m, mjOBJ_SITE, "site", n.flange_site, p, "flange_site");
+  tcp_site_ = Id(m, mjOBJ_SITE, "site", "tcp", p, "");  // only for T_ee_tcp
+  ft_site_ = Id(m, mjOBJ_SITE, "site", n.ft_site, p, "ft_site");
+  grip_site_ = Id(m, mjOBJ_SITE, "site", n.grip_site, p, "grip_site");
+  handle_body_ = Id(m, mjOBJ_BODY, "body", n.handle_body, p, "handle_body");
+  tool_side_body_ = Id(m, mjOBJ_BODY, "body", n.sensor_body, p, "sensor_body");
   if (m->site_bodyid[ft_site_] != tool_side_body_)
-    throw ModelError(p + ": site 'ft' must be on body 'tool_side', the sensor's child");
-  const int force = Id(m, mjOBJ_SENSOR, "sensor", "ft_force", p);
-  const int torque = Id(m, mjOBJ_SENSOR, "sensor", "ft_torque", p);
+    throw ModelError(p + ": site '" + n.ft_site + "' must be on body '" + n.sensor_body + "', the sensor's child");
+  const int force = Id(m, mjOBJ_SENSOR, "sensor", n.force_sensor, p, "force_sensor");
+  const int torque = Id(m, mjOBJ_SENSOR, "sensor", n.torque_sensor, p, "torque_sensor");
   if (m->sensor_type[force] != mjSENS_FORCE || m->sensor_type[torque] != mjSENS_TORQUE ||
       m->sensor_objid[force] != ft_site_ || m->sensor_objid[torque] != ft_site_)
-    throw ModelError(p + ": sensors 'ft_force' and 'ft_torque' must be force and torque sensors on site 'ft'");
+    throw ModelError(p + ": sensors '" + n.force_sensor + "' and '" + n.torque_sensor +
+                     "' must be force and torque sensors on site '" + n.ft_site + "'");
   force_adr_ = m->sensor_adr[force];
   torque_adr_ = m->sensor_adr[torque];
 }

@@ -42,13 +42,32 @@ struct Transform {
   Transform Inverse() const { return {R.transpose(), -(R.transpose() * p)}; }
 };
 
+// What vfsim looks up in a model by name (a scenario's robot.names; the
+// defaults are models/pa10.xml's). Any MJCF arm of six hinge joints, each
+// with a limited range and a motor with a ctrlrange, serves: a wrist F/T
+// sensor as a force and a torque sensor on a site of the body the handle
+// hangs from, the flange and grip sites, the handle body (which includes
+// `tool.xml`, the tool's socket) and the joints' speed limits as a custom
+// numeric (models/README.md).
+struct RobotNames {
+  std::array<std::string, kNumJoints> joints{"S1", "S2", "E1", "E2", "W1", "W2"};
+  std::array<std::string, kNumJoints> actuators{"S1", "S2", "E1", "E2", "W1", "W2"};  // each drives its joint
+  std::string flange_site = "flange";       // the flange: Eq. (9)'s EE frame
+  std::string ft_site = "ft";               // the sensor's frame, on sensor_body
+  std::string sensor_body = "tool_side";    // the body the sensor carries: the handle and its tool
+  std::string handle_body = "handle";
+  std::string grip_site = "grip";           // where the hand holds the handle
+  std::string force_sensor = "ft_force", torque_sensor = "ft_torque";
+  std::string speed_limits = "joint_speed_limit";  // a custom numeric: one limit per joint, rad/s
+};
+
 class RobotModel {
  public:
-  static constexpr const char* kJointNames[kNumJoints] = {"S1", "S2", "E1", "E2", "W1", "W2"};
-
   // Loads `model_path` (MJCF). `tool_path`, if not empty, replaces the model's
-  // `tool.xml` include. Throws ModelError naming the file on any problem.
-  RobotModel(const std::string& model_path, const std::string& tool_path = "");
+  // `tool.xml` include. Throws ModelError naming the file, the element
+  // missing or wrong and the scenario key that names it, on any problem.
+  RobotModel(const std::string& model_path, const std::string& tool_path = "", RobotNames names = {});
+  const RobotNames& names() const { return names_; }
 
   const mjModel* m() const { return model_.get(); }
   DataPtr MakeData() const;  // a fresh mjData at q = 0
@@ -96,6 +115,7 @@ class RobotModel {
   void ComputeToolConstants();
 
   std::string path_;
+  RobotNames names_;
   ModelPtr model_;
   std::array<int, kNumJoints> qpos_adr_{}, dof_adr_{}, actuator_{};
   int flange_site_ = -1, ft_site_ = -1, grip_site_ = -1, tcp_site_ = -1;

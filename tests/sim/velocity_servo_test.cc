@@ -63,7 +63,7 @@ TEST(VelocityServo, TracksAJointVelocityStep) {
     EXPECT_LT(worst_other_late, 0.01 * 0.2) << "joint " << joint;
     std::printf("joint %s: 90 %% rise %.1f ms, late error %.2f %%, cross-talk peak %.4f, "
                 "after 100 ms %.5f rad/s\n",
-                RobotModel::kJointNames[joint], rise_s * 1e3, 100 * worst_late, worst_other,
+                RobotNames{}.joints[joint].c_str(), rise_s * 1e3, 100 * worst_late, worst_other,
                 worst_other_late);
   }
 }

@@ -11,6 +11,7 @@
 #include <iterator>
 
 #include "tests/tools/test_files.h"
+#include "tools/experiment/experiment.h"
 
 namespace vfsim {
 namespace {
@@ -333,6 +334,80 @@ TEST(FitFile, AFitWithAKeyUnknownOrMissingIsRefusedNamingFileLineAndKey) {
                 .find("badbound.fit.yaml:8: parameters[0].at_bound"),
             std::string::npos);
   EXPECT_NE(refusal(WriteTestFile("notfit.fit.yaml", "kind: calibration\n")).find("vfsim calibrate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// An arm of one's own: models/pa10.xml with every element vfsim looks up
+// renamed, declared in robot.names, runs exactly as the PA10 does; a name the
+// model lacks is bad input naming the element and the key.
+std::string RenamedArm() {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(TestDir()) / "renamed_arm";
+  fs::create_directories(dir);
+  fs::copy(std::string(VFSIM_SOURCE_DIR) + "/models/tool.xml", dir / "tool.xml", fs::copy_options::overwrite_existing);
+  std::ifstream in(std::string(VFSIM_SOURCE_DIR) + "/models/pa10.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = xml.find(from); at != std::string::npos; at = xml.find(from, at + to.size()))
+      xml.replace(at, from.size(), to);
+  };
+  const char* joints[] = {"S1", "S2", "E1", "E2", "W1", "W2"};
+  for (int j = 0; j < 6; ++j) {
+    const std::string n = std::to_string(j + 1);
+    replace_all("<joint name=\"" + std::string(joints[j]) + "\"", "<joint name=\"j" + n + "\"");
+    replace_all("<motor name=\"" + std::string(joints[j]) + "\" joint=\"" + joints[j] + "\"",
+                "<motor name=\"m" + n + "\" joint=\"j" + n + "\"");
+  }
+  replace_all("<site name=\"ft\"", "<site name=\"wrist\"");
+  replace_all("site=\"ft\"", "site=\"wrist\"");
+  replace_all("<force name=\"ft_force\"", "<force name=\"wrench_f\"");
+  replace_all("name=\"joint_speed_limit\"", "name=\"qdot_max\"");
+  std::ofstream(dir / "arm.xml") << xml;
+  return (dir / "arm.xml").string();
+}
+
+TEST(Robots, AnArmOfOnesOwnWithItsNamesDeclaredRunsAsThePa10) {
+  const std::string arm = RenamedArm();
+  const std::string run =
+      "duration_s: 1\nfixture:\n  units: [{kind: linear, frame: base, direction: [0, 1, 0]}]\n"
+      "hand:\n  script: [{stroke: {amplitude_mm: 20, speed_mps: 0.04}}]\n";
+  const std::string names =
+      "robot:\n  model: " + arm +
+      "\n  names: {joints: j1 j2 j3 j4 j5 j6, actuators: m1 m2 m3 m4 m5 m6, ft_site: wrist, force_sensor: wrench_f, "
+      "speed_limits: qdot_max}\n";
+  const Scenario pa10 = LoadScenario(WriteTestFile("pa10.yaml", run), "", {});
+  const Scenario own = LoadScenario(WriteTestFile("own.yaml", run + names), "", {});
+  EXPECT_EQ(own.robot_names.joints[5], "j6");
+  EXPECT_EQ(own.resolved["robot"]["names"]["ft_site"].as<std::string>(), "wrist");
+  EXPECT_FALSE(pa10.resolved["robot"]["names"].IsDefined());  // the PA10's scenarios are unchanged
+  const RunOutcome a = RunInMemory(pa10, *LoadRobot(pa10)), b = RunInMemory(own, *LoadRobot(own));
+  ASSERT_EQ(a.result.status, RunStatus::kCompleted);
+  EXPECT_EQ(b.result.status, RunStatus::kCompleted);
+  EXPECT_EQ(a.result.ticks, b.result.ticks);
+  EXPECT_EQ(a.metrics.sum_pos_mm, b.metrics.sum_pos_mm);  // bit for bit: the same arm
+  EXPECT_EQ(a.metrics.max_hand_force_N, b.metrics.max_hand_force_N);
+  EXPECT_GT(a.metrics.max_travel_mm, 5);  // and it moved (a 20 mm stroke, 1 s of it)
+
+  // Names the model lacks, or the wrong count.
+  const auto refusal = [&](const std::string& bad) {
+    return ScenarioRefusal(WriteTestFile("bad_names.yaml", run + "robot:\n  model: " + arm + "\n  names: " + bad + "\n"));
+  };
+  EXPECT_NE(refusal("{ft_site: wrist, force_sensor: nope, joints: j1 j2 j3 j4 j5 j6, actuators: m1 m2 m3 m4 m5 m6, "
+                    "speed_limits: qdot_max}")
+                .find("the model has no sensor named 'nope' (robot.names.force_sensor)"),
+            std::string::npos);
+  EXPECT_NE(refusal("{joints: j1 j2 j3}").find("robot.names.joints: 3 names (allowed: 6 names, space-separated"),
+            std::string::npos)
+      << refusal("{joints: j1 j2 j3}");
+  // Without names, the renamed arm is refused naming the first element missing.
+  EXPECT_NE(ScenarioRefusal(WriteTestFile("no_names.yaml", run + "robot: {model: " + arm + "}\n"))
+                .find("the model has no joint named 'S1' (robot.names.joints[0])"),
+            std::string::npos);
 }
 
 }  // namespace

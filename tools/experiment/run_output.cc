@@ -212,7 +212,7 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
       {"limited_ticks", sf.limited_ticks},
       {"joint_limit", event(sf.joint_limit_ticks, sf.first_joint_limit_s)},
       {"joint_limit_first_joint", sf.first_limit_joint < 0 ? ordered_json(nullptr)
-                                                           : ordered_json(robot.kJointNames[sf.first_limit_joint])},
+                                                           : ordered_json(robot.names().joints[sf.first_limit_joint])},
       {"near_singular", event(sf.near_singular_ticks, sf.first_near_singular_s)},
       {"min_jacobian_sigma", sf.min_sigma},
       {"fixture_violation", {{"ticks", sf.fixture_violation_ticks},

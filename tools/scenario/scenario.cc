@@ -159,7 +159,7 @@ Transform ResolveStart(const ScenarioFields& f, const RobotModel& robot, const S
     s->q0 = *f.joints_rad;
     for (int j = 0; j < kNumJoints; ++j)
       if (s->q0[j] < robot.q_min()[j] || s->q0[j] > robot.q_max()[j])
-        r.Fail("start.joints_deg", std::string("joint ") + RobotModel::kJointNames[j] + " outside its range",
+        r.Fail("start.joints_deg", "joint " + robot.names().joints[j] + " outside its range",
                "within the model's joint limits");
     return ForwardKinematics(robot, s->q0, scratch.get());
   }
@@ -232,12 +232,13 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   s.seed = static_cast<std::uint64_t>(f.seed);
   s.model_path = ResolvedPath(f.model, ModelsDir());
   s.tool_path = ResolveTool(f.tool, r);
+  s.robot_names = f.robot_names;
   if (f.ee_tcp) s.ee_tcp = ToTransform(*f.ee_tcp);
   std::shared_ptr<const RobotModel> robot;
   try {
     robot = LoadRobot(s);
   } catch (const ModelError& e) {
-    r.Fail("robot.model", e.what(), "an MJCF file of the PA10-6C; see models/README.md");
+    r.Fail("robot.model", e.what(), "an MJCF arm with the elements robot.names names; see models/README.md");
   }
   s.target = ToTransform(f.target);
   CheckAcrossFields(f, robot->m(), r);
@@ -380,7 +381,7 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
 
 std::shared_ptr<const RobotModel> LoadRobot(const Scenario& s) {
   if (s.robot) return s.robot;
-  auto robot = std::make_shared<RobotModel>(s.model_path, s.tool_path);
+  auto robot = std::make_shared<RobotModel>(s.model_path, s.tool_path, s.robot_names);
   if (s.ee_tcp) robot->SetEeTcp(*s.ee_tcp);
   return robot;
 }

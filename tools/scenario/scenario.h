@@ -39,6 +39,7 @@ struct Scenario {
   std::string model_path;    // resolved
   std::string tool_path;     // resolved; empty: the socket left empty
   std::optional<Transform> ee_tcp;  // Eq. (9), if stated
+  RobotNames robot_names;    // robot.names: what the model's elements are called
 
   Transform target;          // T_B_tar
   Vec6j q0 = Vec6j::Zero();  // the start, solved by IK if given as a TCP pose

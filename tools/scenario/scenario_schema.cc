@@ -2,6 +2,12 @@
 // is the default. The order here is the order of the resolved scenario.yaml.
 #include "tools/scenario/scenario_schema.h"
 
+#include <algorithm>
+
+#include <iterator>
+
+#include <sstream>
+
 namespace vfsim {
 
 namespace {
@@ -329,6 +335,32 @@ void Serialize(Archive* a, HandPerception* p) {
   a->HumanRange("threshold_deg", 2, 10, "wrist position sense: 4.6 deg variable, 5.9 deg absolute error (Marini 2016)");
 }
 
+// Six names, space-separated, into `names`.
+void SixNames(Archive* a, const char* key, std::array<std::string, kNumJoints>* names, const char* doc) {
+  std::string text;
+  for (const std::string& n : *names) text += (text.empty() ? "" : " ") + n;
+  a->Text(key, &text, doc);
+  if (!a->reading()) return;
+  std::istringstream in(text);
+  std::vector<std::string> got{std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+  if (got.size() != kNumJoints)
+    a->Fail(key, std::to_string(got.size()) + " names", "6 names, space-separated, from the base out");
+  std::copy(got.begin(), got.end(), names->begin());
+}
+
+void SerializeRobotNames(Archive* a, RobotNames* n) {
+  SixNames(a, "joints", &n->joints, "the six hinge joints, from the base out, space-separated");
+  SixNames(a, "actuators", &n->actuators, "their motors, in the same order (each with a ctrlrange: the torque limit)");
+  a->Text("flange_site", &n->flange_site, "the flange: Eq. 9's EE frame");
+  a->Text("ft_site", &n->ft_site, "the F/T sensor's frame, a site on sensor_body");
+  a->Text("sensor_body", &n->sensor_body, "the body the sensor carries: the handle and its tool");
+  a->Text("handle_body", &n->handle_body, "the handle, which includes `tool.xml` (the tool's socket)");
+  a->Text("grip_site", &n->grip_site, "where the hand holds the handle");
+  a->Text("force_sensor", &n->force_sensor, "a force sensor on ft_site");
+  a->Text("torque_sensor", &n->torque_sensor, "a torque sensor on ft_site");
+  a->Text("speed_limits", &n->speed_limits, "a custom numeric of six joint speed limits, rad/s");
+}
+
 void Serialize(Archive* a, ScenarioFields* s) {
   a->Choice("kind", &s->kind, {"scenario"},
             "what the file is; may be left out (vfsim's other files say theirs: calibration, fit, paper_values)");
@@ -345,6 +377,8 @@ void Serialize(Archive* a, ScenarioFields* s) {
     if (r->OptionalChild("ee_tcp", "Eq. 9's EE→TCP transform, if stated", "the tool's `tcp` site",
                          [&](Archive* p) { Serialize(p, &ee); }))
       s->ee_tcp = ee;
+    r->OptionalChild("names", "what the model's elements are called, for an arm of your own (models/README.md)",
+                     "models/pa10.xml's", [&](Archive* n) { SerializeRobotNames(n, &s->robot_names); });
   });
   a->Child("target", "T_TAR, the fixture's centre (Sec. 5.1); must be reachable", [&](Archive* p) {
     Serialize(p, &s->target);

@@ -31,6 +31,7 @@ struct ScenarioFields {
   std::string model = "pa10.xml";
   std::string tool = "none";
   std::optional<PoseFields> ee_tcp;
+  RobotNames robot_names;
   PoseFields target = PaperTarget();
   Vec6j ik_seed_rad = PaperIkSeed();
   std::optional<Vec6j> joints_rad;
