@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "tools/scenario/paper_values.h"
 #include "tools/experiment/experiment.h"
 #include "tools/paper/paper_findings.h"
 #include "tools/paper/paper_runs.h"
@@ -19,8 +20,8 @@ namespace {
 const int kSeeds = 3;
 const std::string kDir = VFSIM_SOURCE_DIR "/scenarios/paper";
 
-const YAML::Node& Paper() {
-  static const YAML::Node paper = YAML::LoadFile(kDir + "/paper_values.yaml");
+const PaperValues& Paper() {
+  static const PaperValues paper = ReadPaperValues(kDir + "/paper_values.yaml");
   return paper;
 }
 
@@ -41,7 +42,7 @@ TEST_P(PaperFinding, Holds) {
   ASSERT_NE(it, findings.end()) << "the runs do not give finding " << GetParam();
   std::printf("%-48s sim %.4f, band [%g, %g], paper %s: %s\n", it->id.c_str(), it->value, it->lo, it->hi,
               it->paper.c_str(), it->holds ? "holds" : "does not hold");
-  if (Paper()["deviations"][it->id]) {
+  if (Paper().Deviates(it->id)) {
     // Argued from evidence (scenarios/paper/paper_values.yaml, the tests
     // below): a model that reproduces it must say so, and drop the deviation.
     EXPECT_FALSE(it->holds) << it->id << " now holds (sim " << it->value
@@ -68,8 +69,9 @@ TEST(PaperFindings, EveryFindingIsComputed) {
 // Every deviation names a finding of the list.
 TEST(PaperFindings, EveryDeviationIsAFinding) {
   const std::vector<std::string> ids = PaperFindingIds();
-  for (const auto& d : Paper()["deviations"]) {
-    EXPECT_NE(std::find(ids.begin(), ids.end(), d.first.as<std::string>()), ids.end()) << d.first.as<std::string>();
+  for (const auto& [id, argument] : Paper().deviations) {
+    EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << id;
+    EXPECT_FALSE(argument.empty()) << id;
   }
 }
 
@@ -130,8 +132,8 @@ Mean RunRow(const std::string& file, const std::string& name, std::vector<std::s
 //   orientation within 2x of the paper's, Table I's None orientation is more
 //   than 1.5x the paper's, which the None rows' fit refuses.
 TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutFailingAnotherRow) {
-  const YAML::Node t1 = Paper()["table1"];
-  const double paper = t1["manual"]["ori_deg"].as<double>() / Paper()["table2"]["none"]["pos_mm"].as<double>();
+  const std::map<std::string, PaperCell>& t1 = Paper().table1;
+  const double paper = t1.at("manual").ori_deg / Paper().table2.at("none").pos_mm;
   for (const std::string e : {"servo.velocity_scale_error=0.03", "servo.velocity_scale_error=0.08"}) {
     const Mean manual = RunRow("translational.yaml", "manual", {e});
     const Mean pivot = RunRow("pivot.yaml", "none", {e, "control.c_V=0"});
@@ -143,9 +145,9 @@ TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutFailin
     const Mean manual = RunRow("translational.yaml", "manual", {e});
     const Mean none = RunRow("translational.yaml", "none", {e});
     std::printf("%s: Table I manual %.4f deg (paper %.4f), none %.4f deg (paper %.4f)\n", e.c_str(), manual.ori_deg,
-                t1["manual"]["ori_deg"].as<double>(), none.ori_deg, t1["none"]["ori_deg"].as<double>());
-    if (manual.ori_deg >= t1["manual"]["ori_deg"].as<double>() / 2) {
-      EXPECT_GT(none.ori_deg, 1.5 * t1["none"]["ori_deg"].as<double>()) << e;
+                t1.at("manual").ori_deg, none.ori_deg, t1.at("none").ori_deg);
+    if (manual.ori_deg >= t1.at("manual").ori_deg / 2) {
+      EXPECT_GT(none.ori_deg, 1.5 * t1.at("none").ori_deg) << e;
     }
     EXPECT_LT(manual.ori_deg / none.ori_deg, 0.55) << e << ": manual would then leave it about where none does";
   }
@@ -159,7 +161,7 @@ TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutFailin
 // orientation error passes 1.25x the paper's, which the None rows' fit
 // refuses (it fits the bias at 0).
 TEST(PaperDeviation, WhatWouldMakeThePivotsOrientationGrowOvershootsItsNoneRow) {
-  const double paper = Paper()["table2"]["none"]["ori_deg"].as<double>();
+  const double paper = Paper().table2.at("none").ori_deg;
   for (const char* bias : {"0.5", "1", "2"}) {
     RowRuns row;
     for (int seed = 1; seed <= kSeeds; ++seed) {

@@ -1,6 +1,7 @@
 // Scenario loading: defaults, variants, --set, and the refusal of bad input
 // with file:line: key: what (allowed: ...).
 #include "tools/scenario/fit_file.h"
+#include "tools/scenario/paper_values.h"
 #include "tools/scenario/scenario.h"
 
 #include <gtest/gtest.h>
@@ -408,6 +409,56 @@ TEST(Robots, AnArmOfOnesOwnWithItsNamesDeclaredRunsAsThePa10) {
   EXPECT_NE(ScenarioRefusal(WriteTestFile("no_names.yaml", run + "robot: {model: " + arm + "}\n"))
                 .find("the model has no joint named 'S1' (robot.names.joints[0])"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// The paper's values, read once and strictly by everything that needs them.
+TEST(PaperValuesFile, TheCommittedValuesReadAsThePaperPrintsThem) {
+  const PaperValues p = ReadPaperValues(std::string(VFSIM_SOURCE_DIR) + "/scenarios/paper/paper_values.yaml");
+  EXPECT_EQ(p.table1.at("none").pos_mm, 6.4582);   // Table I
+  EXPECT_EQ(p.table2.at("autonomous").pos_mm, 0.435);  // Table II
+  EXPECT_EQ(p.Value("table2.manual.ori_deg"), 0.0440);
+  EXPECT_FALSE(p.Value("table3.none.pos_mm"));
+  EXPECT_FALSE(p.Value("table1.none.speed"));
+  EXPECT_EQ(p.kd_values, (std::vector<std::string>{"0", "0.1", "0.3", "0.5", "0.7", "0.9", "0.99"}));
+  EXPECT_EQ(p.k_d, 0.9);
+  EXPECT_TRUE(p.Deviates("pivot.none_ori_increases"));
+  EXPECT_FALSE(p.Deviates("translational.autonomous_best"));
+}
+
+TEST(PaperValuesFile, AnythingMissingUnknownOrNotANumberIsRefusedNamingFileLineAndKey) {
+  const std::string good =
+      "kind: paper_values\n"
+      "table1:\n  none: {pos_mm: 1, ori_deg: 1}\n  manual: {pos_mm: 1, ori_deg: 1}\n  autonomous: {pos_mm: 1, ori_deg: 1}\n"
+      "table2:\n  none: {pos_mm: 1, ori_deg: 1}\n  manual: {pos_mm: 1, ori_deg: 1}\n  autonomous: {pos_mm: 1, ori_deg: 1}\n"
+      "kd_values: [0, 0.5]\ngains: {k_d: 0.9, k_V: 5}\n";
+  EXPECT_NO_THROW(ReadPaperValues(WriteTestFile("pv_good.yaml", good)));
+  const auto refusal = [](const std::string& name, const std::string& text) {
+    const std::string f = WriteTestFile(name, text);
+    try {
+      ReadPaperValues(f);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  std::string f = TestDir() + "/pv_extra.yaml";
+  EXPECT_NE(refusal("pv_extra.yaml", good + "table3: {}\n").find(f + ":12: table3: unknown key"), std::string::npos)
+      << refusal("pv_extra.yaml", good + "table3: {}\n");
+  std::string no_auto = good;
+  no_auto.replace(no_auto.rfind("  autonomous"), std::string("  autonomous: {pos_mm: 1, ori_deg: 1}\n").size(), "");
+  EXPECT_NE(refusal("pv_missing.yaml", no_auto).find("table2.autonomous: missing"), std::string::npos)
+      << refusal("pv_missing.yaml", no_auto);
+  std::string bad_kd = good;
+  bad_kd.replace(bad_kd.find("[0, 0.5]"), 8, "[0, half]");
+  EXPECT_NE(refusal("pv_kd.yaml", bad_kd).find(":10: kd_values: 'half' is not a number"), std::string::npos)
+      << refusal("pv_kd.yaml", bad_kd);
+  EXPECT_NE(refusal("pv_kind.yaml", good.substr(good.find('\n') + 1)).find("kind"), std::string::npos);
 }
 
 }  // namespace

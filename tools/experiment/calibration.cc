@@ -1,4 +1,5 @@
 // Fitting scenario knobs to target errors: NLopt over the knobs' unit box.
+#include "tools/scenario/paper_values.h"
 #include "tools/experiment/calibration.h"
 
 #include <nlopt.hpp>
@@ -64,7 +65,7 @@ double Metric(const RunMetrics& m, const std::string& metric) {
 }
 
 // `paper`: the calibration's paper_values file, read from paper_path ("": none given).
-CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, const YAML::Node& paper,
+CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, const std::optional<PaperValues>& paper,
                              const std::string& paper_path) {
   CalibrationTarget t;
   const std::string scenario = r.Text("scenario", "");
@@ -85,10 +86,9 @@ CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, cons
     if (paper_path.empty())
       r.Fail("paper", "a paper key needs the file of the paper's values",
              "paper_values: FILE at the top of the calibration file, e.g. paper_values.yaml");
-    const YAML::Node n = NodeAt(paper, key);
-    if (!n.IsDefined() || !n.IsScalar())
-      r.Fail("paper", "'" + key + "' is not a number in " + paper_path, "e.g. table1.none.pos_mm, table2.none.ori_deg");
-    t.value = n.as<double>();
+    const std::optional<double> v = paper->Value(key);
+    if (!v) r.Fail("paper", "'" + key + "' is not a number in " + paper_path, "e.g. table1.none.pos_mm, table2.none.ori_deg");
+    t.value = *v;
   }
   t.weight = r.Number("weight", 1, 0, 1e6, "");
   r.Finish();
@@ -254,19 +254,14 @@ Calibration LoadCalibration(const std::string& file) {
   }
   if (c.knobs.empty() && c.sensitivity.empty())
     r.Fail("knobs", "none declared", "a list of {key, min, max, start, shared} (or a sensitivity block alone)");
-  YAML::Node paper;  // where targets' `paper:` keys are looked up
+  std::optional<PaperValues> paper;  // where targets' `paper:` keys are looked up
   std::string paper_path = r.Text("paper_values", "");
   if (!paper_path.empty()) {
     paper_path = PathBeside(file, paper_path);
     std::error_code ec;
     if (!fs::is_regular_file(paper_path, ec))
       r.Fail("paper_values", "no such file " + paper_path, "a YAML file of the paper's values, relative to this file");
-    try {
-      paper = YAML::LoadFile(paper_path);
-    } catch (const YAML::Exception& e) {
-      r.Fail("paper_values", paper_path + ": " + e.what(), "a YAML file of the paper's values");
-    }
-    RequireKind(paper, paper_path, FileKind::kPaperValues);
+    paper = ReadPaperValues(paper_path);
   }
   for (ScenarioReader& t : r.List("targets")) c.targets.push_back(ReadTarget(t, file, paper, paper_path));
   for (ScenarioReader& t : r.List("checks")) c.checks.push_back(ReadTarget(t, file, paper, paper_path));

@@ -1,6 +1,7 @@
 // The paper's figures: the runs' data into sim/'s plots (mjr_figure, so the
 // figures need nothing that the renders do not already need) and, for
 // Fig. 10, its 3-D path plot.
+#include "tools/scenario/paper_values.h"
 #include "tools/paper/paper_figures.h"
 
 #include <algorithm>
@@ -85,11 +86,10 @@ void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std
   // Fig. 5: the k_d sweep.
   {
     Panel p{"Manual compensation from 6 mm off the line, first seed", "time (s)", "position error |e_Vp| (mm)", {}};
-    const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
     int i = 0;
-    for (const YAML::Node& v : paper["kd_values"]) {
-      const auto t = ReadTicks(FirstRun(results_dir + "/kd_sweep", "control.k_d=" + v.as<std::string>() + "__"));
-      p.series.push_back(Make("k_d = " + v.as<std::string>(), t.at("t"), t.at("err_pos_mm"), i++));
+    for (const std::string& v : ReadPaperValues(PaperValuesPath()).kd_values) {
+      const auto t = ReadTicks(FirstRun(results_dir + "/kd_sweep", "control.k_d=" + v + "__"));
+      p.series.push_back(Make("k_d = " + v, t.at("t"), t.at("err_pos_mm"), i++));
     }
     figure("fig5_kd_sweep.png", "Fig. 5  Position error vs time for each k_d", {p});
   }

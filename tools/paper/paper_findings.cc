@@ -37,7 +37,7 @@ using Value = std::optional<double>;
 // What a finding needs of the simulation, and of the paper.
 struct Inputs {
   const PaperSim& sim;
-  const YAML::Node& paper;
+  const PaperValues& paper;
   const RowRuns* Row(const std::string& experiment, const std::string& law) const {
     const auto e = sim.rows.find(experiment);
     if (e == sim.rows.end()) return nullptr;
@@ -52,8 +52,8 @@ struct Inputs {
   }
   // The paper's: table's row a over row b.
   std::string PaperRatio(const char* table, const char* a, const char* b, bool pos) const {
-    const char* q = pos ? "pos_mm" : "ori_deg";
-    return Fixed(paper[table][a][q].as<double>() / paper[table][b][q].as<double>(), 3);
+    const PaperCell &x = paper.Table(table).at(a), &y = paper.Table(table).at(b);
+    return Fixed(pos ? x.pos_mm / y.pos_mm : x.ori_deg / y.ori_deg, 3);
   }
   // The mean over the seeds both rows ran of the correlation of their series.
   Value SeriesCorrelation(const std::string& experiment, const std::string& a, const std::string& b, bool pos) const {
@@ -130,8 +130,8 @@ const std::vector<Definition>& Definitions() {
        "the smallest mean orientation error over k_d, over Table I's autonomous one (what compensation leaves)", 2,
        kInf,
        [](const Inputs& in) {
-         return Fixed(in.paper["table1"]["manual"]["ori_deg"].as<double>() /
-                     in.paper["table1"]["autonomous"]["ori_deg"].as<double>(), 3) + " (Table I manual / autonomous)";
+         return Fixed(in.paper.table1.at("manual").ori_deg / in.paper.table1.at("autonomous").ori_deg, 3) +
+                " (Table I manual / autonomous)";
        },
        [](const Inputs& in) -> Value {
          const RowRuns* a = in.Row("translational", "autonomous");
@@ -215,9 +215,8 @@ const std::vector<Definition>& Definitions() {
        "own kind against the other",
        0, 0.1,
        [](const Inputs& in) {
-         const YAML::Node t = in.paper["table2"];
-         return Fixed((t["manual"]["ori_deg"].as<double>() / t["none"]["ori_deg"].as<double>()) /
-                     (t["manual"]["pos_mm"].as<double>() / t["none"]["pos_mm"].as<double>()), 3);
+         const std::map<std::string, PaperCell>& t = in.paper.table2;
+         return Fixed((t.at("manual").ori_deg / t.at("none").ori_deg) / (t.at("manual").pos_mm / t.at("none").pos_mm), 3);
        },
        [](const Inputs& in) -> Value {
          const Value o = in.Ratio("pivot", "manual", "none", false), p = in.Ratio("pivot", "manual", "none", true);
@@ -229,9 +228,8 @@ const std::vector<Definition>& Definitions() {
        "from the reference pivot point",
        "the smaller of none's and manual's mean position error, over autonomous's", 3, kInf,
        [](const Inputs& in) {
-         const YAML::Node t = in.paper["table2"];
-         return Fixed(std::min(t["none"]["pos_mm"].as<double>(), t["manual"]["pos_mm"].as<double>()) /
-                     t["autonomous"]["pos_mm"].as<double>(), 3);
+         const std::map<std::string, PaperCell>& t = in.paper.table2;
+         return Fixed(std::min(t.at("none").pos_mm, t.at("manual").pos_mm) / t.at("autonomous").pos_mm, 3);
        },
        [](const Inputs& in) -> Value {
          const Value a = in.Ratio("pivot", "none", "autonomous", true), b = in.Ratio("pivot", "manual", "autonomous", true);
@@ -362,7 +360,7 @@ std::vector<std::string> PaperFindingIds() {
   return ids;
 }
 
-std::vector<Finding> PaperFindings(const PaperSim& sim, const YAML::Node& paper) {
+std::vector<Finding> PaperFindings(const PaperSim& sim, const PaperValues& paper) {
   const Inputs in{sim, paper};
   std::vector<Finding> out;
   for (const Definition& d : Definitions()) {

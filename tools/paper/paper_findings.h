@@ -6,11 +6,11 @@
 // not, and tests/paper asserts every one (tests/paper/paper_regression_test.cc).
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <map>
 #include <string>
 #include <vector>
+
+#include "tools/scenario/paper_values.h"
 
 namespace vfsim {
 
@@ -57,7 +57,7 @@ std::vector<std::string> PaperFindingIds();
 
 // Every finding whose inputs `sim` has, in the paper's order; `paper` is
 // scenarios/paper/paper_values.yaml.
-std::vector<Finding> PaperFindings(const PaperSim& sim, const YAML::Node& paper);
+std::vector<Finding> PaperFindings(const PaperSim& sim, const PaperValues& paper);
 
 // Pearson's correlation of two series over their common length (0 if either
 // is constant), and Spearman's rank correlation of a series against time.

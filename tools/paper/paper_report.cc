@@ -1,4 +1,5 @@
 // Reproducing the paper: the runs, the tables, REPORT.md.
+#include "tools/scenario/paper_values.h"
 #include "tools/paper/paper_report.h"
 
 #include "tools/paper/paper_figures.h"
@@ -39,14 +40,15 @@ std::string RingCell(const PaperRow& r) {
 }
 
 // The table; counts the predicted cells (manual, autonomous) within 2x.
-void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, const std::map<std::string, PaperRow>& sim,
+void WriteTable(std::ostream& md, const char* title, const std::map<std::string, PaperCell>& paper,
+                const std::map<std::string, PaperRow>& sim,
                 int* predicted_within, int* predicted) {
   md << "### " << title << "\n\n"
      << "| Control | pos. paper (mm) | pos. sim (mm) | sim/paper | ori. paper (deg) | ori. sim (deg) | sim/paper | "
         "twist-limited ticks | joint-speed-limited ticks | peak hand force / torque | ringing |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const char* law : kLaws) {
-    const double pp = paper[law]["pos_mm"].as<double>(), po = paper[law]["ori_deg"].as<double>();
+    const double pp = paper.at(law).pos_mm, po = paper.at(law).ori_deg;
     const PaperRow& r = sim.at(law);
     const bool fitted = std::string(law) == "none";
     const auto mark = [&](double s, double p) {
@@ -66,12 +68,12 @@ void WriteTable(std::ostream& md, const char* title, const YAML::Node& paper, co
 }
 
 // The paper's findings as ratios to the uncompensated row, paper beside sim.
-void WriteRatios(std::ostream& md, const YAML::Node& paper, const std::map<std::string, PaperRow>& sim) {
+void WriteRatios(std::ostream& md, const std::map<std::string, PaperCell>& paper, const std::map<std::string, PaperRow>& sim) {
   md << "| ratio to none | paper | sim |\n|---|---|---|\n";
   for (const char* law : {"manual", "autonomous"})
     for (const char* q : {"pos", "ori"}) {
-      const std::string key = std::string(q) + (q[0] == 'p' ? "_mm" : "_deg");
-      const double p = paper[law][key].as<double>() / paper["none"][key].as<double>();
+      const bool pos = q[0] == 'p';
+      const double p = pos ? paper.at(law).pos_mm / paper.at("none").pos_mm : paper.at(law).ori_deg / paper.at("none").ori_deg;
       const Stat& a = q[0] == 'p' ? sim.at(law).pos : sim.at(law).ori;
       const Stat& b = q[0] == 'p' ? sim.at("none").pos : sim.at("none").ori;
       md << "| " << law << ", " << (q[0] == 'p' ? "position" : "orientation") << " | " << Fixed(p, 3)
@@ -153,16 +155,16 @@ void WriteCalibration(std::ostream& md, const std::string& paper_dir) {
 
 namespace {
 
-void WriteTables(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, const FigureFiles& figs) {
+void WriteTables(std::ostream& md, const PaperValues& paper, PaperRuns& runs, const FigureFiles& figs) {
   md << "## Tables I and II\n\n";
   int within = 0, predicted = 0;
-  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper["table1"], runs.rows["translational"], &within,
+  WriteTable(md, "Table I: translational VF (Sec. 5.2.1)", paper.table1, runs.rows["translational"], &within,
              &predicted);
-  WriteRatios(md, paper["table1"], runs.rows["translational"]);
+  WriteRatios(md, paper.table1, runs.rows["translational"]);
   md << Images(figs, {"figures/fig4_", "figures/fig6_", "figures/fig7_", "figures/fig8_"});
-  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper["table2"], runs.rows["pivot"], &within,
+  WriteTable(md, "Table II: rotational VF, pivot (Sec. 5.2.2)", paper.table2, runs.rows["pivot"], &within,
              &predicted);
-  WriteRatios(md, paper["table2"], runs.rows["pivot"]);
+  WriteRatios(md, paper.table2, runs.rows["pivot"]);
   md << "**Predicted cells within 2× of the paper: " << within << " of " << predicted
      << ".** The None rows are fitted (`scenarios/paper/calibration.yaml`, below); the manual and autonomous rows "
         "are predictions. ✓ within 2×, ✗ not. The limited-tick columns are the worst seed's share of ticks at which "
@@ -173,13 +175,13 @@ void WriteTables(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, con
   md << Images(figs, {"figures/fig9_", "figures/fig10_", "figures/fig11_"});
 }
 
-void WriteKdSweep(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, const FigureFiles& figs) {
+void WriteKdSweep(std::ostream& md, const PaperValues& paper, PaperRuns& runs, const FigureFiles& figs) {
   md << "## The k_d sweep (Sec. 5.1, Fig. 5)\n\n"
      << "Manual compensation from 6 mm above the target. Time until the position error first falls to half its "
         "start (\"never\" if it does not within the run), and the error at the end.\n\n"
      << "| k_d | time to halve (s) | final error (mm) | mean error (mm) | mean orientation error (deg) |\n|---|---|---|---|---|\n";
-  for (const YAML::Node& v : paper["kd_values"]) {
-    const std::vector<SweepRun>& g = runs.by_kd[v.as<std::string>()];
+  for (const std::string& v : paper.kd_values) {
+    const std::vector<SweepRun>& g = runs.by_kd[v];
     std::vector<double> half, last;
     int never = 0;
     for (const SweepRun& r : g) {
@@ -188,7 +190,7 @@ void WriteKdSweep(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, co
       else half.push_back(r.outcome.metrics.t_half_pos_s);
     }
     const PaperRow row = Summarise(g);
-    md << "| " << v.as<std::string>() << " | "
+    md << "| " << v << " | "
        << (half.empty() ? std::string("never") : PlusMinus(Of(half), 2) + (never ? " (" + std::to_string(never) + " never)" : ""))
        << " | " << PlusMinus(Of(last), 3) << " | " << PlusMinus(row.pos, 3) << " | "
        << PlusMinus(row.ori, 4) << " |\n";
@@ -196,7 +198,7 @@ void WriteKdSweep(std::ostream& md, const YAML::Node& paper, PaperRuns& runs, co
   md << "\n" << Images(figs, {"figures/fig5_"});
 }
 
-void WriteFindings(std::ostream& md, const YAML::Node& paper, const PaperRuns& runs, int trials) {
+void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& runs, int trials) {
   const std::vector<Finding> findings = PaperFindings(runs.sim, paper);
   int held = 0;
   for (const Finding& f : findings) held += f.holds;
@@ -216,7 +218,7 @@ void WriteFindings(std::ostream& md, const YAML::Node& paper, const PaperRuns& r
                                             : Significant(f.lo, 3) + " .. " + Significant(f.hi, 3);
     md << "| " << ++n << " | “" << f.quote << "” (" << f.section << "; `" << f.id << "`) | " << f.measure << " | "
        << f.paper << " | " << Fixed(f.value, 3) << " | " << band << " | "
-       << (f.holds ? "held" : paper["deviations"][f.id] ? "**not held** (argued)" : "**not held**") << " |\n";
+       << (f.holds ? "held" : paper.Deviates(f.id) ? "**not held** (argued)" : "**not held**") << " |\n";
   }
   const auto travel = [&](const char* law) {
     const auto it = runs.sim.far_travel_mm.find(law);
@@ -285,7 +287,7 @@ void WriteSensitivity(std::ostream& md, const std::string& paper_dir, const std:
 }
 
 // Each predicted cell over the documented human range of the hand.
-void WriteHumanRange(std::ostream& md, const YAML::Node& paper, const std::vector<HumanBand>& bands,
+void WriteHumanRange(std::ostream& md, const PaperValues& paper, const std::vector<HumanBand>& bands,
                      const PaperRuns& runs, int samples) {
   md << "## The human range\n\n"
      << "The paper reports one trial of one person. The predicted rows run again over every hand parameter's "
@@ -300,7 +302,8 @@ void WriteHumanRange(std::ostream& md, const YAML::Node& paper, const std::vecto
     const PaperRow& row = runs.rows.at(b.experiment).at(b.law);
     for (int pos = 1; pos >= 0; --pos) {
       const std::vector<double>& v = pos ? b.pos_mm : b.ori_deg;
-      const double p = paper[table][b.law][pos ? "pos_mm" : "ori_deg"].as<double>();
+      const PaperCell& cell = paper.Table(table).at(b.law);
+      const double p = pos ? cell.pos_mm : cell.ori_deg;
       const double sim = pos ? row.pos.mean : row.ori.mean;
       const double lo = Quantile(v, 0.05), mid = Quantile(v, 0.5), hi = Quantile(v, 0.95);
       const bool inside = p >= lo && p <= hi, ok = inside || Within2x(sim, p);
@@ -321,7 +324,7 @@ void WriteHumanRange(std::ostream& md, const YAML::Node& paper, const std::vecto
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
                     const std::atomic<bool>* stop, std::ostream& log, bool figures) {
   const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
-  const YAML::Node paper = YAML::LoadFile(PaperValuesPath());
+  const PaperValues paper = ReadPaperValues(PaperValuesPath());
   fs::create_directories(out_dir);
   PaperRuns runs = RunPaperMatrix(paper_dir, trials, jobs, out_dir, progress, stop, log);
   const int people = 32;

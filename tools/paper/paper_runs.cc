@@ -1,4 +1,5 @@
 // The paper's runs: the matrix, each group as a sweep, and what the findings read.
+#include "tools/scenario/paper_values.h"
 #include "tools/paper/paper_runs.h"
 
 #include <algorithm>
@@ -73,7 +74,7 @@ void AddSeries(const std::string& ticks_csv, RowRuns* row) {
 PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, const std::string& out_dir,
                          bool progress, const std::atomic<bool>* stop, std::ostream& log) {
   PaperRuns runs;
-  const YAML::Node paper = YAML::LoadFile(paper_dir + "/paper_values.yaml");
+  const PaperValues paper = ReadPaperValues(paper_dir + "/paper_values.yaml");
   // Each group's folder is the reproduction's own: replaced every time.
   SweepOptions options;
   options.jobs = jobs;
@@ -88,7 +89,7 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
     spec.trials = trials;
     if (g.experiment == "kd") {
       std::string values;
-      for (const YAML::Node& v : paper["kd_values"]) values += (values.empty() ? "" : ",") + v.as<std::string>();
+      for (const std::string& v : paper.kd_values) values += (values.empty() ? "" : ",") + v;
       spec.varies = {ParseVary("control.k_d=" + values)};
       log << "k_d sweep (Sec. 5.1, Fig. 5)\n";
     } else {

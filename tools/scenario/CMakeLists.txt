@@ -16,6 +16,7 @@ add_library(vfsim_scenario
   file_kind.cc
   fit_file.cc
   law_plugins.cc
+  paper_values.cc
   law_registry.cc
   scenario.cc
   scenario_reader.cc

@@ -38,31 +38,19 @@ YAML::Node RowsNode(const std::vector<FitFile::Row>& list) {
 }
 
 // Reading: every key required, nothing else allowed.
-constexpr double kAny = std::numeric_limits<double>::max();
 
-void Require(const ScenarioReader& r, const std::string& key, const char* allowed) {
-  if (!r.Has(key)) r.Fail(key, "missing", allowed);
-}
-std::string Text(ScenarioReader& r, const std::string& key) {
-  Require(r, key, "text");
-  return r.Text(key, "");
-}
-double Number(ScenarioReader& r, const std::string& key) {
-  Require(r, key, "a number");
-  return r.Number(key, 0, -kAny, kAny, "");
-}
 
 FitFile::Row ReadRow(ScenarioReader r) {
   FitFile::Row row;
-  row.experiment = Text(r, "experiment");
-  row.scenario = Text(r, "scenario");
-  row.name = Text(r, "name");
-  row.metric = Text(r, "metric");
-  row.target = Number(r, "target");
-  row.sim = Number(r, "sim");
-  row.sim_std = Number(r, "sim_std");
-  row.ratio = Number(r, "ratio");
-  Require(r, "completed", "true or false");
+  row.experiment = RequiredText(r, "experiment");
+  row.scenario = RequiredText(r, "scenario");
+  row.name = RequiredText(r, "name");
+  row.metric = RequiredText(r, "metric");
+  row.target = RequiredNumber(r, "target");
+  row.sim = RequiredNumber(r, "sim");
+  row.sim_std = RequiredNumber(r, "sim_std");
+  row.ratio = RequiredNumber(r, "ratio");
+  RequireKey(r, "completed", "true or false");
   row.completed = r.Bool("completed", true);
   r.Finish();
   return row;
@@ -95,7 +83,7 @@ void BlockMaps(YAML::Node n) {
 
 // A map of values at key of the file: kept as read, lines and all.
 YAML::Node ValueTree(const ScenarioReader& r, const YAML::Node& root, const std::string& key) {
-  Require(r, key, "a map of scenario keys");
+  RequireKey(r, key, "a map of scenario keys");
   YAML::Node n = root[key];
   if (!n.IsMap() && !n.IsNull()) r.Fail(key, "expected a map", "a map of scenario keys");
   if (!n.IsMap()) return YAML::Node(YAML::NodeType::Map);
@@ -197,9 +185,9 @@ FitFile ReadFit(const std::string& path) {
   ScenarioReader r({layer}, "", scratch);
   FitFile fit;
   r.Skip("kind");
-  fit.command = Text(r, "command");
-  fit.objective = Number(r, "objective");
-  Require(r, "evaluations", "a whole number");
+  fit.command = RequiredText(r, "command");
+  fit.objective = RequiredNumber(r, "objective");
+  RequireKey(r, "evaluations", "a whole number");
   fit.evaluations = r.Integer("evaluations", 0, 0, 1L << 40);
   r.Skip("shared");
   r.Skip("experiments");
@@ -211,12 +199,12 @@ FitFile ReadFit(const std::string& path) {
                        ": expected a map (allowed: a map of scenario keys)");
   for (ScenarioReader& p : r.List("parameters")) {
     FitFile::Parameter q;
-    q.key = Text(p, "key");
-    q.experiment = Text(p, "experiment");
-    q.value = Number(p, "value");
-    q.min = Number(p, "min");
-    q.max = Number(p, "max");
-    Require(p, "at_bound", "no, min, max");
+    q.key = RequiredText(p, "key");
+    q.experiment = RequiredText(p, "experiment");
+    q.value = RequiredNumber(p, "value");
+    q.min = RequiredNumber(p, "min");
+    q.max = RequiredNumber(p, "max");
+    RequireKey(p, "at_bound", "no, min, max");
     q.at_bound = p.Choice("at_bound", "no", {"no", "min", "max"});
     p.Finish();
     fit.parameters.push_back(q);
@@ -225,17 +213,17 @@ FitFile ReadFit(const std::string& path) {
   for (ScenarioReader& row : r.List("checks")) fit.checks.push_back(ReadRow(row));
   for (ScenarioReader& s : r.List("sensitivity")) {
     FitFile::Sensitivity c;
-    c.key = Text(s, "key");
-    c.experiment = Text(s, "experiment");
-    c.name = Text(s, "name");
-    c.metric = Text(s, "metric");
-    c.value = Number(s, "value");
-    c.minus = Number(s, "minus");
-    c.plus = Number(s, "plus");
-    c.cell_minus = Number(s, "cell_minus");
-    c.cell_plus = Number(s, "cell_plus");
-    c.elasticity = Number(s, "elasticity");
-    c.how = Text(s, "how");
+    c.key = RequiredText(s, "key");
+    c.experiment = RequiredText(s, "experiment");
+    c.name = RequiredText(s, "name");
+    c.metric = RequiredText(s, "metric");
+    c.value = RequiredNumber(s, "value");
+    c.minus = RequiredNumber(s, "minus");
+    c.plus = RequiredNumber(s, "plus");
+    c.cell_minus = RequiredNumber(s, "cell_minus");
+    c.cell_plus = RequiredNumber(s, "cell_plus");
+    c.elasticity = RequiredNumber(s, "elasticity");
+    c.how = RequiredText(s, "how");
     s.Finish();
     fit.sensitivity.push_back(c);
   }
@@ -243,9 +231,9 @@ FitFile ReadFit(const std::string& path) {
   std::size_t i = 0;
   for (ScenarioReader& v : r.List("chosen")) {
     FitFile::Chosen c;
-    c.key = Text(v, "key");
-    c.value = Number(v, "value");
-    c.basis = Text(v, "basis");
+    c.key = RequiredText(v, "key");
+    c.value = RequiredNumber(v, "value");
+    c.basis = RequiredText(v, "basis");
     v.Skip("rows");
     v.Skip("among");
     c.rows = Scalars<std::string>(v, layer, chosen[i], "rows", "a list of variant names");

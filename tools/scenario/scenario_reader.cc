@@ -1,6 +1,8 @@
 // Layered, checked YAML reading.
 #include "tools/scenario/scenario_reader.h"
 
+#include <limits>
+
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
@@ -15,6 +17,21 @@
 #include "tools/scenario/sha256.h"
 
 namespace vfsim {
+
+void RequireKey(const ScenarioReader& r, const std::string& key, const char* allowed) {
+  if (!r.Has(key)) r.Fail(key, "missing", allowed);
+}
+
+std::string RequiredText(ScenarioReader& r, const std::string& key) {
+  RequireKey(r, key, "text");
+  return r.Text(key, "");
+}
+
+double RequiredNumber(ScenarioReader& r, const std::string& key) {
+  RequireKey(r, key, "a number");
+  constexpr double kAny = std::numeric_limits<double>::max();
+  return r.Number(key, 0, -kAny, kAny, "");
+}
 
 std::string Where(const Layer& layer, const YAML::Node& node) {
   if (layer.from_set) return layer.source + ": ";
