@@ -53,6 +53,28 @@ check "sweep --plugin: exit 0" test $? -eq 0
 check "two points, each completed" test "$(grep -c '"status": "completed"' "$work"/sweep/*/summary.json | grep -c ':1')" -eq 2
 check "each with its cap" grep -q "max_pull_mps: 0.003" "$work/sweep/control.spring_to_path.max_pull_mps=0.003__seed=1/scenario.yaml"
 
+# A still of the plugin's law, and a calibration of its own parameter: the
+# stiffness that gives a mean error, fitted back from a run made with k = 1.5.
+"$vfsim" render --plugin "$spring" "$scenario" --still "$work/spring.png" --at 2 --size 160x120 > /dev/null 2>&1
+check "render --plugin: exit 0, a still" test -s "$work/spring.png"
+cp "$scenario" "$work/spring.yaml"
+"$vfsim" run --plugin "$spring" "$work/spring.yaml" --set control.spring_to_path.stiffness_per_s=1.5 -o "$work/k15" > /dev/null 2>&1
+mean=$(grep -A2 '"err_pos_mm"' "$work/k15/summary.json" | sed -n 's/.*"mean": \([0-9.e+-]*\).*/\1/p')
+cat > "$work/cal.yaml" <<YAML
+kind: calibration
+protocol: free
+seeds: [1]
+budget: {evaluations: 30, xtol: 0.001}
+knobs:
+  - {key: control.spring_to_path.stiffness_per_s, min: 0.5, max: 5, start: 3}
+targets:
+  - {scenario: spring.yaml, metric: mean_pos_mm, value: $mean}
+YAML
+"$vfsim" calibrate --plugin "$spring" "$work/cal.yaml" -j 2 -o "$work/fit" > "$work/cal.out" 2>&1
+check "calibrate --plugin: exit 0" test $? -eq 0
+k=$(grep -A3 'key: control.spring_to_path.stiffness_per_s' "$work/fit/fit.yaml" | sed -n 's/.*value: \([0-9.e+-]*\).*/\1/p' | head -1)
+check "it fits the law's stiffness back to 1.5 (got $k)" awk "BEGIN {exit !($k > 1.45 && $k < 1.55)}"
+
 # The schema lists the plugin's fields.
 "$vfsim" schema --plugin "$spring" --markdown > "$work/schema.md"
 check "schema --plugin lists its parameters" grep -q '| `control.spring_to_path.max_pull_mps` | 0.005 | m/s |' "$work/schema.md"
