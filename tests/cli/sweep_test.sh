@@ -215,8 +215,9 @@ check "summary.json: no tool, no tool checksum" grep -q '"tool_sha256": null' "$
 "$vfsim" run "$src/scenarios/examples/remote_centre.yaml" --set duration_s=0.1 -o "$work/tool" > /dev/null
 check "summary.json: the tool's SHA-256" \
   grep -q "\"tool_sha256\": \"$(sha256sum < "$src/models/tools/pointer.xml" | cut -c1-64)\"" "$work/tool/summary.json"
-if commit=$(git -C "$src" rev-parse HEAD 2> /dev/null); then
-  check "summary.json: the build's git commit" grep -qE "\"git_commit\": \"$commit(-dirty)?\"" "$summary"
+# The code's commit: the last one of everything but results/ (cmake/build_info.cmake).
+if commit=$(git -C "$src" log -1 --format=%H -- . ':(exclude)results' 2> /dev/null) && [[ -n $commit ]]; then
+  check "summary.json: the build's git commit (the code's)" grep -qE "\"git_commit\": \"$commit(-dirty)?\"" "$summary"
   check "sweep.csv: the same, once, on its first line" \
     bash -c "head -1 '$work/whole/sweep.csv' | grep -qE '^# vfsim [0-9.]+ commit $commit(-dirty)?; scenario sha256 [0-9a-f]{64}; model sha256 [0-9a-f]{64}'"
 fi

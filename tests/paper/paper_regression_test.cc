@@ -88,6 +88,8 @@ TEST(PaperScenarios, StayInsideTheirLimitsAndNoneRings) {
     EXPECT_EQ(r.ringing, 0) << g.dir << ": " << r.ring_angular_radps << " rad/s, " << r.ring_linear_mps
                             << " m/s rms above the ring monitor's cut-off";
     EXPECT_EQ(r.faults, 0) << g.dir;
+    // Every seed's hand finished its script: a row is the whole motion.
+    EXPECT_EQ(r.unfinished, 0) << g.dir;
   }
 }
 

@@ -313,10 +313,15 @@ void WriteHumanRange(std::ostream& md, const PaperValues& paper, const std::vect
          << (inside ? "yes" : "no") << " | " << (ok ? "✓" : "✗") << " |\n";
     }
   }
-  int faults = 0, ringing = 0;
-  for (const HumanBand& b : bands) faults += b.faults, ringing += b.ringing;
+  int faults = 0, ringing = 0, stalled = 0, unfinished = 0, runs_in_all = 0;
+  for (const HumanBand& b : bands)
+    faults += b.faults, ringing += b.ringing, stalled += b.stalled, unfinished += b.unfinished,
+        runs_in_all += static_cast<int>(b.pos_mm.size()) + b.faults;
   md << "\n**Predicted cells within 2× of the paper or inside their human-range band: " << met << " of " << cells
-     << ".** Runs of the study that faulted: " << faults << "; that rang: " << ringing << ".\n\n";
+     << ".** Runs of the study that faulted: " << faults << "; that rang: " << ringing << ". Runs whose hand did not "
+     << "finish its script within the run: " << unfinished << " of " << runs_in_all << ", " << stalled
+     << " of them because its script's clock stalled (the hand waiting for a tool that lags it by its lead limit); "
+        "their errors are over the part of the motion they made.\n\n";
 }
 
 }  // namespace

@@ -51,6 +51,7 @@ PaperRow Summarise(const std::vector<SweepRun>& runs) {
     r.ring_angular_radps = std::max(r.ring_angular_radps, res.safety.ring.hf_rms_angular_radps);
     r.ring_linear_mps = std::max(r.ring_linear_mps, res.safety.ring.hf_rms_linear_mps);
     r.fixture_violations += res.safety.fixture_violation_ticks;
+    r.unfinished += !res.hand_script_finished();
   }
   r.pos = Of(pos);
   r.ori = Of(ori);
@@ -157,7 +158,7 @@ std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, 
     spec.design = design;
     spec.trials = 1;
     const SweepResult result = RunSweep(spec, options, out_dir + "/" + g.dir);
-    HumanBand b{g.experiment, g.law, {}, {}, 0, 0};
+    HumanBand b{g.experiment, g.law, {}, {}, 0, 0, 0, 0};
     for (const SweepRun& r : result.runs) {
       if (!r.ran || r.outcome.result.status != RunStatus::kCompleted) {
         ++b.faults;
@@ -166,6 +167,8 @@ std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, 
       b.pos_mm.push_back(r.outcome.metrics.mean_pos_mm());
       b.ori_deg.push_back(r.outcome.metrics.mean_ori_deg());
       b.ringing += r.outcome.result.safety.ring.rings;
+      b.stalled += r.outcome.result.hand_script_stalled();
+      b.unfinished += !r.outcome.result.hand_script_finished();
     }
     bands.push_back(std::move(b));
   }

@@ -38,6 +38,7 @@ struct PaperRow {
   int ringing = 0;              // seeds whose loop rang
   double ring_angular_radps = 0, ring_linear_mps = 0;  // the largest high-frequency RMS over the seeds
   long fixture_violations = 0;  // ticks past the fixture's bound, over the seeds
+  int unfinished = 0;           // seeds whose hand did not finish its script (stalled, or the run too short)
 };
 
 struct PaperRuns {
@@ -63,6 +64,7 @@ struct HumanBand {
   std::string experiment, law;
   std::vector<double> pos_mm, ori_deg;  // each sample's mean error
   int faults = 0, ringing = 0;
+  int stalled = 0, unfinished = 0;  // samples whose hand's script stalled; that did not finish it (stalled or not)
 };
 std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, int jobs, const std::string& out_dir,
                                      bool progress, const std::atomic<bool>* stop, std::ostream& log);
