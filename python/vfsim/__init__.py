@@ -13,8 +13,15 @@ A law in Python subclasses vfsim.Controller and defines tick(inp) -> TickOutput;
 run(s, law=MyLaw(s)) runs it in the 200 Hz loop (python/README.md).
 """
 import json
+import os
 
-from ._vfsim import (  # noqa: F401  (the package's interface)
+# A wheel (`pip install ./python`) carries the models inside the package: the
+# native part finds them through $VFSIM_MODELS unless the user set it.
+_MODELS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "models")
+if os.path.isdir(_MODELS):
+    os.environ.setdefault("VFSIM_MODELS", _MODELS)
+
+from ._vfsim import (  # noqa: E402,F401  (the package's interface)
     ActiveLaw,
     Controller,
     DeviationError,
@@ -27,7 +34,7 @@ from ._vfsim import (  # noqa: F401  (the package's interface)
     paper_law,
     tick_columns,
 )
-from . import _vfsim
+from . import _vfsim  # noqa: E402
 
 __all__ = ["load", "run", "sweep", "render", "load_plugin", "Run", "Controller", "TickInput", "TickOutput", "DeviationError",
            "ActiveLaw", "InputError", "Scenario", "paper_law", "tick_columns", "__version__", "git_commit"]
