@@ -41,9 +41,17 @@ vfsim_install_packages() {
 }
 
 # vfsim_build DIR [cmake -D options...]: configure and build into $VFSIM_ROOT/DIR.
+# With ccache installed it compiles through it, paths taken relative to the
+# checkout (CCACHE_BASEDIR), so that a fresh clone elsewhere hits the cache.
+# $VFSIM_BUILD_TARGET: build only that target (what the pass runs).
 vfsim_build() {
   local dir="$VFSIM_ROOT/$1"
   shift
-  cmake -S "$VFSIM_ROOT" -B "$dir" -DVFSIM_WERROR=ON "$@" >/dev/null
-  cmake --build "$dir" -j "$(nproc)"
+  local launcher=()
+  if command -v ccache > /dev/null; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    export CCACHE_BASEDIR="$VFSIM_ROOT"
+  fi
+  cmake -S "$VFSIM_ROOT" -B "$dir" -DVFSIM_WERROR=ON "${launcher[@]}" "$@" >/dev/null
+  cmake --build "$dir" -j "$(nproc)" ${VFSIM_BUILD_TARGET:+--target "$VFSIM_BUILD_TARGET"}
 }
