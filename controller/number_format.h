@@ -19,6 +19,9 @@ inline constexpr std::size_t kNumberChars = 352;
 inline char* SignificantTo(char* first, char* last, double v, int digits) {
   return std::to_chars(first, last, v, std::chars_format::general, digits).ptr;
 }
+// The shortest text that reads back (strtod, from_chars) as exactly v, into
+// [first, last); returns the end. At most 24 characters.
+inline char* RoundTripTo(char* first, char* last, double v) { return std::to_chars(first, last, v).ptr; }
 // printf's "%.<decimals>f" into [first, last); returns the end.
 inline char* FixedTo(char* first, char* last, double v, int decimals) {
   return std::to_chars(first, last, v, std::chars_format::fixed, decimals).ptr;

@@ -127,7 +127,8 @@ class Runs(unittest.TestCase):
                 self.assertEqual(f.readline().rstrip("\n").split(","), vfsim.tick_columns())
             csv = np.genfromtxt(os.path.join(out, "ticks.csv"), delimiter=",", skip_header=1)
         numeric = [i for i, c in enumerate(self.r.columns) if c != "mode"]
-        np.testing.assert_allclose(self.r.array[:, numeric], csv[:, numeric], rtol=1e-9, atol=1e-15)
+        # Exactly: ticks.csv writes each number so that it reads back as the same double.
+        self.assertTrue(np.array_equal(self.r.array[:, numeric], csv[:, numeric], equal_nan=True))
 
     def test_dataframe_is_indexed_by_time(self):
         df = self.r.dataframe()
@@ -234,10 +235,11 @@ class PythonLawsWithEverything(unittest.TestCase):
             with open(os.path.join(d, "run", "summary.json")) as f:
                 on_disk = json.load(f)
             self.assertEqual(on_disk["law"], "SpringLaw")
-            # The folder's ticks are the ones returned (ticks.csv: 10 significant
-            # digits), and the spring worked.
+            # The folder's ticks are the ones returned, to the bit (ticks.csv
+            # writes each number so that it reads back exactly), and the spring worked.
             ticks = np.genfromtxt(os.path.join(d, "run", "ticks.csv"), delimiter=",", names=True)
-            np.testing.assert_allclose(ticks["err_pos_mm"], r.ticks["err_pos_mm"], rtol=1e-9, atol=1e-12)
+            for name in ("t", "err_pos_mm", "p_tcp_y", "ev_py"):
+                self.assertTrue(np.array_equal(ticks[name], r.ticks[name]), name)
             self.assertLess(ticks["err_pos_mm"][-1], 0.1)
             out = subprocess.run([VFSIM, "plot", os.path.join(d, "run"), "-o", os.path.join(d, "p.png"),
                                   "--kind", "error"], capture_output=True, text=True)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -79,6 +80,38 @@ TEST(NumberFormat, ColumnsPadLikePrintf) {
   EXPECT_EQ(LeftAligned("pivot", 8), "pivot   ");
   EXPECT_EQ(RightAligned(Fixed(3.14159, 4), 9), Printf("%9.4f", 3.14159));
   EXPECT_EQ(RightAligned("toolongforit", 4), "toolongforit");
+}
+
+}  // namespace
+}  // namespace vfsim
+
+namespace vfsim {
+namespace {
+
+// ticks.csv's numbers: the shortest text that reads back as exactly the
+// same double, over values of every magnitude and sign, and the edges.
+TEST(NumberFormat, RoundTripTextReadsBackToTheSameDouble) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-1, 1);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  std::vector<double> values{0.0, -0.0, 1.0, 0.1, 1.0 / 3, 5e-324, 1.7976931348623157e308, -2.2250738585072014e-308,
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (int i = 0; i < 100000; ++i) values.push_back(std::ldexp(mantissa(rng), exponent(rng) / 10));
+  for (int i = 0; i < 100000; ++i) values.push_back(mantissa(rng) * std::pow(10.0, exponent(rng)));
+  char buf[32];
+  std::size_t longest = 0;
+  for (const double v : values) {
+    char* end = RoundTripTo(buf, buf + sizeof buf, v);
+    longest = std::max(longest, static_cast<std::size_t>(end - buf));
+    *end = '\0';
+    const double back = std::strtod(buf, nullptr);
+    ASSERT_EQ(std::memcmp(&back, &v, sizeof v), 0) << buf;  // bit for bit, -0 included
+  }
+  EXPECT_LE(longest, 24u);  // the tick log's buffer holds any value
+  char* end = RoundTripTo(buf, buf + sizeof buf, 0.1);
+  EXPECT_EQ(std::string(buf, end), "0.1");  // shortest: no trailing digits
+  end = RoundTripTo(buf, buf + sizeof buf, std::nan(""));
+  EXPECT_EQ(std::string(buf, end), "nan");
 }
 
 }  // namespace

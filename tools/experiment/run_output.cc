@@ -57,11 +57,10 @@ TickLog::~TickLog() {
 void TickLog::Close() {
   if (!file_) return;
   std::FILE* f = std::exchange(file_, nullptr);
-  errno = 0;
   const bool failed = std::ferror(f) != 0;
-  const int write_errno = errno;
+  errno = 0;
   if (std::fclose(f) != 0 || failed) {
-    if (failed && write_errno) errno = write_errno;
+    if (failed && write_errno_) errno = write_errno_;  // why the first write during the run failed
     CannotWrite(path_);
   }
 }
@@ -71,20 +70,23 @@ void TickLog::OnTick(const TickRecord& r) {
   if (!file_) return;
   values_.resize(static_cast<std::size_t>(TickColumnCount()));
   TickValues(r, values_.data());
-  // A line at a time, each value as "%.10g" (at most 17 characters, and the
-  // mode's name: the buffer holds any line).
-  line_.resize(values_.size() * 24 + 32);
+  // A line at a time, each value as the shortest text that reads back as the
+  // same double (at most 24 characters, and the mode's name: the buffer holds
+  // any line): ticks.csv holds the run's numbers exactly.
+  line_.resize(values_.size() * 26 + 32);
   char* const first = line_.data();
   char* const last = first + line_.size();
-  char* p = SignificantTo(first, last, values_[0], 10);
+  char* p = RoundTripTo(first, last, values_[0]);
   *p++ = ',';
   for (const char* m = ToString(r.control.law); *m;) *p++ = *m++;  // the mode by name
   for (std::size_t c = 2; c < values_.size(); ++c) {
     *p++ = ',';
-    p = SignificantTo(p, last, values_[c], 10);
+    p = RoundTripTo(p, last, values_[c]);
   }
   *p++ = '\n';
-  std::fwrite(first, 1, static_cast<std::size_t>(p - first), file_);
+  const std::size_t n = static_cast<std::size_t>(p - first);
+  errno = 0;
+  if (std::fwrite(first, 1, n, file_) != n && !write_errno_) write_errno_ = errno;
 }
 
 std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {

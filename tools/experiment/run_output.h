@@ -60,6 +60,7 @@ class TickLog : public TickSink {
   RunMetrics metrics_;
   std::vector<double> values_;  // one tick's columns (tools/experiment/tick_columns.h)
   std::vector<char> line_;      // their text
+  int write_errno_ = 0;         // errno of the first write that failed
 };
 
 // What a summary line must say beyond the status: "" for a clean run; for a
