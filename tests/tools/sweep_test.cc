@@ -2,6 +2,8 @@
 // standard's own test vectors, ranges, random designs and shards.
 #include <gtest/gtest.h>
 
+#include "controller/number_format.h"
+
 #include <set>
 
 #include "tools/scenario/sha256.h"
@@ -82,6 +84,27 @@ TEST(Sweep, ALatinHypercubeUsesEveryStratumOnceInEveryDimension) {
   EXPECT_EQ(SampleDesign(d), s);  // seeded: the same points again
   d.seed = 2;
   EXPECT_NE(SampleDesign(d), s);
+}
+
+// A program's derived overrides (the human-range study: a run as long as the
+// person's pace makes the script) follow each sample's own values.
+TEST(Sweep, DerivedOverridesFollowEachPointsValues) {
+  SweepSpec spec;
+  spec.design.samples = 8;
+  spec.design.bounds = {{"hand.stiffness_N_per_m", 100, 1000}, {"hand.pace", 0.7, 1.4}};
+  spec.derive = [](const SweepPoint& p) {
+    return std::vector<Override>{{"(test)", "duration_s=" + ShortestDecimal(26 / std::stod(p.values.back()))}};
+  };
+  const std::vector<SweepPoint> points = ExpandSweep(spec, 1);
+  ASSERT_EQ(points.size(), 8u);
+  for (const SweepPoint& p : points) {
+    const double pace = std::stod(p.values[1]);
+    // The derived one comes after the sample's values and before the seed.
+    ASSERT_GE(p.overrides.size(), 4u);
+    const std::string& derived = p.overrides[p.overrides.size() - 2].assignment;
+    EXPECT_EQ(derived, "duration_s=" + ShortestDecimal(26 / pace));
+    EXPECT_EQ(p.overrides.back().assignment, "seed=1");
+  }
 }
 
 TEST(Sweep, ShardsAreKOfNAndBadOnesAreRefused) {

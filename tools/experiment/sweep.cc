@@ -222,6 +222,9 @@ std::vector<SweepPoint> ExpandSweep(const SweepSpec& spec, std::uint64_t base_se
       }
     points = next;
   }
+  if (spec.derive)
+    for (SweepPoint& p : points)
+      for (Override& o : spec.derive(p)) p.overrides.push_back(std::move(o));
   std::vector<std::uint64_t> seed_list;
   if (seeds)
     for (const std::string& s : seeds->values) seed_list.push_back(std::stoull(s));

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -51,6 +52,8 @@ struct Design {
 // samples x bounds values, as the scenario will read them.
 std::vector<std::vector<std::string>> SampleDesign(const Design& d);
 
+struct SweepPoint;
+
 struct SweepSpec {
   // sweep.json's name for the scenario file; empty: `file` as given. A
   // program that runs a file of its own (the reproduction) names it relative
@@ -61,6 +64,11 @@ struct SweepSpec {
   std::vector<Vary> varies;
   Design design;
   int trials = 1;  // seeds per point: seed, seed+1, ... (1 with --vary seed)
+  // For programs (the reproduction's human-range study): overrides a point's
+  // values imply, appended to its own (e.g. a run as long as its pace makes
+  // its script). Not a command-line feature; sweep.json records the points'
+  // values, and the resolved scenarios record what it set.
+  std::function<std::vector<Override>(const SweepPoint&)> derive;
 };
 
 // One run of a sweep: its overrides and the name of its folder.

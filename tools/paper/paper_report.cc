@@ -292,7 +292,8 @@ void WriteHumanRange(std::ostream& md, const PaperValues& paper, const std::vect
   md << "## The human range\n\n"
      << "The paper reports one trial of one person. The predicted rows run again over every hand parameter's "
         "documented human range (the `human` ranges of `scenarios/README.md`'s field table): a seeded Latin "
-        "hypercube of " << samples << " people, one trial each, robot and sensor as fitted. Each cell's 5–95 % band "
+        "hypercube of " << samples << " people, one trial each, robot and sensor as fitted, each run as long as the "
+        "person's pace makes the motion and its hold (duration_s / pace). Each cell's 5–95 % band "
         "over them, beside the paper's value.\n\n"
      << "| row | metric | paper | sim (the fit, mean of the seeds) | 5 % | median | 95 % | paper inside the band | "
         "within 2× or inside |\n|---|---|---|---|---|---|---|---|---|\n";

@@ -157,6 +157,19 @@ std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, 
     spec.sets = {"record.ticks=false"};
     spec.design = design;
     spec.trials = 1;
+    // Each person makes the whole motion at their own pace, and the hold
+    // after it in the same proportion: the run lasts duration_s / pace (a
+    // fixed duration_s cut the slower third of the range off mid-script).
+    const double duration_s = LoadScenario(spec.file, spec.name, spec.sets).duration_s;
+    spec.derive = [duration_s, &design](const SweepPoint& p) {
+      // The design's values are the point's last ones, in the bounds' order.
+      const std::size_t first = p.values.size() - design.bounds.size();
+      for (std::size_t k = 0; k < design.bounds.size(); ++k)
+        if (design.bounds[k].key == "hand.pace")
+          return std::vector<Override>{{"(the human-range study)",
+                                        "duration_s=" + ShortestDecimal(duration_s / std::stod(p.values[first + k]))}};
+      throw std::logic_error("the human range has no hand.pace");
+    };
     const SweepResult result = RunSweep(spec, options, out_dir + "/" + g.dir);
     HumanBand b{g.experiment, g.law, {}, {}, 0, 0, 0, 0};
     for (const SweepRun& r : result.runs) {
