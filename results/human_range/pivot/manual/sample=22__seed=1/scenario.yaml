@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: manual
-duration_s: 51
+duration_s: 53.315584365102374
 seed: 1
 robot:
   model: pa10.xml

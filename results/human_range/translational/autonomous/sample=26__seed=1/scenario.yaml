@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: autonomous
-duration_s: 26
+duration_s: 21.203013412140848
 seed: 1
 robot:
   model: pa10.xml

@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: autonomous
-duration_s: 26
+duration_s: 20.141096133979993
 seed: 1
 robot:
   model: pa10.xml
