@@ -54,4 +54,12 @@ void RequireKind(const YAML::Node& root, const std::string& file, FileKind expec
   throw InputError(where + text + ": not a kind of vfsim file (allowed: " + allowed + ")");
 }
 
+OwnFile::OwnFile(const std::string& path, const char* what, FileKind kind)
+    : root(ReadYamlFile(path, what)),
+      layer((RequireKind(root, path, kind), Layer{root, path})),
+      read(YAML::NodeType::Map),
+      reader({layer}, "", read) {
+  reader.Skip("kind");
+}
+
 }  // namespace vfsim

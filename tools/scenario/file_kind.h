@@ -10,6 +10,8 @@
 
 #include <string>
 
+#include "tools/scenario/scenario_reader.h"
+
 namespace vfsim {
 
 enum class FileKind { kScenario, kCalibration, kFit, kPaperValues };
@@ -19,5 +21,18 @@ const char* ToString(FileKind kind);  // as `kind:` writes it
 // a file whose `kind:` is not `expected`, or is not a kind at all. A file
 // without `kind:` is a scenario.
 void RequireKind(const YAML::Node& root, const std::string& file, FileKind expected);
+
+// One of vfsim's own files (a fit, the paper's values) opened for a strict
+// read: ReadYamlFile (`what` names it in messages), its `kind:` required and
+// accepted, and `reader` over it, whose Finish refuses any key left unread.
+struct OwnFile {
+  OwnFile(const std::string& path, const char* what, FileKind kind);
+  OwnFile(const OwnFile&) = delete;
+  OwnFile& operator=(const OwnFile&) = delete;
+  YAML::Node root;
+  Layer layer;          // for Where(layer, node) in messages
+  YAML::Node read;      // what reader records (unused by these files)
+  ScenarioReader reader;
+};
 
 }  // namespace vfsim

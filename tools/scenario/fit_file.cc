@@ -178,13 +178,11 @@ void WriteFit(const std::string& path, const FitFile& fit) {
 }
 
 FitFile ReadFit(const std::string& path) {
-  const YAML::Node root = ReadYamlFile(path, "fit file");
-  RequireKind(root, path, FileKind::kFit);
-  const Layer layer{root, path};
-  YAML::Node scratch(YAML::NodeType::Map);
-  ScenarioReader r({layer}, "", scratch);
+  OwnFile file(path, "fit file", FileKind::kFit);
+  const YAML::Node& root = file.root;
+  const Layer& layer = file.layer;
+  ScenarioReader& r = file.reader;
   FitFile fit;
-  r.Skip("kind");
   fit.command = RequiredText(r, "command");
   fit.objective = RequiredNumber(r, "objective");
   RequireKey(r, "evaluations", "a whole number");

@@ -46,14 +46,12 @@ std::optional<double> PaperValues::Value(const std::string& dotted) const {
 }
 
 PaperValues ReadPaperValues(const std::string& path) {
-  const YAML::Node root = ReadYamlFile(path, "paper values file");
-  RequireKind(root, path, FileKind::kPaperValues);
-  const Layer layer{root, path};
-  YAML::Node scratch(YAML::NodeType::Map);
-  ScenarioReader r({layer}, "", scratch);
+  OwnFile file(path, "paper values file", FileKind::kPaperValues);
+  const YAML::Node& root = file.root;
+  const Layer& layer = file.layer;
+  ScenarioReader& r = file.reader;
   PaperValues p;
   p.path = path;
-  r.Skip("kind");
   p.table1 = ReadTable(r, "table1");
   p.table2 = ReadTable(r, "table2");
   // k_d values: numbers, kept as the file writes them.
