@@ -138,19 +138,22 @@ void RaiseIfInterrupted(const std::atomic<bool>& interrupted) {
 // Every tick's ticks.csv columns, kept in memory.
 class TickArray : public TickSink {
  public:
+  explicit TickArray(const std::vector<std::string>& joints) : layout_(joints) {}
   void OnTick(const TickRecord& r) override {
     const std::size_t n = values_.size();
-    values_.resize(n + static_cast<std::size_t>(TickColumnCount()));
-    TickValues(r, values_.data() + n);
+    values_.resize(n + static_cast<std::size_t>(layout_.count()));
+    layout_.Values(r, values_.data() + n);
   }
   py::array_t<double> Take() {
-    const py::ssize_t rows = static_cast<py::ssize_t>(values_.size() / static_cast<std::size_t>(TickColumnCount()));
-    py::array_t<double> a({rows, static_cast<py::ssize_t>(TickColumnCount())});
+    const py::ssize_t rows = static_cast<py::ssize_t>(values_.size() / static_cast<std::size_t>(layout_.count()));
+    py::array_t<double> a({rows, static_cast<py::ssize_t>(layout_.count())});
     std::copy(values_.begin(), values_.end(), a.mutable_data());
     return a;
   }
+  const std::vector<std::string>& columns() const { return layout_.names(); }
 
  private:
+  TickLayout layout_;
   std::vector<double> values_;
 };
 
@@ -161,7 +164,7 @@ py::tuple Run(const Scenario& s, py::object law, const std::string& out_dir, boo
   std::optional<CodeLaw> code;
   if (!law.is_none()) code = PythonLaw(law, false, &interrupted);
   const std::shared_ptr<const RobotModel> robot = LoadRobot(s);
-  TickArray ticks;
+  TickArray ticks(s.robot_names.joints);
   RunOutcome out;
   Scenario named = s;
   if (code) named.law_name = code->name, named.law_from = code->from;
@@ -175,7 +178,8 @@ py::tuple Run(const Scenario& s, py::object law, const std::string& out_dir, boo
     }
   }
   RaiseIfInterrupted(interrupted);
-  return py::make_tuple(SummaryJson(named, *robot, out.result, out.metrics), ticks.Take(), out.result.wall_time_s);
+  return py::make_tuple(SummaryJson(named, *robot, out.result, out.metrics), ticks.Take(), out.result.wall_time_s,
+                        ticks.columns());
 }
 
 }  // namespace
@@ -261,7 +265,9 @@ PYBIND11_MODULE(_vfsim, m) {
       "paper_law", [](const Scenario& s) { return MakeLaw(s); },
       "The scenario's own law (the paper's, by control.mode), to call or to wrap");
 
-  m.def("tick_columns", [] { return TickColumnNames(); });
+  m.def(
+      "tick_columns", [](const std::vector<std::string>& joints) { return TickLayout(joints).names(); },
+      py::arg("joints") = RobotNames{}.joints);
   m.def("run", &Run, py::arg("scenario"), py::arg("law") = py::none(), py::arg("out") = "", py::arg("force") = false);
   m.def(
       "render",

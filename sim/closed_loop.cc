@@ -25,21 +25,21 @@ std::uint64_t SubSeed(std::uint64_t seed, std::uint64_t stream) {
 
 namespace {
 
-Vec6j ReferenceScale(double max_error, std::uint64_t seed) {
+VecJ ReferenceScale(double max_error, int joints, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  Vec6j scale;
-  for (int j = 0; j < kNumJoints; ++j) scale[j] = 1 + max_error * unit(rng);
+  VecJ scale(joints);
+  for (int j = 0; j < joints; ++j) scale[j] = 1 + max_error * unit(rng);
   return scale;
 }
 
 // Each joint's offset uniform in +-fraction of its rated speed (rad/s);
 // exactly zero for fraction 0.
-Vec6j ReferenceOffset(double fraction, const Vec6j& rated_radps, std::uint64_t seed) {
+VecJ ReferenceOffset(double fraction, const VecJ& rated_radps, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  Vec6j offset;
-  for (int j = 0; j < kNumJoints; ++j) offset[j] = fraction * rated_radps[j] * unit(rng);
+  VecJ offset(rated_radps.size());
+  for (int j = 0; j < rated_radps.size(); ++j) offset[j] = fraction * rated_radps[j] * unit(rng);
   return offset;
 }
 
@@ -82,7 +82,7 @@ bool Usable(const LoopConfig& c, const mjModel* m) {
 
 ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
                        std::unique_ptr<Controller> controller, VirtualFixture fixture, const Pose& target_B,
-                       const Vec6j& q0, std::optional<HandSpec> hand, std::uint64_t seed)
+                       const VecJ& q0, std::optional<HandSpec> hand, std::uint64_t seed)
     : robot_(robot),
       config_(config),
       controller_(std::move(controller)),
@@ -91,9 +91,9 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       nav_rng_(SubSeed(seed, 4)),
       d_(robot.MakeData()),
       servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
-             robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, SubSeed(seed, 3)),
+             robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, robot.joints(), SubSeed(seed, 3)),
              ReferenceOffset(config.servo.velocity_offset_fraction, robot.qdot_max(), SubSeed(seed, 5))),
-      delay_(config.command_delay_steps),
+      delay_(config.command_delay_steps, robot.joints()),
       sensor_(robot, config.sensor, SubSeed(seed, 1), config.control_rate_hz),
       hand_spec_(std::move(hand)),
       seed_(seed),
@@ -111,13 +111,14 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
     VFSIM_DEMAND(Usable(h.impedance, h.imperfections, h.effort, h.perception), "see Usable in sim/hand_agent.h");
   }
   safety_.boundaries.resize(fixture_.boundaries().size());
+  qdot_cmd_.setZero(robot.joints());
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
   mj_resetData(m, d_.get());
   SetJointPositions(robot, q0, d_.get());
   mj_forward(m, d_.get());
   // At rest qfrc_bias is the gravity torque; hold it from the first step.
-  Vec6j gravity;
-  for (int j = 0; j < kNumJoints; ++j) gravity[j] = d_->qfrc_bias[robot.dof_adr(j)];
+  VecJ gravity(robot.joints());
+  for (int j = 0; j < robot.joints(); ++j) gravity[j] = d_->qfrc_bias[robot.dof_adr(j)];
   servo_.Preload(gravity);
 }
 
@@ -163,8 +164,8 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
   if (t_run >= 0 && config_.inject.sensor_saturate_at_s >= 0 && t_run >= config_.inject.sensor_saturate_at_s)
     d_->sensordata[robot_.force_sensor_adr() + 2] = 2 * config_.sensor.force_range_N;
   if (phase == Phase::kSettle) {  // the sensor is read from the tare on
-    const Vec6j tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
-    for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
+    const VecJ tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
+    for (int j = 0; j < robot_.joints(); ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
     Step2(m, d_.get(), sense_next);
     return WarningCount() != warnings ? FaultKind::kSimulationUnstable : FaultKind::kNone;
   }
@@ -191,8 +192,8 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
               Fixed(tick->control.error.ori_rad * 180 / kPi, 3) + " deg)";
     return FaultKind::kFixtureViolation;
   }
-  const Vec6j tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
-  for (int j = 0; j < kNumJoints; ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
+  const VecJ tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
+  for (int j = 0; j < robot_.joints(); ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
   if (phase == Phase::kRun && hand_) ApplyHand(t_run);
   if (sink_) sink_->OnStepInputs(d_.get());
   Step2(m, d_.get(), sense_next);
@@ -296,7 +297,7 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
       SafetyNet(rec->control.twist_cmd_C, rec->control.compensation_C, config_.twist_limits, &rec->net_limited);
   if (rec->net_limited) Note(&safety_.net_limited_ticks, &safety_.first_net_limited_s, t_run);
   rec->twist_cmd_B = Rotate6(T_tcp.R, twist_C);
-  const Mat6j J = TcpJacobian(robot_, d_.get());
+  const MatJ J = TcpJacobian(robot_, d_.get());
   JointCommandReport report;
   qdot_cmd_ = TwistToJointVelocity(robot_, J, rec->twist_cmd_B, rec->q, config_.dls, &report);
   rec->qdot_cmd = qdot_cmd_;

@@ -159,7 +159,7 @@ struct TickRecord {
   DeviationError error_true;        // measured by the loop: against the true target
   Vec6 twist_cmd_B = Vec6::Zero();  // the commanded twist in the base frame (after the safety net)
   bool net_limited = false;         // the safety net limited the law's twist
-  Vec6j q = Vec6j::Zero(), qdot = Vec6j::Zero(), qdot_cmd = Vec6j::Zero();
+  VecJ q, qdot, qdot_cmd;  // one per joint
   Vec6 hand_wrench_B = Vec6::Zero();  // the hand's wrench at the grip, base frame
   Pose hand_intended_B;             // where the hand means the grip to be
 };
@@ -231,11 +231,11 @@ class ClosedLoop {
   // the handle. `fixture`: what the loop measures every error against (the
   // scenario's), whatever the law does with it.
   ClosedLoop(const RobotModel& robot, const LoopConfig& config, std::unique_ptr<Controller> controller,
-             VirtualFixture fixture, const Pose& target_B, const Vec6j& q0, std::optional<HandSpec> hand,
+             VirtualFixture fixture, const Pose& target_B, const VecJ& q0, std::optional<HandSpec> hand,
              std::uint64_t seed);
   // The paper's laws, measured against their own fixture.
   ClosedLoop(const RobotModel& robot, const LoopConfig& config, AdmittanceController controller,
-             const Pose& target_B, const Vec6j& q0, std::optional<HandSpec> hand, std::uint64_t seed)
+             const Pose& target_B, const VecJ& q0, std::optional<HandSpec> hand, std::uint64_t seed)
       : ClosedLoop(robot, config, std::make_unique<AdmittanceController>(controller), controller.fixture(),
                    target_B, q0, std::move(hand), seed) {}
 
@@ -278,7 +278,7 @@ class ClosedLoop {
   std::optional<HandSpec> hand_spec_;
   std::optional<HandAgent> hand_;
   std::uint64_t seed_;
-  Vec6j qdot_cmd_ = Vec6j::Zero();
+  VecJ qdot_cmd_;  // zero, one per joint, from the constructor on
   Vec6 hand_wrench_B_ = Vec6::Zero();
   SafetyRecord safety_;
   RingMonitor ring_;

@@ -7,14 +7,15 @@
 
 namespace vfsim {
 
-CommandDelay::CommandDelay(int steps) {
+CommandDelay::CommandDelay(int steps, int joints) {
   VFSIM_DEMAND(steps >= 0, "a delay of >= 0 steps");
-  line_.assign(static_cast<std::size_t>(steps), Vec6j::Zero());
+  VFSIM_DEMAND(joints >= 1 && joints <= kMaxJoints, "1 to kMaxJoints joints");
+  line_.assign(static_cast<std::size_t>(steps), VecJ::Zero(joints));
 }
 
-Vec6j CommandDelay::Push(const Vec6j& command) {
+VecJ CommandDelay::Push(const VecJ& command) {
   if (line_.empty()) return command;
-  const Vec6j out = line_[head_];
+  const VecJ out = line_[head_];
   line_[head_] = command;
   head_ = (head_ + 1) % line_.size();
   return out;

@@ -13,17 +13,18 @@ namespace vfsim {
 
 class CommandDelay {
  public:
-  // steps >= 0; the line starts full of zero commands (the arm held still).
-  explicit CommandDelay(int steps);
+  // steps >= 0; the line starts full of zero commands for `joints` joints
+  // (the arm held still).
+  CommandDelay(int steps, int joints);
 
   // One physics step: takes this step's command, returns the one the servo
   // acts on now (the command of `steps` steps ago; this one if steps = 0).
-  Vec6j Push(const Vec6j& command);
+  VecJ Push(const VecJ& command);
 
   int steps() const { return static_cast<int>(line_.size()); }
 
  private:
-  std::vector<Vec6j> line_;  // a ring: line_[head_] is the oldest command
+  std::vector<VecJ> line_;  // a ring: line_[head_] is the oldest command
   std::size_t head_ = 0;
 };
 

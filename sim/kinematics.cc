@@ -9,33 +9,34 @@
 
 namespace vfsim {
 
-Vec6j JointPositions(const RobotModel& robot, const mjData* d) {
-  Vec6j q;
-  for (int j = 0; j < kNumJoints; ++j) q[j] = d->qpos[robot.qpos_adr(j)];
+VecJ JointPositions(const RobotModel& robot, const mjData* d) {
+  VecJ q(robot.joints());
+  for (int j = 0; j < robot.joints(); ++j) q[j] = d->qpos[robot.qpos_adr(j)];
   return q;
 }
 
-Vec6j JointVelocities(const RobotModel& robot, const mjData* d) {
-  Vec6j qdot;
-  for (int j = 0; j < kNumJoints; ++j) qdot[j] = d->qvel[robot.dof_adr(j)];
+VecJ JointVelocities(const RobotModel& robot, const mjData* d) {
+  VecJ qdot(robot.joints());
+  for (int j = 0; j < robot.joints(); ++j) qdot[j] = d->qvel[robot.dof_adr(j)];
   return qdot;
 }
 
-void SetJointPositions(const RobotModel& robot, const Vec6j& q, mjData* d) {
-  for (int j = 0; j < kNumJoints; ++j) d->qpos[robot.qpos_adr(j)] = q[j];
+void SetJointPositions(const RobotModel& robot, const VecJ& q, mjData* d) {
+  for (int j = 0; j < robot.joints(); ++j) d->qpos[robot.qpos_adr(j)] = q[j];
 }
 
-Mat6j TcpJacobian(const RobotModel& robot, const mjData* d) {
+MatJ TcpJacobian(const RobotModel& robot, const mjData* d) {
   const mjModel* m = robot.m();
-  // mj_jac writes 3 x nv row-major blocks; nv == 6 is checked at load.
-  mjtNum jacp[3 * kNumJoints], jacr[3 * kNumJoints];
+  // mj_jac writes 3 x nv row-major blocks; nv == joints() is checked at load.
+  const int n = robot.joints();
+  mjtNum jacp[3 * kMaxJoints], jacr[3 * kMaxJoints];
   const Vec3 p_tcp = TcpTransform(robot, d).p;  // a point rigid with the flange's body
   mj_jac(m, d, jacp, jacr, p_tcp.data(), m->site_bodyid[robot.flange_site()]);
-  Mat6j J;
+  MatJ J(6, n);
   for (int r = 0; r < 3; ++r)
-    for (int j = 0; j < kNumJoints; ++j) {
-      J(r, j) = jacp[r * kNumJoints + robot.dof_adr(j)];
-      J(3 + r, j) = jacr[r * kNumJoints + robot.dof_adr(j)];
+    for (int j = 0; j < n; ++j) {
+      J(r, j) = jacp[r * n + robot.dof_adr(j)];
+      J(3 + r, j) = jacr[r * n + robot.dof_adr(j)];
     }
   return J;
 }
@@ -46,8 +47,10 @@ namespace {
 // V diag(s / (s^2 + lambda^2)) U^T x from the SVD, at a tenth of its cost. The
 // smallest singular value, which sets lambda, comes from inverse iteration on
 // the Cholesky factor of J J^T (its smallest eigenvalue is sigma_min^2).
-Vec6j DampedLeastSquares(const Mat6j& J, const Vec6& x, double sigma_threshold, double lambda_max,
-                         double* sigma_min = nullptr) {
+// `null_target`, if given (an arm of more than six joints), is a joint
+// velocity whose null-space part is added: (I - J+ J) null_target.
+VecJ DampedLeastSquares(const MatJ& J, const Vec6& x, double sigma_threshold, double lambda_max,
+                        double* sigma_min = nullptr, const VecJ* null_target = nullptr) {
   const Mat6 JJt = J * J.transpose();
   double sigma_min_sq = 0;  // if J J^T is not positive definite: singular
   const Eigen::LLT<Mat6> llt(JJt);
@@ -66,22 +69,28 @@ Vec6j DampedLeastSquares(const Mat6j& J, const Vec6& x, double sigma_threshold, 
   const double lambda_sq =
       sigma_min_sq < threshold_sq ? (1 - sigma_min_sq / threshold_sq) * lambda_max * lambda_max : 0;
   const Eigen::LLT<Mat6> damped(JJt + lambda_sq * Mat6::Identity());
-  return J.transpose() * damped.solve(x);
+  if (!null_target) return J.transpose() * damped.solve(x);
+  const Vec6 x_null = J * *null_target;  // the part of it the TCP would feel
+  return J.transpose() * damped.solve(x - x_null) + *null_target;
 }
 
 }  // namespace
 
-Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& twist_B,
-                           const Vec6j& q, const DlsConfig& c, JointCommandReport* report) {
+VecJ TwistToJointVelocity(const RobotModel& robot, const MatJ& J, const Vec6& twist_B,
+                           const VecJ& q, const DlsConfig& c, JointCommandReport* report) {
   double sigma_min = 0;
-  const Vec6j qdot = DampedLeastSquares(J, twist_B, c.sigma_threshold, c.lambda_max, &sigma_min);
+  VecJ centre;
+  if (J.cols() > 6 && c.null_space_gain_per_s > 0)
+    centre = c.null_space_gain_per_s * (0.5 * (robot.q_min() + robot.q_max()) - q);
+  const VecJ qdot = DampedLeastSquares(J, twist_B, c.sigma_threshold, c.lambda_max, &sigma_min,
+                                       centre.size() ? &centre : nullptr);
   JointCommandReport r;
   r.sigma_min = sigma_min;
   r.damped = sigma_min < c.sigma_threshold;
   // One scale for the whole vector, so the TCP keeps the commanded direction:
   // clamping a joint alone would steer the tool off the virtual fixture.
   double scale = 1.0;
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j < qdot.size(); ++j) {
     const double room_up = std::max(0.0, robot.q_max()[j] - c.limit_margin_rad - q[j]);
     const double room_down = std::max(0.0, q[j] - (robot.q_min()[j] + c.limit_margin_rad));
     const double approach = c.limit_gain_per_s * (qdot[j] > 0 ? room_up : room_down);
@@ -98,7 +107,7 @@ Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& 
   return scale * qdot;
 }
 
-IkResult SolveIk(const RobotModel& robot, const Transform& T_target, const Vec6j& seed,
+IkResult SolveIk(const RobotModel& robot, const Transform& T_target, const VecJ& seed,
                  mjData* d) {
   const mjModel* m = robot.m();
   IkResult r;
@@ -118,7 +127,7 @@ IkResult SolveIk(const RobotModel& robot, const Transform& T_target, const Vec6j
       break;
     }
     // Newton steps, damped near singularities, at most 0.2 rad per joint.
-    Vec6j step = DampedLeastSquares(TcpJacobian(robot, d), error, 0.05, 0.05);
+    VecJ step = DampedLeastSquares(TcpJacobian(robot, d), error, 0.05, 0.05);
     const double largest = step.cwiseAbs().maxCoeff();
     if (largest > 0.2) step *= 0.2 / largest;
     r.q = (r.q + step).cwiseMax(robot.q_min()).cwiseMin(robot.q_max());
@@ -126,7 +135,7 @@ IkResult SolveIk(const RobotModel& robot, const Transform& T_target, const Vec6j
   return r;
 }
 
-Transform ForwardKinematics(const RobotModel& robot, const Vec6j& q, mjData* scratch) {
+Transform ForwardKinematics(const RobotModel& robot, const VecJ& q, mjData* scratch) {
   SetJointPositions(robot, q, scratch);
   mj_kinematics(robot.m(), scratch);
   return TcpTransform(robot, scratch);

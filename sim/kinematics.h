@@ -7,12 +7,13 @@
 
 namespace vfsim {
 
-using Mat6j = Eigen::Matrix<double, 6, kNumJoints>;
+// A Jacobian: six rows, one column per joint.
+using MatJ = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxJoints>;
 
-// Joint positions / velocities of S1..W2 from mjData.
-Vec6j JointPositions(const RobotModel& robot, const mjData* d);
-Vec6j JointVelocities(const RobotModel& robot, const mjData* d);
-void SetJointPositions(const RobotModel& robot, const Vec6j& q, mjData* d);
+// Joint positions / velocities of the arm's joints from mjData.
+VecJ JointPositions(const RobotModel& robot, const mjData* d);
+VecJ JointVelocities(const RobotModel& robot, const mjData* d);
+void SetJointPositions(const RobotModel& robot, const VecJ& q, mjData* d);
 
 // T_B_tcp = T_B_ee T_ee_tcp (Eq. 9), after mj_kinematics.
 inline Transform TcpTransform(const RobotModel& robot, const mjData* d) {
@@ -21,9 +22,9 @@ inline Transform TcpTransform(const RobotModel& robot, const mjData* d) {
 
 // J with [v_B; omega_B] = J qdot at the TCP point, linear rows first (MuJoCo's
 // mj_jac gives jacp and jacr separately). Needs mj_kinematics and mj_comPos.
-Mat6j TcpJacobian(const RobotModel& robot, const mjData* d);
+MatJ TcpJacobian(const RobotModel& robot, const mjData* d);
 // T_B_tcp at joint angles q (rad); `scratch` gets q and its kinematics.
-Transform ForwardKinematics(const RobotModel& robot, const Vec6j& q, mjData* scratch);
+Transform ForwardKinematics(const RobotModel& robot, const VecJ& q, mjData* scratch);
 // Positions, velocities and forces of d's state (mj_forward), e.g. before
 // drawing a state that was never stepped.
 void ComputeState(const RobotModel& robot, mjData* d);
@@ -38,6 +39,13 @@ struct DlsConfig {
   // the joint slows down exponentially and stops short of the limit.
   double limit_gain_per_s = 10.0;
   double limit_margin_rad = 0.01;
+  // Redundancy (an arm of more than six joints): the DLS map alone gives the
+  // smallest joint velocity for the twist and leaves the self-motion (the
+  // elbow's swivel) to drift. Added in J's null space, each joint is pulled
+  // toward the middle of its range at this rate: qdot += (I - J+ J) k (q_mid
+  // - q), with J+ the damped inverse above, so the TCP's twist is unchanged
+  // (to the damping). Unused on a six-joint arm, whose null space is empty.
+  double null_space_gain_per_s = 1.0;
 };
 
 // Joint velocities (rad/s) for a base-frame TCP twist [v_B; omega_B]. The
@@ -53,11 +61,11 @@ struct JointCommandReport {
   int limiting_joint = -1;     // the joint that set the scale, if any
 };
 
-Vec6j TwistToJointVelocity(const RobotModel& robot, const Mat6j& J, const Vec6& twist_B,
-                           const Vec6j& q, const DlsConfig& config, JointCommandReport* report = nullptr);
+VecJ TwistToJointVelocity(const RobotModel& robot, const MatJ& J, const Vec6& twist_B,
+                           const VecJ& q, const DlsConfig& config, JointCommandReport* report = nullptr);
 
 struct IkResult {
-  Vec6j q = Vec6j::Zero();
+  VecJ q;
   bool converged = false;
   int iterations = 0;
   double pos_error_m = 0;
@@ -67,7 +75,7 @@ struct IkResult {
 // The joint configuration that puts the TCP at T_B_tcp, by damped Newton
 // iterations from `seed` (so it finds the branch the seed lies on), within the
 // joint limits. `scratch` is any mjData of the model; its state is clobbered.
-IkResult SolveIk(const RobotModel& robot, const Transform& T_B_tcp, const Vec6j& seed,
+IkResult SolveIk(const RobotModel& robot, const Transform& T_B_tcp, const VecJ& seed,
                  mjData* scratch);
 
 }  // namespace vfsim

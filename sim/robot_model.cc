@@ -108,7 +108,13 @@ void RobotModel::ReadJoints() {
   const mjModel* m = model_.get();
   const std::string& p = path_;
   const RobotNames& n = names_;
-  for (int j = 0; j < kNumJoints; ++j) {
+  const int count = joints();
+  if (count < 1 || count > kMaxJoints || n.actuators.size() != n.joints.size())
+    throw ModelError(p + ": robot.names lists " + std::to_string(count) + " joints and " +
+                     std::to_string(n.actuators.size()) + " actuators (allowed: 1 to " +
+                     std::to_string(kMaxJoints) + " joints, one actuator each)");
+  for (VecJ* v : {&q_min_, &q_max_, &qdot_max_, &tau_max_}) v->resize(count);
+  for (int j = 0; j < count; ++j) {
     const std::string& name = n.joints[j];
     const std::string key = "joints[" + std::to_string(j) + "]";
     const int joint = Id(m, mjOBJ_JOINT, "joint", name, p, key);
@@ -124,14 +130,22 @@ void RobotModel::ReadJoints() {
     tau_max_[j] = std::min(-m->actuator_ctrlrange[2 * actuator_[j]],
                            m->actuator_ctrlrange[2 * actuator_[j] + 1]);
   }
-  if (m->nq != kNumJoints || m->nv != kNumJoints)
-    throw ModelError(p + ": expected 6 degrees of freedom, found " + std::to_string(m->nv) +
-                     " (allowed: an arm of six hinge joints)");
+  for (int j = 0; j < count; ++j)
+    for (int k = 0; k < j; ++k)
+      if (dof_adr_[j] == dof_adr_[k])
+        throw ModelError(p + ": robot.names.joints names joint " + n.joints[j] + " twice");
+  // The joints named must be all the model moves: a free body or a gripper's
+  // fingers would move unseen by the kinematics and the servo.
+  if (m->nq != count || m->nv != count)
+    throw ModelError(p + ": robot.names lists " + std::to_string(count) + " joints, the model has " +
+                     std::to_string(m->nv) + " degrees of freedom (allowed: an arm whose every degree of "
+                     "freedom is one of robot.names.joints)");
 
   const int speed = Id(m, mjOBJ_NUMERIC, "custom numeric", n.speed_limits, p, "speed_limits");
-  if (m->numeric_size[speed] != kNumJoints)
-    throw ModelError(p + ": numeric '" + n.speed_limits + "' needs 6 values");
-  for (int j = 0; j < kNumJoints; ++j) qdot_max_[j] = m->numeric_data[m->numeric_adr[speed] + j];
+  if (m->numeric_size[speed] != count)
+    throw ModelError(p + ": numeric '" + n.speed_limits + "' needs " + std::to_string(count) +
+                     " values, one per joint");
+  for (int j = 0; j < count; ++j) qdot_max_[j] = m->numeric_data[m->numeric_adr[speed] + j];
 }
 
 void RobotModel::ReadSitesAndSensors() {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "controller/spatial.h"
 
@@ -31,8 +32,11 @@ class ModelError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr int kNumJoints = 6;
-using Vec6j = Eigen::Matrix<double, kNumJoints, 1>;  // one value per joint S1..W2
+// One value per joint, base out: as many as the model's arm has (6 for the
+// PA10, 7 for the Panda), at most kMaxJoints. The storage is fixed, so a
+// vector never allocates in the loop.
+constexpr int kMaxJoints = 8;
+using VecJ = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxJoints, 1>;
 
 // Rigid transform: T_A_B maps B coordinates to A: x_A = R x_B + p.
 struct Transform {
@@ -43,15 +47,16 @@ struct Transform {
 };
 
 // What vfsim looks up in a model by name (a scenario's robot.names; the
-// defaults are models/pa10.xml's). Any MJCF arm of six hinge joints, each
+// defaults are models/pa10.xml's). Any MJCF arm of up to kMaxJoints hinge
+// joints (its every degree of freedom; the count is the list's), each
 // with a limited range and a motor with a ctrlrange, serves: a wrist F/T
 // sensor as a force and a torque sensor on a site of the body the handle
 // hangs from, the flange and grip sites, the handle body (which includes
 // `tool.xml`, the tool's socket) and the joints' speed limits as a custom
 // numeric (models/README.md).
 struct RobotNames {
-  std::array<std::string, kNumJoints> joints{"S1", "S2", "E1", "E2", "W1", "W2"};
-  std::array<std::string, kNumJoints> actuators{"S1", "S2", "E1", "E2", "W1", "W2"};  // each drives its joint
+  std::vector<std::string> joints{"S1", "S2", "E1", "E2", "W1", "W2"};
+  std::vector<std::string> actuators{"S1", "S2", "E1", "E2", "W1", "W2"};  // each drives its joint
   std::string flange_site = "flange";       // the flange: Eq. (9)'s EE frame
   std::string ft_site = "ft";               // the sensor's frame, on sensor_body
   std::string sensor_body = "tool_side";    // the body the sensor carries: the handle and its tool
@@ -72,6 +77,8 @@ class RobotModel {
   const mjModel* m() const { return model_.get(); }
   DataPtr MakeData() const;  // a fresh mjData at q = 0
 
+  // The arm's joints (the model's degrees of freedom), base out.
+  int joints() const { return static_cast<int>(names_.joints.size()); }
   // Addresses, all checked at load.
   int qpos_adr(int j) const { return qpos_adr_[j]; }
   int dof_adr(int j) const { return dof_adr_[j]; }
@@ -84,10 +91,10 @@ class RobotModel {
   int torque_sensor_adr() const { return torque_adr_; }  // 3 values in sensordata
 
   // Joint limits (rad, rad/s) and actuator torque limits (N m).
-  const Vec6j& q_min() const { return q_min_; }
-  const Vec6j& q_max() const { return q_max_; }
-  const Vec6j& qdot_max() const { return qdot_max_; }
-  const Vec6j& tau_max() const { return tau_max_; }
+  const VecJ& q_min() const { return q_min_; }
+  const VecJ& q_max() const { return q_max_; }
+  const VecJ& qdot_max() const { return qdot_max_; }
+  const VecJ& tau_max() const { return tau_max_; }
 
   // Eq. (9): T_EE_TCP, the TCP in the flange frame: from the tool's `tcp`
   // site, unless a scenario states it (the paper calibrated its own).
@@ -117,11 +124,11 @@ class RobotModel {
   std::string path_;
   RobotNames names_;
   ModelPtr model_;
-  std::array<int, kNumJoints> qpos_adr_{}, dof_adr_{}, actuator_{};
+  std::array<int, kMaxJoints> qpos_adr_{}, dof_adr_{}, actuator_{};
   int flange_site_ = -1, ft_site_ = -1, grip_site_ = -1, tcp_site_ = -1;
   int handle_body_ = -1, tool_side_body_ = -1;
   int force_adr_ = -1, torque_adr_ = -1;
-  Vec6j q_min_, q_max_, qdot_max_, tau_max_;
+  VecJ q_min_, q_max_, qdot_max_, tau_max_;
   Transform T_ee_tcp_, T_ft_tcp_, T_ee_ft_;
   double tool_mass_kg_ = 0;
   int shipped_disableflags_ = 0;

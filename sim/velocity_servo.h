@@ -28,37 +28,39 @@ struct ServoConfig {
 };
 
 struct ServoGains {
-  Vec6j kp;  // N m s / rad
-  Vec6j ki;  // N m / rad
+  VecJ kp;  // N m s / rad
+  VecJ ki;  // N m / rad
 };
 
 // Gains from the model's joint-space inertia at q_ref. `scratch` is clobbered.
-ServoGains ServoGainsFromModel(const RobotModel& robot, const Vec6j& q_ref,
+ServoGains ServoGainsFromModel(const RobotModel& robot, const VecJ& q_ref,
                                const ServoConfig& config, mjData* scratch);
 
 class VelocityServo {
  public:
-  // The joints move at reference_scale .* qdot_cmd + reference_offset.
-  VelocityServo(const ServoGains& gains, const Vec6j& tau_max_Nm, double dt_s,
-                const Vec6j& reference_scale = Vec6j::Ones(), const Vec6j& reference_offset = Vec6j::Zero());
+  // The joints move at reference_scale .* qdot_cmd + reference_offset (by
+  // default 1 and 0); every vector has one value per joint.
+  VelocityServo(const ServoGains& gains, const VecJ& tau_max_Nm, double dt_s);
+  VelocityServo(const ServoGains& gains, const VecJ& tau_max_Nm, double dt_s, const VecJ& reference_scale,
+                const VecJ& reference_offset);
 
   // One physics step: torque (N m) for the commanded and measured joint
   // velocities (rad/s). The integrator holds still while the torque is at its
   // limit in the direction it would grow (anti-windup).
-  Vec6j Update(const Vec6j& qdot_cmd, const Vec6j& qdot);
+  VecJ Update(const VecJ& qdot_cmd, const VecJ& qdot);
   void Reset() { integral_.setZero(); }
   // Loads the integrator so the servo starts out producing tau_Nm, as a
   // servo driver holds the arm when its brakes release.
-  void Preload(const Vec6j& tau_Nm) { integral_ = tau_Nm.cwiseQuotient(gains_.ki); }
+  void Preload(const VecJ& tau_Nm) { integral_ = tau_Nm.cwiseQuotient(gains_.ki); }
   const ServoGains& gains() const { return gains_; }
 
  private:
   ServoGains gains_;
-  Vec6j tau_max_;
+  VecJ tau_max_;
   double dt_;
-  Vec6j reference_scale_;  // 1 + eps_j
-  Vec6j reference_offset_;  // offset_j (rad/s)
-  Vec6j integral_ = Vec6j::Zero();  // integral of the velocity error (rad)
+  VecJ reference_scale_;  // 1 + eps_j
+  VecJ reference_offset_;  // offset_j (rad/s)
+  VecJ integral_;  // integral of the velocity error (rad)
 };
 
 }  // namespace vfsim

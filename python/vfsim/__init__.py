@@ -67,10 +67,10 @@ class Run:
     """A finished run: summary (dict, as summary.json), ticks (dict of NumPy
     arrays, one per ticks.csv column; mode as its ActiveLaw value), wall_time_s."""
 
-    def __init__(self, summary_json, ticks, wall_time_s):
+    def __init__(self, summary_json, ticks, wall_time_s, columns):
         self.summary = json.loads(summary_json)
         self.array = ticks
-        self.columns = tick_columns()
+        self.columns = list(columns)  # tick_columns(the arm's joint names): one q_<joint> per joint
         self.ticks = {c: ticks[:, i] for i, c in enumerate(self.columns)}
         self.wall_time_s = wall_time_s
 

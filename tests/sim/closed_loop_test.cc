@@ -15,6 +15,7 @@
 namespace vfsim {
 namespace {
 
+using testing::kPa10Joints;
 using testing::Deg;
 using testing::ModelPath;
 using testing::PaperJointsExact;
@@ -358,28 +359,28 @@ namespace {
 
 TEST(CommandDelay, AStepCommandComesOutExactlyTheDelayLater) {
   for (int d : {0, 1, 11}) {
-    CommandDelay delay(d);
+    CommandDelay delay(d, kPa10Joints);
     EXPECT_EQ(delay.steps(), d);
-    Vec6j step = Vec6j::Zero();
+    VecJ step = VecJ::Zero(kPa10Joints);
     step[2] = 0.3;
     for (int n = 0; n < 40; ++n) {
-      const Vec6j out = delay.Push(n >= 5 ? step : Vec6j::Zero());
+      const VecJ out = delay.Push(n >= 5 ? step : VecJ::Zero(kPa10Joints));
       EXPECT_EQ(out[2], n >= 5 + d ? 0.3 : 0.0) << "delay " << d << ", step " << n;
     }
   }
-  EXPECT_THROW(CommandDelay(-1), InvariantError);
+  EXPECT_THROW(CommandDelay(-1, kPa10Joints), InvariantError);
 }
 
 // The servo's torques of every physics step of the run proper.
 struct CtrlRecorder : TickSink {
   bool running = false;
-  std::vector<Vec6j> ctrl;
+  std::vector<VecJ> ctrl;
   void OnTick(const TickRecord&) override {}
   void OnState(double, const mjData*) override { running = true; }
   void OnStepInputs(const mjData* d) override {
     if (!running) return;
-    Vec6j u;
-    for (int j = 0; j < kNumJoints; ++j) u[j] = d->ctrl[j];
+    VecJ u(kPa10Joints);
+    for (int j = 0; j < kPa10Joints; ++j) u[j] = d->ctrl[j];
     ctrl.push_back(u);
   }
 };

@@ -13,6 +13,7 @@
 namespace vfsim {
 namespace {
 
+using testing::kPa10Joints;
 using testing::DhFrame;
 using testing::ModelPath;
 
@@ -24,12 +25,12 @@ TEST(RobotModel, ForwardKinematicsMatchTheDhTable) {
   std::mt19937 gen(1);
   Mat3 offset = Mat3::Zero();
   for (int trial = 0; trial < 200; ++trial) {
-    Vec6j q;
-    for (int j = 0; j < kNumJoints; ++j)
+    VecJ q(kPa10Joints);
+    for (int j = 0; j < kPa10Joints; ++j)
       q[j] = std::uniform_real_distribution<double>(robot.q_min()[j], robot.q_max()[j])(gen);
     SetJointPositions(robot, q, d.get());
     mj_kinematics(robot.m(), d.get());
-    for (int i = 1; i <= kNumJoints; ++i) {
+    for (int i = 1; i <= kPa10Joints; ++i) {
       const int body = mj_name2id(robot.m(), mjOBJ_BODY, ("link" + std::to_string(i)).c_str());
       const Transform dh = DhFrame(q, i);
       const Vec3 p(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
@@ -53,7 +54,7 @@ TEST(RobotModel, StandsStraightUpAtZero) {
   EXPECT_LT((flange.p - Vec3(0, 0, 1.317)).norm(), 1e-12);
   // Positive S2 and E1 tilt it toward +x.
   for (int j : {1, 2}) {
-    Vec6j q = Vec6j::Zero();
+    VecJ q = VecJ::Zero(kPa10Joints);
     q[j] = 0.1;
     SetJointPositions(robot, q, d.get());
     mj_kinematics(robot.m(), d.get());
@@ -65,7 +66,7 @@ TEST(RobotModel, PublishedLimitsAndConstants) {
   const RobotModel robot(ModelPath());
   EXPECT_NEAR(robot.m()->opt.timestep, 1.0 / 1538, 1e-15);
   const double deg = kPi / 180;
-  Vec6j q_min, q_max, qdot;
+  VecJ q_min(kPa10Joints), q_max(kPa10Joints), qdot(kPa10Joints);
   q_min << -177, -64, -107, -255, -165, -255;
   q_max << 177, 124, 158, 255, 165, 255;
   qdot << 1, 1, 2, 2 * kPi, 2 * kPi, 2 * kPi;

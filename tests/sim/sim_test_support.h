@@ -18,8 +18,10 @@ inline std::string ToolPath(const std::string& name) {
 
 inline double Deg(double deg) { return deg * kPi / 180.0; }
 
+constexpr int kPa10Joints = 6;  // pa10.xml's arm
+
 // Standard DH, T_{i-1,i} = Rz(theta) Tz(d) Tx(a) Rx(alpha); the table.
-inline Transform DhFrame(const Vec6j& q, int upto) {
+inline Transform DhFrame(const VecJ& q, int upto) {
   const double theta0[6] = {0, -kPi / 2, kPi / 2, 0, 0, 0};
   const double d[6] = {0.317, 0, 0, 0.480, 0, 0.070};
   const double a[6] = {0, 0.450, 0, 0, 0, 0};
@@ -47,14 +49,14 @@ inline Transform PaperTarget() {
 }
 
 // The stated solution for that target: S1..W2 = 0, 15.0, 100.1, 0, -25.1, -90 deg.
-inline Vec6j PaperJoints() {
-  Vec6j q;
+inline VecJ PaperJoints() {
+  VecJ q(kPa10Joints);
   q << 0, Deg(15.0), Deg(100.1), 0, Deg(-25.1), Deg(-90);
   return q;
 }
 
 // The exact IK solution for PaperTarget() on `robot`, seeded with PaperJoints().
-inline Vec6j PaperJointsExact(const RobotModel& robot) {
+inline VecJ PaperJointsExact(const RobotModel& robot) {
   DataPtr d = robot.MakeData();
   const IkResult ik = SolveIk(robot, PaperTarget(), PaperJoints(), d.get());
   if (!ik.converged) std::abort();

@@ -9,6 +9,7 @@
 namespace vfsim {
 namespace {
 
+using testing::kPa10Joints;
 using testing::ModelPath;
 using testing::PaperJoints;
 
@@ -22,9 +23,9 @@ struct Rig {
     SetJointPositions(robot, PaperJoints(), d.get());
     mj_forward(robot.m(), d.get());
   }
-  void Step(const Vec6j& qdot_cmd) {
-    const Vec6j tau = servo.Update(qdot_cmd, JointVelocities(robot, d.get()));
-    for (int j = 0; j < kNumJoints; ++j) d->ctrl[robot.actuator(j)] = tau[j];
+  void Step(const VecJ& qdot_cmd) {
+    const VecJ tau = servo.Update(qdot_cmd, JointVelocities(robot, d.get()));
+    for (int j = 0; j < kPa10Joints; ++j) d->ctrl[robot.actuator(j)] = tau[j];
     mj_step(robot.m(), d.get());
   }
 };
@@ -37,20 +38,20 @@ struct Rig {
 // their peak stays under 30 % of the step, and it dies out: under 1 % of the
 // step from 100 ms on.
 TEST(VelocityServo, TracksAJointVelocityStep) {
-  for (int joint = 0; joint < kNumJoints; ++joint) {
+  for (int joint = 0; joint < kPa10Joints; ++joint) {
     Rig rig;
-    Vec6j zero = Vec6j::Zero();
+    VecJ zero = VecJ::Zero(kPa10Joints);
     for (int i = 0; i < 1538 / 2; ++i) rig.Step(zero);  // settle under gravity first
-    Vec6j cmd = Vec6j::Zero();
+    VecJ cmd = VecJ::Zero(kPa10Joints);
     cmd[joint] = 0.2;
     double rise_s = -1, worst_late = 0, worst_other = 0, worst_other_late = 0;
     const double dt = rig.robot.m()->opt.timestep;
     for (int i = 1; i <= 1538 / 4; ++i) {  // 0.25 s
       rig.Step(cmd);
-      const Vec6j qdot = JointVelocities(rig.robot, rig.d.get());
+      const VecJ qdot = JointVelocities(rig.robot, rig.d.get());
       if (rise_s < 0 && qdot[joint] >= 0.9 * 0.2) rise_s = i * dt;
       if (i * dt >= 0.1) worst_late = std::max(worst_late, std::abs(qdot[joint] - 0.2) / 0.2);
-      for (int k = 0; k < kNumJoints; ++k) {
+      for (int k = 0; k < kPa10Joints; ++k) {
         if (k == joint) continue;
         worst_other = std::max(worst_other, std::abs(qdot[k]));
         if (i * dt >= 0.1) worst_other_late = std::max(worst_other_late, std::abs(qdot[k]));
@@ -72,11 +73,11 @@ TEST(VelocityServo, TracksAJointVelocityStep) {
 // holding torques; the pose creeps while it does, then stops.
 TEST(VelocityServo, HoldsThePoseAgainstGravity) {
   Rig rig;
-  const Vec6j q0 = PaperJoints();
-  for (int i = 0; i < 1538; ++i) rig.Step(Vec6j::Zero());
-  const Vec6j q1 = JointPositions(rig.robot, rig.d.get());
-  for (int i = 0; i < 1538; ++i) rig.Step(Vec6j::Zero());
-  const Vec6j q2 = JointPositions(rig.robot, rig.d.get());
+  const VecJ q0 = PaperJoints();
+  for (int i = 0; i < 1538; ++i) rig.Step(VecJ::Zero(kPa10Joints));
+  const VecJ q1 = JointPositions(rig.robot, rig.d.get());
+  for (int i = 0; i < 1538; ++i) rig.Step(VecJ::Zero(kPa10Joints));
+  const VecJ q2 = JointPositions(rig.robot, rig.d.get());
   EXPECT_LT((q1 - q0).cwiseAbs().maxCoeff(), 0.01) << "sag while the integrator winds up";
   EXPECT_LT((q2 - q1).cwiseAbs().maxCoeff(), 1e-4) << "no creep once it has";
   std::printf("sag in the first second %.3g rad, creep in the next %.3g rad\n",
@@ -85,15 +86,15 @@ TEST(VelocityServo, HoldsThePoseAgainstGravity) {
 
 TEST(VelocityServo, TorqueIsLimitedAndTheIntegratorDoesNotWindUp) {
   ServoGains g;
-  g.kp = Vec6j::Constant(10);
-  g.ki = Vec6j::Constant(100);
-  VelocityServo servo(g, Vec6j::Constant(5), 0.001);
-  Vec6j cmd = Vec6j::Zero();
+  g.kp = VecJ::Constant(kPa10Joints, 10);
+  g.ki = VecJ::Constant(kPa10Joints, 100);
+  VelocityServo servo(g, VecJ::Constant(kPa10Joints, 5), 0.001);
+  VecJ cmd = VecJ::Zero(kPa10Joints);
   cmd[0] = 10;  // asks for 100 N m
-  for (int i = 0; i < 1000; ++i) EXPECT_NEAR(servo.Update(cmd, Vec6j::Zero())[0], 5, 1e-12);
+  for (int i = 0; i < 1000; ++i) EXPECT_NEAR(servo.Update(cmd, VecJ::Zero(kPa10Joints))[0], 5, 1e-12);
   // On reversal the torque follows at once: nothing was stored while saturated.
   cmd[0] = -0.1;
-  EXPECT_NEAR(servo.Update(cmd, Vec6j::Zero())[0], -1.0 - 100 * 0.1 * 0.001, 1e-9);
+  EXPECT_NEAR(servo.Update(cmd, VecJ::Zero(kPa10Joints))[0], -1.0 - 100 * 0.1 * 0.001, 1e-9);
 }
 
 }  // namespace
@@ -108,20 +109,20 @@ namespace {
 // offsets given, within 2 %.
 TEST(VelocityServo, AnOffsetInTheReferenceMakesTheArmCreepAtIt) {
   Rig rig;
-  Vec6j offset;
+  VecJ offset(kPa10Joints);
   offset << 1e-3, -2e-3, 1.5e-3, -1e-3, 2e-3, -3e-3;
   rig.servo = VelocityServo(ServoGainsFromModel(rig.robot, PaperJoints(), ServoConfig{}, rig.d.get()),
-                            rig.robot.tau_max(), rig.robot.m()->opt.timestep, Vec6j::Ones(), offset);
+                            rig.robot.tau_max(), rig.robot.m()->opt.timestep, VecJ::Ones(kPa10Joints), offset);
   mj_resetData(rig.robot.m(), rig.d.get());
   SetJointPositions(rig.robot, PaperJoints(), rig.d.get());
   mj_forward(rig.robot.m(), rig.d.get());
   const int steps = 1538;  // 1 s
-  Vec6j mean_qdot = Vec6j::Zero();
+  VecJ mean_qdot = VecJ::Zero(kPa10Joints);
   for (int i = 0; i < 2 * steps; ++i) {
-    rig.Step(Vec6j::Zero());
+    rig.Step(VecJ::Zero(kPa10Joints));
     if (i >= steps) mean_qdot += JointVelocities(rig.robot, rig.d.get()) / steps;
   }
-  for (int j = 0; j < kNumJoints; ++j) EXPECT_NEAR(mean_qdot[j], offset[j], 0.02 * std::abs(offset[j])) << j;
+  for (int j = 0; j < kPa10Joints; ++j) EXPECT_NEAR(mean_qdot[j], offset[j], 0.02 * std::abs(offset[j])) << j;
 }
 
 }  // namespace

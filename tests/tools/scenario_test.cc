@@ -402,9 +402,19 @@ TEST(Robots, AnArmOfOnesOwnWithItsNamesDeclaredRunsAsThePa10) {
                     "speed_limits: qdot_max}")
                 .find("the model has no sensor named 'nope' (robot.names.force_sensor)"),
             std::string::npos);
-  EXPECT_NE(refusal("{joints: j1 j2 j3}").find("robot.names.joints: 3 names (allowed: 6 names, space-separated"),
+  // The count is the names' (any up to kMaxJoints), and it must be all the model moves.
+  EXPECT_NE(refusal("{joints: j1 j2 j3}").find("robot.names.actuators: 6 names for 3 joints (allowed: one actuator per joint"),
             std::string::npos)
       << refusal("{joints: j1 j2 j3}");
+  EXPECT_NE(refusal("{joints: j1 j2 j3 j4 j5 j6 j1 j2 j3, actuators: m1 m2 m3 m4 m5 m6 m1 m2 m3}")
+                .find("robot.names.joints: 9 names (allowed: 1 to 8 names, space-separated"),
+            std::string::npos);
+  EXPECT_NE(refusal("{joints: j1 j2 j3, actuators: m1 m2 m3, ft_site: wrist, force_sensor: wrench_f}")
+                .find("robot.names lists 3 joints, the model has 6 degrees of freedom"),
+            std::string::npos);
+  EXPECT_NE(refusal("{joints: j1 j2 j3 j4 j5 j1, actuators: m1 m2 m3 m4 m5 m1, ft_site: wrist, force_sensor: wrench_f}")
+                .find("names joint j1 twice"),
+            std::string::npos);
   // Without names, the renamed arm is refused naming the first element missing.
   EXPECT_NE(ScenarioRefusal(WriteTestFile("no_names.yaml", run + "robot: {model: " + arm + "}\n"))
                 .find("the model has no joint named 'S1' (robot.names.joints[0])"),

@@ -70,7 +70,7 @@ RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std
   RunOutcome out;
   if (!s.record_ticks) fs::remove(dir + "/ticks.csv");  // no stale log beside a new summary
   {
-    TickLog log(s.record_ticks ? dir + "/ticks.csv" : "");
+    TickLog log(s.record_ticks ? dir + "/ticks.csv" : "", s.robot_names.joints);
     ClosedLoop loop = MakeClosedLoop(s, robot, law ? law->make(given) : nullptr);
     TeeSink tee(&log, also);
     out.result = loop.Run(s.duration_s, &tee, stop);

@@ -41,13 +41,14 @@ void RunMetrics::Add(const TickRecord& r) {
   max_true_ori_deg = std::max(max_true_ori_deg, true_ori_deg);
 }
 
-TickLog::TickLog(const std::string& csv_path) : path_(csv_path) {
+TickLog::TickLog(const std::string& csv_path, const std::vector<std::string>& joints)
+    : path_(csv_path), layout_(joints) {
   if (csv_path.empty()) return;
   errno = 0;
   file_ = std::fopen(csv_path.c_str(), "w");
   if (!file_) CannotWrite(csv_path);
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
-  std::fputs(TickHeader().c_str(), file_);
+  std::fputs(layout_.header().c_str(), file_);
 }
 
 TickLog::~TickLog() {
@@ -68,8 +69,8 @@ void TickLog::Close() {
 void TickLog::OnTick(const TickRecord& r) {
   metrics_.Add(r);
   if (!file_) return;
-  values_.resize(static_cast<std::size_t>(TickColumnCount()));
-  TickValues(r, values_.data());
+  values_.resize(static_cast<std::size_t>(layout_.count()));
+  layout_.Values(r, values_.data());
   // A line at a time, each value as the shortest text that reads back as the
   // same double (at most 24 characters, and the mode's name: the buffer holds
   // any line): ticks.csv holds the run's numbers exactly.

@@ -43,7 +43,8 @@ std::map<std::string, std::vector<double>> ReadTicks(const std::string& path);
 // A TickSink that streams ticks.csv (if path is not empty) and keeps metrics.
 class TickLog : public TickSink {
  public:
-  explicit TickLog(const std::string& csv_path);
+  // `joints`: the arm's joint names, for the per-joint columns.
+  explicit TickLog(const std::string& csv_path, const std::vector<std::string>& joints = RobotNames{}.joints);
   ~TickLog() override;
   TickLog(const TickLog&) = delete;
   TickLog& operator=(const TickLog&) = delete;
@@ -57,6 +58,7 @@ class TickLog : public TickSink {
  private:
   std::string path_;
   std::FILE* file_ = nullptr;
+  TickLayout layout_;
   RunMetrics metrics_;
   std::vector<double> values_;  // one tick's columns (tools/experiment/tick_columns.h)
   std::vector<char> line_;      // their text

@@ -1,6 +1,7 @@
 // ticks.csv's columns.
 #include "tools/experiment/tick_columns.h"
 
+#include <cctype>
 #include <sstream>
 
 namespace vfsim {
@@ -61,9 +62,9 @@ const std::vector<TickColumnGroup>& TickColumnGroups() {
        }},
       {{"saturated"}, "saturated", "0 or 1", "whether the twist limits scaled it (the law's, or the safety net's)",
        [](const TickRecord& r, double* o) { *o = r.control.saturated || r.net_limited ? 1 : 0; }},
-      {{"q_s1", "q_s2", "q_e1", "q_e2", "q_w1", "q_w2"}, "q_s1 … q_w2", "rad", "joint positions",
+      {{}, "q_<joint>", "rad", "joint positions, one per joint, base out (`q_s1` … `q_w2` on the PA10)",
        [](const TickRecord& r, double* o) {
-         for (int j = 0; j < kNumJoints; ++j) o[j] = r.q[j];
+         for (int j = 0; j < r.q.size(); ++j) o[j] = r.q[j];
        }},
       {{"hand_fx", "hand_fy", "hand_fz", "hand_tx", "hand_ty", "hand_tz"}, "hand_f*, hand_t*", "N, N·m",
        "the hand's wrench at the grip", [](const TickRecord& r, double* o) {
@@ -76,30 +77,27 @@ const std::vector<TickColumnGroup>& TickColumnGroups() {
   return groups;
 }
 
-const std::vector<std::string>& TickColumnNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const TickColumnGroup& g : TickColumnGroups()) n.insert(n.end(), g.names.begin(), g.names.end());
-    return n;
-  }();
-  return names;
+TickLayout::TickLayout(const std::vector<std::string>& joints) : joints_(static_cast<int>(joints.size())) {
+  for (const TickColumnGroup& g : TickColumnGroups()) {
+    if (!g.names.empty()) {
+      names_.insert(names_.end(), g.names.begin(), g.names.end());
+      continue;
+    }
+    for (const std::string& joint : joints) {
+      std::string name = "q_" + joint;
+      for (char& c : name)  // a CSV name: letters, digits and _
+        c = std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : '_';
+      names_.push_back(name);
+    }
+  }
+  for (const std::string& n : names_) header_ += (header_.empty() ? "" : ",") + n;
+  header_ += "\n";
 }
 
-int TickColumnCount() { return static_cast<int>(TickColumnNames().size()); }
-
-const std::string& TickHeader() {
-  static const std::string header = [] {
-    std::string h;
-    for (const std::string& n : TickColumnNames()) h += (h.empty() ? "" : ",") + n;
-    return h + "\n";
-  }();
-  return header;
-}
-
-void TickValues(const TickRecord& r, double* out) {
+void TickLayout::Values(const TickRecord& r, double* out) const {
   for (const TickColumnGroup& g : TickColumnGroups()) {
     g.values(r, out);
-    out += g.names.size();
+    out += g.names.empty() ? joints_ : static_cast<int>(g.names.size());
   }
 }
 

@@ -155,15 +155,19 @@ void CheckAcrossFields(const ScenarioFields& f, const mjModel* m, const Scenario
 // stated) solved by IK. Returns the start TCP.
 Transform ResolveStart(const ScenarioFields& f, const RobotModel& robot, const ScenarioReader& r, Scenario* s) {
   DataPtr scratch = robot.MakeData();
+  const int n = robot.joints();
   if (f.joints_rad) {
-    s->q0 = *f.joints_rad;
-    for (int j = 0; j < kNumJoints; ++j)
+    s->q0 = *f.joints_rad;  // robot.names.joints's count, which the model has (checked at its load)
+    for (int j = 0; j < n; ++j)
       if (s->q0[j] < robot.q_min()[j] || s->q0[j] > robot.q_max()[j])
         r.Fail("start.joints_deg", "joint " + robot.names().joints[j] + " outside its range",
                "within the model's joint limits");
     return ForwardKinematics(robot, s->q0, scratch.get());
   }
   const Transform start_tcp = f.start_tcp ? ToTransform(*f.start_tcp) : s->target;
+  if (f.ik_seed_rad.size() != n)  // the PA10's default, for an arm of another count
+    r.Fail("start.ik_seed_deg", "missing: the default is the PA10's six angles and this arm has " + std::to_string(n) +
+           " joints", std::to_string(n) + " numbers, deg, a pose on the branch the arm should take");
   const IkResult ik = SolveIk(robot, start_tcp, f.ik_seed_rad, scratch.get());
   if (!ik.converged && !f.start_tcp)  // the start is the target
     r.Fail("target", "the target pose is out of reach (the start defaults to it) from start.ik_seed_deg",

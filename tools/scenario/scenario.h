@@ -42,7 +42,7 @@ struct Scenario {
   RobotNames robot_names;    // robot.names: what the model's elements are called
 
   Transform target;          // T_B_tar
-  Vec6j q0 = Vec6j::Zero();  // the start, solved by IK if given as a TCP pose
+  VecJ q0;  // one per joint: the start, solved by IK if given as a TCP pose
   // The fixture's units about the target (fixture.units()), built and
   // checked once at load.
   VirtualFixture fixture{{}};

@@ -240,8 +240,8 @@ PoseFields ScenarioFields::PaperTarget() {
   return {Vec3(0.621, 0, 0.548), Vec3(-90 * kDeg, 0, -90 * kDeg)};
 }
 
-Vec6j ScenarioFields::PaperIkSeed() {
-  Vec6j q;
+Eigen::VectorXd ScenarioFields::PaperIkSeed() {
+  Eigen::VectorXd q(6);
   q << 0, 15, 100, 0, -25, -90;
   return q * kDeg;
 }
@@ -335,22 +335,28 @@ void Serialize(Archive* a, HandPerception* p) {
   a->HumanRange("threshold_deg", 2, 10, "wrist position sense: 4.6 deg variable, 5.9 deg absolute error (Marini 2016)");
 }
 
-// Six names, space-separated, into `names`.
-void SixNames(Archive* a, const char* key, std::array<std::string, kNumJoints>* names, const char* doc) {
+// The joints' (or actuators') names, space-separated, into `names`: as many
+// as the arm has, at most kMaxJoints.
+void JointNames(Archive* a, const char* key, std::vector<std::string>* names, const char* doc) {
   std::string text;
   for (const std::string& n : *names) text += (text.empty() ? "" : " ") + n;
   a->Text(key, &text, doc);
   if (!a->reading()) return;
   std::istringstream in(text);
   std::vector<std::string> got{std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
-  if (got.size() != kNumJoints)
-    a->Fail(key, std::to_string(got.size()) + " names", "6 names, space-separated, from the base out");
-  std::copy(got.begin(), got.end(), names->begin());
+  if (got.empty() || got.size() > static_cast<std::size_t>(kMaxJoints))
+    a->Fail(key, std::to_string(got.size()) + " names",
+            "1 to " + std::to_string(kMaxJoints) + " names, space-separated, from the base out");
+  *names = got;
 }
 
 void SerializeRobotNames(Archive* a, RobotNames* n) {
-  SixNames(a, "joints", &n->joints, "the six hinge joints, from the base out, space-separated");
-  SixNames(a, "actuators", &n->actuators, "their motors, in the same order (each with a ctrlrange: the torque limit)");
+  JointNames(a, "joints", &n->joints,
+             "the arm's hinge joints (every degree of freedom of the model), from the base out, space-separated");
+  JointNames(a, "actuators", &n->actuators, "their motors, in the same order (each with a ctrlrange: the torque limit)");
+  if (a->reading() && n->actuators.size() != n->joints.size())
+    a->Fail("actuators", std::to_string(n->actuators.size()) + " names for " + std::to_string(n->joints.size()) +
+                             " joints", "one actuator per joint, in the joints' order");
   a->Text("flange_site", &n->flange_site, "the flange: Eq. 9's EE frame");
   a->Text("ft_site", &n->ft_site, "the F/T sensor's frame, a site on sensor_body");
   a->Text("sensor_body", &n->sensor_body, "the body the sensor carries: the handle and its tool");
@@ -358,7 +364,7 @@ void SerializeRobotNames(Archive* a, RobotNames* n) {
   a->Text("grip_site", &n->grip_site, "where the hand holds the handle");
   a->Text("force_sensor", &n->force_sensor, "a force sensor on ft_site");
   a->Text("torque_sensor", &n->torque_sensor, "a torque sensor on ft_site");
-  a->Text("speed_limits", &n->speed_limits, "a custom numeric of six joint speed limits, rad/s");
+  a->Text("speed_limits", &n->speed_limits, "a custom numeric of the joints' speed limits, one per joint, rad/s");
 }
 
 void Serialize(Archive* a, ScenarioFields* s) {
@@ -391,14 +397,16 @@ void Serialize(Archive* a, ScenarioFields* s) {
       s->loop.target_motion = m;
   });
   a->Child("start", "", [&](Archive* st) {
-    Eigen::VectorXd seed = s->ik_seed_rad;
-    st->Numbers("ik_seed_deg", &seed, -360, 360, "deg", "IK starts here and stays on its branch", Conv::kDeg);
-    s->ik_seed_rad = seed;
+    // One per joint: the count robot.names.joints gives (the PA10's six by default).
+    const int joints = static_cast<int>(s->robot_names.joints.size());
+    st->JointNumbers("ik_seed_deg", joints, &s->ik_seed_rad, -360, 360, "deg",
+                     "IK starts here and stays on its branch; an arm of other than six joints gives its own", "",
+                     Conv::kDeg);
     Eigen::VectorXd q;
-    if (st->OptionalNumbers("joints_deg", 6, &q, -360, 360, "deg",
-                            "the start as joint angles S1..W2 instead (within the joint limits)", "", Conv::kDeg)) {
+    if (st->JointNumbers("joints_deg", joints, &q, -360, 360, "deg",
+                         "the start as joint angles, base out, instead (within the joint limits)", "", Conv::kDeg)) {
       if (st->Has("tcp")) st->Fail("tcp", "give the start as joints_deg or as tcp, not both", "one of them");
-      s->joints_rad = Vec6j(q);
+      s->joints_rad = q;
     }
     PoseFields tcp = ScenarioFields::PaperTarget();  // each field's default, as the target's
     if (!s->joints_rad && st->OptionalChild("tcp", "the TCP's start, solved by IK; must be reachable", "the target",
@@ -454,6 +462,10 @@ void Serialize(Archive* a, ScenarioFields* s) {
                "the controller's command reaches the servo this many 1538 Hz steps after its tick (transport: the "
                "LabVIEW-RT cycle and the PA10's bus; `sim/README.md`)");
     c.command_delay_steps = static_cast<int>(delay);
+    l->Number("null_space_gain_per_s", &c.dls.null_space_gain_per_s, 0, 100, "1/s",
+              "an arm of more than six joints: its self-motion pulls each joint toward the middle of its range at "
+              "this rate, in the Jacobian's null space (the TCP's twist unchanged; no effect on six joints; "
+              "`models/README.md`)");
     l->Child("ring", "whether the loop rang: the commanded twist's RMS above `cutoff_hz` against a limit per "
              "block; recorded in `safety.ringing` and named on the summary line, not a fault", [&](Archive* r) {
       r->Number("cutoff_hz", &c.ring.cutoff_hz, 1, 500, "Hz",

@@ -33,8 +33,8 @@ struct ScenarioFields {
   std::optional<PoseFields> ee_tcp;
   RobotNames robot_names;
   PoseFields target = PaperTarget();
-  Vec6j ik_seed_rad = PaperIkSeed();
-  std::optional<Vec6j> joints_rad;
+  Eigen::VectorXd ik_seed_rad = PaperIkSeed();  // one per joint (checked against the model)
+  std::optional<Eigen::VectorXd> joints_rad;
   std::optional<PoseFields> start_tcp;
   std::vector<VirtualUnit> units;
   std::optional<PathSpec> path;             // fixture.path
@@ -52,7 +52,7 @@ struct ScenarioFields {
 
   // The paper's TCP at the target (Sec. 5.1) and an IK seed on its branch.
   static PoseFields PaperTarget();
-  static Vec6j PaperIkSeed();
+  static Eigen::VectorXd PaperIkSeed();
 };
 
 void Serialize(Archive* a, ScenarioFields* s);

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/robot_model.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -91,6 +93,16 @@ bool ReadArchive::OptionalNumbers(const char* key, int n, Eigen::VectorXd* v, do
   if (!x) return false;
   *v = ToStructs(*x, conv);
   return true;
+}
+
+bool ReadArchive::JointNumbers(const char* key, int joints, Eigen::VectorXd* v, double lo, double hi,
+                               const char* unit, const char* doc, const char* shown_default, Conv conv) {
+  const bool given = r_.Has(key);
+  if (v->size() == joints)
+    Numbers(key, v, lo, hi, unit, doc, conv);
+  else
+    OptionalNumbers(key, joints, v, lo, hi, unit, doc, shown_default, conv);
+  return given;
 }
 
 void ReadArchive::RequiredNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi,
@@ -227,6 +239,18 @@ bool DocArchive::OptionalNumbers(const char* key, int n, Eigen::VectorXd*, doubl
   return false;
 }
 
+bool DocArchive::JointNumbers(const char* key, int, Eigen::VectorXd* v, double lo, double hi, const char* unit,
+                              const char* doc, const char* shown_default, Conv conv) {
+  if (v->size() > 0)
+    Numbers(key, v, lo, hi, unit, doc, conv);
+  else
+    OptionalNumbers(key, 0, v, lo, hi, unit, doc, shown_default, conv);
+  FieldDoc& f = node_->children.back();
+  f.per_joint = true;
+  if (*shown_default) f.shown_default = shown_default;
+  return false;
+}
+
 void DocArchive::RequiredNumbers(const char* key, int n, Eigen::VectorXd*, double lo, double hi, const char* unit,
                                  const char* doc) {
   FieldDoc& f = Add(FieldDoc::Kind::kNumbers, key, doc, unit);
@@ -288,7 +312,8 @@ std::string Bounds(const FieldDoc& f) {
     case FieldDoc::Kind::kNumber: return ShortestDecimal(f.lo) + " .. " + ShortestDecimal(f.hi);
     case FieldDoc::Kind::kInteger: return "whole, " + ShortestDecimal(f.lo) + " .. " + ShortestDecimal(f.hi);
     case FieldDoc::Kind::kNumbers:
-      return std::to_string(f.size) + " values, each " + ShortestDecimal(f.lo) + " .. " + ShortestDecimal(f.hi);
+      return (f.per_joint ? std::string("one per joint") : std::to_string(f.size) + " values") + ", each " +
+             ShortestDecimal(f.lo) + " .. " + ShortestDecimal(f.hi);
     case FieldDoc::Kind::kChoice: {
       std::string s;
       for (const std::string& c : f.choices) s += (s.empty() ? "" : ", ") + Code(c);
@@ -395,8 +420,8 @@ json Schema(const FieldDoc& f) {
     case FieldDoc::Kind::kNumbers:
       s = {{"type", f.optional ? json::array({"array", "null"}) : json("array")},
            {"items", {{"type", "number"}, {"minimum", f.lo}, {"maximum", f.hi}}},
-           {"minItems", f.size},
-           {"maxItems", f.size}};
+           {"minItems", f.per_joint ? 1 : f.size},
+           {"maxItems", f.per_joint ? kMaxJoints : f.size}};
       if (!f.optional && !f.required) s["default"] = json::parse(f.default_text);
       break;
     case FieldDoc::Kind::kMap: return ObjectSchema(f);

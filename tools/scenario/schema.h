@@ -52,6 +52,12 @@ class Archive {
   // n numbers that must be given ("missing" otherwise).
   virtual void RequiredNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
                                const char* doc) = 0;
+  // One number per joint of the arm: `joints` of them when reading (the
+  // count robot.names.joints gives), documented as 1 to kMaxJoints. With a
+  // default of that count (v's) it is filled in as Numbers does; otherwise
+  // v stays untouched unless given. True if given.
+  virtual bool JointNumbers(const char* key, int joints, Eigen::VectorXd* v, double lo, double hi, const char* unit,
+                            const char* doc, const char* shown_default, Conv conv = Conv::kNone) = 0;
   // A nested map.
   virtual void Child(const char* key, const char* doc, const std::function<void(Archive*)>& body) = 0;
   // A nested map that may be absent (true: present, body read); documented as
@@ -130,6 +136,8 @@ class ReadArchive final : public Archive {
                        const char* doc, const char* shown_default, Conv conv) override;
   void RequiredNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
                        const char* doc) override;
+  bool JointNumbers(const char* key, int joints, Eigen::VectorXd* v, double lo, double hi, const char* unit,
+                    const char* doc, const char* shown_default, Conv conv) override;
   void Child(const char* key, const char* doc, const std::function<void(Archive*)>& body) override;
   bool OptionalChild(const char* key, const char* doc, const char* shown_default,
                      const std::function<void(Archive*)>& body) override;
@@ -157,6 +165,7 @@ struct FieldDoc {
   std::string doc, unit, shown_default;
   double lo = 0, hi = 0;
   int size = 0;                      // kNumbers
+  bool per_joint = false;            // kNumbers: one per joint, 1 to kMaxJoints
   bool optional = false;             // no default value: absent unless given
   bool required = false;             // must be given
   std::vector<std::string> choices;  // kChoice
@@ -192,6 +201,8 @@ class DocArchive final : public Archive {
                        const char* doc, const char* shown_default, Conv conv) override;
   void RequiredNumbers(const char* key, int n, Eigen::VectorXd* v, double lo, double hi, const char* unit,
                        const char* doc) override;
+  bool JointNumbers(const char* key, int joints, Eigen::VectorXd* v, double lo, double hi, const char* unit,
+                    const char* doc, const char* shown_default, Conv conv) override;
   void Child(const char* key, const char* doc, const std::function<void(Archive*)>& body) override;
   bool OptionalChild(const char* key, const char* doc, const char* shown_default,
                      const std::function<void(Archive*)>& body) override;
