@@ -10,7 +10,8 @@ function(vfsim_gtest name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vfsim_warnings)
-  target_compile_definitions(${name} PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  target_compile_definitions(${name} PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+                             VFSIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
   set(props LABELS ${T_LABEL})
   if(T_TIMEOUT)
     list(APPEND props TIMEOUT ${T_TIMEOUT})
@@ -41,6 +42,7 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/enum_names_test.cc
   sim/hand_agent_test.cc
   sim/kinematics_test.cc
+  sim/panda_test.cc
   sim/robot_model_test.cc
   sim/ring_monitor_test.cc
   sim/sensor_chain_test.cc
@@ -56,6 +58,7 @@ add_test(NAME vfsim_paper_findings COMMAND vfsim_paper_tests)
 set_tests_properties(vfsim_paper_findings PROPERTIES LABELS paper TIMEOUT 1200)
 vfsim_gtest(vfsim_calibration_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES tools/calibration_test.cc)
 vfsim_gtest(vfsim_fault_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/fault_test.cc)
+vfsim_gtest(vfsim_arm_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/arm_test.cc)
 vfsim_gtest(vfsim_render_tests LABEL render LIBS vfsim_render ${LODEPNG_LIBRARY} SOURCES sim/render_test.cc)
 target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})
 
