@@ -85,5 +85,23 @@ TEST(PandaScenarios, RemoteCentreHoldsThePointerTipWhileTheToolTilts) {
   EXPECT_GT(tilt, 20);
 }
 
+// Per-joint lists follow the arm: the PA10's six-angle default seed is not
+// taken for seven joints, and a list of the wrong length names its key.
+TEST(PandaScenarios, PerJointListsHaveTheArmsLength) {
+  const std::string arm =
+      "robot:\n  model: panda.xml\n  names: {joints: joint1 joint2 joint3 joint4 joint5 joint6 joint7,\n"
+      "          actuators: actuator1 actuator2 actuator3 actuator4 actuator5 actuator6 actuator7}\n"
+      "target: {p_mm: [450, 0, 400], rpy_deg: [180, 0, 0]}\n"
+      "fixture: {units: [{kind: linear, frame: base, direction: [1, 0, 0]}]}\n";
+  EXPECT_NE(ScenarioRefusal(WriteTestFile("no_seed.yaml", arm))
+                .find("start.ik_seed_deg: missing: the default is the PA10's six angles and this arm has 7 joints"),
+            std::string::npos)
+      << ScenarioRefusal(WriteTestFile("no_seed.yaml", arm));
+  const std::string six = ScenarioRefusal(WriteTestFile("six.yaml", arm + "start: {joints_deg: [0, -30, 0, -140, 0, 110]}\n"));
+  EXPECT_NE(six.find("six.yaml:"), std::string::npos) << six;
+  EXPECT_NE(six.find("start.joints_deg: expected a list of 7 numbers"), std::string::npos) << six;
+  EXPECT_EQ(ScenarioRefusal(WriteTestFile("seven.yaml", arm + "start: {joints_deg: [0, -30, 0, -140, 0, 110, 45]}\n")), "");
+}
+
 }  // namespace
 }  // namespace vfsim
