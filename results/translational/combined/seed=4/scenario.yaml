@@ -111,6 +111,7 @@ loop:
   settle_s: 0.1
   fault_stop_s: 0.5
   command_delay_steps: 11
+  null_space_gain_per_s: 1
   ring:
     cutoff_hz: 20
     linear_mps: 0.002
