@@ -43,6 +43,24 @@ VecJ ReferenceOffset(double fraction, const VecJ& rated_radps, std::uint64_t see
   return offset;
 }
 
+// Counts an event and keeps the time of its first.
+void Note(long* count, double* first, double t) {
+  if (++*count == 1) *first = t;
+}
+
+// LoopConfig::hand_replay, step by step; zero after its end.
+class ReplayedInput final : public HandInput {
+ public:
+  explicit ReplayedInput(std::shared_ptr<const std::vector<Vec6>> rows) : rows_(std::move(rows)) {}
+  Vec6 Wrench(long step, double, const Transform&, const Vec6&) override {
+    return step >= 0 && static_cast<std::size_t>(step) < rows_->size() ? (*rows_)[static_cast<std::size_t>(step)]
+                                                                       : Vec6::Zero();
+  }
+
+ private:
+  std::shared_ptr<const std::vector<Vec6>> rows_;
+};
+
 bool WholeHz(double rate) { return std::isfinite(rate) && rate >= 1 && std::abs(rate - std::lround(rate)) < 1e-6 * rate; }
 
 // mj_step2, with or without its acceleration-stage sensors (mj_sensorAcc,
@@ -112,6 +130,10 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
   }
   safety_.boundaries.resize(fixture_.boundaries().size());
   qdot_cmd_.setZero(robot.joints());
+  if (config_.hand_replay) {
+    replay_ = std::make_unique<ReplayedInput>(config_.hand_replay);
+    input_ = replay_.get();
+  }
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
   mj_resetData(m, d_.get());
   SetJointPositions(robot, q0, d_.get());
@@ -136,7 +158,21 @@ void ClosedLoop::ApplyHand(double t_run) {
   mjtNum v[6];  // MuJoCo's order: angular, then linear; world-aligned, at the site
   mj_objectVelocity(m, d_.get(), mjOBJ_SITE, robot_.grip_site(), v, 0);
   const Vec6 twist_grip_B = Stack(Vec3(v[3], v[4], v[5]), Vec3(v[0], v[1], v[2]));
-  hand_wrench_B_ = hand_->Step(m->opt.timestep, t_run, T_grip, twist_grip_B);
+  if (input_) {
+    hand_wrench_B_ = input_->Wrench(run_step_, t_run, T_grip, twist_grip_B);
+    if (!hand_wrench_B_.allFinite()) hand_wrench_B_.setZero();  // a device's garbage is no push
+    const double f = hand_wrench_B_.head<3>().norm(), tau = hand_wrench_B_.tail<3>().norm();
+    // Cut only beyond a relative 1e-12, so that a wrench cut once (a
+    // recording of one) passes unchanged: a replay repeats it bit for bit.
+    const double cap_f = config_.input_max_force_N, cap_tau = config_.input_max_torque_Nm;
+    if (f > cap_f * (1 + 1e-12) || tau > cap_tau * (1 + 1e-12)) {
+      hand_wrench_B_ *= std::min(f > cap_f ? cap_f / f : 1.0, tau > cap_tau ? cap_tau / tau : 1.0);
+      Note(&safety_.input_capped_steps, &safety_.first_input_capped_s, t_run);
+    }
+    input_->Applied(run_step_, hand_wrench_B_);
+  } else {
+    hand_wrench_B_ = hand_->Step(m->opt.timestep, t_run, T_grip, twist_grip_B);
+  }
   // xfrc_applied acts at the body's centre of mass: move the torque there.
   const Vec3 com(d_->xipos[3 * body], d_->xipos[3 * body + 1], d_->xipos[3 * body + 2]);
   const Vec3 f = hand_wrench_B_.head<3>();
@@ -194,7 +230,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
   }
   const VecJ tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
   for (int j = 0; j < robot_.joints(); ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
-  if (phase == Phase::kRun && hand_) ApplyHand(t_run);
+  if (phase == Phase::kRun && (hand_ || input_)) ApplyHand(t_run);
   if (sink_) sink_->OnStepInputs(d_.get());
   Step2(m, d_.get(), sense_next);
   if (WarningCount() != warnings) {
@@ -203,14 +239,6 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
   }
   return FaultKind::kNone;
 }
-
-namespace {
-
-void Note(long* count, double* first, double t) {
-  if (++*count == 1) *first = t;
-}
-
-}  // namespace
 
 FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   const FaultInjection& inj = config_.inject;
@@ -392,7 +420,7 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
     const FaultKind f = Step(n < preroll ? Phase::kSettle : Phase::kTare, -1, nullptr, n + 1 >= preroll, &detail);
     if (f != FaultKind::kNone) stop_on(f, 0);
   }
-  if (hand_spec_) {
+  if (hand_spec_ && !input_) {  // an input from outside replaces the script
     std::vector<HandSegment> script = hand_spec_->script;
     for (HandSegment& seg : script) seg.speed_mps *= hand_spec_->pace, seg.angular_speed_radps *= hand_spec_->pace;
     hand_.emplace(std::move(script), hand_spec_->impedance, hand_spec_->imperfections,
@@ -413,6 +441,7 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
     }
     rec.tick = tick;
     rec.t_s = -1;  // set by the tick, if the step got that far
+    run_step_ = n;
     const long next_tick = tick + (tick_due ? 1 : 0);
     const bool sense_next = sense_every_step_ || (n + 1) * ticks_per_s_ >= next_tick * steps_per_s_;
     const FaultKind f = Step(Phase::kRun, t, tick_due ? &rec : nullptr, sense_next, &detail);
@@ -423,6 +452,7 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
       if (sink) sink->OnTick(rec);
     }
   }
+  result.hand_source = replay_ ? "replay" : input_ ? "input" : hand_ ? "script" : "none";
   if (hand_) {
     result.hand_script_s = hand_->script_time_s();
     result.hand_script_length_s = hand_->duration_s();
@@ -434,6 +464,7 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
     const int body = robot_.handle_body();
     for (int i = 0; i < 6; ++i) d_->xfrc_applied[6 * body + i] = 0;
     hand_.reset();
+    input_ = nullptr;
     double peak = 0, last = 0;
     std::string ignored;
     const long stop_steps = std::lround(config_.fault_stop_s * steps_per_s_);

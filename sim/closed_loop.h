@@ -42,6 +42,10 @@ struct FaultInjection {
 // What held the arm back during a run, each with its first time (-1: never).
 // None of these stops a run: they are how it stays safe while going on.
 struct SafetyRecord {
+  // An input from outside the loop (a replay or a live device): the steps
+  // its wrench was cut to the effort caps, and the first.
+  long input_capped_steps = 0;
+  double first_input_capped_s = -1;
   long twist_limited_ticks = 0;   // the controller's twist limits scaled the command
   double first_twist_limited_s = -1;
   long speed_limited_ticks = 0;   // a joint's speed limit scaled it
@@ -130,6 +134,27 @@ struct LoopConfig {
   SensorConfig sensor;           // ...then sensor.tare_s of tare, then t = 0
   FaultInjection inject;
   TargetMotion target_motion;
+  // A recorded hand (hand.replay): the wrench at the grip (N, N m, base frame)
+  // for each physics step of the run proper, replayed in place of the script;
+  // zero after its end. Empty: none.
+  std::shared_ptr<const std::vector<Vec6>> hand_replay;
+  // What an input from outside the loop (a replay, a live device) may apply:
+  // the scenario's hand.effort caps, |f| and |tau| scaled down whole.
+  double input_max_force_N = HandEffort{}.max_force_N;
+  double input_max_torque_Nm = HandEffort{}.max_torque_Nm;
+};
+
+// The hand's wrench from outside the loop, in place of the scripted hand: a
+// live device (`vfsim live`) or a recording. Asked on every physics step of
+// the run proper, n = 0, 1, ... at t_run = n dt; the wrench (N, N m; base
+// frame, at the grip) acts beyond the sensor as the scripted hand's does,
+// held to LoopConfig's input caps (the steps it cut are counted).
+class HandInput {
+ public:
+  virtual ~HandInput() = default;
+  virtual Vec6 Wrench(long step, double t_run, const Transform& T_grip_B, const Vec6& twist_grip_B) = 0;
+  // What then acted on the handle at that step, after the caps (to record).
+  virtual void Applied(long /*step*/, const Vec6& /*wrench_B*/) {}
 };
 
 // What the loop can run: whole-Hz physics and control rates, the control
@@ -220,6 +245,9 @@ struct RunResult {
   static constexpr double kScriptStallS = 0.1;
   double stop_max_joint_speed_radps = -1;
   double stop_final_joint_speed_radps = -1;
+  // Who held the handle: "script" (the hand agent), "replay" (a recording),
+  // "input" (SetHandInput's: a live device) or "none".
+  const char* hand_source = "none";
 };
 
 // Splits one scenario seed into independent streams for each random source.
@@ -242,6 +270,9 @@ class ClosedLoop {
   // Settles, tares, then runs for duration_s, calling sink on every tick.
   // `stop` (may be null) is polled every tick: set, the run ends interrupted.
   RunResult Run(double duration_s, TickSink* sink, const std::atomic<bool>* stop = nullptr);
+  // The hand's wrench comes from `input` (not owned; outlives Run) instead of
+  // the script or the config's replay. Before Run.
+  void SetHandInput(HandInput* input) { input_ = input; }
 
   const mjData* data() const { return d_.get(); }
   const SensorChain& sensor() const { return sensor_; }
@@ -277,6 +308,9 @@ class ClosedLoop {
   SensorChain sensor_;
   std::optional<HandSpec> hand_spec_;
   std::optional<HandAgent> hand_;
+  std::unique_ptr<HandInput> replay_;  // LoopConfig::hand_replay's, if any
+  HandInput* input_ = nullptr;         // the input in use: replay_'s or SetHandInput's
+  long run_step_ = 0;                  // the physics step of the run proper under way
   std::uint64_t seed_;
   VecJ qdot_cmd_;  // zero, one per joint, from the constructor on
   Vec6 hand_wrench_B_ = Vec6::Zero();

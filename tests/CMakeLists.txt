@@ -58,7 +58,7 @@ add_test(NAME vfsim_paper_findings COMMAND vfsim_paper_tests)
 set_tests_properties(vfsim_paper_findings PROPERTIES LABELS paper TIMEOUT 1200)
 vfsim_gtest(vfsim_calibration_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES tools/calibration_test.cc)
 vfsim_gtest(vfsim_fault_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/fault_test.cc)
-vfsim_gtest(vfsim_arm_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/arm_test.cc)
+vfsim_gtest(vfsim_arm_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/arm_test.cc tools/replay_test.cc)
 vfsim_gtest(vfsim_render_tests LABEL render LIBS vfsim_render ${LODEPNG_LIBRARY} SOURCES sim/render_test.cc)
 target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})
 

@@ -9,6 +9,7 @@ add_library(vfsim_experiment
   experiment.cc
   output_dir.cc
   run_output.cc
+  input_log.cc
   tick_columns.cc
   run_plot.cc
   sweep.cc

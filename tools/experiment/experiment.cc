@@ -1,6 +1,8 @@
 // Running one scenario, and sweeps of them.
 #include "tools/experiment/experiment.h"
 
+#include "tools/experiment/input_log.h"
+
 #include "controller/boundary.h"
 #include "controller/path.h"
 #include "sim/kinematics.h"
@@ -77,6 +79,33 @@ RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std
     out.metrics = log.metrics();
     log.Close();  // ticks.csv is complete (or the run says it is not) before the summary says so
   }
+  WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
+  const nlohmann::ordered_json timing = {{"wall_time_s", out.result.wall_time_s}, {"sim_time_s", out.result.sim_time_s}};
+  WriteTextFile(dir + "/timing.json", timing.dump(2) + "\n");
+  return out;
+}
+
+RunOutcome RunWithInput(const Scenario& given, const RobotModel& robot, HandInput* input, const std::string& dir,
+                        const std::atomic<bool>* stop, TickSink* also) {
+  Scenario s = given;
+  fs::create_directories(dir);
+  RunOutcome out;
+  {
+    TickLog log(dir + "/ticks.csv", s.robot_names.joints);
+    InputLog recorder(input, dir + "/input.csv", robot.m()->opt.timestep);
+    ClosedLoop loop = MakeClosedLoop(s, robot);
+    loop.SetHandInput(&recorder);
+    TeeSink tee(&log, also);
+    out.result = loop.Run(s.duration_s, &tee, stop);
+    out.metrics = log.metrics();
+    log.Close();
+    recorder.Close();
+  }
+  // As long as it lasted: the run's steps over the physics rate, which a
+  // replay turns back into the same number of steps.
+  s.duration_s = static_cast<double>(out.result.steps) * robot.m()->opt.timestep;
+  s.resolved["duration_s"] = ShortestDecimal(s.duration_s);
+  WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
   WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
   const nlohmann::ordered_json timing = {{"wall_time_s", out.result.wall_time_s}, {"sim_time_s", out.result.sim_time_s}};
   WriteTextFile(dir + "/timing.json", timing.dump(2) + "\n");

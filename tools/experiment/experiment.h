@@ -48,6 +48,14 @@ struct CodeLaw {
 RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also = nullptr, const CodeLaw* law = nullptr);
 
+// A run whose hand is `input` (a live device, not owned), until `stop` is set
+// or s.duration_s: into dir as RunScenario, plus the input as it acted,
+// step by step, in dir/input.csv. The scenario.yaml written says the
+// duration the run lasted, so that it with `hand.replay: {file: input.csv}`
+// repeats ticks.csv byte for byte (README, "Be the hand").
+RunOutcome RunWithInput(const Scenario& s, const RobotModel& robot, HandInput* input, const std::string& dir,
+                        const std::atomic<bool>* stop, TickSink* also = nullptr);
+
 // Runs s with nothing written: the result and the metrics, every tick to
 // `also` (may be null), with `law` in place of the scenario's (null: its own).
 RunOutcome RunInMemory(const Scenario& s, const RobotModel& robot, const std::atomic<bool>* stop = nullptr,

@@ -254,6 +254,13 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                         {"finished", result.hand_script_finished()},
                         {"stalled", result.hand_script_stalled()},
                         {"duration_shorter_than_script", result.duration_shorter_than_script()}};
+  if (std::string(result.hand_source) == "replay" || std::string(result.hand_source) == "input") {  // not the script: said, with its caps
+    j["hand_input"] = {{"source", result.hand_source},
+                       {"recorded_steps", s.loop.hand_replay ? static_cast<long>(s.loop.hand_replay->size()) : -1},
+                       {"capped", {{"steps", sf.input_capped_steps}, {"first_t_s", sf.first_input_capped_s}}},
+                       {"max_force_N", s.loop.input_max_force_N},
+                       {"max_torque_Nm", s.loop.input_max_torque_Nm}};
+  }
   // D in the base frame at t = 0, the TCP on its start pose (the loader's).
   ordered_json rows = ordered_json::array();
   for (int r = 0; r < 6; ++r) {

@@ -2,6 +2,8 @@
 // the fields through the schema, then what needs the model.
 #include "tools/scenario/scenario.h"
 
+#include "tools/scenario/input_csv.h"
+
 #include "tools/scenario/file_kind.h"
 #include "tools/scenario/fit_file.h"
 #include "tools/scenario/law_plugins.h"
@@ -102,6 +104,64 @@ std::vector<std::pair<double, Vec3>> ReadTrack(const std::string& path, const Sc
   }
   if (track.size() < 2) refuse(path + ": " + std::to_string(track.size()) + " rows (allowed: at least 2)");
   return track;
+}
+
+// hand.replay.file: an input.csv (tools/scenario/input_csv.h) of the model's
+// physics rate within the scenario's effort caps; refused with the CSV's own
+// file:line and where the scenario named it.
+std::shared_ptr<const std::vector<Vec6>> ReadInputCsv(const std::string& path, double dt, const HandEffort& caps,
+                                                      const ScenarioReader& r) {
+  std::ifstream in(path);
+  std::error_code ec;
+  if (!in || fs::is_directory(path, ec))
+    r.Fail("hand.replay.file", "cannot read " + path, "an input.csv, relative to the scenario file");
+  const std::string named_at = " [read for hand.replay.file at " + r.WhereIs("hand.replay.file") + "]";
+  const auto refuse = [&](const std::string& message) { throw InputError(message + named_at); };
+  std::string line;
+  std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line.rfind("# vfsim input.csv v", 0) != 0)
+    refuse(path + ":1: not a vfsim input.csv (allowed: its first line '" + kInputCsvVersionLine + "')");
+  if (line != kInputCsvVersionLine)
+    refuse(path + ":1: '" + line + "' is another version of input.csv (allowed: v1, '" + kInputCsvVersionLine + "')");
+  std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != kInputCsvHeader) refuse(path + ":2: the header is '" + line + "' (allowed: " + kInputCsvHeader + ")");
+  auto rows = std::make_shared<std::vector<Vec6>>();
+  const char* column[] = {"step", "t_s", "fx_N", "fy_N", "fz_N", "tx_Nm", "ty_Nm", "tz_Nm"};
+  for (long n = 3; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(n) + ": ";
+    if (static_cast<long>(rows->size()) >= kInputCsvMaxRows)
+      refuse(where + "more than " + std::to_string(kInputCsvMaxRows) + " rows (allowed: at most 10 minutes at 1538 Hz)");
+    double v[8];
+    std::stringstream ss(line);
+    std::string cell;
+    for (int i = 0; i < 8; ++i) {
+      char* end = nullptr;
+      if (!std::getline(ss, cell, ',') || (v[i] = std::strtod(cell.c_str(), &end), end == cell.c_str()) || *end ||
+          !std::isfinite(v[i]))
+        refuse(where + column[i] + ": '" + cell + "' is not a number (allowed: 8 numbers a row, " + kInputCsvHeader + ")");
+    }
+    if (std::getline(ss, cell, ',')) refuse(where + "more than 8 columns (allowed: " + std::string(kInputCsvHeader) + ")");
+    const long step = static_cast<long>(rows->size());
+    if (v[0] != static_cast<double>(step))
+      refuse(where + "step: " + ShortestDecimal(v[0]) + " (allowed: " + std::to_string(step) + ", one row per step from 0)");
+    if (std::abs(v[1] - step * dt) > 1e-6)
+      refuse(where + "t_s: " + ShortestDecimal(v[1]) + " is not step x the model's time step (allowed: " +
+             ShortestDecimal(step * dt) + " s, recorded at the model's physics rate)");
+    const Vec6 w = (Vec6() << v[2], v[3], v[4], v[5], v[6], v[7]).finished();
+    if (w.head<3>().norm() > caps.max_force_N * (1 + 1e-12))
+      refuse(where + "a force of " + ShortestDecimal(w.head<3>().norm()) + " N (allowed: at most hand.effort.max_force_N, " +
+             ShortestDecimal(caps.max_force_N) + " N)");
+    if (w.tail<3>().norm() > caps.max_torque_Nm * (1 + 1e-12))
+      refuse(where + "a torque of " + ShortestDecimal(w.tail<3>().norm()) +
+             " N m (allowed: at most hand.effort.max_torque_Nm, " + ShortestDecimal(caps.max_torque_Nm) + " N m)");
+    rows->push_back(w);
+  }
+  if (rows->empty()) refuse(path + ": no rows (allowed: at least one step)");
+  return rows;
 }
 
 // A library's refusal, at the file and line of the key it names.
@@ -283,6 +343,15 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     Refuse(r, e);
   }
   if (f.hand_enabled) s.hand = f.hand;
+  s.loop.input_max_force_N = f.hand.effort.max_force_N;
+  s.loop.input_max_torque_Nm = f.hand.effort.max_torque_Nm;
+  if (!f.hand_replay_csv.empty()) {
+    if (!f.hand_enabled)
+      r.Fail("hand.replay", "given with hand.enabled: false", "a replay, or nobody holding the handle, not both");
+    const fs::path path = PathBeside(file, f.hand_replay_csv);
+    s.loop.hand_replay = ReadInputCsv(path.string(), robot->m()->opt.timestep, f.hand.effort, r);
+    s.resolved["hand"]["replay"]["file"] = fs::absolute(path).lexically_normal().string();
+  }
   s.record_ticks = f.record_ticks;
   s.robot = robot;
   return s;

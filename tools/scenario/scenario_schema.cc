@@ -445,6 +445,13 @@ void Serialize(Archive* a, ScenarioFields* s) {
   a->Child("control", "", [&](Archive* c) { SerializeControl(c, s); });
   a->Child("hand", "", [&](Archive* h) {
     h->Bool("enabled", &s->hand_enabled, "false: nobody holds the handle (the hand's fields are still checked)");
+    h->OptionalChild("replay", "a recorded hand instead of the script: `vfsim live --record`'s input.csv, "
+                     "replayed step by step (README, \"Be the hand\")", "the script", [&](Archive* r) {
+      r->Text("file", &s->hand_replay_csv,
+              "input.csv (tools/scenario/input_csv.h), relative to the scenario file; the wrench it holds acts on "
+              "the handle at each physics step, zero after its end");
+      if (r->reading() && s->hand_replay_csv.empty()) r->Fail("file", "missing", "a path to an input.csv");
+    });
     Serialize(h, &s->hand, &s->pivot_given);
   });
   a->Child("sensor", "", [&](Archive* c) { Serialize(c, &s->loop.sensor); });

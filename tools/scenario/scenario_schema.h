@@ -45,6 +45,7 @@ struct ScenarioFields {
   ControllerConfig control;
   bool hand_enabled = true;
   HandSpec hand;
+  std::string hand_replay_csv;  // hand.replay.file, as written (read by the loader)
   std::vector<bool> pivot_given;  // per hand.script segment: rotate's pivot_mm stated
   LoopConfig loop;
   std::string track_csv;  // target.motion.track_csv, as written (read by the loader)
