@@ -46,6 +46,7 @@ add_subdirectory(sim)
 add_subdirectory(tools/scenario)
 add_subdirectory(tools/experiment)
 add_subdirectory(tools/paper)
+add_subdirectory(tools/live)
 add_subdirectory(tools/vfsim)
 option(VFSIM_PYTHON "Build the Python package (python/: pybind11, /usr/bin/python3)" ON)
 if(VFSIM_PYTHON)
@@ -56,11 +57,11 @@ endif()
 # vfsim program, the models and a CMake package (find_package(vfsim)).
 include(CMakePackageConfigHelpers)
 install(TARGETS vfsim_controller vfsim_sim vfsim_render vfsim_scenario vfsim_experiment vfsim_calibration vfsim_paper vfsim_tools
-                vfsim_plugin vfsim_cli
+                vfsim_plugin vfsim_live vfsim_cli
         EXPORT vfsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS vfsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir controller sim sim/render tools/scenario tools/experiment tools/paper tools/vfsim)
+foreach(dir controller sim sim/render tools/scenario tools/experiment tools/paper tools/live tools/vfsim)
   file(GLOB headers ${dir}/*.h)
   install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vfsim/${dir})
 endforeach()

@@ -21,6 +21,8 @@ VFSIM_PACKAGES=(
   parallel              # tools/cluster/: the GNU parallel recipe, run for real by the tests (3 local shards)
   pybind11-dev python3-dev python3-numpy  # python/: the vfsim module for /usr/bin/python3, ticks as NumPy arrays
   python3-pandas        # python/: ticks as a DataFrame (optional for users; the tests cover it with and without)
+  libglfw3-dev          # tools/live/: vfsim live's window
+  xvfb xauth xdotool    # tests/cli/live_test.sh: the window under a virtual X server, driven by a scripted mouse
 )
 
 vfsim_install_packages() {

@@ -158,14 +158,13 @@ void OffscreenRenderer::BeginScene(const mjData* d, mjvCamera* camera) {
   mjv_updateScene(m_, const_cast<mjData*>(d), &opt_, nullptr, camera, mjCAT_ALL, &scn_);
 }
 
-mjvGeom* OffscreenRenderer::AddGeom() {
-  if (scn_.ngeom >= scn_.maxgeom) return nullptr;
-  return &scn_.geoms[scn_.ngeom++];
+mjvGeom* AddGeom(mjvScene* scn) {
+  if (scn->ngeom >= scn->maxgeom) return nullptr;
+  return &scn->geoms[scn->ngeom++];
 }
 
-mjvGeom* OffscreenRenderer::AddConnector(int type, double width, const Vec3& a, const Vec3& b,
-                                         const float rgba[4]) {
-  mjvGeom* g = AddGeom();
+mjvGeom* AddConnector(mjvScene* scn, int type, double width, const Vec3& a, const Vec3& b, const float rgba[4]) {
+  mjvGeom* g = AddGeom(scn);
   if (!g) return nullptr;
   mjv_initGeom(g, type, nullptr, nullptr, nullptr, rgba);
   mjv_makeConnector(g, type, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
@@ -173,9 +172,8 @@ mjvGeom* OffscreenRenderer::AddConnector(int type, double width, const Vec3& a, 
   return g;
 }
 
-mjvGeom* OffscreenRenderer::AddShape(int type, const Vec3& size, const Vec3& pos, const Mat3& R,
-                                     const float rgba[4]) {
-  mjvGeom* g = AddGeom();
+mjvGeom* AddShape(mjvScene* scn, int type, const Vec3& size, const Vec3& pos, const Mat3& R, const float rgba[4]) {
+  mjvGeom* g = AddGeom(scn);
   if (!g) return nullptr;
   const mjtNum s[3] = {size.x(), size.y(), size.z()};
   const mjtNum p[3] = {pos.x(), pos.y(), pos.z()};
@@ -185,6 +183,14 @@ mjvGeom* OffscreenRenderer::AddShape(int type, const Vec3& size, const Vec3& pos
   mjv_initGeom(g, type, s, p, mat, rgba);
   g->category = mjCAT_DECOR;
   return g;
+}
+
+mjvGeom* OffscreenRenderer::AddGeom() { return vfsim::AddGeom(&scn_); }
+mjvGeom* OffscreenRenderer::AddConnector(int type, double width, const Vec3& a, const Vec3& b, const float rgba[4]) {
+  return vfsim::AddConnector(&scn_, type, width, a, b, rgba);
+}
+mjvGeom* OffscreenRenderer::AddShape(int type, const Vec3& size, const Vec3& pos, const Mat3& R, const float rgba[4]) {
+  return vfsim::AddShape(&scn_, type, size, pos, R, rgba);
 }
 
 void OffscreenRenderer::DrawScene() { mjr_render(viewport(), &scn_, &con_); }

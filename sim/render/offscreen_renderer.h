@@ -87,6 +87,12 @@ class OffscreenRenderer {
   std::vector<std::uint8_t> raw_, rgb_;
 };
 
+// Decor geoms appended to any MuJoCo scene (an offscreen one, a window's),
+// in the base (= world) frame, category mjCAT_DECOR; nullptr when it is full.
+mjvGeom* AddGeom(mjvScene* scn);
+mjvGeom* AddConnector(mjvScene* scn, int type, double width, const Vec3& a, const Vec3& b, const float rgba[4]);
+mjvGeom* AddShape(mjvScene* scn, int type, const Vec3& size, const Vec3& pos, const Mat3& R, const float rgba[4]);
+
 // RGB (3 bytes a pixel, top row first) to a PNG file. Throws std::runtime_error.
 void WritePng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
 

@@ -19,13 +19,12 @@ constexpr float kForceScale = 0.015f;        // m of arrow per N of hand force
 constexpr double kTraceStep = 2e-3;          // m: a new trace point once the TCP moved this far
 
 // The run's decor glows a little, to read against the lit arm.
-void Connector(OffscreenRenderer* r, int type, double width, const Vec3& a, const Vec3& b, const float rgba[4]) {
-  if (mjvGeom* g = r->AddConnector(type, width, a, b, rgba)) g->emission = 0.3f;
+void Connector(mjvScene* r, int type, double width, const Vec3& a, const Vec3& b, const float rgba[4]) {
+  if (mjvGeom* g = AddConnector(r, type, width, a, b, rgba)) g->emission = 0.3f;
 }
 
-void Shape(OffscreenRenderer* r, int type, const Vec3& size, const Vec3& pos, const Mat3& R,
-           const float rgba[4]) {
-  if (mjvGeom* g = r->AddShape(type, size, pos, R, rgba)) g->emission = 0.3f;
+void Shape(mjvScene* r, int type, const Vec3& size, const Vec3& pos, const Mat3& R, const float rgba[4]) {
+  if (mjvGeom* g = AddShape(r, type, size, pos, R, rgba)) g->emission = 0.3f;
 }
 
 // A rotation whose z column is n (unit).
@@ -72,7 +71,7 @@ std::vector<SceneDecor::KeyEntry> SceneDecor::Key(const VirtualFixture& fixture)
   return key;
 }
 
-void SceneDecor::Add(OffscreenRenderer* r, const VirtualFixture& fixture, const TickRecord& rec,
+void SceneDecor::Add(mjvScene* r, const VirtualFixture& fixture, const TickRecord& rec,
                      const std::vector<Vec3>& trace, const Vec3& grip_B) {
 
   // The target frame: red, green, blue for x, y, z.
@@ -207,7 +206,7 @@ void RunRenderer::OnState(double t_run, const mjData* d) {
 void RunRenderer::RenderFrame(const mjData* d) {
   renderer_.BeginScene(d, &camera_);
   const int g = robot_.grip_site();
-  SceneDecor::Add(&renderer_, fixture_, last_, trace_,
+  SceneDecor::Add(renderer_.scene(), fixture_, last_, trace_,
                   Vec3(d->site_xpos[3 * g], d->site_xpos[3 * g + 1], d->site_xpos[3 * g + 2]));
   renderer_.DrawScene();
   std::string labels, values, caption;

@@ -29,7 +29,7 @@ struct SceneDecor {
   static constexpr std::size_t kMaxTracePoints = 1500;
   // Adds the target frame, the fixture at the target, the TCP trace and the
   // hand's force arrow (at the grip) to the renderer's scene.
-  static void Add(OffscreenRenderer* r, const VirtualFixture& fixture, const TickRecord& rec,
+  static void Add(mjvScene* scn, const VirtualFixture& fixture, const TickRecord& rec,
                   const std::vector<Vec3>& trace, const Vec3& grip_B);
   // The mode and the errors, as the two columns of a text overlay, and a
   // caption line with the title.

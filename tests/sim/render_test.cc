@@ -153,7 +153,7 @@ TEST_F(RenderTest, BoundariesAreDrawnAsTranslucentShapes) {
   mjvCamera cam = r.Camera("overview");
   r.BeginScene(d.get(), &cam);
   const int before = r.scene()->ngeom;
-  SceneDecor::Add(&r, fixture, rec, {}, Vec3::Zero());
+  SceneDecor::Add(r.scene(), fixture, rec, {}, Vec3::Zero());
   std::vector<const mjvGeom*> translucent;
   for (int i = before; i < r.scene()->ngeom; ++i)
     if (r.scene()->geoms[i].rgba[3] < 0.5f) translucent.push_back(&r.scene()->geoms[i]);

@@ -88,11 +88,12 @@ RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std
 RunOutcome RunWithInput(const Scenario& given, const RobotModel& robot, HandInput* input, const std::string& dir,
                         const std::atomic<bool>* stop, TickSink* also) {
   Scenario s = given;
-  fs::create_directories(dir);
+  const bool record = !dir.empty();  // empty: nothing written
+  if (record) fs::create_directories(dir);
   RunOutcome out;
   {
-    TickLog log(dir + "/ticks.csv", s.robot_names.joints);
-    InputLog recorder(input, dir + "/input.csv", robot.m()->opt.timestep);
+    TickLog log(record ? dir + "/ticks.csv" : "", s.robot_names.joints);
+    InputLog recorder(input, record ? dir + "/input.csv" : "", robot.m()->opt.timestep);
     ClosedLoop loop = MakeClosedLoop(s, robot);
     loop.SetHandInput(&recorder);
     TeeSink tee(&log, also);
@@ -105,6 +106,7 @@ RunOutcome RunWithInput(const Scenario& given, const RobotModel& robot, HandInpu
   // replay turns back into the same number of steps.
   s.duration_s = static_cast<double>(out.result.steps) * robot.m()->opt.timestep;
   s.resolved["duration_s"] = ShortestDecimal(s.duration_s);
+  if (!record) return out;
   WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
   WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
   const nlohmann::ordered_json timing = {{"wall_time_s", out.result.wall_time_s}, {"sim_time_s", out.result.sim_time_s}};

@@ -11,7 +11,7 @@ set_target_properties(vfsim_tools PROPERTIES EXPORT_NAME tools)
 # vfsim::cli: the command line as vfsim::Main(argc, argv), for programs that
 # register their own laws and keep every command.
 add_library(vfsim_cli cli.cc)
-target_link_libraries(vfsim_cli PUBLIC vfsim_tools PRIVATE CLI11::CLI11 $<BUILD_INTERFACE:vfsim_warnings>)
+target_link_libraries(vfsim_cli PUBLIC vfsim_tools PRIVATE vfsim_live CLI11::CLI11 $<BUILD_INTERFACE:vfsim_warnings>)
 target_compile_definitions(vfsim_cli PRIVATE VFSIM_VERSION="${PROJECT_VERSION}")
 set_target_properties(vfsim_cli PROPERTIES EXPORT_NAME cli)
 

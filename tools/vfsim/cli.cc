@@ -20,6 +20,7 @@
 #include "tools/experiment/calibration.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/sweep.h"
+#include "tools/live/live.h"
 #include "tools/experiment/tick_columns.h"
 #include "tools/paper/paper_report.h"
 #include "tools/experiment/run_plot.h"
@@ -76,6 +77,7 @@ struct Options {
   std::vector<std::string> plugins;
   std::vector<double> look_at;
   std::optional<double> distance, azimuth, elevation;
+  vfsim::LiveOptions live;
 };
 
 // The free camera's options, into the request.
@@ -138,6 +140,24 @@ CLI::App* AddRun(CLI::App* app, Options* o) {
       "  vfsim run scenarios/paper/translational.yaml --name none --set control.c_V=0.1 --set seed=7\n"
       "  vfsim run out/auto/scenario.yaml -o out/again      # repeats a run exactly");
   return run;
+}
+
+CLI::App* AddLive(CLI::App* app, Options* o) {
+  CLI::App* live = app->add_subcommand("live", "Be the hand: run a scenario in a window, in real time, pushed by you");
+  AddScenarioOptions(live, o, "override a field: key=value (repeatable)");
+  live->add_option("--device", o->live.device, "mouse (default; Ctrl + drag on the handle) or stream (a local socket: tools/live/stream.h)");
+  live->add_option("--stream", o->live.stream, "the stream's address: udp:PORT (127.0.0.1 only; default udp:47500) or unix:NAME (in $XDG_RUNTIME_DIR)");
+  live->add_option("--record", o->live.record_dir, "write the session as a run folder with its input.csv (new or empty)");
+  live->add_flag("--force", o->force, "replace the --record folder if vfsim wrote it");
+  live->add_option("--duration", o->live.duration_s, "end after this much run time, s (default: at Esc)");
+  live->add_option("--size", o->size, "the window's size WxH (default 1280x720)");
+  live->add_option("--screenshot", o->live.screenshot, "write the window's last frame to this PNG at the end");
+  live->footer(std::string("Keys and mouse:\n") + vfsim::LiveBindings() +
+               "\n\nExamples:\n"
+               "  vfsim live scenarios/paper/translational.yaml --name autonomous --record out/me\n"
+               "  vfsim run out/me/scenario.yaml --set hand.replay.file=input.csv -o out/again   # the same ticks.csv\n"
+               "  vfsim live scenarios/paper/translational.yaml --name autonomous --device stream --stream udp:47500");
+  return live;
 }
 
 CLI::App* AddRender(CLI::App* app, Options* o) {
@@ -302,6 +322,15 @@ int Run(Options& o) {
   return ExitFor(out.result.status);
 }
 
+int Live(Options& o) {
+  const vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
+  vfsim::ParseSize(o.size, "--size", &o.live.width, &o.live.height);
+  if (o.live.duration_s < 0) throw vfsim::InputError("--duration " + vfsim::ShortestDecimal(o.live.duration_s) + " (allowed: > 0 s, or 0: until Esc)");
+  if (!o.live.record_dir.empty()) vfsim::PrepareOutputDir(o.live.record_dir, "--record", Existing(o), /*can_resume=*/false);
+  o.live.interrupt = &g_stop;
+  return vfsim::RunLive(s, o.live);
+}
+
 int Render(Options& o) {
   vfsim::ParseSize(o.size, "--size", &o.render.frame.width, &o.render.frame.height);
   const vfsim::Scenario s = vfsim::LoadScenario(o.file, o.name, o.sets);
@@ -412,6 +441,7 @@ int Main(int argc, char** argv) {
   Options o;
   CLI::App* run = AddRun(&app, &o);
   CLI::App* render = AddRender(&app, &o);
+  CLI::App* live = AddLive(&app, &o);
   CLI::App* sweep = AddSweep(&app, &o);
   CLI::App* merge = AddMerge(&app, &o);
   CLI::App* plot = AddPlot(&app, &o);
@@ -440,6 +470,7 @@ int Main(int argc, char** argv) {
     }
     if (*run) return Run(o);
     if (*render) return Render(o);
+    if (*live) return Live(o);
     if (*sweep) return Sweep(o);
     if (*merge) return Merge(o);
     if (*plot) return Plot(o);

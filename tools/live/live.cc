@@ -1,0 +1,415 @@
+// vfsim live: the paced loop on its thread, the devices, the window.
+#include "tools/live/live.h"
+
+#include <GLFW/glfw3.h>
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "controller/number_format.h"
+#include "sim/kinematics.h"
+#include "sim/render/offscreen_renderer.h"
+#include "sim/render/run_renderer.h"
+#include "tools/experiment/experiment.h"
+#include "tools/live/stream.h"
+
+namespace vfsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The mouse's spring from the grip to the point the cursor drags (MuJoCo's
+// perturbation, mjv_movePerturb), and its damper; with Shift, a torsion
+// spring to the dragged orientation. Ours: firm enough to move the arm
+// against the admittance with a short drag, soft enough not to jerk it.
+constexpr double kMouseStiffness_N_per_m = 150, kMouseDamping_Ns_per_m = 8;
+constexpr double kMouseStiffness_Nm_per_rad = 2, kMouseDamping_Nms_per_rad = 0.1;
+constexpr double kFrameS = 1.0 / 30;     // the window's frame period
+constexpr double kChartS = 10;           // the strip chart's span
+constexpr int kChartPoints = 300;
+
+// What the physics thread and the window share.
+struct Shared {
+  std::mutex mutex;
+  std::vector<mjtNum> qpos;
+  TickRecord last;
+  bool have_tick = false;
+  std::vector<Vec3> trace;
+  std::vector<std::pair<double, double>> chart_error, chart_force;  // (t, mm), (t, N)
+  bool dragging = false, twisting = false;
+  Vec3 drag_p = Vec3::Zero();
+  Quat drag_q = Quat::Identity();
+  double t_run = 0, wall_s = 0;
+  std::atomic<bool> paused{false}, stop{false}, done{false};
+  std::atomic<long> missed{0}, ticks{0};
+};
+
+// The device's wrench on each physics step, the step held back until its
+// time on the wall clock (paced: the physics keeps real time, the window's
+// frames drop if it cannot).
+class PacedDevice final : public HandInput {
+ public:
+  PacedDevice(Shared* shared, StreamServer* stream, double dt, int steps_per_tick)
+      : shared_(shared), stream_(stream), dt_(dt), steps_per_tick_(steps_per_tick) {}
+
+  Vec6 Wrench(long step, double t, const Transform& T_grip, const Vec6& twist) override {
+    if (step == 0) start_ = Clock::now();
+    while (shared_->paused && !shared_->stop) {  // the run's clock stands still
+      const auto before = Clock::now();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      start_ += Clock::now() - before;
+    }
+    const auto due = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t));
+    std::this_thread::sleep_until(due);
+    const auto now = Clock::now();
+    // A 200 Hz deadline missed: the tick's step began a tick period late.
+    if (step % steps_per_tick_ == 0 && now - due > std::chrono::duration<double>(steps_per_tick_ * dt_))
+      ++shared_->missed;
+    if (stream_) return stream_->Latest(now);
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    Vec6 w = Vec6::Zero();
+    if (shared_->dragging)
+      w.head<3>() = kMouseStiffness_N_per_m * (shared_->drag_p - T_grip.p) - kMouseDamping_Ns_per_m * twist.head<3>();
+    if (shared_->twisting)
+      w.tail<3>() = kMouseStiffness_Nm_per_rad * RotationVector(shared_->drag_q * Quat(T_grip.R).conjugate()) -
+                    kMouseDamping_Nms_per_rad * twist.tail<3>();
+    return w;
+  }
+
+ private:
+  Shared* shared_;
+  StreamServer* stream_;
+  double dt_;
+  int steps_per_tick_;
+  Clock::time_point start_{};
+};
+
+// The run as the window sees it.
+class WindowSink final : public TickSink {
+ public:
+  WindowSink(Shared* shared, StreamServer* stream, int nq) : shared_(shared), stream_(stream), nq_(nq) {}
+  void OnTick(const TickRecord& r) override {
+    ++shared_->ticks;
+    if (stream_) stream_->Publish(r.t_s, r.control.gamma_C, r.tcp_B);
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    shared_->last = r;
+    shared_->have_tick = true;
+    shared_->t_run = r.t_s;
+    if (r.tick == 0) start_ = Clock::now();
+    shared_->wall_s = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (shared_->trace.empty() || (shared_->trace.back() - r.tcp_B.p_B).norm() > 2e-3) shared_->trace.push_back(r.tcp_B.p_B);
+    if (shared_->trace.size() > SceneDecor::kMaxTracePoints) shared_->trace.erase(shared_->trace.begin());
+    auto add = [&](std::vector<std::pair<double, double>>* c, double v) {
+      c->emplace_back(r.t_s, v);
+      while (!c->empty() && c->front().first < r.t_s - kChartS) c->erase(c->begin());
+    };
+    add(&shared_->chart_error, r.error.pos_m * 1e3);
+    add(&shared_->chart_force, r.hand_wrench_B.head<3>().norm());
+  }
+  void OnState(double, const mjData* d) override {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    shared_->qpos.assign(d->qpos, d->qpos + nq_);
+  }
+
+ private:
+  Shared* shared_;
+  StreamServer* stream_;
+  int nq_;
+  Clock::time_point start_{};
+};
+
+// The window: MuJoCo's viewer conventions for the camera, the decor of
+// `vfsim render`, an overlay and a strip chart.
+class Window {
+ public:
+  Window(const Scenario& s, const RobotModel& robot, Shared* shared, const LiveOptions& o)
+      : s_(s), robot_(robot), shared_(shared), options_(o), d_(robot.MakeData()) {
+    glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+    window_ = glfwCreateWindow(o.width, o.height, ("vfsim live: " + s.name).c_str(), nullptr, nullptr);
+    if (!window_) throw InputError("live: cannot open a window on DISPLAY=" + std::string(std::getenv("DISPLAY")));
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(0);  // paced by the loop below, not the display
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int act, int mods) {
+      static_cast<Window*>(glfwGetWindowUserPointer(w))->Key(key, act, mods);
+    });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int act, int mods) {
+      static_cast<Window*>(glfwGetWindowUserPointer(w))->Button(button, act, mods);
+    });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+      static_cast<Window*>(glfwGetWindowUserPointer(w))->Move(x, y);
+    });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
+      static_cast<Window*>(glfwGetWindowUserPointer(w))->Scroll(dy);
+    });
+    mjv_defaultScene(&scn_);
+    mjv_makeScene(robot.m(), &scn_, 4000);
+    // The offscreen renderer's fast look (sim/README.md): no shadows, no
+    // reflections; under software GL each costs more than the rest of a frame.
+    scn_.flags[mjRND_SHADOW] = 0;
+    scn_.flags[mjRND_REFLECTION] = 0;
+    mjv_defaultOption(&opt_);
+    mjv_defaultPerturb(&pert_);
+    mjr_defaultContext(&con_);
+    mjr_makeContext(robot.m(), &con_, mjFONTSCALE_150);
+    mjv_defaultCamera(&cam_);
+    const FreeView v = FrameWorkspace(WorkspacePoints(s, robot), robot.m()->vis.global.fovy,
+                                      static_cast<double>(o.width) / o.height, 138, -23, 0.4);
+    cam_.type = mjCAMERA_FREE;
+    for (int i = 0; i < 3; ++i) cam_.lookat[i] = v.lookat[i];
+    cam_.distance = v.distance_m, cam_.azimuth = v.azimuth_deg, cam_.elevation = v.elevation_deg;
+    SetJointPositions(robot, s.q0, d_.get());
+    mj_forward(robot.m(), d_.get());
+  }
+  ~Window() {
+    mjr_freeContext(&con_);
+    mjv_freeScene(&scn_);
+    glfwDestroyWindow(window_);
+  }
+
+  // Frames until the window closes or the run ends; the last frame kept for
+  // the screenshot.
+  void Loop() {
+    auto next = Clock::now();
+    int frames = 0;
+    auto fps_from = Clock::now();
+    while (!glfwWindowShouldClose(window_) && !shared_->done && !(options_.interrupt && *options_.interrupt)) {
+      glfwPollEvents();
+      Draw();
+      glfwSwapBuffers(window_);
+      ++frames;
+      const double since = std::chrono::duration<double>(Clock::now() - fps_from).count();
+      if (since >= 1) fps_ = frames / since, frames = 0, fps_from = Clock::now();
+      next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kFrameS));
+      if (next < Clock::now()) next = Clock::now();  // frames drop, the physics does not
+      std::this_thread::sleep_until(next);
+    }
+    shared_->stop = true;
+    if (!options_.screenshot.empty()) {
+      Draw();
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(window_, &w, &h);
+      std::vector<unsigned char> raw(static_cast<std::size_t>(3 * w * h)), rgb(raw.size());
+      mjr_readPixels(raw.data(), nullptr, {0, 0, w, h}, &con_);
+      for (int y = 0; y < h; ++y)  // bottom row first to top row first
+        std::copy_n(&raw[static_cast<std::size_t>(3 * w * (h - 1 - y))], 3 * w, &rgb[static_cast<std::size_t>(3 * w * y)]);
+      WritePng(options_.screenshot, w, h, std::vector<std::uint8_t>(rgb.begin(), rgb.end()));
+    }
+  }
+  double fps() const { return fps_; }
+
+ private:
+  void Draw() {
+    TickRecord rec;
+    std::vector<Vec3> trace;
+    std::vector<std::pair<double, double>> err, force;
+    double t = 0, wall = 0;
+    {
+      std::lock_guard<std::mutex> lock(shared_->mutex);
+      if (!shared_->qpos.empty()) std::copy(shared_->qpos.begin(), shared_->qpos.end(), d_->qpos);
+      rec = shared_->last;
+      trace = shared_->trace;
+      err = shared_->chart_error, force = shared_->chart_force;
+      t = shared_->t_run, wall = shared_->wall_s;
+    }
+    mj_forward(robot_.m(), d_.get());
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    const mjrRect view{0, 0, w, h};
+    mjv_updateScene(robot_.m(), d_.get(), &opt_, &pert_, &cam_, mjCAT_ALL, &scn_);
+    const Transform grip = SiteTransform(robot_.m(), d_.get(), robot_.grip_site());
+    SceneDecor::Add(&scn_, s_.fixture, rec, trace, grip.p);
+    if (shared_->dragging || shared_->twisting)  // the cursor's point, and the spring to it
+      if (mjvGeom* g = AddConnector(&scn_, mjGEOM_LINE, 2, grip.p, pert_drag_p(), kSpringRgba)) g->emission = 1;
+    mjr_render(view, &scn_, &con_);
+    std::string labels, values, caption;
+    SceneDecor::Text(rec, s_.name, &labels, &values, &caption);
+    const double rtf = wall > 0 ? t / wall : 0;
+    labels += "\nreal time\nmissed ticks\nframes/s\ndevice";
+    values += "\n" + Fixed(rtf, 2) + " x\n" + std::to_string(shared_->missed.load()) + " of " +
+              std::to_string(shared_->ticks.load()) + "\n" + Fixed(fps_, 1) + "\n" + options_.device +
+              (shared_->paused ? " (paused)" : "");
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels.c_str(), values.c_str(), &con_);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, view, caption.c_str(), nullptr, &con_);
+    if (help_) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, LiveBindings(), nullptr, &con_);
+    Chart(view, err, force, t);
+  }
+
+  // |e_Vp| (mm) and the hand's force (N) over the last kChartS.
+  void Chart(const mjrRect& view, const std::vector<std::pair<double, double>>& err,
+             const std::vector<std::pair<double, double>>& force, double t) {
+    mjvFigure fig;
+    mjv_defaultFigure(&fig);
+    std::snprintf(fig.title, sizeof fig.title, "last %.0f s", kChartS);
+    std::snprintf(fig.linename[0], sizeof fig.linename[0], "|e_Vp| mm");
+    std::snprintf(fig.linename[1], sizeof fig.linename[1], "hand force N");
+    fig.flg_legend = 1;
+    fig.figurergba[3] = 0.5f;
+    fig.range[0][0] = static_cast<float>(t - kChartS), fig.range[0][1] = static_cast<float>(t);
+    const std::vector<std::pair<double, double>>* lines[2] = {&err, &force};
+    for (int l = 0; l < 2; ++l) {
+      const auto& v = *lines[l];
+      const std::size_t every = std::max<std::size_t>(1, v.size() / kChartPoints);
+      int n = 0;
+      for (std::size_t i = 0; i < v.size() && n < mjMAXLINEPNT; i += every, ++n) {
+        fig.linedata[l][2 * n] = static_cast<float>(v[i].first);
+        fig.linedata[l][2 * n + 1] = static_cast<float>(v[i].second);
+      }
+      fig.linepnt[l] = n;
+    }
+    const int w = view.width / 3, h = view.height / 3;
+    mjr_figure({view.width - w, 0, w, h}, &fig, &con_);
+  }
+
+  Vec3 pert_drag_p() {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    return shared_->drag_p;
+  }
+
+  void Key(int key, int act, int) {
+    if (act != GLFW_PRESS) return;
+    if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window_, 1);
+    if (key == GLFW_KEY_SPACE) shared_->paused = !shared_->paused;
+    if (key == GLFW_KEY_F1) help_ = !help_;
+  }
+
+  void Button(int button, int act, int mods) {
+    glfwGetCursorPos(window_, &x_, &y_);
+    left_ = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    right_ = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    if (act == GLFW_PRESS && ctrl && button == GLFW_MOUSE_BUTTON_LEFT) {  // take hold of the handle
+      const Transform grip = SiteTransform(robot_.m(), d_.get(), robot_.grip_site());
+      pert_.select = robot_.handle_body();
+      pert_.active = (mods & GLFW_MOD_SHIFT) ? mjPERT_ROTATE : mjPERT_TRANSLATE;
+      for (int i = 0; i < 3; ++i) pert_.refpos[i] = grip.p[i];
+      const Quat q(grip.R);
+      pert_.refquat[0] = q.w(), pert_.refquat[1] = q.x(), pert_.refquat[2] = q.y(), pert_.refquat[3] = q.z();
+      shared_->drag_p = grip.p, shared_->drag_q = q;
+      shared_->dragging = pert_.active == mjPERT_TRANSLATE;
+      shared_->twisting = pert_.active == mjPERT_ROTATE;
+    }
+    if (act == GLFW_RELEASE && button == GLFW_MOUSE_BUTTON_LEFT) {
+      pert_.active = 0;
+      shared_->dragging = shared_->twisting = false;
+    }
+  }
+
+  void Move(double x, double y) {
+    const double dx = x - x_, dy = y - y_;
+    x_ = x, y_ = y;
+    if (!left_ && !right_) return;
+    int w = 0, h = 0;
+    glfwGetWindowSize(window_, &w, &h);
+    const bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                       glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    if (pert_.active) {  // the handle's point (or orientation) follows the cursor in the view's plane
+      mjv_movePerturb(robot_.m(), d_.get(), pert_.active == mjPERT_ROTATE ? mjMOUSE_ROTATE_V : mjMOUSE_MOVE_V,
+                      dx / h, dy / h, &scn_, &pert_);
+      std::lock_guard<std::mutex> lock(shared_->mutex);
+      shared_->drag_p = Vec3(pert_.refpos[0], pert_.refpos[1], pert_.refpos[2]);
+      shared_->drag_q = Quat(pert_.refquat[0], pert_.refquat[1], pert_.refquat[2], pert_.refquat[3]).normalized();
+      return;
+    }
+    const int action = right_ ? (shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V) : (shift ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V);
+    mjv_moveCamera(robot_.m(), action, dx / h, dy / h, &scn_, &cam_);
+  }
+
+  void Scroll(double dy) { mjv_moveCamera(robot_.m(), mjMOUSE_ZOOM, 0, -0.05 * dy, &scn_, &cam_); }
+
+  static constexpr float kSpringRgba[4] = {1, 1, 1, 1};
+  const Scenario& s_;
+  const RobotModel& robot_;
+  Shared* shared_;
+  LiveOptions options_;
+  DataPtr d_;
+  GLFWwindow* window_ = nullptr;
+  mjvScene scn_;
+  mjvOption opt_;
+  mjvPerturb pert_;
+  mjrContext con_;
+  mjvCamera cam_;
+  double x_ = 0, y_ = 0, fps_ = 0;
+  bool left_ = false, right_ = false, help_ = false;
+};
+
+}  // namespace
+
+const char* LiveBindings() {
+  return "Ctrl + left drag    push the handle (a spring to the cursor)\n"
+         "Ctrl+Shift + drag   twist the handle\n"
+         "left drag           rotate the view\n"
+         "right drag          move the view (Shift: horizontally)\n"
+         "scroll              zoom\n"
+         "Space               pause / go on\n"
+         "F1                  these keys\n"
+         "Esc, Q              end the session (and its recording)";
+}
+
+int RunLive(const Scenario& scenario, const LiveOptions& o) {
+  if (o.device != "mouse" && o.device != "stream")
+    throw InputError("--device " + o.device + " (allowed: mouse, stream)");
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    throw InputError("live needs a display: DISPLAY is not set (run it in a desktop session, or under Xvfb: "
+                     "xvfb-run -s '-screen 0 1280x720x24' vfsim live ...); the batch commands need none");
+  glfwSetErrorCallback([](int, const char*) {});
+  if (!glfwInit())
+    throw InputError("live needs a display: cannot connect to DISPLAY=" + std::string(display) +
+                     " (is the X server, or Xvfb, running?)");
+  struct Terminate {
+    ~Terminate() { glfwTerminate(); }
+  } terminate;
+  const Scenario s = scenario;
+  const RobotModel& robot = *s.robot;
+  std::unique_ptr<StreamServer> stream;
+  if (o.device == "stream") {
+    try {
+      stream = std::make_unique<StreamServer>(StreamAddress::Parse(o.stream), s.loop.input_max_force_N,
+                                              s.loop.input_max_torque_Nm);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--stream ") + e.what());
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }
+    std::fprintf(stderr, "vfsim live: the stream listens on %s\n", stream->address().ToString().c_str());
+  }
+  Shared shared;
+  const double dt = robot.m()->opt.timestep;
+  const int steps_per_tick = static_cast<int>(std::lround(1 / (dt * s.loop.control_rate_hz)));
+  PacedDevice device(&shared, stream.get(), dt, steps_per_tick);
+  WindowSink sink(&shared, stream.get(), robot.m()->nq);
+  Scenario run = s;
+  run.duration_s = o.duration_s > 0 ? o.duration_s : 36000;
+  RunOutcome out;
+  Window window(s, robot, &shared, o);
+  std::thread physics([&] {
+    out = RunWithInput(run, robot, &device, o.record_dir, &shared.stop, &sink);
+    shared.done = true;
+  });
+  window.Loop();
+  physics.join();
+  const double wall = out.result.wall_time_s;
+  std::printf("%s: %s after %.3f s of run time, real time %.3f x, %ld of %ld ticks missed their deadline, %.1f frames/s%s%s\n",
+              s.name.c_str(), ToString(out.result.status), out.result.sim_time_s,
+              wall > 0 ? out.result.sim_time_s / wall : 0.0, shared.missed.load(), out.result.ticks, window.fps(),
+              o.record_dir.empty() ? "" : " -> ", o.record_dir.c_str());
+  if (stream) {
+    const StreamServer::Counts c = stream->counts();
+    std::printf("stream: %ld messages taken; dropped %ld oversized, %ld malformed, %ld out of range, %ld stale; "
+                "%ld dead-man stops\n", c.taken, c.oversized, c.malformed, c.out_of_range, c.stale, c.dead_man);
+  }
+  return out.result.status == RunStatus::kFault ? 3 : 0;
+}
+
+}  // namespace vfsim
