@@ -49,12 +49,12 @@ def main():
         if time.monotonic() - start > a.wait:
             sys.exit("no answer from vfsim at " + a.address)
         seq += 1
-        sock.sendto(("vfsim/1 wrench %d 0 0 0 0 0 0\n" % seq).encode(), to)
-        time.sleep(0.05)
         try:
+            sock.sendto(("vfsim/1 wrench %d 0 0 0 0 0 0\n" % seq).encode(), to)
+            time.sleep(0.05)
             state = sock.recv(1024).decode()
         except (BlockingIOError, ConnectionRefusedError, FileNotFoundError):
-            pass
+            time.sleep(0.05)  # vfsim not listening yet
     t0 = time.monotonic()
     while (t := time.monotonic() - t0) < a.seconds:
         f = a.force * math.sin(2 * math.pi * t / a.seconds)

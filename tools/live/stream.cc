@@ -193,6 +193,11 @@ void StreamServer::Publish(double t_s, const Vec6& sensed, const Pose& tcp_B) {
   state_t_ = t_s, state_sensed_ = sensed, state_tcp_ = tcp_B;
 }
 
+std::chrono::steady_clock::time_point StreamServer::last_taken() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return last_taken_;
+}
+
 StreamServer::Counts StreamServer::counts() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return counts_;

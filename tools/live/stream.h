@@ -75,6 +75,8 @@ class StreamServer {
     long taken = 0, oversized = 0, malformed = 0, out_of_range = 0, stale = 0, dead_man = 0;
   };
   Counts counts() const;
+  // When the latest message was taken (the dead-man switch counts from it).
+  std::chrono::steady_clock::time_point last_taken() const;
   const StreamAddress& address() const { return address_; }
 
  private:
