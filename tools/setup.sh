@@ -22,6 +22,7 @@ VFSIM_PACKAGES=(
   pybind11-dev python3-dev python3-numpy  # python/: the vfsim module for /usr/bin/python3, ticks as NumPy arrays
   python3-pandas        # python/: ticks as a DataFrame (optional for users; the tests cover it with and without)
   libglfw3-dev          # tools/live/: vfsim live's window
+  libsdl2-dev           # tools/live/: its gamepad device (SDL2 game controllers; the tests use its virtual joystick)
   xvfb xauth xdotool    # tests/cli/live_test.sh: the window under a virtual X server, driven by a scripted mouse
 )
 

@@ -29,6 +29,11 @@ for _ in $(seq 1 400); do [[ -s "$work/display" ]] && break; sleep 0.05; done
 export DISPLAY=":$(head -1 "$work/display")"
 check "Xvfb is up on $DISPLAY" test "$DISPLAY" != ":"
 
+# A device that is not there: named, exit 2, no window left open.
+"$vfsim" live "$scenario" --name autonomous --device gamepad > "$work/nopad.out" 2>&1
+check "--device gamepad with none plugged in: exit 2" test $? -eq 2
+check "  ... the message says no game controller was found" grep -q "no game controller found" "$work/nopad.out"
+
 # A stream client drives a recorded session.
 sock="$work/stream.sock"
 "$vfsim" live "$scenario" --name autonomous --device stream --stream "unix:$sock" --record "$work/live" \

@@ -20,6 +20,7 @@
 #include "sim/render/offscreen_renderer.h"
 #include "sim/render/run_renderer.h"
 #include "tools/experiment/experiment.h"
+#include "tools/live/gamepad.h"
 #include "tools/live/stream.h"
 
 namespace vfsim {
@@ -58,8 +59,8 @@ struct Shared {
 // frames drop if it cannot).
 class PacedDevice final : public HandInput {
  public:
-  PacedDevice(Shared* shared, StreamServer* stream, double dt, int steps_per_tick)
-      : shared_(shared), stream_(stream), dt_(dt), steps_per_tick_(steps_per_tick) {}
+  PacedDevice(Shared* shared, StreamServer* stream, Gamepad* gamepad, double dt, int steps_per_tick)
+      : shared_(shared), stream_(stream), gamepad_(gamepad), dt_(dt), steps_per_tick_(steps_per_tick) {}
 
   Vec6 Wrench(long step, double t, const Transform& T_grip, const Vec6& twist) override {
     if (step == 0) start_ = Clock::now();
@@ -75,6 +76,7 @@ class PacedDevice final : public HandInput {
     if (step % steps_per_tick_ == 0 && now - due > std::chrono::duration<double>(steps_per_tick_ * dt_))
       ++shared_->missed;
     if (stream_) return stream_->Latest(now);
+    if (gamepad_) return gamepad_->Latest();
     std::lock_guard<std::mutex> lock(shared_->mutex);
     Vec6 w = Vec6::Zero();
     if (shared_->dragging)
@@ -88,6 +90,7 @@ class PacedDevice final : public HandInput {
  private:
   Shared* shared_;
   StreamServer* stream_;
+  Gamepad* gamepad_;
   double dt_;
   int steps_per_tick_;
   Clock::time_point start_{};
@@ -357,8 +360,8 @@ const char* LiveBindings() {
 }
 
 int RunLive(const Scenario& scenario, const LiveOptions& o) {
-  if (o.device != "mouse" && o.device != "stream")
-    throw InputError("--device " + o.device + " (allowed: mouse, stream)");
+  if (o.device != "mouse" && o.device != "stream" && o.device != "gamepad")
+    throw InputError("--device " + o.device + " (allowed: mouse, stream, gamepad)");
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
     throw InputError("live needs a display: DISPLAY is not set (run it in a desktop session, or under Xvfb: "
@@ -384,10 +387,17 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
     }
     std::fprintf(stderr, "vfsim live: the stream listens on %s\n", stream->address().ToString().c_str());
   }
+  std::unique_ptr<Gamepad> gamepad;
+  if (o.device == "gamepad") {
+    std::string why;
+    gamepad = Gamepad::OpenFirst(&why);
+    if (!gamepad) throw InputError("--device gamepad: " + why);
+    std::fprintf(stderr, "vfsim live: the gamepad is %s\n", gamepad->name().c_str());
+  }
   Shared shared;
   const double dt = robot.m()->opt.timestep;
   const int steps_per_tick = static_cast<int>(std::lround(1 / (dt * s.loop.control_rate_hz)));
-  PacedDevice device(&shared, stream.get(), dt, steps_per_tick);
+  PacedDevice device(&shared, stream.get(), gamepad.get(), dt, steps_per_tick);
   WindowSink sink(&shared, stream.get(), robot.m()->nq);
   Scenario run = s;
   run.duration_s = o.duration_s > 0 ? o.duration_s : 36000;
