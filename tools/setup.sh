@@ -23,6 +23,7 @@ VFSIM_PACKAGES=(
   python3-pandas        # python/: ticks as a DataFrame (optional for users; the tests cover it with and without)
   libglfw3-dev          # tools/live/: vfsim live's window
   libsdl2-dev           # tools/live/: its gamepad device (SDL2 game controllers; the tests use its virtual joystick)
+  libspnav-dev          # tools/live/: its SpaceMouse device (through spacenavd; the tests stand in for the daemon)
   xvfb xauth xdotool    # tests/cli/live_test.sh: the window under a virtual X server, driven by a scripted mouse
 )
 

@@ -81,6 +81,42 @@ check "pushed half across: the TCP moved along the line ($along mm > 10)" $py -c
 check "  ... and not across it ($across mm < 0.5)" $py -c "import sys; sys.exit(not $across < 0.5)"
 check "the screenshot is a 1280x720 PNG" test "$(ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 "$shot")" = "png,1280,720"
 
+# The SpaceMouse: a stand-in for spacenavd on a socket of our own
+# ($SPNAV_SOCKET), speaking its protocol v0 (libspnav falls back to it when
+# the daemon does not answer its protocol request): 8 int32 a report, motion
+# 0, x y z rx ry rz, period. The puck pushed left (x -200 of 350: base -y,
+# 5.7 N) for 1.5 s, then let go.
+if [[ ! -e /var/run/spnav.sock ]]; then  # no real daemon here to find instead
+  SPNAV_SOCKET="$work/none.sock" "$vfsim" live "$scenario" --name autonomous --device spacemouse > "$work/nospnav.out" 2>&1
+  check "--device spacemouse without spacenavd: exit 2" test $? -eq 2
+  check "  ... the message says spacenavd is not running" grep -q "spacenavd is not running" "$work/nospnav.out"
+fi
+$py - "$work/spnav.sock" > "$work/spnav.out" 2>&1 <<'PY' &
+import socket, struct, sys, time
+s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+s.bind(sys.argv[1]); s.listen(1)
+c, _ = s.accept()
+c.recv(4)                 # the protocol request: left unanswered, so v0
+c.settimeout(2); c.recv(4)  # v0: the sensitivity, a float
+for i in range(250):      # 100 reports a second
+    x = -200 if 50 <= i < 200 else 0
+    c.sendall(struct.pack("8i", 0, x, 0, 0, 0, 0, 0, 10))
+    time.sleep(0.01)
+print("sent")
+time.sleep(5)
+PY
+fake=$!
+for _ in $(seq 1 400); do [[ -S "$work/spnav.sock" ]] && break; sleep 0.05; done
+SPNAV_SOCKET="$work/spnav.sock" "$vfsim" live "$scenario" --name autonomous --device spacemouse --record "$work/spnav" \
+  --duration 4 > "$work/spnav_live.out" 2>&1
+check "the SpaceMouse session exits 0" test $? -eq 0
+kill $fake 2> /dev/null
+read -r along across <<< "$(moved "$work/spnav/ticks.csv")"
+check "the puck moved the TCP along the line ($along mm > 5)" $py -c "import sys; sys.exit(not $along > 5)"
+check "  ... and not across it ($across mm < 0.5)" $py -c "import sys; sys.exit(not $across < 0.5)"
+check "  ... pushing along base -y: the recorded input's fy is -200/350 x 10 N" \
+  $py -c "import csv,sys; r=list(csv.DictReader(l for l in open('$work/spnav/input.csv') if not l.startswith('#'))); sys.exit(not any(abs(float(x['fy_N'])+2000/350) < 1e-9 for x in r))"
+
 # The mouse: Ctrl + drag on the handle, by xdotool.
 "$vfsim" live "$scenario" --name autonomous --record "$work/mouse" --duration 5 > "$work/mouse.out" 2>&1 &
 live=$!

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "tools/live/gamepad.h"
+#include "tools/live/spacemouse.h"
 
 namespace vfsim {
 namespace {
@@ -65,6 +66,22 @@ TEST(Gamepad, AVirtualControllersSticksBecomeTheWrench) {
   EXPECT_EQ(none, nullptr);
   EXPECT_NE(why.find("no game controller found"), std::string::npos) << why;
   SDL_QuitSubSystem(SDL_INIT_GAMECONTROLLER);
+}
+
+// spacenavd's frame (x right, y up, z toward the user) onto the base frame
+// of a user facing the arm (looking along base -x): a rotation, not a mirror.
+TEST(SpaceMouse, TheMappingIsARotationOntoTheBaseFrame) {
+  Mat3 M;
+  for (int i = 0; i < 3; ++i) {
+    int a[3] = {0, 0, 0};
+    a[i] = 350;
+    M.col(i) = SpaceMouseWrench(a[0], a[1], a[2], 0, 0, 0).head<3>() / kSpaceMouseForceN;
+    EXPECT_EQ(SpaceMouseWrench(0, 0, 0, a[0], a[1], a[2]).tail<3>() / kSpaceMouseTorqueNm, M.col(i));
+  }
+  EXPECT_EQ(M.col(0), Vec3(0, 1, 0));  // right: +y
+  EXPECT_EQ(M.col(1), Vec3(0, 0, 1));  // up: +z
+  EXPECT_EQ(M.col(2), Vec3(1, 0, 0));  // toward the user: +x
+  EXPECT_NEAR(M.determinant(), 1, 1e-15);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@ target_link_libraries(vfsim_stream PUBLIC vfsim_controller Threads::Threads PRIV
 target_include_directories(vfsim_stream PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
 set_target_properties(vfsim_stream PROPERTIES EXPORT_NAME stream)
 find_package(SDL2 REQUIRED)       # libsdl2-dev: the gamepad device
-add_library(vfsim_live live.cc gamepad.cc)
-target_link_libraries(vfsim_live PUBLIC vfsim_experiment vfsim_stream PRIVATE glfw SDL2::SDL2 $<BUILD_INTERFACE:vfsim_warnings>)
+find_library(SPNAV_LIBRARY spnav REQUIRED)  # libspnav-dev: the SpaceMouse device (through spacenavd)
+add_library(vfsim_live live.cc gamepad.cc spacemouse.cc)
+target_link_libraries(vfsim_live PUBLIC vfsim_experiment vfsim_stream PRIVATE glfw SDL2::SDL2 ${SPNAV_LIBRARY}
+                      $<BUILD_INTERFACE:vfsim_warnings>)
 set_target_properties(vfsim_live PROPERTIES EXPORT_NAME live)

@@ -21,6 +21,7 @@
 #include "sim/render/run_renderer.h"
 #include "tools/experiment/experiment.h"
 #include "tools/live/gamepad.h"
+#include "tools/live/spacemouse.h"
 #include "tools/live/stream.h"
 
 namespace vfsim {
@@ -59,8 +60,10 @@ struct Shared {
 // frames drop if it cannot).
 class PacedDevice final : public HandInput {
  public:
-  PacedDevice(Shared* shared, StreamServer* stream, Gamepad* gamepad, double dt, int steps_per_tick)
-      : shared_(shared), stream_(stream), gamepad_(gamepad), dt_(dt), steps_per_tick_(steps_per_tick) {}
+  PacedDevice(Shared* shared, StreamServer* stream, Gamepad* gamepad, SpaceMouse* spacemouse, double dt,
+              int steps_per_tick)
+      : shared_(shared), stream_(stream), gamepad_(gamepad), spacemouse_(spacemouse), dt_(dt),
+        steps_per_tick_(steps_per_tick) {}
 
   Vec6 Wrench(long step, double t, const Transform& T_grip, const Vec6& twist) override {
     if (step == 0) start_ = Clock::now();
@@ -77,6 +80,7 @@ class PacedDevice final : public HandInput {
       ++shared_->missed;
     if (stream_) return stream_->Latest(now);
     if (gamepad_) return gamepad_->Latest();
+    if (spacemouse_) return spacemouse_->Latest(now);
     std::lock_guard<std::mutex> lock(shared_->mutex);
     Vec6 w = Vec6::Zero();
     if (shared_->dragging)
@@ -91,6 +95,7 @@ class PacedDevice final : public HandInput {
   Shared* shared_;
   StreamServer* stream_;
   Gamepad* gamepad_;
+  SpaceMouse* spacemouse_;
   double dt_;
   int steps_per_tick_;
   Clock::time_point start_{};
@@ -360,8 +365,8 @@ const char* LiveBindings() {
 }
 
 int RunLive(const Scenario& scenario, const LiveOptions& o) {
-  if (o.device != "mouse" && o.device != "stream" && o.device != "gamepad")
-    throw InputError("--device " + o.device + " (allowed: mouse, stream, gamepad)");
+  if (o.device != "mouse" && o.device != "stream" && o.device != "gamepad" && o.device != "spacemouse")
+    throw InputError("--device " + o.device + " (allowed: mouse, stream, gamepad, spacemouse)");
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
     throw InputError("live needs a display: DISPLAY is not set (run it in a desktop session, or under Xvfb: "
@@ -394,10 +399,16 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
     if (!gamepad) throw InputError("--device gamepad: " + why);
     std::fprintf(stderr, "vfsim live: the gamepad is %s\n", gamepad->name().c_str());
   }
+  std::unique_ptr<SpaceMouse> spacemouse;
+  if (o.device == "spacemouse") {
+    std::string why;
+    spacemouse = SpaceMouse::Open(&why);
+    if (!spacemouse) throw InputError("--device spacemouse: " + why);
+  }
   Shared shared;
   const double dt = robot.m()->opt.timestep;
   const int steps_per_tick = static_cast<int>(std::lround(1 / (dt * s.loop.control_rate_hz)));
-  PacedDevice device(&shared, stream.get(), gamepad.get(), dt, steps_per_tick);
+  PacedDevice device(&shared, stream.get(), gamepad.get(), spacemouse.get(), dt, steps_per_tick);
   WindowSink sink(&shared, stream.get(), robot.m()->nq);
   Scenario run = s;
   run.duration_s = o.duration_s > 0 ? o.duration_s : 36000;

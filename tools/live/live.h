@@ -13,7 +13,7 @@
 namespace vfsim {
 
 struct LiveOptions {
-  std::string device = "mouse";         // mouse | stream | gamepad (tools/live/gamepad.h)
+  std::string device = "mouse";         // mouse | stream | gamepad | spacemouse (tools/live/*.h)
   std::string stream = "udp:47500";     // the stream's address (tools/live/stream.h)
   std::string record_dir;               // a run folder with input.csv; empty: none
   double duration_s = 0;                // > 0: the session ends after this much run time

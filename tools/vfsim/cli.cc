@@ -145,7 +145,7 @@ CLI::App* AddRun(CLI::App* app, Options* o) {
 CLI::App* AddLive(CLI::App* app, Options* o) {
   CLI::App* live = app->add_subcommand("live", "Be the hand: run a scenario in a window, in real time, pushed by you");
   AddScenarioOptions(live, o, "override a field: key=value (repeatable)");
-  live->add_option("--device", o->live.device, "mouse (default; Ctrl + drag on the handle), stream (a local socket: tools/live/stream.h) or gamepad (SDL2: sticks and triggers, tools/live/gamepad.h)");
+  live->add_option("--device", o->live.device, "mouse (default; Ctrl + drag on the handle), stream (a local socket: tools/live/stream.h), gamepad (SDL2: sticks and triggers, tools/live/gamepad.h) or spacemouse (spacenavd: tools/live/spacemouse.h)");
   live->add_option("--stream", o->live.stream, "the stream's address: udp:PORT (127.0.0.1 only; default udp:47500) or unix:NAME (in $XDG_RUNTIME_DIR)");
   live->add_option("--record", o->live.record_dir, "write the session as a run folder with its input.csv (new or empty)");
   live->add_flag("--force", o->force, "replace the --record folder if vfsim wrote it");
