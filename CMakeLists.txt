@@ -57,7 +57,7 @@ endif()
 # vfsim program, the models and a CMake package (find_package(vfsim)).
 include(CMakePackageConfigHelpers)
 install(TARGETS vfsim_controller vfsim_sim vfsim_render vfsim_scenario vfsim_experiment vfsim_calibration vfsim_paper vfsim_tools
-                vfsim_plugin vfsim_live vfsim_cli
+                vfsim_plugin vfsim_stream vfsim_live vfsim_cli
         EXPORT vfsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS vfsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
