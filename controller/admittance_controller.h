@@ -15,20 +15,6 @@
 
 namespace vfsim {
 
-// How deviation error is handled (Sec. 4.1-4.2, 6).
-enum class CompensationMode {
-  kNone,        // Eq. (6): guidance only
-  kManual,      // Eq. (15)-(17), Bettini et al.
-  kAutonomous,  // Eq. (18)
-  kCombined,    // Sec. 6: manual above a threshold, autonomous below
-};
-inline constexpr EnumName<CompensationMode> kCompensationModeNames[] = {
-    {CompensationMode::kNone, "none"},
-    {CompensationMode::kManual, "manual"},
-    {CompensationMode::kAutonomous, "autonomous"},
-    {CompensationMode::kCombined, "combined"}};
-inline const char* ToString(CompensationMode mode) { return NameIn(kCompensationModeNames, mode); }
-
 // Safety limits on the commanded twist. The hand's part of the twist is scaled
 // by one factor so that neither the linear nor the angular part exceeds its
 // limit: its direction is kept, and with it the instantaneous preferred
@@ -112,6 +98,15 @@ class AdmittanceController final : public Controller {
 
   // Back to the state at construction (the supervisor's law).
   void Reset() override { supervisor_.Reset(); }
+  // Another mode from the next tick; into `combined` its supervisor starts
+  // from its law at construction, as a run in that mode does.
+  bool SetMode(CompensationMode mode) override {
+    if (mode != config_.mode) {
+      config_.mode = mode;
+      supervisor_.Reset();
+    }
+    return true;
+  }
 
   const VirtualFixture& fixture() const { return fixture_; }
   const ControllerConfig& config() const { return config_; }

@@ -17,10 +17,26 @@
 #include <cstdint>
 
 #include "controller/compensation_supervisor.h"
+#include "controller/enum_names.h"
 #include "controller/deviation_error.h"
 #include "controller/spatial.h"
 
 namespace vfsim {
+
+// How deviation error is handled (Sec. 4.1-4.2, 6).
+enum class CompensationMode {
+  kNone,        // Eq. (6): guidance only
+  kManual,      // Eq. (15)-(17), Bettini et al.
+  kAutonomous,  // Eq. (18)
+  kCombined,    // Sec. 6: manual above a threshold, autonomous below
+};
+inline constexpr EnumName<CompensationMode> kCompensationModeNames[] = {
+    {CompensationMode::kNone, "none"},
+    {CompensationMode::kManual, "manual"},
+    {CompensationMode::kAutonomous, "autonomous"},
+    {CompensationMode::kCombined, "combined"}};
+inline const char* ToString(CompensationMode mode) { return NameIn(kCompensationModeNames, mode); }
+
 
 // Faults of one tick, as bits. Any fault gives a zero commanded twist.
 enum TickFault : std::uint32_t {
@@ -62,6 +78,10 @@ class Controller {
   virtual TickOutput Tick(const TickInput& in) = 0;
   // Back to the state at construction.
   virtual void Reset() {}
+  // A law with the paper's modes runs `mode` from its next tick on (the live
+  // window's keys, and their replay); the same mode again changes nothing.
+  // False: this law has no such modes (the call changes nothing).
+  virtual bool SetMode(CompensationMode /*mode*/) { return false; }
 };
 
 }  // namespace vfsim

@@ -51,14 +51,23 @@ void Note(long* count, double* first, double t) {
 // LoopConfig::hand_replay, step by step; zero after its end.
 class ReplayedInput final : public HandInput {
  public:
-  explicit ReplayedInput(std::shared_ptr<const std::vector<Vec6>> rows) : rows_(std::move(rows)) {}
+  explicit ReplayedInput(std::shared_ptr<const RecordedInput> rows) : rows_(std::move(rows)) {}
   Vec6 Wrench(long step, double, const Transform&, const Vec6&) override {
-    return step >= 0 && static_cast<std::size_t>(step) < rows_->size() ? (*rows_)[static_cast<std::size_t>(step)]
-                                                                       : Vec6::Zero();
+    return In(step) ? rows_->wrench_B[static_cast<std::size_t>(step)] : Vec6::Zero();
+  }
+  // The recorded mode at the first step and wherever it changed (the same
+  // mode again changes nothing, so step 0 repeats the live run's start).
+  std::optional<CompensationMode> RequestedMode(long step) override {
+    if (!In(step)) return std::nullopt;
+    const auto& m = rows_->mode;
+    const std::size_t n = static_cast<std::size_t>(step);
+    if (n == 0 || m[n] != m[n - 1]) return m[n];
+    return std::nullopt;
   }
 
  private:
-  std::shared_ptr<const std::vector<Vec6>> rows_;
+  bool In(long step) const { return step >= 0 && static_cast<std::size_t>(step) < rows_->wrench_B.size(); }
+  std::shared_ptr<const RecordedInput> rows_;
 };
 
 bool WholeHz(double rate) { return std::isfinite(rate) && rate >= 1 && std::abs(rate - std::lround(rate)) < 1e-6 * rate; }
@@ -159,6 +168,7 @@ void ClosedLoop::ApplyHand(double t_run) {
   mj_objectVelocity(m, d_.get(), mjOBJ_SITE, robot_.grip_site(), v, 0);
   const Vec6 twist_grip_B = Stack(Vec3(v[3], v[4], v[5]), Vec3(v[0], v[1], v[2]));
   if (input_) {
+    if (const std::optional<CompensationMode> mode = input_->RequestedMode(run_step_)) controller_->SetMode(*mode);
     hand_wrench_B_ = input_->Wrench(run_step_, t_run, T_grip, twist_grip_B);
     if (!hand_wrench_B_.allFinite()) hand_wrench_B_.setZero();  // a device's garbage is no push
     const double f = hand_wrench_B_.head<3>().norm(), tau = hand_wrench_B_.tail<3>().norm();

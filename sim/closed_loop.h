@@ -112,6 +112,13 @@ struct TargetMotion {
   bool measured() const { return nav_rate_hz > 0 || !track.empty(); }
 };
 
+// A recorded hand, per physics step of the run proper: the wrench at the
+// grip (N, N m, base frame) and the law's mode the person had chosen.
+struct RecordedInput {
+  std::vector<Vec6> wrench_B;
+  std::vector<CompensationMode> mode;
+};
+
 struct LoopConfig {
   double control_rate_hz = 200;  // the outer loop (Sec. 5)
   double settle_s = 0.1;         // before the clock starts: the servo settles...
@@ -134,10 +141,9 @@ struct LoopConfig {
   SensorConfig sensor;           // ...then sensor.tare_s of tare, then t = 0
   FaultInjection inject;
   TargetMotion target_motion;
-  // A recorded hand (hand.replay): the wrench at the grip (N, N m, base frame)
-  // for each physics step of the run proper, replayed in place of the script;
-  // zero after its end. Empty: none.
-  std::shared_ptr<const std::vector<Vec6>> hand_replay;
+  // A recorded hand (hand.replay), replayed in place of the script; zero
+  // after its end. Null: none.
+  std::shared_ptr<const RecordedInput> hand_replay;
   // What an input from outside the loop (a replay, a live device) may apply:
   // the scenario's hand.effort caps, |f| and |tau| scaled down whole.
   double input_max_force_N = HandEffort{}.max_force_N;
@@ -153,6 +159,10 @@ class HandInput {
  public:
   virtual ~HandInput() = default;
   virtual Vec6 Wrench(long step, double t_run, const Transform& T_grip_B, const Vec6& twist_grip_B) = 0;
+  // The law's mode the person asks for from this step on (a key; its
+  // replay), passed to Controller::SetMode; nullopt: no change. Asked just
+  // before Wrench, every step.
+  virtual std::optional<CompensationMode> RequestedMode(long /*step*/) { return std::nullopt; }
   // What then acted on the handle at that step, after the caps (to record).
   virtual void Applied(long /*step*/, const Vec6& /*wrench_B*/) {}
 };

@@ -8,6 +8,12 @@
 # Usage: live_test.sh BUILD/vfsim SOURCE_DIR [SCREENSHOT.png]
 source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 shot=${3:-$work/live.png}
+# Under the sanitizer pass: memory errors still abort, but not leaks. The X
+# server's GL driver (dlopened by libGLX, closed again before the leak check)
+# and SDL's D-Bus keep allocations LeakSanitizer cannot even name (frames of
+# an unloaded module), none of them vfsim's; the stream's and the gamepad's
+# code is leak-checked by vfsim_live_tests.
+if [[ -n "${ASAN_OPTIONS:-}" ]]; then export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"; fi
 py=/usr/bin/python3
 scenario="$src/scenarios/paper/translational.yaml"
 
@@ -62,7 +68,7 @@ check "it reports the real-time factor, missed deadlines and frames/s" \
 check "the bad datagrams were dropped and counted" \
   grep -q "dropped 1 oversized, 1 malformed, 1 out of range, 0 stale" "$work/live.out"
 for f in scenario.yaml ticks.csv summary.json input.csv; do check "--record wrote $f" test -s "$work/live/$f"; done
-check "input.csv says its version and units" grep -q "^step,t_s,fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm$" "$work/live/input.csv"
+check "input.csv says its version and units" grep -q "^step,t_s,fx_N,fy_N,fz_N,tx_Nm,ty_Nm,tz_Nm,mode$" "$work/live/input.csv"
 "$vfsim" run "$work/live/scenario.yaml" --set hand.replay.file=input.csv -o "$work/replay" > /dev/null
 check "the replay runs" test $? -eq 0
 check "the replay's ticks.csv is the live session's, byte for byte" cmp -s "$work/live/ticks.csv" "$work/replay/ticks.csv"
@@ -128,6 +134,19 @@ xdotool mouseup 1 keyup ctrl
 wait $live
 check "the mouse session exits 0" test $? -eq 0
 read -r along across <<< "$(moved "$work/mouse/ticks.csv")"
+# Key 1 (the law's mode: none), pressed in the window while it runs: the ticks
+# after it run without compensation, and the replay switches where it did.
+"$vfsim" live "$scenario" --name autonomous --record "$work/keys" --duration 3 > "$work/keys.out" 2>&1 &
+live=$!
+win=$(xdotool search --sync --onlyvisible --name "vfsim live" | head -1)
+xdotool key --window "$win" 1
+wait $live
+check "the keys session exits 0" test $? -eq 0
+check "key 1 switched the law to none (ticks.csv's mode)" grep -q ",none," "$work/keys/ticks.csv"
+check "  ... after it ran autonomous" grep -q ",autonomous," "$work/keys/ticks.csv"
+check "  ... and input.csv recorded the switch" grep -q ",none$" "$work/keys/input.csv"
+"$vfsim" run "$work/keys/scenario.yaml" --set hand.replay.file=input.csv -o "$work/keys_replay" > /dev/null
+check "  ... whose replay switches at the same step: ticks.csv byte for byte" cmp -s "$work/keys/ticks.csv" "$work/keys_replay/ticks.csv"
 check "the drag moved the TCP along the line ($along mm > 2)" $py -c "import sys; sys.exit(not $along > 2)"
 # Across: the autonomous compensation's error while a hand drags fast (the
 # drag is diagonal on screen, half of it across); free, it would be tens of mm.

@@ -74,7 +74,7 @@ TEST(Replay, ARecordedInputRepeatsTheRunByteForByte) {
 
   const Scenario again = LoadScenario(dir + "/live/scenario.yaml", "", {"hand.replay.file=input.csv"});
   ASSERT_NE(again.loop.hand_replay, nullptr);
-  EXPECT_EQ(static_cast<long>(again.loop.hand_replay->size()), live.result.steps);
+  EXPECT_EQ(static_cast<long>(again.loop.hand_replay->wrench_B.size()), live.result.steps);
   const RunOutcome replay = RunScenario(again, *LoadRobot(again), dir + "/replay", nullptr);
   EXPECT_EQ(replay.result.status, RunStatus::kCompleted);
   const std::string a = Slurp(dir + "/live/ticks.csv"), b = Slurp(dir + "/replay/ticks.csv");
@@ -84,6 +84,37 @@ TEST(Replay, ARecordedInputRepeatsTheRunByteForByte) {
   const Scenario softer = LoadScenario(dir + "/live/scenario.yaml", "", {"hand.replay.file=input.csv", "control.c_V=0.5"});
   RunScenario(softer, *LoadRobot(softer), dir + "/softer", nullptr);
   EXPECT_NE(Slurp(dir + "/softer/ticks.csv"), a);
+}
+
+// The person switches the law's mode mid-run (the window's keys): the
+// switch is recorded with the input, and the replay switches at the same step.
+TEST(Replay, AModeSwitchIsRecordedAndReplayedAtItsStep) {
+  const std::string dir = TestDir();
+  const Scenario s = LoadScenario(WriteTestFile("line.yaml", kLine), "", {});
+  struct Switching final : HandInput {
+    Spring spring;
+    Vec6 Wrench(long n, double t, const Transform& T, const Vec6& v) override { return spring.Wrench(n, t, T, v); }
+    std::optional<CompensationMode> RequestedMode(long step) override {
+      if (step == 1538) return CompensationMode::kNone;     // at 1 s: compensation off
+      if (step == 3076) return CompensationMode::kManual;   // at 2 s: Bettini's
+      return std::nullopt;
+    }
+  } hand;
+  std::atomic<bool> stop{false};
+  Scenario three = s;
+  three.duration_s = 3;
+  RunWithInput(three, *LoadRobot(s), &hand, dir + "/live", &stop);
+  const auto ticks = ReadTicks(dir + "/live/ticks.csv");  // mode as its ActiveLaw value
+  EXPECT_EQ(ticks.at("mode")[100], static_cast<double>(ActiveLaw::kAutonomous));
+  EXPECT_EQ(ticks.at("mode")[300], static_cast<double>(ActiveLaw::kNone));
+  EXPECT_EQ(ticks.at("mode")[500], static_cast<double>(ActiveLaw::kManual));
+  const std::string csv = Slurp(dir + "/live/input.csv");
+  EXPECT_NE(csv.find("\n1537,"), std::string::npos);
+  EXPECT_NE(csv.substr(csv.find("\n1537,")).find(",autonomous\n1538,"), std::string::npos);
+  EXPECT_NE(csv.find(",none\n3076,"), std::string::npos);
+  const Scenario again = LoadScenario(dir + "/live/scenario.yaml", "", {"hand.replay.file=input.csv"});
+  RunScenario(again, *LoadRobot(again), dir + "/replay", nullptr);
+  EXPECT_TRUE(Slurp(dir + "/live/ticks.csv") == Slurp(dir + "/replay/ticks.csv"));
 }
 
 TEST(Replay, AnInputBeyondTheEffortCapIsCutAndTheCutReplaysUnchanged) {
@@ -117,20 +148,23 @@ TEST(Replay, ABadInputCsvIsRefusedAtItsLine) {
   EXPECT_NE(refusal("t,x\n").find("input.csv:1: not a vfsim input.csv"), std::string::npos) << refusal("t,x\n");
   EXPECT_NE(refusal("# vfsim input.csv v2: later\n" + std::string(kInputCsvHeader) + "\n").find("another version"),
             std::string::npos);
-  EXPECT_NE(refusal(head + "0,0,1,0,0,0,0,0\n2,0.0013,1,0,0,0,0,0\n").find("input.csv:4: step: 2 (allowed: 1"),
+  EXPECT_NE(refusal(head + "0,0,1,0,0,0,0,0,none\n2,0.0013,1,0,0,0,0,0,none\n").find("input.csv:4: step: 2 (allowed: 1"),
             std::string::npos)
-      << refusal(head + "0,0,1,0,0,0,0,0\n2,0.0013,1,0,0,0,0,0\n");
-  EXPECT_NE(refusal(head + "0,0,1,0,0,0,0,0\n1,0.001,1,0,0,0,0,0\n").find("input.csv:4: t_s: 0.001 is not step x"),
+      << refusal(head + "0,0,1,0,0,0,0,0,none\n2,0.0013,1,0,0,0,0,0,none\n");
+  EXPECT_NE(refusal(head + "0,0,1,0,0,0,0,0,none\n1,0.001,1,0,0,0,0,0,none\n").find("input.csv:4: t_s: 0.001 is not step x"),
             std::string::npos);
-  EXPECT_NE(refusal(head + "0,0,nan,0,0,0,0,0\n").find("input.csv:3: fx_N: 'nan' is not a number"), std::string::npos);
-  EXPECT_NE(refusal(head + "0,0,0,0,-25,0,0,0\n").find("input.csv:3: a force of 25 N (allowed: at most hand.effort.max_force_N, 20 N)"),
+  EXPECT_NE(refusal(head + "0,0,nan,0,0,0,0,0,none\n").find("input.csv:3: fx_N: 'nan' is not a number"), std::string::npos);
+  EXPECT_NE(refusal(head + "0,0,0,0,-25,0,0,0,none\n").find("input.csv:3: a force of 25 N (allowed: at most hand.effort.max_force_N, 20 N)"),
             std::string::npos);
   EXPECT_NE(refusal(head).find("no rows"), std::string::npos);
-  EXPECT_NE(refusal(head + "0,0,1,0,0,0,0,0,9\n").find("more than 8 columns"), std::string::npos);
+  EXPECT_NE(refusal(head + "0,0,1,0,0,0,0,0,none,9\n").find("more than 9 columns"), std::string::npos);
+  EXPECT_NE(refusal(head + "0,0,1,0,0,0,0,0\n").find("input.csv:3: mode: missing (allowed: none, manual, autonomous, combined)"),
+            std::string::npos);
+  EXPECT_NE(refusal(head + "0,0,1,0,0,0,0,0,fast\n").find("mode: 'fast' is not one of the modes"), std::string::npos);
   // Each names where the scenario asked for it.
   EXPECT_NE(refusal(head).find("[read for hand.replay.file at "), std::string::npos) << refusal(head);
   // A good one loads, and so does the step after it.
-  EXPECT_EQ(refusal(head + "0,0,1,0,0,0,0,0\n1," + dt + ",1,0,0,0,0,0\n"), "");
+  EXPECT_EQ(refusal(head + "0,0,1,0,0,0,0,0,none\n1," + dt + ",1,0,0,0,0,0,manual\n"), "");
   EXPECT_NE(ScenarioRefusal(WriteTestFile("off.yaml", std::string(kLine) + "hand: {enabled: false, replay: {file: input.csv}}\n"))
                 .find("hand.replay: given with hand.enabled: false"),
             std::string::npos);

@@ -93,7 +93,7 @@ RunOutcome RunWithInput(const Scenario& given, const RobotModel& robot, HandInpu
   RunOutcome out;
   {
     TickLog log(record ? dir + "/ticks.csv" : "", s.robot_names.joints);
-    InputLog recorder(input, record ? dir + "/input.csv" : "", robot.m()->opt.timestep);
+    InputLog recorder(input, record ? dir + "/input.csv" : "", robot.m()->opt.timestep, s.control.mode);
     ClosedLoop loop = MakeClosedLoop(s, robot);
     loop.SetHandInput(&recorder);
     TeeSink tee(&log, also);

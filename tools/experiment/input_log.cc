@@ -10,8 +10,8 @@
 
 namespace vfsim {
 
-InputLog::InputLog(HandInput* source, const std::string& csv_path, double dt)
-    : source_(source), path_(csv_path), dt_(dt), line_(8 * 26 + 8) {
+InputLog::InputLog(HandInput* source, const std::string& csv_path, double dt, CompensationMode mode)
+    : source_(source), path_(csv_path), dt_(dt), mode_(mode), line_(8 * 26 + 32) {
   if (path_.empty()) return;
   errno = 0;
   file_ = std::fopen(path_.c_str(), "w");
@@ -36,6 +36,8 @@ void InputLog::Applied(long step, const Vec6& w) {
     *p++ = ',';
     p = RoundTripTo(p, last, w[i]);
   }
+  *p++ = ',';
+  for (const char* m = ToString(mode_); *m;) *p++ = *m++;
   *p++ = '\n';
   const std::size_t n = static_cast<std::size_t>(p - first);
   if (std::fwrite(first, 1, n, file_) != n) failed_ = true;

@@ -15,13 +15,19 @@ class InputLog final : public HandInput {
  public:
   // `source` (not owned) gives the wrench; `dt`: the model's time step. An
   // empty path records nothing (the wrapper only passes the input on).
-  InputLog(HandInput* source, const std::string& csv_path, double dt);
+  // `mode`: the law's mode at the start (the scenario's).
+  InputLog(HandInput* source, const std::string& csv_path, double dt, CompensationMode mode);
   ~InputLog() override;
   InputLog(const InputLog&) = delete;
   InputLog& operator=(const InputLog&) = delete;
 
   Vec6 Wrench(long step, double t_run, const Transform& T_grip_B, const Vec6& twist_grip_B) override {
     return source_->Wrench(step, t_run, T_grip_B, twist_grip_B);
+  }
+  std::optional<CompensationMode> RequestedMode(long step) override {
+    const std::optional<CompensationMode> m = source_->RequestedMode(step);
+    if (m) mode_ = *m;
+    return m;
   }
   void Applied(long step, const Vec6& wrench_B) override;
   long rows() const { return rows_; }
@@ -32,6 +38,7 @@ class InputLog final : public HandInput {
   HandInput* source_;
   std::string path_;
   double dt_;
+  CompensationMode mode_;
   std::FILE* file_ = nullptr;
   long rows_ = 0;
   bool failed_ = false;

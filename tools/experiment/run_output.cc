@@ -256,7 +256,7 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                         {"duration_shorter_than_script", result.duration_shorter_than_script()}};
   if (std::string(result.hand_source) == "replay" || std::string(result.hand_source) == "input") {  // not the script: said, with its caps
     j["hand_input"] = {{"source", result.hand_source},
-                       {"recorded_steps", s.loop.hand_replay ? static_cast<long>(s.loop.hand_replay->size()) : -1},
+                       {"recorded_steps", s.loop.hand_replay ? static_cast<long>(s.loop.hand_replay->wrench_B.size()) : -1},
                        {"capped", {{"steps", sf.input_capped_steps}, {"first_t_s", sf.first_input_capped_s}}},
                        {"max_force_N", s.loop.input_max_force_N},
                        {"max_torque_Nm", s.loop.input_max_torque_Nm}};

@@ -52,6 +52,9 @@ struct Shared {
   Quat drag_q = Quat::Identity();
   double t_run = 0, wall_s = 0;
   std::atomic<bool> paused{false}, stop{false}, done{false};
+  std::atomic<bool> restart{false};  // Backspace: this run ends, a new one starts from the start
+  std::atomic<int> mode_key{-1};     // a CompensationMode asked for by a key, until the loop takes it
+  std::string note;                  // a line for the overlay (what a key did)
   std::atomic<long> missed{0}, ticks{0};
 };
 
@@ -64,6 +67,12 @@ class PacedDevice final : public HandInput {
               int steps_per_tick)
       : shared_(shared), stream_(stream), gamepad_(gamepad), spacemouse_(spacemouse), dt_(dt),
         steps_per_tick_(steps_per_tick) {}
+
+  std::optional<CompensationMode> RequestedMode(long) override {
+    const int m = shared_->mode_key.exchange(-1);
+    if (m < 0) return std::nullopt;
+    return static_cast<CompensationMode>(m);
+  }
 
   Vec6 Wrench(long step, double t, const Transform& T_grip, const Vec6& twist) override {
     if (step == 0) start_ = Clock::now();
@@ -201,6 +210,7 @@ class Window {
       if (next < Clock::now()) next = Clock::now();  // frames drop, the physics does not
       std::this_thread::sleep_until(next);
     }
+    shared_->restart = false;  // the window closed: no run after this one
     shared_->stop = true;
     if (!options_.screenshot.empty()) {
       Draw();
@@ -247,7 +257,13 @@ class Window {
               std::to_string(shared_->ticks.load()) + "\n" + Fixed(fps_, 1) + "\n" + options_.device +
               (shared_->paused ? " (paused)" : "");
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels.c_str(), values.c_str(), &con_);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, view, caption.c_str(), nullptr, &con_);
+    std::string note;
+    {
+      std::lock_guard<std::mutex> lock(shared_->mutex);
+      note = shared_->note;
+    }
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, view, (note.empty() ? caption : caption + "   " + note).c_str(),
+                nullptr, &con_);
     if (help_) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, LiveBindings(), nullptr, &con_);
     Chart(view, err, force, t);
   }
@@ -288,6 +304,18 @@ class Window {
     if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) glfwSetWindowShouldClose(window_, 1);
     if (key == GLFW_KEY_SPACE) shared_->paused = !shared_->paused;
     if (key == GLFW_KEY_F1) help_ = !help_;
+    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_4) {  // the law's mode, from its next tick (recorded with the input)
+      const auto mode = static_cast<CompensationMode>(key - GLFW_KEY_1);
+      shared_->mode_key = static_cast<int>(mode);
+      std::lock_guard<std::mutex> lock(shared_->mutex);
+      shared_->note = std::string("mode: ") + ToString(mode) + (s_.law_name == "paper" ? "" : " (this law has no modes)");
+    }
+    if (key == GLFW_KEY_BACKSPACE) {  // start over: a new run from the start (and a new recording)
+      shared_->restart = true;
+      shared_->stop = true;
+      std::lock_guard<std::mutex> lock(shared_->mutex);
+      shared_->note = "back to the start";
+    }
   }
 
   void Button(int button, int act, int mods) {
@@ -360,6 +388,8 @@ const char* LiveBindings() {
          "right drag          move the view (Shift: horizontally)\n"
          "scroll              zoom\n"
          "Space               pause / go on\n"
+         "1 2 3 4             the law's mode: none, manual, autonomous, combined\n"
+         "Backspace           back to the start (a new run, and recording)\n"
          "F1                  these keys\n"
          "Esc, Q              end the session (and its recording)";
 }
@@ -415,7 +445,15 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
   RunOutcome out;
   Window window(s, robot, &shared, o);
   std::thread physics([&] {
-    out = RunWithInput(run, robot, &device, o.record_dir, &shared.stop, &sink);
+    for (;;) {  // a run, and another from the start after each Backspace
+      out = RunWithInput(run, robot, &device, o.record_dir, &shared.stop, &sink);
+      if (!shared.restart.exchange(false)) break;
+      std::lock_guard<std::mutex> lock(shared.mutex);
+      shared.trace.clear(), shared.chart_error.clear(), shared.chart_force.clear();
+      shared.have_tick = false;
+      shared.mode_key = -1;
+      shared.stop = false;
+    }
     shared.done = true;
   });
   window.Loop();

@@ -109,8 +109,8 @@ std::vector<std::pair<double, Vec3>> ReadTrack(const std::string& path, const Sc
 // hand.replay.file: an input.csv (tools/scenario/input_csv.h) of the model's
 // physics rate within the scenario's effort caps; refused with the CSV's own
 // file:line and where the scenario named it.
-std::shared_ptr<const std::vector<Vec6>> ReadInputCsv(const std::string& path, double dt, const HandEffort& caps,
-                                                      const ScenarioReader& r) {
+std::shared_ptr<const RecordedInput> ReadInputCsv(const std::string& path, double dt, const HandEffort& caps,
+                                                  const ScenarioReader& r) {
   std::ifstream in(path);
   std::error_code ec;
   if (!in || fs::is_directory(path, ec))
@@ -127,8 +127,11 @@ std::shared_ptr<const std::vector<Vec6>> ReadInputCsv(const std::string& path, d
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != kInputCsvHeader) refuse(path + ":2: the header is '" + line + "' (allowed: " + kInputCsvHeader + ")");
-  auto rows = std::make_shared<std::vector<Vec6>>();
+  auto recorded = std::make_shared<RecordedInput>();
+  std::vector<Vec6>* rows = &recorded->wrench_B;
   const char* column[] = {"step", "t_s", "fx_N", "fy_N", "fz_N", "tx_Nm", "ty_Nm", "tz_Nm"};
+  std::string modes;
+  for (const auto& m : kCompensationModeNames) modes += (modes.empty() ? "" : ", ") + std::string(m.name);
   for (long n = 3; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
@@ -142,9 +145,14 @@ std::shared_ptr<const std::vector<Vec6>> ReadInputCsv(const std::string& path, d
       char* end = nullptr;
       if (!std::getline(ss, cell, ',') || (v[i] = std::strtod(cell.c_str(), &end), end == cell.c_str()) || *end ||
           !std::isfinite(v[i]))
-        refuse(where + column[i] + ": '" + cell + "' is not a number (allowed: 8 numbers a row, " + kInputCsvHeader + ")");
+        refuse(where + column[i] + ": '" + cell + "' is not a number (allowed: 8 numbers and a mode a row, " + kInputCsvHeader + ")");
     }
-    if (std::getline(ss, cell, ',')) refuse(where + "more than 8 columns (allowed: " + std::string(kInputCsvHeader) + ")");
+    if (!std::getline(ss, cell, ',')) refuse(where + "mode: missing (allowed: " + modes + ")");
+    bool known = false;
+    for (const auto& m : kCompensationModeNames)
+      if (cell == m.name) recorded->mode.push_back(m.value), known = true;
+    if (!known) refuse(where + "mode: '" + cell + "' is not one of the modes (allowed: " + modes + ")");
+    if (std::getline(ss, cell, ',')) refuse(where + "more than 9 columns (allowed: " + std::string(kInputCsvHeader) + ")");
     const long step = static_cast<long>(rows->size());
     if (v[0] != static_cast<double>(step))
       refuse(where + "step: " + ShortestDecimal(v[0]) + " (allowed: " + std::to_string(step) + ", one row per step from 0)");
@@ -161,7 +169,7 @@ std::shared_ptr<const std::vector<Vec6>> ReadInputCsv(const std::string& path, d
     rows->push_back(w);
   }
   if (rows->empty()) refuse(path + ": no rows (allowed: at least one step)");
-  return rows;
+  return recorded;
 }
 
 // A library's refusal, at the file and line of the key it names.
