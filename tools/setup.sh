@@ -47,7 +47,7 @@ vfsim_install_packages() {
 # vfsim_build DIR [cmake -D options...]: configure and build into $VFSIM_ROOT/DIR.
 # With ccache installed it compiles through it, paths taken relative to the
 # checkout (CCACHE_BASEDIR), so that a fresh clone elsewhere hits the cache.
-# $VFSIM_BUILD_TARGET: build only that target (what the pass runs).
+# $VFSIM_BUILD_TARGET: build only those targets, space-separated (what the pass runs).
 vfsim_build() {
   local dir="$VFSIM_ROOT/$1"
   shift
@@ -57,5 +57,7 @@ vfsim_build() {
     export CCACHE_BASEDIR="$VFSIM_ROOT"
   fi
   cmake -S "$VFSIM_ROOT" -B "$dir" -DVFSIM_WERROR=ON "${launcher[@]}" "$@" >/dev/null
-  cmake --build "$dir" -j "$(nproc)" ${VFSIM_BUILD_TARGET:+--target "$VFSIM_BUILD_TARGET"}
+  local targets=()
+  read -ra targets <<< "${VFSIM_BUILD_TARGET:-}"
+  cmake --build "$dir" -j "$(nproc)" ${targets[@]:+--target "${targets[@]}"}
 }

@@ -215,14 +215,16 @@ void RunRenderer::RenderFrame(const mjData* d) {
               &renderer_.context());
   mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, renderer_.viewport(), caption.c_str(), nullptr,
               &renderer_.context());
-  // The colour key, top right: a swatch and a name per decor colour.
-  const mjrContext& con = renderer_.context();
-  const std::vector<SceneDecor::KeyEntry> key = SceneDecor::Key(fixture_);
+  SceneDecor::DrawKey(fixture_, renderer_.context(), renderer_.width(), renderer_.height());
+}
+
+void SceneDecor::DrawKey(const VirtualFixture& fixture, const mjrContext& con, int width, int height) {
+  const std::vector<SceneDecor::KeyEntry> key = SceneDecor::Key(fixture);
   const int line = con.charHeight + 4, em = con.charWidth[static_cast<int>('x')];
   int text_w = 0;  // the longest name: the key must hold it in a small frame too
   for (const SceneDecor::KeyEntry& k : key) text_w = std::max(text_w, TextWidth(con, k.name));
   const int w = text_w + 6 * em, h = static_cast<int>(key.size()) * line + 8;
-  const int x0 = renderer_.width() - w - 8, y0 = renderer_.height() - h - 8;
+  const int x0 = width - w - 8, y0 = height - h - 8;
   mjr_rectangle({x0, y0, w, h}, 0.93f, 0.93f, 0.93f, 0.85f);
   for (std::size_t i = 0; i < key.size(); ++i) {
     const int y = y0 + h - 4 - static_cast<int>(i + 1) * line;

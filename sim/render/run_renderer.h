@@ -41,6 +41,8 @@ struct SceneDecor {
     const float* rgba;
   };
   static std::vector<KeyEntry> Key(const VirtualFixture& fixture);
+  // Draws that key in the top right corner of a width x height frame.
+  static void DrawKey(const VirtualFixture& fixture, const mjrContext& con, int width, int height);
 };
 
 // Renders frames of a run: a video at `fps` (frame k at the first physics step

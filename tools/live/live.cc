@@ -264,7 +264,10 @@ class Window {
     }
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, view, (note.empty() ? caption : caption + "   " + note).c_str(),
                 nullptr, &con_);
-    if (help_) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, LiveBindings(), nullptr, &con_);
+    if (help_)
+      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, view, LiveBindings(), nullptr, &con_);
+    else
+      SceneDecor::DrawKey(s_.fixture, con_, w, h);
     Chart(view, err, force, t);
   }
 
