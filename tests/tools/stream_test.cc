@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -114,6 +115,22 @@ TEST(StreamServer, TakesCountsAnswersAndStopsWhenTheSenderFallsSilent) {
   ASSERT_GT(n, 0);
   EXPECT_EQ(std::string(reply, static_cast<std::size_t>(n)).rfind("vfsim/1 state 1 ", 0), 0u);
   ::close(fd);
+}
+
+// A unix: path that holds something other than a socket is the user's: the
+// stream refuses it and leaves it alone (a stale socket it would replace).
+TEST(StreamServer, NeverDeletesAFileThatIsNotASocket) {
+  const std::string path = "/tmp/vfsim_stream_test_file_" + std::to_string(getpid());
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs("keep me", f);
+  std::fclose(f);
+  EXPECT_THROW(StreamServer(StreamAddress::Parse("unix:" + path), 20, 1.5), std::runtime_error);
+  f = std::fopen(path.c_str(), "r");
+  ASSERT_NE(f, nullptr) << "the file was deleted";
+  char buf[16] = {};
+  EXPECT_EQ(std::string(std::fgets(buf, sizeof buf, f)), "keep me");
+  std::fclose(f);
+  std::remove(path.c_str());
 }
 
 TEST(StreamServer, ListensOnTheLoopbackAddressOnly) {

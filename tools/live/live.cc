@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -231,6 +232,8 @@ class Window {
     std::vector<Vec3> trace;
     std::vector<std::pair<double, double>> err, force;
     double t = 0, wall = 0;
+    bool holding = false;
+    Vec3 drag_p = Vec3::Zero();
     {
       std::lock_guard<std::mutex> lock(shared_->mutex);
       if (!shared_->qpos.empty()) std::copy(shared_->qpos.begin(), shared_->qpos.end(), d_->qpos);
@@ -238,6 +241,8 @@ class Window {
       trace = shared_->trace;
       err = shared_->chart_error, force = shared_->chart_force;
       t = shared_->t_run, wall = shared_->wall_s;
+      holding = shared_->dragging || shared_->twisting;
+      drag_p = shared_->drag_p;
     }
     mj_forward(robot_.m(), d_.get());
     int w = 0, h = 0;
@@ -246,8 +251,8 @@ class Window {
     mjv_updateScene(robot_.m(), d_.get(), &opt_, &pert_, &cam_, mjCAT_ALL, &scn_);
     const Transform grip = SiteTransform(robot_.m(), d_.get(), robot_.grip_site());
     SceneDecor::Add(&scn_, s_.fixture, rec, trace, grip.p);
-    if (shared_->dragging || shared_->twisting)  // the cursor's point, and the spring to it
-      if (mjvGeom* g = AddConnector(&scn_, mjGEOM_LINE, 2, grip.p, pert_drag_p(), kSpringRgba)) g->emission = 1;
+    if (holding)  // the cursor's point, and the spring to it
+      if (mjvGeom* g = AddConnector(&scn_, mjGEOM_LINE, 2, grip.p, drag_p, kSpringRgba)) g->emission = 1;
     mjr_render(view, &scn_, &con_);
     std::string labels, values, caption;
     SceneDecor::Text(rec, s_.name, &labels, &values, &caption);
@@ -295,11 +300,6 @@ class Window {
     }
     const int w = view.width / 3, h = view.height / 3;
     mjr_figure({view.width - w, 0, w, h}, &fig, &con_);
-  }
-
-  Vec3 pert_drag_p() {
-    std::lock_guard<std::mutex> lock(shared_->mutex);
-    return shared_->drag_p;
   }
 
   void Key(int key, int act, int) {
@@ -447,9 +447,15 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
   run.duration_s = o.duration_s > 0 ? o.duration_s : 36000;
   RunOutcome out;
   Window window(s, robot, &shared, o);
+  std::exception_ptr failed;  // a run's error (a full disk under --record), rethrown here
   std::thread physics([&] {
     for (;;) {  // a run, and another from the start after each Backspace
-      out = RunWithInput(run, robot, &device, o.record_dir, &shared.stop, &sink);
+      try {
+        out = RunWithInput(run, robot, &device, o.record_dir, &shared.stop, &sink);
+      } catch (...) {
+        failed = std::current_exception();
+        break;
+      }
       if (!shared.restart.exchange(false)) break;
       std::lock_guard<std::mutex> lock(shared.mutex);
       shared.trace.clear(), shared.chart_error.clear(), shared.chart_force.clear();
@@ -461,6 +467,7 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
   });
   window.Loop();
   physics.join();
+  if (failed) std::rethrow_exception(failed);
   const double wall = out.result.wall_time_s;
   std::printf("%s: %s after %.3f s of run time, real time %.3f x, %ld of %ld ticks missed their deadline, %.1f frames/s%s%s\n",
               s.name.c_str(), ToString(out.result.status), out.result.sim_time_s,

@@ -5,6 +5,7 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -115,7 +116,10 @@ StreamServer::StreamServer(const StreamAddress& address, double max_force_N, dou
   if (address_.unix_socket) {
     fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
     if (fd_ < 0) fail("open");
-    ::unlink(address_.path.c_str());  // a stale socket of an earlier session
+    // A stale socket of an earlier session goes; anything else at the path
+    // is the user's, and stays (bind then fails, naming it).
+    struct stat st {};
+    if (::lstat(address_.path.c_str(), &st) == 0 && S_ISSOCK(st.st_mode)) ::unlink(address_.path.c_str());
     sockaddr_un sa{};
     sa.sun_family = AF_UNIX;
     std::memcpy(sa.sun_path, address_.path.c_str(), address_.path.size() + 1);
