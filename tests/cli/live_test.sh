@@ -123,6 +123,47 @@ check "  ... and not across it ($across mm < 0.5)" $py -c "import sys; sys.exit(
 check "  ... pushing along base -y: the recorded input's fy is -200/350 x 10 N" \
   $py -c "import csv,sys; r=list(csv.DictReader(l for l in open('$work/spnav/input.csv') if not l.startswith('#'))); sys.exit(not any(abs(float(x['fy_N'])+2000/350) < 1e-9 for x in r))"
 
+# R stops the recording (the take is complete, the session goes on
+# unrecorded from the start) and R again records a new take in DIR-2. The
+# keys are pressed once the run is under way, seen through the stream's
+# replies (their run time), not after a sleep.
+until_run_time() {  # blocks until a run's time, as vfsim answers, passes $2 s (from below it)
+  $py - "$1" "$2" <<'PY'
+import socket, sys, time
+s = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM); s.bind(""); s.settimeout(0.05)
+# A new client goes on counting where the last left off: vfsim drops an older count.
+seq, below, start = time.time_ns() // 1000, False, time.monotonic()
+while time.monotonic() - start < 60:
+    seq += 1
+    try:
+        s.sendto(b"vfsim/1 wrench %d 0 0 0 0 0 0" % seq, sys.argv[1])
+        t = float(s.recv(1024).split()[3])
+    except (OSError, socket.timeout):
+        continue
+    below = below or t < float(sys.argv[2])
+    if below and t > float(sys.argv[2]):
+        sys.exit(0)
+sys.exit(1)
+PY
+}
+"$vfsim" live "$scenario" --name autonomous --device stream --stream "unix:$work/takes.sock" --record "$work/take" \
+  --duration 2 > "$work/takes.out" 2>&1 &
+live=$!
+win=$(xdotool search --sync --onlyvisible --name "vfsim live" | head -1)
+until_run_time "$work/takes.sock" 0.5 && xdotool key --window "$win" r
+until_run_time "$work/takes.sock" 0.5 && xdotool key --window "$win" r
+wait $live
+check "the takes session exits 0" test $? -eq 0
+check "R, R: two takes, DIR and DIR-2" grep -q "recorded 2 takes: $work/take, $work/take-2" "$work/takes.out"
+dur() { $py -c "import json,sys; print(json.load(open(sys.argv[1]))['duration_s'])" "$1"; }
+check "  ... the first stopped early ($(dur "$work/take/summary.json") s < 2)" \
+  $py -c "import sys; sys.exit(not 0.5 < $(dur "$work/take/summary.json") < 2)"
+check "  ... the second ran its 2 s" $py -c "import sys; sys.exit(not abs($(dur "$work/take-2/summary.json") - 2) < 1e-9)"
+for t in take take-2; do
+  "$vfsim" run "$work/$t/scenario.yaml" --set hand.replay.file=input.csv -o "$work/$t-replay" > /dev/null
+  check "  ... $t replays byte for byte" cmp -s "$work/$t/ticks.csv" "$work/$t-replay/ticks.csv"
+done
+
 # The mouse: Ctrl + drag on the handle, by xdotool.
 "$vfsim" live "$scenario" --name autonomous --record "$work/mouse" --duration 5 > "$work/mouse.out" 2>&1 &
 live=$!

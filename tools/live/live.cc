@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -54,6 +55,7 @@ struct Shared {
   double t_run = 0, wall_s = 0;
   std::atomic<bool> paused{false}, stop{false}, done{false};
   std::atomic<bool> restart{false};  // Backspace: this run ends, a new one starts from the start
+  std::atomic<bool> toggle_record{false}, recording{false};  // R: recording stops, or starts (a new take)
   std::atomic<int> mode_key{-1};     // a CompensationMode asked for by a key, until the loop takes it
   std::string note;                  // a line for the overlay (what a key did)
   std::atomic<long> missed{0}, ticks{0};
@@ -260,7 +262,7 @@ class Window {
     labels += "\nreal time\nmissed ticks\nframes/s\ndevice";
     values += "\n" + Fixed(rtf, 2) + " x\n" + std::to_string(shared_->missed.load()) + " of " +
               std::to_string(shared_->ticks.load()) + "\n" + Fixed(fps_, 1) + "\n" + options_.device +
-              (shared_->paused ? " (paused)" : "");
+              (shared_->paused ? " (paused)" : "") + (shared_->recording ? ", recording" : "");
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, view, labels.c_str(), values.c_str(), &con_);
     std::string note;
     {
@@ -312,6 +314,17 @@ class Window {
       shared_->mode_key = static_cast<int>(mode);
       std::lock_guard<std::mutex> lock(shared_->mutex);
       shared_->note = std::string("mode: ") + ToString(mode) + (s_.law_name == "paper" ? "" : " (this law has no modes)");
+    }
+    if (key == GLFW_KEY_R) {  // stop recording (this take is complete), or start a new take from the start
+      std::lock_guard<std::mutex> lock(shared_->mutex);
+      if (options_.record_dir.empty()) {
+        shared_->note = "to record, start vfsim live with --record DIR";
+      } else {
+        shared_->toggle_record = true;
+        shared_->restart = true;
+        shared_->stop = true;
+        shared_->note = shared_->recording ? "recording stopped" : "recording a new take";
+      }
     }
     if (key == GLFW_KEY_BACKSPACE) {  // start over: a new run from the start (and a new recording)
       shared_->restart = true;
@@ -393,6 +406,7 @@ const char* LiveBindings() {
          "Space               pause / go on\n"
          "1 2 3 4             the law's mode: none, manual, autonomous, combined\n"
          "Backspace           back to the start (a new run, and recording)\n"
+         "R                   stop recording / record a new take (DIR-2, DIR-3, ...)\n"
          "F1                  these keys\n"
          "Esc, Q              end the session (and its recording)";
 }
@@ -448,15 +462,27 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
   RunOutcome out;
   Window window(s, robot, &shared, o);
   std::exception_ptr failed;  // a run's error (a full disk under --record), rethrown here
+  std::vector<std::string> takes;  // the folders recorded, in order
   std::thread physics([&] {
-    for (;;) {  // a run, and another from the start after each Backspace
+    std::string dir = o.record_dir;
+    shared.recording = !dir.empty();
+    for (int take = 1;;) {  // a run, and another from the start after each Backspace or R
+      const bool recording = shared.recording;
       try {
-        out = RunWithInput(run, robot, &device, o.record_dir, &shared.stop, &sink);
+        out = RunWithInput(run, robot, &device, recording ? dir : "", &shared.stop, &sink);
       } catch (...) {
         failed = std::current_exception();
         break;
       }
+      if (recording && (takes.empty() || takes.back() != dir)) takes.push_back(dir);
       if (!shared.restart.exchange(false)) break;
+      if (shared.toggle_record.exchange(false)) {
+        if (!shared.recording) {  // a new take, in a folder of its own
+          do dir = o.record_dir + "-" + std::to_string(++take);
+          while (std::filesystem::exists(dir));
+        }
+        shared.recording = !shared.recording;
+      }
       std::lock_guard<std::mutex> lock(shared.mutex);
       shared.trace.clear(), shared.chart_error.clear(), shared.chart_force.clear();
       shared.have_tick = false;
@@ -472,7 +498,12 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
   std::printf("%s: %s after %.3f s of run time, real time %.3f x, %ld of %ld ticks missed their deadline, %.1f frames/s%s%s\n",
               s.name.c_str(), ToString(out.result.status), out.result.sim_time_s,
               wall > 0 ? out.result.sim_time_s / wall : 0.0, shared.missed.load(), out.result.ticks, window.fps(),
-              o.record_dir.empty() ? "" : " -> ", o.record_dir.c_str());
+              takes.empty() ? "" : " -> ", takes.empty() ? "" : takes.back().c_str());
+  if (takes.size() > 1) {
+    std::string all;
+    for (const std::string& t : takes) all += (all.empty() ? "" : ", ") + t;
+    std::printf("recorded %zu takes: %s\n", takes.size(), all.c_str());
+  }
   if (stream) {
     const StreamServer::Counts c = stream->counts();
     std::printf("stream: %ld messages taken; dropped %ld oversized, %ld malformed, %ld out of range, %ld stale; "
