@@ -66,10 +66,12 @@ struct Shared {
 // frames drop if it cannot).
 class PacedDevice final : public HandInput {
  public:
-  PacedDevice(Shared* shared, StreamServer* stream, Gamepad* gamepad, SpaceMouse* spacemouse, double dt,
-              int steps_per_tick)
-      : shared_(shared), stream_(stream), gamepad_(gamepad), spacemouse_(spacemouse), dt_(dt),
-        steps_per_tick_(steps_per_tick) {}
+  // The loop's rates, whole Hz: tick k runs on the first step n with
+  // n ticks_per_s >= k steps_per_s (ClosedLoop::Run).
+  PacedDevice(Shared* shared, StreamServer* stream, Gamepad* gamepad, SpaceMouse* spacemouse, long steps_per_s,
+              long ticks_per_s)
+      : shared_(shared), stream_(stream), gamepad_(gamepad), spacemouse_(spacemouse), steps_per_s_(steps_per_s),
+        ticks_per_s_(ticks_per_s) {}
 
   std::optional<CompensationMode> RequestedMode(long) override {
     const int m = shared_->mode_key.exchange(-1);
@@ -87,9 +89,9 @@ class PacedDevice final : public HandInput {
     const auto due = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t));
     std::this_thread::sleep_until(due);
     const auto now = Clock::now();
-    // A 200 Hz deadline missed: the tick's step began a tick period late.
-    if (step % steps_per_tick_ == 0 && now - due > std::chrono::duration<double>(steps_per_tick_ * dt_))
-      ++shared_->missed;
+    // A 200 Hz deadline missed: a tick's step began more than a tick period late.
+    const bool tick_step = step == 0 || (step * ticks_per_s_) / steps_per_s_ != ((step - 1) * ticks_per_s_) / steps_per_s_;
+    if (tick_step && now - due > std::chrono::duration<double>(1.0 / ticks_per_s_)) ++shared_->missed;
     if (stream_) return stream_->Latest(now);
     if (gamepad_) return gamepad_->Latest();
     if (spacemouse_) return spacemouse_->Latest(now);
@@ -108,8 +110,7 @@ class PacedDevice final : public HandInput {
   StreamServer* stream_;
   Gamepad* gamepad_;
   SpaceMouse* spacemouse_;
-  double dt_;
-  int steps_per_tick_;
+  long steps_per_s_, ticks_per_s_;
   Clock::time_point start_{};
 };
 
@@ -453,9 +454,8 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
     if (!spacemouse) throw InputError("--device spacemouse: " + why);
   }
   Shared shared;
-  const double dt = robot.m()->opt.timestep;
-  const int steps_per_tick = static_cast<int>(std::lround(1 / (dt * s.loop.control_rate_hz)));
-  PacedDevice device(&shared, stream.get(), gamepad.get(), spacemouse.get(), dt, steps_per_tick);
+  PacedDevice device(&shared, stream.get(), gamepad.get(), spacemouse.get(), std::lround(1 / robot.m()->opt.timestep),
+                     std::lround(s.loop.control_rate_hz));
   WindowSink sink(&shared, stream.get(), robot.m()->nq);
   Scenario run = s;
   run.duration_s = o.duration_s > 0 ? o.duration_s : 36000;
