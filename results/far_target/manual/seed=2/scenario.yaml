@@ -1,4 +1,4 @@
-# Resolved by vfsim 0.1.0: every field, defaults filled.
+# Resolved by vfsim 0.2.0: every field, defaults filled.
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: manual
