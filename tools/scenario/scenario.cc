@@ -64,111 +64,125 @@ std::string ResolveTool(const std::string& tool, const ScenarioReader& r) {
   return path.string();
 }
 
+// A CSV a scenario key names, read a line at a time (a trailing \r
+// dropped): unreadable, it is refused at the key; what is wrong in it is
+// refused with the CSV's own file:line and where the scenario named it.
+class KeyedCsv {
+ public:
+  KeyedCsv(const std::string& path, const std::string& key, const std::string& allowed, const ScenarioReader& r)
+      : path_(path), in_(path), named_at_(" [read for " + key + " at " + r.WhereIs(key) + "]") {
+    std::error_code ec;
+    if (!in_ || fs::is_directory(path, ec)) r.Fail(key, "cannot read " + path, allowed);
+  }
+  bool Next(std::string* line) {
+    if (!std::getline(in_, *line)) return false;
+    ++number_;
+    if (!line->empty() && line->back() == '\r') line->pop_back();
+    return true;
+  }
+  // "file:N: " of the line last read.
+  std::string Where() const { return path_ + ":" + std::to_string(number_) + ": "; }
+  [[noreturn]] void Refuse(const std::string& message) const { throw InputError(message + named_at_); }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  std::string named_at_;
+  long number_ = 0;
+};
+
+// The next comma-separated cell of a row as a finite number; false if there
+// is none or it is not one (*cell holds what was there).
+bool NumberCell(std::stringstream* row, std::string* cell, double* v) {
+  char* end = nullptr;
+  return std::getline(*row, *cell, ',') && (*v = std::strtod(cell->c_str(), &end), end != cell->c_str()) && !*end &&
+         std::isfinite(*v);
+}
+
 // target.motion.track_csv: "t_s,x_mm,y_mm,z_mm", strictly increasing times,
-// offsets within 500 mm; refused with the CSV's own file:line and where the
-// scenario named it.
+// offsets within 500 mm.
 std::vector<std::pair<double, Vec3>> ReadTrack(const std::string& path, const ScenarioReader& r) {
-  std::ifstream in(path);
-  std::error_code ec;
-  if (!in || fs::is_directory(path, ec))
-    r.Fail("target.motion.track_csv", "cannot read " + path, "a CSV file, relative to the scenario file");
-  const std::string named_at = " [read for target.motion.track_csv at " + r.WhereIs("target.motion.track_csv") + "]";
-  const auto refuse = [&](const std::string& message) { throw InputError(message + named_at); };
+  KeyedCsv csv(path, "target.motion.track_csv", "a CSV file, relative to the scenario file", r);
   const char* kHeader = "t_s,x_mm,y_mm,z_mm";
   std::string line;
-  std::getline(in, line);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kHeader) refuse(path + ":1: the header is '" + line + "' (allowed: " + kHeader + ")");
+  csv.Next(&line);
+  if (line != kHeader) csv.Refuse(path + ":1: the header is '" + line + "' (allowed: " + kHeader + ")");
   std::vector<std::pair<double, Vec3>> track;
-  for (long n = 2; std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (csv.Next(&line)) {
     if (line.empty()) continue;
-    const std::string where = path + ":" + std::to_string(n) + ": ";
-    if (track.size() >= 1000000) refuse(where + "more than 1000000 rows (allowed: at most 1000000)");
+    const std::string where = csv.Where();
+    if (track.size() >= 1000000) csv.Refuse(where + "more than 1000000 rows (allowed: at most 1000000)");
     double v[4];
     std::stringstream ss(line);
     std::string cell;
     for (int i = 0; i < 4; ++i) {
       const char* column[] = {"t_s", "x_mm", "y_mm", "z_mm"};
-      char* end = nullptr;
-      if (!std::getline(ss, cell, ',') || (v[i] = std::strtod(cell.c_str(), &end), end == cell.c_str()) || *end ||
-          !std::isfinite(v[i]))
-        refuse(where + column[i] + ": '" + cell + "' is not a number (allowed: 4 numbers a row, " + kHeader + ")");
+      if (!NumberCell(&ss, &cell, &v[i]))
+        csv.Refuse(where + column[i] + ": '" + cell + "' is not a number (allowed: 4 numbers a row, " + kHeader + ")");
       if (i > 0 && std::abs(v[i]) > 500)
-        refuse(where + column[i] + ": " + cell + " is out of range (allowed: -500 .. 500 mm)");
+        csv.Refuse(where + column[i] + ": " + cell + " is out of range (allowed: -500 .. 500 mm)");
     }
-    if (std::getline(ss, cell, ',')) refuse(where + "more than 4 columns (allowed: " + std::string(kHeader) + ")");
+    if (std::getline(ss, cell, ',')) csv.Refuse(where + "more than 4 columns (allowed: " + std::string(kHeader) + ")");
     if (!track.empty() && !(v[0] > track.back().first))
-      refuse(where + "t_s: " + ShortestDecimal(v[0]) + " is not after the row before (allowed: increasing times)");
+      csv.Refuse(where + "t_s: " + ShortestDecimal(v[0]) + " is not after the row before (allowed: increasing times)");
     track.emplace_back(v[0], Vec3(v[1], v[2], v[3]) / 1000);
   }
-  if (track.size() < 2) refuse(path + ": " + std::to_string(track.size()) + " rows (allowed: at least 2)");
+  if (track.size() < 2) csv.Refuse(path + ": " + std::to_string(track.size()) + " rows (allowed: at least 2)");
   return track;
 }
 
 // hand.replay.file: an input.csv (tools/scenario/input_csv.h) of the model's
-// physics rate within the scenario's effort caps; refused with the CSV's own
-// file:line and where the scenario named it.
+// physics rate within the scenario's effort caps.
 std::shared_ptr<const RecordedInput> ReadInputCsv(const std::string& path, double dt, const HandEffort& caps,
                                                   const ScenarioReader& r) {
-  std::ifstream in(path);
-  std::error_code ec;
-  if (!in || fs::is_directory(path, ec))
-    r.Fail("hand.replay.file", "cannot read " + path, "an input.csv, relative to the scenario file");
-  const std::string named_at = " [read for hand.replay.file at " + r.WhereIs("hand.replay.file") + "]";
-  const auto refuse = [&](const std::string& message) { throw InputError(message + named_at); };
+  KeyedCsv csv(path, "hand.replay.file", "an input.csv, relative to the scenario file", r);
   std::string line;
-  std::getline(in, line);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
+  csv.Next(&line);
   if (line.rfind("# vfsim input.csv v", 0) != 0)
-    refuse(path + ":1: not a vfsim input.csv (allowed: its first line '" + kInputCsvVersionLine + "')");
+    csv.Refuse(path + ":1: not a vfsim input.csv (allowed: its first line '" + kInputCsvVersionLine + "')");
   if (line != kInputCsvVersionLine)
-    refuse(path + ":1: '" + line + "' is another version of input.csv (allowed: v1, '" + kInputCsvVersionLine + "')");
-  std::getline(in, line);
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kInputCsvHeader) refuse(path + ":2: the header is '" + line + "' (allowed: " + kInputCsvHeader + ")");
+    csv.Refuse(path + ":1: '" + line + "' is another version of input.csv (allowed: v1, '" + kInputCsvVersionLine + "')");
+  csv.Next(&line);
+  if (line != kInputCsvHeader) csv.Refuse(path + ":2: the header is '" + line + "' (allowed: " + kInputCsvHeader + ")");
   auto recorded = std::make_shared<RecordedInput>();
   std::vector<Vec6>* rows = &recorded->wrench_B;
   const char* column[] = {"step", "t_s", "fx_N", "fy_N", "fz_N", "tx_Nm", "ty_Nm", "tz_Nm"};
   std::string modes;
   for (const auto& m : kCompensationModeNames) modes += (modes.empty() ? "" : ", ") + std::string(m.name);
-  for (long n = 3; std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (csv.Next(&line)) {
     if (line.empty()) continue;
-    const std::string where = path + ":" + std::to_string(n) + ": ";
+    const std::string where = csv.Where();
     if (static_cast<long>(rows->size()) >= kInputCsvMaxRows)
-      refuse(where + "more than " + std::to_string(kInputCsvMaxRows) + " rows (allowed: at most 10 minutes at 1538 Hz)");
+      csv.Refuse(where + "more than " + std::to_string(kInputCsvMaxRows) + " rows (allowed: at most 10 minutes at 1538 Hz)");
     double v[8];
     std::stringstream ss(line);
     std::string cell;
-    for (int i = 0; i < 8; ++i) {
-      char* end = nullptr;
-      if (!std::getline(ss, cell, ',') || (v[i] = std::strtod(cell.c_str(), &end), end == cell.c_str()) || *end ||
-          !std::isfinite(v[i]))
-        refuse(where + column[i] + ": '" + cell + "' is not a number (allowed: 8 numbers and a mode a row, " + kInputCsvHeader + ")");
-    }
-    if (!std::getline(ss, cell, ',')) refuse(where + "mode: missing (allowed: " + modes + ")");
+    for (int i = 0; i < 8; ++i)
+      if (!NumberCell(&ss, &cell, &v[i]))
+        csv.Refuse(where + column[i] + ": '" + cell + "' is not a number (allowed: 8 numbers and a mode a row, " +
+                   kInputCsvHeader + ")");
+    if (!std::getline(ss, cell, ',')) csv.Refuse(where + "mode: missing (allowed: " + modes + ")");
     bool known = false;
     for (const auto& m : kCompensationModeNames)
       if (cell == m.name) recorded->mode.push_back(m.value), known = true;
-    if (!known) refuse(where + "mode: '" + cell + "' is not one of the modes (allowed: " + modes + ")");
-    if (std::getline(ss, cell, ',')) refuse(where + "more than 9 columns (allowed: " + std::string(kInputCsvHeader) + ")");
+    if (!known) csv.Refuse(where + "mode: '" + cell + "' is not one of the modes (allowed: " + modes + ")");
+    if (std::getline(ss, cell, ',')) csv.Refuse(where + "more than 9 columns (allowed: " + std::string(kInputCsvHeader) + ")");
     const long step = static_cast<long>(rows->size());
     if (v[0] != static_cast<double>(step))
-      refuse(where + "step: " + ShortestDecimal(v[0]) + " (allowed: " + std::to_string(step) + ", one row per step from 0)");
+      csv.Refuse(where + "step: " + ShortestDecimal(v[0]) + " (allowed: " + std::to_string(step) + ", one row per step from 0)");
     if (std::abs(v[1] - step * dt) > 1e-6)
-      refuse(where + "t_s: " + ShortestDecimal(v[1]) + " is not step x the model's time step (allowed: " +
-             ShortestDecimal(step * dt) + " s, recorded at the model's physics rate)");
+      csv.Refuse(where + "t_s: " + ShortestDecimal(v[1]) + " is not step x the model's time step (allowed: " +
+                 ShortestDecimal(step * dt) + " s, recorded at the model's physics rate)");
     const Vec6 w = (Vec6() << v[2], v[3], v[4], v[5], v[6], v[7]).finished();
     if (w.head<3>().norm() > caps.max_force_N * (1 + 1e-12))
-      refuse(where + "a force of " + ShortestDecimal(w.head<3>().norm()) + " N (allowed: at most hand.effort.max_force_N, " +
-             ShortestDecimal(caps.max_force_N) + " N)");
+      csv.Refuse(where + "a force of " + ShortestDecimal(w.head<3>().norm()) +
+                 " N (allowed: at most hand.effort.max_force_N, " + ShortestDecimal(caps.max_force_N) + " N)");
     if (w.tail<3>().norm() > caps.max_torque_Nm * (1 + 1e-12))
-      refuse(where + "a torque of " + ShortestDecimal(w.tail<3>().norm()) +
-             " N m (allowed: at most hand.effort.max_torque_Nm, " + ShortestDecimal(caps.max_torque_Nm) + " N m)");
+      csv.Refuse(where + "a torque of " + ShortestDecimal(w.tail<3>().norm()) +
+                 " N m (allowed: at most hand.effort.max_torque_Nm, " + ShortestDecimal(caps.max_torque_Nm) + " N m)");
     rows->push_back(w);
   }
-  if (rows->empty()) refuse(path + ": no rows (allowed: at least one step)");
+  if (rows->empty()) csv.Refuse(path + ": no rows (allowed: at least one step)");
   return recorded;
 }
 
