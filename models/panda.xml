@@ -36,7 +36,7 @@
 
   <visual>
     <global offwidth="1280" offheight="720"/>
-    <quality offsamples="0"/>
+    <quality offsamples="0" shadowsize="2048"/>
     <headlight ambient="0.25 0.25 0.25" diffuse="0.35 0.35 0.35" specular="0.1 0.1 0.1"/>
   </visual>
 
@@ -49,7 +49,8 @@
   <worldbody>
     <light pos="1 -1 3" dir="-0.3 0.3 -1" diffuse="0.8 0.8 0.8"/>
     <light pos="-1 1 3" dir="0.3 -0.3 -1" diffuse="0.4 0.4 0.4" castshadow="false"/>
-    <geom name="floor" type="plane" size="3 3 0.01" material="floor"/>
+    <!-- The floor is drawn as a grid of its third size: 10 cm (1 cm took 40 % of a frame). -->
+    <geom name="floor" type="plane" size="3 3 0.1" material="floor"/>
     <geom name="mat" type="box" pos="0.3 0 0.001" size="0.8 0.8 0.001" material="mat"/>
     <geom name="wall_back" type="box" pos="-1.5 0 1.25" size="0.02 3 1.25" material="wall"/>
     <geom name="wall_left" type="box" pos="0 1.8 1.25" size="3 0.02 1.25" material="wall"/>

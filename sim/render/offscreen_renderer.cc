@@ -7,6 +7,7 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 #include <lodepng.h>
+#include <malloc.h>
 #include <sys/wait.h>
 
 #include <cerrno>
@@ -59,6 +60,29 @@ constexpr int kWindowSide = 16;
 
 thread_local const void* current_context = nullptr;  // this thread's, as a renderer last made it
 
+// mjr_makeContext (re)loads MuJoCo's process-wide GL function table: contexts
+// are made and freed one at a time. Two threads drawing at once, each in its
+// own context, crashed llvmpipe (Debian 12's Mesa) in one reproduction of a
+// few, inside mjr_render: vfsim renders in parallel with processes instead
+// (tools/paper/paper_figures.cc).
+std::mutex& ContextMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Mesa allocates and frees buffers of a frame's size on every frame; glibc
+// maps and unmaps them each time (blocks above 128 KiB), and the page faults
+// cost a fifth of a video's time under llvmpipe. Kept in the heap instead,
+// once per process (the memory stays with the process, as a renderer keeps
+// drawing frames of the same size).
+void KeepLargeBlocksInHeap() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  });
+}
+
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, const RenderLook& look)
@@ -75,6 +99,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
                                 " (allowed: 50, 100, 150, 200, 250, 300)");
   const OsMesa& gl = LoadOsMesa();
   if (!gl.error.empty()) throw RenderError(gl.error);
+  KeepLargeBlocksInHeap();
+  std::lock_guard<std::mutex> lock(ContextMutex());
   OSMesaContext ctx = gl.create(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!ctx) throw RenderError("OSMesa could not create a context (OSMesaCreateContextExt failed)");
   gl_context_ = ctx;
@@ -112,6 +138,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, co
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
+  std::lock_guard<std::mutex> lock(ContextMutex());
   MakeCurrent();
   mjr_freeContext(&con_);
   mjv_freeScene(&scn_);

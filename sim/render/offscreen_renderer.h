@@ -23,7 +23,7 @@ class RenderError : public std::runtime_error {
 
 // What the scene looks like. The default is the look measured fastest under
 // llvmpipe that still reads clearly (sim/README.md has the measurements):
-// shadows and reflections each cost several times the rest of a frame.
+// shadows cost 2.5 times a plain frame, 4x multisampling 3 times.
 struct RenderLook {
   bool shadows = false;      // the model's shadow-casting lights
   bool reflections = false;  // reflective materials (the floor)

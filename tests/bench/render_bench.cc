@@ -6,8 +6,9 @@
 //     frames per second are taken from two durations, so start-up cancels.
 //     Target: ours >= 0.9x the sample.
 //  2. What the look costs: shadows, reflections, multisampling, each alone.
-//  3. The real-time factor of `vfsim render --video` in the default look at
-//     720p / 30 fps (scene, decor, text, ffmpeg encoding; 8 s of a paper run).
+//  3. The real-time factor of `vfsim render --video` at 720p / 30 fps, in the
+//     default look and with shadows (scene, decor, text, ffmpeg encoding; 8 s
+//     of a paper run).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -155,22 +156,26 @@ int main() {
   const double msaa = OurFps(full, 1280, 720, look, 30);
   std::printf("  %-28s %6.1f fps (%.2fx the time)\n", "+ 4x multisampling", msaa, base / msaa);
 
-  // 3. End to end: a paper run rendered to an MP4 in the default look.
+  // 3. End to end: a paper run rendered to an MP4, default look and shadowed.
   vfsim::Scenario s = vfsim::LoadScenario(VFSIM_SOURCE_DIR "/scenarios/paper/translational.yaml", "autonomous",
                                           {"duration_s=8"});
   const auto robot = vfsim::LoadRobot(s);
-  vfsim::RenderRequest req;
-  req.video_path = (tmp / "bench.mp4").string();
-  req.frame.camera = "translational";
-  const auto t0 = Clock::now();
-  {
-    auto renderer = vfsim::PrepareRender(s, *robot, &req);
-    vfsim::RenderScenario(s, *robot, renderer.get(), req, nullptr);
+  std::printf("\n`vfsim render --video`, 1280x720 at 30 fps, %.0f s of a paper run (>= 1: faster than real time):\n",
+              s.duration_s);
+  for (bool shadowed : {false, true}) {
+    vfsim::RenderRequest req;
+    req.video_path = (tmp / "bench.mp4").string();
+    req.frame.camera = "translational";
+    req.frame.look.shadows = shadowed;
+    const auto t0 = Clock::now();
+    {
+      auto renderer = vfsim::PrepareRender(s, *robot, &req);
+      vfsim::RenderScenario(s, *robot, renderer.get(), req, nullptr);
+    }
+    const double wall = Seconds(t0);
+    std::printf("  %-28s %.1f s, real-time factor %.2f\n", shadowed ? "shadows (--shadows)" : "default look", wall,
+                s.duration_s / wall);
   }
-  const double wall = Seconds(t0);
-  std::printf("\n`vfsim render --video`, 1280x720 at 30 fps, default look: %.1f s simulated in %.1f s, "
-              "real-time factor %.2f (>= 1: faster than real time)\n",
-              s.duration_s, wall, s.duration_s / wall);
   fs::remove_all(tmp);
   return 0;
 }
