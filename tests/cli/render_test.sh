@@ -33,6 +33,11 @@ check "no .part left behind" test ! -e "$work/v.mp4.part"
 check "2 s at the default 30 fps is 60 frames" test "$(frames "$work/v30.mp4")" -eq 60
 
 # A free camera aimed from the command line, and the default workspace camera.
+# --title: the caption at the frame's foot changes, and only it.
+"$vfsim" render "$short" --still "$work/t1.png" --at 1 --size 320x200 --camera side --title "another caption" > /dev/null
+check "--title changes the still" test -s "$work/t1.png" -a -n "$(cmp "$work/s.png" "$work/t1.png" 2>&1)"
+"$vfsim" render "$short" --still "$work/t2.png" --at 1 --size 320x200 --camera side --title "another caption" > /dev/null
+check "the same --title draws the same still" cmp -s "$work/t2.png" "$work/t1.png"
 "$vfsim" render "$short" --still "$work/aim.png" --at 1 --size 160x120 --camera free --look-at 0.62,0,0.55 \
   --distance 0.8 --azimuth 90 --elevation -10 > /dev/null
 check "--camera free --look-at --distance --azimuth --elevation: exit 0" test $? -eq 0

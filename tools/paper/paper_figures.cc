@@ -10,7 +10,15 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+
+#include "controller/number_format.h"
 #include "sim/kinematics.h"
 #include "sim/render/path_plot.h"
 #include "sim/render/plot.h"
@@ -145,15 +153,16 @@ void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std
   log << "  figures/fig10_pivot_path.png\n";
 }
 
-void RenderShots(const std::string& paper_dir, const std::string& fig_dir, const std::string& vid_dir,
-                 std::ostream& log, FigureFiles* files) {
-  // Renders of the set-up (Figs. 1, 4, 9) and a video per experiment, rerun
-  // from the scenarios (same seed, so the same motion as the tables' first run).
-  struct Shot {
-    std::string file, scenario, name, camera, caption;
-    double at_s;  // < 0: a video of the whole run
-  };
-  const std::vector<Shot> shots{
+// Renders of the set-up (Figs. 1, 4, 9) and a video per experiment, rerun
+// from the scenarios (same seed, so the same motion as the tables' first run).
+struct Shot {
+  std::string file, scenario, name, camera, caption;
+  double at_s;  // < 0: a video of the whole run
+};
+
+// In REPORT.md's order; rendered longest first (the pivot's 51 s video).
+const std::vector<Shot>& Shots() {
+  static const std::vector<Shot> shots{
       {"fig1_setup.png", "translational", "autonomous", "overview", "Fig. 1  The set-up: PA10-6C, Mini45, handle", 2},
       {"fig4_translational.png", "translational", "autonomous", "translational",
        "Fig. 4  The translational VF: the allowed line along y", 5},
@@ -164,50 +173,116 @@ void RenderShots(const std::string& paper_dir, const std::string& fig_dir, const
       {"kd_sweep_kd0.9.mp4", "kd_sweep", "", "translational", "k_d sweep, k_d = 0.9: manual compensation from 6 mm",
        -1},
   };
-  for (const Shot& shot : shots) {
-    const bool video = shot.at_s < 0;
-    const Scenario s = LoadScenario(paper_dir + "/" + shot.scenario + ".yaml", shot.name, {});
-    const auto shot_robot = LoadRobot(s);
-    RenderRequest req;
-    req.frame.camera = shot.camera;
-    req.frame.title = shot.caption;
-    if (video) {
-      req.video_path = vid_dir + "/" + shot.file;
-      req.frame.width = 854, req.frame.height = 480;  // small files
-    } else {
-      req.still_path = fig_dir + "/" + shot.file;
-      req.still_at_s = shot.at_s;
-    }
-    auto renderer = PrepareRender(s, *shot_robot, &req);
-    RenderScenario(s, *shot_robot, renderer.get(), req, nullptr);
-    (video ? files->videos : files->figures).emplace_back(shot.caption, (video ? "videos/" : "figures/") + shot.file);
-    log << "  " << (video ? "videos/" : "figures/") << shot.file << "\n";
-  }
+  return shots;
+}
+constexpr int kRenderOrder[] = {4, 5, 3, 0, 1, 2};
+
+// Runs a program (args[0], the rest its arguments) with stdout discarded and
+// stderr to `log`; its exit status, or 128 + the signal that ended it, or
+// -1 if it could not start.
+int RunProgram(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&files, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int err = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (err != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
 }
 
 }  // namespace
 
-FigureFiles WritePaperFigures(const std::string& results_dir, std::ostream& log) {
-  FigureFiles files;
+PaperFigures::PaperFigures(const std::string& results_dir, int jobs, const std::atomic<bool>* stop)
+    : results_dir_(results_dir),
+      fig_tmp_(results_dir + "/figures.part"),
+      vid_tmp_(results_dir + "/videos.part"),
+      stop_(stop),
+      errors_(Shots().size()) {
   // Everything goes to fresh folders beside the final ones, renamed at the end:
   // a machine that cannot render leaves the old figures as they were.
-  const std::string fig_tmp = results_dir + "/figures.part", vid_tmp = results_dir + "/videos.part";
-  fs::remove_all(fig_tmp);
-  fs::remove_all(vid_tmp);
-  struct Cleanup {
-    std::string a, b;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(a, ec);
-      fs::remove_all(b, ec);
-    }
-  } cleanup{fig_tmp, vid_tmp};
-  fs::create_directories(fig_tmp);
-  fs::create_directories(vid_tmp);
+  fs::remove_all(fig_tmp_);
+  fs::remove_all(vid_tmp_);
+  fs::create_directories(fig_tmp_);
+  fs::create_directories(vid_tmp_);
+  const int workers = std::max(1, std::min(jobs, static_cast<int>(Shots().size())));
+  for (int w = 0; w < workers; ++w)
+    workers_.emplace_back([this] {
+      for (;;) {
+        const std::size_t k = next_.fetch_add(1);
+        if (k >= std::size(kRenderOrder)) return;
+        Render(static_cast<std::size_t>(kRenderOrder[k]));
+      }
+    });
+}
+
+// Each shot is `vfsim render` in a process of its own: llvmpipe crashed, one
+// reproduction in a few, with two threads of one process drawing at once
+// (inside mjr_render, the other thread waiting on a Mesa lock). A process
+// is what the renderer is tested as, and its frames are the same.
+void PaperFigures::Render(std::size_t i) {
+  const Shot& shot = Shots()[i];
+  if (stop_ && stop_->load()) {
+    errors_[i] = "interrupted";
+    return;
+  }
+  const bool video = shot.at_s < 0;
+  std::vector<std::string> args{"/proc/self/exe", "render", VFSIM_SOURCE_DIR "/scenarios/paper/" + shot.scenario + ".yaml"};
+  if (!shot.name.empty()) args.insert(args.end(), {"--name", shot.name});
+  args.insert(args.end(), {"--camera", shot.camera, "--title", shot.caption,
+                           // Shadowed: a 720p video with them renders faster
+                           // than real time here (tests/bench/render_bench.cc).
+                           "--shadows"});
+  if (video)
+    args.insert(args.end(), {"--video", vid_tmp_ + "/" + shot.file, "--size", "854x480"});  // small files
+  else
+    args.insert(args.end(), {"--still", fig_tmp_ + "/" + shot.file, "--at", ShortestDecimal(shot.at_s)});
+  const std::string log = fig_tmp_ + "/" + shot.file + ".log";
+  const int status = RunProgram(args, log);
+  if (status != 0) {
+    std::ifstream in(log);
+    std::stringstream why;
+    why << in.rdbuf();
+    errors_[i] = shot.file + ": vfsim render exited with " + std::to_string(status) + ": " + why.str();
+  }
+  std::error_code ec;
+  fs::remove(log, ec);
+}
+
+void PaperFigures::Join() {
+  for (std::thread& t : workers_)
+    if (t.joinable()) t.join();
+}
+
+PaperFigures::~PaperFigures() {
+  next_ = std::size(kRenderOrder);  // no new shot starts; the running ones end with the stop flag or their run
+  Join();
+  std::error_code ec;
+  fs::remove_all(fig_tmp_, ec);
+  fs::remove_all(vid_tmp_, ec);
+}
+
+FigureFiles PaperFigures::Finish(std::ostream& log) {
+  FigureFiles files;
   log << "figures\n";
-  PlotFigures(results_dir, fig_tmp, log, &files);
-  RenderShots(VFSIM_SOURCE_DIR "/scenarios/paper", fig_tmp, vid_tmp, log, &files);
-  for (const auto& [tmp, final_dir] : {std::pair{fig_tmp, results_dir + "/figures"}, std::pair{vid_tmp, results_dir + "/videos"}}) {
+  PlotFigures(results_dir_, fig_tmp_, log, &files);
+  Join();
+  for (std::size_t i = 0; i < Shots().size(); ++i) {
+    const Shot& shot = Shots()[i];
+    if (!errors_[i].empty()) throw RenderError(errors_[i]);
+    const bool video = shot.at_s < 0;
+    (video ? files.videos : files.figures).emplace_back(shot.caption, (video ? "videos/" : "figures/") + shot.file);
+    log << "  " << (video ? "videos/" : "figures/") << shot.file << "\n";
+  }
+  for (const auto& [tmp, final_dir] :
+       {std::pair{fig_tmp_, results_dir_ + "/figures"}, std::pair{vid_tmp_, results_dir_ + "/videos"}}) {
     fs::remove_all(final_dir);
     fs::rename(tmp, final_dir);
   }

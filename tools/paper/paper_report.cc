@@ -332,6 +332,16 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
   const PaperValues paper = ReadPaperValues(PaperValuesPath());
   fs::create_directories(out_dir);
+  // The renders rerun the scenarios on their own threads while the tables run.
+  std::unique_ptr<PaperFigures> renders;
+  std::string render_error;
+  if (figures) {
+    try {
+      renders = std::make_unique<PaperFigures>(out_dir, jobs, stop);
+    } catch (const RenderError& e) {
+      render_error = e.what();
+    }
+  }
   PaperRuns runs = RunPaperMatrix(paper_dir, trials, jobs, out_dir, progress, stop, log);
   const int people = 32;
   std::vector<HumanBand> bands;
@@ -339,14 +349,14 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   for (const HumanBand& b : bands) runs.faults += b.faults;
 
   FigureFiles figs;
-  std::string render_error;
-  if (figures && !(stop && stop->load())) {
+  if (renders && !(stop && stop->load())) {
     try {
-      figs = WritePaperFigures(out_dir, log);
+      figs = renders->Finish(log);
     } catch (const RenderError& e) {
       render_error = e.what();
     }
   }
+  renders.reset();
 
   std::ostringstream md;
   md << "# Reproduction of Castillo-Cruces & Wahrburg (2009)\n\n"
@@ -366,7 +376,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   WriteCalibration(md, paper_dir);
   WriteSensitivity(md, paper_dir, out_dir, figures && render_error.empty(), log);
   if (!figs.videos.empty()) {
-    md << "## Videos\n\nRendered offscreen (OSMesa), 854x480 at 30 fps of simulated time, the scenarios' first "
+    md << "## Videos\n\nRendered offscreen (OSMesa), 854x480 at 30 fps of simulated time, shadowed, the scenarios' first "
           "seed:\n\n";
     for (const auto& [caption, file] : figs.videos) md << "- [" << caption << "](" << file << ")\n";
     md << "\n";

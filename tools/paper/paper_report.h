@@ -15,7 +15,8 @@ namespace vfsim {
 // Runs every experiment into out_dir, renders the figures and videos (if
 // `figures`) and writes out_dir/REPORT.md. Returns false if any run ended in
 // a fault. Throws RenderError after writing the report if this machine could
-// not render.
+// not render. The renders run this program again as `vfsim render`
+// (/proc/self/exe): the figures need the calling program to be vfsim.
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
                     const std::atomic<bool>* stop, std::ostream& log, bool figures = true);
 

@@ -114,8 +114,9 @@ void AddPictureOptions(CLI::App* cmd, Options* o) {
   cmd->add_option("--distance", o->distance, "a free camera's distance from it, m");
   cmd->add_option("--azimuth", o->azimuth, "a free camera's heading about z, deg (default 138: the overview's)");
   cmd->add_option("--elevation", o->elevation, "a free camera's elevation, deg (negative: from above; default -23)");
-  cmd->add_flag("--shadows", o->render.frame.look.shadows, "cast shadows (slow under software GL)");
-  cmd->add_flag("--reflections", o->render.frame.look.reflections, "reflect on the floor (slow likewise)");
+  cmd->add_flag("--shadows", o->render.frame.look.shadows, "cast shadows (about 2.5x the time of a frame under software GL; the reproduction's renders have them)");
+  cmd->add_flag("--reflections", o->render.frame.look.reflections, "reflect on the floor (about 1.15x the time of a frame)");
+  cmd->add_option("--title", o->render.frame.title, "the caption at the frame's foot, after \"vfsim\" (default: the scenario's name)");
 }
 
 // What names the scenario, the same for run, render and sweep.
