@@ -60,7 +60,8 @@ vfsim_gtest(vfsim_calibration_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOU
 vfsim_gtest(vfsim_fault_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/fault_test.cc)
 find_package(SDL2 REQUIRED)
 vfsim_gtest(vfsim_live_tests LABEL unit LIBS vfsim_live SDL2::SDL2 SOURCES tools/stream_test.cc tools/gamepad_test.cc)
-vfsim_gtest(vfsim_arm_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/arm_test.cc tools/replay_test.cc)
+vfsim_gtest(vfsim_arm_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/arm_test.cc tools/replay_test.cc
+  tools/npy_test.cc)
 vfsim_gtest(vfsim_render_tests LABEL render LIBS vfsim_render ${LODEPNG_LIBRARY} SOURCES sim/render_test.cc)
 target_include_directories(vfsim_render_tests PRIVATE ${LODEPNG_INCLUDE_DIR})
 

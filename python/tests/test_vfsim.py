@@ -221,6 +221,30 @@ def spring_file(d, text=SPRING):
     return path
 
 
+class TicksAsNpy(unittest.TestCase):
+    """record.format: npy writes NumPy's own format: np.load reads it, and it
+    holds the doubles the run returned, as ticks.csv does."""
+
+    def test_np_load_reads_the_runs_own_doubles_and_read_ticks_reads_either_format(self):
+        with tempfile.TemporaryDirectory() as d:
+            s = vfsim.load(spring_file(d), set={"record.format": "npy"})
+            r = vfsim.run(s, out=os.path.join(d, "npy"))
+            a = np.load(os.path.join(d, "npy", "ticks.npy"))
+            self.assertEqual(a.dtype, np.float64)
+            self.assertEqual(a.shape, r.array.shape)
+            self.assertTrue(np.array_equal(a.view(np.uint64), r.array.view(np.uint64)))
+            self.assertFalse(os.path.exists(os.path.join(d, "npy", "ticks.csv")))
+            import json
+            with open(os.path.join(d, "npy", "ticks.npy.json")) as f:
+                self.assertEqual(json.load(f)["columns"], r.columns)
+            vfsim.run(vfsim.load(spring_file(d)), out=os.path.join(d, "csv"))
+            from_npy, from_csv = vfsim.read_ticks(os.path.join(d, "npy")), vfsim.read_ticks(os.path.join(d, "csv"))
+            self.assertEqual(list(from_npy), list(from_csv))
+            for c in from_npy:
+                self.assertTrue(np.array_equal(from_npy[c].view(np.uint64), from_csv[c].view(np.uint64)), c)
+            self.assertTrue(np.array_equal(from_csv["mode"], r.ticks["mode"]))  # the law's number, not its name
+
+
 class PythonLawsWithEverything(unittest.TestCase):
     """A Python law gets what a C++ one has: a run folder vfsim plot draws,
     sweeps, renders, and its name in every summary."""

@@ -36,7 +36,7 @@ from ._vfsim import (  # noqa: E402,F401  (the package's interface)
 )
 from . import _vfsim  # noqa: E402
 
-__all__ = ["load", "run", "sweep", "render", "load_plugin", "Run", "Controller", "TickInput", "TickOutput", "DeviationError",
+__all__ = ["load", "run", "sweep", "render", "load_plugin", "read_ticks", "Run", "Controller", "TickInput", "TickOutput", "DeviationError",
            "ActiveLaw", "InputError", "Scenario", "paper_law", "tick_columns", "__version__", "git_commit"]
 
 
@@ -100,6 +100,31 @@ def run(scenario, law=None, out=None, force=False):
     -o` writes (scenario.yaml, ticks.csv, summary.json), new or empty, or
     replaced with force=True if vfsim wrote it; `vfsim plot` draws it."""
     return Run(*_vfsim.run(scenario, law, "" if out is None else str(out), force))
+
+
+_MODES = {"none": 0.0, "manual": 1.0, "autonomous": 2.0}  # ActiveLaw's values, as ticks.npy writes them
+
+
+def read_ticks(run_dir):
+    """A run folder's ticks as {column: NumPy array}, whichever record.format
+    wrote them: ticks.npy (np.load, the names from ticks.npy.json) or
+    ticks.csv (mode as its ActiveLaw value, as in ticks.npy). The same
+    doubles either way."""
+    import numpy as np
+
+    npy = os.path.join(str(run_dir), "ticks.npy")
+    if os.path.exists(npy):
+        with open(npy + ".json") as f:
+            columns = json.load(f)["columns"]
+        a = np.load(npy)
+    else:
+        path = os.path.join(str(run_dir), "ticks.csv")
+        with open(path) as f:
+            columns = f.readline().strip().split(",")
+            mode = columns.index("mode")
+            a = np.loadtxt(f, delimiter=",", ndmin=2,
+                           converters={mode: lambda s: _MODES.get(s if isinstance(s, str) else s.decode(), float("nan"))})
+    return {c: a[:, i] for i, c in enumerate(columns)}
 
 
 def render(scenario, law=None, video=None, still=None, at=-1, size="1280x720", fps=30, camera="workspace"):

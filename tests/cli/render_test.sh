@@ -150,7 +150,7 @@ bad_plot() {  # bad_plot "what" "expected message" args...
 }
 bad_plot "no such folder" "$work/absent: no such folder" "$work/absent" -o "$work/bp1.png"
 "$vfsim" run "$short" --set record.ticks=false -o "$work/p_noticks" > /dev/null
-bad_plot "a run without ticks.csv" "no ticks.csv (allowed: a run folder recorded with record.ticks: true" \
+bad_plot "a run without ticks.csv" "no ticks.csv or ticks.npy (allowed: a run folder recorded with record.ticks: true" \
   "$work/p_noticks" -o "$work/bp2.png"
 bad_plot "not a .png" "not a .png file name (allowed: *.png)" "$work/p_none" -o "$work/bp3.jpg"
 bad_plot "an unknown kind" "--kind: speed not in {error,force,mode,orientation,position}" "$work/p_none" -o "$work/bp4.png" --kind speed

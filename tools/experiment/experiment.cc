@@ -70,9 +70,11 @@ RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std
   fs::create_directories(dir);
   WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
   RunOutcome out;
-  if (!s.record_ticks) fs::remove(dir + "/ticks.csv");  // no stale log beside a new summary
+  const std::string ticks = dir + "/" + TicksFileName(s.record_format);
+  for (const char* stale : {"/ticks.csv", "/ticks.npy", "/ticks.npy.json"})  // no stale log beside a new summary
+    if (!s.record_ticks || ticks != dir + stale) fs::remove(dir + stale);  // TickLog writes the sidecar anew
   {
-    TickLog log(s.record_ticks ? dir + "/ticks.csv" : "", s.robot_names.joints);
+    TickLog log(s.record_ticks ? ticks : "", s.robot_names.joints);
     ClosedLoop loop = MakeClosedLoop(s, robot, law ? law->make(given) : nullptr);
     TeeSink tee(&log, also);
     out.result = loop.Run(s.duration_s, &tee, stop);

@@ -20,6 +20,8 @@
 
 namespace vfsim {
 
+namespace fs = std::filesystem;
+
 void RunMetrics::Add(const TickRecord& r) {
   const double pos_mm = r.error.pos_m * 1e3;
   const double ori_deg = r.error.ori_rad * 180 / kPi;
@@ -41,24 +43,69 @@ void RunMetrics::Add(const TickRecord& r) {
   max_true_ori_deg = std::max(max_true_ori_deg, true_ori_deg);
 }
 
-TickLog::TickLog(const std::string& csv_path, const std::vector<std::string>& joints)
-    : path_(csv_path), layout_(joints) {
-  if (csv_path.empty()) return;
+std::string NpyHeader(long rows, int columns) {
+  // Magic, version 1.0, the header's length (little-endian), then a Python
+  // dict literal padded with spaces and ended by a newline.
+  std::string dict = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(rows) + ", " +
+                     std::to_string(columns) + "), }";
+  std::string h = std::string("\x93NUMPY\x01\x00", 8);
+  const std::size_t len = kNpyHeaderBytes - 10;
+  h += static_cast<char>(len & 0xff);
+  h += static_cast<char>(len >> 8);
+  dict.resize(len - 1, ' ');
+  return h + dict + "\n";
+}
+
+std::string TicksFileName(const std::string& record_format) {
+  return record_format == "npy" ? "ticks.npy" : "ticks.csv";
+}
+
+std::string FindTicks(const std::string& run_dir) {
+  for (const char* name : {"ticks.csv", "ticks.npy"})
+    if (fs::exists(fs::path(run_dir) / name)) return (fs::path(run_dir) / name).string();
+  return "";
+}
+
+namespace {
+
+bool EndsWithNpy(const std::string& path) { return path.size() > 4 && path.compare(path.size() - 4, 4, ".npy") == 0; }
+
+}  // namespace
+
+TickLog::TickLog(const std::string& path, const std::vector<std::string>& joints)
+    : path_(path), layout_(joints), npy_(EndsWithNpy(path)) {
+  if (path.empty()) return;
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "ticks.npy is written as '<f8', the machine's doubles");
+  if (npy_) {  // the columns' names beside it, as ticks.csv's header says them
+    nlohmann::ordered_json side = {{"format", "vfsim ticks.npy v1"},
+                                   {"columns", layout_.names()},
+                                   {"mode", {{"none", 0}, {"manual", 1}, {"autonomous", 2}}}};
+    WriteTextFile(path + ".json", side.dump(2) + "\n");
+  }
   errno = 0;
-  file_ = std::fopen(csv_path.c_str(), "w");
-  if (!file_) CannotWrite(csv_path);
+  file_ = std::fopen(path.c_str(), "wb");
+  if (!file_) CannotWrite(path);
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
-  std::fputs(layout_.header().c_str(), file_);
+  if (npy_) std::fwrite(NpyHeader(0, layout_.count()).data(), 1, kNpyHeaderBytes, file_);
+  else std::fputs(layout_.header().c_str(), file_);
 }
 
 TickLog::~TickLog() {
-  if (file_) std::fclose(file_);  // unwinding: the error that got here is the one to report
+  if (!file_) return;  // unwinding: the error that got here is the one to report
+  if (npy_ && std::fseek(file_, 0, SEEK_SET) == 0)  // the rows up to here, readable
+    std::fwrite(NpyHeader(rows_, layout_.count()).data(), 1, kNpyHeaderBytes, file_);
+  std::fclose(file_);
 }
 
 void TickLog::Close() {
   if (!file_) return;
   std::FILE* f = std::exchange(file_, nullptr);
-  const bool failed = std::ferror(f) != 0;
+  errno = 0;
+  if (npy_ && (std::fseek(f, 0, SEEK_SET) != 0 ||
+               std::fwrite(NpyHeader(rows_, layout_.count()).data(), 1, kNpyHeaderBytes, f) != kNpyHeaderBytes) &&
+      !write_errno_)
+    write_errno_ = errno ? errno : EIO;
+  const bool failed = std::ferror(f) != 0 || write_errno_ != 0;
   errno = 0;
   if (std::fclose(f) != 0 || failed) {
     if (failed && write_errno_) errno = write_errno_;  // why the first write during the run failed
@@ -71,6 +118,13 @@ void TickLog::OnTick(const TickRecord& r) {
   if (!file_) return;
   values_.resize(static_cast<std::size_t>(layout_.count()));
   layout_.Values(r, values_.data());
+  ++rows_;
+  if (npy_) {  // the row as it is in memory: the same doubles, no formatting
+    errno = 0;
+    if (std::fwrite(values_.data(), sizeof(double), values_.size(), file_) != values_.size() && !write_errno_)
+      write_errno_ = errno;
+    return;
+  }
   // A line at a time, each value as the shortest text that reads back as the
   // same double (at most 24 characters, and the mode's name: the buffer holds
   // any line): ticks.csv holds the run's numbers exactly.
@@ -90,7 +144,52 @@ void TickLog::OnTick(const TickRecord& r) {
   if (std::fwrite(first, 1, n, file_) != n && !write_errno_) write_errno_ = errno;
 }
 
+namespace {
+
+// ticks.npy as ReadTicks returns it: the header checked against what
+// TickLog writes (float64, C order, two dimensions), the names from the
+// sidecar.
+std::map<std::string, std::vector<double>> ReadNpyTicks(const std::string& path) {
+  const auto bad = [&](const std::string& why) { return std::runtime_error(path + ": " + why); };
+  std::ifstream side(path + ".json");
+  if (!side) throw bad("no " + fs::path(path).filename().string() + ".json beside it (the column names)");
+  std::vector<std::string> names;
+  try {
+    names = nlohmann::json::parse(side).at("columns").get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw bad(std::string("its .json: ") + e.what());
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw bad("cannot read (was the run recorded with record.ticks?)");
+  char pre[10];
+  if (!in.read(pre, 10) || std::string(pre, 6) != "\x93NUMPY" || pre[6] != 1)
+    throw bad("not a version 1 .npy file");
+  const std::size_t len = static_cast<unsigned char>(pre[8]) | static_cast<unsigned char>(pre[9]) << 8;
+  std::string dict(len, '\0');
+  if (!in.read(dict.data(), static_cast<std::streamsize>(len))) throw bad("its header is cut short");
+  const std::size_t at = dict.find("'shape': (");
+  long rows = -1, cols = -1;
+  if (dict.find("'descr': '<f8'") == std::string::npos || dict.find("'fortran_order': False") == std::string::npos ||
+      at == std::string::npos || std::sscanf(dict.c_str() + at, "'shape': (%ld, %ld)", &rows, &cols) != 2)
+    throw bad("not float64 rows in C order (allowed: what record.format: npy writes)");
+  if (cols != static_cast<long>(names.size()))
+    throw bad(std::to_string(cols) + " columns, its .json names " + std::to_string(names.size()));
+  std::vector<double> data(static_cast<std::size_t>(rows * cols));
+  if (!in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(double))))
+    throw bad("fewer rows than its header says");
+  std::map<std::string, std::vector<double>> out;
+  for (long c = 0; c < cols; ++c) {
+    std::vector<double>& v = out[names[static_cast<std::size_t>(c)]];
+    v.reserve(static_cast<std::size_t>(rows));
+    for (long r = 0; r < rows; ++r) v.push_back(data[static_cast<std::size_t>(r * cols + c)]);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {
+  if (EndsWithNpy(path)) return ReadNpyTicks(path);
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot read (was the run recorded with record.ticks?)");
   std::string line;

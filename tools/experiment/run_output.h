@@ -35,16 +35,28 @@ struct RunMetrics {
 };
 
 
-// A ticks.csv by column; `mode` as its ActiveLaw number (0 none, 1 manual,
-// 2 autonomous), any other text as NaN. Throws std::runtime_error naming the
-// file if it cannot be read.
+// A ticks.csv or ticks.npy (with its ticks.npy.json) by column; `mode` as its
+// ActiveLaw number (0 none, 1 manual, 2 autonomous), any other text in a CSV as
+// NaN. Throws std::runtime_error naming the file if it cannot be read.
 std::map<std::string, std::vector<double>> ReadTicks(const std::string& path);
 
-// A TickSink that streams ticks.csv (if path is not empty) and keeps metrics.
+// The ticks file a scenario records, by record.format: "ticks.csv" or "ticks.npy".
+std::string TicksFileName(const std::string& record_format);
+// A run folder's ticks file, whichever format it was recorded in; "" if none.
+std::string FindTicks(const std::string& run_dir);
+
+// The .npy format (NumPy's format.rst, version 1.0) of float64 rows: its
+// header for `rows` rows of `columns`, padded to kNpyHeaderBytes so that it can
+// be rewritten in place once the number of rows is known.
+inline constexpr std::size_t kNpyHeaderBytes = 128;
+std::string NpyHeader(long rows, int columns);
+
+// A TickSink that streams the ticks (if path is not empty) and keeps metrics:
+// ticks.csv, or with a path ending in .npy, ticks.npy and ticks.npy.json.
 class TickLog : public TickSink {
  public:
   // `joints`: the arm's joint names, for the per-joint columns.
-  explicit TickLog(const std::string& csv_path, const std::vector<std::string>& joints = RobotNames{}.joints);
+  explicit TickLog(const std::string& path, const std::vector<std::string>& joints = RobotNames{}.joints);
   ~TickLog() override;
   TickLog(const TickLog&) = delete;
   TickLog& operator=(const TickLog&) = delete;
@@ -63,6 +75,8 @@ class TickLog : public TickSink {
   std::vector<double> values_;  // one tick's columns (tools/experiment/tick_columns.h)
   std::vector<char> line_;      // their text
   int write_errno_ = 0;         // errno of the first write that failed
+  bool npy_ = false;            // .npy rows instead of CSV lines
+  long rows_ = 0;               // rows written
 };
 
 // What a summary line must say beyond the status: "" for a clean run; for a

@@ -76,12 +76,12 @@ const std::map<std::string, std::vector<Quantity>>& Kinds() {
 }
 
 Ticks ReadRun(const fs::path& dir) {
-  const fs::path csv = dir / "ticks.csv";
-  if (!fs::exists(csv))
-    throw InputError(dir.string() + ": no ticks.csv (allowed: a run folder recorded with record.ticks: true, "
-                     "or a sweep folder)");
-  Ticks t = ReadTicks(csv.string());
-  if (t["t"].empty()) throw InputError(csv.string() + ": no ticks (allowed: a run that ran at least one tick)");
+  const std::string file = FindTicks(dir.string());
+  if (file.empty())
+    throw InputError(dir.string() + ": no ticks.csv or ticks.npy (allowed: a run folder recorded with record.ticks: "
+                     "true, or a sweep folder)");
+  Ticks t = ReadTicks(file);
+  if (t["t"].empty()) throw InputError(file + ": no ticks (allowed: a run that ran at least one tick)");
   return t;
 }
 
@@ -114,7 +114,7 @@ std::vector<Source> ReadSources(const std::vector<std::string>& dirs) {
     for (const SweepPoint& p : points) {
       const std::vector<std::string>& values = p.values;
       const fs::path run = dir / p.dir_name;
-      if (!fs::exists(run / "ticks.csv")) continue;  // another shard's, or not run
+      if (FindTicks(run.string()).empty()) continue;  // another shard's, or not run
       if (!groups.count(values)) {
         std::string name;
         for (std::size_t c = 0; c < columns.size() && c < values.size(); ++c)

@@ -375,6 +375,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     s.resolved["hand"]["replay"]["file"] = fs::absolute(path).lexically_normal().string();
   }
   s.record_ticks = f.record_ticks;
+  s.record_format = f.record_format;
   s.robot = robot;
   return s;
 }

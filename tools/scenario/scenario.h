@@ -60,6 +60,7 @@ struct Scenario {
   std::optional<HandSpec> hand;
   LoopConfig loop;
   bool record_ticks = true;
+  std::string record_format = "csv";  // "csv": ticks.csv; "npy": ticks.npy and ticks.npy.json
 
   YAML::Node resolved;       // every field, defaults filled: scenario.yaml
   // The model, loaded once while checking the scenario (the EE->TCP transform

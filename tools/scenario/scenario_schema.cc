@@ -486,7 +486,13 @@ void Serialize(Archive* a, ScenarioFields* s) {
                 "of them (sustained, not a step's transient)");
     });
   });
-  a->Child("record", "", [&](Archive* r) { r->Bool("ticks", &s->record_ticks, "write `ticks.csv`"); });
+  a->Child("record", "", [&](Archive* r) {
+    r->Bool("ticks", &s->record_ticks, "write the ticks, one row per 200 Hz tick (`vfsim schema --ticks`)");
+    r->Choice("format", &s->record_format, {"csv", "npy"},
+              "`csv`: ticks.csv, each number the shortest text that reads back as the same double; `npy`: "
+              "ticks.npy, NumPy's .npy of float64 rows (mode as 0 none, 1 manual, 2 autonomous; `np.load` reads it), "
+              "the column names in ticks.npy.json; the same numbers, 2.3x smaller, read about 100x faster (README, Benchmarks)");
+  });
   a->Child("faults", "", [&](Archive* f) { Serialize(f, &s->loop.inject); });
 }
 

@@ -50,6 +50,7 @@ struct ScenarioFields {
   LoopConfig loop;
   std::string track_csv;  // target.motion.track_csv, as written (read by the loader)
   bool record_ticks = true;
+  std::string record_format = "csv";  // record.format: csv or npy
 
   // The paper's TCP at the target (Sec. 5.1) and an IK seed on its branch.
   static PoseFields PaperTarget();
