@@ -119,6 +119,7 @@ loop:
     window_s: 0.5
 record:
   ticks: true
+  format: csv
 faults:
   sensor_nan_at_s: -1
   qvel_nan_at_s: -1
