@@ -96,7 +96,7 @@ bool Usable(const LoopConfig& c, const mjModel* m) {
   const double physics = 1.0 / m->opt.timestep;
   const TargetMotion& tm = c.target_motion;
   return WholeHz(physics) && WholeHz(c.control_rate_hz) && c.control_rate_hz <= physics + 0.5 &&
-         IsNonNegative(c.settle_s) && IsNonNegative(c.fault_stop_s) && IsPositive(c.servo.bandwidth_hz) &&
+         IsNonNegative(c.settle_s) && IsNonNegative(c.fault_stop_s) && std::isfinite(c.stop_after_script_s) && IsPositive(c.servo.bandwidth_hz) &&
          IsNonNegative(c.servo.integral_corner_hz) && c.servo.velocity_scale_error >= 0 &&
          c.servo.velocity_scale_error < 1 && c.servo.velocity_offset_fraction >= 0 &&
          c.servo.velocity_offset_fraction < 1 && IsPositive(c.bound_pos_m) && IsPositive(c.bound_ori_rad) &&
@@ -441,6 +441,7 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
   const long total = std::lround(duration_s * steps_per_s_);
   long tick = 0;
   TickRecord rec;
+  double script_done_t = -1;  // run time at which the hand's script finished (-1: not yet)
   for (long n = 0; result.status == RunStatus::kCompleted && n < total; ++n) {
     const double t = static_cast<double>(n) / steps_per_s_;
     // Tick k runs on the first step n with n / steps_per_s >= k / ticks_per_s.
@@ -448,6 +449,10 @@ RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<b
     if (tick_due && stop && stop->load()) {
       result.status = RunStatus::kInterrupted;
       break;
+    }
+    if (tick_due && hand_ && config_.stop_after_script_s >= 0) {  // a run as long as the hand's motion
+      if (script_done_t < 0 && hand_->script_time_s() >= hand_->duration_s() - 1e-9) script_done_t = t;
+      if (script_done_t >= 0 && t >= script_done_t + config_.stop_after_script_s - 1e-9) break;
     }
     rec.tick = tick;
     rec.t_s = -1;  // set by the tick, if the step got that far

@@ -123,6 +123,10 @@ struct LoopConfig {
   double control_rate_hz = 200;  // the outer loop (Sec. 5)
   double settle_s = 0.1;         // before the clock starts: the servo settles...
   double fault_stop_s = 0.5;     // after a fault: zero velocity command, hand off, for this long
+  // >= 0: the run ends this long after the hand's script finished (its clock
+  // runs slower while the hand waits for the tool), duration_s then the
+  // longest it may last; < 0: the run lasts duration_s.
+  double stop_after_script_s = -1;
   // Physics steps between a tick's command and the servo acting on it
   // (CommandDelay); 0: the same step. The paper's arm: sim/README.md.
   int command_delay_steps = 0;

@@ -33,6 +33,14 @@ Vec3 Perpendicular(const Vec3& v, const Vec3& axis) {
 
 }  // namespace
 
+double ScriptDuration(const std::vector<HandSegment>& script, double pace) {
+  double total = 0;
+  for (const HandSegment& s : script)
+    total += s.motion == HandMotion::kStroke || s.motion == HandMotion::kRotate ? SegmentDuration(s) / pace
+                                                                               : SegmentDuration(s);
+  return total;
+}
+
 bool Usable(const HandSegment& s) {
   switch (s.motion) {
     case HandMotion::kHold:

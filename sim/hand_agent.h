@@ -101,6 +101,9 @@ struct HandPerception {
 // finite. The agent's constructor demands it (InvariantError); the scenario
 // loader refuses a file's segment that is not, naming its key.
 bool Usable(const HandSegment& segment);
+// A script's length on its own clock at a pace (its strokes' and rotations'
+// speeds times pace; holds and pushes as given), before any trial's variation.
+double ScriptDuration(const std::vector<HandSegment>& script, double pace = 1);
 // The same for the rest of a hand: springs > 0, damping, imperfections and
 // thresholds >= 0, frequency bands 0 < min <= max, variation < 1, efforts
 // > 0, a wrist share in [0, 1], a non-zero bias direction.

@@ -255,6 +255,40 @@ TEST(Laws, TheSummaryLineFlagsAStalledOrUnfinishedHandScript) {
   EXPECT_EQ(short_note.find("STALLED"), std::string::npos) << short_note;
 }
 
+// loop.stop_after_script_s: the run lasts the hand's whole motion and then the
+// hold, whatever its clock did on the way, duration_s only capping it.
+TEST(Laws, ARunCanLastItsHandsWholeMotionThenAHold) {
+  const auto run = [](const std::string& hand, double stop_after_s, double duration_s) {
+    const Scenario s = LoadScenario(
+        WriteTestFile("whole.yaml",
+                      "fixture:\n  units: [{kind: linear, frame: base, direction: [0, 1, 0]}]\n"
+                      "control: {mode: autonomous, c_V: 0}\nduration_s: " + ShortestDecimal(duration_s) +
+                      "\nloop: {stop_after_script_s: " + ShortestDecimal(stop_after_s) + "}\nhand:\n" + hand),
+        "", {});
+    return RunInMemory(s, *LoadRobot(s)).result;
+  };
+  // A 40 mm stroke along the line at 0.04 m/s: 3.14 s of script, then 0.5 s.
+  const std::string stroke = "  script: [{stroke: {direction: [0, 1, 0], amplitude_mm: 40, speed_mps: 0.04}}]\n";
+  const RunResult free = run(stroke, 0.5, 30);
+  ASSERT_EQ(free.status, RunStatus::kCompleted) << free.fault_detail;
+  EXPECT_TRUE(free.hand_script_finished());
+  EXPECT_NEAR(free.sim_time_s, free.hand_script_length_s + 0.5, 0.3) << "the run did not end at the hold's end";
+  // The same hand with a soft grip and a short lead cannot push the tool at
+  // its pace (at most 3 N of spring, 150 N/m over 20 mm, against the 8 N the
+  // admittance asks for the stroke's 40 mm/s): its clock waits, and the run
+  // waits with it.
+  const std::string soft =
+      stroke + "  impedance: {stiffness_N_per_m: 150}\n  effort: {max_lead_mm: 20}\n";
+  const RunResult slow = run(soft, 0.5, 60);
+  ASSERT_EQ(slow.status, RunStatus::kCompleted) << slow.fault_detail;
+  EXPECT_TRUE(slow.hand_script_finished()) << slow.hand_script_s << " of " << slow.hand_script_length_s;
+  EXPECT_GT(slow.sim_time_s, 1.5 * (slow.hand_script_length_s + 0.5)) << "the hand never waited";
+  EXPECT_LT(slow.sim_time_s, 60) << "the run did not end after the motion";
+  // Without it, the same hand in a run of the script's length ends unfinished.
+  const RunResult cut = run(soft, -1, free.sim_time_s);
+  EXPECT_FALSE(cut.hand_script_finished());
+}
+
 // The scenario's twist limit (0.05 m/s by default) holds under any law.
 TEST(Laws, TheSafetyNetHoldsALawThatCommandsOneMetrePerSecond) {
   Ticks ticks;

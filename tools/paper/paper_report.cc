@@ -293,8 +293,9 @@ void WriteHumanRange(std::ostream& md, const PaperValues& paper, const std::vect
      << "The paper reports one trial of one person. The predicted rows run again over every hand parameter's "
         "documented human range (the `human` ranges of `scenarios/README.md`'s field table): a seeded Latin "
         "hypercube of " << samples << " people, one trial each, robot and sensor as fitted, each run as long as the "
-        "person's pace makes the motion and its hold (duration_s / pace). Each cell's 5–95 % band "
-        "over them, beside the paper's value.\n\n"
+        "person needs for the whole motion (a hand whose grip cannot push the tool at its pace waits for it), "
+        "then the paper's hold at the person's pace (`loop.stop_after_script_s`), at most 4 times the paper's run "
+        "at that pace. Each cell's 5–95 % band over them, beside the paper's value.\n\n"
      << "| row | metric | paper | sim (the fit, mean of the seeds) | 5 % | median | 95 % | paper inside the band | "
         "within 2× or inside |\n|---|---|---|---|---|---|---|---|---|\n";
   int met = 0, cells = 0;

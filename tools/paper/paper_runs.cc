@@ -134,6 +134,10 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
   return runs;
 }
 
+namespace {
+constexpr double kLongest = 4;  // the human range's runs: at most this many times the paper's, at the person's pace
+}  // namespace
+
 std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, int jobs, const std::string& out_dir,
                                      bool progress, const std::atomic<bool>* stop, std::ostream& log) {
   SweepOptions options;
@@ -157,17 +161,25 @@ std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, 
     spec.sets = {"record.ticks=false"};
     spec.design = design;
     spec.trials = 1;
-    // Each person makes the whole motion at their own pace, and the hold
-    // after it in the same proportion: the run lasts duration_s / pace (a
-    // fixed duration_s cut the slower third of the range off mid-script).
-    const double duration_s = LoadScenario(spec.file, spec.name, spec.sets).duration_s;
-    spec.derive = [duration_s, &design](const SweepPoint& p) {
+    // Each person makes the whole motion, and the hold after it at their own
+    // pace: the run ends hold / pace after their script has finished (a fixed
+    // duration_s cut the slower third of the range off mid-script; duration_s
+    // / pace still cut off the people whose grip could not push the tool at
+    // their pace, who wait for it), and lasts at most kLongest times the
+    // paper's run at their pace.
+    const Scenario base = LoadScenario(spec.file, spec.name, spec.sets);
+    if (!base.hand) throw std::logic_error(spec.file + ": the human range needs a hand");
+    const double hold_s = std::max(0.0, base.duration_s - ScriptDuration(base.hand->script));
+    spec.derive = [&base, hold_s, &design](const SweepPoint& p) {
       // The design's values are the point's last ones, in the bounds' order.
       const std::size_t first = p.values.size() - design.bounds.size();
       for (std::size_t k = 0; k < design.bounds.size(); ++k)
-        if (design.bounds[k].key == "hand.pace")
-          return std::vector<Override>{{"(the human-range study)",
-                                        "duration_s=" + ShortestDecimal(duration_s / std::stod(p.values[first + k]))}};
+        if (design.bounds[k].key == "hand.pace") {
+          const double pace = std::stod(p.values[first + k]);
+          return std::vector<Override>{
+              {"(the human-range study)", "duration_s=" + ShortestDecimal(kLongest * base.duration_s / pace)},
+              {"(the human-range study)", "loop.stop_after_script_s=" + ShortestDecimal(hold_s / pace)}};
+        }
       throw std::logic_error("the human range has no hand.pace");
     };
     const SweepResult result = RunSweep(spec, options, out_dir + "/" + g.dir);

@@ -461,6 +461,9 @@ void Serialize(Archive* a, ScenarioFields* s) {
     l->Number("control_rate_hz", &c.control_rate_hz, 1, 1538, "Hz",
               "the admittance controller; a whole number of Hz up to the physics rate");
     l->Number("settle_s", &c.settle_s, 0, 10, "s", "the arm settles before the tare");
+    l->Number("stop_after_script_s", &c.stop_after_script_s, -1, 36000, "s (-1: never)",
+              "the run ends this long after the hand's script finished (a hand that waits for the tool makes its "
+              "whole motion), `duration_s` then the longest it may last; -1: the run lasts `duration_s`");
     l->Number("fault_stop_s", &c.fault_stop_s, 0, 10, "s",
               "after a fault, the servo holds zero velocity this long with the hand let go (not logged as ticks; "
               "`fault.stop` in the summary says how the arm stopped)");
