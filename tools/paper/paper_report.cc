@@ -321,9 +321,11 @@ void WriteHumanRange(std::ostream& md, const PaperValues& paper, const std::vect
         runs_in_all += static_cast<int>(b.pos_mm.size()) + b.faults;
   md << "\n**Predicted cells within 2× of the paper or inside their human-range band: " << met << " of " << cells
      << ".** Runs of the study that faulted: " << faults << "; that rang: " << ringing << ". Runs whose hand did not "
-     << "finish its script within the run: " << unfinished << " of " << runs_in_all << ", " << stalled
-     << " of them because its script's clock stalled (the hand waiting for a tool that lags it by its lead limit); "
-        "their errors are over the part of the motion they made.\n\n";
+     << "finish its script within the run: " << unfinished << " of " << runs_in_all;
+  if (unfinished > 0)
+    md << ", " << stalled << " of them because its script's clock stalled (the hand waiting for a tool that lags it "
+          "by its lead limit, to the run's cap); their errors are over the part of the motion they made";
+  md << ".\n\n";
 }
 
 }  // namespace
