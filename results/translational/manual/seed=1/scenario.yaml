@@ -109,6 +109,7 @@ servo:
 loop:
   control_rate_hz: 200
   settle_s: 0.1
+  stop_after_script_s: -1
   fault_stop_s: 0.5
   command_delay_steps: 11
   null_space_gain_per_s: 1

@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: autonomous
-duration_s: 48.57081338645844
+duration_s: 194.28325354583376
 seed: 1
 robot:
   model: pa10.xml
@@ -104,6 +104,7 @@ servo:
 loop:
   control_rate_hz: 200
   settle_s: 0.1
+  stop_after_script_s: 5.486659829626831
   fault_stop_s: 0.5
   command_delay_steps: 11
   null_space_gain_per_s: 1

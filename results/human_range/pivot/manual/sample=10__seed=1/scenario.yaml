@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: manual
-duration_s: 52.673635010784004
+duration_s: 210.69454004313602
 seed: 1
 robot:
   model: pa10.xml
@@ -104,6 +104,7 @@ servo:
 loop:
   control_rate_hz: 200
   settle_s: 0.1
+  stop_after_script_s: 5.950123070713656
   fault_stop_s: 0.5
   command_delay_steps: 11
   null_space_gain_per_s: 1

@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: manual
-duration_s: 62.160342214408125
+duration_s: 248.6413688576325
 seed: 1
 robot:
   model: pa10.xml
@@ -104,6 +104,7 @@ servo:
 loop:
   control_rate_hz: 200
   settle_s: 0.1
+  stop_after_script_s: 7.021761194527073
   fault_stop_s: 0.5
   command_delay_steps: 11
   null_space_gain_per_s: 1

@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: autonomous
-duration_s: 23.86895325677645
+duration_s: 95.4758130271058
 seed: 1
 robot:
   model: pa10.xml
@@ -109,6 +109,7 @@ servo:
 loop:
   control_rate_hz: 200
   settle_s: 0.1
+  stop_after_script_s: 2.238223968209027
   fault_stop_s: 0.5
   command_delay_steps: 11
   null_space_gain_per_s: 1

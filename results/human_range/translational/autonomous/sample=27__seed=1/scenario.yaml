@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: autonomous
-duration_s: 19.11135329432575
+duration_s: 76.445413177303
 seed: 1
 robot:
   model: pa10.xml
@@ -109,6 +109,7 @@ servo:
 loop:
   control_rate_hz: 200
   settle_s: 0.1
+  stop_after_script_s: 1.7920973973220369
   fault_stop_s: 0.5
   command_delay_steps: 11
   null_space_gain_per_s: 1

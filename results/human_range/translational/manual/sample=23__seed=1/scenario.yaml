@@ -2,7 +2,7 @@
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: manual
-duration_s: 18.86201390640783
+duration_s: 75.44805562563133
 seed: 1
 robot:
   model: pa10.xml
@@ -109,6 +109,7 @@ servo:
 loop:
   control_rate_hz: 200
   settle_s: 0.1
+  stop_after_script_s: 1.7687165063272459
   fault_stop_s: 0.5
   command_delay_steps: 11
   null_space_gain_per_s: 1
