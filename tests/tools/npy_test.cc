@@ -107,6 +107,16 @@ TEST(TicksNpy, AFileCutShortOrWithoutItsNamesIsRefusedByName) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("fewer rows than its header says"), std::string::npos) << e.what();
   }
+  std::string huge = bytes;  // a header that claims more rows than any file holds
+  const std::size_t at = huge.find("'shape': (");
+  huge.replace(at, huge.find(',', at) - at, "'shape': (999999999999");
+  std::ofstream(path, std::ios::binary) << huge;
+  try {
+    ReadTicks(path);
+    ADD_FAILURE() << "a header claiming too many rows was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fewer rows than its header says"), std::string::npos) << e.what();
+  }
   fs::remove(path + ".json");
   try {
     ReadTicks(path);

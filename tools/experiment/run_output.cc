@@ -174,6 +174,9 @@ std::map<std::string, std::vector<double>> ReadNpyTicks(const std::string& path)
     throw bad("not float64 rows in C order (allowed: what record.format: npy writes)");
   if (cols != static_cast<long>(names.size()))
     throw bad(std::to_string(cols) + " columns, its .json names " + std::to_string(names.size()));
+  const std::uintmax_t data_bytes = fs::file_size(path) - 10 - len;
+  if (rows < 0 || cols <= 0 || static_cast<std::uintmax_t>(rows) > data_bytes / (8 * static_cast<std::uintmax_t>(cols)))
+    throw bad("fewer rows than its header says");
   std::vector<double> data(static_cast<std::size_t>(rows * cols));
   if (!in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(double))))
     throw bad("fewer rows than its header says");
