@@ -19,13 +19,6 @@
 namespace vfsim {
 namespace {
 
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A person in code: a spring from the grip to a point that moves along base
 // y and, half as fast, along x (across a line fixture along y), plus `push_N`
 // straight down.

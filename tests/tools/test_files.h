@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,14 @@ inline std::string WriteTestFile(const std::string& name, const std::string& tex
   const std::string path = TestDir() + "/" + name;
   std::ofstream(path) << text;
   return path;
+}
+
+// A file's bytes ("" if it cannot be read).
+inline std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 // The message LoadScenario refuses the file with ("" if it loads).

@@ -90,10 +90,14 @@ TickLog::TickLog(const std::string& path, const std::vector<std::string>& joints
   else std::fputs(layout_.header().c_str(), file_);
 }
 
+bool TickLog::FinishNpyHeader(std::FILE* f) const {
+  return std::fseek(f, 0, SEEK_SET) == 0 &&
+         std::fwrite(NpyHeader(rows_, layout_.count()).data(), 1, kNpyHeaderBytes, f) == kNpyHeaderBytes;
+}
+
 TickLog::~TickLog() {
   if (!file_) return;  // unwinding: the error that got here is the one to report
-  if (npy_ && std::fseek(file_, 0, SEEK_SET) == 0)  // the rows up to here, readable
-    std::fwrite(NpyHeader(rows_, layout_.count()).data(), 1, kNpyHeaderBytes, file_);
+  if (npy_) FinishNpyHeader(file_);  // the rows up to here, readable
   std::fclose(file_);
 }
 
@@ -101,10 +105,7 @@ void TickLog::Close() {
   if (!file_) return;
   std::FILE* f = std::exchange(file_, nullptr);
   errno = 0;
-  if (npy_ && (std::fseek(f, 0, SEEK_SET) != 0 ||
-               std::fwrite(NpyHeader(rows_, layout_.count()).data(), 1, kNpyHeaderBytes, f) != kNpyHeaderBytes) &&
-      !write_errno_)
-    write_errno_ = errno ? errno : EIO;
+  if (npy_ && !FinishNpyHeader(f) && !write_errno_) write_errno_ = errno ? errno : EIO;
   const bool failed = std::ferror(f) != 0 || write_errno_ != 0;
   errno = 0;
   if (std::fclose(f) != 0 || failed) {

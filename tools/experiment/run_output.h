@@ -68,6 +68,8 @@ class TickLog : public TickSink {
   void Close();
 
  private:
+  // Rewrites ticks.npy's header with the rows written; false if it failed.
+  bool FinishNpyHeader(std::FILE* f) const;
   std::string path_;
   std::FILE* file_ = nullptr;
   TickLayout layout_;
