@@ -335,7 +335,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
   const PaperValues paper = ReadPaperValues(PaperValuesPath());
   fs::create_directories(out_dir);
-  // The renders rerun the scenarios on their own threads while the tables run.
+  // The renders rerun the scenarios, as processes of their own, while the tables run.
   std::unique_ptr<PaperFigures> renders;
   std::string render_error;
   if (figures) {
