@@ -5,13 +5,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Where the checkout is (tests/source_tree.h): one file knows it, so that the
+# others compile alike in every clone and hit the compiler cache.
+add_library(vfsim_source_tree STATIC source_tree.cc)
+target_include_directories(vfsim_source_tree PUBLIC ${PROJECT_SOURCE_DIR})
+set_source_files_properties(source_tree.cc PROPERTIES COMPILE_DEFINITIONS VFSIM_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
+target_link_libraries(vfsim_source_tree PRIVATE vfsim_warnings)
+
 # vfsim_gtest(NAME LABEL label [TIMEOUT s] LIBS libs... SOURCES files...)
 function(vfsim_gtest name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main vfsim_warnings)
-  target_compile_definitions(${name} PRIVATE VFSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
-                             VFSIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} vfsim_source_tree GTest::gtest_main vfsim_warnings)
   set(props LABELS ${T_LABEL})
   if(T_TIMEOUT)
     list(APPEND props TIMEOUT ${T_TIMEOUT})
@@ -53,7 +58,7 @@ vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario
 # One process for the whole suite: its runs are computed once and shared by
 # every finding's test (discovered one by one, each would redo them all).
 add_executable(vfsim_paper_tests paper/paper_regression_test.cc)
-target_link_libraries(vfsim_paper_tests PRIVATE vfsim_tools GTest::gtest_main vfsim_warnings)
+target_link_libraries(vfsim_paper_tests PRIVATE vfsim_tools vfsim_source_tree GTest::gtest_main vfsim_warnings)
 add_test(NAME vfsim_paper_findings COMMAND vfsim_paper_tests)
 set_tests_properties(vfsim_paper_findings PROPERTIES LABELS paper TIMEOUT 1200)
 vfsim_gtest(vfsim_calibration_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES tools/calibration_test.cc)

@@ -46,7 +46,11 @@ vfsim_install_packages() {
 
 # vfsim_build DIR [cmake -D options...]: configure and build into $VFSIM_ROOT/DIR.
 # With ccache installed it compiles through it, paths taken relative to the
-# checkout (CCACHE_BASEDIR), so that a fresh clone elsewhere hits the cache.
+# checkout (CCACHE_BASEDIR), so that a fresh clone elsewhere hits the cache;
+# -g builds would also hash their build folder, which differs per clone
+# (CCACHE_NOHASHDIR; their debug info then names the first clone's folder).
+# Only tools/scenario/source_dir.cc and tests/source_tree.cc carry the
+# checkout's path, and miss.
 # $VFSIM_BUILD_TARGET: build only those targets, space-separated (what the pass runs).
 vfsim_build() {
   local dir="$VFSIM_ROOT/$1"
@@ -54,7 +58,7 @@ vfsim_build() {
   local launcher=()
   if command -v ccache > /dev/null; then
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-    export CCACHE_BASEDIR="$VFSIM_ROOT"
+    export CCACHE_BASEDIR="$VFSIM_ROOT" CCACHE_NOHASHDIR=1
   fi
   cmake -S "$VFSIM_ROOT" -B "$dir" -DVFSIM_WERROR=ON "${launcher[@]}" "$@" >/dev/null
   local targets=()

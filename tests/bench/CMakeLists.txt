@@ -4,7 +4,7 @@ add_executable(vfsim_controller_bench controller_bench.cc)
 target_link_libraries(vfsim_controller_bench PRIVATE vfsim_controller benchmark::benchmark_main vfsim_warnings)
 
 add_executable(vfsim_closed_loop_bench closed_loop_bench.cc)
-target_link_libraries(vfsim_closed_loop_bench PRIVATE vfsim_tools vfsim_warnings)
+target_link_libraries(vfsim_closed_loop_bench PRIVATE vfsim_tools vfsim_source_tree vfsim_warnings)
 
 # Rendering against MuJoCo's own sample recorder, built here from the Debian
 # package's copy with -DMJ_OSMESA, exactly as the sample's Makefile does.
@@ -17,7 +17,7 @@ if(EXISTS ${VFSIM_MUJOCO_SAMPLES}/record.cc)
   target_link_libraries(mujoco_sample_record PRIVATE mujoco::mujoco ${OSMESA_LIBRARY})
   add_executable(vfsim_render_bench render_bench.cc)
   target_compile_definitions(vfsim_render_bench PRIVATE VFSIM_RECORD_SAMPLE="$<TARGET_FILE:mujoco_sample_record>")
-  target_link_libraries(vfsim_render_bench PRIVATE vfsim_tools vfsim_warnings)
+  target_link_libraries(vfsim_render_bench PRIVATE vfsim_tools vfsim_source_tree vfsim_warnings)
   add_dependencies(vfsim_render_bench mujoco_sample_record)
 else()
   message(STATUS "libmujoco-samples not installed: no vfsim_render_bench")

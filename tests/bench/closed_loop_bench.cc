@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "tests/source_tree.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/run_output.h"
 #include "tools/scenario/scenario.h"
@@ -30,7 +31,7 @@ struct Recorder : vfsim::TickLog {
 
 int main() {
   using namespace vfsim;
-  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/paper/translational.yaml", "autonomous", {});
+  const Scenario s = LoadScenario(vfsim::testing::SourceTree() + "/scenarios/paper/translational.yaml", "autonomous", {});
   const auto robot = LoadRobot(s);
   const mjModel* m = robot->m();
   // The bare loop steps the model as shipped: the file's own flags, MuJoCo's

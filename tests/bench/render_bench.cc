@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "sim/render/offscreen_renderer.h"
+#include "tests/source_tree.h"
 #include "tools/experiment/experiment.h"
 
 using Clock = std::chrono::steady_clock;
@@ -39,7 +40,7 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
 // floor), so that the sample, which cannot switch them off, draws what we draw.
 std::string ModelVariant(const fs::path& dir, int w, int h) {
   fs::create_directories(dir);
-  fs::copy(VFSIM_SOURCE_DIR "/models", dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::copy(vfsim::testing::SourceTree() + "/models", dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   std::ifstream in(dir / "pa10.xml");
   std::stringstream ss;
   ss << in.rdbuf();
@@ -140,7 +141,7 @@ int main() {
   }
 
   std::printf("\nWhat the look costs, vfsim at 1280x720 (the default look: none of these):\n");
-  const std::string full = VFSIM_SOURCE_DIR "/models/pa10.xml";  // shadow-casting light, reflective floor
+  const std::string full = vfsim::testing::SourceTree() + "/models/pa10.xml";  // shadow-casting light, reflective floor
   const double base = OurFps(full, 1280, 720, {}, 60);
   std::printf("  %-28s %6.1f fps\n", "default", base);
   vfsim::RenderLook look;
@@ -157,7 +158,7 @@ int main() {
   std::printf("  %-28s %6.1f fps (%.2fx the time)\n", "+ 4x multisampling", msaa, base / msaa);
 
   // 3. End to end: a paper run rendered to an MP4, default look and shadowed.
-  vfsim::Scenario s = vfsim::LoadScenario(VFSIM_SOURCE_DIR "/scenarios/paper/translational.yaml", "autonomous",
+  vfsim::Scenario s = vfsim::LoadScenario(vfsim::testing::SourceTree() + "/scenarios/paper/translational.yaml", "autonomous",
                                           {"duration_s=8"});
   const auto robot = vfsim::LoadRobot(s);
   std::printf("\n`vfsim render --video`, 1280x720 at 30 fps, %.0f s of a paper run (>= 1: faster than real time):\n",

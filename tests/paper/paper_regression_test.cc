@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "tests/source_tree.h"
 #include "tools/scenario/paper_values.h"
 #include "tools/experiment/experiment.h"
 #include "tools/paper/paper_findings.h"
@@ -18,7 +19,7 @@ namespace vfsim {
 namespace {
 
 const int kSeeds = 3;
-const std::string kDir = VFSIM_SOURCE_DIR "/scenarios/paper";
+const std::string kDir = vfsim::testing::SourceTree() + "/scenarios/paper";
 
 const PaperValues& Paper() {
   static const PaperValues paper = ReadPaperValues(kDir + "/paper_values.yaml");

@@ -8,6 +8,7 @@
 
 #include "sim/kinematics.h"
 #include "sim/robot_model.h"
+#include "tests/source_tree.h"
 
 namespace vfsim {
 namespace {
@@ -19,7 +20,7 @@ RobotNames PandaNames() {
   return n;
 }
 
-RobotModel Panda() { return RobotModel(std::string(VFSIM_MODELS_DIR) + "/panda.xml", "", PandaNames()); }
+RobotModel Panda() { return RobotModel(vfsim::testing::SourceTree() + "/models/panda.xml", "", PandaNames()); }
 
 // Franka's table (Craig's convention), joint i: T = Rx(alpha) Tx(a) Rz(q) Tz(d);
 // the flange 0.107 m along frame 7's z.
@@ -113,7 +114,7 @@ TEST(Panda, AJointTheNamesLeaveOutIsRefused) {
   six.joints.pop_back();
   six.actuators.pop_back();
   try {
-    RobotModel(std::string(VFSIM_MODELS_DIR) + "/panda.xml", "", six);
+    RobotModel(vfsim::testing::SourceTree() + "/models/panda.xml", "", six);
     FAIL() << "loaded";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("robot.names lists 6 joints, the model has 7 degrees of freedom"),

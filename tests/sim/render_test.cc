@@ -13,6 +13,7 @@
 #include "sim/render/plot.h"
 #include "sim/render/run_renderer.h"
 #include "sim/robot_model.h"
+#include "tests/source_tree.h"
 
 namespace vfsim {
 namespace {
@@ -37,7 +38,7 @@ long PixelsNear(const std::vector<std::uint8_t>& frame, const float rgb[3], int 
 
 class RenderTest : public ::testing::Test {
  protected:
-  RobotModel robot{std::string(VFSIM_MODELS_DIR) + "/pa10.xml"};
+  RobotModel robot{vfsim::testing::SourceTree() + "/models/pa10.xml"};
 };
 
 TEST_F(RenderTest, StillOfTheArmHasItsSizeAndShowsTheArm) {

@@ -8,12 +8,13 @@
 
 #include "sim/kinematics.h"
 #include "sim/robot_model.h"
+#include "tests/source_tree.h"
 
 namespace vfsim::testing {
 
-inline std::string ModelPath() { return std::string(VFSIM_MODELS_DIR) + "/pa10.xml"; }
+inline std::string ModelPath() { return vfsim::testing::SourceTree() + "/models/pa10.xml"; }
 inline std::string ToolPath(const std::string& name) {
-  return std::string(VFSIM_MODELS_DIR) + "/tools/" + name + ".xml";
+  return vfsim::testing::SourceTree() + "/models/tools/" + name + ".xml";
 }
 
 inline double Deg(double deg) { return deg * kPi / 180.0; }

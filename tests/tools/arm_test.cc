@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/source_tree.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/run_output.h"
 #include "tests/tools/test_files.h"
@@ -24,7 +25,7 @@ struct ArmRun {
 };
 
 ArmRun RunExample(const std::string& name) {
-  const Scenario s = LoadScenario(std::string(VFSIM_SCENARIOS_DIR) + "/examples/panda/" + name + ".yaml", "", {});
+  const Scenario s = LoadScenario(vfsim::testing::SourceTree() + "/scenarios/examples/panda/" + name + ".yaml", "", {});
   const std::string dir = TestDir() + "/" + name;
   RunScenario(s, *LoadRobot(s), dir, nullptr);
   return {nlohmann::json::parse(std::ifstream(dir + "/summary.json")), ReadTicks(dir + "/ticks.csv")};

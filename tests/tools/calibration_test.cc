@@ -10,6 +10,7 @@
 
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/sensitivity.h"
+#include "tests/source_tree.h"
 #include "tests/tools/test_files.h"
 #include "tools/scenario/scenario_reader.h"
 
@@ -105,7 +106,7 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
       {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, value: 1, paper: table1.none.pos_mm}\n",
        "give the target as value or as paper, one of them"},
-      {"kind: calibration\nprotocol: free\npaper_values: " VFSIM_SOURCE_DIR "/scenarios/paper/paper_values.yaml\n"
+      {"kind: calibration\nprotocol: free\npaper_values: " + vfsim::testing::SourceTree() + "/scenarios/paper/paper_values.yaml\n"
        "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
        "targets:\n  - {scenario: stroke.yaml, paper: table9.none.pos_mm}\n",
        "targets[0].paper: 'table9.none.pos_mm' is not a number"},

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "tests/source_tree.h"
 #include "tools/experiment/experiment.h"
 
 namespace vfsim {
@@ -20,7 +21,7 @@ struct Ticks : TickSink {
 };
 
 RunResult RunExample(const std::string& name, Ticks* ticks, const std::vector<std::string>& sets = {}) {
-  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/examples/" + name + ".yaml", "", sets);
+  const Scenario s = LoadScenario(vfsim::testing::SourceTree() + "/scenarios/examples/" + name + ".yaml", "", sets);
   ClosedLoop loop = MakeClosedLoop(s, *LoadRobot(s));
   return loop.Run(s.duration_s, ticks);
 }
@@ -65,7 +66,7 @@ TEST(PathFixture, TheToolFollowsTheLAroundItsCorner) {
 // The summary states a path fixture's D at the start: the first leg's
 // direction (base y), then no angular column (no rotation allowed).
 TEST(PathFixture, TheSummaryStatesThePathsTangentAtTheStartInD) {
-  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/examples/path.yaml", "", {"duration_s=0.05"});
+  const Scenario s = LoadScenario(vfsim::testing::SourceTree() + "/scenarios/examples/path.yaml", "", {"duration_s=0.05"});
   const std::string dir = ::testing::TempDir() + "/vfsim_fixture_test_D";
   const RunOutcome o = RunScenario(s, *LoadRobot(s), dir, nullptr);
   ASSERT_EQ(o.result.status, RunStatus::kCompleted);
@@ -111,7 +112,7 @@ TEST(BoundaryFixture, AHandPushingIntoAWallNeverTakesTheToolPastItByMoreThanTheS
 // constant (1 / (2 pi 50 Hz)) of that is how far the tip can drift before
 // the compensation acts.
 TEST(RemoteCentre, TheTipStaysOnThePivotWithinTheServosLagWhileTheHandTurnsTheTool) {
-  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/examples/remote_centre.yaml", "", {});
+  const Scenario s = LoadScenario(vfsim::testing::SourceTree() + "/scenarios/examples/remote_centre.yaml", "", {});
   Ticks t;
   ClosedLoop loop = MakeClosedLoop(s, *LoadRobot(s));
   const RunResult r = loop.Run(s.duration_s, &t);
@@ -206,11 +207,11 @@ TEST(MovingTarget, AutonomousCompensationTracksABreathingPivotWithTheLagOfAFirst
 TEST(MovingTarget, ARecordedTrackIsFollowedWithTheSameLag) {
   const double predicted = PredictedLag(0.02 + 0.5 / 30, std::hypot(4e-3, 1e-3), 4.2);
   EXPECT_NEAR(SteadyMaxError({}, "moving_pivot_track"), predicted, 0.1e-3);
-  const Scenario s = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/examples/moving_pivot_track.yaml", "", {});
+  const Scenario s = LoadScenario(vfsim::testing::SourceTree() + "/scenarios/examples/moving_pivot_track.yaml", "", {});
   EXPECT_EQ(s.loop.target_motion.track.size(), 301u);
   // The resolved scenario names the track absolutely: it is written elsewhere.
   EXPECT_EQ(s.resolved["target"]["motion"]["track_csv"].as<std::string>(),
-            VFSIM_SOURCE_DIR "/scenarios/examples/pivot_track.csv");
+            vfsim::testing::SourceTree() + "/scenarios/examples/pivot_track.csv");
 }
 
 // What the controller sees lags the true target by the navigation's delay.

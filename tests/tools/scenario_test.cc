@@ -11,6 +11,7 @@
 #include <sstream>
 #include <iterator>
 
+#include "tests/source_tree.h"
 #include "tests/tools/test_files.h"
 #include "tools/experiment/experiment.h"
 
@@ -227,7 +228,7 @@ TEST(Scenario, EveryFieldIsDocumented) {
   CollectKeys(s.resolved, "", &keys);
   keys.push_back("start.joints_deg");  // the alternative to start.tcp
   ASSERT_GT(keys.size(), 50u) << "the walk found the whole tree";
-  std::ifstream in(VFSIM_SOURCE_DIR "/scenarios/README.md");
+  std::ifstream in(vfsim::testing::SourceTree() + "/scenarios/README.md");
   const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const std::string& key : keys) EXPECT_NE(readme.find("`" + key + "`"), std::string::npos) << key;
   for (const char* item : {"fixture.units[i].kind", "fixture.units[i].direction", "hand.script[i].stroke",
@@ -295,7 +296,7 @@ TEST(Calibration, ABadReferenceOrAValueSetTwiceIsRefusedNamingFileLineAndKey) {
 TEST(FitFile, EachCommittedFitReadsBackAndWritesTheSameText) {
   for (const char* name : {"fitted.yaml", "crosscheck_table1.fit.yaml", "crosscheck_table2.fit.yaml",
                            "sensitivity.fit.yaml"}) {
-    const std::string path = std::string(VFSIM_SOURCE_DIR) + "/scenarios/paper/" + name;
+    const std::string path = vfsim::testing::SourceTree() + "/scenarios/paper/" + name;
     std::ifstream in(path);
     std::stringstream text;
     text << in.rdbuf();
@@ -306,9 +307,9 @@ TEST(FitFile, EachCommittedFitReadsBackAndWritesTheSameText) {
     EXPECT_EQ(a.substr(a.find("\nkind: fit")), b.substr(b.find("\nkind: fit"))) << name;
     EXPECT_FALSE(fit.residuals.empty()) << name;
   }
-  const FitFile s = ReadFit(std::string(VFSIM_SOURCE_DIR) + "/scenarios/paper/sensitivity.fit.yaml");
+  const FitFile s = ReadFit(vfsim::testing::SourceTree() + "/scenarios/paper/sensitivity.fit.yaml");
   EXPECT_FALSE(s.sensitivity.empty());
-  const FitFile f = ReadFit(std::string(VFSIM_SOURCE_DIR) + "/scenarios/paper/fitted.yaml");
+  const FitFile f = ReadFit(vfsim::testing::SourceTree() + "/scenarios/paper/fitted.yaml");
   EXPECT_FALSE(f.chosen.empty());
   EXPECT_FALSE(f.parameters.empty());
 }
@@ -350,8 +351,8 @@ std::string RenamedArm() {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(TestDir()) / "renamed_arm";
   fs::create_directories(dir);
-  fs::copy(std::string(VFSIM_SOURCE_DIR) + "/models/tool.xml", dir / "tool.xml", fs::copy_options::overwrite_existing);
-  std::ifstream in(std::string(VFSIM_SOURCE_DIR) + "/models/pa10.xml");
+  fs::copy(vfsim::testing::SourceTree() + "/models/tool.xml", dir / "tool.xml", fs::copy_options::overwrite_existing);
+  std::ifstream in(vfsim::testing::SourceTree() + "/models/pa10.xml");
   std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto replace_all = [&](const std::string& from, const std::string& to) {
     for (std::size_t at = xml.find(from); at != std::string::npos; at = xml.find(from, at + to.size()))
@@ -429,7 +430,7 @@ namespace {
 
 // The paper's values, read once and strictly by everything that needs them.
 TEST(PaperValuesFile, TheCommittedValuesReadAsThePaperPrintsThem) {
-  const PaperValues p = ReadPaperValues(std::string(VFSIM_SOURCE_DIR) + "/scenarios/paper/paper_values.yaml");
+  const PaperValues p = ReadPaperValues(vfsim::testing::SourceTree() + "/scenarios/paper/paper_values.yaml");
   EXPECT_EQ(p.table1.at("none").pos_mm, 6.4582);   // Table I
   EXPECT_EQ(p.table2.at("autonomous").pos_mm, 0.435);  // Table II
   EXPECT_EQ(p.Value("table2.manual.ori_deg"), 0.0440);

@@ -22,6 +22,7 @@
 #include "sim/kinematics.h"
 #include "sim/render/path_plot.h"
 #include "sim/render/plot.h"
+#include "tools/scenario/build_info.h"
 #include "tools/experiment/experiment.h"
 #include "tools/paper/paper_report.h"
 
@@ -80,7 +81,7 @@ void PivotPath(OffscreenRenderer* r, const mjData* d, const std::vector<std::map
 // Figs. 5-8 and 11 (line plots) and 10 (the 3-D path), from the first seed's
 // ticks of each row, into fig_dir.
 void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std::ostream& log, FigureFiles* files) {
-  const Scenario pivot = LoadScenario(VFSIM_SOURCE_DIR "/scenarios/paper/pivot.yaml", "autonomous", {});
+  const Scenario pivot = LoadScenario(SourceDir() + "/scenarios/paper/pivot.yaml", "autonomous", {});
   const auto robot = LoadRobot(pivot);
   DataPtr d = robot->MakeData();
   ComputeState(*robot, d.get());
@@ -234,7 +235,7 @@ void PaperFigures::Render(std::size_t i) {
     return;
   }
   const bool video = shot.at_s < 0;
-  std::vector<std::string> args{"/proc/self/exe", "render", VFSIM_SOURCE_DIR "/scenarios/paper/" + shot.scenario + ".yaml"};
+  std::vector<std::string> args{"/proc/self/exe", "render", SourceDir() + "/scenarios/paper/" + shot.scenario + ".yaml"};
   if (!shot.name.empty()) args.insert(args.end(), {"--name", shot.name});
   args.insert(args.end(), {"--camera", shot.camera, "--title", shot.caption,
                            // Shadowed: a 720p video with them renders faster

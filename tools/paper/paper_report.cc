@@ -9,6 +9,7 @@
 #include "tools/experiment/stats.h"
 #include "tools/experiment/sweep.h"
 #include "tools/scenario/text_file.h"
+#include "tools/scenario/build_info.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,7 @@ namespace vfsim {
 
 namespace fs = std::filesystem;
 
-std::string PaperValuesPath() { return VFSIM_SOURCE_DIR "/scenarios/paper/paper_values.yaml"; }
+std::string PaperValuesPath() { return SourceDir() + "/scenarios/paper/paper_values.yaml"; }
 
 namespace {
 
@@ -332,7 +333,7 @@ void WriteHumanRange(std::ostream& md, const PaperValues& paper, const std::vect
 
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
                     const std::atomic<bool>* stop, std::ostream& log, bool figures) {
-  const std::string paper_dir = VFSIM_SOURCE_DIR "/scenarios/paper";
+  const std::string paper_dir = SourceDir() + "/scenarios/paper";
   const PaperValues paper = ReadPaperValues(PaperValuesPath());
   fs::create_directories(out_dir);
   // The renders rerun the scenarios, as processes of their own, while the tables run.

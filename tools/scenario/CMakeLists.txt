@@ -23,16 +23,18 @@ add_library(vfsim_scenario
   scenario_schema.cc
   schema.cc
   sha256.cc
+  source_dir.cc
   text_file.cc
 )
 add_dependencies(vfsim_scenario vfsim_build_info)
 target_include_directories(vfsim_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
-# The source tree (scenarios/paper, results/, models/ while it exists) for the
-# libraries and, in the build tree only, for the tests; the installed models as
-# the fallback of an installed library.
-target_compile_definitions(vfsim_scenario PUBLIC $<BUILD_INTERFACE:VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}">
-                           PRIVATE VFSIM_VERSION="${PROJECT_VERSION}"
+# The source tree (scenarios/paper, results/, models/ while it exists), known
+# to source_dir.cc alone (vfsim::SourceDir): a path in every file's -D flags
+# would make each clone miss the compiler cache. The installed models are the
+# fallback of an installed library.
+set_source_files_properties(source_dir.cc PROPERTIES COMPILE_DEFINITIONS VFSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(vfsim_scenario PRIVATE VFSIM_VERSION="${PROJECT_VERSION}"
                            VFSIM_INSTALLED_MODELS="${CMAKE_INSTALL_FULL_DATADIR}/vfsim/models")
 target_link_libraries(vfsim_scenario PUBLIC vfsim_sim yaml-cpp ${CMAKE_DL_LIBS}
                       PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:vfsim_warnings>)

@@ -2,6 +2,7 @@
 // the fields through the schema, then what needs the model.
 #include "tools/scenario/scenario.h"
 
+#include "tools/scenario/build_info.h"
 #include "tools/scenario/input_csv.h"
 
 #include "tools/scenario/file_kind.h"
@@ -29,7 +30,7 @@ namespace fs = std::filesystem;
 std::string ModelsDir() {
   if (const char* env = std::getenv("VFSIM_MODELS")) return env;
   std::error_code ec;
-  if (fs::is_directory(VFSIM_SOURCE_DIR "/models", ec)) return VFSIM_SOURCE_DIR "/models";
+  if (fs::is_directory(SourceDir() + "/models", ec)) return SourceDir() + "/models";
   return VFSIM_INSTALLED_MODELS;  // an installed library, its source tree gone
 }
 

@@ -67,7 +67,7 @@ struct Options {
   bool resume = false, force = false, allow_missing = false;
   double progress_every_s = 30;
   vfsim::PlotRequest plot;
-  std::string reproduce_dir = VFSIM_SOURCE_DIR "/results";
+  std::string reproduce_dir = vfsim::SourceDir() + "/results";
   bool no_figures = false;
   std::string calibration_file, calibration_dir = "calibration";
   bool write_fit = false;
