@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -18,6 +19,8 @@
 
 namespace vfsim {
 namespace {
+
+namespace fs = std::filesystem;
 
 // A person in code: a spring from the grip to a point that moves along base
 // y and, half as fast, along x (across a line fixture along y), plus `push_N`
@@ -108,6 +111,28 @@ TEST(Replay, AModeSwitchIsRecordedAndReplayedAtItsStep) {
   const Scenario again = LoadScenario(dir + "/live/scenario.yaml", "", {"hand.replay.file=input.csv"});
   RunScenario(again, *LoadRobot(again), dir + "/replay", nullptr);
   EXPECT_TRUE(Slurp(dir + "/live/ticks.csv") == Slurp(dir + "/replay/ticks.csv"));
+}
+
+// A recorded session writes its tick log as the scenario's record block says,
+// as `vfsim run` does: ticks.npy for format npy, none for ticks: false (its
+// input.csv is still recorded: that is what replays it).
+TEST(Replay, ARecordedSessionWritesTheTickLogItsRecordBlockAsksFor) {
+  const std::string dir = TestDir();
+  const std::string file = WriteTestFile("line.yaml", kLine);
+  std::atomic<bool> stop{false};
+  Spring hand;
+  const Scenario npy = LoadScenario(file, "", {"duration_s=0.5", "record.format=npy"});
+  RunWithInput(npy, *LoadRobot(npy), &hand, dir + "/npy", &stop);
+  EXPECT_FALSE(fs::exists(dir + "/npy/ticks.csv"));
+  ASSERT_TRUE(fs::exists(dir + "/npy/ticks.npy.json"));
+  EXPECT_EQ(ReadTicks(dir + "/npy/ticks.npy").at("t").size(), 100u);  // 0.5 s at 200 Hz
+  Spring again;
+  const Scenario none = LoadScenario(file, "", {"duration_s=0.5", "record.ticks=false"});
+  RunWithInput(none, *LoadRobot(none), &again, dir + "/none", &stop);
+  EXPECT_FALSE(fs::exists(dir + "/none/ticks.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/none/ticks.npy"));
+  EXPECT_TRUE(fs::exists(dir + "/none/input.csv"));
+  EXPECT_TRUE(fs::exists(dir + "/none/summary.json"));
 }
 
 TEST(Replay, AnInputBeyondTheEffortCapIsCutAndTheCutReplaysUnchanged) {

@@ -63,6 +63,27 @@ std::string ResolvedScenarioText(const Scenario& s) {
          e.c_str() + "\n";
 }
 
+namespace {
+
+// The tick log's path in a run folder as the scenario's record block asks
+// ("" for none), with any other run's log removed: no stale log beside a new
+// summary (TickLog writes the .npy sidecar anew).
+std::string TickLogPath(const Scenario& s, const std::string& dir) {
+  const std::string ticks = dir + "/" + TicksFileName(s.record_format);
+  for (const char* stale : {"/ticks.csv", "/ticks.npy", "/ticks.npy.json"})
+    if (!s.record_ticks || ticks != dir + stale) fs::remove(dir + stale);
+  return s.record_ticks ? ticks : "";
+}
+
+void WriteSummaryAndTiming(const std::string& dir, const Scenario& s, const RobotModel& robot,
+                           const RunOutcome& out) {
+  WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
+  const nlohmann::ordered_json timing = {{"wall_time_s", out.result.wall_time_s}, {"sim_time_s", out.result.sim_time_s}};
+  WriteTextFile(dir + "/timing.json", timing.dump(2) + "\n");
+}
+
+}  // namespace
+
 RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also, const CodeLaw* law) {
   Scenario s = given;  // what the summary calls the law
@@ -70,20 +91,15 @@ RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std
   fs::create_directories(dir);
   WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
   RunOutcome out;
-  const std::string ticks = dir + "/" + TicksFileName(s.record_format);
-  for (const char* stale : {"/ticks.csv", "/ticks.npy", "/ticks.npy.json"})  // no stale log beside a new summary
-    if (!s.record_ticks || ticks != dir + stale) fs::remove(dir + stale);  // TickLog writes the sidecar anew
   {
-    TickLog log(s.record_ticks ? ticks : "", s.robot_names.joints);
+    TickLog log(TickLogPath(s, dir), s.robot_names.joints);
     ClosedLoop loop = MakeClosedLoop(s, robot, law ? law->make(given) : nullptr);
     TeeSink tee(&log, also);
     out.result = loop.Run(s.duration_s, &tee, stop);
     out.metrics = log.metrics();
-    log.Close();  // ticks.csv is complete (or the run says it is not) before the summary says so
+    log.Close();  // the tick log is complete (or the run says it is not) before the summary says so
   }
-  WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
-  const nlohmann::ordered_json timing = {{"wall_time_s", out.result.wall_time_s}, {"sim_time_s", out.result.sim_time_s}};
-  WriteTextFile(dir + "/timing.json", timing.dump(2) + "\n");
+  WriteSummaryAndTiming(dir, s, robot, out);
   return out;
 }
 
@@ -94,7 +110,7 @@ RunOutcome RunWithInput(const Scenario& given, const RobotModel& robot, HandInpu
   if (record) fs::create_directories(dir);
   RunOutcome out;
   {
-    TickLog log(record ? dir + "/ticks.csv" : "", s.robot_names.joints);
+    TickLog log(record ? TickLogPath(s, dir) : "", s.robot_names.joints);  // as record.ticks and .format say
     InputLog recorder(input, record ? dir + "/input.csv" : "", robot.m()->opt.timestep, s.control.mode);
     ClosedLoop loop = MakeClosedLoop(s, robot);
     loop.SetHandInput(&recorder);
@@ -110,9 +126,7 @@ RunOutcome RunWithInput(const Scenario& given, const RobotModel& robot, HandInpu
   s.resolved["duration_s"] = ShortestDecimal(s.duration_s);
   if (!record) return out;
   WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
-  WriteSummary(dir + "/summary.json", s, robot, out.result, out.metrics);
-  const nlohmann::ordered_json timing = {{"wall_time_s", out.result.wall_time_s}, {"sim_time_s", out.result.sim_time_s}};
-  WriteTextFile(dir + "/timing.json", timing.dump(2) + "\n");
+  WriteSummaryAndTiming(dir, s, robot, out);
   return out;
 }
 
