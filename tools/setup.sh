@@ -5,6 +5,7 @@
 # What the project builds with. Keep README.md's list in step with this one.
 VFSIM_PACKAGES=(
   g++ make cmake        # toolchain
+  ccache                # vfsim_build compiles through it: a second clone's builds come from the cache
   libeigen3-dev         # controller/: the laws
   libgtest-dev          # tests/
   libbenchmark-dev      # tests/bench/
@@ -64,4 +65,10 @@ vfsim_build() {
   local targets=()
   read -ra targets <<< "${VFSIM_BUILD_TARGET:-}"
   cmake --build "$dir" -j "$(nproc)" ${targets[@]:+--target "${targets[@]}"}
+}
+
+# vfsim_phase TEXT: "== [m:ss] TEXT", the time since the script started
+# (what the README's quoted times are read from).
+vfsim_phase() {
+  printf '== [%d:%02d] %s\n' $((SECONDS / 60)) $((SECONDS % 60)) "$*"
 }
