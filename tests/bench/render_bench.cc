@@ -67,10 +67,15 @@ long SampleFrames(double duration, double fps, double dt) {
   return n;
 }
 
+// MuJoCo's sample recorder, built beside this benchmark (tests/bench/CMakeLists.txt).
+std::string SampleRecorder() {
+  return (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "mujoco_sample_record").string();
+}
+
 // The sample's frames per second: the difference of two runs.
 double SampleFps(const std::string& model, double fps, double dt) {
   const auto run = [&](double duration) {
-    const std::string cmd = std::string(VFSIM_RECORD_SAMPLE) + " " + model + " " + std::to_string(duration) + " " +
+    const std::string cmd = SampleRecorder() + " " + model + " " + std::to_string(duration) + " " +
                             std::to_string(fps) + " /dev/null >/dev/null";
     const auto t0 = Clock::now();
     const int status = std::system(cmd.c_str());

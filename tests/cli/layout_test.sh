@@ -2,10 +2,14 @@
 # The architecture as the layout states it: controller/ includes neither
 # MuJoCo nor anything of sim/ or tools/; only sim/ calls MuJoCo (mj_, mjv_,
 # mjr_, mju_ functions), not tools/scenario, experiment, paper or vfsim;
-# sim/ includes nothing of tools/; no layer includes one above it.
-# Usage: layout_test.sh VFSIM SOURCE_DIR (VFSIM unused)
+# sim/ includes nothing of tools/; no layer includes one above it. And the
+# build's compile lines do not name the checkout: only the two files that
+# know where it is carry its path (a path in every file's -D flags would make
+# each clone miss the compiler cache, tools/setup.sh).
+# Usage: layout_test.sh VFSIM SOURCE_DIR (VFSIM: the build's program, in its build folder)
 set -uo pipefail
 root=$2
+build=$(dirname "$1")
 fail=0
 check() {  # check WHAT PATTERN DIR...
   local what=$1 pattern=$2; shift 2
@@ -56,5 +60,26 @@ done
 # The check would find a call if there were one: the pattern matches sim/'s own.
 if ! grep -rqE '\bmj[a-z]?_[A-Za-z]+\(' "$root/sim"; then
   echo "FAIL: the pattern finds no MuJoCo call even in sim/"; fail=1
+fi
+# The target-wide definitions of every compile line (CMake's flags.make, the
+# Makefile generator's) hold no path of the checkout; the per-file ones of
+# source_dir.cc and source_tree.cc do, which shows the check can find one.
+flags=$(find "$build" -name flags.make)
+if [[ -z $flags ]]; then
+  echo "FAIL: no flags.make under $build (not a Makefile build?)"; fail=1
+else
+  hits=$(grep -H '^CXX_DEFINES' $flags | grep -F "\"$root")
+  if [[ -n $hits ]]; then
+    echo "FAIL: a compile definition names the checkout ($root): every file of its target misses the cache in another clone"
+    echo "$hits" | head -5
+    fail=1
+  else
+    echo "ok: no target's compile definitions name the checkout"
+  fi
+  for f in source_dir.cc source_tree.cc; do
+    if ! grep -h "$f.o_DEFINES" $flags | grep -qF "\"$root"; then
+      echo "FAIL: $f's own definition of the checkout's path is not where the check looks"; fail=1
+    fi
+  done
 fi
 exit $fail
