@@ -58,8 +58,9 @@ vfsim_build() {
   shift
   local launcher=()
   if command -v ccache > /dev/null; then
-    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-    export CCACHE_BASEDIR="$VFSIM_ROOT" CCACHE_NOHASHDIR=1
+    # In the launcher, not the environment: a later `cmake --build DIR` by
+    # hand compiles the same way and keeps the cache valid for other clones.
+    launcher=("-DCMAKE_CXX_COMPILER_LAUNCHER=env;CCACHE_BASEDIR=$VFSIM_ROOT;CCACHE_NOHASHDIR=1;ccache")
   fi
   cmake -S "$VFSIM_ROOT" -B "$dir" -DVFSIM_WERROR=ON "${launcher[@]}" "$@" >/dev/null
   local targets=()
