@@ -11,17 +11,18 @@ set -uo pipefail
 root=$2
 build=$(dirname "$1")
 fail=0
-check() {  # check WHAT PATTERN DIR...
-  local what=$1 pattern=$2; shift 2
-  local hits
-  hits=$(grep -rnE --include='*.cc' --include='*.h' "$pattern" "$@" | grep -vE '^[^:]+:[0-9]+:\s*//')
-  if [[ -n $hits ]]; then
-    echo "FAIL: $what"
-    echo "$hits" | head -20
+report() {  # report WHAT HITS: ok when HITS is empty, else FAIL and the first hits
+  if [[ -n $2 ]]; then
+    echo "FAIL: $1"
+    echo "$2" | head -20
     fail=1
   else
-    echo "ok: $what"
+    echo "ok: $1"
   fi
+}
+check() {  # check WHAT PATTERN DIR...
+  local what=$1 pattern=$2; shift 2
+  report "$what" "$(grep -rnE --include='*.cc' --include='*.h' "$pattern" "$@" | grep -vE '^[^:]+:[0-9]+:\s*//')"
 }
 check "controller/ includes no MuJoCo, sim/ or tools/ header" '#include [<"](mujoco|sim/|tools/)' "$root/controller"
 check "controller/ calls no MuJoCo function" '\bmj[a-z]?_[A-Za-z]+\(' "$root/controller"
@@ -68,14 +69,8 @@ flags=$(find "$build" -name flags.make)
 if [[ -z $flags ]]; then
   echo "FAIL: no flags.make under $build (not a Makefile build?)"; fail=1
 else
-  hits=$(grep -H '^CXX_DEFINES' $flags | grep -F "\"$root")
-  if [[ -n $hits ]]; then
-    echo "FAIL: a compile definition names the checkout ($root): every file of its target misses the cache in another clone"
-    echo "$hits" | head -5
-    fail=1
-  else
-    echo "ok: no target's compile definitions name the checkout"
-  fi
+  report "no target's compile definitions name the checkout ($root: a target that does misses the cache in another clone)" \
+    "$(grep -H '^CXX_DEFINES' $flags | grep -F "\"$root")"
   for f in source_dir.cc source_tree.cc; do
     if ! grep -h "$f.o_DEFINES" $flags | grep -qF "\"$root"; then
       echo "FAIL: $f's own definition of the checkout's path is not where the check looks"; fail=1
