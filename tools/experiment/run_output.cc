@@ -4,6 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cerrno>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <new>
+#include <thread>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -72,77 +77,188 @@ bool EndsWithNpy(const std::string& path) { return path.size() > 4 && path.compa
 
 }  // namespace
 
-TickLog::TickLog(const std::string& path, const std::vector<std::string>& joints)
-    : path_(path), layout_(joints), npy_(EndsWithNpy(path)) {
+// The file, the thread that formats and writes the rows, and the queue of
+// blocks between the loop and it. Blocks are recycled: after the first few, a
+// run allocates nothing per row.
+class TickLog::Writer {
+ public:
+  Writer(const std::string& path, const TickLayout& layout, bool npy)
+      : path_(path), columns_(static_cast<std::size_t>(layout.count())), npy_(npy) {
+    errno = 0;
+    file_ = std::fopen(path.c_str(), "wb");
+    if (!file_) CannotWrite(path);
+    std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
+    if (npy_) std::fwrite(NpyHeader(0, layout.count()).data(), 1, kNpyHeaderBytes, file_);
+    else std::fputs(layout.header().c_str(), file_);
+    filling_ = NewBlock();
+    thread_ = std::thread([this] { Loop(); });
+  }
+  ~Writer() { Finish(); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // The next row's `columns` values, to be filled now; `law` names its mode.
+  double* NextRow(ActiveLaw law) {
+    if (filling_.laws.size() == static_cast<std::size_t>(kBlockRows)) Hand();
+    filling_.laws.push_back(law);
+    filling_.values.resize(filling_.values.size() + columns_);
+    return filling_.values.data() + filling_.values.size() - columns_;
+  }
+
+  // Writes every row handed over, stops the thread, completes ticks.npy's
+  // header and closes the file: the errno of the first failure, 0 if none.
+  int Finish() {
+    if (!file_) return result_;
+    Hand();
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      closing_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    std::FILE* f = std::exchange(file_, nullptr);
+    errno = 0;
+    if (npy_ && !(std::fseek(f, 0, SEEK_SET) == 0 &&
+                  std::fwrite(NpyHeader(rows_, static_cast<int>(columns_)).data(), 1, kNpyHeaderBytes, f) ==
+                      kNpyHeaderBytes) &&
+        !write_errno_)
+      write_errno_ = errno ? errno : EIO;
+    if (std::ferror(f) != 0 && !write_errno_) write_errno_ = EIO;
+    errno = 0;
+    if (std::fclose(f) != 0 && !write_errno_) write_errno_ = errno ? errno : EIO;
+    return result_ = write_errno_;
+  }
+
+ private:
+  struct Block {
+    std::vector<double> values;  // rows of columns_ values
+    std::vector<ActiveLaw> laws;
+  };
+  static constexpr std::size_t kMaxQueued = 16;  // blocks; beyond, the loop waits for the disk
+
+  Block NewBlock() {
+    Block b;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!spare_.empty()) b = std::move(spare_.back()), spare_.pop_back();
+    }
+    b.values.clear();
+    b.laws.clear();
+    b.values.reserve(columns_ * kBlockRows);
+    b.laws.reserve(kBlockRows);
+    return b;
+  }
+
+  // Queues the block being filled (if it has rows) and starts another.
+  void Hand() {
+    if (filling_.laws.empty()) return;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      cv_.wait(lock, [&] { return queue_.size() < kMaxQueued; });
+      queue_.push_back(std::move(filling_));
+    }
+    cv_.notify_all();
+    filling_ = NewBlock();
+  }
+
+  void Loop() {
+    for (;;) {
+      Block b;
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        cv_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+        if (queue_.empty()) return;  // closing, and all written
+        b = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      cv_.notify_all();  // room in the queue
+      try {
+        Write(b);
+      } catch (const std::bad_alloc&) {  // the text buffer: the rows are lost, and Close says so
+        if (!write_errno_) write_errno_ = ENOMEM;
+      }
+      std::lock_guard<std::mutex> lock(mu_);
+      spare_.push_back(std::move(b));
+    }
+  }
+
+  void Write(const Block& b) {
+    const std::size_t rows = b.laws.size();
+    rows_ += static_cast<long>(rows);
+    errno = 0;
+    if (npy_) {  // the rows as they are in memory: the same doubles, no formatting
+      if (std::fwrite(b.values.data(), sizeof(double), b.values.size(), file_) != b.values.size() && !write_errno_)
+        write_errno_ = errno ? errno : EIO;
+      return;
+    }
+    // Each value as the shortest text that reads back as the same double (at
+    // most 24 characters; the mode by name): ticks.csv holds the run's
+    // numbers exactly. The buffer holds any block.
+    text_.resize(rows * (columns_ * 26 + 32));
+    char* p = text_.data();
+    char* const last = p + text_.size();
+    for (std::size_t r = 0; r < rows; ++r) {
+      const double* v = b.values.data() + r * columns_;
+      p = RoundTripTo(p, last, v[0]);
+      *p++ = ',';
+      for (const char* m = ToString(b.laws[r]); *m;) *p++ = *m++;
+      for (std::size_t c = 2; c < columns_; ++c) {
+        *p++ = ',';
+        p = RoundTripTo(p, last, v[c]);
+      }
+      *p++ = '\n';
+    }
+    const std::size_t n = static_cast<std::size_t>(p - text_.data());
+    if (std::fwrite(text_.data(), 1, n, file_) != n && !write_errno_) write_errno_ = errno ? errno : EIO;
+  }
+
+  std::string path_;
+  std::size_t columns_;
+  bool npy_;
+  std::FILE* file_ = nullptr;
+  Block filling_;  // the loop's
+  // The thread's:
+  std::vector<char> text_;
+  long rows_ = 0;
+  int write_errno_ = 0;  // errno of the first write that failed
+  int result_ = 0;
+  // Shared, under mu_:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<Block> queue_;
+  std::vector<Block> spare_;
+  bool closing_ = false;
+  std::thread thread_;
+};
+
+TickLog::TickLog(const std::string& path, const std::vector<std::string>& joints) : path_(path), layout_(joints) {
   if (path.empty()) return;
   static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "ticks.npy is written as '<f8', the machine's doubles");
-  if (npy_) {  // the columns' names beside it, as ticks.csv's header says them
+  const bool npy = EndsWithNpy(path);
+  if (npy) {  // the columns' names beside it, as ticks.csv's header says them
     nlohmann::ordered_json side = {{"format", "vfsim ticks.npy v1"},
                                    {"columns", layout_.names()},
                                    {"mode", {{"none", 0}, {"manual", 1}, {"autonomous", 2}}}};
     WriteTextFile(path + ".json", side.dump(2) + "\n");
   }
-  errno = 0;
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) CannotWrite(path);
-  std::setvbuf(file_, nullptr, _IOFBF, 1 << 16);
-  if (npy_) std::fwrite(NpyHeader(0, layout_.count()).data(), 1, kNpyHeaderBytes, file_);
-  else std::fputs(layout_.header().c_str(), file_);
+  writer_ = std::make_unique<Writer>(path, layout_, npy);
 }
 
-bool TickLog::FinishNpyHeader(std::FILE* f) const {
-  return std::fseek(f, 0, SEEK_SET) == 0 &&
-         std::fwrite(NpyHeader(rows_, layout_.count()).data(), 1, kNpyHeaderBytes, f) == kNpyHeaderBytes;
-}
-
-TickLog::~TickLog() {
-  if (!file_) return;  // unwinding: the error that got here is the one to report
-  if (npy_) FinishNpyHeader(file_);  // the rows up to here, readable
-  std::fclose(file_);
-}
+TickLog::~TickLog() = default;  // the writer writes what it was handed, and closes
 
 void TickLog::Close() {
-  if (!file_) return;
-  std::FILE* f = std::exchange(file_, nullptr);
-  errno = 0;
-  if (npy_ && !FinishNpyHeader(f) && !write_errno_) write_errno_ = errno ? errno : EIO;
-  const bool failed = std::ferror(f) != 0 || write_errno_ != 0;
-  errno = 0;
-  if (std::fclose(f) != 0 || failed) {
-    if (failed && write_errno_) errno = write_errno_;  // why the first write during the run failed
+  if (!writer_) return;
+  const int error = writer_->Finish();
+  writer_.reset();
+  if (error) {
+    errno = error;  // why the first write failed
     CannotWrite(path_);
   }
 }
 
 void TickLog::OnTick(const TickRecord& r) {
   metrics_.Add(r);
-  if (!file_) return;
-  values_.resize(static_cast<std::size_t>(layout_.count()));
-  layout_.Values(r, values_.data());
-  ++rows_;
-  if (npy_) {  // the row as it is in memory: the same doubles, no formatting
-    errno = 0;
-    if (std::fwrite(values_.data(), sizeof(double), values_.size(), file_) != values_.size() && !write_errno_)
-      write_errno_ = errno;
-    return;
-  }
-  // A line at a time, each value as the shortest text that reads back as the
-  // same double (at most 24 characters, and the mode's name: the buffer holds
-  // any line): ticks.csv holds the run's numbers exactly.
-  line_.resize(values_.size() * 26 + 32);
-  char* const first = line_.data();
-  char* const last = first + line_.size();
-  char* p = RoundTripTo(first, last, values_[0]);
-  *p++ = ',';
-  for (const char* m = ToString(r.control.law); *m;) *p++ = *m++;  // the mode by name
-  for (std::size_t c = 2; c < values_.size(); ++c) {
-    *p++ = ',';
-    p = RoundTripTo(p, last, values_[c]);
-  }
-  *p++ = '\n';
-  const std::size_t n = static_cast<std::size_t>(p - first);
-  errno = 0;
-  if (std::fwrite(first, 1, n, file_) != n && !write_errno_) write_errno_ = errno;
+  if (writer_) layout_.Values(r, writer_->NextRow(r.control.law));
 }
 
 namespace {

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,10 @@ std::string NpyHeader(long rows, int columns);
 
 // A TickSink that streams the ticks (if path is not empty) and keeps metrics:
 // ticks.csv, or with a path ending in .npy, ticks.npy and ticks.npy.json.
+// The rows are formatted and written on a thread of the log's own, in blocks,
+// so that the loop producing them waits neither for the number formatting
+// (ticks.csv's shortest round-trip digits: 5 % of a run's instructions) nor for the disk;
+// Close and the destructor write every row handed over before they return.
 class TickLog : public TickSink {
  public:
   // `joints`: the arm's joint names, for the per-joint columns.
@@ -63,22 +68,20 @@ class TickLog : public TickSink {
 
   void OnTick(const TickRecord& r) override;
   const RunMetrics& metrics() const { return metrics_; }
-  // Flushes and closes the CSV; OutputError naming it if any of it could not
-  // be written (a full disk, a file-size limit). The destructor only closes.
+  // Writes the rows still queued, flushes and closes; OutputError naming the
+  // file if any of it could not be written (a full disk, a file-size limit).
+  // The destructor writes the queued rows and closes, reporting nothing.
   void Close();
 
+  // Rows per block handed to the writing thread.
+  static constexpr int kBlockRows = 256;
+
  private:
-  // Rewrites ticks.npy's header with the rows written; false if it failed.
-  bool FinishNpyHeader(std::FILE* f) const;
+  class Writer;  // the thread, its queue and the formatting (run_output.cc)
   std::string path_;
-  std::FILE* file_ = nullptr;
   TickLayout layout_;
   RunMetrics metrics_;
-  std::vector<double> values_;  // one tick's columns (tools/experiment/tick_columns.h)
-  std::vector<char> line_;      // their text
-  int write_errno_ = 0;         // errno of the first write that failed
-  bool npy_ = false;            // .npy rows instead of CSV lines
-  long rows_ = 0;               // rows written
+  std::unique_ptr<Writer> writer_;  // null without a path, and after Close
 };
 
 // What a summary line must say beyond the status: "" for a clean run; for a
