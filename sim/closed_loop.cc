@@ -90,6 +90,38 @@ void Step2(const mjModel* m, mjData* d, bool sensors) {
   mj_Euler(m, d);
 }
 
+// mj_step1, without mj_camlight when the model's cameras and lights are fixed
+// in the world (RobotModel::camlight_static: the poses it would compute are
+// the ones the first mj_forward left, which is what the renderer reads).
+// MuJoCo 2.2's mj_step1 is checkPos, checkVel, fwdPosition, sensorPos,
+// energyPos, fwdVelocity, sensorVel, energyVel, then the control callback;
+// its mj_fwdPosition is kinematics, comPos, camlight, tendon, transmission,
+// crb, factorM, collision, makeConstraint, projectConstraint. The same state
+// bit for bit (tests/sim/closed_loop_test.cc replays it with mj_step).
+void Step1(const mjModel* m, mjData* d, bool camlight) {
+  if (camlight) {
+    mj_step1(m, d);
+    return;
+  }
+  mj_checkPos(m, d);
+  mj_checkVel(m, d);
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_tendon(m, d);
+  mj_transmission(m, d);
+  mj_crb(m, d);
+  mj_factorM(m, d);
+  mj_collision(m, d);
+  mj_makeConstraint(m, d);
+  mj_projectConstraint(m, d);
+  mj_sensorPos(m, d);
+  mj_energyPos(m, d);
+  mj_fwdVelocity(m, d);
+  mj_sensorVel(m, d);
+  mj_energyVel(m, d);
+  if (mjcb_control) mjcb_control(m, d);
+}
+
 }  // namespace
 
 bool Usable(const LoopConfig& c, const mjModel* m) {
@@ -199,7 +231,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
   if (t_run >= 0 && config_.inject.qvel_nan_at_s >= 0 && t_run >= config_.inject.qvel_nan_at_s)
     d_->qvel[0] = NAN;
   const long warnings = WarningCount();
-  mj_step1(m, d_.get());
+  Step1(m, d_.get(), !robot_.camlight_static());
   if (WarningCount() != warnings) {
     *detail = "MuJoCo reported a bad state in mj_step1 (qpos/qvel)";
     return FaultKind::kSimulationUnstable;

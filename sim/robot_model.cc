@@ -102,6 +102,13 @@ void RobotModel::Load(const std::string& model_path, const std::string& tool_pat
   int contype = 0, conaffinity = 0;
   for (int g = 0; g < model_->ngeom; ++g) contype |= model_->geom_contype[g], conaffinity |= model_->geom_conaffinity[g];
   if ((contype & conaffinity) == 0 && model_->npair == 0) model_->opt.disableflags |= mjDSBL_CONTACT;
+  // Cameras and lights fixed in the world (the scene's): the loop's steps skip
+  // recomputing their poses, 2 % of a run; any other keeps mj_camlight.
+  camlight_static_ = true;
+  for (int c = 0; c < model_->ncam; ++c)
+    camlight_static_ &= model_->cam_bodyid[c] == 0 && model_->cam_mode[c] == mjCAMLIGHT_FIXED;
+  for (int l = 0; l < model_->nlight; ++l)
+    camlight_static_ &= model_->light_bodyid[l] == 0 && model_->light_mode[l] == mjCAMLIGHT_FIXED;
 }
 
 void RobotModel::ReadJoints() {

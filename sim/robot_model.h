@@ -111,6 +111,10 @@ class RobotModel {
   // The model file's own disable flags: m() adds mjDSBL_CONTACT when no two
   // geoms can collide (nothing to find, the same physics, a cheaper step).
   int shipped_disableflags() const { return shipped_disableflags_; }
+  // Every camera and light is fixed in the world body: their poses never
+  // change from what the first mj_forward set, so a step need not recompute
+  // them (mj_camlight).
+  bool camlight_static() const { return camlight_static_; }
 
  private:
   // The constructor's steps: the MJCF with the tool staged in, the joints'
@@ -132,6 +136,7 @@ class RobotModel {
   Transform T_ee_tcp_, T_ft_tcp_, T_ee_ft_;
   double tool_mass_kg_ = 0;
   int shipped_disableflags_ = 0;
+  bool camlight_static_ = false;
   Vec3 tool_com_ft_ = Vec3::Zero();
 };
 

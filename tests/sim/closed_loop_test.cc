@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <vector>
 
 #include "tests/sim/sim_test_support.h"
@@ -79,7 +80,8 @@ TEST(ClosedLoop, TicksAt200HzOnTheFirstStepAtOrAfterEachTick) {
 }
 
 // The loop evaluates the F/T sensor only on the steps that read it (and its
-// model skips the empty collision pass); every
+// model skips the empty collision pass, its steps the fixed cameras' and
+// lights' poses); every
 // other step runs mj_step2 without its sensor stage. Replaying the loop's
 // inputs with plain mj_step (sensors every step) from the same start must
 // give the same state bit for bit, and the same sensor data at every tick.
@@ -145,6 +147,51 @@ TEST(ClosedLoop, EvaluatingTheSensorOnlyAtTicksLeavesThePhysicsAsMjStepHasIt) {
   EXPECT_EQ(next_tick, 200u);
   for (int i = 0; i < m->nq; ++i) ASSERT_EQ(d->qpos[i], loop.data()->qpos[i]) << "qpos " << i;
   for (int i = 0; i < m->nv; ++i) ASSERT_EQ(d->qvel[i], loop.data()->qvel[i]) << "qvel " << i;
+  // The loop skips mj_camlight (the scene's cameras and lights are fixed in
+  // the world): what a renderer reads of them is still what mj_step computed.
+  ASSERT_TRUE(Robot().camlight_static());
+  ASSERT_GT(m->ncam, 0);
+  ASSERT_GT(m->nlight, 0);
+  for (int i = 0; i < 3 * m->ncam; ++i) ASSERT_EQ(d->cam_xpos[i], loop.data()->cam_xpos[i]) << "cam_xpos " << i;
+  for (int i = 0; i < 9 * m->ncam; ++i) ASSERT_EQ(d->cam_xmat[i], loop.data()->cam_xmat[i]) << "cam_xmat " << i;
+  for (int i = 0; i < 3 * m->nlight; ++i) {
+    ASSERT_EQ(d->light_xpos[i], loop.data()->light_xpos[i]) << "light_xpos " << i;
+    ASSERT_EQ(d->light_xdir[i], loop.data()->light_xdir[i]) << "light_xdir " << i;
+  }
+}
+
+// A camera the arm carries (here on its tool) moves: the loop then keeps
+// MuJoCo's whole mj_step1, and the camera's pose at the end is where the
+// tool took it, what mj_camlight computes from the final state.
+TEST(ClosedLoop, KeepsACarriedCamerasPoseCurrent) {
+  const std::string tool = ::testing::TempDir() + "/camera_tool.xml";
+  std::ofstream(tool) << "<mujoco><body name=\"cam_tool\" pos=\"0 0 0.130\">"
+                         "<site name=\"tcp\" pos=\"0 0 0.05\"/>"
+                         "<camera name=\"tool_cam\" pos=\"0 0 0.05\"/></body></mujoco>";
+  const RobotModel robot(ModelPath(), tool);
+  ASSERT_FALSE(robot.camlight_static());
+  const mjModel* m = robot.m();
+  const int cam = mj_name2id(m, mjOBJ_CAMERA, "tool_cam");
+  ASSERT_GE(cam, 0);
+  HandSegment stroke;
+  stroke.motion = HandMotion::kStroke;
+  stroke.direction_B = Vec3(0, 1, 0);
+  stroke.amplitude_m = 0.05;
+  stroke.speed_mps = 0.05;
+  ClosedLoop loop(robot, LoopConfig{}, AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kNone, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(robot), PerfectHand({stroke}), 5);
+  const Vec3 start(loop.data()->cam_xpos[3 * cam], loop.data()->cam_xpos[3 * cam + 1], loop.data()->cam_xpos[3 * cam + 2]);
+  ASSERT_EQ(loop.Run(1.0, nullptr).status, RunStatus::kCompleted);
+  const Vec3 end(loop.data()->cam_xpos[3 * cam], loop.data()->cam_xpos[3 * cam + 1], loop.data()->cam_xpos[3 * cam + 2]);
+  EXPECT_GT((end - start).norm(), 0.01);  // the stroke took it along
+  // Where the final state puts it: the loop's is from its last mj_step1, one
+  // step (under 0.1 mm at these speeds) before.
+  DataPtr d(mj_makeData(m));
+  mj_copyData(d.get(), m, loop.data());
+  mj_kinematics(m, d.get());
+  mj_camlight(m, d.get());
+  const Vec3 now(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
+  EXPECT_LT((end - now).norm(), 1e-4);
 }
 
 // No hand, autonomous compensation: the arm holds the target.
