@@ -172,40 +172,49 @@ Vec3 Clip(const Vec3& v, double r, bool* beyond) {
 
 }  // namespace
 
-Transform HandAgent::Perceived(int i, const Transform& N, const Vec6& twist_N, const Transform& G,
-                               const Vec6& twist_G, Vec6* twist_int) const {
+HandAgent::Perception HandAgent::Perceive(int i, const Transform& N, const Transform& G) const {
   // What the script makes: a stroke's direction (position), a rotation's axis
   // (orientation) and its tangent at the grip (position); nothing in a hold.
-  Vec3 along_p = Vec3::Zero(), along_r = Vec3::Zero();
-  if (i >= 0 && script_[i].motion == HandMotion::kStroke) along_p = script_[i].direction_B;
+  Perception p;
+  p.along_p = Vec3::Zero();
+  p.along_r = Vec3::Zero();
+  if (i >= 0 && script_[i].motion == HandMotion::kStroke) p.along_p = script_[i].direction_B;
   if (i >= 0 && script_[i].motion == HandMotion::kRotate) {
     const HandSegment& s = script_[i];
-    along_r = s.axis_B;
+    p.along_r = s.axis_B;
     const Vec3 tangent = s.axis_B.cross(N.p - s.pivot_B);
-    if (tangent.norm() > 1e-9) along_p = tangent.normalized();
+    if (tangent.norm() > 1e-9) p.along_p = tangent.normalized();
   }
   // The grip's deviation from the scripted pose across the motion, and the
   // part of it the hand lets be (up to the threshold).
-  const Vec3 dp = Across(G.p - N.p, along_p);
-  const Vec3 dr = Across(RotationVector(Quat(G.R * N.R.transpose())), along_r);
-  bool beyond_p = false, beyond_r = false;
-  const Vec3 let_p = Clip(dp, perception_.threshold_m, &beyond_p);
-  const Vec3 let_r = Clip(dr, perception_.threshold_rad, &beyond_r);
-  Transform T = N;
-  T.p += let_p;
-  T.R = Eigen::AngleAxisd(let_r.norm(), let_r.norm() > 0 ? Vec3(let_r.normalized()) : Vec3::UnitZ()).toRotationMatrix() * N.R;
-  if (twist_int) {
-    // Across the motion the intention moves with the grip: inside the
-    // threshold wholly; beyond it its point on the threshold's surface, r u
-    // for the grip at n u, moves at (r / n) times the grip's velocity across u.
-    Vec3 v = Across(twist_G.head<3>(), along_p), w = Across(twist_G.tail<3>(), along_r);
-    if (beyond_p) v = perception_.threshold_m / dp.norm() * Across(v, dp.normalized());
-    if (beyond_r) w = perception_.threshold_rad / dr.norm() * Across(w, dr.normalized());
-    *twist_int = twist_N;
-    twist_int->head<3>() += v;
-    twist_int->tail<3>() += w;
-  }
-  return T;
+  p.dp = Across(G.p - N.p, p.along_p);
+  p.dr = Across(RotationVector(Quat(G.R * N.R.transpose())), p.along_r);
+  const Vec3 let_p = Clip(p.dp, perception_.threshold_m, &p.beyond_p);
+  const Vec3 let_r = Clip(p.dr, perception_.threshold_rad, &p.beyond_r);
+  p.T = N;
+  p.T.p += let_p;
+  p.T.R = Eigen::AngleAxisd(let_r.norm(), let_r.norm() > 0 ? Vec3(let_r.normalized()) : Vec3::UnitZ()).toRotationMatrix() * N.R;
+  return p;
+}
+
+Vec6 HandAgent::PerceivedTwist(const Perception& p, const Vec6& twist_N, const Vec6& twist_G) const {
+  // Across the motion the intention moves with the grip: inside the
+  // threshold wholly; beyond it its point on the threshold's surface, r u
+  // for the grip at n u, moves at (r / n) times the grip's velocity across u.
+  Vec3 v = Across(twist_G.head<3>(), p.along_p), w = Across(twist_G.tail<3>(), p.along_r);
+  if (p.beyond_p) v = perception_.threshold_m / p.dp.norm() * Across(v, p.dp.normalized());
+  if (p.beyond_r) w = perception_.threshold_rad / p.dr.norm() * Across(w, p.dr.normalized());
+  Vec6 twist_int = twist_N;
+  twist_int.head<3>() += v;
+  twist_int.tail<3>() += w;
+  return twist_int;
+}
+
+Transform HandAgent::Perceived(int i, const Transform& N, const Vec6& twist_N, const Transform& G,
+                               const Vec6& twist_G, Vec6* twist_int) const {
+  const Perception p = Perceive(i, N, G);
+  if (twist_int) *twist_int = PerceivedTwist(p, twist_N, twist_G);
+  return p.T;
 }
 
 namespace {
@@ -218,26 +227,31 @@ Vec3 Capped(const Vec3& v, double cap) {
 
 }  // namespace
 
-double HandAgent::RateFor(int segment, const Transform& T_int, const Transform& T_B_grip) const {
+Vec3 HandAgent::TurnToIntention(const Transform& T_int, const Transform& T_B_grip) {
+  return RotationVector(Quat(T_int.R * T_B_grip.R.transpose()));
+}
+
+double HandAgent::RateFor(int segment, const Transform& T_int, const Transform& T_B_grip, const Vec3& turn) const {
   if (segment < 0 || (script_[segment].motion != HandMotion::kStroke && script_[segment].motion != HandMotion::kRotate))
     return 1;
   const double lead = std::max((T_int.p - T_B_grip.p).norm() / effort_.max_lead_m,
-                               RotationVector(Quat(T_int.R * T_B_grip.R.transpose())).norm() / effort_.max_lead_rad);
+                               turn.norm() / effort_.max_lead_rad);
   return std::clamp(2 * (1 - lead), 0.0, 1.0);  // 1 up to half the lead, 0 at the lead
 }
 
 double HandAgent::WaitRate(const Transform& T_B_grip) const {
   double local = 0;
   const int i = Locate(script_t_, &local);
-  return RateFor(i, Perceived(i, Intended(script_t_), Vec6::Zero(), T_B_grip, Vec6::Zero(), nullptr), T_B_grip);
+  const Transform T_int = Perceive(i, Intended(script_t_), T_B_grip).T;
+  return RateFor(i, T_int, T_B_grip, TurnToIntention(T_int, T_B_grip));
 }
 
 Vec6 HandAgent::WrenchAt(int i, const Transform& T_int, const Vec6& twist_int, double t_run,
-                         const Transform& T_B_grip, const Vec6& twist_grip_B) const {
+                         const Transform& T_B_grip, const Vec6& twist_grip_B, const Vec3& turn) const {
   const HandImpedance& h = impedance_;
   Vec3 f = h.stiffness_N_per_m * (T_int.p - T_B_grip.p) +
            h.damping_Ns_per_m * (twist_int.head<3>() - twist_grip_B.head<3>());
-  Vec3 tau = h.rot_stiffness_Nm_per_rad * RotationVector(Quat(T_int.R * T_B_grip.R.transpose())) +
+  Vec3 tau = h.rot_stiffness_Nm_per_rad * turn +
              h.rot_damping_Nms_per_rad * (twist_int.tail<3>() - twist_grip_B.tail<3>());
   if (i >= 0 && script_[i].motion == HandMotion::kRotate && effort_.wrist_share > 0) {
     // The wrist makes its share of the moment about the pivot as a couple:
@@ -270,7 +284,7 @@ Vec6 HandAgent::Wrench(double t, const Transform& T_B_grip, const Vec6& twist_gr
   Vec6 twist_scripted, twist_int;
   const Transform T_scripted = Intended(t, &twist_scripted);
   const Transform T_int = Perceived(i, T_scripted, twist_scripted, T_B_grip, twist_grip_B, &twist_int);
-  return WrenchAt(i, T_int, twist_int, t, T_B_grip, twist_grip_B);
+  return WrenchAt(i, T_int, twist_int, t, T_B_grip, twist_grip_B, TurnToIntention(T_int, T_B_grip));
 }
 
 Vec6 HandAgent::Step(double dt, double t, const Transform& T_B_grip, const Vec6& twist_grip_B) {
@@ -280,9 +294,12 @@ Vec6 HandAgent::Step(double dt, double t, const Transform& T_B_grip, const Vec6&
   const int i = Locate(script_t_, &local);
   Vec6 twist_scripted, twist_int;
   const Transform T_scripted = Intended(script_t_, &twist_scripted);
-  const double rate = RateFor(i, Perceived(i, T_scripted, twist_scripted, T_B_grip, twist_grip_B, nullptr), T_B_grip);
-  const Transform T_int = Perceived(i, T_scripted, twist_scripted * rate, T_B_grip, twist_grip_B, &twist_int);
-  const Vec6 w = WrenchAt(i, T_int, twist_int, t, T_B_grip, twist_grip_B);
+  const Perception seen = Perceive(i, T_scripted, T_B_grip);
+  const Transform& T_int = seen.T;
+  const Vec3 turn = TurnToIntention(T_int, T_B_grip);  // for both
+  const double rate = RateFor(i, T_int, T_B_grip, turn);
+  twist_int = PerceivedTwist(seen, twist_scripted * rate, twist_grip_B);
+  const Vec6 w = WrenchAt(i, T_int, twist_int, t, T_B_grip, twist_grip_B, turn);
   script_t_ += rate * dt;
   intended_now_ = T_int;
   return w;

@@ -151,15 +151,29 @@ class HandAgent {
     double amplitude = 0, hz = 0, phase = 0;
     Vec3 At(double t) const;
   };
+  // Perceived in two parts, so that a step computes the pose once for both
+  // the clock's rate and the wrench: the pose, with what the twist needs of
+  // it, then the twist.
+  struct Perception {
+    Transform T;                  // the intended pose
+    Vec3 along_p, along_r;        // the motion's directions (zero where none)
+    Vec3 dp, dr;                  // the grip's deviation across the motion
+    bool beyond_p = false, beyond_r = false;  // past the perception threshold
+  };
+  Perception Perceive(int i, const Transform& T_scripted, const Transform& T_B_grip) const;
+  Vec6 PerceivedTwist(const Perception& p, const Vec6& twist_scripted, const Vec6& twist_grip_B) const;
   // Which segment is active at t (-1: none) and its local time.
   int Locate(double t, double* local_t) const;
+  // The rotation vector that turns the grip onto the intention, which both
+  // of the next two read (a step computes it once).
+  static Vec3 TurnToIntention(const Transform& T_int, const Transform& T_B_grip);
   // The wrench for segment i (-1: none) with the intention T_int moving at
   // twist_int (already scaled by the clock's rate), the imperfections at run
   // time t_run.
   Vec6 WrenchAt(int i, const Transform& T_int, const Vec6& twist_int, double t_run, const Transform& T_B_grip,
-                const Vec6& twist_grip_B) const;
+                const Vec6& twist_grip_B, const Vec3& turn) const;
   // The clock's rate in segment i for the intention T_int and the grip.
-  double RateFor(int segment, const Transform& T_int, const Transform& T_B_grip) const;
+  double RateFor(int segment, const Transform& T_int, const Transform& T_B_grip, const Vec3& turn) const;
 
   std::vector<HandSegment> script_;
   std::vector<double> start_s_;  // segment start times
