@@ -132,6 +132,7 @@ bool Usable(const LoopConfig& c, const mjModel* m) {
          IsNonNegative(c.servo.integral_corner_hz) && c.servo.velocity_scale_error >= 0 &&
          c.servo.velocity_scale_error < 1 && c.servo.velocity_offset_fraction >= 0 &&
          c.servo.velocity_offset_fraction < 1 && IsPositive(c.bound_pos_m) && IsPositive(c.bound_ori_rad) &&
+         (c.joint_noise_rad.size() == 0 || (c.joint_noise_rad.allFinite() && c.joint_noise_rad.minCoeff() >= 0)) &&
          IsPositive(c.ring.cutoff_hz) && c.ring.cutoff_hz < c.control_rate_hz / 2 && IsPositive(c.ring.linear_mps) &&
          IsPositive(c.ring.angular_radps) && IsPositive(c.ring.window_s) && c.command_delay_steps >= 0 &&
          c.command_delay_steps <= std::lround(physics) && tm.amplitude_m.allFinite() && IsPositive(tm.period_s) &&
@@ -148,6 +149,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       fixture_(std::move(fixture)),
       target_B_(target_B),
       nav_rng_(SubSeed(seed, 4)),
+      joint_noise_rng_(SubSeed(seed, 6)),
       d_(robot.MakeData()),
       servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
              robot.m()->opt.timestep, ReferenceScale(config.servo.velocity_scale_error, robot.joints(), SubSeed(seed, 3)),
@@ -159,6 +161,9 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       ring_(config.ring, config.control_rate_hz) {
   VFSIM_DEMAND(controller_ != nullptr, "a controller");
   VFSIM_DEMAND(Usable(config_, robot.m()), "see Usable(LoopConfig) in sim/closed_loop.h");
+  VFSIM_DEMAND(config_.joint_noise_rad.size() == 0 || config_.joint_noise_rad.size() == robot.joints(),
+               "one joint noise per joint, or none");
+  if (config_.joint_noise_rad.size() > 0 && config_.joint_noise_rad.maxCoeff() > 0) measured_ = robot.MakeData();
   steps_per_s_ = std::lround(1.0 / robot.m()->opt.timestep);
   ticks_per_s_ = std::lround(config_.control_rate_hz);
   sense_every_step_ = sensor_.samples_every_step();
@@ -289,7 +294,7 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
     safety_.target_jump_s = t_run;
   }
   // mj_step1 has just computed the kinematics and Jacobian data of this state.
-  const Transform T_tcp = TcpTransform(robot_, d_.get());
+  const Transform T_tcp = MeasuredTcp();
   rec->t_s = t_run;
   rec->tcp_B = ToPose(T_tcp);
   rec->target_true_B = TrueTarget(t_run);
@@ -393,6 +398,14 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   }
   if (safety_.min_sigma < 0 || report.sigma_min < safety_.min_sigma) safety_.min_sigma = report.sigma_min;
   return FaultKind::kNone;
+}
+
+Transform ClosedLoop::MeasuredTcp() {
+  if (!measured_) return TcpTransform(robot_, d_.get());  // exact: no draws, the run as without
+  std::normal_distribution<double> unit(0.0, 1.0);
+  VecJ q = JointPositions(robot_, d_.get());
+  for (int j = 0; j < q.size(); ++j) q[j] += config_.joint_noise_rad[j] * unit(joint_noise_rng_);
+  return ForwardKinematics(robot_, q, measured_.get());
 }
 
 Pose ClosedLoop::TrueTarget(double t) const {

@@ -130,6 +130,13 @@ struct LoopConfig {
   // Physics steps between a tick's command and the servo acting on it
   // (CommandDelay); 0: the same step. The paper's arm: sim/README.md.
   int command_delay_steps = 0;
+  // The joint angles the controller reads (rad, one per joint; empty: exact)
+  // are off the arm's true ones by white noise of this standard deviation,
+  // drawn at every tick from the seed; the TCP pose the law, the command's
+  // frame and the loop's errors read is their forward kinematics, as the
+  // paper's tables are its controller's own (Eq. 19). Exact by default (no
+  // documented source sets it for the PA10: scenarios/paper/DISCUSSION.md).
+  VecJ joint_noise_rad;
   // The fixture's deviation bound: a tick whose |e_Vp| or |e_Vr| passes it is
   // a violation, counted in the safety record; with stop_on_violation, a
   // fault that stops the run.
@@ -305,6 +312,8 @@ class ClosedLoop {
   // The true target at t_run, and the one the navigation system reports then.
   Pose TrueTarget(double t_run) const;
   Pose MeasuredTarget(double t_run);
+  // The TCP as the controller measures it (LoopConfig::joint_noise_rad).
+  Transform MeasuredTcp();
   void ApplyHand(double t_run);
   long WarningCount() const;
 
@@ -314,6 +323,8 @@ class ClosedLoop {
   VirtualFixture fixture_;        // what every error is measured against
   Pose target_B_;                 // the target at rest (the motion's centre)
   std::mt19937_64 nav_rng_;       // the navigation system's noise
+  std::mt19937_64 joint_noise_rng_;  // LoopConfig::joint_noise_rad
+  DataPtr measured_;                 // the measured joints' kinematics (with joint noise)
   long nav_sample_ = std::numeric_limits<long>::min();  // the index of the measurement held (none yet)
   Pose nav_target_B_;             // and its value
   DataPtr d_;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -192,6 +193,39 @@ TEST(ClosedLoop, KeepsACarriedCamerasPoseCurrent) {
   mj_camlight(m, d.get());
   const Vec3 now(d->cam_xpos[3 * cam], d->cam_xpos[3 * cam + 1], d->cam_xpos[3 * cam + 2]);
   EXPECT_LT((end - now).norm(), 1e-4);
+}
+
+// Noisy joint readings: the loop's errors are those of the measured pose, so
+// a held arm shows the noise's mean norm over the fixture's constrained axes,
+// while the arm itself barely answers it (k_V dt = 2.5 % of each tick's
+// noise). Noise on the last joint alone (the flange's roll, about the tool
+// axis through the TCP at the flange): a rotation about one axis, |e_Vr| =
+// |n| with E|n| = s sqrt(2 / pi), and no displacement of the TCP.
+TEST(ClosedLoop, NoisyJointReadingsAreWhatTheErrorsRead) {
+  LoopConfig config;
+  config.joint_noise_rad = VecJ::Zero(Robot().joints());
+  config.joint_noise_rad[Robot().joints() - 1] = Deg(0.05);
+  Recorder rec;
+  ClosedLoop loop(Robot(), config, AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kAutonomous, 0)),
+                  ToPose(PaperTarget()), PaperJointsExact(Robot()), std::nullopt, 3);
+  ASSERT_EQ(loop.Run(10.0, &rec).status, RunStatus::kCompleted);
+  double pos = 0, ori = 0;
+  for (const TickRecord& t : rec.ticks) pos += t.error.pos_m, ori += t.error.ori_rad;
+  pos /= rec.ticks.size();
+  ori /= rec.ticks.size();
+  EXPECT_NEAR(ori / Deg(0.05), std::sqrt(2 / kPi), 0.05);
+  EXPECT_LT(pos, 0.002e-3);  // what the hold alone leaves, and no lever
+  // The arm's true orientation: within a fraction of the noise of the target's.
+  EXPECT_LT(RotationVector(Quat(TcpTransform(Robot(), loop.data()).R * PaperTarget().R.transpose())).norm(),
+            0.3 * Deg(0.05));
+  // The same arm exact: the errors are the hold's alone, orders below.
+  Recorder exact;
+  ClosedLoop quiet(Robot(), LoopConfig{}, AdmittanceController(LineAlongBaseY(), Control(CompensationMode::kAutonomous, 0)),
+                   ToPose(PaperTarget()), PaperJointsExact(Robot()), std::nullopt, 3);
+  ASSERT_EQ(quiet.Run(10.0, &exact).status, RunStatus::kCompleted);
+  double quiet_ori = 0;
+  for (const TickRecord& t : exact.ticks) quiet_ori += t.control.error.ori_rad >= 0 ? t.error.ori_rad : 0;
+  EXPECT_LT(quiet_ori / exact.ticks.size(), 0.05 * ori);
 }
 
 // No hand, autonomous compensation: the arm holds the target.

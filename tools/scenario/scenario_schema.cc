@@ -472,6 +472,18 @@ void Serialize(Archive* a, ScenarioFields* s) {
                "the controller's command reaches the servo this many 1538 Hz steps after its tick (transport: the "
                "LabVIEW-RT cycle and the PA10's bus; `sim/README.md`)");
     c.command_delay_steps = static_cast<int>(delay);
+    {
+      const int joints = static_cast<int>(s->robot_names.joints.size());
+      Eigen::VectorXd sd;
+      if (l->JointNumbers("joint_noise_deg", joints, &sd, 0, 10, "deg",
+                          "the joint angles the controller reads are off the arm's by white noise of this standard "
+                          "deviation per joint, drawn at every tick; the TCP pose the law, the command's frame and the "
+                          "errors read is their forward kinematics (the paper's tables are its controller's own, "
+                          "Eq. 19). No documented source sets it for the PA10 (`scenarios/paper/DISCUSSION.md` "
+                          "weighs what the paper's compensated rows imply)",
+                          "exact", Conv::kDeg))
+        c.joint_noise_rad = sd;
+    }
     l->Number("null_space_gain_per_s", &c.dls.null_space_gain_per_s, 0, 100, "1/s",
               "an arm of more than six joints: its self-motion pulls each joint toward the middle of its range at "
               "this rate, in the Jacobian's null space (the TCP's twist unchanged; no effect on six joints; "

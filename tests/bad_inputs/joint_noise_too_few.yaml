@@ -1,0 +1,2 @@
+loop:
+  joint_noise_deg: [0.05, 0.05]
