@@ -59,8 +59,11 @@ vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario
 # every finding's test (discovered one by one, each would redo them all).
 add_executable(vfsim_paper_tests paper/paper_regression_test.cc)
 target_link_libraries(vfsim_paper_tests PRIVATE vfsim_tools vfsim_source_tree GTest::gtest_main vfsim_warnings)
-add_test(NAME vfsim_paper_findings COMMAND vfsim_paper_tests)
+add_test(NAME vfsim_paper_findings COMMAND vfsim_paper_tests --gtest_filter=-PaperGap.*)
 set_tests_properties(vfsim_paper_findings PROPERTIES LABELS paper TIMEOUT 1200)
+# The diagnoses of what the model lacks (their own runs): beside the findings under -j 2.
+add_test(NAME vfsim_paper_gap COMMAND vfsim_paper_tests --gtest_filter=PaperGap.*)
+set_tests_properties(vfsim_paper_gap PROPERTIES LABELS paper TIMEOUT 1200)
 vfsim_gtest(vfsim_calibration_tests LABEL paper TIMEOUT 600 LIBS vfsim_tools SOURCES tools/calibration_test.cc)
 vfsim_gtest(vfsim_fault_tests LABEL fault TIMEOUT 300 LIBS vfsim_tools SOURCES tools/fault_test.cc)
 find_package(SDL2 REQUIRED)

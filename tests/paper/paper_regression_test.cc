@@ -200,5 +200,42 @@ TEST(PaperDeviation, TheMillimetreReadingOfEq15TradesFig5ForTableIsManualOrienta
   EXPECT_GE(kd09.pos_mm, kd03.pos_mm) << "a larger k_d would compensate faster: Fig. 5 would then hold in mm";
 }
 
+// What the compensated cells ask for (scenarios/paper/DISCUSSION.md): where a
+// law compensates, the paper's errors are at one level under both laws, the
+// mark of a floor in the measured pose. Noise of 0.05 deg on the wrist joints'
+// readings (its size from Table I's autonomous orientation) puts the other
+// five compensated cells within 2x of the paper's, but the laws act on it:
+// manual compensation turns the noisy e_V into motion in proportion to k_d,
+// so the k_d sweep's orientation error grows with k_d, where without the floor
+// it does not (kd.orientation_not_influenced: 1.02x across the sweep; with
+// the floor about 1.5x, the edge of that finding's band, and over 5 seeds
+// past it: DISCUSSION.md). Both halves are the argument for leaving it out of
+// the fit.
+TEST(PaperGap, AFloorOnTheWristsReadingsMeetsTheCompensatedCellsButNotFig5) {
+  const std::string floor = "loop.joint_noise_deg=[0, 0, 0, 0.05, 0.05, 0.05]";
+  const std::map<std::string, PaperCell>& t1 = Paper().table1;
+  const std::map<std::string, PaperCell>& t2 = Paper().table2;
+  const Mean t1_manual = RunRow("translational.yaml", "manual", {floor});
+  const Mean t1_auto = RunRow("translational.yaml", "autonomous", {floor});
+  const Mean t2_manual = RunRow("pivot.yaml", "manual", {floor});
+  const Mean t2_auto = RunRow("pivot.yaml", "autonomous", {floor});
+  const std::pair<const char*, double> cells[] = {
+      {"Table I manual position", t1_manual.pos_mm / t1.at("manual").pos_mm},
+      {"Table I autonomous position", t1_auto.pos_mm / t1.at("autonomous").pos_mm},
+      {"Table II manual orientation", t2_manual.ori_deg / t2.at("manual").ori_deg},
+      {"Table II autonomous position", t2_auto.pos_mm / t2.at("autonomous").pos_mm},
+      {"Table II autonomous orientation", t2_auto.ori_deg / t2.at("autonomous").ori_deg}};
+  for (const auto& [cell, ratio] : cells) {
+    std::printf("with the floor, %s: %.2fx the paper's\n", cell, ratio);
+    EXPECT_GE(ratio, 0.5) << cell;
+    EXPECT_LE(ratio, 2.0) << cell;
+  }
+  const Mean kd0 = RunRow("kd_sweep.yaml", "", {floor, "control.k_d=0"});
+  const Mean kd099 = RunRow("kd_sweep.yaml", "", {floor, "control.k_d=0.99"});
+  std::printf("with the floor, the k_d sweep's mean orientation error: %.4f deg at k_d = 0, %.4f at 0.99\n",
+              kd0.ori_deg, kd099.ori_deg);
+  EXPECT_GT(kd099.ori_deg, 1.3 * kd0.ori_deg) << "the floor would then leave Fig. 5's orientation alone";
+}
+
 }  // namespace
 }  // namespace vfsim
