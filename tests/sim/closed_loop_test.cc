@@ -224,7 +224,7 @@ TEST(ClosedLoop, NoisyJointReadingsAreWhatTheErrorsRead) {
                    ToPose(PaperTarget()), PaperJointsExact(Robot()), std::nullopt, 3);
   ASSERT_EQ(quiet.Run(10.0, &exact).status, RunStatus::kCompleted);
   double quiet_ori = 0;
-  for (const TickRecord& t : exact.ticks) quiet_ori += t.control.error.ori_rad >= 0 ? t.error.ori_rad : 0;
+  for (const TickRecord& t : exact.ticks) quiet_ori += t.error.ori_rad;
   EXPECT_LT(quiet_ori / exact.ticks.size(), 0.05 * ori);
 }
 

@@ -83,7 +83,7 @@ bool EndsWithNpy(const std::string& path) { return path.size() > 4 && path.compa
 class TickLog::Writer {
  public:
   Writer(const std::string& path, const TickLayout& layout, bool npy)
-      : path_(path), columns_(static_cast<std::size_t>(layout.count())), npy_(npy) {
+      : columns_(static_cast<std::size_t>(layout.count())), npy_(npy) {
     errno = 0;
     file_ = std::fopen(path.c_str(), "wb");
     if (!file_) CannotWrite(path);
@@ -108,7 +108,7 @@ class TickLog::Writer {
   // Writes every row handed over, stops the thread, completes ticks.npy's
   // header and closes the file: the errno of the first failure, 0 if none.
   int Finish() {
-    if (!file_) return result_;
+    if (!file_) return write_errno_;  // finished before
     Hand();
     {
       std::lock_guard<std::mutex> lock(mu_);
@@ -126,7 +126,7 @@ class TickLog::Writer {
     if (std::ferror(f) != 0 && !write_errno_) write_errno_ = EIO;
     errno = 0;
     if (std::fclose(f) != 0 && !write_errno_) write_errno_ = errno ? errno : EIO;
-    return result_ = write_errno_;
+    return write_errno_;
   }
 
  private:
@@ -212,7 +212,6 @@ class TickLog::Writer {
     if (std::fwrite(text_.data(), 1, n, file_) != n && !write_errno_) write_errno_ = errno ? errno : EIO;
   }
 
-  std::string path_;
   std::size_t columns_;
   bool npy_;
   std::FILE* file_ = nullptr;
@@ -221,7 +220,6 @@ class TickLog::Writer {
   std::vector<char> text_;
   long rows_ = 0;
   int write_errno_ = 0;  // errno of the first write that failed
-  int result_ = 0;
   // Shared, under mu_:
   std::mutex mu_;
   std::condition_variable cv_;
