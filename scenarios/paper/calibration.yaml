@@ -12,18 +12,23 @@ protocol: paper
 output: fitted.yaml
 paper_values: paper_values.yaml   # where the targets' `paper:` keys are looked up
 algorithm: bobyqa
-budget: {evaluations: 60, xtol: 0.002}
+budget: {evaluations: 120, xtol: 0.002}
 seeds: [1, 2, 3]
 fixed:
   - key: loop.command_delay_steps
     value: 11
     basis: "the PA10's bus cycle (nominally 2 ms) plus one 5 ms cycle of the 200 Hz LabVIEW-RT loop: 7 ms = 10.8 steps at 1538 Hz"
+  - key: servo.bandwidth_hz
+    value: 120
+    basis: "not published, and no cell depends on it once the integrator's gain is fitted (the None rows fix k_i = k_p 2 pi corner, not k_p: 150 Hz and 185 Hz along the fit's valley give the 12 cells to 4 digits); 120 Hz makes each joint's loop about critically damped on its inertia with the fitted corner (zeta = sqrt(bandwidth / corner) / 2 = 1.0)"
 knobs:
-  # The velocity loop's bandwidth: not published. At most 250 Hz: the
-  # simulated loop turns unstable on this arm between 365 and 370 Hz (the
-  # integrator and the coupled inertia, below explicit integration's ~490 Hz
-  # bound), and 250 Hz keeps a margin of about 1.5 from it.
-  - {key: servo.bandwidth_hz, min: 30, max: 250, start: 150, shared: true}
+  # The velocity loop's integrator corner (k_i = k_p 2 pi corner, k_p =
+  # M_jj 2 pi bandwidth): not published. It is what the None rows fix: the
+  # servo's lag behind a slow command is the torque its integrator holds
+  # (the joints' Coulomb friction, gravity's changes) over k_i. 1 to 50 Hz:
+  # an integral time of at most 160 ms, and with the 120 Hz bandwidth a
+  # loop no less damped than zeta = 0.77.
+  - {key: servo.integral_corner_hz, min: 1, max: 50, start: 10, shared: true}
   - {key: hand.effort.bias_N, min: 0, max: 8, start: 2, shared: false}
 # Not given by the paper, chosen by refitting each candidate on the None rows
 # (README.md, "The readings weighed"): the c_V of no and autonomous compensation.

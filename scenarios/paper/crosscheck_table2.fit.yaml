@@ -1,30 +1,31 @@
-# Written by vfsim 0.1.0 calibrate from crosscheck_table2.yaml. Scenarios read `shared` and their experiment's values through
+# Written by vfsim 0.2.0 calibrate from crosscheck_table2.yaml. Scenarios read `shared` and their experiment's values through
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/crosscheck_table2.yaml -j 2 --write
-objective: 0.003515435408420242
-evaluations: 33
+objective: 1.807674563807255e-08
+evaluations: 24
 shared:
   loop:
     command_delay_steps: 11
   servo:
-    bandwidth_hz: 250
+    bandwidth_hz: 120
+    integral_corner_hz: 25.88898997611103
   hand:
     effort:
-      bias_N: 0
+      bias_N: 0.003147484408891563
 experiments:
   translational:
     {}
 parameters:
-  - key: servo.bandwidth_hz
+  - key: servo.integral_corner_hz
     experiment: ""
-    value: 250
-    min: 30
-    max: 250
-    at_bound: max
+    value: 25.88898997611103
+    min: 1
+    max: 50
+    at_bound: no
   - key: hand.effort.bias_N
     experiment: ""
-    value: 0
+    value: 0.003147484408891563
     min: 0
     max: 8
     at_bound: min
@@ -34,18 +35,18 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.368225306335053
-    sim_std: 0.04287636905366313
-    ratio: 1.0605911286400445
+    sim: 3.175933771282587
+    sim_std: 0.041318484632086254
+    ratio: 1.0000421220739928
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.5162732135371044
-    sim_std: 0.05493756216151255
-    ratio: 1.007436126651361
+    sim: 2.4973811104148034
+    sim_std: 0.05587906982933181
+    ratio: 0.9998723267064913
     completed: true
 checks:
   - experiment: translational
@@ -53,16 +54,16 @@ checks:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 0.15519040254074365
-    sim_std: 0.04212759116842373
-    ratio: 0.024029977786495255
+    sim: 0.1530234756100873
+    sim_std: 0.042292470608514716
+    ratio: 0.02369444668949356
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.10465955038997743
-    sim_std: 0.0074383978787597275
-    ratio: 0.3438224388632636
+    sim: 0.10325429537935785
+    sim_std: 0.007565373357514053
+    ratio: 0.3392059637955251
     completed: true

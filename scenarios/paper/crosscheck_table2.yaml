@@ -14,8 +14,11 @@ fixed:
   - key: loop.command_delay_steps
     value: 11
     basis: "as in calibration.yaml"
+  - key: servo.bandwidth_hz
+    value: 120
+    basis: "as in calibration.yaml"
 knobs:
-  - {key: servo.bandwidth_hz, min: 30, max: 250, start: 150, shared: true}
+  - {key: servo.integral_corner_hz, min: 1, max: 50, start: 10, shared: true}
   - {key: hand.effort.bias_N, min: 0, max: 8, start: 2, shared: true}
 targets:
   - {scenario: pivot.yaml, name: none, metric: mean_pos_mm, paper: table2.none.pos_mm}

@@ -1,39 +1,40 @@
-# Written by vfsim 0.1.0 calibrate from calibration.yaml. Scenarios read `shared` and their experiment's values through
+# Written by vfsim 0.2.0 calibrate from calibration.yaml. Scenarios read `shared` and their experiment's values through
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/calibration.yaml -j 2 --write
-objective: 0.05154975230754451
-evaluations: 31
+objective: 0.044528306497022614
+evaluations: 62
 shared:
   loop:
     command_delay_steps: 11
   servo:
-    bandwidth_hz: 250
+    bandwidth_hz: 120
+    integral_corner_hz: 28.625095209456134
 experiments:
   translational:
     hand:
       effort:
-        bias_N: 4.091006891522426
+        bias_N: 4.120933311832249
   pivot:
     hand:
       effort:
-        bias_N: 0
+        bias_N: 0.019500617148538076
 parameters:
-  - key: servo.bandwidth_hz
+  - key: servo.integral_corner_hz
     experiment: ""
-    value: 250
-    min: 30
-    max: 250
-    at_bound: max
+    value: 28.625095209456134
+    min: 1
+    max: 50
+    at_bound: no
   - key: hand.effort.bias_N
     experiment: translational
-    value: 4.091006891522426
+    value: 4.120933311832249
     min: 0
     max: 8
     at_bound: no
   - key: hand.effort.bias_N
     experiment: pivot
-    value: 0
+    value: 0.019500617148538076
     min: 0
     max: 8
     at_bound: min
@@ -43,36 +44,36 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 5.650070267868416
-    sim_std: 0.01422340405694406
-    ratio: 0.8748676516472726
+    sim: 5.684629842009599
+    sim_std: 0.014311036378359796
+    ratio: 0.8802189219921339
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.3621354700138608
-    sim_std: 0.001371441639482105
-    ratio: 1.1896697438037478
+    sim: 0.35951386853409534
+    sim_std: 0.001362025818807121
+    ratio: 1.1810573867742948
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.368225306335053
-    sim_std: 0.04287636905366313
-    ratio: 1.0605911286400445
+    sim: 3.102279582924588
+    sim_std: 0.04062617184734933
+    ratio: 0.9768497962480597
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.5162732135371044
-    sim_std: 0.05493756216151255
-    ratio: 1.007436126651361
+    sim: 2.50542285793831
+    sim_std: 0.055383040157066715
+    ratio: 1.0030919878041038
     completed: true
 checks:
   []

@@ -1,8 +1,8 @@
-# Written by vfsim 0.1.0 calibrate from sensitivity.yaml. Scenarios read `shared` and their experiment's values through
+# Written by vfsim 0.2.0 calibrate from sensitivity.yaml. Scenarios read `shared` and their experiment's values through
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/sensitivity.yaml -j 2 --write
-objective: 0.05154975230754451
+objective: 0.044528306497022614
 evaluations: 1
 shared:
   {}
@@ -19,36 +19,36 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 5.650070267868416
-    sim_std: 0.01422340405694406
-    ratio: 0.8748676516472726
+    sim: 5.684629842009599
+    sim_std: 0.014311036378359796
+    ratio: 0.8802189219921339
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.3621354700138608
-    sim_std: 0.001371441639482105
-    ratio: 1.1896697438037478
+    sim: 0.35951386853409534
+    sim_std: 0.001362025818807121
+    ratio: 1.1810573867742948
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.368225306335053
-    sim_std: 0.04287636905366313
-    ratio: 1.0605911286400445
+    sim: 3.102279582924588
+    sim_std: 0.04062617184734933
+    ratio: 0.9768497962480597
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.5162732135371044
-    sim_std: 0.05493756216151255
-    ratio: 1.007436126651361
+    sim: 2.50542285793831
+    sim_std: 0.055383040157066715
+    ratio: 1.0030919878041038
     completed: true
 checks:
   - experiment: translational
@@ -56,205 +56,337 @@ checks:
     name: manual
     metric: mean_pos_mm
     target: 0.1006
-    sim: 0.041321264738173394
-    sim_std: 0.0007648790056806098
-    ratio: 0.4107481584311471
+    sim: 0.03923507893086891
+    sim_std: 0.000743578805469341
+    ratio: 0.3900107249589355
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: manual
     metric: mean_ori_deg
     target: 0.3492
-    sim: 0.05036023689923349
-    sim_std: 0.0011858821734116113
-    ratio: 0.14421602777558273
+    sim: 0.044595029674020126
+    sim_std: 0.0011602034131708058
+    ratio: 0.12770627054415842
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: autonomous
     metric: mean_pos_mm
     target: 0.1012
-    sim: 0.08627224256097862
-    sim_std: 0.0007988902196702232
-    ratio: 0.85249251542469
+    sim: 0.08684546398103156
+    sim_std: 0.0007912572169532546
+    ratio: 0.8581567587058455
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: autonomous
     metric: mean_ori_deg
     target: 0.0831
-    sim: 0.007930220470288935
-    sim_std: 0.0001600889585050036
-    ratio: 0.09542984922128682
+    sim: 0.00787229241120427
+    sim_std: 0.00015630569449754164
+    ratio: 0.09473276066431131
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: manual
     metric: mean_pos_mm
     target: 3.4864
-    sim: 3.1994178078443274
-    sim_std: 0.03698935086952407
-    ratio: 0.9176852363022967
+    sim: 2.9408343156887007
+    sim_std: 0.035009870977629455
+    ratio: 0.8435160382310408
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: manual
     metric: mean_ori_deg
     target: 0.044
-    sim: 0.02077552591271865
-    sim_std: 0.0005343125676247003
-    ratio: 0.47217104347087846
+    sim: 0.018955069064011426
+    sim_std: 0.0004406322819195792
+    ratio: 0.4307970241820779
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: autonomous
     metric: mean_pos_mm
     target: 0.435
-    sim: 0.036762276670155136
-    sim_std: 0.00037378908792185303
-    ratio: 0.08451098085093135
+    sim: 0.03376300286164548
+    sim_std: 0.00030199262542607904
+    ratio: 0.07761609853251834
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: autonomous
     metric: mean_ori_deg
     target: 0.0495
-    sim: 0.04897479459002943
-    sim_std: 0.0013675839639549507
-    ratio: 0.9893897896975642
+    sim: 0.04883337453887232
+    sim_std: 0.0013756270656467714
+    ratio: 0.9865328189671175
     completed: true
 sensitivity:
   - key: servo.bandwidth_hz
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 5.653819697432493
-    cell_plus: 5.647010940326876
-    elasticity: -0.00600486941700396
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 5.687358063115195
+    cell_plus: 5.682357470934204
+    elasticity: -0.00438346866529795
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 0.36408396508403557
-    cell_plus: 0.3605449351503452
-    elasticity: -0.04867635816080858
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 0.3609275138065114
+    cell_plus: 0.3583589316300182
+    elasticity: -0.0355909412978523
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 3.478369501336554
-    cell_plus: 3.2790092900980237
-    elasticity: -0.2941252517519988
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 3.1819590016105637
+    cell_plus: 3.0372020182790824
+    elasticity: -0.23202362645495053
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 2.529168737210065
-    cell_plus: 2.5059177297861948
-    elasticity: -0.04602395841796898
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 2.5146285745837456
+    cell_plus: 2.497865291444214
+    elasticity: -0.03333134856623281
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
     name: manual
     metric: mean_pos_mm
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 0.04219867773698097
-    cell_plus: 0.04062925287211303
-    elasticity: -0.18886946080198097
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 0.039807735397574144
+    cell_plus: 0.03878022058166341
+    elasticity: -0.13031754459012523
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
     name: manual
     metric: mean_ori_deg
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 0.05274703974143016
-    cell_plus: 0.048412957443116876
-    elasticity: -0.42726795897197306
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 0.046320483673563506
+    cell_plus: 0.04318743305637813
+    elasticity: -0.34900324431677143
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 0.08631999075676905
-    cell_plus: 0.08623325131937544
-    elasticity: -0.005010021086526411
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 0.08687945039689482
+    cell_plus: 0.08681742453311782
+    elasticity: -0.0035589908743261754
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 0.007967096691227029
-    cell_plus: 0.007901878960280767
-    elasticity: -0.04096050250707436
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 0.007894355023380742
+    cell_plus: 0.00785532035987665
+    elasticity: -0.024701638520895512
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
     name: manual
     metric: mean_pos_mm
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 3.3054082421716253
-    cell_plus: 3.1135926873690103
-    elasticity: -0.2979145696090154
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 3.0175598443702207
+    cell_plus: 2.8782356674421052
+    elasticity: -0.23556511411592823
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
     name: manual
     metric: mean_ori_deg
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 0.02152109151187302
-    cell_plus: 0.02016806965283923
-    elasticity: -0.3235789419008858
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 0.019492113902645478
+    cell_plus: 0.018515758495667462
+    elasticity: -0.2560801831495383
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 0.038091563039859944
-    cell_plus: 0.03572022087772092
-    elasticity: -0.3203052411975603
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 0.03468298433259278
+    cell_plus: 0.033023661750997135
+    elasticity: -0.24430510010800352
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 250
-    minus: 225
-    plus: 275
-    cell_minus: 0.049060706391246246
-    cell_plus: 0.048908519994133696
-    elasticity: -0.015482195463011446
+    value: 120
+    minus: 108
+    plus: 132
+    cell_minus: 0.04889143254539403
+    cell_plus: 0.04878721847105463
+    elasticity: -0.010633418990670525
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: translational
+    name: none
+    metric: mean_pos_mm
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 5.687358881502745
+    cell_plus: 5.682374324769426
+    elasticity: -0.00436940536033983
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: translational
+    name: none
+    metric: mean_ori_deg
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 0.360927911277986
+    cell_plus: 0.3583590821745675
+    elasticity: -0.03559433569136604
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: pivot
+    name: none
+    metric: mean_pos_mm
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 3.181949394656518
+    cell_plus: 3.037216378994149
+    elasticity: -0.23198501862817766
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: pivot
+    name: none
+    metric: mean_ori_deg
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 2.5146901099174914
+    cell_plus: 2.497925389477633
+    elasticity: -0.0333333975745124
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: translational
+    name: manual
+    metric: mean_pos_mm
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 0.03980802334862783
+    cell_plus: 0.03877972418776681
+    elasticity: -0.13041737871545847
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: translational
+    name: manual
+    metric: mean_ori_deg
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 0.046319875479268996
+    cell_plus: 0.04318801226639065
+    elasticity: -0.34887097949465723
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: translational
+    name: autonomous
+    metric: mean_pos_mm
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 0.08687946878676774
+    cell_plus: 0.08681776533955199
+    elasticity: -0.0035404835654232435
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: translational
+    name: autonomous
+    metric: mean_ori_deg
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 0.007894473835829079
+    cell_plus: 0.007855219122296505
+    elasticity: -0.024840861872403048
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: pivot
+    name: manual
+    metric: mean_pos_mm
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 3.017504789391809
+    cell_plus: 2.878222872105717
+    elasticity: -0.23549634734802627
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: pivot
+    name: manual
+    metric: mean_ori_deg
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 0.019493657333576064
+    cell_plus: 0.018514638367484477
+    elasticity: -0.2567762337603161
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: pivot
+    name: autonomous
+    metric: mean_pos_mm
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 0.03467083308972696
+    cell_plus: 0.03303437542064664
+    elasticity: -0.24094245406550227
+    how: central
+  - key: servo.integral_corner_hz
+    experiment: pivot
+    name: autonomous
+    metric: mean_ori_deg
+    value: 28.625095209456134
+    minus: 25.762585688510523
+    plus: 31.48760473040175
+    cell_minus: 0.04889065261663913
+    cell_plus: 0.04878728397877835
+    elasticity: -0.010547232477241531
     how: central
   - key: servo.velocity_scale_error
     experiment: translational
@@ -263,9 +395,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 5.650070267868415
-    cell_plus: 5.567572274961173
-    elasticity: -0.014708880224149073
+    cell_minus: 5.684629842009599
+    cell_plus: 5.602170162299998
+    elasticity: -0.014611962085421783
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -274,9 +406,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.3621354700138608
-    cell_plus: 0.37554012417447064
-    elasticity: 0.03634695244228382
+    cell_minus: 0.35951386853409534
+    cell_plus: 0.3730463935608798
+    elasticity: 0.03695003772670906
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -285,9 +417,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 3.3682253063350536
-    cell_plus: 7.359142202247671
-    elasticity: 0.7815573870179428
+    cell_minus: 3.102279582924588
+    cell_plus: 7.136421082063868
+    elasticity: 0.8330742110887848
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -296,9 +428,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 2.5162732135371044
-    cell_plus: 1.7672505283858317
-    elasticity: -0.3533539583222513
+    cell_minus: 2.50542285793831
+    cell_plus: 1.752897042472563
+    elasticity: -0.3571876538297412
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -307,9 +439,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.041321264738173394
-    cell_plus: 0.08880845911117684
-    elasticity: 0.7651046535612781
+    cell_minus: 0.03923507893086891
+    cell_plus: 0.0854258075993417
+    elasticity: 0.7780770345321124
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -318,9 +450,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.050360236899233496
-    cell_plus: 0.0888268975577891
-    elasticity: 0.567487591278481
+    cell_minus: 0.044595029674020126
+    cell_plus: 0.10109674936400405
+    elasticity: 0.8184555622997218
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -329,9 +461,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.08627224256097861
-    cell_plus: 0.08629103885214583
-    elasticity: 0.00021784809708804372
+    cell_minus: 0.08684546398103156
+    cell_plus: 0.08686511932711029
+    elasticity: 0.0002262999270199545
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -340,9 +472,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.007930220470288933
-    cell_plus: 0.00942262318857147
-    elasticity: 0.1724326826326465
+    cell_minus: 0.00787229241120427
+    cell_plus: 0.009368323835076141
+    elasticity: 0.1739848891246914
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -351,9 +483,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 3.1994178078443274
-    cell_plus: 7.281932814148796
-    elasticity: 0.8224274652148151
+    cell_minus: 2.9408343156887007
+    cell_plus: 7.084254638644171
+    elasticity: 0.8791813429375845
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -362,9 +494,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.020775525912718654
-    cell_plus: 0.052590396702109375
-    elasticity: 0.9287578757593544
+    cell_minus: 0.018955069064011426
+    cell_plus: 0.05170042668610908
+    elasticity: 1.0033946420574007
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -373,9 +505,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.03676227667015513
-    cell_plus: 0.15390530101017275
-    elasticity: 1.4318652558367948
+    cell_minus: 0.03376300286164547
+    cell_plus: 0.15260946955997226
+    elasticity: 1.5085165586128053
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -384,9 +516,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.04897479459002943
-    cell_plus: 0.03533364591415508
-    elasticity: -0.3264701176098485
+    cell_minus: 0.04883337453887232
+    cell_plus: 0.03520015466831623
+    elasticity: -0.327363507007435
     how: from 0
   - key: loop.command_delay_steps
     experiment: translational
@@ -395,9 +527,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 5.647495799792321
-    cell_plus: 5.652614545406732
-    elasticity: 0.0049690442875806665
+    cell_minus: 5.682077457166042
+    cell_plus: 5.687215819259161
+    elasticity: 0.004957734214244638
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -406,9 +538,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.3602210092613129
-    cell_plus: 0.36405230724534937
-    elasticity: 0.05802824979015072
+    cell_minus: 0.3576033147266154
+    cell_plus: 0.36142501175877256
+    elasticity: 0.0583050698435259
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -417,9 +549,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 3.192244434456299
-    cell_plus: 3.5446907999488904
-    elasticity: 0.5744064646128035
+    cell_minus: 2.926193641961778
+    cell_plus: 3.278962197434913
+    elasticity: 0.6243062583920197
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -428,9 +560,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 2.490379304910658
-    cell_plus: 2.5437735017038348
-    elasticity: 0.11635255519625086
+    cell_minus: 2.479574340549877
+    cell_plus: 2.5326620526924906
+    elasticity: 0.1161905158809344
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -439,9 +571,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.038897241546137225
-    cell_plus: 0.04375862733320505
-    elasticity: 0.6459217161244989
+    cell_minus: 0.03676685593625633
+    cell_plus: 0.04171237596638653
+    elasticity: 0.6921895979830662
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -450,9 +582,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.048269481872864874
-    cell_plus: 0.05245494202561241
-    elasticity: 0.4560899969582812
+    cell_minus: 0.042490497580425696
+    cell_plus: 0.04670278094982395
+    elasticity: 0.5184425211285362
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -461,9 +593,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.08622625217471765
-    cell_plus: 0.08631765653597034
-    elasticity: 0.005811112748412513
+    cell_minus: 0.08679987606827151
+    cell_plus: 0.08689198400257865
+    elasticity: 0.005817141022540148
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -472,9 +604,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.007911436024890608
-    cell_plus: 0.007948961391896268
-    elasticity: 0.025953962251348793
+    cell_minus: 0.007853721320656525
+    cell_plus: 0.007890850114620934
+    elasticity: 0.025868591274335134
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -483,9 +615,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 3.0375056474403976
-    cell_plus: 3.361381291444559
-    elasticity: 0.5556957828708863
+    cell_minus: 2.7785835588315777
+    cell_plus: 3.103204752397673
+    elasticity: 0.6060395923013955
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -494,9 +626,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.019773623787106294
-    cell_plus: 0.021780172187725936
-    elasticity: 0.5301134286371524
+    cell_minus: 0.017946626888240006
+    cell_plus: 0.019958328200004663
+    elasticity: 0.5827304875131571
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -505,9 +637,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.034957473518963396
-    cell_plus: 0.03857355928525691
-    elasticity: 0.5398964909332442
+    cell_minus: 0.031915352829789335
+    cell_plus: 0.03562046005467072
+    elasticity: 0.6024137869051482
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -516,9 +648,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.04890401763380162
-    cell_plus: 0.04905155120705582
-    elasticity: 0.016521673434592304
+    cell_minus: 0.04876438885608617
+    cell_plus: 0.048910217615435785
+    elasticity: 0.016377733830497607
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -527,9 +659,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 5.746398281969566
-    cell_plus: 5.554578102230049
-    elasticity: -0.1691866453711026
+    cell_minus: 5.781209928277328
+    cell_plus: 5.588878662604855
+    elasticity: -0.16860618754752715
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -538,9 +670,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.36144531158625187
-    cell_plus: 0.3628146387735922
-    elasticity: 0.01884340219110265
+    cell_minus: 0.35881274570638166
+    cell_plus: 0.3602032110781959
+    elasticity: 0.01927383915270815
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -549,9 +681,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 3.36749468936643
-    cell_plus: 3.3682643221684305
-    elasticity: 0.0011387884930297847
+    cell_minus: 3.1010894052116758
+    cell_plus: 3.102560688285005
+    elasticity: 0.002363714353304485
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -560,9 +692,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.5161375377227033
-    cell_plus: 2.516108129216792
-    elasticity: -5.8244801052045456e-05
+    cell_minus: 2.5053396380205237
+    cell_plus: 2.50543044091013
+    elasticity: 0.00018060976755971797
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -571,9 +703,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.04118631790236573
-    cell_plus: 0.041459911912136
-    elasticity: 0.03299371086584789
+    cell_minus: 0.03910310681047896
+    cell_plus: 0.039371105418087186
+    elasticity: 0.03403715882931747
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -582,9 +714,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.05045121845721279
-    cell_plus: 0.05026993501928301
-    elasticity: -0.017938410032400903
+    cell_minus: 0.04468611129582392
+    cell_plus: 0.0445044398320964
+    elasticity: -0.02030086336821211
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -593,9 +725,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.08783067862458897
-    cell_plus: 0.08473234927098588
-    elasticity: -0.17896682923771542
+    cell_minus: 0.08840941569297278
+    cell_plus: 0.0852992752096825
+    elasticity: -0.17846411877503635
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -604,9 +736,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.007875550513785733
-    cell_plus: 0.007985490831346606
-    elasticity: 0.0690841287916853
+    cell_minus: 0.00781730334375596
+    cell_plus: 0.007927843196658044
+    elasticity: 0.06997217128397382
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -615,8 +747,8 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 3.1994178078443274
-    cell_plus: 3.1994178078443274
+    cell_minus: 2.9408343156887007
+    cell_plus: 2.9408343156887007
     elasticity: 0
     how: central
   - key: control.deadband.force_N
@@ -626,8 +758,8 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.020775525912718654
-    cell_plus: 0.020775525912718654
+    cell_minus: 0.018955069064011426
+    cell_plus: 0.018955069064011426
     elasticity: 0
     how: central
   - key: control.deadband.force_N
@@ -637,9 +769,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.03671308085537353
-    cell_plus: 0.03677617794102347
-    elasticity: 0.008557197976106106
+    cell_minus: 0.033706749204163965
+    cell_plus: 0.033782122036084376
+    elasticity: 0.011130864316761701
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -648,9 +780,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.048974576929869736
-    cell_plus: 0.04897486544605012
-    elasticity: 2.935717393587515e-05
+    cell_minus: 0.04883281255306529
+    cell_plus: 0.048833618536477254
+    elasticity: 8.224828014826958e-05
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -659,9 +791,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 5.64995671882381
-    cell_plus: 5.650201042576025
-    elasticity: 0.00021549005037863742
+    cell_minus: 5.684501110837758
+    cell_plus: 5.684748492892692
+    elasticity: 0.00021686148705607806
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -670,9 +802,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.3652670523914532
-    cell_plus: 0.35900388496866537
-    elasticity: -0.08618860035880173
+    cell_minus: 0.36265633463320057
+    cell_plus: 0.35637202000365914
+    elasticity: -0.08711019817290223
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -681,9 +813,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 3.3695790733369857
-    cell_plus: 3.366766856455069
-    elasticity: -0.004160739202533667
+    cell_minus: 3.1034719881292836
+    cell_plus: 3.1010513497137118
+    elasticity: -0.0038883697935566948
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -692,9 +824,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 2.515696107905798
-    cell_plus: 2.5166397535804728
-    elasticity: 0.0018688970565901128
+    cell_minus: 2.5051155177506197
+    cell_plus: 2.5056205422396167
+    elasticity: 0.0010045162166541337
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -703,8 +835,8 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.041321264738173394
-    cell_plus: 0.041321264738173394
+    cell_minus: 0.03923507893086891
+    cell_plus: 0.03923507893086891
     elasticity: 0
     how: central
   - key: control.deadband.torque_Nm
@@ -714,8 +846,8 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.050360236899233496
-    cell_plus: 0.050360236899233496
+    cell_minus: 0.044595029674020126
+    cell_plus: 0.044595029674020126
     elasticity: 0
     how: central
   - key: control.deadband.torque_Nm
@@ -725,9 +857,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.08627223338646611
-    cell_plus: 0.0862722296921717
-    elasticity: -2.1339120486307758e-07
+    cell_minus: 0.08684546985435855
+    cell_plus: 0.0868455040293869
+    elasticity: 1.961000358495651e-06
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -736,9 +868,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.00799947708535375
-    cell_plus: 0.00786099316063127
-    elasticity: -0.08702426828818106
+    cell_minus: 0.007942187089976481
+    cell_plus: 0.0078024351654650236
+    elasticity: -0.08846734574067962
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -747,9 +879,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 3.2002626026118643
-    cell_plus: 3.1985380292905177
-    elasticity: -0.0026861430348272155
+    cell_minus: 2.941468551465332
+    cell_plus: 2.940229829339634
+    elasticity: -0.002099022971514791
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -758,9 +890,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.02068572437914418
-    cell_plus: 0.02086910089735507
-    elasticity: 0.043981609762780906
+    cell_minus: 0.018874226595521904
+    cell_plus: 0.01903389969278831
+    elasticity: 0.04198054178451148
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -769,9 +901,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.03679876195622392
-    cell_plus: 0.03672256805453725
-    elasticity: -0.010328875761656373
+    cell_minus: 0.033800280409395735
+    cell_plus: 0.03372525547396523
+    elasticity: -0.011073471938923107
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -780,9 +912,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.04901595296436784
-    cell_plus: 0.04893625375825139
-    elasticity: -0.008109347416496571
+    cell_minus: 0.04887607327389004
+    cell_plus: 0.04879461882725487
+    elasticity: -0.008311830399749856
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -791,9 +923,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 5.649409868667035
-    cell_plus: 5.6505782704816205
-    elasticity: 0.001030529139614345
+    cell_minus: 5.683982887905029
+    cell_plus: 5.685119247884209
+    elasticity: 0.00099617537831421
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -802,9 +934,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.362118508117655
-    cell_plus: 0.36214899090115965
-    elasticity: 0.0004194707328267216
+    cell_minus: 0.3594962564500907
+    cell_plus: 0.3595282852966129
+    elasticity: 0.00044395977697970845
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -813,9 +945,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 3.368366296902893
-    cell_plus: 3.3680265513495726
-    elasticity: -0.0005026577875945583
+    cell_minus: 3.1024274972922434
+    cell_plus: 3.1021193883825937
+    elasticity: -0.0004949259513646207
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -824,9 +956,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 2.516246192594306
-    cell_plus: 2.516119341336561
-    elasticity: -0.0002512283455604988
+    cell_minus: 2.505518201816406
+    cell_plus: 2.5052383204722557
+    elasticity: -0.0005566941926537581
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -835,9 +967,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.04133289114953395
-    cell_plus: 0.04130952141757093
-    elasticity: -0.00281836213726575
+    cell_minus: 0.039247619713730426
+    cell_plus: 0.03922494054361414
+    elasticity: -0.002880417152476622
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -846,9 +978,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.05037679856863137
-    cell_plus: 0.05034614834737817
-    elasticity: -0.0030328521796103066
+    cell_minus: 0.0446104315476428
+    cell_plus: 0.04458215698830235
+    elasticity: -0.003159461964423311
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -857,9 +989,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.08626820455813966
-    cell_plus: 0.08627544672195035
-    elasticity: 0.0004183265220805216
+    cell_minus: 0.08684086364161497
+    cell_plus: 0.08684917573561086
+    elasticity: 0.00047695957563881233
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -868,9 +1000,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.007930876109744786
-    cell_plus: 0.007929578789285673
-    elasticity: -0.0008152253363234029
+    cell_minus: 0.007872868962860205
+    cell_plus: 0.007871702739834122
+    elasticity: -0.0007382386888559028
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -879,9 +1011,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 3.1995403496559107
-    cell_plus: 3.199209489548258
-    elasticity: -0.0005153417350621079
+    cell_minus: 2.9410172526085425
+    cell_plus: 2.940708214848122
+    elasticity: -0.0005236641442293182
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -890,9 +1022,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.020783336816362425
-    cell_plus: 0.020772049340213667
-    elasticity: -0.0027071702812327845
+    cell_minus: 0.018959038420896284
+    cell_plus: 0.01894978989817815
+    elasticity: -0.0024315211675350217
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -901,9 +1033,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.03676770173651461
-    cell_plus: 0.03675696183189043
-    elasticity: -0.001455839242179076
+    cell_minus: 0.03376378060111319
+    cell_plus: 0.03375990043988796
+    elasticity: -0.0005727165087782139
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -912,174 +1044,174 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.04897401297007292
-    cell_plus: 0.04897523987556094
-    elasticity: 0.00012484065005828897
+    cell_minus: 0.04883253847474162
+    cell_plus: 0.0488334287106543
+    elasticity: 9.084643610276865e-05
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 4.091006891522426
-    minus: 3.6819062023701834
-    plus: 4.500107580674669
-    cell_minus: 5.049526449674199
-    cell_plus: 6.242207827428885
-    elasticity: 1.0566538939011108
+    value: 4.120933311832249
+    minus: 3.708839980649024
+    plus: 4.533026643015474
+    cell_minus: 5.08017694854522
+    cell_plus: 6.280004159463398
+    elasticity: 1.056579531714764
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 4.091006891522426
-    minus: 3.6819062023701834
-    plus: 4.500107580674669
-    cell_minus: 0.33277505339174057
-    cell_plus: 0.39114949318663766
-    elasticity: 0.8054144412077997
+    value: 4.120933311832249
+    minus: 3.708839980649024
+    plus: 4.533026643015474
+    cell_minus: 0.3301165199901829
+    cell_plus: 0.38853989027068064
+    elasticity: 0.8120276794919599
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 0
-    minus: 0
-    plus: 0.5
-    cell_minus: 3.3682253063350536
-    cell_plus: 3.4191471319958286
-    elasticity: 0.015005153042717706
-    how: from 0
+    value: 0.019500617148538076
+    minus: 0.017550555433684268
+    plus: 0.021450678863391883
+    cell_minus: 3.10201197701806
+    cell_plus: 3.10253846371319
+    elasticity: 0.0008457132248280869
+    how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 0
-    minus: 0
-    plus: 0.5
-    cell_minus: 2.5162732135371044
-    cell_plus: 3.268942192068092
-    elasticity: 0.26168752053249494
-    how: from 0
+    value: 0.019500617148538076
+    minus: 0.017550555433684268
+    plus: 0.021450678863391883
+    cell_minus: 2.503322108866015
+    cell_plus: 2.50744536056186
+    elasticity: 0.008201281803203285
+    how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: manual
     metric: mean_pos_mm
-    value: 4.091006891522426
-    minus: 3.6819062023701834
-    plus: 4.500107580674669
-    cell_minus: 0.042426994094320485
-    cell_plus: 0.04021320451530875
-    elasticity: -0.2670514520536685
+    value: 4.120933311832249
+    minus: 3.708839980649024
+    plus: 4.533026643015474
+    cell_minus: 0.040378114582534014
+    cell_plus: 0.038096213992913026
+    elasticity: -0.2898929156861813
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: manual
     metric: mean_ori_deg
-    value: 4.091006891522426
-    minus: 3.6819062023701834
-    plus: 4.500107580674669
-    cell_minus: 0.04971716558811051
-    cell_plus: 0.05100730137598745
-    elasticity: 0.12766452578193382
+    value: 4.120933311832249
+    minus: 3.708839980649024
+    plus: 4.533026643015474
+    cell_minus: 0.04411441854090631
+    cell_plus: 0.045078693101495225
+    elasticity: 0.10775374049789942
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 4.091006891522426
-    minus: 3.6819062023701834
-    plus: 4.500107580674669
-    cell_minus: 0.07691256670400438
-    cell_plus: 0.09570980436140603
-    elasticity: 1.089603353831953
+    value: 4.120933311832249
+    minus: 3.708839980649024
+    plus: 4.533026643015474
+    cell_minus: 0.07741596057564
+    cell_plus: 0.09635147774812457
+    elasticity: 1.0903922130041244
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 4.091006891522426
-    minus: 3.6819062023701834
-    plus: 4.500107580674669
-    cell_minus: 0.007609763868666914
-    cell_plus: 0.008266357295667826
-    elasticity: 0.41242592693020963
+    value: 4.120933311832249
+    minus: 3.708839980649024
+    plus: 4.533026643015474
+    cell_minus: 0.00754726707714394
+    cell_plus: 0.008212590233329384
+    elasticity: 0.42100242727030013
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: manual
     metric: mean_pos_mm
-    value: 0
-    minus: 0
-    plus: 0.5
-    cell_minus: 3.1994178078443274
-    cell_plus: 3.1947513466805098
-    elasticity: -0.0014595991690271343
-    how: from 0
+    value: 0.019500617148538076
+    minus: 0.017550555433684268
+    plus: 0.021450678863391883
+    cell_minus: 2.940825677619173
+    cell_plus: 2.940825455211258
+    elasticity: -3.768747294676989e-07
+    how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: manual
     metric: mean_ori_deg
-    value: 0
-    minus: 0
-    plus: 0.5
-    cell_minus: 0.020775525912718654
-    cell_plus: 0.019454200187220827
-    elasticity: -0.06571266043258352
-    how: from 0
+    value: 0.019500617148538076
+    minus: 0.017550555433684268
+    plus: 0.021450678863391883
+    cell_minus: 0.01895549421981393
+    cell_plus: 0.018954519325326033
+    elasticity: -0.00025630065450793775
+    how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 0
-    minus: 0
-    plus: 0.5
-    cell_minus: 0.03676227667015513
-    cell_plus: 0.036752913928249496
-    elasticity: -0.00025471584525708766
-    how: from 0
+    value: 0.019500617148538076
+    minus: 0.017550555433684268
+    plus: 0.021450678863391883
+    cell_minus: 0.03376211368143233
+    cell_plus: 0.03376228222182629
+    elasticity: 2.4876503427437883e-05
+    how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 0
-    minus: 0
-    plus: 0.5
-    cell_minus: 0.04897479459002943
-    cell_plus: 0.05143816934334036
-    elasticity: 0.04907472146115611
-    how: from 0
-  - key: hand.impedance.stiffness_N_per_m
-    experiment: translational
-    name: none
-    metric: mean_pos_mm
-    value: 300
-    minus: 270
-    plus: 330
-    cell_minus: 5.6417437044933605
-    cell_plus: 5.656763232059228
-    elasticity: 0.013248951533925388
+    value: 0.019500617148538076
+    minus: 0.017550555433684268
+    plus: 0.021450678863391883
+    cell_minus: 0.04882807768512723
+    cell_plus: 0.04883836250785603
+    elasticity: 0.0010495363710772017
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
-    name: none
-    metric: mean_ori_deg
-    value: 300
-    minus: 270
-    plus: 330
-    cell_minus: 0.36049763917665406
-    cell_plus: 0.3634591073882607
-    elasticity: 0.040770207136925855
-    how: central
-  - key: hand.impedance.stiffness_N_per_m
-    experiment: pivot
     name: none
     metric: mean_pos_mm
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 3.369593627806962
-    cell_plus: 3.3664687308479135
-    elasticity: -0.004623551223451169
+    cell_minus: 5.676509770529241
+    cell_plus: 5.691124847288585
+    elasticity: 0.012813780311915605
+    how: central
+  - key: hand.impedance.stiffness_N_per_m
+    experiment: translational
+    name: none
+    metric: mean_ori_deg
+    value: 300
+    minus: 270
+    plus: 330
+    cell_minus: 0.35795160229288864
+    cell_plus: 0.36077591471274933
+    elasticity: 0.0391648744505637
+    how: central
+  - key: hand.impedance.stiffness_N_per_m
+    experiment: pivot
+    name: none
+    metric: mean_pos_mm
+    value: 300
+    minus: 270
+    plus: 330
+    cell_minus: 3.1035632846086814
+    cell_plus: 3.100708664724612
+    elasticity: -0.004585677739909615
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1088,9 +1220,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 2.442701704259608
-    cell_plus: 2.5798154245995004
-    elasticity: 0.2721532050411522
+    cell_minus: 2.431951988525124
+    cell_plus: 2.569305655959645
+    elasticity: 0.27378919054597256
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1099,9 +1231,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.04053221603504745
-    cell_plus: 0.04198929304645193
-    elasticity: 0.17599751013893486
+    cell_minus: 0.03843350589170672
+    cell_plus: 0.03991129279671547
+    elasticity: 0.18801790088854178
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1110,9 +1242,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.049094276956603095
-    cell_plus: 0.051392218981697026
-    elasticity: 0.22795710225181834
+    cell_minus: 0.04341956627327085
+    cell_plus: 0.04555205151802968
+    elasticity: 0.23892619745190893
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1121,9 +1253,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.0861725302716333
-    cell_plus: 0.08635237244956005
-    elasticity: 0.010389292158431216
+    cell_minus: 0.0867483548896456
+    cell_plus: 0.08692432032740043
+    elasticity: 0.010098155838588519
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1132,9 +1264,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.007861319258336346
-    cell_plus: 0.007986287156836353
-    elasticity: 0.07859407951732923
+    cell_minus: 0.007806179510707833
+    cell_plus: 0.007925852113502246
+    elasticity: 0.07581660669980338
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1143,9 +1275,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 3.1973640781270363
-    cell_plus: 3.2009097951645877
-    elasticity: 0.005523156290024416
+    cell_minus: 2.9386542363452164
+    cell_plus: 2.942599989020986
+    elasticity: 0.006686610283985162
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1154,9 +1286,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.020981046862810895
-    cell_plus: 0.020597334706546563
-    elasticity: -0.09198062310685769
+    cell_minus: 0.019144543327484925
+    cell_plus: 0.018789495782810153
+    elasticity: -0.09328593054626741
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1165,9 +1297,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.03674233681138988
-    cell_plus: 0.036780560068552993
-    elasticity: 0.005181448201995942
+    cell_minus: 0.03374538921022995
+    cell_plus: 0.033779937739066374
+    elasticity: 0.005099280953780487
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1176,9 +1308,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.04735737498285713
-    cell_plus: 0.05038831821975192
-    elasticity: 0.309147305028709
+    cell_minus: 0.04721459149282692
+    cell_plus: 0.05025007983217764
+    elasticity: 0.31050447540566434
     how: central
   - key: hand.effort.wrist_share
     experiment: translational
@@ -1187,8 +1319,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 5.650070267868415
-    cell_plus: 5.650070267868415
+    cell_minus: 5.684629842009599
+    cell_plus: 5.684629842009599
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1198,8 +1330,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.3621354700138608
-    cell_plus: 0.3621354700138608
+    cell_minus: 0.35951386853409534
+    cell_plus: 0.35951386853409534
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1209,9 +1341,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 3.3852912256638845
-    cell_plus: 3.352867763136045
-    elasticity: -0.04795871403790897
+    cell_minus: 3.1139176613792614
+    cell_plus: 3.091534872392819
+    elasticity: -0.035949153273318504
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1220,9 +1352,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 2.5151999182948823
-    cell_plus: 2.5171344894528516
-    elasticity: 0.003831433365405769
+    cell_minus: 2.5042496301364516
+    cell_plus: 2.506483879140831
+    elasticity: 0.004444023387897768
     how: central
   - key: hand.effort.wrist_share
     experiment: translational
@@ -1231,8 +1363,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.041321264738173394
-    cell_plus: 0.041321264738173394
+    cell_minus: 0.03923507893086891
+    cell_plus: 0.03923507893086891
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1242,8 +1374,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.050360236899233496
-    cell_plus: 0.050360236899233496
+    cell_minus: 0.044595029674020126
+    cell_plus: 0.044595029674020126
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1253,8 +1385,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.08627224256097861
-    cell_plus: 0.08627224256097861
+    cell_minus: 0.08684546398103156
+    cell_plus: 0.08684546398103156
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1264,8 +1396,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.007930220470288933
-    cell_plus: 0.007930220470288933
+    cell_minus: 0.00787229241120427
+    cell_plus: 0.00787229241120427
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1275,9 +1407,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 3.215954280997071
-    cell_plus: 3.182876661140884
-    elasticity: -0.051520909835179346
+    cell_minus: 2.9529551599359203
+    cell_plus: 2.928924923951828
+    elasticity: -0.04071836450039805
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1286,9 +1418,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.02084434915746596
-    cell_plus: 0.020709754644194573
-    elasticity: -0.032282041732453796
+    cell_minus: 0.0190060828356991
+    cell_plus: 0.0189042846922446
+    elasticity: -0.02676263965151953
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1297,9 +1429,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.036690086545773604
-    cell_plus: 0.03675117502104779
-    elasticity: 0.008290205518609468
+    cell_minus: 0.03366058588033564
+    cell_plus: 0.03377091419588798
+    elasticity: 0.01630686943494788
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1308,9 +1440,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.04897737954187794
-    cell_plus: 0.0489727284141509
-    elasticity: -0.000473259550891236
+    cell_minus: 0.048834313825837035
+    cell_plus: 0.048833477371404456
+    elasticity: -8.535657114657944e-05
     how: central
   - key: hand.effort.max_lead_mm
     experiment: translational
@@ -1319,8 +1451,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 5.650070267868415
-    cell_plus: 5.650070267868415
+    cell_minus: 5.684629842009599
+    cell_plus: 5.684629842009599
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1330,8 +1462,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.3621354700138608
-    cell_plus: 0.3621354700138608
+    cell_minus: 0.35951386853409534
+    cell_plus: 0.35951386853409534
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1341,8 +1473,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 3.3682253063350536
-    cell_plus: 3.3682253063350536
+    cell_minus: 3.102279582924588
+    cell_plus: 3.102279582924588
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1352,8 +1484,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 2.5162732135371044
-    cell_plus: 2.5162732135371044
+    cell_minus: 2.50542285793831
+    cell_plus: 2.50542285793831
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1363,8 +1495,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.041321264738173394
-    cell_plus: 0.041321264738173394
+    cell_minus: 0.03923507893086891
+    cell_plus: 0.03923507893086891
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1374,8 +1506,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.050360236899233496
-    cell_plus: 0.050360236899233496
+    cell_minus: 0.044595029674020126
+    cell_plus: 0.044595029674020126
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1385,8 +1517,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.08627224256097861
-    cell_plus: 0.08627224256097861
+    cell_minus: 0.08684546398103156
+    cell_plus: 0.08684546398103156
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1396,8 +1528,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.007930220470288933
-    cell_plus: 0.007930220470288933
+    cell_minus: 0.00787229241120427
+    cell_plus: 0.00787229241120427
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1407,8 +1539,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 3.1994178078443274
-    cell_plus: 3.1994178078443274
+    cell_minus: 2.9408343156887007
+    cell_plus: 2.9408343156887007
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1418,8 +1550,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.020775525912718654
-    cell_plus: 0.020775525912718654
+    cell_minus: 0.018955069064011426
+    cell_plus: 0.018955069064011426
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1429,8 +1561,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.03676227667015513
-    cell_plus: 0.03676227667015513
+    cell_minus: 0.03376300286164547
+    cell_plus: 0.03376300286164547
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1440,8 +1572,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.04897479459002943
-    cell_plus: 0.04897479459002943
+    cell_minus: 0.04883337453887232
+    cell_plus: 0.04883337453887232
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1451,9 +1583,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 5.629317096711891
-    cell_plus: 5.658644297728941
-    elasticity: 0.025894177314399105
+    cell_minus: 5.663171138524923
+    cell_plus: 5.693669505219808
+    elasticity: 0.02676493134892128
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1462,9 +1594,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.36100513786336075
-    cell_plus: 0.3626174640918976
-    elasticity: 0.022206880428298117
+    cell_minus: 0.3583645959730359
+    cell_plus: 0.36000904701006364
+    elasticity: 0.022814836233926602
     how: central
   - key: hand.perception.threshold_mm
     experiment: pivot
@@ -1473,8 +1605,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 3.3682253063350536
-    cell_plus: 3.3682253063350536
+    cell_minus: 3.102279582924588
+    cell_plus: 3.102279582924588
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1484,8 +1616,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 2.5162732135371044
-    cell_plus: 2.5162732135371044
+    cell_minus: 2.50542285793831
+    cell_plus: 2.50542285793831
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1495,9 +1627,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.04131941607034941
-    cell_plus: 0.04136129694449983
-    elasticity: 0.005048444679216788
+    cell_minus: 0.03923433033596716
+    cell_plus: 0.03927043669665411
+    elasticity: 0.00458388546471125
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1506,9 +1638,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.0503621706893524
-    cell_plus: 0.050359184253178736
-    elasticity: -0.00029551376695920964
+    cell_minus: 0.04459663843162048
+    cell_plus: 0.044594140868930904
+    elasticity: -0.0002790888456386982
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1517,9 +1649,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.08627423981006795
-    cell_plus: 0.08627150682330287
-    elasticity: -0.00015786262143622424
+    cell_minus: 0.08684770416595922
+    cell_plus: 0.08684488120469136
+    elasticity: -0.00016198309017720835
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1528,9 +1660,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.007930804115795144
-    cell_plus: 0.007930355783100177
-    elasticity: -0.0002817159964509956
+    cell_minus: 0.007873536328287615
+    cell_plus: 0.007871626739134293
+    elasticity: -0.0012087564883934534
     how: central
   - key: hand.perception.threshold_mm
     experiment: pivot
@@ -1539,8 +1671,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 3.1994178078443274
-    cell_plus: 3.1994178078443274
+    cell_minus: 2.9408343156887007
+    cell_plus: 2.9408343156887007
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1550,8 +1682,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.020775525912718654
-    cell_plus: 0.020775525912718654
+    cell_minus: 0.018955069064011426
+    cell_plus: 0.018955069064011426
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1561,8 +1693,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.03676227667015513
-    cell_plus: 0.03676227667015513
+    cell_minus: 0.03376300286164547
+    cell_plus: 0.03376300286164547
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1572,8 +1704,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.04897479459002943
-    cell_plus: 0.04897479459002943
+    cell_minus: 0.04883337453887232
+    cell_plus: 0.04883337453887232
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1583,8 +1715,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 5.650070267868415
-    cell_plus: 5.650070267868415
+    cell_minus: 5.684629842009599
+    cell_plus: 5.684629842009599
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1594,8 +1726,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.3621354700138608
-    cell_plus: 0.3621354700138608
+    cell_minus: 0.35951386853409534
+    cell_plus: 0.35951386853409534
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1605,9 +1737,9 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 3.3676736696231644
-    cell_plus: 3.3682224108111742
-    elasticity: 0.0008119293141991409
+    cell_minus: 3.1016674269333286
+    cell_plus: 3.102275066004138
+    elasticity: 0.0009761666555621725
     how: central
   - key: hand.perception.threshold_deg
     experiment: pivot
@@ -1616,9 +1748,9 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 2.509237762481345
-    cell_plus: 2.516274806975899
-    elasticity: 0.013955848851723015
+    cell_minus: 2.4986065973394997
+    cell_plus: 2.505422648487942
+    elasticity: 0.013575608652488401
     how: central
   - key: hand.perception.threshold_deg
     experiment: translational
@@ -1627,8 +1759,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.041321264738173394
-    cell_plus: 0.041321264738173394
+    cell_minus: 0.03923507893086891
+    cell_plus: 0.03923507893086891
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1638,8 +1770,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.050360236899233496
-    cell_plus: 0.050360236899233496
+    cell_minus: 0.044595029674020126
+    cell_plus: 0.044595029674020126
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1649,8 +1781,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.08627224256097861
-    cell_plus: 0.08627224256097861
+    cell_minus: 0.08684546398103156
+    cell_plus: 0.08684546398103156
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1660,8 +1792,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.007930220470288933
-    cell_plus: 0.007930220470288933
+    cell_minus: 0.00787229241120427
+    cell_plus: 0.00787229241120427
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1671,8 +1803,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 3.1994178078443274
-    cell_plus: 3.1994178078443274
+    cell_minus: 2.9408343156887007
+    cell_plus: 2.9408343156887007
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1682,8 +1814,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.020775525912718654
-    cell_plus: 0.020775525912718654
+    cell_minus: 0.018955069064011426
+    cell_plus: 0.018955069064011426
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1693,8 +1825,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.03676227667015513
-    cell_plus: 0.03676227667015513
+    cell_minus: 0.03376300286164547
+    cell_plus: 0.03376300286164547
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1704,8 +1836,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.04897479459002943
-    cell_plus: 0.04897479459002943
+    cell_minus: 0.04883337453887232
+    cell_plus: 0.04883337453887232
     elasticity: 0
     how: central
   - key: control.c_V
@@ -1715,9 +1847,9 @@ sensitivity:
     value: 0.025
     minus: 0.022500000000000003
     plus: 0.027500000000000004
-    cell_minus: 5.101458539994604
-    cell_plus: 6.1843696166879845
-    elasticity: 0.9592760508331912
+    cell_minus: 5.132024027870557
+    cell_plus: 6.22248591147574
+    elasticity: 0.9601270478220871
     how: central
   - key: control.c_V
     experiment: translational
@@ -1726,9 +1858,9 @@ sensitivity:
     value: 0.025
     minus: 0.022500000000000003
     plus: 0.027500000000000004
-    cell_minus: 0.33099210364772363
-    cell_plus: 0.39253198322144506
-    elasticity: 0.8497678267428402
+    cell_minus: 0.3281486852399758
+    cell_plus: 0.39011221967492477
+    elasticity: 0.8619476090531104
     how: central
   - key: control.c_V
     experiment: pivot
@@ -1737,9 +1869,9 @@ sensitivity:
     value: 0.025
     minus: 0.022500000000000003
     plus: 0.027500000000000004
-    cell_minus: 3.357948513893048
-    cell_plus: 3.378042478409409
-    elasticity: 0.029731133113941034
+    cell_minus: 3.0920149453259693
+    cell_plus: 3.112082026805125
+    elasticity: 0.03223689399036015
     how: central
   - key: control.c_V
     experiment: pivot
@@ -1748,9 +1880,9 @@ sensitivity:
     value: 0.025
     minus: 0.022500000000000003
     plus: 0.027500000000000004
-    cell_minus: 2.335195139193587
-    cell_plus: 2.6947786596870054
-    elasticity: 0.7137096507983623
+    cell_minus: 2.321279839337316
+    cell_plus: 2.686579449251363
+    elasticity: 0.7283082139608064
     how: central
   - key: control.c_V
     experiment: translational
@@ -1781,9 +1913,9 @@ sensitivity:
     value: 0.025
     minus: 0.022500000000000003
     plus: 0.027500000000000004
-    cell_minus: 0.07775239965703035
-    cell_plus: 0.0947938726684835
-    elasticity: 0.9875650157981625
+    cell_minus: 0.07825527054926185
+    cell_plus: 0.0954365678133105
+    elasticity: 0.9891112030602283
     how: central
   - key: control.c_V
     experiment: translational
@@ -1792,9 +1924,9 @@ sensitivity:
     value: 0.025
     minus: 0.022500000000000003
     plus: 0.027500000000000004
-    cell_minus: 0.007195548477549866
-    cell_plus: 0.008667242137258861
-    elasticity: 0.9273306167806542
+    cell_minus: 0.007129941339766212
+    cell_plus: 0.008616186960580578
+    elasticity: 0.9435340385089167
     how: central
   - key: control.c_V
     experiment: pivot
@@ -1825,9 +1957,9 @@ sensitivity:
     value: 0.025
     minus: 0.022500000000000003
     plus: 0.027500000000000004
-    cell_minus: 0.0367620407851909
-    cell_plus: 0.03676300045736341
-    elasticity: 0.00013008693007998836
+    cell_minus: 0.03376315057208799
+    cell_plus: 0.03376218773601212
+    elasticity: -0.00014211228595428283
     how: central
   - key: control.c_V
     experiment: pivot
@@ -1836,9 +1968,9 @@ sensitivity:
     value: 0.025
     minus: 0.022500000000000003
     plus: 0.027500000000000004
-    cell_minus: 0.04428322897292523
-    cell_plus: 0.053678814804551105
-    elasticity: 0.9588464633157168
+    cell_minus: 0.04412807078586612
+    cell_plus: 0.05354856907282592
+    elasticity: 0.964231319621404
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -1847,9 +1979,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 5.651318313085016
-    cell_plus: 5.6487674062026985
-    elasticity: -0.002249877719022635
+    cell_minus: 5.685926590699069
+    cell_plus: 5.683282481004237
+    elasticity: -0.002317903030569135
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -1858,9 +1990,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.330512939983171
-    cell_plus: 0.3937521350000759
-    elasticity: 0.8724532531827336
+    cell_minus: 0.3276565548455356
+    cell_plus: 0.39136233785589375
+    elasticity: 0.8853702072680806
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -1869,9 +2001,9 @@ sensitivity:
     value: 0.5
     minus: 0.45
     plus: 0.55
-    cell_minus: 3.3486312303471046
-    cell_plus: 3.3829310640512467
-    elasticity: 0.050783887585235
+    cell_minus: 3.0850683406304733
+    cell_plus: 3.1150255320128424
+    elasticity: 0.048156204322497065
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -1880,9 +2012,9 @@ sensitivity:
     value: 0.5
     minus: 0.45
     plus: 0.55
-    cell_minus: 2.51461981303011
-    cell_plus: 2.515436743717956
-    elasticity: 0.0016186702547668183
+    cell_minus: 2.5022332232241866
+    cell_plus: 2.5061145351093885
+    elasticity: 0.007723785283170416
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -1891,8 +2023,8 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.041321264738173394
-    cell_plus: 0.041321264738173394
+    cell_minus: 0.03923507893086891
+    cell_plus: 0.03923507893086891
     elasticity: 0
     how: central
   - key: control.c_U_angular
@@ -1902,8 +2034,8 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.050360236899233496
-    cell_plus: 0.050360236899233496
+    cell_minus: 0.044595029674020126
+    cell_plus: 0.044595029674020126
     elasticity: 0
     how: central
   - key: control.c_U_angular
@@ -1913,9 +2045,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.08627235284886409
-    cell_plus: 0.0862721603449353
-    elasticity: -1.111948014485559e-05
+    cell_minus: 0.08684557405671023
+    cell_plus: 0.08684539893529081
+    elasticity: -1.0048657884183892e-05
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -1924,9 +2056,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.007195526598409969
-    cell_plus: 0.008667268735519667
-    elasticity: 0.9273610620610914
+    cell_minus: 0.007129923788408568
+    cell_plus: 0.008616209192830725
+    elasticity: 0.9435591638998666
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -1935,9 +2067,9 @@ sensitivity:
     value: 0.5
     minus: 0.45
     plus: 0.55
-    cell_minus: 3.1829928769200433
-    cell_plus: 3.2128118462255997
-    elasticity: 0.046467212351445894
+    cell_minus: 2.9274601806113494
+    cell_plus: 2.951888935440088
+    elasticity: 0.0414114674734745
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -1946,9 +2078,9 @@ sensitivity:
     value: 0.5
     minus: 0.45
     plus: 0.55
-    cell_minus: 0.020796524732001685
-    cell_plus: 0.02075294895886456
-    elasticity: -0.010452634712994567
+    cell_minus: 0.01897268945478589
+    cell_plus: 0.018931478680743078
+    elasticity: -0.010836025363680368
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -1957,9 +2089,9 @@ sensitivity:
     value: 0.5
     minus: 0.45
     plus: 0.55
-    cell_minus: 0.036639905979917724
-    cell_plus: 0.036827424889777464
-    elasticity: 0.02543886852139127
+    cell_minus: 0.03363561229314959
+    cell_plus: 0.03383431132950327
+    elasticity: 0.029351671470483304
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -1968,9 +2100,9 @@ sensitivity:
     value: 0.5
     minus: 0.45
     plus: 0.55
-    cell_minus: 0.048915687201859716
-    cell_plus: 0.0490322872062583
-    elasticity: 0.011864497597341211
+    cell_minus: 0.04877360156967545
+    cell_plus: 0.04889531760213659
+    elasticity: 0.012420459707807993
     how: central
   - key: duration_s
     experiment: translational
@@ -1979,9 +2111,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 5.107840362607638
-    cell_plus: 6.161559143410674
-    elasticity: 0.9346315740214096
+    cell_minus: 5.138860484995914
+    cell_plus: 6.1995055703488005
+    elasticity: 0.9350552274617578
     how: central
   - key: duration_s
     experiment: translational
@@ -1990,9 +2122,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.3322112866891529
-    cell_plus: 0.39054902780607664
-    elasticity: 0.8062081022829293
+    cell_minus: 0.3296756989989063
+    cell_plus: 0.38787095747356376
+    elasticity: 0.8100996467941443
     how: central
   - key: duration_s
     experiment: pivot
@@ -2001,9 +2133,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 3.0400309715462677
-    cell_plus: 3.6382718331049957
-    elasticity: 0.8952034276632143
+    cell_minus: 2.8016894427225423
+    cell_plus: 3.3495882709471956
+    elasticity: 0.8900892382481952
     how: central
   - key: duration_s
     experiment: pivot
@@ -2012,9 +2144,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 2.5417250777911207
-    cell_plus: 2.495708914572143
-    elasticity: -0.09104564073568017
+    cell_minus: 2.5324487793918062
+    cell_plus: 2.4837193587502475
+    elasticity: -0.09682307353253779
     how: central
   - key: duration_s
     experiment: translational
@@ -2023,9 +2155,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.04095411634299937
-    cell_plus: 0.04050410593850046
-    elasticity: -0.055060238102886606
+    cell_minus: 0.03891404950991419
+    cell_plus: 0.03841882059872858
+    elasticity: -0.06382544310538846
     how: central
   - key: duration_s
     experiment: translational
@@ -2034,9 +2166,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.04656944486528449
-    cell_plus: 0.053519109596538515
-    elasticity: 0.6931462615319256
+    cell_minus: 0.041053553875314126
+    cell_plus: 0.04754111772790773
+    elasticity: 0.7311359846250887
     how: central
   - key: duration_s
     experiment: translational
@@ -2045,9 +2177,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.08691765059723344
-    cell_plus: 0.0854457895745631
-    elasticity: -0.08510954082594288
+    cell_minus: 0.08746976911441973
+    cell_plus: 0.0860340533659944
+    elasticity: -0.08247367929064645
     how: central
   - key: duration_s
     experiment: translational
@@ -2056,9 +2188,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.008221830000402433
-    cell_plus: 0.007596806008806079
-    elasticity: -0.3940032944822065
+    cell_minus: 0.008155695735647192
+    cell_plus: 0.007547170971708018
+    elasticity: -0.3864229350748092
     how: central
   - key: duration_s
     experiment: pivot
@@ -2067,9 +2199,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 2.8932315098298615
-    cell_plus: 3.4513042621096854
-    elasticity: 0.8789432819468607
+    cell_minus: 2.6612244068749398
+    cell_plus: 3.170822552136306
+    elasticity: 0.8730956643806078
     how: central
   - key: duration_s
     experiment: pivot
@@ -2078,9 +2210,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.01880715912815258
-    cell_plus: 0.021286164943351643
-    elasticity: 0.6170294381001179
+    cell_minus: 0.01735461832175245
+    cell_plus: 0.01931224584385254
+    elasticity: 0.5326175676664032
     how: central
   - key: duration_s
     experiment: pivot
@@ -2089,9 +2221,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.03993559934336172
-    cell_plus: 0.03388032524723483
-    elasticity: -0.8194204446984434
+    cell_minus: 0.03673105228638915
+    cell_plus: 0.031111090145191516
+    elasticity: -0.8275157284185148
     how: central
   - key: duration_s
     experiment: pivot
@@ -2100,9 +2232,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.05400041691863718
-    cell_plus: 0.044696770686836675
-    elasticity: -0.9422926050416
+    cell_minus: 0.053849052158182344
+    cell_plus: 0.0445690124770147
+    elasticity: -0.9425689757743615
     how: central
   - key: hand.pace
     experiment: translational
@@ -2111,9 +2243,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 5.615900101632583
-    cell_plus: 5.660508763246522
-    elasticity: 0.03942726795337094
+    cell_minus: 5.650812595225202
+    cell_plus: 5.694744310509951
+    elasticity: 0.03859229023921083
     how: central
   - key: hand.pace
     experiment: translational
@@ -2122,9 +2254,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.3571093478613652
-    cell_plus: 0.3660867000586035
-    elasticity: 0.12372588477067316
+    cell_minus: 0.3548002414918998
+    cell_plus: 0.36317905272047163
+    elasticity: 0.11631513861482626
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2133,9 +2265,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.826023820900154
-    cell_plus: 3.8964371379396714
-    elasticity: 1.6005917907258675
+    cell_minus: 2.588644408843583
+    cell_plus: 3.606640675908005
+    elasticity: 1.6526699786749854
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2144,9 +2276,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.490757353669777
-    cell_plus: 2.526808316566719
-    elasticity: 0.07161060072648794
+    cell_minus: 2.4838026363012227
+    cell_plus: 2.5121494519628365
+    elasticity: 0.056550534638856835
     how: central
   - key: hand.pace
     experiment: translational
@@ -2155,9 +2287,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.03736594820377775
-    cell_plus: 0.04434107839365544
-    elasticity: 0.8528983799008806
+    cell_minus: 0.0352351521102578
+    cell_plus: 0.0423034378121487
+    elasticity: 0.9110654183575674
     how: central
   - key: hand.pace
     experiment: translational
@@ -2166,9 +2298,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.044217041949816925
-    cell_plus: 0.05614197146831284
-    elasticity: 1.1898768154352737
+    cell_minus: 0.038798924329552203
+    cell_plus: 0.05006826140911754
+    elasticity: 1.2707125929214014
     how: central
   - key: hand.pace
     experiment: translational
@@ -2177,9 +2309,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.08621013934405804
-    cell_plus: 0.08607391837229106
-    elasticity: -0.007880341031887
+    cell_minus: 0.08677890391621414
+    cell_plus: 0.08664828038920064
+    elasticity: -0.0075067223847644984
     how: central
   - key: hand.pace
     experiment: translational
@@ -2188,9 +2320,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.0077442956003867585
-    cell_plus: 0.008003088853745375
-    elasticity: 0.16380594595030115
+    cell_minus: 0.007692816445214293
+    cell_plus: 0.007939976942562396
+    elasticity: 0.15758856571061544
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2199,9 +2331,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.6945150852384714
-    cell_plus: 3.6889283418645604
-    elasticity: 1.5653393535307156
+    cell_minus: 2.4629684560322866
+    cell_plus: 3.4085131157118354
+    elasticity: 1.6191145751686957
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2210,9 +2342,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.01736637814720635
-    cell_plus: 0.023356368412013735
-    elasticity: 1.4767160537768436
+    cell_minus: 0.015938462635233488
+    cell_plus: 0.021258000567477706
+    elasticity: 1.4351776646121803
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2221,9 +2353,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.03345324449944037
-    cell_plus: 0.03974211693598203
-    elasticity: 0.8584348979855488
+    cell_minus: 0.03054642318718298
+    cell_plus: 0.0367230001382765
+    elasticity: 0.9177008479268407
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2232,7 +2364,7 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.0486352335423672
-    cell_plus: 0.04920158093007265
-    elasticity: 0.05769411139089859
+    cell_minus: 0.04851004725635316
+    cell_plus: 0.04905786979455434
+    elasticity: 0.055960742227585035
     how: central

@@ -12,6 +12,7 @@ seeds: [1, 2, 3]
 knobs: []
 sensitivity:
   - {key: servo.bandwidth_hz}
+  - {key: servo.integral_corner_hz}
   - {key: servo.velocity_scale_error, step_abs: 0.01}     # 0 as fitted: one-sided to 1 %
   - {key: loop.command_delay_steps, integer: true}
   - {key: control.deadband.force_N}

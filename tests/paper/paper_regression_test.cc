@@ -156,6 +156,36 @@ TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutFailin
   }
 }
 
+// What the model's manual compensation does leave of Table I's orientation is
+// the wrist's Coulomb friction held behind the servo's integrator after each
+// reversal of the stroke, F_c / k_i (W1: 5.51 N m over k_i = k_p 2 pi
+// corner). The None rows fit that same integral gain through the pivot's lag
+// (scenarios/paper/calibration.yaml: the corner, 29 Hz at the 120 Hz
+// bandwidth), so a slower integrator raises Table I's manual orientation
+// toward the paper's and the uncompensated pivot's position error with it:
+// wherever the first reaches half the paper's, the second is past 1.5x the
+// paper's, which the None rows' fit refuses.
+TEST(PaperDeviation, TableIsManualOrientationIsTheWristsFrictionBehindTheIntegrator) {
+  const double paper_manual = Paper().table1.at("manual").ori_deg;
+  const double paper_pivot = Paper().table2.at("none").pos_mm;
+  const Mean fitted = RunRow("translational.yaml", "manual", {});
+  bool reached = false;
+  for (const char* corner : {"8", "4", "2"}) {
+    const std::string set = std::string("servo.integral_corner_hz=") + corner;
+    const Mean manual = RunRow("translational.yaml", "manual", {set});
+    const Mean pivot = RunRow("pivot.yaml", "none", {set});
+    std::printf("corner %s Hz: Table I manual orientation %.4f deg (fitted %.4f, paper %.4f), Table II none %.3f mm "
+                "(paper %.3f)\n",
+                corner, manual.ori_deg, fitted.ori_deg, paper_manual, pivot.pos_mm, paper_pivot);
+    EXPECT_GT(manual.ori_deg, 1.5 * fitted.ori_deg) << set << ": the integrator would not be what holds it";
+    if (manual.ori_deg >= paper_manual / 2) {
+      reached = true;
+      EXPECT_GT(pivot.pos_mm, 1.5 * paper_pivot) << set;
+    }
+  }
+  EXPECT_TRUE(reached) << "no corner tried brings the manual orientation to half the paper's";
+}
+
 // The uncompensated pivot's orientation error "continuously increased": in
 // the model it follows the turn's speed (the servo's lag), up and back. What
 // makes it grow and stay (the forearm's weight leaking through soft guidance)
@@ -207,7 +237,7 @@ TEST(PaperDeviation, TheMillimetreReadingOfEq15TradesFig5ForTableIsManualOrienta
 // five compensated cells within 2x of the paper's, but the laws act on it:
 // manual compensation turns the noisy e_V into motion in proportion to k_d,
 // so the k_d sweep's orientation error grows with k_d, where without the floor
-// it does not (kd.orientation_not_influenced: 1.02x across the sweep; with
+// it does not (kd.orientation_not_influenced: 1.03x across the sweep; with
 // the floor about 1.5x, the edge of that finding's band, and over 5 seeds
 // past it: DISCUSSION.md). Both halves are the argument for leaving it out of
 // the fit.
