@@ -97,8 +97,8 @@ sensor:
   lowpass_order: 2
   gravity_compensation: true
 servo:
-  bandwidth_hz: 250
-  integral_corner_hz: 10
+  bandwidth_hz: 120
+  integral_corner_hz: 28.625095209456134
   velocity_scale_error: 0
   velocity_offset_fraction: 0
 loop:
