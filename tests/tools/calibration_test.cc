@@ -181,6 +181,32 @@ TEST(Calibrate, AFitThatCannotReachItsDataEndsAtTheBoundAndSaysSo) {
   const YAML::Node fit = YAML::LoadFile(TestDir() + "/out/fit.yaml");
   EXPECT_EQ(fit["parameters"][0]["at_bound"].as<std::string>(), "min");
   EXPECT_NE(log.str().find("AT ITS BOUND (min)"), std::string::npos) << log.str();
+  // Held there by the data, not left there: 101 Hz moves the drift by more
+  // than 1 %, and the file and the log say the rows cannot be reached.
+  ASSERT_EQ(r.bound_effect.size(), 1u);
+  EXPECT_GE(r.bound_effect[0], kUnidentifiedAtBound);
+  EXPECT_GE(fit["parameters"][0]["moves_targets_by"].as<double>(), kUnidentifiedAtBound);
+  EXPECT_NE(log.str().find("cannot reach these rows"), std::string::npos) << log.str();
+}
+
+// A value at its bound is either held there by the rows or left there by
+// them. On a hard line the stroke's drift is the servo's lag: it moves with
+// the bandwidth (30 -> 47 Hz) and not at all with the hand's orientation
+// perception threshold (10 -> 9.1 deg), since nothing turns the tool.
+TEST(Calibrate, AProbeInwardTellsAValueHeldAtItsBoundFromOneTheRowsIgnore) {
+  WriteTestFile("stroke.yaml", kStroke);
+  const Calibration c = LoadCalibration(WriteTestFile(
+      "probe.yaml",
+      "kind: calibration\nprotocol: free\nseeds: [1]\n"
+      "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n"
+      "  - {key: hand.perception.threshold_deg, min: 1, max: 10}\n"
+      "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n"));
+  const std::vector<double> e = BoundEffects(c, {30, 10}, {"min", "max"}, 2, nullptr);
+  ASSERT_EQ(e.size(), 2u);
+  std::printf("a tenth inward: bandwidth moves the drift by %.4f, the threshold by %.6f\n", e[0], e[1]);
+  EXPECT_GT(e[0], 0.05);
+  EXPECT_LT(e[1], kUnidentifiedAtBound);
+  EXPECT_EQ(BoundEffects(c, {30, 10}, {"", "max"}, 2, nullptr)[0], -1) << "not at a bound: not probed";
 }
 
 // The sensitivity of one cell to one knob is the central difference of the

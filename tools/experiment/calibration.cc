@@ -13,6 +13,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 
 #include "sim/render/plot.h"
 #include "tools/experiment/csv.h"
@@ -432,6 +433,35 @@ Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& param
 }
 
 // The fit file (tools/scenario/fit_file.h) of a result.
+// The largest |ln| of a target's ratio between two evaluations of the same
+// targets (capped at 100; 100 where one side is 0 and the other not).
+double LargestChange(const std::vector<TargetResult>& a, const std::vector<TargetResult>& b) {
+  double largest = 0;
+  for (std::size_t j = 0; j < a.size() && j < b.size(); ++j) {
+    const double x = a[j].sim, y = b[j].sim;
+    if (x == y) continue;
+    largest = std::max(largest, x > 0 && y > 0 ? std::min(std::abs(std::log(y / x)), 100.0) : 100.0);
+  }
+  return largest;
+}
+
+// BoundEffects with the targets at `values` already run.
+std::vector<double> ProbeBounds(const Calibration& c, const std::vector<FitParameter>& params,
+                                const std::vector<double>& values, const std::vector<std::string>& at_bound,
+                                const std::vector<TargetResult>& at_values, int jobs, RobotCache* robots,
+                                const std::atomic<bool>* stop) {
+  std::vector<double> out(values.size(), -1.0);
+  for (std::size_t i = 0; i < values.size() && i < at_bound.size(); ++i) {
+    if (at_bound[i].empty() || (stop && stop->load())) continue;
+    const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(params[i].knob)];
+    std::vector<double> x = values;
+    const double step = 0.1 * (k.hi - k.lo);
+    x[i] = Apply(k, at_bound[i] == "min" ? values[i] + step : values[i] - step);
+    out[i] = LargestChange(at_values, Evaluate(c, params, x, false, jobs, robots, stop).targets);
+  }
+  return out;
+}
+
 FitFile FitOf(const Calibration& c, const CalibrationResult& res, const std::string& command) {
   FitFile fit;
   fit.calibration = fs::path(c.file).filename().string();
@@ -450,7 +480,8 @@ FitFile FitOf(const Calibration& c, const CalibrationResult& res, const std::str
       SetValue(fit.experiments[p.experiment], k.key, res.values[i]);
     }
     fit.parameters.push_back({k.key, p.experiment, res.values[i], k.lo, k.hi,
-                              res.at_bound[i].empty() ? std::string("no") : res.at_bound[i]});
+                              res.at_bound[i].empty() ? std::string("no") : res.at_bound[i],
+                              i < res.bound_effect.size() ? res.bound_effect[i] : -1.0});
   }
   // An experiment with checks only has no values of its own, but is named.
   for (const TargetResult& t : res.checks)
@@ -564,6 +595,11 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   res.targets = final_ev.targets;
   res.checks = final_ev.checks;
   for (std::size_t i = 0; i < n; ++i) res.at_bound.push_back(AtBound(c.knobs[static_cast<std::size_t>(params[i].knob)], res.values[i]));
+  res.bound_effect = ProbeBounds(c, params, res.values, res.at_bound, final_ev.targets, jobs, &robots, stop);
+  if (stop && stop->load()) {
+    res.stop_reason = "interrupted";
+    return res;  // nothing written
+  }
   if (!c.sensitivity.empty()) {
     res.sensitivity = MeasureSensitivity(
         c, [&](const std::string& experiment, std::uint64_t seed) { return Sets(c, params, res.values, experiment, seed); },
@@ -603,8 +639,12 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
       << ShortestDecimal(res.objective) << "\n";
   for (std::size_t i = 0; i < n; ++i)
     log << "  " << params[i].Label(c) << " = " << ShortestDecimal(res.values[i])
-        << (res.at_bound[i].empty() ? "" : "  AT ITS BOUND (" + res.at_bound[i] +
-                                                "): the model cannot reach these rows inside its range")
+        << (res.at_bound[i].empty() ? ""
+            : res.bound_effect[i] >= 0 && res.bound_effect[i] < kUnidentifiedAtBound
+                ? "  AT ITS BOUND (" + res.at_bound[i] + "), unidentified: a tenth of its range inward moves no " +
+                      "target by 1 % (" + Fixed(100 * res.bound_effect[i], 2) + " %): these rows do not fix it"
+                : "  AT ITS BOUND (" + res.at_bound[i] + "): the model cannot reach these rows inside its range (" +
+                      "a tenth of its range inward moves a target by " + Fixed(100 * res.bound_effect[i], 1) + " %)")
         << "\n";
   const auto table = [&](const char* title, const std::vector<TargetResult>& list) {
     if (list.empty()) return;
@@ -644,6 +684,17 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
                        res.sensitivity, *robots.models.begin()->second);
   }
   return res;
+}
+
+std::vector<double> BoundEffects(const Calibration& c, const std::vector<double>& values,
+                                 const std::vector<std::string>& at_bound, int jobs,
+                                 const std::atomic<bool>* stop) {
+  const std::vector<FitParameter> params = Parameters(c);
+  if (values.size() != params.size() || at_bound.size() != params.size())
+    throw std::invalid_argument("BoundEffects: one value and one at_bound per fitted parameter");
+  RobotCache robots;
+  const Evaluation base = Evaluate(c, params, values, false, jobs, &robots, stop);
+  return ProbeBounds(c, params, values, at_bound, base.targets, jobs, &robots, stop);
 }
 
 }  // namespace vfsim

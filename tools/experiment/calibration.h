@@ -119,6 +119,7 @@ struct CalibrationResult {
   std::vector<FitParameter> parameters;
   std::vector<double> values;  // per parameter, as applied (integers rounded)
   std::vector<std::string> at_bound;  // per parameter: "" or "min" / "max" (within 2 % of its range)
+  std::vector<double> bound_effect;   // per parameter at a bound: BoundEffects'; -1 elsewhere
   double objective = 0;
   int evaluations = 0;
   std::string stop_reason;
@@ -127,9 +128,21 @@ struct CalibrationResult {
 };
 
 // Whether a fitted value lies within 2 % of its range of a bound: "min",
-// "max" or "". A knob at its bound says the model cannot reach the rows
-// inside its range: a mechanism is missing (or is not needed, at a zero).
+// "max" or "". A knob at its bound says one of two things: the model cannot
+// reach the rows inside its range (a mechanism is missing, or is not needed,
+// at a zero), or the rows do not depend on it and nothing held it anywhere.
 std::string AtBound(const CalibrationKnob& knob, double value);
+
+// Tells those two apart: for each value at its bound (at_bound[i] "min" or
+// "max"), the largest relative change of a target, |ln(sim there / sim at
+// values)|, with that value stepped a tenth of its range inward and the
+// others held (capped at 100; 100 where a target is 0 on one side only);
+// -1 for a value not at a bound. Below kUnidentifiedAtBound the rows do not
+// identify the value.
+std::vector<double> BoundEffects(const Calibration& c, const std::vector<double>& values,
+                                 const std::vector<std::string>& at_bound, int jobs,
+                                 const std::atomic<bool>* stop);
+constexpr double kUnidentifiedAtBound = 0.01;
 
 // Fits c with `jobs` threads per evaluation and writes into out_dir:
 // fit.yaml (the values, the residuals of targets and checks, the command),

@@ -5,6 +5,7 @@
 #include "tools/paper/paper_figures.h"
 #include "tools/paper/paper_findings.h"
 #include "tools/paper/paper_runs.h"
+#include "tools/experiment/calibration.h"
 #include "tools/experiment/sensitivity.h"
 #include "tools/experiment/stats.h"
 #include "tools/experiment/sweep.h"
@@ -113,9 +114,15 @@ void WriteFitFile(std::ostream& md, const std::string& path, const YAML::Node& c
   for (const FitFile::Parameter& p : fit.parameters) {
     md << "| `" << p.key << "` | " << (p.experiment.empty() ? "every experiment" : p.experiment) << " | fitted | "
        << ShortestDecimal(p.min) << " .. " << ShortestDecimal(p.max) << " | " << Significant(p.value, 4) << " | "
-       << (p.at_bound == "no" ? "no"
-                              : "**at its " + p.at_bound + "**: the model cannot reach this row inside its range "
-                                "(`scenarios/paper/DISCUSSION.md` says which mechanism)")
+       << (p.at_bound == "no" ? std::string("no")
+           : p.moves_targets_by >= 0 && p.moves_targets_by < kUnidentifiedAtBound
+               ? "**at its " + p.at_bound + "**, unidentified: a tenth of its range inward moves no target by 1 % (" +
+                     Fixed(100 * p.moves_targets_by, 2) + " %), so these rows do not fix it"
+               : "**at its " + p.at_bound + "**: the model cannot reach this row inside its range" +
+                     (p.moves_targets_by >= 0 ? " (a tenth of its range inward moves a target by " +
+                                                    Fixed(100 * p.moves_targets_by, 0) + " %)"
+                                              : std::string()) +
+                     "; `scenarios/paper/DISCUSSION.md` says which mechanism")
        << " |\n";
   }
   for (const FitFile::Chosen& v : fit.chosen) {

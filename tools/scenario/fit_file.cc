@@ -115,6 +115,7 @@ std::string FitYaml(const FitFile& fit) {
     n["min"] = Num(p.min);
     n["max"] = Num(p.max);
     n["at_bound"] = p.at_bound;
+    if (p.at_bound != "no" && p.moves_targets_by >= 0) n["moves_targets_by"] = Num(p.moves_targets_by);
     parameters.push_back(n);
   }
   YAML::Node root(YAML::NodeType::Map);
@@ -204,6 +205,7 @@ FitFile ReadFit(const std::string& path) {
     q.max = RequiredNumber(p, "max");
     RequireKey(p, "at_bound", "no, min, max");
     q.at_bound = p.Choice("at_bound", "no", {"no", "min", "max"});
+    if (p.Has("moves_targets_by")) q.moves_targets_by = p.Number("moves_targets_by", 0, 0, 1e9, "");
     p.Finish();
     fit.parameters.push_back(q);
   }

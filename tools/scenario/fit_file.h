@@ -29,10 +29,14 @@ struct FitFile {
   YAML::Node experiments = YAML::Node(YAML::NodeType::Map);
 
   // Each fitted value against its range; at_bound "no", "min" or "max".
+  // At a bound, moves_targets_by: the largest relative change of a target
+  // (|ln| of the ratio) with the value a tenth of its range inward, the
+  // others held; -1 where it was not probed.
   struct Parameter {
     std::string key, experiment;  // experiment "" when shared
     double value = 0, min = 0, max = 0;
     std::string at_bound = "no";
+    double moves_targets_by = -1;
   };
   // A target (`residuals`) or check (`checks`): the paper's value and the
   // simulation's mean over the seeds.
