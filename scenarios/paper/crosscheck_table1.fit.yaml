@@ -23,6 +23,7 @@ parameters:
     min: 1
     max: 50
     at_bound: max
+    moves_targets_by: 0.002208179963254365
   - key: hand.effort.bias_N
     experiment: ""
     value: 4.155754254125607

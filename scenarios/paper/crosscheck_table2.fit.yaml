@@ -29,6 +29,7 @@ parameters:
     min: 0
     max: 8
     at_bound: min
+    moves_targets_by: 0.3836630457210378
 residuals:
   - experiment: pivot
     scenario: pivot.yaml

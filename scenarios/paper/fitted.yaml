@@ -38,6 +38,7 @@ parameters:
     min: 0
     max: 8
     at_bound: min
+    moves_targets_by: 0.38120145986313375
 residuals:
   - experiment: translational
     scenario: translational.yaml
