@@ -432,7 +432,6 @@ Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& param
   return ev;
 }
 
-// The fit file (tools/scenario/fit_file.h) of a result.
 // The largest |ln| of a target's ratio between two evaluations of the same
 // targets (capped at 100; 100 where one side is 0 and the other not).
 double LargestChange(const std::vector<TargetResult>& a, const std::vector<TargetResult>& b) {
@@ -456,12 +455,15 @@ std::vector<double> ProbeBounds(const Calibration& c, const std::vector<FitParam
     const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(params[i].knob)];
     std::vector<double> x = values;
     const double step = 0.1 * (k.hi - k.lo);
-    x[i] = Apply(k, at_bound[i] == "min" ? values[i] + step : values[i] - step);
+    const double inward = at_bound[i] == "min" ? 1 : -1;
+    x[i] = Apply(k, values[i] + inward * step);
+    if (x[i] == values[i]) x[i] = values[i] + inward;  // an integer knob's range under 5: one whole step
     out[i] = LargestChange(at_values, Evaluate(c, params, x, false, jobs, robots, stop).targets);
   }
   return out;
 }
 
+// The fit file (tools/scenario/fit_file.h) of a result.
 FitFile FitOf(const Calibration& c, const CalibrationResult& res, const std::string& command) {
   FitFile fit;
   fit.calibration = fs::path(c.file).filename().string();

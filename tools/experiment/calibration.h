@@ -135,8 +135,8 @@ std::string AtBound(const CalibrationKnob& knob, double value);
 
 // Tells those two apart: for each value at its bound (at_bound[i] "min" or
 // "max"), the largest relative change of a target, |ln(sim there / sim at
-// values)|, with that value stepped a tenth of its range inward and the
-// others held (capped at 100; 100 where a target is 0 on one side only);
+// values)|, with that value stepped a tenth of its range inward (an integer
+// knob at least one whole step) and the others held (capped at 100; 100 where a target is 0 on one side only);
 // -1 for a value not at a bound. Below kUnidentifiedAtBound the rows do not
 // identify the value.
 std::vector<double> BoundEffects(const Calibration& c, const std::vector<double>& values,
