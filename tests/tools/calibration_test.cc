@@ -207,6 +207,17 @@ TEST(Calibrate, AProbeInwardTellsAValueHeldAtItsBoundFromOneTheRowsIgnore) {
   EXPECT_GT(e[0], 0.05);
   EXPECT_LT(e[1], kUnidentifiedAtBound);
   EXPECT_EQ(BoundEffects(c, {30, 10}, {"", "max"}, 2, nullptr)[0], -1) << "not at a bound: not probed";
+  // An integer knob whose tenth of a range rounds to nothing (0..4 steps of
+  // delay: 0.4) is probed one whole step in, not at its own value (which
+  // would read as exactly 0, unidentified).
+  const Calibration d = LoadCalibration(WriteTestFile(
+      "probe_int.yaml",
+      "kind: calibration\nprotocol: free\nseeds: [1]\n"
+      "knobs:\n  - {key: loop.command_delay_steps, min: 0, max: 4, integer: true}\n"
+      "targets:\n  - {scenario: stroke.yaml, metric: mean_pos_mm, value: 1}\n"));
+  const double delay = BoundEffects(d, {0}, {"min"}, 2, nullptr)[0];
+  std::printf("one step of delay in from 0 moves the drift by %.6f\n", delay);
+  EXPECT_GT(delay, 0);
 }
 
 // The sensitivity of one cell to one knob is the central difference of the
