@@ -642,7 +642,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   for (std::size_t i = 0; i < n; ++i)
     log << "  " << params[i].Label(c) << " = " << ShortestDecimal(res.values[i])
         << (res.at_bound[i].empty() ? ""
-            : res.bound_effect[i] >= 0 && res.bound_effect[i] < kUnidentifiedAtBound
+            : UnidentifiedAtBound(res.bound_effect[i])
                 ? "  AT ITS BOUND (" + res.at_bound[i] + "), unidentified: a tenth of its range inward moves no " +
                       "target by 1 % (" + Fixed(100 * res.bound_effect[i], 2) + " %): these rows do not fix it"
                 : "  AT ITS BOUND (" + res.at_bound[i] + "): the model cannot reach these rows inside its range (" +

@@ -143,6 +143,11 @@ std::vector<double> BoundEffects(const Calibration& c, const std::vector<double>
                                  const std::vector<std::string>& at_bound, int jobs,
                                  const std::atomic<bool>* stop);
 constexpr double kUnidentifiedAtBound = 0.01;
+// Whether a probed value at its bound is unidentified (BoundEffects' result,
+// or fit.yaml's moves_targets_by; -1, not probed, is not).
+inline bool UnidentifiedAtBound(double moves_targets_by) {
+  return moves_targets_by >= 0 && moves_targets_by < kUnidentifiedAtBound;
+}
 
 // Fits c with `jobs` threads per evaluation and writes into out_dir:
 // fit.yaml (the values, the residuals of targets and checks, the command),

@@ -115,7 +115,7 @@ void WriteFitFile(std::ostream& md, const std::string& path, const YAML::Node& c
     md << "| `" << p.key << "` | " << (p.experiment.empty() ? "every experiment" : p.experiment) << " | fitted | "
        << ShortestDecimal(p.min) << " .. " << ShortestDecimal(p.max) << " | " << Significant(p.value, 4) << " | "
        << (p.at_bound == "no" ? std::string("no")
-           : p.moves_targets_by >= 0 && p.moves_targets_by < kUnidentifiedAtBound
+           : UnidentifiedAtBound(p.moves_targets_by)
                ? "**at its " + p.at_bound + "**, unidentified: a tenth of its range inward moves no target by 1 % (" +
                      Fixed(100 * p.moves_targets_by, 2) + " %), so these rows do not fix it"
                : "**at its " + p.at_bound + "**: the model cannot reach this row inside its range" +
