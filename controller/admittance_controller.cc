@@ -82,10 +82,22 @@ bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose&
     P->P_U.topLeftCorner<3, 3>() = P_lin;
     P->P_V.topLeftCorner<3, 3>() = Mat3::Identity() - P_lin;
     *error = ComputeDeviationError(tcp, Pose{c.point_B, target.q_B}, axes_C, k, *P);
+    if (fixture.orientation_error() == OrientationError::kProjected) {  // the angular block as written
+      ProjectionPair P_T;
+      if (!fixture.Projections(target.q_B, target.q_B, &P_T)) return false;
+      const DeviationError as_written = ComputeProjectedDeviationError(tcp, target, P_T);
+      error->e_C.tail<3>() = as_written.e_C.tail<3>();
+      error->e_V_C.tail<3>() = as_written.e_V_C.tail<3>();
+      error->ori_rad = as_written.ori_rad;
+    }
     if (c.beyond_end) {  // past an end: the whole way back to it
       error->e_V_C.head<3>() = error->e_C.head<3>();
       error->pos_m = error->e_C.head<3>().norm();
     }
+  } else if (fixture.orientation_error() == OrientationError::kProjected) {
+    ProjectionPair P_T;  // Eq. (2)-(4) as the fixture stands at the target, in its frame
+    if (!fixture.Projections(target.q_B, target.q_B, &P_T)) return false;
+    *error = ComputeProjectedDeviationError(tcp, target, P_T);
   } else {
     *error = ComputeDeviationError(tcp, target, axes_C, k, *P);
   }

@@ -67,4 +67,21 @@ DeviationError ComputeDeviationError(const Pose& tcp, const Pose& target,
   return out;
 }
 
+DeviationError ComputeProjectedDeviationError(const Pose& tcp, const Pose& target, const ProjectionPair& P_T) {
+  DeviationError out;
+  const Quat q_rel = tcp.q_B.conjugate() * target.q_B;  // R_B_tcp^T R_B_tar = R_ERR^T, in C
+  out.e_C.head<3>() = tcp.q_B.conjugate() * (target.p_B - tcp.p_B);  // Eq. (10)
+  // Eq. (11)-(13): -log(R_ERR), the sign of Eq. (10). Its coordinates are the
+  // same in C and in the target frame (the axis is R_ERR's fixed vector).
+  out.e_C.tail<3>() = RotationVector(q_rel);
+  const Mat3 R_C_T = q_rel.toRotationMatrix();  // target frame -> C
+  Mat6 R = Mat6::Zero();
+  R.topLeftCorner<3, 3>() = R_C_T;
+  R.bottomRightCorner<3, 3>() = R_C_T;
+  out.e_V_C = R * (P_T.P_V * (R.transpose() * out.e_C));  // Eq. (14), in the target frame, carried into C
+  out.pos_m = out.e_V_C.head<3>().norm();                 // Eq. (19)
+  out.ori_rad = out.e_V_C.tail<3>().norm();
+  return out;
+}
+
 }  // namespace vfsim

@@ -22,6 +22,16 @@
 //   k = 2: e_r = log(twist(a1 x a2))               (only the normal is error)
 //   k = 3: e_r = 0
 // so a 360-degree pivot about the allowed axis shows no error anywhere.
+//
+// The paper as written (OrientationError::kProjected): e_r is the rotation
+// vector of the whole relative rotation, in the target frame, and Eq. (14)'s
+// P_V is the fixture's as it stands at the target (S^a = {R_TAR^T a}); the
+// result is carried into C. Where the tool has turned theta about an allowed
+// axis a and tilted delta about b (perpendicular to a), the turn leaks into
+// e_V: by the inverse Jacobian of the log map,
+//   e_Vr = delta (theta/2)/sin(theta/2) * (b turned -theta/2 about a),
+// so its component along b, what restores the tilt, is delta (theta/2)
+// cot(theta/2), zero at the half-turn, and the rest points across it.
 #pragma once
 
 #include <cmath>
@@ -69,5 +79,12 @@ struct DeviationError {
 DeviationError ComputeDeviationError(const Pose& tcp, const Pose& target,
                                      const std::array<Vec3, 3>& axes_C, int k,
                                      const ProjectionPair& P);
+
+// Eq. (10)-(14) as written (OrientationError::kProjected): e as above (the
+// whole rotation in e_r), e_V = R P_V^TAR R^T e with P_V^TAR the fixture's
+// projections in the target frame (VirtualFixture::Projections at the target
+// orientation) and R = blockdiag(R_B_tcp^T R_B_tar) carrying the target frame
+// into C. Equal to ComputeDeviationError with k = 0 when P_T has no angular unit.
+DeviationError ComputeProjectedDeviationError(const Pose& tcp, const Pose& target, const ProjectionPair& P_T);
 
 }  // namespace vfsim

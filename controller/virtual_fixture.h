@@ -28,13 +28,27 @@ enum class UnitFrame { kBase, kTarget, kTcp };
 // (controller/deviation_error.h). kHalf measures and compensates half of it.
 enum class ErrorAngle { kFull, kHalf };
 
+// Eq. (11)-(14)'s orientation error for a fixture with allowed rotation axes.
+// kProjected is the paper as written: e_r the rotation vector of
+// R_ERR = R_TAR^T R_TCP (with Eq. 10's sign), in the target frame, projected
+// by P_V of the fixture as it stands there (S^a = {R_TAR^T a}, Sec. 5.2.2);
+// away from the target the allowed turn leaks into it (a turn theta about an
+// allowed axis with a tilt delta gives |e_Vr| = delta (theta/2)/sin(theta/2),
+// turned theta/2 about the axis). kNearest is the rotation to the nearest
+// allowed orientation (a swing-twist split), free of the turn
+// (controller/deviation_error.h). Both equal with no angular unit.
+enum class OrientationError { kNearest, kProjected };
+
 inline constexpr EnumName<UnitKind> kUnitKindNames[] = {{UnitKind::kLinear, "linear"}, {UnitKind::kAngular, "angular"}};
 inline constexpr EnumName<UnitFrame> kUnitFrameNames[] = {
     {UnitFrame::kBase, "base"}, {UnitFrame::kTarget, "target"}, {UnitFrame::kTcp, "tcp"}};
 inline constexpr EnumName<ErrorAngle> kErrorAngleNames[] = {{ErrorAngle::kFull, "full"}, {ErrorAngle::kHalf, "half"}};
 inline const char* ToString(UnitKind kind) { return NameIn(kUnitKindNames, kind); }
 inline const char* ToString(UnitFrame frame) { return NameIn(kUnitFrameNames, frame); }
+inline constexpr EnumName<OrientationError> kOrientationErrorNames[] = {{OrientationError::kNearest, "nearest"},
+                                                                       {OrientationError::kProjected, "projected"}};
 inline const char* ToString(ErrorAngle angle) { return NameIn(kErrorAngleNames, angle); }
+inline const char* ToString(OrientationError e) { return NameIn(kOrientationErrorNames, e); }
 
 // One virtual unit (Sec. 3): a linear unit l allows translation along its
 // direction, an angular unit a allows rotation about its axis.
@@ -83,6 +97,9 @@ class VirtualFixture {
   // Eq. (13)'s reading, for the error this fixture measures.
   void set_error_angle(ErrorAngle angle) { error_angle_ = angle; }
   ErrorAngle error_angle() const { return error_angle_; }
+  // Eq. (11)-(14)'s reading of the orientation error.
+  void set_orientation_error(OrientationError e) { orientation_error_ = e; }
+  OrientationError orientation_error() const { return orientation_error_; }
 
   int num_linear() const { return num_[0]; }
   int num_angular() const { return num_[1]; }
@@ -120,6 +137,7 @@ class VirtualFixture {
   std::shared_ptr<const Path> path_;                        // shared: a fixture is copied per run
   std::shared_ptr<const std::vector<Boundary>> boundaries_; // likewise; null: none
   ErrorAngle error_angle_ = ErrorAngle::kFull;
+  OrientationError orientation_error_ = OrientationError::kNearest;
 };
 
 // Orthogonal projector onto span{u[0..n-1]} in R^3 (n <= 3, unit vectors),

@@ -241,5 +241,86 @@ TEST(TwistAbout, SplitsIntoTwistAndPerpendicularSwing) {
             Quat::Identity().coeffs());
 }
 
+// Eq. (11)-(14) as written (OrientationError::kProjected).
+DeviationError WrittenErrorOf(const VirtualFixture& fixture, const Pose& tcp, const Pose& target) {
+  ProjectionPair P_T;
+  EXPECT_TRUE(fixture.Projections(target.q_B, target.q_B, &P_T));
+  return ComputeProjectedDeviationError(tcp, target, P_T);
+}
+
+// A pure turn about the allowed axis lies in U for the written error too, the
+// half-turn included: the whole rotation vector is along the axis.
+TEST(WrittenDeviationError, APureTurnAboutTheAllowedAxisIsNoError) {
+  const Vec3 z(0, 0, 1);
+  const Quat q_tar = AxisAngle(Vec3(0, 1, 0), Deg(135));
+  const Pose target{Vec3(0.5, 0, 0.3), q_tar};
+  const VirtualFixture pivot({Angular(UnitFrame::kBase, z)});
+  for (int deg = 0; deg <= 360; deg += 5) {
+    SCOPED_TRACE("turn " + std::to_string(deg) + " deg");
+    const DeviationError e = WrittenErrorOf(pivot, Pose{target.p_B, AxisAngle(z, Deg(deg)) * q_tar}, target);
+    EXPECT_LT(e.e_V_C.norm(), 1e-9);
+  }
+}
+
+// A turn theta about the allowed axis and a small tilt delta about b (base,
+// perpendicular to the axis): the written e_V is delta (theta/2)/sin(theta/2)
+// long, and its part that undoes the tilt (along -b in the base) is
+// delta (theta/2) cot(theta/2): all of it on target, none at the half-turn,
+// the same 90 deg either side of it (the rotation vector wraps at 180 deg).
+// The nearest-orientation error is delta at every theta.
+TEST(WrittenDeviationError, ATurnLeaksIntoTheTiltsError) {
+  const Vec3 z(0, 0, 1), b(1, 0, 0);
+  const Quat q_tar = AxisAngle(Vec3(0, 1, 0), Deg(135));
+  const Pose target{Vec3(0.5, 0, 0.3), q_tar};
+  const VirtualFixture pivot({Angular(UnitFrame::kBase, z)});
+  const double delta = 1e-5;
+  for (const double deg : {0.0, 30.0, 90.0, 150.0, 180.0, 210.0, 270.0, 330.0}) {
+    SCOPED_TRACE("turn " + std::to_string(deg) + " deg");
+    const double theta = Deg(deg <= 180 ? deg : 360 - deg);  // the rotation vector's angle
+    const Pose tcp{target.p_B, AxisAngle(b, delta) * AxisAngle(z, Deg(deg)) * q_tar};
+    const DeviationError e = WrittenErrorOf(pivot, tcp, target);
+    const Vec3 e_V_B = tcp.q_B * Vec3(e.e_V_C.tail<3>());
+    const double half = theta / 2;
+    const double length = theta == 0 ? 1 : half / std::sin(half);
+    const double restoring = theta == 0 ? 1 : half * std::cos(half) / std::sin(half);
+    EXPECT_NEAR(e.ori_rad, delta * length, 1e-3 * delta);
+    EXPECT_NEAR(-e_V_B.dot(b), delta * restoring, 1e-3 * delta);
+    EXPECT_NEAR(e_V_B.dot(z), 0, 1e-3 * delta);
+    EXPECT_NEAR(ErrorOf(pivot, tcp, target).ori_rad, delta, 1e-3 * delta) << "nearest";
+  }
+}
+
+// With no angular unit the two readings are one: every rotation is error.
+TEST(WrittenDeviationError, EqualsTheNearestWithoutAngularUnits) {
+  Random rng(21);
+  const VirtualFixture line_y({Linear(UnitFrame::kBase, Vec3(0, 1, 0))});
+  for (int i = 0; i < 50; ++i) {
+    const Pose target{rng.Vector(0.5), rng.Rotation()};
+    const Pose tcp{target.p_B + rng.Vector(0.01), target.q_B * Exp(rng.Vector(0.2))};
+    const DeviationError a = WrittenErrorOf(line_y, tcp, target), n = ErrorOf(line_y, tcp, target);
+    EXPECT_LT((a.e_V_C - n.e_V_C).norm(), 1e-12);
+  }
+}
+
+// Eq. (11)'s sign as written: e_r = log(R_TAR^T R_TCP) points from the
+// target to the TCP, opposite to Eq. (10)'s e_p. Integrating Eq. (18)'s
+// compensation w = k_V e_r in C, the sign used here (Eq. 10's) brings a
+// 3 deg error to a thousandth in 1.4 s; the written sign drives it away.
+TEST(WrittenDeviationError, EquationElevensWrittenSignWouldDriveTheToolAway) {
+  const VirtualFixture free({});
+  const Pose target{Vec3::Zero(), AxisAngle(Vec3(0, 1, 0), Deg(135))};
+  for (const double sign : {1.0, -1.0}) {  // Eq. 10's, Eq. 11's as written
+    Pose tcp{Vec3::Zero(), target.q_B * AxisAngle(Vec3(1, 2, 3), Deg(3))};
+    const double k_V = 5, dt = 1.0 / 200;
+    for (int i = 0; i < 280; ++i) {
+      const Vec3 w_C = sign * k_V * WrittenErrorOf(free, tcp, target).e_C.tail<3>();
+      tcp.q_B = (tcp.q_B * Exp(w_C * dt)).normalized();
+    }
+    const double left = WrittenErrorOf(free, tcp, target).ori_rad / Deg(3);
+    if (sign > 0) EXPECT_LT(left, 1e-3);
+    else EXPECT_GT(left, 10);
+  }
+}
+
 }  // namespace
 }  // namespace vfsim
