@@ -351,6 +351,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
       boundaries.emplace_back(f.boundaries[i], "fixture.boundaries[" + std::to_string(i) + "]");
     if (!boundaries.empty()) s.fixture.SetBoundaries(std::move(boundaries));
     s.fixture.set_error_angle(f.error_angle);
+    s.fixture.set_orientation_error(f.orientation_error);
     {  // the TCP where the arm starts: forward kinematics at q0
       DataPtr d = robot->MakeData();
       const Transform T = ForwardKinematics(*robot, s.q0, d.get());

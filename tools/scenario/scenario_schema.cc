@@ -69,6 +69,11 @@ void Serialize(Archive* a, HandSegment* s, bool* pivot_given) {
          s->motion = HandMotion::kHold;
          r->Number("duration_s", &s->duration_s, 1e-3, 36000, "s", "how long");
        }},
+      {ToString(HandMotion::kRelease), "let go of the handle: no force or moment at all (no grip, no forearm weight, no tremor)",
+       [&](Archive* r) {
+         s->motion = HandMotion::kRelease;
+         r->Number("duration_s", &s->duration_s, 1e-3, 36000, "s", "how long");
+       }},
       {ToString(HandMotion::kPush), "push with a fixed wrench on top of the impedance (beyond the sensor's range, for fault drills)",
        [&](Archive* r) {
          s->motion = HandMotion::kPush;
@@ -433,6 +438,11 @@ void Serialize(Archive* a, ScenarioFields* s) {
     EnumField(f, "error_angle", &s->error_angle, kErrorAngleNames,
               "Eq. 13: |e_r| is the rotation's whole angle, or half of it as the paper writes the quaternion "
               "[cos phi, e' sin phi] (measured and compensated alike; `controller/deviation_error.h`)");
+    EnumField(f, "orientation_error", &s->orientation_error, kOrientationErrorNames,
+              "Eq. 11-14's orientation error where rotation about an axis is allowed: `nearest`, the rotation to the "
+              "nearest allowed orientation (a turn about the axis is no error anywhere), or `projected`, the paper as "
+              "written: the rotation vector of R_TAR^T R_TCP projected by P_V as the fixture stands at the target, "
+              "through which a turn leaks into e_V (measured and compensated alike; `controller/deviation_error.h`)");
     f->Child("bound", "", [&](Archive* b) {
       b->Number("pos_mm", &s->loop.bound_pos_m, 1e-3, 10000, "mm",
                 "a tick whose |e_Vp| passes this is a fixture violation: counted in `safety.fixture_violation`, "

@@ -40,6 +40,7 @@ struct ScenarioFields {
   std::optional<PathSpec> path;             // fixture.path
   std::vector<BoundarySpec> boundaries;     // fixture.boundaries
   ErrorAngle error_angle = ErrorAngle::kFull;  // fixture.error_angle
+  OrientationError orientation_error = OrientationError::kNearest;  // fixture.orientation_error
   std::string law = "paper";                // control.law
   std::shared_ptr<LawDefinition> law_def;   // its parameters, as read
   ControllerConfig control;
