@@ -44,6 +44,7 @@ double ScriptDuration(const std::vector<HandSegment>& script, double pace) {
 bool Usable(const HandSegment& s) {
   switch (s.motion) {
     case HandMotion::kHold:
+    case HandMotion::kRelease:
     case HandMotion::kPush: return IsPositive(s.duration_s) && s.wrench_B.allFinite();
     case HandMotion::kStroke:
       return s.direction_B.allFinite() && s.direction_B.norm() > 1e-9 && std::isfinite(s.amplitude_m) &&
@@ -248,6 +249,7 @@ double HandAgent::WaitRate(const Transform& T_B_grip) const {
 
 Vec6 HandAgent::WrenchAt(int i, const Transform& T_int, const Vec6& twist_int, double t_run,
                          const Transform& T_B_grip, const Vec6& twist_grip_B, const Vec3& turn) const {
+  if (i >= 0 && script_[i].motion == HandMotion::kRelease) return Vec6::Zero();  // let go
   const HandImpedance& h = impedance_;
   Vec3 f = h.stiffness_N_per_m * (T_int.p - T_B_grip.p) +
            h.damping_Ns_per_m * (twist_int.head<3>() - twist_grip_B.head<3>());

@@ -24,14 +24,19 @@
 
 namespace vfsim {
 
-enum class HandMotion { kHold, kStroke, kRotate, kPush };
-inline constexpr EnumName<HandMotion> kHandMotionNames[] = {
-    {HandMotion::kHold, "hold"}, {HandMotion::kStroke, "stroke"}, {HandMotion::kRotate, "rotate"}, {HandMotion::kPush, "push"}};
+enum class HandMotion { kHold, kStroke, kRotate, kPush, kRelease };
+inline constexpr EnumName<HandMotion> kHandMotionNames[] = {{HandMotion::kHold, "hold"},
+                                                            {HandMotion::kStroke, "stroke"},
+                                                            {HandMotion::kRotate, "rotate"},
+                                                            {HandMotion::kPush, "push"},
+                                                            {HandMotion::kRelease, "release"}};
 inline const char* ToString(HandMotion motion) { return NameIn(kHandMotionNames, motion); }
 
 struct HandSegment {
   HandMotion motion = HandMotion::kHold;
-  double duration_s = 1.0;  // hold, push; strokes and rotations last count cycles
+  double duration_s = 1.0;  // hold, push, release; strokes and rotations last count cycles
+  // kRelease: the hand lets go of the handle: no wrench at all (no grip, no
+  // forearm weight, no tremor) for duration_s.
   // kStroke: out along direction_B by amplitude_m and back, count times, peak
   // speed speed_mps (a cosine profile: s = A (1 - cos(w t)) / 2).
   Vec3 direction_B = Vec3::UnitY();

@@ -253,6 +253,26 @@ TEST(HandEffort, TheBiasIsASteadyForceInNewtons) {
   }
 }
 
+// A hand that lets go makes no wrench at all, with its weight, tremor and
+// off-axis wander switched on and the grip far from where it meant it; the
+// stroke before it still pushes.
+TEST(HandAgent, AReleasedHandMakesNoWrench) {
+  HandSegment release;
+  release.motion = HandMotion::kRelease;
+  release.duration_s = 5;
+  HandEffort e;
+  e.bias_N = 3;
+  HandImperfections wandering;  // tremor and off-axis wander on; no trial variation, so the script's times hold
+  wandering.variation = 0;
+  const HandAgent hand({Stroke(0.15, 0.05), release}, HandImpedance{}, wandering, 1, Grip0(), e);
+  const double stroke_s = ScriptDuration({Stroke(0.15, 0.05)});
+  Transform away = Grip0();
+  away.p += Vec3(0.02, -0.03, 0.01);
+  EXPECT_GT(hand.Wrench(0.5 * stroke_s, away, Vec6::Zero()).norm(), 1);
+  for (double t : {stroke_s + 0.01, stroke_s + 2.0, stroke_s + 4.9})
+    EXPECT_EQ(hand.Wrench(t, away, Vec6::Constant(0.1)), Vec6::Zero()) << t;
+}
+
 // The perception threshold: a grip off the stroke's line by less than it is
 // where the hand means it to be (no force across the line); beyond it the
 // hand pushes back on the excess only, with its stiffness: the force starts

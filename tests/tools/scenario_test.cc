@@ -179,7 +179,7 @@ TEST(Scenario, HandScriptsAreReadAndCheckedPerSegment) {
   EXPECT_LT((s.hand->script[1].pivot_B - s.target.p).norm(), 1e-9) << "pivots about the start TCP";
   EXPECT_EQ(s.hand->script[2].wrench_B.head<3>(), Vec3(1, 2, 3));
   const std::string g = WriteTestFile("bad_hand.yaml", "hand:\n  script:\n    - wiggle: {}\n");
-  EXPECT_EQ(ScenarioRefusal(g), g + ":3: hand.script[0]: 'wiggle' is not a known kind (allowed: stroke, rotate, hold, push)");
+  EXPECT_EQ(ScenarioRefusal(g), g + ":3: hand.script[0]: 'wiggle' is not a known kind (allowed: stroke, rotate, hold, release, push)");
 }
 
 // The resolved scenario, loaded again, is the same scenario.
