@@ -485,7 +485,10 @@ FitFile FitOf(const Calibration& c, const CalibrationResult& res, const std::str
                               res.at_bound[i].empty() ? std::string("no") : res.at_bound[i],
                               i < res.bound_effect.size() ? res.bound_effect[i] : -1.0});
   }
-  // An experiment with checks only has no values of its own, but is named.
+  // An experiment with shared values only, or checks only, has no values of
+  // its own, but is named: its scenarios read the fit through it.
+  for (const TargetResult& t : res.targets)
+    if (!fit.experiments[t.target.experiment]) fit.experiments[t.target.experiment] = YAML::Node(YAML::NodeType::Map);
   for (const TargetResult& t : res.checks)
     if (!fit.experiments[t.target.experiment]) fit.experiments[t.target.experiment] = YAML::Node(YAML::NodeType::Map);
   const auto rows = [](const std::vector<TargetResult>& list) {
