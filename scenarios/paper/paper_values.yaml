@@ -31,3 +31,14 @@ deviations:
     (none above 1.5x the paper's wherever manual comes within 2x; manual/none
     stays below 0.5). Read with e_V in millimetres inside Eq. 15 the finding
     holds, but k_d then no longer grades the compensation of Sec. 5.1 (Fig. 5).
+  kd.orientation_deviated_considerably: >-
+    The same cell as translational.manual_ori_about_none, measured over the
+    k_d sweep: manual compensation under hard guidance leaves of the
+    orientation in translation what the arm leaves (the wrist's friction
+    behind the servo's integrator), which is 0.16 of what no compensation
+    leaves where the paper's is 1.15; the argument there holds here.
+  translational.orientation_great_difference: >-
+    Measured against the uncompensated row: manual's orientation error less
+    autonomous's is 0.14 of none's where the paper's is 0.87, because
+    manual's is what the arm leaves (translational.manual_ori_about_none's
+    argument); autonomous's is far below none's, as the paper's.

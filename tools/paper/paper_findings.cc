@@ -86,6 +86,7 @@ struct Definition {
   double lo, hi;
   std::function<std::string(const Inputs&)> paper;
   std::function<Value(const Inputs&)> value;
+  const char* by_construction = "";  // why it holds whatever the simulation does; "" for evidence
 };
 
 constexpr double kInf = 1e300;
@@ -103,15 +104,18 @@ const std::vector<Definition>& Definitions() {
          const KdRun* k = in.Kd(0);
          if (!k) return std::nullopt;
          return k->last_mm / k->first_mm;
-       }},
+       },
+       "at k_d = 0, Eq. 15's D_e is P_U gamma and Eq. 16 is Eq. 6: no term acts on the error"},
       {"kd.faster_as_kd_grows", "5.1, Fig. 5",
        "Increasing the value of k_d yielded a faster compensation of the position error.",
-       "steps up in k_d whose final position error does not fall", 0, 0, Words("faster with every increase"),
+       "steps up in k_d whose time to halve the position error (the seeds' median; never: infinite) does not "
+       "fall",
+       0, 0, Words("faster with every increase"),
        [](const Inputs& in) -> Value {
          if (in.sim.kd.size() < 2) return std::nullopt;
          int rises = 0;
-         double last = kInf;
-         for (const auto& [k, run] : in.sim.kd) rises += run.last_mm >= last, last = run.last_mm;
+         double last = kInf * 10;  // above any time, "never" included
+         for (const auto& [k, run] : in.sim.kd) rises += run.halve_s >= last, last = run.halve_s;
          return rises;
        }},
       {"kd.position_reduced_with_kd", "5.1, Fig. 5",
@@ -127,18 +131,19 @@ const std::vector<Definition>& Definitions() {
       {"kd.orientation_deviated_considerably", "5.1, Fig. 5",
        "Notice that the end-effector orientation deviated considerably from the desired one despite the values of "
        "k_d.",
-       "the smallest mean orientation error over k_d, over Table I's autonomous one (what compensation leaves)", 2,
-       kInf,
+       "the smallest mean orientation error over k_d, over Table I's uncompensated one (a fitted cell): at least "
+       "half of what no compensation leaves",
+       0.5, kInf,
        [](const Inputs& in) {
-         return Fixed(in.paper.table1.at("manual").ori_deg / in.paper.table1.at("autonomous").ori_deg, 3) +
-                " (Table I manual / autonomous)";
+         return Fixed(in.paper.table1.at("manual").ori_deg / in.paper.table1.at("none").ori_deg, 3) +
+                " (Table I manual / none)";
        },
        [](const Inputs& in) -> Value {
-         const RowRuns* a = in.Row("translational", "autonomous");
-         if (in.sim.kd.empty() || !a) return std::nullopt;
+         const RowRuns* none = in.Row("translational", "none");
+         if (in.sim.kd.empty() || !none) return std::nullopt;
          double least = kInf;
          for (const auto& [k, run] : in.sim.kd) least = std::min(least, run.mean_ori_deg);
-         return least / a->ori();
+         return least / none->ori();
        }},
       {"kd.orientation_not_influenced", "5.1, Fig. 5",
        "the orientation components were not influenced by k_d during translational movements",
@@ -186,9 +191,19 @@ const std::vector<Definition>& Definitions() {
        [](const Inputs& in) { return in.Ratio("translational", "manual", "autonomous", true); }},
       {"translational.orientation_great_difference", "5.2.1, Fig. 7",
        "However, it is in the orientation error where a great difference arose.",
-       "manual's mean orientation error over autonomous's", 2, kInf,
-       [](const Inputs& in) { return in.PaperRatio("table1", "manual", "autonomous", false); },
-       [](const Inputs& in) { return in.Ratio("translational", "manual", "autonomous", false); }},
+       "manual's mean orientation error less autonomous's, over none's (a fitted cell): at least half of what no "
+       "compensation leaves",
+       0.5, kInf,
+       [](const Inputs& in) {
+         const std::map<std::string, PaperCell>& t = in.paper.table1;
+         return Fixed((t.at("manual").ori_deg - t.at("autonomous").ori_deg) / t.at("none").ori_deg, 3);
+       },
+       [](const Inputs& in) -> Value {
+         const RowRuns *m = in.Row("translational", "manual"), *a = in.Row("translational", "autonomous"),
+                       *n = in.Row("translational", "none");
+         if (!m || !a || !n) return std::nullopt;
+         return (m->ori() - a->ori()) / n->ori();
+       }},
       {"translational.manual_ori_about_none", "5.2.1, Fig. 7, Table I",
        "While the orientation error behavior of the manual compensation looked very similar to the case in which no "
        "compensation at all occurred",
@@ -211,30 +226,40 @@ const std::vector<Definition>& Definitions() {
       {"pivot.decoupled_as_in_translation", "5.2.2, Table II",
        "the decoupling of position and orientation during manual compensation occurred in a similar way as in the "
        "translational case",
-       "manual over none, orientation, divided by the same for position: what manual compensates of the motion's "
-       "own kind against the other",
-       0, 0.1,
+       "in each experiment, manual over none of the other kind of error, divided by manual over none of the "
+       "motion's own kind (translation: orientation over position; pivot: position over orientation); the smaller "
+       "of the two: decoupled in both, at least tenfold",
+       10, kInf,
        [](const Inputs& in) {
-         const std::map<std::string, PaperCell>& t = in.paper.table2;
-         return Fixed((t.at("manual").ori_deg / t.at("none").ori_deg) / (t.at("manual").pos_mm / t.at("none").pos_mm), 3);
+         const std::map<std::string, PaperCell>&t1 = in.paper.table1, &t2 = in.paper.table2;
+         const double trans = (t1.at("manual").ori_deg / t1.at("none").ori_deg) /
+                              (t1.at("manual").pos_mm / t1.at("none").pos_mm);
+         const double pivot = (t2.at("manual").pos_mm / t2.at("none").pos_mm) /
+                              (t2.at("manual").ori_deg / t2.at("none").ori_deg);
+         return Fixed(std::min(trans, pivot), 3) + " (translation " + Fixed(trans, 1) + ", pivot " + Fixed(pivot, 1) +
+                ")";
        },
        [](const Inputs& in) -> Value {
-         const Value o = in.Ratio("pivot", "manual", "none", false), p = in.Ratio("pivot", "manual", "none", true);
-         if (!o || !p) return std::nullopt;
-         return *o / *p;
+         const Value to = in.Ratio("translational", "manual", "none", false),
+                     tp = in.Ratio("translational", "manual", "none", true),
+                     po = in.Ratio("pivot", "manual", "none", false), pp = in.Ratio("pivot", "manual", "none", true);
+         if (!to || !tp || !po || !pp) return std::nullopt;
+         return std::min(*to / *tp, *pp / *po);
        }},
       {"pivot.none_manual_strong_deviations", "5.2.2, Fig. 10",
        "in the cases of no compensation and manual compensation the position of the TCP presented strong deviations "
        "from the reference pivot point",
-       "the smaller of none's and manual's mean position error, over autonomous's", 3, kInf,
+       "the smaller of none's and manual's mean position error (mm): strong, at least ten times the 0.1 mm the "
+       "paper's compensated rows reach in Table I",
+       1, kInf,
        [](const Inputs& in) {
          const std::map<std::string, PaperCell>& t = in.paper.table2;
-         return Fixed(std::min(t.at("none").pos_mm, t.at("manual").pos_mm) / t.at("autonomous").pos_mm, 3);
+         return Fixed(std::min(t.at("none").pos_mm, t.at("manual").pos_mm), 3);
        },
        [](const Inputs& in) -> Value {
-         const Value a = in.Ratio("pivot", "none", "autonomous", true), b = in.Ratio("pivot", "manual", "autonomous", true);
-         if (!a || !b) return std::nullopt;
-         return std::min(*a, *b);
+         const RowRuns *n = in.Row("pivot", "none"), *m = in.Row("pivot", "manual");
+         if (!n || !m) return std::nullopt;
+         return std::min(n->pos(), m->pos());
        }},
       {"pivot.none_manual_same_pattern", "5.2.2, Fig. 10", "both of them having the same patron",
        "the correlation of none's and manual's position error over time (same seed)", 0.5, 1,
@@ -276,7 +301,8 @@ const std::vector<Definition>& Definitions() {
        "Any soft guidance level, 0 < c_V < 1, would allow deviations along the non-preferred subspace.",
        "Table I's uncompensated mean position error under soft guidance (the none row's c_V) over hard (c_V = 0)", 2,
        kInf, Words("soft guidance allows deviations"),
-       [](const Inputs& in) { return in.Ratio("translational", "none", "none_hard", true); }},
+       [](const Inputs& in) { return in.Ratio("translational", "none", "none_hard", true); },
+       "Eq. 6 passes c_U c_V P_V gamma, so any force off the line moves the tool off it when c_V > 0"},
       {"sec6.far_target_autonomous_moves", "6",
        "the robot would automatically begin to compensate for the error, producing an unexpected and even more "
        "undesirable movement",
@@ -287,7 +313,8 @@ const std::vector<Definition>& Definitions() {
          const auto it = in.sim.far_travel_mm.find("autonomous");
          if (it == in.sim.far_travel_mm.end()) return std::nullopt;
          return it->second;
-       }},
+       },
+       "Eq. 18's k_V e_V does not depend on the force"},
       {"sec6.far_target_manual_waits", "6",
        "This is not the case if manual compensation is active, where the controller redefines the VF and the robot "
        "waits until the user compensates the error himself/herself.",
@@ -297,7 +324,8 @@ const std::vector<Definition>& Definitions() {
          const auto it = in.sim.far_travel_mm.find("manual");
          if (it == in.sim.far_travel_mm.end()) return std::nullopt;
          return it->second;
-       }},
+       },
+       "with nobody pushing gamma = 0, and Eq. 16 is then zero"},
       {"sec6.combined_manual_above_threshold", "6",
        "by establishing an error threshold above which the manual compensator becomes active",
        "the same target under the threshold combination: the farthest the TCP travelled (mm)", 0, 0.1,
@@ -306,24 +334,49 @@ const std::vector<Definition>& Definitions() {
          const auto it = in.sim.far_travel_mm.find("combined");
          if (it == in.sim.far_travel_mm.end()) return std::nullopt;
          return it->second;
-       }},
+       },
+       "the combination starts in manual compensation, and 100 mm is above its threshold"},
       {"sec6.combined_autonomous_below_threshold", "6",
        "Once the preferred subspace is reached, i.e., the error is below the threshold value, autonomous compensation "
        "becomes active.",
-       "Table I's set-up under the threshold combination: the larger of its mean position and orientation errors "
-       "over autonomous's, as a factor either way",
-       1, 2, Words("autonomous below the threshold"),
+       "from Sec. 5.1's start, 6 mm above the target (above the threshold), under the threshold combination with "
+       "the hand stroking: the latest time over the seeds at which manual compensation has brought the error "
+       "below the threshold and autonomous compensation takes over (s; infinite if a seed never hands over)",
+       0, 23.6, Words("autonomous once below the threshold"),  // 23.6 s: kd_sweep.yaml's strokes
        [](const Inputs& in) -> Value {
-         const Value p = in.Ratio("translational", "combined", "autonomous", true),
-                     o = in.Ratio("translational", "combined", "autonomous", false);
-         if (!p || !o) return std::nullopt;
-         return std::max({*p, 1 / *p, *o, 1 / *o});
+         if (in.sim.handover.empty()) return std::nullopt;
+         double latest = 0;
+         for (const HandOver& h : in.sim.handover) latest = std::max(latest, h.t_s < 0 ? kInf : h.t_s);
+         return latest;
        }},
       {"sec6.autonomous_compensates_the_other_kind", "6",
        "while doing movements of one type, possible deviation error of the other type is automatically compensated",
-       "in the pivot (a rotation), autonomous's mean position error over manual's", 0, 0.5,
-       [](const Inputs& in) { return in.PaperRatio("table2", "autonomous", "manual", true); },
-       [](const Inputs& in) { return in.Ratio("pivot", "autonomous", "manual", true); }},
+       "in the pivot (a rotation), what autonomous compensation removes of manual's mean position error (mm): "
+       "at least 1 mm, ten times Table I's compensated level",
+       1, kInf,
+       [](const Inputs& in) {
+         const std::map<std::string, PaperCell>& t = in.paper.table2;
+         return Fixed(t.at("manual").pos_mm - t.at("autonomous").pos_mm, 3);
+       },
+       [](const Inputs& in) -> Value {
+         const RowRuns *m = in.Row("pivot", "manual"), *a = in.Row("pivot", "autonomous");
+         if (!m || !a) return std::nullopt;
+         return m->pos() - a->pos();
+       }},
+      {"sec6.compensation_while_force", "6",
+       "The experiments presented above demonstrate that the compensation takes place as long as an input force "
+       "induced by the user is applied.",
+       "manual compensation from Sec. 5.1's start at k_d = 0.3, one stroke out and back, then the hand lets go for "
+       "10 s: what the position error falls after the release, over what it fell while the hand pushed",
+       0, 0.05, Words("no force, no compensation"),
+       [](const Inputs& in) -> Value {
+         if (in.sim.release.empty()) return std::nullopt;
+         std::vector<double> after, during;
+         for (const Release& r : in.sim.release)
+           after.push_back(r.at_release_mm - r.end_mm), during.push_back(r.start_mm - r.at_release_mm);
+         return std::abs(Mean(after)) / Mean(during);
+       },
+       "with the hand gone gamma = 0, and Eq. 16 is then zero; what moves is the arm and the sensor"},
   };
   return defs;
 }
@@ -366,7 +419,8 @@ std::vector<Finding> PaperFindings(const PaperSim& sim, const PaperValues& paper
   for (const Definition& d : Definitions()) {
     const Value v = d.value(in);
     if (!v) continue;
-    out.push_back({d.id, d.section, d.quote, d.measure, *v, d.lo, d.hi, d.paper(in), *v >= d.lo && *v <= d.hi});
+    out.push_back(
+        {d.id, d.section, d.quote, d.measure, *v, d.lo, d.hi, d.paper(in), *v >= d.lo && *v <= d.hi, d.by_construction});
   }
   return out;
 }

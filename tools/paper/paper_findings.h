@@ -28,6 +28,17 @@ struct RowRuns {
 struct KdRun {
   double first_mm = 0, last_mm = 0;  // the position error at the first and the last tick
   double mean_pos_mm = 0, mean_ori_deg = 0;
+  // The median over the seeds of the time until the position error first
+  // falls to half its start (s); +inf where most seeds never get there.
+  double halve_s = 0;
+};
+
+// One run of a single-row experiment, per seed.
+struct HandOver {  // Sec. 6's combination from above its threshold
+  double t_s = -1;  // when autonomous compensation took over from manual (-1: never)
+};
+struct Release {  // manual compensation, the hand letting go
+  double start_mm = 0, at_release_mm = 0, end_mm = 0;  // the position error
 };
 
 // What the simulation gave.
@@ -39,6 +50,8 @@ struct PaperSim {
   // Sec. 6's far target, nobody pushing: "manual", "combined", "autonomous"
   // -> the farthest the TCP got from where it started (mm), over the seeds.
   std::map<std::string, double> far_travel_mm;
+  std::vector<HandOver> handover;  // from Sec. 5.1's start under the threshold combination
+  std::vector<Release> release;    // Sec. 5.1's start, one stroke, then the hand lets go
 };
 
 struct Finding {
@@ -50,6 +63,9 @@ struct Finding {
   double lo = 0, hi = 0;  // it holds within [lo, hi]
   std::string paper;    // the paper's own measure where its numbers give one, else its words
   bool holds = false;
+  // Holds by how the law or the set-up is written, whatever the simulation
+  // does (why, in words; "" for a finding that is evidence). Counted apart.
+  std::string by_construction;
 };
 
 // The ids of every finding, in the paper's order (whatever the simulation gave).

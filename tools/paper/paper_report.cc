@@ -208,10 +208,17 @@ void WriteKdSweep(std::ostream& md, const PaperValues& paper, PaperRuns& runs, c
 
 void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& runs, int trials) {
   const std::vector<Finding> findings = PaperFindings(runs.sim, paper);
-  int held = 0;
-  for (const Finding& f : findings) held += f.holds;
+  int held = 0, evidence = 0, held_evidence = 0;
+  for (const Finding& f : findings) {
+    held += f.holds;
+    evidence += f.by_construction.empty();
+    held_evidence += f.holds && f.by_construction.empty();
+  }
   md << "## The paper's findings (Sec. 5–6)\n\n"
-     << "**" << held << " of " << findings.size() << " hold.** Every sentence of Sec. 5 and 6 that states a number, "
+     << "**" << held_evidence << " of the " << evidence << " findings that are evidence hold; "
+     << findings.size() - evidence << " more hold by construction** (marked ◇: they hold by how the law or the "
+        "set-up is written, whatever the simulation does, the reason beside each, and are not counted as evidence; "
+     << held - held_evidence << " of them held). Every sentence of Sec. 5 and 6 that states a number, "
         "a ratio, an ordering, a shape or a comparison is a finding (`tools/paper/paper_findings.cc`; the sentences "
         "read and left out, and why, in `scenarios/paper/README.md`). Each is tested in `tests/paper/` with the same "
         "band, and one that does not hold fails there, unless it is a deviation argued from evidence (`deviations` in "
@@ -226,7 +233,8 @@ void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& 
                                             : Significant(f.lo, 3) + " .. " + Significant(f.hi, 3);
     md << "| " << ++n << " | “" << f.quote << "” (" << f.section << "; `" << f.id << "`) | " << f.measure << " | "
        << f.paper << " | " << Fixed(f.value, 3) << " | " << band << " | "
-       << (f.holds ? "held" : paper.Deviates(f.id) ? "**not held** (argued)" : "**not held**") << " |\n";
+       << (f.holds ? "held" : paper.Deviates(f.id) ? "**not held** (argued)" : "**not held**")
+       << (f.by_construction.empty() ? "" : " ◇ by construction: " + f.by_construction) << " |\n";
   }
   const auto travel = [&](const char* law) {
     const auto it = runs.sim.far_travel_mm.find(law);

@@ -3,6 +3,7 @@
 #include "tools/paper/paper_runs.h"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "tools/experiment/run_output.h"
@@ -16,9 +17,7 @@ const std::vector<PaperGroup>& PaperMatrix() {
       {"translational", "none", "translational.yaml", "translational/none", true},
       {"translational", "manual", "translational.yaml", "translational/manual", true},
       {"translational", "autonomous", "translational.yaml", "translational/autonomous", true},
-      // Sec. 6's threshold combination on Table I's set-up, and Sec. 5's soft
-      // guidance against hard: what two findings compare the table with.
-      {"translational", "combined", "translational.yaml", "translational/combined", false},
+      // Sec. 5's soft guidance against hard: what a finding compares the table with.
       {"translational", "none_hard", "translational.yaml", "translational/none_hard", false},
       {"pivot", "none", "pivot.yaml", "pivot/none", true},
       {"pivot", "manual", "pivot.yaml", "pivot/manual", true},
@@ -26,6 +25,11 @@ const std::vector<PaperGroup>& PaperMatrix() {
       {"far_target", "manual", "far_target.yaml", "far_target/manual", false},
       {"far_target", "combined", "far_target.yaml", "far_target/combined", false},
       {"far_target", "autonomous", "far_target.yaml", "far_target/autonomous", false},
+      // Sec. 6: the threshold combination from Sec. 5.1's start, above its
+      // threshold (manual, then autonomous once below); and manual
+      // compensation with a hand that lets go.
+      {"handover", "", "kd_sweep.yaml", "handover", false, {"control.mode=combined"}},
+      {"release", "", "release.yaml", "release", false},
   };
   return m;
 }
@@ -70,6 +74,38 @@ void AddSeries(const std::string& ticks_csv, RowRuns* row) {
   row->ori_series.push_back(std::move(ori));
 }
 
+// When the combination's law turned from manual to autonomous (the mode
+// column holds ActiveLaw's number).
+HandOver HandOverOf(const std::map<std::string, std::vector<double>>& t) {
+  const std::vector<double>&mode = t.at("mode"), &time_s = t.at("t");
+  HandOver h;
+  for (std::size_t i = 1; i < mode.size(); ++i)
+    if (mode[i] == static_cast<double>(ActiveLaw::kAutonomous) &&
+        mode[i - 1] == static_cast<double>(ActiveLaw::kManual)) {
+      h.t_s = time_s[i];
+      break;
+    }
+  return h;
+}
+
+// The error at the start, where the hand's wrench first vanishes (it let go),
+// and at the end.
+Release ReleaseOf(const std::map<std::string, std::vector<double>>& t, const std::vector<double>& err_mm) {
+  Release r;
+  r.start_mm = err_mm.front();
+  r.at_release_mm = r.end_mm = err_mm.back();
+  const char* hand[] = {"hand_fx", "hand_fy", "hand_fz", "hand_tx", "hand_ty", "hand_tz"};
+  for (std::size_t i = 1; i < err_mm.size(); ++i) {
+    bool gone = true;
+    for (const char* c : hand) gone = gone && t.at(c)[i] == 0;
+    if (gone) {
+      r.at_release_mm = err_mm[i];
+      break;
+    }
+  }
+  return r;
+}
+
 }  // namespace
 
 PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, const std::string& out_dir,
@@ -87,6 +123,7 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
     spec.file = paper_dir + "/" + g.file;
     spec.recorded_file = "scenarios/paper/" + g.file;
     spec.name = g.law;
+    spec.sets = g.sets;
     spec.trials = trials;
     if (g.experiment == "kd") {
       std::string values;
@@ -112,6 +149,12 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
         }
         if (n == 0) continue;
         k.first_mm /= n, k.last_mm /= n, k.mean_pos_mm /= n, k.mean_ori_deg /= n;
+        std::vector<double> halve;
+        for (const SweepRun& r : group)
+          if (r.ran)
+            halve.push_back(r.outcome.metrics.t_half_pos_s < 0 ? std::numeric_limits<double>::infinity()
+                                                               : r.outcome.metrics.t_half_pos_s);
+        k.halve_s = Quantile(halve, 0.5);
         runs.sim.kd[std::stod(text)] = k;
       }
     } else if (g.experiment == "far_target") {
@@ -119,6 +162,15 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
       for (const SweepRun& r : result.runs)
         if (r.ran) travel = std::max(travel, r.outcome.metrics.max_travel_mm);
       runs.sim.far_travel_mm[g.law] = travel;
+    } else if (g.experiment == "handover" || g.experiment == "release") {
+      for (const SweepRun& r : result.runs) {
+        if (!r.ran || !r.scenario.record_ticks) continue;
+        const std::map<std::string, std::vector<double>> t = ReadTicks(dir + "/" + r.point.dir_name + "/ticks.csv");
+        const std::vector<double>& e = t.at("err_pos_mm");
+        if (e.empty()) continue;
+        if (g.experiment == "handover") runs.sim.handover.push_back(HandOverOf(t));
+        else runs.sim.release.push_back(ReleaseOf(t, e));
+      }
     } else {
       RowRuns& row = runs.sim.rows[g.experiment][g.law];
       for (const SweepRun& r : result.runs) {

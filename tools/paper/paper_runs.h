@@ -24,6 +24,7 @@ struct PaperGroup {
   std::string file;        // in scenarios/paper/
   std::string dir;         // its folder under the results, e.g. "translational/none"
   bool table = false;      // a row of Table I or II
+  std::vector<std::string> sets = {};  // --set overrides of the file's variant
 };
 // Every group, in the order they run and are reported.
 const std::vector<PaperGroup>& PaperMatrix();

@@ -1,0 +1,20 @@
+# Sec. 6: "the compensation takes place as long as an input force induced by
+# the user is applied". Manual compensation from Sec. 5.1's start, 6 mm above
+# the target, at a k_d slow enough that one stroke leaves most of the error
+# (0.3: Fig. 5's middle); the hand strokes out and back once, then lets go.
+# The robot and the hand are the translational experiment's (fitted.yaml).
+duration_s: 30   # at most: the run ends with the release (loop.stop_after_script_s)
+calibration: {file: fitted.yaml, experiment: translational}
+robot: {model: pa10.xml, tool: none}
+target: {p_mm: [621, 0, 548], rpy_deg: [-90, 0, -90]}
+start:
+  tcp: {p_mm: [621, 0, 554], rpy_deg: [-90, 0, -90]}
+fixture:
+  units:
+    - {kind: linear, frame: base, direction: [0, 1, 0], name: l1}
+control: {mode: manual, c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.3, manual_coupling: per_block, manual_error_units: si}
+hand:
+  script:
+    - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.04}
+    - release: {duration_s: 12}
+loop: {stop_after_script_s: 0}   # the run ends as the release does: the hand never takes hold again
