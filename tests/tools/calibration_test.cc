@@ -119,6 +119,15 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
       {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n", "targets: none declared"},
       {"kind: calibration\nprotocol: free\nknobs: []\n" + std::string(kTarget), "knobs: none declared"},
       {"kind: calibration\nprotocol: free\nbudget: {evaluations: 0}\n", "budget.evaluations: 0 is out of range"},
+      {"kind: calibration\nreading:\n  - {key: control.c_V, value: '0.1', basis: why}\n"
+       "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n" + std::string(kTarget),
+       "bad.yaml:3: reading[0].key: 'control.c_V': under the paper protocol a reading says how an equation is read"},
+      {"kind: calibration\nreading:\n  - {key: control.manual_coupling, value: per_block}\n"
+       "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n" + std::string(kTarget),
+       "reading[0].basis: missing"},
+      {"kind: calibration\nreading:\n  - {key: fixture.error_angle, value: third, basis: why}\n"
+       "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n" + std::string(kTarget),
+       "fixture.error_angle"},  // checked where every target's scenario is loaded with it
   };
   for (const Case& c : cases) {
     const std::string got = Refusal(c.text);
@@ -129,6 +138,41 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
       EXPECT_NE(got.find("(allowed: "), std::string::npos) << got;
     }
   }
+}
+
+// A reading is applied to every run of the fit (here the half angle of Eq. 13
+// on a tilting stroke: half the orientation error), and a fit whose values are
+// all shared still names each experiment its targets come from, so that the
+// scenarios can read it through `calibration: {file, experiment}`.
+TEST(Calibrate, AReadingAppliesToEveryRunAndASharedFitNamesItsExperiments) {
+  WriteTestFile("tilt.yaml",
+                                             "duration_s: 3\n"
+                                             "fixture: {units: [{kind: linear, frame: base, direction: [0, 1, 0]}]}\n"
+                                             "control: {mode: none, c_V: 0.05, c_U_angular: 0.5}\n"
+                                             "hand:\n  script:\n    - stroke: {amplitude_mm: 60, speed_mps: 0.06}\n");
+  const auto calibration = [&](const std::string& reading) {
+    return WriteTestFile("shared.yaml", "kind: calibration\nprotocol: free\nseeds: [1]\nbudget: {evaluations: 3}\n" +
+                                            reading +
+                                            "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, start: 120}\n"
+                                            "targets:\n  - {experiment: a, scenario: tilt.yaml, metric: mean_ori_deg, "
+                                            "value: 1}\n");
+  };
+  std::ostringstream log;
+  const CalibrationResult full =
+      RunCalibration(LoadCalibration(calibration("")), 2, TestDir() + "/full", false, "test", log, nullptr);
+  const CalibrationResult half =
+      RunCalibration(LoadCalibration(calibration("reading:\n  - {key: fixture.error_angle, value: half, basis: Eq. 13}\n")),
+                     2, TestDir() + "/half", false, "test", log, nullptr);
+  ASSERT_EQ(full.targets.size(), 1u);
+  ASSERT_EQ(half.targets.size(), 1u);
+  ASSERT_GT(full.targets[0].sim, 0);
+  // The orientation the fit ends at, measured at half the angle (the servo
+  // hardly moves it: the tool tilts with the hand's moments).
+  std::printf("mean orientation error at the fit: full angle %.5f deg, half %.5f deg\n", full.targets[0].sim,
+              half.targets[0].sim);
+  EXPECT_LT(half.targets[0].sim, 0.75 * full.targets[0].sim);
+  const YAML::Node fit = YAML::LoadFile(TestDir() + "/half/fit.yaml");
+  EXPECT_TRUE(fit["experiments"]["a"].IsMap()) << "the experiment of a shared-only fit is named";
 }
 
 // The paper protocol fits on uncompensated rows only.

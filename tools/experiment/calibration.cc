@@ -50,6 +50,7 @@ double Apply(const CalibrationKnob& k, double v) { return k.integer ? std::round
 std::vector<std::string> Sets(const Calibration& c, const std::vector<FitParameter>& params,
                               const std::vector<double>& x, const std::string& experiment, std::uint64_t seed) {
   std::vector<std::string> sets;
+  for (const CalibrationReading& g : c.reading) sets.push_back(g.key + "=" + g.value);
   for (const CalibrationFixed& f : c.fixed) sets.push_back(f.key + "=" + ShortestDecimal(f.value));
   for (std::size_t i = 0; i < params.size(); ++i) {
     const FitParameter& p = params[i];
@@ -167,6 +168,20 @@ Calibration LoadCalibration(const std::string& file) {
         c.seeds.push_back(v);
       }
     }
+  }
+  for (ScenarioReader& g : r.List("reading")) {
+    CalibrationReading v;
+    v.key = g.Text("key", "");
+    if (v.key.empty()) g.Fail("key", "missing", "a scenario key, e.g. control.manual_coupling");
+    v.value = g.Text("value", "");
+    if (v.value.empty()) g.Fail("value", "missing", "the key's value as --set takes it, e.g. per_block");
+    v.basis = g.Text("basis", "");
+    if (v.basis.empty()) g.Fail("basis", "missing", "why the equation is read so");
+    if (c.protocol == "paper" && !StartsWith(v.key, "fixture.") && !StartsWith(v.key, "control.manual_"))
+      g.Fail("key", "'" + v.key + "': under the paper protocol a reading says how an equation is read, not a value",
+             "fixture.*, control.manual_*");
+    g.Finish();
+    c.reading.push_back(v);
   }
   for (ScenarioReader& f : r.List("fixed")) {
     CalibrationFixed v;

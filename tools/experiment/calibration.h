@@ -2,6 +2,7 @@
 // derivative-free optimiser (NLopt: BOBYQA or Nelder-Mead), running the runs
 // of each evaluation in parallel. A calibration file (YAML, checked like a
 // scenario: file:line: key: what (allowed: ...)) declares
+//   reading  how the scenarios' equations are read (overrides, every run);
 //   fixed    scenario keys set from published data, for every experiment;
 //   knobs    scenario keys with bounds and a start, each shared by all
 //            experiments or fitted once per experiment;
@@ -36,6 +37,14 @@ struct CalibrationFixed {
   std::string key;
   double value = 0;
   std::string basis;  // where it comes from
+};
+
+// How the scenarios' equations are read for this fit: a scenario override
+// applied to every run (key=value, an enum's name), e.g. our reading of
+// Eq. 15 beside the paper's as written.
+struct CalibrationReading {
+  std::string key, value;
+  std::string basis;  // why this reading
 };
 
 struct CalibrationTarget {
@@ -77,6 +86,7 @@ struct Calibration {
   double xtol = 1e-3;                // relative to each knob's range
   std::string output;                // where --write puts the fit (resolved); "" none
   std::vector<std::uint64_t> seeds{1, 2, 3};
+  std::vector<CalibrationReading> reading;  // applied to every run, before the fixed values
   std::vector<CalibrationFixed> fixed;
   std::vector<CalibrationKnob> knobs;
   std::vector<CalibrationTarget> targets, checks;

@@ -265,13 +265,17 @@ Transform ResolveStart(const ScenarioFields& f, const RobotModel& robot, const S
   return start_tcp;
 }
 
-// `calibration: {file, experiment}` in the scenario's own file: the fitted
+// `calibration: {file, experiment}` in the scenario's own file (or a --set of
+// it: another fit of the same scenarios, such as a reading's): the fitted
 // values (tools/experiment/calibration.h) become two layers, the experiment's over the
 // shared ones, below --set and above the file. A key the calibration sets may
 // not be set in the file as well: one source for each value.
-std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<Layer>& file_layers) {
+std::vector<Layer> CalibrationLayers(const std::string& file, const std::vector<Layer>& set_layers,
+                                     const std::vector<Layer>& file_layers) {
   YAML::Node scratch(YAML::NodeType::Map);
-  ScenarioReader top(file_layers, "", scratch);
+  std::vector<Layer> with_sets(set_layers.begin(), set_layers.end());
+  with_sets.insert(with_sets.end(), file_layers.begin(), file_layers.end());
+  ScenarioReader top(with_sets, "", scratch);
   if (!top.Has("calibration")) return {};
   ScenarioReader c = top.Child("calibration");
   const std::string given = c.Text("file", "");
@@ -453,8 +457,9 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   }
   {
     const std::size_t n_set = first.size() + sets.size();
+    const std::vector<Layer> set_layers(layers.begin(), layers.begin() + static_cast<long>(n_set));
     const std::vector<Layer> file_layers(layers.begin() + static_cast<long>(n_set), layers.end());
-    const std::vector<Layer> cal = CalibrationLayers(file, file_layers);
+    const std::vector<Layer> cal = CalibrationLayers(file, set_layers, file_layers);
     // A new vector, built by copy construction: vector::insert shifts by
     // assignment, and YAML::Node's operator= writes through to the node.
     std::vector<Layer> all(layers.begin(), layers.begin() + static_cast<long>(n_set));
