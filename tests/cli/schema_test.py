@@ -102,9 +102,10 @@ class JsonSchema(unittest.TestCase):
         self.assertEqual(kinds["scenarios/paper/calibration.yaml"], "calibration")
         self.assertEqual(kinds["scenarios/paper/fitted.yaml"], "fit")
         self.assertEqual(kinds["scenarios/paper/paper_values.yaml"], "paper_values")
+        self.assertEqual(kinds["scenarios/paper/ledger.yaml"], "ledger")
         self.assertEqual(kinds["scenarios/paper/translational.yaml"], "scenario")
         for f, k in kinds.items():
-            self.assertIn(k, ("scenario", "calibration", "fit", "paper_values"), f)
+            self.assertIn(k, ("scenario", "calibration", "fit", "paper_values", "ledger"), f)
         # A scenario with a kind that is not one is refused by the schema.
         self.assertNotEqual(self.errors({"kind": "calibrations", "duration_s": 2}), [])
 

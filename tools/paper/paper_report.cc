@@ -4,6 +4,7 @@
 
 #include "tools/paper/paper_figures.h"
 #include "tools/paper/paper_findings.h"
+#include "tools/paper/paper_ledger.h"
 #include "tools/paper/paper_runs.h"
 #include "tools/experiment/calibration.h"
 #include "tools/experiment/sensitivity.h"
@@ -144,6 +145,53 @@ void WriteFitFile(std::ostream& md, const std::string& path, const YAML::Node& c
 
 }  // namespace
 
+// Each reading of the paper's equations beside the others: its reading, its
+// fit's free values against the None cells they are fitted on, and what the
+// 12 cells and the findings come to (readings[0] is the scenarios' own).
+void WriteReadings(std::ostream& md, const PaperValues& paper, const std::string& paper_dir,
+                   const std::vector<std::pair<PaperReading, PaperRuns>>& readings) {
+  md << "## The readings\n\n"
+     << "Where the paper writes an equation explicitly, the scenarios follow it as written; where we read it "
+        "otherwise, our reading is run beside it, each with its own fit on the None rows and nothing else changed "
+        "(`scenarios/paper/README.md`, \"The paper's equations as written\", lists every place the two differ and "
+        "why). The first row is the scenarios' own, the tables above.\n\n"
+     << "| reading | how it reads Eq. 11–15 | fit | fitted or chosen on the None rows | None pos / ori, Table I | "
+        "Table II | manual pos / ori, Table I | Table II | autonomous pos / ori, Table I | Table II | predicted "
+        "within 2× | findings held (evidence) | by construction |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [reading, runs] : readings) {
+    const Calibration cal = LoadCalibration(paper_dir + "/" + reading.calibration);
+    std::string how;
+    for (const CalibrationReading& g : cal.reading) how += (how.empty() ? "" : ", ") + ("`" + g.key + ": " + g.value + "`");
+    if (how.empty()) how = "as written (the scenarios' own: `fixture.orientation_error: projected`, "
+                           "`fixture.error_angle: half`, `control.manual_coupling: coupled`)";
+    const FitFile fit = ReadFit(cal.output);
+    const std::size_t fitted = fit.parameters.size(), chosen = fit.chosen.size();
+    md << "| " << reading.name << " | " << how << " | `" << fs::path(cal.output).filename().string()
+       << "`, objective " << Fixed(fit.objective, 3) << " | " << fitted + chosen << " (" << fitted << " fitted, "
+       << chosen << " chosen) on " << fit.residuals.size() << " |";
+    int within = 0, predicted = 0;
+    for (const char* law : kLaws)
+      for (const char* table : {"table1", "table2"}) {
+        const std::string experiment = std::string(table) == "table1" ? "translational" : "pivot";
+        const PaperCell& p = paper.Table(table).at(law);
+        const PaperRow& r = runs.rows.at(experiment).at(law);
+        md << " " << Fixed(r.pos.mean / p.pos_mm, 2) << " / " << Fixed(r.ori.mean / p.ori_deg, 2) << " |";
+        if (std::string(law) != "none")
+          predicted += 2, within += Within2x(r.pos.mean, p.pos_mm) + Within2x(r.ori.mean, p.ori_deg);
+      }
+    int evidence = 0, held = 0, construction = 0, construction_held = 0;
+    for (const Finding& f : PaperFindings(runs.sim, paper)) {
+      (f.by_construction.empty() ? evidence : construction) += 1;
+      (f.by_construction.empty() ? held : construction_held) += f.holds;
+    }
+    md << " " << within << " of " << predicted << " | " << held << " of " << evidence << " | " << construction_held
+       << " of " << construction << " |\n";
+  }
+  md << "\nThe cells are sim/paper, mean over the seeds; the None cells are fitted, the rest predicted. A free "
+        "value is one fitted or chosen on the None rows, and each reading fits the same ones; the ledger below counts the chosen values that are not.\n\n";
+}
+
 void WriteCalibration(std::ostream& md, const std::string& paper_dir) {
   md << "## Calibration\n\n"
      << "Fitted on the None rows only (`scenarios/paper/calibration.yaml`, protocol `paper`, enforced by "
@@ -206,7 +254,8 @@ void WriteKdSweep(std::ostream& md, const PaperValues& paper, PaperRuns& runs, c
   md << "\n" << Images(figs, {"figures/fig5_"});
 }
 
-void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& runs, int trials) {
+void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& runs, int trials,
+                   const std::vector<std::pair<PaperReading, PaperRuns>>& others) {
   const std::vector<Finding> findings = PaperFindings(runs.sim, paper);
   int held = 0, evidence = 0, held_evidence = 0;
   for (const Finding& f : findings) {
@@ -225,16 +274,32 @@ void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& 
         "`scenarios/paper/paper_values.yaml`, the argument in `scenarios/paper/README.md`), which is then tested to "
         "still not hold. Ratios are of the rows' means over "
      << trials << " seeds; correlations and trends are per seed, then averaged.\n\n"
-     << "| # | the paper (Sec.) | measure | paper | sim | band | held |\n|---|---|---|---|---|---|---|\n";
+     << "| # | the paper (Sec.) | measure | paper | sim | band | held |";
+  std::vector<std::map<std::string, Finding>> other;  // each other reading's, by id
+  for (const auto& [reading, r] : others) {
+    md << " " << reading.name << " (The readings) |";
+    other.emplace_back();
+    for (const Finding& f : PaperFindings(r.sim, paper)) other.back()[f.id] = f;
+  }
+  md << "\n|---|---|---|---|---|---|---|";
+  for (std::size_t i = 0; i < others.size(); ++i) md << "---|";
+  md << "\n";
   int n = 0;
   for (const Finding& f : findings) {
     const std::string band = f.hi >= 1e299 ? "≥ " + ShortestDecimal(f.lo)
+                             : f.lo <= -1e299 ? "≤ " + ShortestDecimal(f.hi)
                              : f.lo == f.hi ? "= " + ShortestDecimal(f.lo)
                                             : Significant(f.lo, 3) + " .. " + Significant(f.hi, 3);
     md << "| " << ++n << " | “" << f.quote << "” (" << f.section << "; `" << f.id << "`) | " << f.measure << " | "
        << f.paper << " | " << Fixed(f.value, 3) << " | " << band << " | "
        << (f.holds ? "held" : paper.Deviates(f.id) ? "**not held** (argued)" : "**not held**")
-       << (f.by_construction.empty() ? "" : " ◇ by construction: " + f.by_construction) << " |\n";
+       << (f.by_construction.empty() ? "" : " ◇ by construction: " + f.by_construction) << " |";
+    for (const std::map<std::string, Finding>& o : other) {
+      const auto it = o.find(f.id);
+      md << " " << (it == o.end() ? std::string("—") : Fixed(it->second.value, 3) + (it->second.holds ? " held" : " not held"))
+         << " |";
+    }
+    md << "\n";
   }
   const auto travel = [&](const char* law) {
     const auto it = runs.sim.far_travel_mm.find(law);
@@ -362,6 +427,15 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
     }
   }
   PaperRuns runs = RunPaperMatrix(paper_dir, trials, jobs, out_dir, progress, stop, log);
+  std::vector<std::pair<PaperReading, PaperRuns>> readings;
+  for (const PaperReading& r : PaperReadings()) {
+    if (stop && stop->load()) break;
+    if (r.dir.empty()) continue;  // the scenarios' own: `runs`
+    log << "the reading '" << r.name << "' (" << r.calibration << ")\n";
+    readings.emplace_back(r, RunPaperMatrix(paper_dir, trials, jobs, out_dir + "/" + r.dir, progress, stop, log,
+                                            ReadingSets(paper_dir, r)));
+    runs.faults += readings.back().second.faults;
+  }
   const int people = 32;
   std::vector<HumanBand> bands;
   if (!(stop && stop->load())) bands = RunHumanRange(paper_dir, people, jobs, out_dir + "/human_range", progress, stop, log);
@@ -390,9 +464,14 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   md << Images(figs, {"figures/fig1_"});
   WriteTables(md, paper, runs, figs);
   WriteKdSweep(md, paper, runs, figs);
-  WriteFindings(md, paper, runs, trials);
+  WriteFindings(md, paper, runs, trials, readings);
+  if (!(stop && stop->load())) {
+    readings.insert(readings.begin(), {PaperReadings().front(), runs});
+    WriteReadings(md, paper, paper_dir, readings);
+  }
   if (!bands.empty()) WriteHumanRange(md, paper, bands, runs, people);
   WriteCalibration(md, paper_dir);
+  WriteLedger(md, paper_dir);
   WriteSensitivity(md, paper_dir, out_dir, figures && render_error.empty(), log);
   if (!figs.videos.empty()) {
     md << "## Videos\n\nRendered offscreen (OSMesa), 854x480 at 30 fps of simulated time, shadowed, the scenarios' first "

@@ -3,13 +3,18 @@
 #include "tools/paper/paper_runs.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <limits>
 #include <string>
 
+#include "tools/experiment/calibration.h"
 #include "tools/experiment/run_output.h"
+#include "tools/scenario/scenario_reader.h"
 #include "tools/scenario/scenario_schema.h"
 
 namespace vfsim {
+
+namespace fs = std::filesystem;
 
 const std::vector<PaperGroup>& PaperMatrix() {
   static const std::vector<PaperGroup> m = {
@@ -32,6 +37,24 @@ const std::vector<PaperGroup>& PaperMatrix() {
       {"release", "", "release.yaml", "release", false},
   };
   return m;
+}
+
+const std::vector<PaperReading>& PaperReadings() {
+  static const std::vector<PaperReading> r = {
+      {"as written", "calibration.yaml", ""},
+      {"ours", "calibration_ours.yaml", "readings/ours"},
+  };
+  return r;
+}
+
+std::vector<std::string> ReadingSets(const std::string& paper_dir, const PaperReading& reading) {
+  if (reading.dir.empty()) return {};
+  const Calibration c = LoadCalibration(paper_dir + "/" + reading.calibration);
+  std::vector<std::string> sets;
+  for (const CalibrationReading& g : c.reading) sets.push_back(g.key + "=" + g.value);
+  if (c.output.empty()) throw InputError(c.file + ": a reading's calibration names its fit in `output`");
+  sets.push_back("calibration.file=" + fs::path(c.output).filename().string());
+  return sets;
 }
 
 PaperRow Summarise(const std::vector<SweepRun>& runs) {
@@ -109,7 +132,8 @@ Release ReleaseOf(const std::map<std::string, std::vector<double>>& t, const std
 }  // namespace
 
 PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, const std::string& out_dir,
-                         bool progress, const std::atomic<bool>* stop, std::ostream& log) {
+                         bool progress, const std::atomic<bool>* stop, std::ostream& log,
+                         const std::vector<std::string>& reading_sets) {
   PaperRuns runs;
   const PaperValues paper = ReadPaperValues(paper_dir + "/paper_values.yaml");
   // Each group's folder is the reproduction's own: replaced every time.
@@ -124,6 +148,7 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
     spec.recorded_file = "scenarios/paper/" + g.file;
     spec.name = g.law;
     spec.sets = g.sets;
+    spec.sets.insert(spec.sets.end(), reading_sets.begin(), reading_sets.end());
     spec.trials = trials;
     if (g.experiment == "kd") {
       std::string values;

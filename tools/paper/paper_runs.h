@@ -29,6 +29,20 @@ struct PaperGroup {
 // Every group, in the order they run and are reported.
 const std::vector<PaperGroup>& PaperMatrix();
 
+// A reading of the paper's equations (scenarios/paper/README.md, "The
+// paper's equations as written"): the scenarios as they stand, or read as a
+// calibration file's `reading:` says and run with that file's fit.
+struct PaperReading {
+  std::string name;         // "as written", "ours"
+  std::string calibration;  // in scenarios/paper/: its reading and (its output) its fit
+  std::string dir;          // its runs under the results: "" for the scenarios' own, else e.g. "readings/ours"
+};
+// The scenarios' own reading first.
+const std::vector<PaperReading>& PaperReadings();
+// The --set overrides that run a reading: its calibration's `reading:` and
+// `calibration.file` naming its fit (none for the scenarios' own).
+std::vector<std::string> ReadingSets(const std::string& paper_dir, const PaperReading& reading);
+
 // A row as REPORT.md shows it, over its seeds.
 struct PaperRow {
   Stat pos, ori;
@@ -54,9 +68,10 @@ struct PaperRuns {
 inline constexpr int kReportTrials = 5;
 
 // Runs every group with `trials` seeds into out_dir/<group dir>/ (each
-// folder replaced), `jobs` at a time.
+// folder replaced), `jobs` at a time, with a reading's overrides (ReadingSets).
 PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, const std::string& out_dir,
-                         bool progress, const std::atomic<bool>* stop, std::ostream& log);
+                         bool progress, const std::atomic<bool>* stop, std::ostream& log,
+                         const std::vector<std::string>& reading_sets = {});
 
 // The row of a group's runs.
 PaperRow Summarise(const std::vector<SweepRun>& runs);

@@ -7,7 +7,8 @@ namespace vfsim {
 
 namespace {
 
-constexpr FileKind kKinds[] = {FileKind::kScenario, FileKind::kCalibration, FileKind::kFit, FileKind::kPaperValues};
+constexpr FileKind kKinds[] = {FileKind::kScenario, FileKind::kCalibration, FileKind::kFit, FileKind::kPaperValues,
+                               FileKind::kLedger};
 
 // What reads a file of this kind.
 const char* ReadBy(FileKind kind) {
@@ -16,6 +17,7 @@ const char* ReadBy(FileKind kind) {
     case FileKind::kCalibration: return "`vfsim calibrate`";
     case FileKind::kFit: return "a scenario's `calibration: {file, experiment}`";
     case FileKind::kPaperValues: return "a calibration file's `paper_values:`";
+    case FileKind::kLedger: return "`vfsim reproduce` (REPORT.md's ledger)";
   }
   return "?";
 }
@@ -28,6 +30,7 @@ const char* ToString(FileKind kind) {
     case FileKind::kCalibration: return "calibration";
     case FileKind::kFit: return "fit";
     case FileKind::kPaperValues: return "paper_values";
+    case FileKind::kLedger: return "ledger";
   }
   return "?";
 }

@@ -467,9 +467,9 @@ std::string SchemaJson(const FieldDoc& root) {
         // vfsim's other files under scenarios/, each saying its kind: their
         // own formats (scenarios/README.md), not a scenario's.
         {{"type", "object"},
-         {"description", "another vfsim file: a calibration file, a fit or a paper's values (scenarios/README.md)"},
+         {"description", "another vfsim file: a calibration file, a fit, a paper's values or a ledger (scenarios/README.md)"},
          {"required", {"kind"}},
-         {"properties", {{"kind", {{"enum", {"calibration", "fit", "paper_values"}}}}}}}}}};
+         {"properties", {{"kind", {{"enum", {"calibration", "fit", "paper_values", "ledger"}}}}}}}}}};
   return doc.dump(2) + "\n";
 }
 
