@@ -1,10 +1,11 @@
 # The paper's calibration (issue 10's protocol, enforced by `protocol: paper`):
-# fitted on the None rows of Tables I and II only; robot, servo and sensor
-# values shared by both experiments; the hand's bias per experiment (a stroke
-# is not a twist) within its documented human range; no controller setting
-# fitted. The manual and autonomous rows and the
-# k_d sweep are predictions. README.md ("Calibration") says what each value is
-# and why the others are not fitted.
+# fitted on the None rows of Tables I and II only, with the scenarios' own
+# reading of the equations (the paper's, as written); robot, servo and sensor
+# values shared by both experiments, and one person's hand: the forearm's
+# weight on the handle shared too; no controller setting fitted. The manual
+# and autonomous rows and the k_d sweep are predictions. README.md
+# ("Calibration") says what each value is and why the others are not fitted;
+# calibration_ours.yaml fits the same values under our reading.
 #   vfsim calibrate scenarios/paper/calibration.yaml -j 2 -o out/fit --write
 # writes fitted.yaml, which the paper's scenarios read.
 kind: calibration
@@ -29,14 +30,14 @@ knobs:
   # an integral time of at most 160 ms, and with the 120 Hz bandwidth a
   # loop no less damped than zeta = 0.77.
   - {key: servo.integral_corner_hz, min: 1, max: 50, start: 10, shared: true}
-  - {key: hand.effort.bias_N, min: 0, max: 8, start: 2, shared: false}
+  - {key: hand.effort.bias_N, min: 0, max: 8, start: 2, shared: true}
 # Not given by the paper, chosen by refitting each candidate on the None rows
 # (README.md, "The readings weighed"): the c_V of no and autonomous compensation.
 chosen:
   - key: control.c_V
     rows: [none, autonomous]
-    value: 0.015
-    among: [0, 0.01, 0.015, 0.025, 0.035, 0.05, 0.1]
+    value: 0.01
+    among: [0.005, 0.01, 0.015, 0.025, 0.035, 0.05, 0.1]
     basis: "the lowest None-row objective of the seven, each refitted on the None rows"
 targets:
   - {scenario: translational.yaml, name: none, metric: mean_pos_mm, paper: table1.none.pos_mm}

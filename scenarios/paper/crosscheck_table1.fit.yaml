@@ -2,30 +2,33 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/crosscheck_table1.yaml -j 2 --write
-objective: 0.039419621698309634
-evaluations: 60
+objective: 0.9165398058130826
+evaluations: 56
 shared:
   loop:
     command_delay_steps: 11
   servo:
     bandwidth_hz: 120
-    integral_corner_hz: 16.67558921680653
+    integral_corner_hz: 50
   hand:
     effort:
-      bias_N: 6.5338517609723965
+      bias_N: 5.940033483035084
 experiments:
+  translational:
+    {}
   pivot:
     {}
 parameters:
   - key: servo.integral_corner_hz
     experiment: ""
-    value: 16.67558921680653
+    value: 50
     min: 1
     max: 50
-    at_bound: no
+    at_bound: max
+    moves_targets_by: 0.0007120203171979428
   - key: hand.effort.bias_N
     experiment: ""
-    value: 6.5338517609723965
+    value: 5.940033483035084
     min: 0
     max: 8
     at_bound: no
@@ -35,18 +38,18 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 5.6817964369982334
-    sim_std: 0.007678012581180932
-    ratio: 0.8797801921585323
+    sim: 3.4172245122252667
+    sim_std: 0.004470877221724773
+    ratio: 0.5291295581160799
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.3542657500312938
-    sim_std: 0.0007584184797741434
-    ratio: 1.163816524412923
+    sim: 0.6223176942299453
+    sim_std: 0.0016065335328327938
+    ratio: 2.044407668298112
     completed: true
 checks:
   - experiment: pivot
@@ -54,16 +57,16 @@ checks:
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.631450226087437
-    sim_std: 0.024331897450841848
-    ratio: 1.1434757308670056
+    sim: 2.9980013876582827
+    sim_std: 0.007960484389483836
+    ratio: 0.9440145436294107
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 5.407697593287463
-    sim_std: 0.1122929951904824
-    ratio: 2.165070902545327
+    sim: 2.096711644047744
+    sim_std: 0.0214672718953854
+    ratio: 0.8394569580204765
     completed: true

@@ -2,30 +2,32 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/crosscheck_table2.yaml -j 2 --write
-objective: 9.433683764633428e-07
-evaluations: 31
+objective: 1.5389709815434092e-05
+evaluations: 38
 shared:
   loop:
     command_delay_steps: 11
   servo:
     bandwidth_hz: 120
-    integral_corner_hz: 17.38267812054718
+    integral_corner_hz: 4.637336337096485
   hand:
     effort:
-      bias_N: 1.1314544019375323
+      bias_N: 5.340590110469503
 experiments:
+  pivot:
+    {}
   translational:
     {}
 parameters:
   - key: servo.integral_corner_hz
     experiment: ""
-    value: 17.38267812054718
+    value: 4.637336337096485
     min: 1
     max: 50
     at_bound: no
   - key: hand.effort.bias_N
     experiment: ""
-    value: 1.1314544019375323
+    value: 5.340590110469503
     min: 0
     max: 8
     at_bound: no
@@ -35,18 +37,18 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.1779872156939484
-    sim_std: 0.03832257155545852
-    ratio: 1.0006887132986801
+    sim: 3.1683462447835646
+    sim_std: 0.024899058407304723
+    ratio: 0.99765295194394
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.4994117730202405
-    sim_std: 0.023013371235244908
-    ratio: 1.0006853397206392
+    sim: 2.489866145700663
+    sim_std: 0.02140378435473676
+    ratio: 0.9968635727672109
     completed: true
 checks:
   - experiment: translational
@@ -54,16 +56,16 @@ checks:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 0.9013337027246511
-    sim_std: 0.01630029479881538
-    ratio: 0.1395642288446705
+    sim: 3.2170581020709155
+    sim_std: 0.004440147942102753
+    ratio: 0.49813540956782315
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.114366841100868
-    sim_std: 0.0018394493830136739
-    ratio: 0.3757123557847175
+    sim: 0.6011756736474377
+    sim_std: 0.0015756941948987934
+    ratio: 1.9749529357668782
     completed: true

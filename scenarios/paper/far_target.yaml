@@ -12,7 +12,9 @@ base:
   fixture:
     units:
       - {kind: linear, frame: base, direction: [1, 0, 0], name: l1}
-  control: {manual_coupling: per_block, manual_error_units: si}
+    orientation_error: projected   # Eq. 11-14 as written (README.md, "The paper's equations as written")
+    error_angle: half              # Eq. 12-13 as written: phi of [cos phi, e' sin phi]
+  control: {manual_coupling: coupled, manual_error_units: si}
   hand: {enabled: false}
 scenarios:
   manual:   {control: {mode: manual}}

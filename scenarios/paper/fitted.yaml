@@ -2,39 +2,32 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/calibration.yaml -j 2 --write
-objective: 0.03771993125869658
-evaluations: 35
+objective: 0.9447543184778376
+evaluations: 25
 shared:
   loop:
     command_delay_steps: 11
   servo:
     bandwidth_hz: 120
-    integral_corner_hz: 18.934898347148817
+    integral_corner_hz: 4.5621336389978335
+  hand:
+    effort:
+      bias_N: 5.489440301792908
 experiments:
   translational:
-    hand:
-      effort:
-        bias_N: 6.585837083257426
+    {}
   pivot:
-    hand:
-      effort:
-        bias_N: 1.1048614687664835
+    {}
 parameters:
   - key: servo.integral_corner_hz
     experiment: ""
-    value: 18.934898347148817
+    value: 4.5621336389978335
     min: 1
     max: 50
     at_bound: no
   - key: hand.effort.bias_N
-    experiment: translational
-    value: 6.585837083257426
-    min: 0
-    max: 8
-    at_bound: no
-  - key: hand.effort.bias_N
-    experiment: pivot
-    value: 1.1048614687664835
+    experiment: ""
+    value: 5.489440301792908
     min: 0
     max: 8
     at_bound: no
@@ -44,36 +37,36 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 5.722932362328797
-    sim_std: 0.007307858098084861
-    ratio: 0.8861497572588024
+    sim: 3.3137558173674204
+    sim_std: 0.00482487893499941
+    ratio: 0.5131082681501689
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.3533589967359529
-    sim_std: 0.0007309464817273648
-    ratio: 1.1608377028119345
+    sim: 0.6170682239390316
+    sim_std: 0.0015606733913666455
+    ratio: 2.0271623651085138
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.10722037027055
-    sim_std: 0.03791066909273158
-    ratio: 0.9784055577399553
+    sim: 3.1652571542855723
+    sim_std: 0.023734859440519784
+    ratio: 0.996680255143766
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.448818606749512
-    sim_std: 0.02246560911434677
-    ratio: 0.9804294377825647
+    sim: 2.5295276316182846
+    sim_std: 0.02235145154684359
+    ratio: 1.012742776001235
     completed: true
 checks:
   []
@@ -82,9 +75,9 @@ chosen:
     rows:
       - none
       - autonomous
-    value: 0.015
+    value: 0.01
     among:
-      - 0
+      - 0.005
       - 0.01
       - 0.015
       - 0.025

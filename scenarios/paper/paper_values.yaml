@@ -42,3 +42,35 @@ deviations:
     autonomous's is 0.14 of none's where the paper's is 0.87, because
     manual's is what the arm leaves (translational.manual_ori_about_none's
     argument); autonomous's is far below none's, as the paper's.
+  kd.orientation_not_influenced: >-
+    Eq. 15 as written forms one 6-D D_e: a push along the line then turns the
+    tool back too, and a turn moves the pivot point, so manual compensation
+    compensates the other kind of error, against what Sec. 5.1, 5.2.1 and
+    5.2.2 report. Under our reading of Eq. 15 per block, with its own fit and
+    nothing else changed, the finding holds (REPORT.md, the readings; tests/paper,
+    PaperReading).
+  translational.manual_ori_follows_none: >-
+    Eq. 15 as written couples the blocks, as for kd.orientation_not_influenced:
+    manual compensation turns the tool back during the push, so its
+    orientation error no longer follows none's; it holds per block.
+  pivot.manual_autonomous_ori_similar: >-
+    Eq. 15 as written couples the blocks, as for kd.orientation_not_influenced;
+    it holds per block.
+  pivot.manual_pos_about_none: >-
+    One person's forearm weight, shared by both experiments, is fitted at 5.5 N
+    (Table I's None row asks for more, the pivot's for less); on the pointer it
+    is above the controller's 1 N dead-band, so manual compensation has a force
+    to compensate the pivot point with, and the manual pivot no longer drifts
+    with the uncompensated one, under either reading. With 0.8 N on the pointer
+    the finding's measure holds again (tests/paper, PaperDeviation): what is
+    missing is a hand whose resting weight depends on its posture.
+  pivot.decoupled_as_in_translation: >-
+    The shared forearm weight on the pointer, as for pivot.manual_pos_about_none:
+    manual compensation removes the pivot's position error too.
+  pivot.none_manual_strong_deviations: >-
+    The shared forearm weight on the pointer, as for pivot.manual_pos_about_none.
+  pivot.none_manual_same_pattern: >-
+    The shared forearm weight on the pointer, as for pivot.manual_pos_about_none.
+  sec6.autonomous_compensates_the_other_kind: >-
+    The shared forearm weight on the pointer, as for pivot.manual_pos_about_none:
+    manual compensation leaves little position error for autonomous to remove.

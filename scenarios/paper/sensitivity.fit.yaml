@@ -2,7 +2,7 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/sensitivity.yaml -j 2 --write
-objective: 0.03771993125869658
+objective: 0.9447543184778376
 evaluations: 1
 shared:
   {}
@@ -19,36 +19,36 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 5.722932362328797
-    sim_std: 0.007307858098084861
-    ratio: 0.8861497572588024
+    sim: 3.3137558173674204
+    sim_std: 0.00482487893499941
+    ratio: 0.5131082681501689
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.3533589967359529
-    sim_std: 0.0007309464817273648
-    ratio: 1.1608377028119345
+    sim: 0.6170682239390316
+    sim_std: 0.0015606733913666455
+    ratio: 2.0271623651085138
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.10722037027055
-    sim_std: 0.03791066909273158
-    ratio: 0.9784055577399553
+    sim: 3.1652571542855723
+    sim_std: 0.023734859440519784
+    ratio: 0.996680255143766
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.448818606749512
-    sim_std: 0.02246560911434677
-    ratio: 0.9804294377825647
+    sim: 2.5295276316182846
+    sim_std: 0.02235145154684359
+    ratio: 1.012742776001235
     completed: true
 checks:
   - experiment: translational
@@ -56,72 +56,72 @@ checks:
     name: manual
     metric: mean_pos_mm
     target: 0.1006
-    sim: 0.03576263184155006
-    sim_std: 0.0006025226509759174
-    ratio: 0.3554933582659052
+    sim: 0.07798080318747252
+    sim_std: 0.0010401483438927399
+    ratio: 0.7751570893386931
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: manual
     metric: mean_ori_deg
     target: 0.3492
-    sim: 0.05688584966963814
-    sim_std: 0.0012189092824413624
-    ratio: 0.16290334956941047
+    sim: 0.0015314310454891877
+    sim_std: 6.60526463887458e-05
+    ratio: 0.004385541367380262
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: autonomous
     metric: mean_pos_mm
     target: 0.1012
-    sim: 0.08737979361894206
-    sim_std: 0.00035016088854391246
-    ratio: 0.8634366958393485
+    sim: 0.050389821450294345
+    sim_std: 0.0003355110398493419
+    ratio: 0.49792313686061607
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: autonomous
     metric: mean_ori_deg
     target: 0.0831
-    sim: 0.006416188809796481
-    sim_std: 8.136632762476332e-05
-    ratio: 0.07721045499153407
+    sim: 0.024250812636925686
+    sim_std: 0.0003483986177185338
+    ratio: 0.2918268668703452
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: manual
     metric: mean_pos_mm
     target: 3.4864
-    sim: 3.3568846019447545
-    sim_std: 0.036432042664371195
-    ratio: 0.9628512511314692
+    sim: 0.7484761939771596
+    sim_std: 0.04833209888289382
+    ratio: 0.214684543935624
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: manual
     metric: mean_ori_deg
     target: 0.044
-    sim: 0.020182591235816037
-    sim_std: 7.346612481556495e-05
-    ratio: 0.4586952553594554
+    sim: 0.01375536746132193
+    sim_std: 0.0014666512275526339
+    ratio: 0.3126219877573166
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: autonomous
     metric: mean_pos_mm
     target: 0.435
-    sim: 0.0368526186840581
-    sim_std: 0.00024989641450862067
-    ratio: 0.08471866364151287
+    sim: 0.08225180233545999
+    sim_std: 0.0008420928737786319
+    ratio: 0.18908460307002298
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: autonomous
     metric: mean_ori_deg
     target: 0.0495
-    sim: 0.01948924565928254
-    sim_std: 0.00011775363523379903
-    ratio: 0.3937221345309604
+    sim: 0.05370946800990438
+    sim_std: 0.0004671596896647553
+    ratio: 1.085039757775846
     completed: true
 sensitivity:
   - key: servo.bandwidth_hz
@@ -131,9 +131,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 5.7285597214435695
-    cell_plus: 5.718342681511049
-    elasticity: -0.00889576427005491
+    cell_minus: 3.3350268864260215
+    cell_plus: 3.296375294903207
+    elasticity: -0.058091550911083326
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -142,9 +142,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.356090226536035
-    cell_plus: 0.3511280566778983
-    elasticity: -0.06993125360662512
+    cell_minus: 0.6219374036015783
+    cell_plus: 0.6130901712284045
+    elasticity: -0.0713977044590632
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -153,9 +153,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 3.235069387379084
-    cell_plus: 3.003105534869117
-    elasticity: -0.37077384407934616
+    cell_minus: 3.5901744628014884
+    cell_plus: 2.8480635373553214
+    elasticity: -1.1539377730326534
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -164,9 +164,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 2.4771755095874037
-    cell_plus: 2.425574547096532
-    elasticity: -0.10490112017381048
+    cell_minus: 2.5921699790142245
+    cell_plus: 2.477918148983566
+    elasticity: -0.22462972472440917
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -175,9 +175,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.03683554682636108
-    cell_plus: 0.034919784749372657
-    elasticity: -0.2661562434381002
+    cell_minus: 0.0844907187952952
+    cell_plus: 0.07270144143084813
+    elasticity: -0.748891011665729
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -186,9 +186,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.05997559213482775
-    cell_plus: 0.0543619905449213
-    elasticity: -0.4897201110584015
+    cell_minus: 0.00169870171240763
+    cell_plus: 0.0013950331934994597
+    elasticity: -0.9814390220007939
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -197,9 +197,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.08744446635026097
-    cell_plus: 0.08732710864983602
-    elasticity: -0.0066924771371193355
+    cell_minus: 0.05074742901323625
+    cell_plus: 0.050106027967898564
+    elasticity: -0.06338562388498241
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -208,9 +208,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.006469692522964326
-    cell_plus: 0.006374557709807187
-    elasticity: -0.07382181073806138
+    cell_minus: 0.024456032274355517
+    cell_plus: 0.02409186653878927
+    elasticity: -0.07476233002597477
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -219,9 +219,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 3.4812176565510775
-    cell_plus: 3.255371548462001
-    elasticity: -0.33425766327915984
+    cell_minus: 0.7454183500555082
+    cell_plus: 0.8189451969688747
+    elasticity: 0.4687857504956399
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -230,9 +230,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.020891299809791788
-    cell_plus: 0.019601694810077657
-    elasticity: -0.3175190214651968
+    cell_minus: 0.014099398107943558
+    cell_plus: 0.013786347169246599
+    elasticity: -0.11189148547833917
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -241,9 +241,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.038389908942789035
-    cell_plus: 0.03561328641554903
-    elasticity: -0.37412465625269326
+    cell_minus: 0.08910550436627813
+    cell_plus: 0.07672683265446992
+    elasticity: -0.7453486090150357
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -252,141 +252,141 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.019725901739370444
-    cell_plus: 0.019295629488674915
-    elasticity: -0.10990126032500878
+    cell_minus: 0.05600006808477743
+    cell_plus: 0.05185304993841575
+    elasticity: -0.38340999949977866
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 5.7285446163776035
-    cell_plus: 5.718345739824059
-    elasticity: -0.008879959130496454
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 3.334964738925399
+    cell_plus: 3.2963976924475453
+    elasticity: -0.05796482821856342
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 0.35608903169995587
-    cell_plus: 0.3511287883303403
-    elasticity: -0.06990414873299555
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.6219312861918947
+    cell_plus: 0.6130942570327013
+    elasticity: -0.07131547840525782
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 3.234942201172011
-    cell_plus: 3.0031813487064727
-    elasticity: -0.37045212081429263
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 3.588457153337009
+    cell_plus: 2.8488151039587764
+    elasticity: -1.1502386656818528
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 2.4771514687242977
-    cell_plus: 2.4255280621572646
-    elasticity: -0.10494826055777311
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 2.5919116168402634
+    cell_plus: 2.478097403966151
+    elasticity: -0.22377253159543314
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: manual
     metric: mean_pos_mm
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 0.03683635824756073
-    cell_plus: 0.03491980422558841
-    elasticity: -0.2662632357767861
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.0844690641946174
+    cell_plus: 0.07271541475810571
+    elasticity: -0.7466559493400489
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: manual
     metric: mean_ori_deg
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 0.05997383009517393
-    cell_plus: 0.05436314822057089
-    elasticity: -0.4894675820807911
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.0016953375794761423
+    cell_plus: 0.0013972147683543143
+    elasticity: -0.9637734031399535
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 0.08744442787312469
-    cell_plus: 0.08732722816603868
-    elasticity: -0.006683464257548535
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.05074695652112848
+    cell_plus: 0.050106232191733095
+    elasticity: -0.06331891494353456
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 0.006469796828246246
-    cell_plus: 0.00637449311287248
-    elasticity: -0.07395265005093268
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.02446044358805829
+    cell_plus: 0.024088710748326803
+    elasticity: -0.07631392433766561
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: manual
     metric: mean_pos_mm
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 3.481150382010695
-    cell_plus: 3.255446660976259
-    elasticity: -0.3340463801589896
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.8344483354935516
+    cell_plus: 0.750947636424152
+    elasticity: -0.5254125721290261
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: manual
     metric: mean_ori_deg
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 0.020890564728442713
-    cell_plus: 0.019607588849168352
-    elasticity: -0.3158454751458111
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.014090227726654825
+    cell_plus: 0.012653429044699613
+    elasticity: -0.5359688351791567
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 0.038368322656128544
-    cell_plus: 0.03562966895594021
-    elasticity: -0.36902996591855086
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.08899879525042453
+    cell_plus: 0.07679598116226877
+    elasticity: -0.7348881839506383
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 18.934898347148817
-    minus: 17.041408512433936
-    plus: 20.8283881818637
-    cell_minus: 0.019725457081761485
-    cell_plus: 0.01929687952483623
-    elasticity: -0.10946610285035734
+    value: 4.5621336389978335
+    minus: 4.10592027509805
+    plus: 5.018347002897618
+    cell_minus: 0.05591919468710784
+    cell_plus: 0.051902537179710904
+    elasticity: -0.371454444725268
     how: central
   - key: servo.velocity_scale_error
     experiment: translational
@@ -395,9 +395,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 5.722932362328797
-    cell_plus: 5.640024428791538
-    elasticity: -0.014592927941378238
+    cell_minus: 3.3137558173674204
+    cell_plus: 3.223177580264877
+    elasticity: -0.027714535010801806
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -406,9 +406,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.3533589967359529
-    cell_plus: 0.369513534502599
-    elasticity: 0.04470284088117144
+    cell_minus: 0.6170682239390315
+    cell_plus: 0.6150992638178207
+    elasticity: -0.003195932073658691
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -417,9 +417,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 3.1072203702705496
-    cell_plus: 7.05790149118678
-    elasticity: 0.8204192131901952
+    cell_minus: 3.1652571542855727
+    cell_plus: 6.921641505564124
+    elasticity: 0.7824186516111186
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -428,9 +428,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 2.448818606749512
-    cell_plus: 2.575252937656431
-    elasticity: 0.05034205057425486
+    cell_minus: 2.529527631618285
+    cell_plus: 2.648711664810811
+    elasticity: 0.04604077912236489
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -439,9 +439,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.03576263184155006
-    cell_plus: 0.08448127051881128
-    elasticity: 0.8596263141740907
+    cell_minus: 0.07798080318747252
+    cell_plus: 0.11017742607380869
+    elasticity: 0.34562934725224065
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -450,9 +450,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.05688584966963814
-    cell_plus: 0.09225566214144164
-    elasticity: 0.4835170367637844
+    cell_minus: 0.0015314310454891877
+    cell_plus: 0.002345801740757202
+    elasticity: 0.4264246150683039
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -461,9 +461,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.08737979361894206
-    cell_plus: 0.08739616032577137
-    elasticity: 0.00018728785634127706
+    cell_minus: 0.05038982145029434
+    cell_plus: 0.050449879039446276
+    elasticity: 0.00119114983406858
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -472,9 +472,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.006416188809796482
-    cell_plus: 0.008406181271377721
-    elasticity: 0.2701430027810849
+    cell_minus: 0.02425081263692569
+    cell_plus: 0.02462425872124731
+    elasticity: 0.015281956291515691
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -483,9 +483,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 3.3568846019447545
-    cell_plus: 6.879755648313033
-    elasticity: 0.7175697930254906
+    cell_minus: 0.7484761939771595
+    cell_plus: 1.928604019957537
+    elasticity: 0.946512316085499
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -494,9 +494,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.020182591235816037
-    cell_plus: 0.05461223169393737
-    elasticity: 0.9954374685421019
+    cell_minus: 0.01375536746132193
+    cell_plus: 0.03989407776905829
+    elasticity: 1.0647987772737906
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -505,9 +505,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.0368526186840581
-    cell_plus: 0.15537188465509225
-    elasticity: 1.438894819689808
+    cell_minus: 0.08225180233545999
+    cell_plus: 0.18644211833138194
+    elasticity: 0.8183355311420121
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -516,9 +516,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.019489245659282544
-    cell_plus: 0.02848418157457822
-    elasticity: 0.3794860919332296
+    cell_minus: 0.05370946800990437
+    cell_plus: 0.05780272890036817
+    elasticity: 0.07344668836587614
     how: from 0
   - key: loop.command_delay_steps
     experiment: translational
@@ -527,9 +527,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 5.720357127385871
-    cell_plus: 5.725589036497777
-    elasticity: 0.005014186663108157
+    cell_minus: 3.3106989445215347
+    cell_plus: 3.3168645768107337
+    elasticity: 0.010205066096804149
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -538,9 +538,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.3513521127327319
-    cell_plus: 0.3553675767749483
-    elasticity: 0.06232828810435909
+    cell_minus: 0.6161186772189761
+    cell_plus: 0.6180167637843416
+    elasticity: 0.016871181927762793
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -549,9 +549,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 2.932130842918246
-    cell_plus: 3.282622188245235
-    elasticity: 0.6193076878883323
+    cell_minus: 3.0095486563661122
+    cell_plus: 3.324133885016202
+    elasticity: 0.5452950092574027
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -560,9 +560,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 2.401881898198664
-    cell_plus: 2.4956606062752367
-    elasticity: 0.21007341395455176
+    cell_minus: 2.5035208040870565
+    cell_plus: 2.5555555780918673
+    elasticity: 0.11283133502737343
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -571,9 +571,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.03386396812656677
-    cell_plus: 0.03768336382698321
-    elasticity: 0.586146581584962
+    cell_minus: 0.07654763273619918
+    cell_plus: 0.07943978616836644
+    elasticity: 0.20341056447271008
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -582,9 +582,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.05478077641967996
-    cell_plus: 0.058994657125206296
-    elasticity: 0.4064661730561091
+    cell_minus: 0.001526194343391885
+    cell_plus: 0.0015364059973091758
+    elasticity: 0.03657626420662728
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -593,9 +593,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.08733321080054195
-    cell_plus: 0.08742742773356636
-    elasticity: 0.005913946034800101
+    cell_minus: 0.05032973950506844
+    cell_plus: 0.05045069898679747
+    elasticity: 0.013166060834022955
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -604,9 +604,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.006392010890219828
-    cell_plus: 0.006440416824116456
-    elasticity: 0.04137936405908476
+    cell_minus: 0.02422796162788131
+    cell_plus: 0.024273561411001274
+    elasticity: 0.010313343997943583
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -615,9 +615,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 3.1954032545495914
-    cell_plus: 3.5185129576143948
-    elasticity: 0.5283256280806226
+    cell_minus: 0.8103832366478888
+    cell_plus: 0.800797664355619
+    elasticity: -0.06526357217637013
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -626,9 +626,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.019185157412097517
-    cell_plus: 0.021177640938665056
-    elasticity: 0.5419492106707653
+    cell_minus: 0.012950434691966897
+    cell_plus: 0.013888730696178036
+    elasticity: 0.38365411488694784
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -637,9 +637,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.03509099545850393
-    cell_plus: 0.03862999372485662
-    elasticity: 0.5270054622690549
+    cell_minus: 0.08153260131670016
+    cell_plus: 0.08305214225359907
+    elasticity: 0.10128080507398417
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -648,9 +648,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.01912405272536256
-    cell_plus: 0.01985526954505552
-    elasticity: 0.205804475572706
+    cell_minus: 0.053177605642780235
+    cell_plus: 0.054239810568768344
+    elasticity: 0.10847751823576808
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -659,9 +659,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 5.796055729250458
-    cell_plus: 5.650240389642345
-    elasticity: -0.12697194467531212
+    cell_minus: 3.3597538843070676
+    cell_plus: 3.2681620132772013
+    elasticity: -0.1377379545895431
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -670,9 +670,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.35314670153801364
-    cell_plus: 0.3535653351864372
-    elasticity: 0.005903882900564708
+    cell_minus: 0.6164944748539458
+    cell_plus: 0.6176513936498339
+    elasticity: 0.009342918281712255
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -681,9 +681,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.9648912012622497
-    cell_plus: 3.2460561286166194
-    elasticity: 0.45148806072562725
+    cell_minus: 3.1095256862694627
+    cell_plus: 3.2241513475886197
+    elasticity: 0.1803928839431405
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -692,9 +692,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.44131866760047
-    cell_plus: 2.455702559653297
-    elasticity: 0.029274650400297066
+    cell_minus: 2.52483789846782
+    cell_plus: 2.534164945019365
+    elasticity: 0.01837493251574345
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -703,9 +703,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.03560973134973035
-    cell_plus: 0.03591535017099803
-    elasticity: 0.042586349880484174
+    cell_minus: 0.07776724087464774
+    cell_plus: 0.07822177333068724
+    elasticity: 0.02904144055945937
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -714,9 +714,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.056965420507903576
-    cell_plus: 0.056806592208720835
-    elasticity: -0.013913576047635198
+    cell_minus: 0.0015283183660942635
+    cell_plus: 0.0015491612707368328
+    elasticity: 0.06750185907898587
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -725,9 +725,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.08853284838209709
-    cell_plus: 0.0862347908821598
-    elasticity: -0.13106023519140408
+    cell_minus: 0.051098550642607425
+    cell_plus: 0.04968746523248676
+    elasticity: -0.13954922961615088
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -736,9 +736,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.006395936714933323
-    cell_plus: 0.00643647404016864
-    elasticity: 0.03148432024986988
+    cell_minus: 0.024134255779206217
+    cell_plus: 0.024369664257213333
+    elasticity: 0.04837207417065153
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -747,9 +747,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 3.3568846019447545
-    cell_plus: 3.3568846019447545
-    elasticity: 0
+    cell_minus: 0.7421142961315436
+    cell_plus: 0.7573550393696756
+    elasticity: 0.10130469043841896
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -758,9 +758,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.020182591235816037
-    cell_plus: 0.020182591235816037
-    elasticity: 0
+    cell_minus: 0.014116898718646345
+    cell_plus: 0.012568894573622494
+    elasticity: -0.5787964858849599
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -769,9 +769,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.03637696174392006
-    cell_plus: 0.03736992859713653
-    elasticity: 0.1342033404113493
+    cell_minus: 0.08251385967085545
+    cell_plus: 0.0820020938499567
+    elasticity: -0.031003498209393344
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -780,9 +780,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.01948918960341479
-    cell_plus: 0.01948929722885424
-    elasticity: 2.7519212516300675e-05
+    cell_minus: 0.05370954530557063
+    cell_plus: 0.05370942932828132
+    elasticity: -1.0760637251938218e-05
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -791,9 +791,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 5.722871423398273
-    cell_plus: 5.723001871293893
-    elasticity: 0.00011358845263189426
+    cell_minus: 3.3136513286185925
+    cell_plus: 3.3138632762288522
+    elasticity: 0.0003187306810787758
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -802,9 +802,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.35559638710116936
-    cell_plus: 0.3511216400812193
-    elasticity: -0.06310650981100242
+    cell_minus: 0.6217307570224794
+    cell_plus: 0.6124051189299197
+    elasticity: -0.07531298935985789
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -813,9 +813,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 3.1124455139747753
-    cell_plus: 3.102079561772502
-    elasticity: -0.016624465838216633
+    cell_minus: 3.1726847297642
+    cell_plus: 3.157872162331829
+    elasticity: -0.023320360341114964
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -824,9 +824,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 2.4636132849052075
-    cell_plus: 2.4339545971960574
-    elasticity: -0.060356328807687196
+    cell_minus: 2.5350027182941477
+    cell_plus: 2.5240437830162894
+    elasticity: -0.02158969016905864
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -835,9 +835,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.03576263184155006
-    cell_plus: 0.03576263184155006
-    elasticity: 0
+    cell_minus: 0.07797785901086195
+    cell_plus: 0.07798372243241915
+    elasticity: 0.00037469640749130577
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -846,9 +846,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.05688584966963814
-    cell_plus: 0.05688584966963814
-    elasticity: 0
+    cell_minus: 0.0015313198859455365
+    cell_plus: 0.0015315411315831385
+    elasticity: 0.0007199352966658667
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -857,9 +857,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.08737976091192023
-    cell_plus: 0.08737981550388992
-    elasticity: 3.1133921093557104e-06
+    cell_minus: 0.05038978942654534
+    cell_plus: 0.05038986927479661
+    elasticity: 7.896571387599375e-06
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -868,9 +868,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.006457425223369932
-    cell_plus: 0.0063749741254629745
-    elasticity: -0.0640384177409986
+    cell_minus: 0.024431694304616364
+    cell_plus: 0.024070037906677597
+    elasticity: -0.07431782517272623
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -879,9 +879,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 3.35762283741096
-    cell_plus: 3.356170976562126
-    elasticity: -0.0021552767360005593
+    cell_minus: 0.7342125675191914
+    cell_plus: 0.8114987116083524
+    elasticity: 0.4987485135443786
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -890,9 +890,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.020181872175822662
-    cell_plus: 0.020353307791336525
-    elasticity: 0.04215194072060673
+    cell_minus: 0.013458180182807963
+    cell_plus: 0.015515816487740574
+    elasticity: 0.7089864750005751
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -901,9 +901,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.036865888703887684
-    cell_plus: 0.03683617393760111
-    elasticity: -0.004018266529459225
+    cell_minus: 0.08225744328142037
+    cell_plus: 0.08224505675427128
+    elasticity: -0.0007504523069835988
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -912,9 +912,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.019658810612824783
-    cell_plus: 0.019320302992682944
-    elasticity: -0.0865552566842918
+    cell_minus: 0.053858291882502796
+    cell_plus: 0.053553443731913085
+    elasticity: -0.02828648844409023
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -923,9 +923,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 5.7222316116956256
-    cell_plus: 5.723523909175806
-    elasticity: 0.0011252890011373162
+    cell_minus: 3.3134350735987597
+    cell_plus: 3.314053135362263
+    elasticity: 0.000929456254226534
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -934,9 +934,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.3533402105168691
-    cell_plus: 0.3533739913666171
-    elasticity: 0.00047640113916051465
+    cell_minus: 0.6170182105482439
+    cell_plus: 0.6171075996399171
+    elasticity: 0.0007218901727501996
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -945,9 +945,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 3.1077103311289247
-    cell_plus: 3.106871004473522
-    elasticity: -0.0013460623649128426
+    cell_minus: 3.1656676009008957
+    cell_plus: 3.164905220962592
+    elasticity: -0.0012002576772395285
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -956,9 +956,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 2.4487484899385152
-    cell_plus: 2.4488407676793877
-    elasticity: 0.00018778488559330372
+    cell_minus: 2.5295132630414763
+    cell_plus: 2.5295421252703174
+    elasticity: 5.6859949730106556e-05
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -967,9 +967,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.03578002376946119
-    cell_plus: 0.0357519812042198
-    elasticity: -0.003907179853901971
+    cell_minus: 0.07799745573850356
+    cell_plus: 0.07796684437487988
+    elasticity: -0.001956156157460242
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -978,9 +978,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.05690304749067815
-    cell_plus: 0.056871984846682794
-    elasticity: -0.0027210561415600505
+    cell_minus: 0.0015330472002341976
+    cell_plus: 0.0015301385332131925
+    elasticity: -0.009463828173287501
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -989,9 +989,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.08737483995999668
-    cell_plus: 0.08738377118301537
-    elasticity: 0.0005093524386355171
+    cell_minus: 0.05038832612457187
+    cell_plus: 0.05039130732800112
+    elasticity: 0.0002948253872594443
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -1000,9 +1000,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.00641654148301382
-    cell_plus: 0.006415890835983579
-    elasticity: -0.000505338642917503
+    cell_minus: 0.02425175323404649
+    cell_plus: 0.02424972820144129
+    elasticity: -0.0004161242796643557
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -1011,9 +1011,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 3.356986855629506
-    cell_plus: 3.3567683606007788
-    elasticity: -0.00032435612054706786
+    cell_minus: 0.7623990071332978
+    cell_plus: 0.7710286651617185
+    elasticity: 0.056089415528610534
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -1022,9 +1022,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.020182144598585496
-    cell_plus: 0.020179250647175535
-    elasticity: -0.000714613316265055
+    cell_minus: 0.014073629576275335
+    cell_plus: 0.01305530369990595
+    elasticity: -0.37428653105109966
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -1033,9 +1033,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.03685282797662128
-    cell_plus: 0.03684975645304398
-    elasticity: -0.0004153528325307624
+    cell_minus: 0.0822657757722508
+    cell_plus: 0.08223768301622164
+    elasticity: -0.0017020227390656193
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -1044,141 +1044,141 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.019488226564130007
-    cell_plus: 0.019489651106128648
-    elasticity: 0.00036425297667551506
+    cell_minus: 0.0537096651611405
+    cell_plus: 0.053709290502997255
+    elasticity: -3.476164263617023e-05
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 6.585837083257426
-    minus: 5.927253374931683
-    plus: 7.244420791583169
-    cell_minus: 5.11496455138449
-    cell_plus: 6.32590069872094
-    elasticity: 1.0588589325001452
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 2.9693996684580104
+    cell_plus: 3.660646256517173
+    elasticity: 1.0429021717005282
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 6.585837083257426
-    minus: 5.927253374931683
-    plus: 7.244420791583169
-    cell_minus: 0.32271566207005087
-    cell_plus: 0.38372525314593275
-    elasticity: 0.8628822318453279
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.5612676470954062
+    cell_plus: 0.6733601371895525
+    elasticity: 0.9073692956230741
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 1.1048614687664835
-    minus: 0.9943753218898351
-    plus: 1.215347615643132
-    cell_minus: 3.2360362705823076
-    cell_plus: 2.9745813801820993
-    elasticity: -0.4198215930251492
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 3.425016978959933
+    cell_plus: 2.967107482136924
+    elasticity: -0.7151959194436427
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 1.1048614687664835
-    minus: 0.9943753218898351
-    plus: 1.215347615643132
-    cell_minus: 2.3181676523187167
-    cell_plus: 2.562033308420071
-    elasticity: 0.4984491408743582
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 2.4146870192469394
+    cell_plus: 2.6369072852995004
+    elasticity: 0.43871411987476755
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: manual
     metric: mean_pos_mm
-    value: 6.585837083257426
-    minus: 5.927253374931683
-    plus: 7.244420791583169
-    cell_minus: 0.03733211609761863
-    cell_plus: 0.03429075758224289
-    elasticity: -0.4234704910640512
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.07912126490173445
+    cell_plus: 0.07681921919126626
+    elasticity: -0.14714064510589542
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: manual
     metric: mean_ori_deg
-    value: 6.585837083257426
-    minus: 5.927253374931683
-    plus: 7.244420791583169
-    cell_minus: 0.05572772087995281
-    cell_plus: 0.05804804756506272
-    elasticity: 0.20328513244324292
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.001634656486839585
+    cell_plus: 0.0014434590817451586
+    elasticity: -0.6198728171752925
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 6.585837083257426
-    minus: 5.927253374931683
-    plus: 7.244420791583169
-    cell_minus: 0.07798650278494607
-    cell_plus: 0.09683605176674305
-    elasticity: 1.078800218219677
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.04523569699409032
+    cell_plus: 0.055596180965953035
+    elasticity: 1.0276935509130025
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 6.585837083257426
-    minus: 5.927253374931683
-    plus: 7.244420791583169
-    cell_minus: 0.006033825764775344
-    cell_plus: 0.006811342965078469
-    elasticity: 0.6040146547216317
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.02298020994747435
+    cell_plus: 0.025577945321175067
+    elasticity: 0.5336955680505334
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: manual
     metric: mean_pos_mm
-    value: 1.1048614687664835
-    minus: 0.9943753218898351
-    plus: 1.215347615643132
-    cell_minus: 3.357875948764431
-    cell_plus: 3.355976483041184
-    elasticity: -0.002819718287550506
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.8773701014484544
+    cell_plus: 0.7329077277305512
+    elasticity: -0.8965389814852455
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: manual
     metric: mean_ori_deg
-    value: 1.1048614687664835
-    minus: 0.9943753218898351
-    plus: 1.215347615643132
-    cell_minus: 0.020772665989795058
-    cell_plus: 0.019654418442330287
-    elasticity: -0.2757543501123322
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.009732089371856347
+    cell_plus: 0.021424802169165258
+    elasticity: 3.932415845782308
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 1.1048614687664835
-    minus: 0.9943753218898351
-    plus: 1.215347615643132
-    cell_minus: 0.03736311686067003
-    cell_plus: 0.03635559523419211
-    elasticity: -0.13622277417784287
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.08085041122568147
+    cell_plus: 0.08399724430498844
+    elasticity: 0.19027850596109586
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 1.1048614687664835
-    minus: 0.9943753218898351
-    plus: 1.215347615643132
-    cell_minus: 0.018309629411930255
-    cell_plus: 0.020684259269364597
-    elasticity: 0.6076914724695787
+    value: 5.489440301792908
+    minus: 4.940496271613617
+    plus: 6.0383843319722
+    cell_minus: 0.050621582489594585
+    cell_plus: 0.05682279270273514
+    elasticity: 0.5758663873554387
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1187,9 +1187,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 5.717679977856352
-    cell_plus: 5.7271786406980025
-    elasticity: 0.008271764854112941
+    cell_minus: 3.3072317392884663
+    cell_plus: 3.3191769842701935
+    elasticity: 0.017966494599615492
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1198,9 +1198,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.35195752619672876
-    cell_plus: 0.35449557633320355
-    elasticity: 0.035806738822998306
+    cell_minus: 0.6153316231331837
+    cell_plus: 0.6185022449574648
+    elasticity: 0.025611484580584168
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1209,9 +1209,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 3.107437323343334
-    cell_plus: 3.1069903444662983
-    elasticity: -0.0007168559647543883
+    cell_minus: 3.102494429832675
+    cell_plus: 3.2222031090319287
+    elasticity: 0.188661718398863
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1220,9 +1220,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 2.4417666168048986
-    cell_plus: 2.4551408112085094
-    elasticity: 0.02722029686201414
+    cell_minus: 2.559395386098402
+    cell_plus: 2.5012839148363226
+    elasticity: -0.11445062897789259
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1231,9 +1231,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.035096622173119936
-    cell_plus: 0.03632097398054417
-    elasticity: 0.17087935277521218
+    cell_minus: 0.07710981341714623
+    cell_plus: 0.07881817243667093
+    elasticity: 0.10919895782365022
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1242,9 +1242,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.055618423508666026
-    cell_plus: 0.057921269271661475
-    elasticity: 0.20217280617620467
+    cell_minus: 0.0015014183983065234
+    cell_plus: 0.0015676763100353805
+    elasticity: 0.2151993613692215
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1253,9 +1253,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.08731006134069381
-    cell_plus: 0.08743509911832421
-    elasticity: 0.007131521621125991
+    cell_minus: 0.0502931610595325
+    cell_plus: 0.05046736676213912
+    elasticity: 0.01723131438667837
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1264,9 +1264,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.006370965100084868
-    cell_plus: 0.006451487527672379
-    elasticity: 0.06258892684173684
+    cell_minus: 0.024085616556936335
+    cell_plus: 0.0243848492879294
+    elasticity: 0.06152951046369512
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1275,9 +1275,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 3.352209668999881
-    cell_plus: 3.360894608598859
-    elasticity: 0.012894060132443623
+    cell_minus: 0.7910820743759625
+    cell_plus: 0.7853574380136155
+    elasticity: -0.03619249658338623
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1286,9 +1286,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.020205314396317398
-    cell_plus: 0.02018284172536349
-    elasticity: -0.0055455771450477935
+    cell_minus: 0.01347294357204072
+    cell_plus: 0.013186403163505465
+    elasticity: -0.10712704786557446
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1297,9 +1297,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.03682376975926977
-    cell_plus: 0.03687558567126279
-    elasticity: 0.0070072170210473406
+    cell_minus: 0.08212098841294169
+    cell_plus: 0.0823706038287554
+    elasticity: 0.015124257811578775
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1308,9 +1308,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.019332894489559674
-    cell_plus: 0.019634259459393066
-    elasticity: 0.07708125565163113
+    cell_minus: 0.053578051513766496
+    cell_plus: 0.05382122144119925
+    elasticity: 0.02256603751391951
     how: central
   - key: hand.effort.wrist_share
     experiment: translational
@@ -1319,8 +1319,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 5.722932362328797
-    cell_plus: 5.722932362328797
+    cell_minus: 3.3137558173674204
+    cell_plus: 3.3137558173674204
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1330,8 +1330,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.3533589967359529
-    cell_plus: 0.3533589967359529
+    cell_minus: 0.6170682239390315
+    cell_plus: 0.6170682239390315
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1341,9 +1341,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 3.03620265079066
-    cell_plus: 3.1697050808376503
-    elasticity: 0.21443560779020424
+    cell_minus: 3.2319906246439274
+    cell_plus: 3.0974598136480203
+    elasticity: -0.21186889860003758
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1352,9 +1352,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 2.4847192511655787
-    cell_plus: 2.421606102541389
-    elasticity: -0.1282134241942248
+    cell_minus: 2.539696889341792
+    cell_plus: 2.520363316229334
+    elasticity: -0.038080671165247236
     how: central
   - key: hand.effort.wrist_share
     experiment: translational
@@ -1363,8 +1363,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.03576263184155006
-    cell_plus: 0.03576263184155006
+    cell_minus: 0.07798080318747252
+    cell_plus: 0.07798080318747252
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1374,8 +1374,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.05688584966963814
-    cell_plus: 0.05688584966963814
+    cell_minus: 0.0015314310454891877
+    cell_plus: 0.0015314310454891877
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1385,8 +1385,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.08737979361894206
-    cell_plus: 0.08737979361894206
+    cell_minus: 0.05038982145029434
+    cell_plus: 0.05038982145029434
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1396,8 +1396,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.006416188809796482
-    cell_plus: 0.006416188809796482
+    cell_minus: 0.02425081263692569
+    cell_plus: 0.02425081263692569
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1407,9 +1407,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 3.36817175028744
-    cell_plus: 3.3458386816504024
-    elasticity: -0.03315232800315933
+    cell_minus: 0.7926466304706387
+    cell_plus: 0.7926482426733572
+    elasticity: 1.0135744021126613e-05
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1418,9 +1418,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.020103578700331262
-    cell_plus: 0.02023513666446661
-    elasticity: 0.03250443790945406
+    cell_minus: 0.015152865213399648
+    cell_plus: 0.013100969710552697
+    elasticity: -0.7250853721399472
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1429,9 +1429,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.03678251654511373
-    cell_plus: 0.037003043249378455
-    elasticity: 0.029787711813453636
+    cell_minus: 0.08293138507389083
+    cell_plus: 0.08173750048100951
+    elasticity: -0.07226108047850002
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1440,9 +1440,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.020599531349041078
-    cell_plus: 0.018671437844931606
-    elasticity: -0.48972450621665864
+    cell_minus: 0.05404166582439703
+    cell_plus: 0.053451239467512214
+    elasticity: -0.05474397677332849
     how: central
   - key: hand.effort.max_lead_mm
     experiment: translational
@@ -1451,8 +1451,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 5.722932362328797
-    cell_plus: 5.722932362328797
+    cell_minus: 3.3137558173674204
+    cell_plus: 3.3137558173674204
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1462,8 +1462,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.3533589967359529
-    cell_plus: 0.3533589967359529
+    cell_minus: 0.6170682239390315
+    cell_plus: 0.6170682239390315
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1473,8 +1473,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 3.1072203702705496
-    cell_plus: 3.1072203702705496
+    cell_minus: 3.1652571542855727
+    cell_plus: 3.1652571542855727
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1484,8 +1484,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 2.448818606749512
-    cell_plus: 2.448818606749512
+    cell_minus: 2.529527631618285
+    cell_plus: 2.529527631618285
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1495,8 +1495,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.03576263184155006
-    cell_plus: 0.03576263184155006
+    cell_minus: 0.07798080318747252
+    cell_plus: 0.07798080318747252
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1506,8 +1506,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.05688584966963814
-    cell_plus: 0.05688584966963814
+    cell_minus: 0.0015314310454891877
+    cell_plus: 0.0015314310454891877
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1517,8 +1517,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.08737979361894206
-    cell_plus: 0.08737979361894206
+    cell_minus: 0.05038982145029434
+    cell_plus: 0.05038982145029434
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1528,8 +1528,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.006416188809796482
-    cell_plus: 0.006416188809796482
+    cell_minus: 0.02425081263692569
+    cell_plus: 0.02425081263692569
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1539,8 +1539,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 3.3568846019447545
-    cell_plus: 3.3568846019447545
+    cell_minus: 0.7484761939771595
+    cell_plus: 0.7484761939771595
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1550,8 +1550,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.020182591235816037
-    cell_plus: 0.020182591235816037
+    cell_minus: 0.01375536746132193
+    cell_plus: 0.01375536746132193
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1561,8 +1561,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.0368526186840581
-    cell_plus: 0.0368526186840581
+    cell_minus: 0.08225180233545999
+    cell_plus: 0.08225180233545999
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1572,8 +1572,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.019489245659282544
-    cell_plus: 0.019489245659282544
+    cell_minus: 0.05370946800990437
+    cell_plus: 0.05370946800990437
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1583,9 +1583,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 5.708632401277562
-    cell_plus: 5.728978720499179
-    elasticity: 0.017729521944770406
+    cell_minus: 3.311855394601649
+    cell_plus: 3.3152293924151164
+    elasticity: 0.005074208952341231
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1594,9 +1594,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.35255763960943615
-    cell_plus: 0.3537129326489432
-    elasticity: 0.016302997908964587
+    cell_minus: 0.6167523982561621
+    cell_plus: 0.6173134636817469
+    elasticity: 0.004531283537881466
     how: central
   - key: hand.perception.threshold_mm
     experiment: pivot
@@ -1605,9 +1605,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 3.111235421765214
-    cell_plus: 3.1036205549880087
-    elasticity: -0.012211738565973981
+    cell_minus: 3.2203632818902066
+    cell_plus: 3.100275539032971
+    elasticity: -0.18938082846440377
     how: central
   - key: hand.perception.threshold_mm
     experiment: pivot
@@ -1616,9 +1616,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 2.3935141668362725
-    cell_plus: 2.4906946894708337
-    elasticity: 0.19832997796562393
+    cell_minus: 2.4755678316802032
+    cell_plus: 2.5758632305968625
+    elasticity: 0.19791089267373826
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1627,9 +1627,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.035739178431901816
-    cell_plus: 0.03580158487682383
-    elasticity: 0.00869404779737125
+    cell_minus: 0.07793552360280002
+    cell_plus: 0.07816254601251794
+    elasticity: 0.014494977408832628
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1638,9 +1638,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.05688762319888769
-    cell_plus: 0.05688510025770338
-    elasticity: -0.0002210115711391997
+    cell_minus: 0.001525535253437209
+    cell_plus: 0.00155058911441998
+    elasticity: 0.08117576990756938
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1649,9 +1649,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.08737963496062945
-    cell_plus: 0.08738007474939553
-    elasticity: 2.5081231504644054e-05
+    cell_minus: 0.05039017253136733
+    cell_plus: 0.050389748353275234
+    elasticity: -4.1948869483307096e-05
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1660,9 +1660,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.006414658970186125
-    cell_plus: 0.006416984946637124
-    elasticity: 0.001806629339332445
+    cell_minus: 0.024253400475502427
+    cell_plus: 0.024249838997846402
+    elasticity: -0.0007318220977138172
     how: central
   - key: hand.perception.threshold_mm
     experiment: pivot
@@ -1671,8 +1671,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 3.3568846019447545
-    cell_plus: 3.3568846019447545
+    cell_minus: 0.7484761939771595
+    cell_plus: 0.7484761939771595
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1682,8 +1682,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.020182591235816037
-    cell_plus: 0.020182591235816037
+    cell_minus: 0.01375536746132193
+    cell_plus: 0.01375536746132193
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1693,8 +1693,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.0368526186840581
-    cell_plus: 0.0368526186840581
+    cell_minus: 0.08225180233545999
+    cell_plus: 0.08225180233545999
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1704,8 +1704,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.019489245659282544
-    cell_plus: 0.019489245659282544
+    cell_minus: 0.05370946800990437
+    cell_plus: 0.05370946800990437
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1715,8 +1715,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 5.722932362328797
-    cell_plus: 5.722932362328797
+    cell_minus: 3.3137558173674204
+    cell_plus: 3.3137558173674204
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1726,8 +1726,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.3533589967359529
-    cell_plus: 0.3533589967359529
+    cell_minus: 0.6170682239390315
+    cell_plus: 0.6170682239390315
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1737,9 +1737,9 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 3.1072153921983134
-    cell_plus: 3.1072203702705496
-    elasticity: 7.98372429728578e-06
+    cell_minus: 3.155130305813556
+    cell_plus: 3.173092415390417
+    elasticity: 0.028289338474259813
     how: central
   - key: hand.perception.threshold_deg
     experiment: pivot
@@ -1748,9 +1748,9 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 2.448797648797685
-    cell_plus: 2.448818606749512
-    elasticity: 4.2649124845677224e-05
+    cell_minus: 2.515280542636108
+    cell_plus: 2.541624710978427
+    elasticity: 0.05192178863260294
     how: central
   - key: hand.perception.threshold_deg
     experiment: translational
@@ -1759,8 +1759,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.03576263184155006
-    cell_plus: 0.03576263184155006
+    cell_minus: 0.07798080318747252
+    cell_plus: 0.07798080318747252
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1770,8 +1770,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.05688584966963814
-    cell_plus: 0.05688584966963814
+    cell_minus: 0.0015314310454891877
+    cell_plus: 0.0015314310454891877
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1781,8 +1781,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.08737979361894206
-    cell_plus: 0.08737979361894206
+    cell_minus: 0.05038982145029434
+    cell_plus: 0.05038982145029434
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1792,8 +1792,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.006416188809796482
-    cell_plus: 0.006416188809796482
+    cell_minus: 0.02425081263692569
+    cell_plus: 0.02425081263692569
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1803,8 +1803,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 3.3568846019447545
-    cell_plus: 3.3568846019447545
+    cell_minus: 0.7484761939771595
+    cell_plus: 0.7484761939771595
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1814,8 +1814,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.020182591235816037
-    cell_plus: 0.020182591235816037
+    cell_minus: 0.01375536746132193
+    cell_plus: 0.01375536746132193
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1825,8 +1825,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.0368526186840581
-    cell_plus: 0.0368526186840581
+    cell_minus: 0.08225180233545999
+    cell_plus: 0.08225180233545999
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1836,53 +1836,53 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.019489245659282544
-    cell_plus: 0.019489245659282544
+    cell_minus: 0.05370946800990437
+    cell_plus: 0.05370946800990437
     elasticity: 0
     how: central
   - key: control.c_V
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 0.015
-    minus: 0.0135
-    plus: 0.0165
-    cell_minus: 5.166181882790004
-    cell_plus: 6.270025226128804
-    elasticity: 0.9649962879699362
+    value: 0.01
+    minus: 0.009000000000000001
+    plus: 0.011000000000000001
+    cell_minus: 3.008709370361686
+    cell_plus: 3.618317621162855
+    elasticity: 0.919406621144246
     how: central
   - key: control.c_V
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 0.015
-    minus: 0.0135
-    plus: 0.0165
-    cell_minus: 0.3237572854212868
-    cell_plus: 0.38244805263210013
-    elasticity: 0.8302095009707116
+    value: 0.01
+    minus: 0.009000000000000001
+    plus: 0.011000000000000001
+    cell_minus: 0.561725668918871
+    cell_plus: 0.6723158315025565
+    elasticity: 0.8955698286359319
     how: central
   - key: control.c_V
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 0.015
-    minus: 0.0135
-    plus: 0.0165
-    cell_minus: 3.1341834883312853
-    cell_plus: 3.0831197570886375
-    elasticity: -0.08185897470031314
+    value: 0.01
+    minus: 0.009000000000000001
+    plus: 0.011000000000000001
+    cell_minus: 3.3271911483860404
+    cell_plus: 3.0430966992778643
+    elasticity: -0.44477247081222904
     how: central
   - key: control.c_V
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 0.015
-    minus: 0.0135
-    plus: 0.0165
-    cell_minus: 2.332789556610631
-    cell_plus: 2.550369155033449
-    elasticity: 0.44437644024925826
+    value: 0.01
+    minus: 0.009000000000000001
+    plus: 0.011000000000000001
+    cell_minus: 2.4505630341192064
+    cell_plus: 2.5931853425641624
+    elasticity: 0.281900523219524
     how: central
   - key: control.c_V
     experiment: translational
@@ -1910,23 +1910,23 @@ sensitivity:
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 0.015
-    minus: 0.0135
-    plus: 0.0165
-    cell_minus: 0.07876533636056444
-    cell_plus: 0.09599581092652597
-    elasticity: 0.9858517094260096
+    value: 0.01
+    minus: 0.009000000000000001
+    plus: 0.011000000000000001
+    cell_minus: 0.04575625753590603
+    cell_plus: 0.055036407930623386
+    elasticity: 0.9202458239960618
     how: central
   - key: control.c_V
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 0.015
-    minus: 0.0135
-    plus: 0.0165
-    cell_minus: 0.0058556998536941135
-    cell_plus: 0.0069793792131644565
-    elasticity: 0.874788686107852
+    value: 0.01
+    minus: 0.009000000000000001
+    plus: 0.011000000000000001
+    cell_minus: 0.022035642708141092
+    cell_plus: 0.02647577580052912
+    elasticity: 0.9147769598322144
     how: central
   - key: control.c_V
     experiment: pivot
@@ -1954,155 +1954,155 @@ sensitivity:
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 0.015
-    minus: 0.0135
-    plus: 0.0165
-    cell_minus: 0.03697939453261751
-    cell_plus: 0.03673264835950142
-    elasticity: -0.03336258091743638
+    value: 0.01
+    minus: 0.009000000000000001
+    plus: 0.011000000000000001
+    cell_minus: 0.08117632886019663
+    cell_plus: 0.08357986785262765
+    elasticity: 0.14540731866442563
     how: central
   - key: control.c_V
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 0.015
-    minus: 0.0135
-    plus: 0.0165
-    cell_minus: 0.018259992500607693
-    cell_plus: 0.020722277906697797
-    elasticity: 0.6303704891889125
+    value: 0.01
+    minus: 0.009000000000000001
+    plus: 0.011000000000000001
+    cell_minus: 0.05084718697043226
+    cell_plus: 0.056584331388922694
+    elasticity: 0.5327500123440247
     how: central
   - key: control.c_U_angular
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 0.05
-    minus: 0.045000000000000005
-    plus: 0.05500000000000001
-    cell_minus: 5.723765904089222
-    cell_plus: 5.722084529811785
-    elasticity: -0.0014640717995545347
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 3.315146383027893
+    cell_plus: 3.31235095027168
+    elasticity: -0.004203833955469134
     how: central
   - key: control.c_U_angular
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 0.05
-    minus: 0.045000000000000005
-    plus: 0.05500000000000001
-    cell_minus: 0.32339143882762267
-    cell_plus: 0.3833258178494175
-    elasticity: 0.8472679685346862
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.5615946585163453
+    cell_plus: 0.6725302690473421
+    elasticity: 0.8983213931970734
     how: central
   - key: control.c_U_angular
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 0.5
-    minus: 0.45
-    plus: 0.55
-    cell_minus: 3.0455261192412064
-    cell_plus: 3.161390777802527
-    elasticity: 0.18606793906556401
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 3.0116115352007626
+    cell_plus: 3.295206743319674
+    elasticity: 0.4484639926825772
     how: central
   - key: control.c_U_angular
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 0.5
-    minus: 0.45
-    plus: 0.55
-    cell_minus: 2.301651128117589
-    cell_plus: 2.5718833588699352
-    elasticity: 0.5532033840728786
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 2.4151014574766667
+    cell_plus: 2.6265135847953665
+    elasticity: 0.418177830152288
     how: central
   - key: control.c_U_angular
     experiment: translational
     name: manual
     metric: mean_pos_mm
-    value: 0.05
-    minus: 0.045000000000000005
-    plus: 0.05500000000000001
-    cell_minus: 0.03576263184155006
-    cell_plus: 0.03576263184155006
-    elasticity: 0
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.07798126377401904
+    cell_plus: 0.07797918930658458
+    elasticity: -0.00013256783789463344
     how: central
   - key: control.c_U_angular
     experiment: translational
     name: manual
     metric: mean_ori_deg
-    value: 0.05
-    minus: 0.045000000000000005
-    plus: 0.05500000000000001
-    cell_minus: 0.05688584966963814
-    cell_plus: 0.05688584966963814
-    elasticity: 0
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.00168816292565348
+    cell_plus: 0.0014021660196182862
+    elasticity: -0.925011562590874
     how: central
   - key: control.c_U_angular
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 0.05
-    minus: 0.045000000000000005
-    plus: 0.05500000000000001
-    cell_minus: 0.08737980625395088
-    cell_plus: 0.08737974751654765
-    elasticity: -3.3498075363676334e-06
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.050390196431603335
+    cell_plus: 0.05038944836049697
+    elasticity: -7.398030157632486e-05
     how: central
   - key: control.c_U_angular
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 0.05
-    minus: 0.045000000000000005
-    plus: 0.05500000000000001
-    cell_minus: 0.0058556821347642216
-    cell_plus: 0.006979399205985719
-    elasticity: 0.8748180400945386
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.022035607154985665
+    cell_plus: 0.026475817838878618
+    elasticity: 0.9147929125493757
     how: central
   - key: control.c_U_angular
     experiment: pivot
     name: manual
     metric: mean_pos_mm
-    value: 0.5
-    minus: 0.45
-    plus: 0.55
-    cell_minus: 3.346758634247646
-    cell_plus: 3.3653919651381563
-    elasticity: 0.027667884854358005
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.7847131534723221
+    cell_plus: 0.8445534539869511
+    elasticity: 0.3662208339417584
     how: central
   - key: control.c_U_angular
     experiment: pivot
     name: manual
     metric: mean_ori_deg
-    value: 0.5
-    minus: 0.45
-    plus: 0.55
-    cell_minus: 0.02065582840418526
-    cell_plus: 0.019866246309737923
-    elasticity: -0.19422567104553348
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.010099792036581755
+    cell_plus: 0.02262001940132426
+    elasticity: 4.018127775654979
     how: central
   - key: control.c_U_angular
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 0.5
-    minus: 0.45
-    plus: 0.55
-    cell_minus: 0.03663849094354529
-    cell_plus: 0.03701375828975145
-    elasticity: 0.050781387153198035
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.08213046876995782
+    cell_plus: 0.08234829058770986
+    elasticity: 0.013198903395545452
     how: central
   - key: control.c_U_angular
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 0.5
-    minus: 0.45
-    plus: 0.55
-    cell_minus: 0.018180641186245045
-    cell_plus: 0.02076922094913825
-    elasticity: 0.6633493321639721
+    value: 0.333
+    minus: 0.2997
+    plus: 0.36630000000000007
+    cell_minus: 0.050389230346129986
+    cell_plus: 0.0569844481952978
+    elasticity: 0.6129491055475206
     how: central
   - key: duration_s
     experiment: translational
@@ -2111,9 +2111,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 5.165982699445466
-    cell_plus: 6.262599340476894
-    elasticity: 0.9592829827551215
+    cell_minus: 2.9987277680661535
+    cell_plus: 3.6196746210572903
+    elasticity: 0.937835074862486
     how: central
   - key: duration_s
     experiment: translational
@@ -2122,9 +2122,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.3216993472399479
-    cell_plus: 0.3837738978703351
-    elasticity: 0.8792323462548223
+    cell_minus: 0.5626420446032423
+    cell_plus: 0.6703696662348037
+    elasticity: 0.8730007863813196
     how: central
   - key: duration_s
     experiment: pivot
@@ -2133,9 +2133,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 2.7955151623201764
-    cell_plus: 3.3666137661090585
-    elasticity: 0.9263485945945028
+    cell_minus: 2.7797491603305975
+    cell_plus: 3.4743693052195415
+    elasticity: 1.1115338669423374
     how: central
   - key: duration_s
     experiment: pivot
@@ -2144,9 +2144,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 2.2264476644126896
-    cell_plus: 2.6446421582493005
-    elasticity: 0.8577656350711079
+    cell_minus: 2.3990694396254963
+    cell_plus: 2.640744386215527
+    elasticity: 0.478295612579546
     how: central
   - key: duration_s
     experiment: translational
@@ -2155,9 +2155,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.03603616473101997
-    cell_plus: 0.03425022354077915
-    elasticity: -0.2533001568915942
+    cell_minus: 0.07939834761317871
+    cell_plus: 0.07482108832907243
+    elasticity: -0.29589662907094394
     how: central
   - key: duration_s
     experiment: translational
@@ -2166,9 +2166,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.052953336476287145
-    cell_plus: 0.06016354191852391
-    elasticity: 0.6361440602965959
+    cell_minus: 0.001628852213309673
+    cell_plus: 0.0014189971648333336
+    elasticity: -0.6873210992519936
     how: central
   - key: duration_s
     experiment: translational
@@ -2177,9 +2177,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.08763656011428335
-    cell_plus: 0.0870462396231869
-    elasticity: -0.03368103337924086
+    cell_minus: 0.05090848330213729
+    cell_plus: 0.04989347034218016
+    elasticity: -0.10036062489109521
     how: central
   - key: duration_s
     experiment: translational
@@ -2188,9 +2188,9 @@ sensitivity:
     value: 26
     minus: 23.400000000000002
     plus: 28.6
-    cell_minus: 0.00657242717505986
-    cell_plus: 0.006232893618962021
-    elasticity: -0.2643261234388017
+    cell_minus: 0.024858446317553046
+    cell_plus: 0.02349463839583817
+    elasticity: -0.2811837820481585
     how: central
   - key: duration_s
     experiment: pivot
@@ -2199,9 +2199,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 3.032977812314568
-    cell_plus: 3.625402439410832
-    elasticity: 0.8891202885802375
+    cell_minus: 0.7657985564144983
+    cell_plus: 0.7454239203327814
+    elasticity: -0.13437974479086326
     how: central
   - key: duration_s
     experiment: pivot
@@ -2210,9 +2210,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.020308186361927487
-    cell_plus: 0.018728120352445327
-    elasticity: -0.4036360023832768
+    cell_minus: 0.01386610674684502
+    cell_plus: 0.013486818325962461
+    elasticity: -0.13821006973749247
     how: central
   - key: duration_s
     experiment: pivot
@@ -2221,9 +2221,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.03968395583528606
-    cell_plus: 0.03433701093301512
-    elasticity: -0.7211972937298501
+    cell_minus: 0.08522702087989241
+    cell_plus: 0.0796782129026832
+    elasticity: -0.33548668021945205
     how: central
   - key: duration_s
     experiment: pivot
@@ -2232,9 +2232,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.020359860152096277
-    cell_plus: 0.018717586728097955
-    elasticity: -0.4191034174945898
+    cell_minus: 0.05597952675557435
+    cell_plus: 0.051559015171915856
+    elasticity: -0.4099201070853688
     how: central
   - key: hand.pace
     experiment: translational
@@ -2243,9 +2243,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 5.700394494299677
-    cell_plus: 5.733622998878886
-    elasticity: 0.028964044550904615
+    cell_minus: 3.2881789613949657
+    cell_plus: 3.3314155449688054
+    elasticity: 0.06509868247619265
     how: central
   - key: hand.pace
     experiment: translational
@@ -2254,9 +2254,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.3473844482624126
-    cell_plus: 0.35855830401227323
-    elasticity: 0.1577668989014796
+    cell_minus: 0.6123451638328465
+    cell_plus: 0.6206949225856911
+    elasticity: 0.06749155123929991
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2265,9 +2265,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.5797944937868857
-    cell_plus: 3.625287157066707
-    elasticity: 1.6954331968511536
+    cell_minus: 2.5012712673710698
+    cell_plus: 3.8771835200595874
+    elasticity: 2.1842246700068833
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2276,9 +2276,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.3006693126425555
-    cell_plus: 2.587745185857259
-    elasticity: 0.5859690950524324
+    cell_minus: 2.450527699489852
+    cell_plus: 2.6028624514359695
+    elasticity: 0.3005341325221255
     how: central
   - key: hand.pace
     experiment: translational
@@ -2287,9 +2287,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.03248306672321288
-    cell_plus: 0.037874899411146974
-    elasticity: 0.7652820358577899
+    cell_minus: 0.07453424279405714
+    cell_plus: 0.07979187609886322
+    elasticity: 0.33967611084787264
     how: central
   - key: hand.pace
     experiment: translational
@@ -2298,9 +2298,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.05055968124554658
-    cell_plus: 0.06283036217277034
-    elasticity: 1.0827888191979198
+    cell_minus: 0.0014601214607394247
+    cell_plus: 0.0015849224247339111
+    elasticity: 0.4087085959901183
     how: central
   - key: hand.pace
     experiment: translational
@@ -2309,9 +2309,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.0872096564592254
-    cell_plus: 0.08743264795044951
-    elasticity: 0.01272580061208268
+    cell_minus: 0.05016172698533861
+    cell_plus: 0.05054341478635948
+    elasticity: 0.03777502445035311
     how: central
   - key: hand.pace
     experiment: translational
@@ -2320,9 +2320,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.006273740259727832
-    cell_plus: 0.006492843476256837
-    elasticity: 0.17106562160482053
+    cell_minus: 0.023705632184253294
+    cell_plus: 0.024503483518204427
+    elasticity: 0.16495994579824313
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2331,9 +2331,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.8288819144761015
-    cell_plus: 3.870172350959289
-    elasticity: 1.561849826127351
+    cell_minus: 0.6844972195364676
+    cell_plus: 0.8819170872937484
+    elasticity: 1.262832437910745
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2342,9 +2342,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.01852457189575232
-    cell_plus: 0.02068876000987162
-    elasticity: 0.5506160053692538
+    cell_minus: 0.02072881154673496
+    cell_plus: 0.008624152918385657
+    elasticity: -4.370134099238124
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2353,9 +2353,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.0332652031871774
-    cell_plus: 0.040194672276367645
-    elasticity: 0.9429506119737117
+    cell_minus: 0.07671526450332258
+    cell_plus: 0.08742752981286034
+    elasticity: 0.6513632442391002
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2364,7 +2364,7 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.01910211853194896
-    cell_plus: 0.019823402406403262
-    elasticity: 0.18470027517908755
+    cell_minus: 0.0522844766926003
+    cell_plus: 0.0535546950772583
+    elasticity: 0.11961863816543898
     how: central

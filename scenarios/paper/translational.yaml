@@ -12,15 +12,19 @@ base:
   fixture:
     units:
       - {kind: linear, frame: base, direction: [0, 1, 0], name: l1}   # R_TAR^T l1, l1 = y
-  control: {c_U_linear: 0.005, c_U_angular: 0.05, c_V: 0, k_d: 0.9, manual_coupling: per_block, manual_error_units: si, k_V: 5}
+    orientation_error: projected   # Eq. 11-14 as written (README.md, "The paper's equations as written")
+    error_angle: half              # Eq. 12-13 as written: phi of [cos phi, e' sin phi]
+  # c_U: the hand's comfortable effort (20 N, 1.5 N m: sim/README.md) reaches the
+  # controller's twist limits (0.1 m/s, 0.5 rad/s), one rule for both blocks and
+  # both experiments. Eq. 15 as written: one 6-D D_e (manual_coupling: coupled).
+  control: {c_U_linear: 0.005, c_U_angular: 0.333, c_V: 0, k_d: 0.9, manual_coupling: coupled, manual_error_units: si, k_V: 5}
   hand:
     script:
       - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.04}
       - stroke: {direction: [0, 1, 0], amplitude_mm: -150, speed_mps: 0.04}
 scenarios:
-  none:       {control: {mode: none, c_V: 0.015}}      # soft guidance, chosen on the None rows: README.md, "c_V"
+  none:       {control: {mode: none, c_V: 0.01}}       # soft guidance, chosen on the None rows: README.md, "c_V"
   manual:     {control: {mode: manual}}                # hard guidance, as Sec. 5 says
-  autonomous: {control: {mode: autonomous, c_V: 0.015}}
-  # Not rows of Table I; two findings compare it with them (tools/paper/paper_findings.cc):
-  combined:   {control: {mode: combined, c_V: 0.015}}  # Sec. 6: autonomous below the threshold
+  autonomous: {control: {mode: autonomous, c_V: 0.01}}
+  # Not a row of Table I; a finding compares it with them (tools/paper/paper_findings.cc):
   none_hard:  {control: {mode: none, c_V: 0}}          # Sec. 5: soft guidance "would allow deviations"

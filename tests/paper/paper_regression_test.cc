@@ -6,17 +6,24 @@
 // Release build, label `paper`.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "tests/source_tree.h"
+#include "controller/number_format.h"
+#include "tools/scenario/fit_file.h"
 #include "tools/scenario/paper_values.h"
+#include "tools/experiment/calibration.h"
 #include "tools/experiment/experiment.h"
 #include "tools/paper/paper_findings.h"
+#include "tools/paper/paper_ledger.h"
 #include "tools/paper/paper_runs.h"
 
 namespace vfsim {
 namespace {
+
+namespace fs = std::filesystem;
 
 // The diagnoses' own runs (RunRow); the findings are computed from the
 // same seeds as REPORT.md's rows (kReportTrials), so that the two agree.
@@ -34,6 +41,41 @@ const PaperRuns& All() {
     return RunPaperMatrix(kDir, kReportTrials, 2, ::testing::TempDir() + "/vfsim_paper_findings", false, nullptr, log);
   }();
   return runs;
+}
+
+// The same matrix under our reading of the equations (PaperReadings()[1]):
+// what REPORT.md's readings table and its findings' last column show.
+const PaperReading& Ours() { return PaperReadings().at(1); }
+const std::vector<std::string>& OurSets() {
+  static const std::vector<std::string> sets = ReadingSets(kDir, Ours());
+  return sets;
+}
+const PaperRuns& AllOurs() {
+  static const PaperRuns runs = [] {
+    std::ostringstream log;
+    return RunPaperMatrix(kDir, kReportTrials, 2, ::testing::TempDir() + "/vfsim_paper_findings_ours", false, nullptr,
+                          log, OurSets());
+  }();
+  return runs;
+}
+
+const Finding* FindingOf(const std::vector<Finding>& findings, const std::string& id) {
+  const auto it = std::find_if(findings.begin(), findings.end(), [&](const Finding& f) { return f.id == id; });
+  return it == findings.end() ? nullptr : &*it;
+}
+
+// The ledger (scenarios/paper/ledger.yaml): every value the paper's scenario
+// files, the fit and the sensitivity study name has an entry (or is the fit's
+// own, fitted or chosen), and no entry names a value nothing sets.
+TEST(PaperLedger, EveryValueTheCellsRestOnHasAClassAndASource) {
+  const Ledger ledger = ReadLedger(kDir + "/ledger.yaml");
+  for (const std::string& key : MissingFromLedger(kDir, ledger))
+    ADD_FAILURE() << key << ": no entry in scenarios/paper/ledger.yaml (a class: stated, published, ours, chosen; "
+                            "and its source)";
+  const std::vector<std::string> required = LedgerKeysRequired(kDir);
+  for (const LedgerEntry& e : ledger.entries)
+    EXPECT_NE(std::find(required.begin(), required.end(), e.key), required.end())
+        << e.key << ": an entry for a value no paper scenario, fit or sensitivity names";
 }
 
 // One test per finding, so that each that fails is named in ctest's list.
@@ -125,6 +167,58 @@ Mean RunRow(const std::string& file, const std::string& name, std::vector<std::s
   return m;
 }
 
+// Eq. 15 as written forms one 6-D D_e, so a push along the line also turns
+// the tool back and a turn also moves the pivot point: manual compensation
+// then compensates the other kind of error too. These findings, which say it
+// does not, fail as written and hold under our reading of Eq. 15 per block
+// (control.manual_coupling: per_block), with its own fit and nothing else
+// changed (scenarios/paper/paper_values.yaml names them).
+TEST(PaperReading, TheWrittenEq15sCouplingIsWhatBreaksTheseFindings) {
+  const std::vector<Finding> written = PaperFindings(All().sim, Paper()), ours = PaperFindings(AllOurs().sim, Paper());
+  for (const char* id : {"kd.orientation_not_influenced", "translational.manual_ori_follows_none",
+                         "pivot.manual_autonomous_ori_similar"}) {
+    const Finding *w = FindingOf(written, id), *o = FindingOf(ours, id);
+    ASSERT_TRUE(w && o) << id;
+    std::printf("%-44s as written %.3f, ours %.3f, band [%g, %g]\n", id, w->value, o->value, w->lo, w->hi);
+    EXPECT_FALSE(w->holds) << id;
+    EXPECT_TRUE(o->holds) << id;
+    EXPECT_TRUE(Paper().Deviates(id)) << id << " is argued by this test: name it in deviations";
+  }
+}
+
+// One person's forearm rests on the handle whatever the task: shared by both
+// experiments, the fit puts 5.5 N on it (Table I's None row asks for more,
+// the pivot's for less). On the pointer that is above the controller's 1 N
+// dead-band, so manual compensation has a force to compensate the pivot
+// point with, and it does: these findings, which say the uncompensated and
+// the manual pivot drift alike, fail under either reading. With the pointer's
+// weight below the dead-band they hold again: what is missing is a hand
+// whose resting weight depends on its posture, which no published figure
+// gives (scenarios/paper/README.md, "Fewer free values").
+TEST(PaperDeviation, TheSharedForearmWeightGivesManualCompensationAForceOnThePointer) {
+  const Mean none = RunRow("pivot.yaml", "none", {}), manual = RunRow("pivot.yaml", "manual", {});
+  const Mean light_none = RunRow("pivot.yaml", "none", {"hand.effort.bias_N=0.8"}),
+             light_manual = RunRow("pivot.yaml", "manual", {"hand.effort.bias_N=0.8"});
+  std::printf("pivot manual/none position: %.3f as fitted, %.3f with 0.8 N on the pointer (paper %.3f)\n",
+              manual.pos_mm / none.pos_mm, light_manual.pos_mm / light_none.pos_mm,
+              Paper().table2.at("manual").pos_mm / Paper().table2.at("none").pos_mm);
+  EXPECT_LT(manual.pos_mm / none.pos_mm, 0.5);
+  EXPECT_GE(light_manual.pos_mm / light_none.pos_mm, 0.5);
+  EXPECT_GE(light_manual.pos_mm, 1.0) << "the manual pivot's drift is strong again (pivot.none_manual_strong_deviations)";
+  for (const char* id : {"pivot.decoupled_as_in_translation", "pivot.none_manual_strong_deviations",
+                         "pivot.none_manual_same_pattern", "pivot.manual_pos_about_none",
+                         "sec6.autonomous_compensates_the_other_kind"})
+    EXPECT_TRUE(Paper().Deviates(id)) << id << " is argued by this test: name it in deviations";
+}
+
+// RunRow under our reading of the equations, with its fit: the mechanisms
+// below argue what the per-block manual compensation leaves, which the
+// written, coupled Eq. 15 does not (it turns the tool back during a push).
+Mean RunOurRow(const std::string& file, const std::string& name, std::vector<std::string> sets) {
+  sets.insert(sets.end(), OurSets().begin(), OurSets().end());
+  return RunRow(file, name, sets);
+}
+
 // Under hard guidance manual compensation never leaves more orientation error
 // in translation than the arm's own imperfections make. The arm-side sources
 // in reach each fail one of the paper's other rows first:
@@ -140,15 +234,15 @@ TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutFailin
   const std::map<std::string, PaperCell>& t1 = Paper().table1;
   const double paper = t1.at("manual").ori_deg / Paper().table2.at("none").pos_mm;
   for (const std::string e : {"servo.velocity_scale_error=0.03", "servo.velocity_scale_error=0.08"}) {
-    const Mean manual = RunRow("translational.yaml", "manual", {e});
-    const Mean pivot = RunRow("pivot.yaml", "none", {e, "control.c_V=0"});
+    const Mean manual = RunOurRow("translational.yaml", "manual", {e});
+    const Mean pivot = RunOurRow("pivot.yaml", "none", {e, "control.c_V=0"});
     std::printf("%s: Table I manual %.4f deg, Table II none (hard) %.3f mm: %.4f deg/mm, paper %.3f\n", e.c_str(),
                 manual.ori_deg, pivot.pos_mm, manual.ori_deg / pivot.pos_mm, paper);
     EXPECT_LT(manual.ori_deg / pivot.pos_mm, paper / 2) << e;
   }
   for (const std::string e : {"servo.velocity_offset_fraction=0.0001", "servo.velocity_offset_fraction=0.0002"}) {
-    const Mean manual = RunRow("translational.yaml", "manual", {e});
-    const Mean none = RunRow("translational.yaml", "none", {e});
+    const Mean manual = RunOurRow("translational.yaml", "manual", {e});
+    const Mean none = RunOurRow("translational.yaml", "none", {e});
     std::printf("%s: Table I manual %.4f deg (paper %.4f), none %.4f deg (paper %.4f)\n", e.c_str(), manual.ori_deg,
                 t1.at("manual").ori_deg, none.ori_deg, t1.at("none").ori_deg);
     if (manual.ori_deg >= t1.at("manual").ori_deg / 2) {
@@ -162,7 +256,7 @@ TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutFailin
 // the wrist's Coulomb friction held behind the servo's integrator after each
 // reversal of the stroke, F_c / k_i (W1: 5.51 N m over k_i = k_p 2 pi
 // corner). The None rows fit that same integral gain through the pivot's lag
-// (scenarios/paper/calibration.yaml: the corner, 19 Hz at the 120 Hz
+// (under our reading, calibration_ours.yaml's corner at the 120 Hz
 // bandwidth), so a slower integrator raises Table I's manual orientation
 // toward the paper's and the uncompensated pivot's position error with it:
 // wherever the first reaches half the paper's, the second is past 1.5x the
@@ -170,15 +264,17 @@ TEST(PaperDeviation, NoArmImperfectionGivesTableIsManualOrientationWithoutFailin
 TEST(PaperDeviation, TableIsManualOrientationIsTheWristsFrictionBehindTheIntegrator) {
   const double paper_manual = Paper().table1.at("manual").ori_deg;
   const double paper_pivot = Paper().table2.at("none").pos_mm;
-  const Mean fitted = RunRow("translational.yaml", "manual", {});
+  const FitFile fit = ReadFit(kDir + "/" + fs::path(LoadCalibration(kDir + "/" + Ours().calibration).output).filename().string());
+  const double corner = fit.shared["servo"]["integral_corner_hz"].as<double>();
+  const Mean fitted = RunOurRow("translational.yaml", "manual", {});
   bool reached = false;
-  for (const char* corner : {"8", "4", "2"}) {
-    const std::string set = std::string("servo.integral_corner_hz=") + corner;
-    const Mean manual = RunRow("translational.yaml", "manual", {set});
-    const Mean pivot = RunRow("pivot.yaml", "none", {set});
-    std::printf("corner %s Hz: Table I manual orientation %.4f deg (fitted %.4f, paper %.4f), Table II none %.3f mm "
+  for (const double slower : {2.0, 4.0, 8.0}) {
+    const std::string set = "servo.integral_corner_hz=" + ShortestDecimal(corner / slower);
+    const Mean manual = RunOurRow("translational.yaml", "manual", {set});
+    const Mean pivot = RunOurRow("pivot.yaml", "none", {set});
+    std::printf("%s: Table I manual orientation %.4f deg (fitted %.4f, paper %.4f), Table II none %.3f mm "
                 "(paper %.3f)\n",
-                corner, manual.ori_deg, fitted.ori_deg, paper_manual, pivot.pos_mm, paper_pivot);
+                set.c_str(), manual.ori_deg, fitted.ori_deg, paper_manual, pivot.pos_mm, paper_pivot);
     EXPECT_GT(manual.ori_deg, 1.5 * fitted.ori_deg) << set << ": the integrator would not be what holds it";
     if (manual.ori_deg >= paper_manual / 2) {
       reached = true;
@@ -199,8 +295,9 @@ TEST(PaperDeviation, TableIsManualOrientationIsTheWristsFrictionBehindTheIntegra
 TEST(PaperMechanism, TheLeversTippingLeakTurnsThePivotsOrientationBack) {
   RowRuns row;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    const Scenario s = LoadScenario(kDir + "/pivot.yaml", "none",
-                                    {"hand.effort.wrist_share=0", "hand.effort.bias_N=0", "seed=" + std::to_string(seed)});
+    std::vector<std::string> sets = {"hand.effort.wrist_share=0", "hand.effort.bias_N=0", "seed=" + std::to_string(seed)};
+    sets.insert(sets.end(), OurSets().begin(), OurSets().end());  // the nearest orientation: the tilt as it is
+    const Scenario s = LoadScenario(kDir + "/pivot.yaml", "none", sets);
     SeriesRecorder rec;
     const RunOutcome o = RunInMemory(s, *LoadRobot(s), nullptr, &rec);
     row.ori_deg.push_back(o.metrics.mean_ori_deg());
@@ -221,11 +318,11 @@ TEST(PaperMechanism, TheLeversTippingLeakTurnsThePivotsOrientationBack) {
 // grades the compensation of Sec. 5.1: 0.9 compensates no faster than 0.3.
 TEST(PaperDeviation, TheMillimetreReadingOfEq15TradesFig5ForTableIsManualOrientation) {
   const std::string mm = "control.manual_error_units=mm_rad";
-  const Mean none = RunRow("translational.yaml", "none", {});
-  const Mean manual = RunRow("translational.yaml", "manual", {mm});
+  const Mean none = RunOurRow("translational.yaml", "none", {});
+  const Mean manual = RunOurRow("translational.yaml", "manual", {mm});
   std::printf("mm: Table I manual/none orientation %.3f (paper 1.147)\n", manual.ori_deg / none.ori_deg);
-  const Mean kd03 = RunRow("kd_sweep.yaml", "", {mm, "control.k_d=0.3"});
-  const Mean kd09 = RunRow("kd_sweep.yaml", "", {mm, "control.k_d=0.9"});
+  const Mean kd03 = RunOurRow("kd_sweep.yaml", "", {mm, "control.k_d=0.3"});
+  const Mean kd09 = RunOurRow("kd_sweep.yaml", "", {mm, "control.k_d=0.9"});
   std::printf("mm: k_d sweep mean error %.3f mm at k_d = 0.3, %.3f mm at 0.9\n", kd03.pos_mm, kd09.pos_mm);
   EXPECT_GE(kd09.pos_mm, kd03.pos_mm) << "a larger k_d would compensate faster: Fig. 5 would then hold in mm";
 }
@@ -244,10 +341,10 @@ TEST(PaperGap, AFloorOnTheWristsReadingsMeetsTheCompensatedCellsButNotFig5) {
   const std::string floor = "loop.joint_noise_deg=[0, 0, 0, 0.05, 0.05, 0.05]";
   const std::map<std::string, PaperCell>& t1 = Paper().table1;
   const std::map<std::string, PaperCell>& t2 = Paper().table2;
-  const Mean t1_manual = RunRow("translational.yaml", "manual", {floor});
-  const Mean t1_auto = RunRow("translational.yaml", "autonomous", {floor});
-  const Mean t2_manual = RunRow("pivot.yaml", "manual", {floor});
-  const Mean t2_auto = RunRow("pivot.yaml", "autonomous", {floor});
+  const Mean t1_manual = RunOurRow("translational.yaml", "manual", {floor});
+  const Mean t1_auto = RunOurRow("translational.yaml", "autonomous", {floor});
+  const Mean t2_manual = RunOurRow("pivot.yaml", "manual", {floor});
+  const Mean t2_auto = RunOurRow("pivot.yaml", "autonomous", {floor});
   const std::pair<const char*, double> cells[] = {
       {"Table I manual position", t1_manual.pos_mm / t1.at("manual").pos_mm},
       {"Table I autonomous position", t1_auto.pos_mm / t1.at("autonomous").pos_mm},
@@ -259,8 +356,8 @@ TEST(PaperGap, AFloorOnTheWristsReadingsMeetsTheCompensatedCellsButNotFig5) {
     EXPECT_GE(ratio, 0.5) << cell;
     EXPECT_LE(ratio, 2.0) << cell;
   }
-  const Mean kd0 = RunRow("kd_sweep.yaml", "", {floor, "control.k_d=0"});
-  const Mean kd099 = RunRow("kd_sweep.yaml", "", {floor, "control.k_d=0.99"});
+  const Mean kd0 = RunOurRow("kd_sweep.yaml", "", {floor, "control.k_d=0"});
+  const Mean kd099 = RunOurRow("kd_sweep.yaml", "", {floor, "control.k_d=0.99"});
   std::printf("with the floor, the k_d sweep's mean orientation error: %.4f deg at k_d = 0, %.4f at 0.99\n",
               kd0.ori_deg, kd099.ori_deg);
   EXPECT_GT(kd099.ori_deg, 1.3 * kd0.ori_deg) << "the floor would then leave Fig. 5's orientation alone";

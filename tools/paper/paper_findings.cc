@@ -367,14 +367,15 @@ const std::vector<Definition>& Definitions() {
        "The experiments presented above demonstrate that the compensation takes place as long as an input force "
        "induced by the user is applied.",
        "manual compensation from Sec. 5.1's start at k_d = 0.3, one stroke out and back, then the hand lets go for "
-       "10 s: what the position error falls after the release, over what it fell while the hand pushed",
-       0, 0.05, Words("no force, no compensation"),
+       "12 s: what the position error falls after the release, over what it fell while the hand pushed (below 0: "
+       "it rose, the arm settling as the hand's weight left)",
+       -kInf, 0.05, Words("no force, no compensation"),
        [](const Inputs& in) -> Value {
          if (in.sim.release.empty()) return std::nullopt;
          std::vector<double> after, during;
          for (const Release& r : in.sim.release)
            after.push_back(r.at_release_mm - r.end_mm), during.push_back(r.start_mm - r.at_release_mm);
-         return std::abs(Mean(after)) / Mean(during);
+         return Mean(after) / Mean(during);
        },
        "with the hand gone gamma = 0, and Eq. 16 is then zero; what moves is the arm and the sensor"},
   };
