@@ -105,7 +105,7 @@ class JsonSchema(unittest.TestCase):
         self.assertEqual(kinds["scenarios/paper/ledger.yaml"], "ledger")
         self.assertEqual(kinds["scenarios/paper/translational.yaml"], "scenario")
         for f, k in kinds.items():
-            self.assertIn(k, ("scenario", "calibration", "fit", "paper_values", "ledger"), f)
+            self.assertIn(k, ("scenario", "calibration", "fit", "paper_values", "ledger", "posterior"), f)
         # A scenario with a kind that is not one is refused by the schema.
         self.assertNotEqual(self.errors({"kind": "calibrations", "duration_s": 2}), [])
 

@@ -86,7 +86,7 @@ TEST(Sweep, ALatinHypercubeUsesEveryStratumOnceInEveryDimension) {
   EXPECT_NE(SampleDesign(d), s);
 }
 
-// A program's derived overrides (the human-range study: a run as long as the
+// A program's derived overrides (a study of people: a run as long as the
 // person's pace makes the script) follow each sample's own values.
 TEST(Sweep, DerivedOverridesFollowEachPointsValues) {
   SweepSpec spec;

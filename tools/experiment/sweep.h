@@ -64,7 +64,7 @@ struct SweepSpec {
   std::vector<Vary> varies;
   Design design;
   int trials = 1;  // seeds per point: seed, seed+1, ... (1 with --vary seed)
-  // For programs (the reproduction's human-range study): overrides a point's
+  // For programs (the reproduction's studies of people): overrides a point's
   // values imply, appended to its own (e.g. a run as long as its pace makes
   // its script). Not a command-line feature; sweep.json records the points'
   // values, and the resolved scenarios record what it set.

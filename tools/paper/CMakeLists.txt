@@ -4,6 +4,7 @@ add_library(vfsim_paper
   paper_figures.cc
   paper_findings.cc
   paper_ledger.cc
+  paper_posterior.cc
   paper_report.cc
   paper_runs.cc
 )

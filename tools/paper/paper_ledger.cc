@@ -54,23 +54,6 @@ std::string FitPath(const std::string& paper_dir) {
   return LoadCalibration(paper_dir + "/" + PaperReadings().front().calibration).output;
 }
 
-// The schema's field at a dotted key (null if none).
-const FieldDoc* FieldAt(const FieldDoc& root, const std::string& dotted) {
-  const FieldDoc* at = &root;
-  std::size_t from = 0;
-  while (at && from <= dotted.size()) {
-    const std::size_t dot = dotted.find('.', from);
-    const std::string part = dotted.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
-    const FieldDoc* next = nullptr;
-    for (const FieldDoc& c : at->children)
-      if (c.key == part) next = &c;
-    at = next;
-    if (dot == std::string::npos) break;
-    from = dot + 1;
-  }
-  return at;
-}
-
 std::string Text(const YAML::Node& n) {
   if (!n.IsDefined()) return "";
   if (n.IsScalar()) {

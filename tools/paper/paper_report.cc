@@ -5,6 +5,7 @@
 #include "tools/paper/paper_figures.h"
 #include "tools/paper/paper_findings.h"
 #include "tools/paper/paper_ledger.h"
+#include "tools/paper/paper_posterior.h"
 #include "tools/paper/paper_runs.h"
 #include "tools/experiment/calibration.h"
 #include "tools/experiment/sensitivity.h"
@@ -367,55 +368,22 @@ void WriteSensitivity(std::ostream& md, const std::string& paper_dir, const std:
   }
 }
 
-// Each predicted cell over the documented human range of the hand.
-void WriteHumanRange(std::ostream& md, const PaperValues& paper, const std::vector<HumanBand>& bands,
-                     const PaperRuns& runs, int samples) {
-  md << "## The human range\n\n"
-     << "The paper reports one trial of one person. The predicted rows run again over every hand parameter's "
-        "documented human range (the `human` ranges of `scenarios/README.md`'s field table): a seeded Latin "
-        "hypercube of " << samples << " people, one trial each, robot and sensor as fitted, each run as long as the "
-        "person needs for the whole motion (a hand whose grip cannot push the tool at its pace waits for it), "
-        "then the paper's hold at the person's pace (`loop.stop_after_script_s`), at most 4 times the paper's run "
-        "at that pace. Each cell's 5–95 % band over them, beside the paper's value.\n\n"
-     << "| row | metric | paper | sim (the fit, mean of the seeds) | 5 % | median | 95 % | paper inside the band | "
-        "within 2× or inside |\n|---|---|---|---|---|---|---|---|---|\n";
-  int met = 0, cells = 0;
-  for (const HumanBand& b : bands) {
-    const char* table = b.experiment == "translational" ? "table1" : "table2";
-    const PaperRow& row = runs.rows.at(b.experiment).at(b.law);
-    for (int pos = 1; pos >= 0; --pos) {
-      const std::vector<double>& v = pos ? b.pos_mm : b.ori_deg;
-      const PaperCell& cell = paper.Table(table).at(b.law);
-      const double p = pos ? cell.pos_mm : cell.ori_deg;
-      const double sim = pos ? row.pos.mean : row.ori.mean;
-      const double lo = Quantile(v, 0.05), mid = Quantile(v, 0.5), hi = Quantile(v, 0.95);
-      const bool inside = p >= lo && p <= hi, ok = inside || Within2x(sim, p);
-      ++cells, met += ok;
-      md << "| " << b.experiment << " " << b.law << " | " << (pos ? "pos (mm)" : "ori (deg)") << " | " << Fixed(p, 4)
-         << " | " << Fixed(sim, 4) << " | " << Fixed(lo, 4) << " | " << Fixed(mid, 4) << " | " << Fixed(hi, 4) << " | "
-         << (inside ? "yes" : "no") << " | " << (ok ? "✓" : "✗") << " |\n";
-    }
-  }
-  int faults = 0, ringing = 0, stalled = 0, unfinished = 0, runs_in_all = 0;
-  for (const HumanBand& b : bands)
-    faults += b.faults, ringing += b.ringing, stalled += b.stalled, unfinished += b.unfinished,
-        runs_in_all += static_cast<int>(b.pos_mm.size()) + b.faults;
-  md << "\n**Predicted cells within 2× of the paper or inside their human-range band: " << met << " of " << cells
-     << ".** Runs of the study that faulted: " << faults << "; that rang: " << ringing << ". Runs whose hand did not "
-     << "finish its script within the run: " << unfinished << " of " << runs_in_all;
-  if (unfinished > 0)
-    md << ", " << stalled << " of them because its script's clock stalled (the hand waiting for a tool that lags it "
-          "by its lead limit, to the run's cap); their errors are over the part of the motion they made";
-  md << ".\n\n";
-}
 
 }  // namespace
 
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
-                    const std::atomic<bool>* stop, std::ostream& log, bool figures) {
+                    const std::atomic<bool>* stop, std::ostream& log, bool figures, const PosteriorRun& posterior) {
   const std::string paper_dir = SourceDir() + "/scenarios/paper";
   const PaperValues paper = ReadPaperValues(PaperValuesPath());
   fs::create_directories(out_dir);
+  if (posterior.run) {
+    RunPosterior(paper_dir, ReadPosteriorStudy(paper_dir + "/posterior.yaml"), jobs, out_dir + "/posterior",
+                 posterior.resume, posterior.shard, progress, stop, log);
+    if (posterior.shard.count > 1 || (stop && stop->load())) return true;
+  }
+  const std::string people = fs::exists(out_dir + "/posterior/people.csv")
+                                 ? out_dir + "/posterior/people.csv"
+                                 : SourceDir() + "/results/posterior/people.csv";
   // The renders rerun the scenarios, as processes of their own, while the tables run.
   std::unique_ptr<PaperFigures> renders;
   std::string render_error;
@@ -436,10 +404,6 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
                                             ReadingSets(paper_dir, r)));
     runs.faults += readings.back().second.faults;
   }
-  const int people = 32;
-  std::vector<HumanBand> bands;
-  if (!(stop && stop->load())) bands = RunHumanRange(paper_dir, people, jobs, out_dir + "/human_range", progress, stop, log);
-  for (const HumanBand& b : bands) runs.faults += b.faults;
 
   FigureFiles figs;
   if (renders && !(stop && stop->load())) {
@@ -469,7 +433,15 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
     readings.insert(readings.begin(), {PaperReadings().front(), runs});
     WriteReadings(md, paper, paper_dir, readings);
   }
-  if (!bands.empty()) WriteHumanRange(md, paper, bands, runs, people);
+  {
+    std::map<std::string, double> fit_cells;  // the tables' cells, as the posterior names them
+    for (const auto& [experiment, rows] : runs.rows)
+      for (const auto& [law, row] : rows) {
+        fit_cells[experiment + "/" + law + "/pos"] = row.pos.mean;
+        fit_cells[experiment + "/" + law + "/ori"] = row.ori.mean;
+      }
+    WritePosterior(md, paper_dir, paper, people, fit_cells);
+  }
   WriteCalibration(md, paper_dir);
   WriteLedger(md, paper_dir);
   WriteSensitivity(md, paper_dir, out_dir, figures && render_error.empty(), log);

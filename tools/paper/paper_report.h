@@ -17,8 +17,17 @@ namespace vfsim {
 // a fault. Throws RenderError after writing the report if this machine could
 // not render. The renders run this program again as `vfsim render`
 // (/proc/self/exe): the figures need the calling program to be vfsim.
+// With `posterior`, the prediction bands' study (scenarios/paper/posterior.yaml)
+// runs first into out_dir/posterior/ (resumed if `resume`; with a shard of
+// several, only that shard runs and no report is written); without it the
+// report reads the committed results/posterior/people.csv.
+struct PosteriorRun {
+  bool run = false, resume = false;
+  Shard shard;
+};
 bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progress,
-                    const std::atomic<bool>* stop, std::ostream& log, bool figures = true);
+                    const std::atomic<bool>* stop, std::ostream& log, bool figures = true,
+                    const PosteriorRun& posterior = {});
 
 // REPORT.md's calibration section: the committed fit (paper_dir/fitted.yaml)
 // and the cross-checks beside it, values and residuals.

@@ -215,67 +215,38 @@ namespace {
 constexpr double kLongest = 4;  // the human range's runs: at most this many times the paper's, at the person's pace
 }  // namespace
 
-std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, int jobs, const std::string& out_dir,
-                                     bool progress, const std::atomic<bool>* stop, std::ostream& log) {
-  SweepOptions options;
-  options.jobs = jobs;
-  options.existing = ExistingOutput::kForce;
-  options.progress = options.tty = progress;
-  options.stop = stop;
-  Design design;
-  design.samples = samples;
-  design.kind = "lhs";
-  design.seed = 1;
-  for (const HumanRangeDoc& h : HumanRanges(ScenarioSchema())) design.bounds.push_back({h.key, h.lo, h.hi});
-  std::vector<HumanBand> bands;
-  for (const PaperGroup& g : PaperMatrix()) {
-    if (!g.table || g.law == "none") continue;  // the predicted rows
-    log << "human range: " << g.experiment << ", " << g.law << " (" << samples << " people)\n";
-    SweepSpec spec;
-    spec.file = paper_dir + "/" + g.file;
-    spec.recorded_file = "scenarios/paper/" + g.file;
-    spec.name = g.law;
-    spec.sets = {"record.ticks=false"};
-    spec.design = design;
-    spec.trials = 1;
-    // Each person makes the whole motion, and the hold after it at their own
-    // pace: the run ends hold / pace after their script has finished (a fixed
-    // duration_s cut the slower third of the range off mid-script; duration_s
-    // / pace still cut off the people whose grip could not push the tool at
-    // their pace, who wait for it), and lasts at most kLongest times the
-    // paper's run at their pace.
-    const Scenario base = LoadScenario(spec.file, spec.name, spec.sets);
-    if (!base.hand) throw std::logic_error(spec.file + ": the human range needs a hand");
-    const double hold_s = std::max(0.0, base.duration_s - ScriptDuration(base.hand->script));
-    spec.derive = [&base, hold_s, &design](const SweepPoint& p) {
-      // The design's values are the point's last ones, in the bounds' order.
-      const std::size_t first = p.values.size() - design.bounds.size();
-      for (std::size_t k = 0; k < design.bounds.size(); ++k)
-        if (design.bounds[k].key == "hand.pace") {
-          const double pace = std::stod(p.values[first + k]);
-          return std::vector<Override>{
-              {"(the human-range study)", "duration_s=" + ShortestDecimal(kLongest * base.duration_s / pace)},
-              {"(the human-range study)", "loop.stop_after_script_s=" + ShortestDecimal(hold_s / pace)}};
-        }
-      throw std::logic_error("the human range has no hand.pace");
-    };
-    const SweepResult result = RunSweep(spec, options, out_dir + "/" + g.dir);
-    HumanBand b{g.experiment, g.law, {}, {}, 0, 0, 0, 0};
-    for (const SweepRun& r : result.runs) {
-      if (!r.ran || r.outcome.result.status != RunStatus::kCompleted) {
-        ++b.faults;
-        continue;
-      }
-      b.pos_mm.push_back(r.outcome.metrics.mean_pos_mm());
-      b.ori_deg.push_back(r.outcome.metrics.mean_ori_deg());
-      b.ringing += r.outcome.result.safety.ring.rings;
-      b.stalled += r.outcome.result.hand_script_stalled();
-      b.unfinished += !r.outcome.result.hand_script_finished();
-    }
-    bands.push_back(std::move(b));
-  }
-  return bands;
+SweepSpec PeopleSpec(const std::string& paper_dir, const PaperGroup& g, const Design& design) {
+  SweepSpec spec;
+  spec.file = paper_dir + "/" + g.file;
+  spec.recorded_file = "scenarios/paper/" + g.file;
+  spec.name = g.law;
+  spec.sets = {"record.ticks=false"};
+  spec.design = design;
+  spec.trials = 1;
+  // Each person makes the whole motion, and the hold after it at their own
+  // pace: the run ends hold / pace after their script has finished (a fixed
+  // duration_s cut the slower third of the range off mid-script; duration_s
+  // / pace still cut off the people whose grip could not push the tool at
+  // their pace, who wait for it), and lasts at most kLongest times the
+  // paper's run at their pace. A design without hand.pace runs at pace 1.
+  const Scenario base = LoadScenario(spec.file, spec.name, spec.sets, {});
+  if (!base.hand) throw std::logic_error(spec.file + ": a study of people needs a hand");
+  const double duration_s = base.duration_s;
+  const double hold_s = std::max(0.0, duration_s - ScriptDuration(base.hand->script));
+  int pace_at = -1;
+  for (std::size_t k = 0; k < design.bounds.size(); ++k)
+    if (design.bounds[k].key == "hand.pace") pace_at = static_cast<int>(k);
+  const std::size_t n_bounds = design.bounds.size();
+  spec.derive = [duration_s, hold_s, pace_at, n_bounds](const SweepPoint& p) {
+    // The design's values are the point's last ones, in the bounds' order.
+    const double pace = pace_at < 0 ? 1.0 : std::stod(p.values[p.values.size() - n_bounds + static_cast<std::size_t>(pace_at)]);
+    return std::vector<Override>{
+        {"(a study of people)", "duration_s=" + ShortestDecimal(kLongest * duration_s / pace)},
+        {"(a study of people)", "loop.stop_after_script_s=" + ShortestDecimal(hold_s / pace)}};
+  };
+  return spec;
 }
+
 
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;

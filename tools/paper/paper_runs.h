@@ -76,18 +76,11 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
 // The row of a group's runs.
 PaperRow Summarise(const std::vector<SweepRun>& runs);
 
-// The predicted rows over the documented human range of the hand: a seeded
-// Latin hypercube of every hand parameter with a human range (the scenario
-// schema's), `samples` points, one trial each, the rest of the scenario as
-// fitted. Each predicted cell's spread over the people the ranges allow.
-struct HumanBand {
-  std::string experiment, law;
-  std::vector<double> pos_mm, ori_deg;  // each sample's mean error
-  int faults = 0, ringing = 0;
-  int stalled = 0, unfinished = 0;  // samples whose hand's script stalled; that did not finish it (stalled or not)
-};
-std::vector<HumanBand> RunHumanRange(const std::string& paper_dir, int samples, int jobs, const std::string& out_dir,
-                                     bool progress, const std::atomic<bool>* stop, std::ostream& log);
+// A table group's runs over a design of people (the hand's values): one
+// trial each, as long as the person's pace makes the whole motion, then the
+// paper's hold at that pace (at most 4 times the paper's run).
+SweepSpec PeopleSpec(const std::string& paper_dir, const PaperGroup& group, const Design& design);
+
 // The q-quantile (0..1) of v, linearly interpolated.
 double Quantile(std::vector<double> v, double q);
 

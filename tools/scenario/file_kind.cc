@@ -8,7 +8,7 @@ namespace vfsim {
 namespace {
 
 constexpr FileKind kKinds[] = {FileKind::kScenario, FileKind::kCalibration, FileKind::kFit, FileKind::kPaperValues,
-                               FileKind::kLedger};
+                               FileKind::kLedger, FileKind::kPosterior};
 
 // What reads a file of this kind.
 const char* ReadBy(FileKind kind) {
@@ -18,6 +18,7 @@ const char* ReadBy(FileKind kind) {
     case FileKind::kFit: return "a scenario's `calibration: {file, experiment}`";
     case FileKind::kPaperValues: return "a calibration file's `paper_values:`";
     case FileKind::kLedger: return "`vfsim reproduce` (REPORT.md's ledger)";
+    case FileKind::kPosterior: return "`vfsim reproduce --posterior`";
   }
   return "?";
 }
@@ -31,6 +32,7 @@ const char* ToString(FileKind kind) {
     case FileKind::kFit: return "fit";
     case FileKind::kPaperValues: return "paper_values";
     case FileKind::kLedger: return "ledger";
+    case FileKind::kPosterior: return "posterior";
   }
   return "?";
 }

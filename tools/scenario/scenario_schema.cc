@@ -374,7 +374,7 @@ void SerializeRobotNames(Archive* a, RobotNames* n) {
 
 void Serialize(Archive* a, ScenarioFields* s) {
   a->Choice("kind", &s->kind, {"scenario"},
-            "what the file is; may be left out (vfsim's other files say theirs: calibration, fit, paper_values, ledger)");
+            "what the file is; may be left out (vfsim's other files say theirs: calibration, fit, paper_values, ledger, posterior)");
   a->External("calibration", "a fit's values: `{file, experiment}` (see above)",
               R"({"type": "object", "properties": {"file": {"type": "string"}, "experiment": {"type": "string"}},
                   "required": ["file", "experiment"], "additionalProperties": false})");

@@ -183,6 +183,22 @@ void CollectHuman(const FieldDoc& f, const std::string& path, std::vector<HumanR
 
 }  // namespace
 
+const FieldDoc* FieldAt(const FieldDoc& root, const std::string& dotted) {
+  const FieldDoc* at = &root;
+  std::size_t from = 0;
+  while (at) {
+    const std::size_t dot = dotted.find('.', from);
+    const std::string part = dotted.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    const FieldDoc* next = nullptr;
+    for (const FieldDoc& c : at->children)
+      if (c.key == part) next = &c;
+    at = next;
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
+  return at;
+}
+
 std::vector<HumanRangeDoc> HumanRanges(const FieldDoc& root) {
   std::vector<HumanRangeDoc> out;
   CollectHuman(root, "", &out);
@@ -467,9 +483,9 @@ std::string SchemaJson(const FieldDoc& root) {
         // vfsim's other files under scenarios/, each saying its kind: their
         // own formats (scenarios/README.md), not a scenario's.
         {{"type", "object"},
-         {"description", "another vfsim file: a calibration file, a fit, a paper's values or a ledger (scenarios/README.md)"},
+         {"description", "another vfsim file: a calibration file, a fit, a paper's values, a ledger or a posterior study (scenarios/README.md)"},
          {"required", {"kind"}},
-         {"properties", {{"kind", {{"enum", {"calibration", "fit", "paper_values", "ledger"}}}}}}}}}};
+         {"properties", {{"kind", {{"enum", {"calibration", "fit", "paper_values", "ledger", "posterior"}}}}}}}}}};
   return doc.dump(2) + "\n";
 }
 

@@ -78,7 +78,7 @@ class Archive {
   virtual void External(const char* key, const char* doc, const char* shape) = 0;
   // The documented human range of the number just declared as `key` (a hand
   // parameter), in the file's unit, and where it comes from: what the paper
-  // protocol lets a fit use and what the human-range study samples. Only the
+  // protocol lets a fit use and what the posterior study samples. Only the
   // documentation records it.
   virtual void HumanRange(const char* /*key*/, double /*lo*/, double /*hi*/, const char* /*basis*/) {}
 
@@ -175,6 +175,9 @@ struct FieldDoc {
   double human_lo = 0, human_hi = 0;
   std::string human_basis;
 };
+
+// The field at a dotted key below `root` ("hand.effort.bias_N"), or null.
+const FieldDoc* FieldAt(const FieldDoc& root, const std::string& dotted);
 
 // A documented human range, by its dotted key.
 struct HumanRangeDoc {

@@ -70,6 +70,7 @@ struct Options {
   vfsim::PlotRequest plot;
   std::string reproduce_dir = vfsim::SourceDir() + "/results";
   bool no_figures = false;
+  bool posterior = false;  // reproduce: run the prediction bands' study first
   std::string calibration_file, calibration_dir = "calibration";
   bool write_fit = false;
   int calibrate_jobs = Cores();
@@ -251,7 +252,16 @@ CLI::App* AddReproduce(CLI::App* app, Options* o) {
       ->check(CLI::Range(vfsim::kReportTrials, 1000))
       ->capture_default_str();
   reproduce->add_flag("--no-figures", o->no_figures, "tables only: no figures, renders or videos (no OSMesa needed)");
-  reproduce->footer("Example:\n  vfsim reproduce -j 2          # writes results/REPORT.md and one folder per experiment");
+  CLI::Option* posterior = reproduce->add_flag(
+      "--posterior", o->posterior,
+      "first run the prediction bands' study (scenarios/paper/posterior.yaml) into -o's posterior/; without it the "
+      "report reads the committed results/posterior/people.csv");
+  reproduce->add_flag("--resume", o->resume, "with --posterior: keep the study's runs that completed")->needs(posterior);
+  reproduce->add_option("--shard", o->shard, "with --posterior: run share K of N of the study's people, and no report; "
+                                             "then one run with --resume (no --shard) gathers them")
+      ->needs(posterior);
+  reproduce->footer("Examples:\n  vfsim reproduce -j 2          # writes results/REPORT.md and one folder per experiment\n"
+                    "  vfsim reproduce -j 2 --posterior --resume   # the conditioned bands too (about 10 minutes)");
   return reproduce;
 }
 
@@ -480,7 +490,7 @@ int Main(int argc, char** argv) {
     if (*schema) return Schema(o);
     if (*reproduce)
       return vfsim::ReproducePaper(o.reproduce_dir, o.reproduce_trials, o.jobs, o.tty, &g_stop, std::cout,
-                                   !o.no_figures)
+                                   !o.no_figures, {o.posterior, o.resume, vfsim::ParseShard(o.shard)})
                  ? kOk
                  : kFault;
   } catch (const vfsim::InputError& e) {

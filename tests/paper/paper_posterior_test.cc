@@ -1,0 +1,108 @@
+// The prediction bands conditioned on the None rows (tools/paper/paper_posterior.h):
+// who is kept, that people.csv is read back as written and is refused as
+// stale once its inputs change, and that a study run in two shards and then
+// gathered with --resume is the study run at once.
+#include "tools/paper/paper_posterior.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/source_tree.h"
+#include "tools/paper/paper_runs.h"
+
+namespace vfsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDir = vfsim::testing::SourceTree() + "/scenarios/paper";
+
+const PaperValues& Paper() {
+  static const PaperValues paper = ReadPaperValues(kDir + "/paper_values.yaml");
+  return paper;
+}
+
+// A person whose None cells are the paper's times `factor`.
+Person AtFactor(double factor) {
+  Person p;
+  p.variant = "documented";
+  for (const std::string& cell : PosteriorCells()) p.cells[cell] = 1;
+  p.cells["translational/none/pos"] = factor * Paper().table1.at("none").pos_mm;
+  p.cells["translational/none/ori"] = Paper().table1.at("none").ori_deg / factor;
+  p.cells["pivot/none/pos"] = Paper().table2.at("none").pos_mm;
+  p.cells["pivot/none/ori"] = Paper().table2.at("none").ori_deg;
+  return p;
+}
+
+TEST(Posterior, KeepsThePeopleWhoseNoneCellsAreWithinTheToleranceEitherWay) {
+  EXPECT_TRUE(KeptBy(AtFactor(2.4), Paper(), 2.5));
+  EXPECT_FALSE(KeptBy(AtFactor(2.6), Paper(), 2.5));
+  EXPECT_TRUE(KeptBy(AtFactor(1), Paper(), 1.01));
+  Person faulted = AtFactor(1);
+  faulted.cells.erase("pivot/none/ori");  // the run faulted: nothing to condition on
+  EXPECT_FALSE(KeptBy(faulted, Paper(), 2.5));
+  Person predicted_off = AtFactor(1);
+  predicted_off.cells["pivot/autonomous/pos"] = 1e6;  // a predicted cell never decides
+  EXPECT_TRUE(KeptBy(predicted_off, Paper(), 2.5));
+}
+
+TEST(Posterior, TheStudyFileStatesItsToleranceAndWhy) {
+  const PosteriorStudy s = ReadPosteriorStudy(kDir + "/posterior.yaml");
+  EXPECT_GE(s.draws, 256);
+  EXPECT_GT(s.tolerance, 1);
+  EXPECT_FALSE(s.tolerance_basis.empty());
+  EXPECT_FALSE(s.uncited.empty());
+}
+
+// Two shards of a small study, then one run with resume that runs nothing
+// new and writes people.csv: the same people, cells and keeps as the study
+// run at once; the report reads it, and calls it stale once an input differs.
+TEST(Posterior, TwoShardsGatheredAreTheStudyRunAtOnceAndAStaleOneIsSaidSo) {
+  PosteriorStudy study = ReadPosteriorStudy(kDir + "/posterior.yaml");
+  study.draws = 8;
+  study.uncited.clear();  // the documented ranges only
+  const std::string base = ::testing::TempDir() + "/vfsim_posterior";
+  fs::remove_all(base);
+  std::ostringstream log;
+  const std::vector<Person> once = RunPosterior(kDir, study, 2, base + "/once", false, {}, false, nullptr, log);
+  ASSERT_EQ(once.size(), 8u);
+  EXPECT_TRUE(RunPosterior(kDir, study, 2, base + "/sharded", true, Shard{0, 2}, false, nullptr, log).empty());
+  EXPECT_FALSE(fs::exists(base + "/sharded/people.csv")) << "a shard writes no people.csv";
+  EXPECT_TRUE(RunPosterior(kDir, study, 2, base + "/sharded", true, Shard{1, 2}, false, nullptr, log).empty());
+  const std::vector<Person> gathered = RunPosterior(kDir, study, 2, base + "/sharded", true, {}, false, nullptr, log);
+  ASSERT_EQ(gathered.size(), once.size());
+  for (std::size_t i = 0; i < once.size(); ++i) {
+    EXPECT_EQ(gathered[i].values, once[i].values) << i;
+    EXPECT_EQ(gathered[i].cells, once[i].cells) << i;
+    EXPECT_EQ(gathered[i].kept, once[i].kept) << i;
+    EXPECT_EQ(once[i].cells.size(), PosteriorCells().size()) << "every row ran for person " << i;
+  }
+  std::string inputs, made_by;
+  const std::vector<Person> read = ReadPeople(base + "/once/people.csv", &inputs, &made_by);
+  ASSERT_EQ(read.size(), once.size());
+  EXPECT_EQ(inputs, PosteriorInputsHash(kDir));
+  for (std::size_t i = 0; i < once.size(); ++i) {
+    EXPECT_EQ(read[i].kept, once[i].kept);
+    for (const auto& [cell, v] : once[i].cells) EXPECT_NEAR(read[i].cells.at(cell), v, 1e-12 * std::abs(v)) << cell;
+  }
+  std::ostringstream fresh;
+  WritePosterior(fresh, kDir, Paper(), base + "/once/people.csv");
+  EXPECT_EQ(fresh.str().find("Stale"), std::string::npos);
+  EXPECT_NE(fresh.str().find("people kept"), std::string::npos);
+  // The same people.csv with another inputs line: said to be stale.
+  std::ifstream in(base + "/once/people.csv");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string changed = text.str();
+  changed.replace(changed.find("# inputs ") + 9, 4, "0000");
+  std::ofstream(base + "/stale.csv") << changed;
+  std::ostringstream stale;
+  WritePosterior(stale, kDir, Paper(), base + "/stale.csv");
+  EXPECT_NE(stale.str().find("**Stale:**"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vfsim
