@@ -91,6 +91,7 @@ TEST(Posterior, TwoShardsGatheredAreTheStudyRunAtOnceAndAStaleOneIsSaidSo) {
   std::ostringstream fresh;
   WritePosterior(fresh, kDir, Paper(), base + "/once/people.csv");
   EXPECT_EQ(fresh.str().find("Stale"), std::string::npos);
+  EXPECT_EQ(fresh.str().find("Made by another build"), std::string::npos) << "made by this build";
   EXPECT_NE(fresh.str().find("people kept"), std::string::npos);
   // The same people.csv with another inputs line: said to be stale.
   std::ifstream in(base + "/once/people.csv");

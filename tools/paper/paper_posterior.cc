@@ -286,6 +286,9 @@ void WritePosterior(std::ostream& md, const std::string& paper_dir, const PaperV
     md << "**Stale:** `" << fs::path(people_csv).filename().string()
        << "` was made from another study file, fit or scenarios than these; rerun `vfsim reproduce --posterior`. "
           "The bands below are of those.\n\n";
+  if (made_by != GitCommit())
+    md << "**Made by another build:** vfsim " << made_by << ", not this one (" << GitCommit()
+       << "); its runs may not be this code's. Rerun `vfsim reproduce --posterior` to refresh it.\n\n";
   md << "People drawn from the hand's documented human ranges (a Latin hypercube, `scenarios/paper/posterior.yaml`), "
         "each person's six table rows run once at the fit's robot and sensor; a person is kept whose four None cells "
         "are each within a factor "
