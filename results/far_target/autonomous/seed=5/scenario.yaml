@@ -23,7 +23,8 @@ fixture:
       name: l1
   boundaries:
     []
-  error_angle: full
+  error_angle: half
+  orientation_error: projected
   bound:
     pos_mm: 10
     ori_deg: 10
@@ -35,7 +36,7 @@ control:
   c_U_angular: 0.5
   c_V: 0
   k_d: 0.9
-  manual_coupling: per_block
+  manual_coupling: coupled
   manual_error_units: si
   k_V: 5
   deadband:
@@ -73,7 +74,7 @@ hand:
     max_lead_mm: 100
     max_lead_deg: 20
     wrist_share: 0.8
-    bias_N: 6.585837083257426
+    bias_N: 5.489440301792908
     bias_direction: [-0, -0, -1]
   perception:
     threshold_mm: 10
@@ -94,7 +95,7 @@ sensor:
   gravity_compensation: true
 servo:
   bandwidth_hz: 120
-  integral_corner_hz: 18.934898347148817
+  integral_corner_hz: 4.5621336389978335
   velocity_scale_error: 0
   velocity_offset_fraction: 0
 loop:
