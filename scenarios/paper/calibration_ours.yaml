@@ -26,7 +26,7 @@ fixed:
     basis: "the PA10's bus cycle (nominally 2 ms) plus one 5 ms cycle of the 200 Hz LabVIEW-RT loop: 7 ms = 10.8 steps at 1538 Hz"
   - key: servo.bandwidth_hz
     value: 120
-    basis: "not published, and no cell depends on it once the integrator's gain is fitted (the None rows fix k_i = k_p 2 pi corner, not k_p: 150 Hz and 185 Hz along the fit's valley give the 12 cells to 4 digits); 120 Hz makes each joint's loop well damped on its inertia with the fitted corner (zeta = sqrt(bandwidth / corner) / 2 = 1.26 at 19 Hz)"
+    basis: "not published, and no cell depends on it once the integrator's gain is fitted (the None rows fix k_i = k_p 2 pi corner, not k_p: 150 Hz and 185 Hz along the fit's valley give the 12 cells to 4 digits); 120 Hz makes each joint's loop well damped on its inertia with any corner the fit may choose (zeta = sqrt(bandwidth / corner) / 2 >= 0.77 up to its 50 Hz bound)"
 knobs:
   # The velocity loop's integrator corner (k_i = k_p 2 pi corner, k_p =
   # M_jj 2 pi bandwidth): not published. It is what the None rows fix: the

@@ -265,9 +265,10 @@ void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& 
     held_evidence += f.holds && f.by_construction.empty();
   }
   md << "## The paper's findings (Sec. 5–6)\n\n"
-     << "**" << held_evidence << " of the " << evidence << " findings that are evidence hold; "
-     << findings.size() - evidence << " more hold by construction** (marked ◇: they hold by how the law or the "
-        "set-up is written, whatever the simulation does, the reason beside each, and are not counted as evidence; "
+     << "**" << held_evidence << " of the " << evidence << " findings that are evidence hold**; "
+     << findings.size() - evidence << " more are findings by construction (marked ◇: they hold by how the law or "
+        "the set-up is written, whatever the simulation does, the reason beside each, and are not counted as "
+        "evidence; "
      << held - held_evidence << " of them held). Every sentence of Sec. 5 and 6 that states a number, "
         "a ratio, an ordering, a shape or a comparison is a finding (`tools/paper/paper_findings.cc`; the sentences "
         "read and left out, and why, in `scenarios/paper/README.md`). Each is tested in `tests/paper/` with the same "
