@@ -11,7 +11,9 @@
 #include <sstream>
 
 #include "tests/source_tree.h"
+#include "tools/paper/paper_ledger.h"
 #include "tools/paper/paper_runs.h"
+#include "tools/scenario/scenario_reader.h"
 
 namespace vfsim {
 namespace {
@@ -55,6 +57,74 @@ TEST(Posterior, TheStudyFileStatesItsToleranceAndWhy) {
   EXPECT_GT(s.tolerance, 1);
   EXPECT_FALSE(s.tolerance_basis.empty());
   EXPECT_FALSE(s.uncited.empty());
+}
+
+// A bad study file is refused at load, naming the file, the line, the key and
+// what is allowed, as a bad scenario is.
+TEST(Posterior, ABadStudyFileIsRefusedNamingFileLineKeyAndTheAllowedValues) {
+  const std::string dir = ::testing::TempDir() + "/vfsim_posterior_bad";
+  fs::create_directories(dir);
+  const auto refusal = [&](const std::string& text) {
+    std::ofstream(dir + "/study.yaml") << text;
+    try {
+      ReadPosteriorStudy(dir + "/study.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  const std::string ok = "kind: posterior\ntolerance: {factor: 2, basis: why}\n";
+  EXPECT_EQ(refusal(ok), "(accepted)");
+  struct Case {
+    std::string text, expect;
+  } cases[] = {
+      {"kind: posterior\n", "tolerance"},
+      {"kind: posterior\ntolerance: {factor: 0.5, basis: why}\n", "study.yaml:2: tolerance.factor: 0.5 is out of range"},
+      {"kind: posterior\ntolerance: {factor: 2}\n", "tolerance.basis"},
+      {ok + "draws: 4\n", "study.yaml:3: draws: 4 is out of range"},
+      {ok + "drawz: 300\n", "study.yaml:3: drawz: unknown key"},
+      {ok + "uncited: {keys: [hand.effort.wrist_shar]}\n",
+       "study.yaml:3: uncited.keys: 'hand.effort.wrist_shar' is not a documented human range"},
+      {"kind: ledger\nvalues: []\n", "kind: ledger: this is a ledger file"},
+  };
+  for (const Case& c : cases) {
+    const std::string got = refusal(c.text);
+    EXPECT_NE(got.find(c.expect), std::string::npos) << "got: " << got << "\nfor:\n" << c.text;
+    EXPECT_NE(got.find("(allowed: "), std::string::npos) << got;
+  }
+}
+
+// The ledger's file is checked as strictly (tools/paper/paper_ledger.h).
+TEST(Ledger, ABadLedgerIsRefusedNamingFileLineKeyAndTheAllowedValues) {
+  const std::string dir = ::testing::TempDir() + "/vfsim_ledger_bad";
+  fs::create_directories(dir);
+  const auto refusal = [&](const std::string& text) {
+    std::ofstream(dir + "/ledger.yaml") << text;
+    try {
+      ReadLedger(dir + "/ledger.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  const std::string head = "kind: ledger\nvalues:\n";
+  EXPECT_EQ(refusal(head + "  - {key: a.b, class: ours, source: why}\n"), "(accepted)");
+  struct Case {
+    std::string text, expect;
+  } cases[] = {
+      {head + "  - {key: a.b, class: fitted, source: why}\n", "ledger.yaml:3: values[0].class: "},
+      {head + "  - {key: a.b, class: ours}\n", "values[0].source"},
+      {head + "  - {key: a.b, class: ours, source: why}\n  - {key: a.b, class: stated, source: why}\n",
+       "ledger.yaml:4: values[1].key: 'a.b' has an entry already"},
+      {head + "  - {key: a.b, class: ours, source: why, predicted_cell_in_view: true}\n",
+       "values[0].predicted_cell_in_view: true for a value that is not chosen"},
+      {head + "  - {key: a.b, class: ours, sauce: why}\n", "values[0].sauce: unknown key"},
+  };
+  for (const Case& c : cases) {
+    const std::string got = refusal(c.text);
+    EXPECT_NE(got.find(c.expect), std::string::npos) << "got: " << got << "\nfor:\n" << c.text;
+    EXPECT_NE(got.find("(allowed: "), std::string::npos) << got;
+  }
 }
 
 // Two shards of a small study, then one run with resume that runs nothing

@@ -93,18 +93,22 @@ Ledger ReadLedger(const std::string& path) {
   r.Skip("kind");
   std::set<std::string> seen;
   for (ScenarioReader& e : r.List("values")) {
+    // Every key read before any is required, so that a misspelled key is
+    // named as unknown rather than reported as the one it misspells.
     LedgerEntry v;
-    v.key = RequiredText(e, "key");
-    if (!seen.insert(v.key).second) e.Fail("key", "'" + v.key + "' has an entry already", "one entry per value");
+    v.key = e.Text("key", "");
     const std::string cls = e.Choice("class", "", {"stated", "published", "ours", "chosen"});
+    v.source = e.Text("source", "");
+    v.predicted_cell_in_view = e.Bool("predicted_cell_in_view", false);
+    e.Finish();
+    if (v.key.empty()) e.Fail("key", "missing", "a dotted scenario key");
+    if (!seen.insert(v.key).second) e.Fail("key", "'" + v.key + "' has an entry already", "one entry per value");
     if (cls.empty()) e.Fail("class", "missing", "stated, published, ours, chosen (fitted values come from the fit)");
     for (const auto& [c, name] : kLedgerClassNames)
       if (cls == name) v.cls = c;
-    v.source = RequiredText(e, "source");
-    v.predicted_cell_in_view = e.Bool("predicted_cell_in_view", false);
+    if (v.source.empty()) e.Fail("source", "missing", "the paper's sentence, the citation or the basis");
     if (v.predicted_cell_in_view && v.cls != LedgerClass::kChosen)
       e.Fail("predicted_cell_in_view", "true for a value that is not chosen", "false, or class: chosen");
-    e.Finish();
     l.entries.push_back(v);
   }
   r.Finish();
