@@ -61,17 +61,22 @@ TEST(Posterior, TheStudyFileStatesItsToleranceAndWhy) {
 
 // A bad study file is refused at load, naming the file, the line, the key and
 // what is allowed, as a bad scenario is.
+// What `read` says of a file holding `text` (its InputError), or "(accepted)".
+template <typename Read>
+std::string Refusal(const std::string& file, const std::string& text, Read read) {
+  fs::create_directories(fs::path(file).parent_path());
+  std::ofstream(file) << text;
+  try {
+    read(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
 TEST(Posterior, ABadStudyFileIsRefusedNamingFileLineKeyAndTheAllowedValues) {
-  const std::string dir = ::testing::TempDir() + "/vfsim_posterior_bad";
-  fs::create_directories(dir);
-  const auto refusal = [&](const std::string& text) {
-    std::ofstream(dir + "/study.yaml") << text;
-    try {
-      ReadPosteriorStudy(dir + "/study.yaml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(accepted)");
+  const auto refusal = [](const std::string& text) {
+    return Refusal(::testing::TempDir() + "/vfsim_posterior_bad/study.yaml", text, ReadPosteriorStudy);
   };
   const std::string ok = "kind: posterior\ntolerance: {factor: 2, basis: why}\n";
   EXPECT_EQ(refusal(ok), "(accepted)");
@@ -96,16 +101,8 @@ TEST(Posterior, ABadStudyFileIsRefusedNamingFileLineKeyAndTheAllowedValues) {
 
 // The ledger's file is checked as strictly (tools/paper/paper_ledger.h).
 TEST(Ledger, ABadLedgerIsRefusedNamingFileLineKeyAndTheAllowedValues) {
-  const std::string dir = ::testing::TempDir() + "/vfsim_ledger_bad";
-  fs::create_directories(dir);
-  const auto refusal = [&](const std::string& text) {
-    std::ofstream(dir + "/ledger.yaml") << text;
-    try {
-      ReadLedger(dir + "/ledger.yaml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(accepted)");
+  const auto refusal = [](const std::string& text) {
+    return Refusal(::testing::TempDir() + "/vfsim_ledger_bad/ledger.yaml", text, ReadLedger);
   };
   const std::string head = "kind: ledger\nvalues:\n";
   EXPECT_EQ(refusal(head + "  - {key: a.b, class: ours, source: why}\n"), "(accepted)");

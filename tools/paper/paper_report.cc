@@ -11,6 +11,7 @@
 #include "tools/experiment/sensitivity.h"
 #include "tools/experiment/stats.h"
 #include "tools/experiment/sweep.h"
+#include "tools/scenario/scenario_reader.h"
 #include "tools/scenario/text_file.h"
 #include "tools/scenario/build_info.h"
 
@@ -20,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace vfsim {
@@ -144,7 +146,18 @@ void WriteFitFile(std::ostream& md, const std::string& path, const YAML::Node& c
   md << "\n";
 }
 
-}  // namespace
+// The findings that are evidence and those by construction, and how many of each hold.
+struct FindingCount {
+  int evidence = 0, evidence_held = 0, construction = 0, construction_held = 0;
+};
+FindingCount CountFindings(const std::vector<Finding>& findings) {
+  FindingCount c;
+  for (const Finding& f : findings) {
+    (f.by_construction.empty() ? c.evidence : c.construction) += 1;
+    (f.by_construction.empty() ? c.evidence_held : c.construction_held) += f.holds;
+  }
+  return c;
+}
 
 // Each reading of the paper's equations beside the others: its reading, its
 // fit's free values against the None cells they are fitted on, and what the
@@ -160,12 +173,22 @@ void WriteReadings(std::ostream& md, const PaperValues& paper, const std::string
         "Table II | manual pos / ori, Table I | Table II | autonomous pos / ori, Table I | Table II | predicted "
         "within 2× | findings held (evidence) | by construction |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  // What the scenarios themselves say of each key another reading reads otherwise.
+  std::string own;
+  {
+    const YAML::Node resolved = LoadScenario(paper_dir + "/pivot.yaml", "none", {}, {}).resolved;
+    std::set<std::string> keys;
+    for (const auto& [reading, runs] : readings)
+      if (!reading.dir.empty())
+        for (const CalibrationReading& g : LoadCalibration(paper_dir + "/" + reading.calibration).reading)
+          if (keys.insert(g.key).second)
+            own += (own.empty() ? "" : ", ") + ("`" + g.key + ": " + NodeAt(resolved, g.key).Scalar() + "`");
+  }
   for (const auto& [reading, runs] : readings) {
     const Calibration cal = LoadCalibration(paper_dir + "/" + reading.calibration);
     std::string how;
     for (const CalibrationReading& g : cal.reading) how += (how.empty() ? "" : ", ") + ("`" + g.key + ": " + g.value + "`");
-    if (how.empty()) how = "as written (the scenarios' own: `fixture.orientation_error: projected`, "
-                           "`fixture.error_angle: half`, `control.manual_coupling: coupled`)";
+    if (how.empty()) how = "as written (the scenarios' own: " + own + ")";
     const FitFile fit = ReadFit(cal.output);
     const std::size_t fitted = fit.parameters.size(), chosen = fit.chosen.size();
     md << "| " << reading.name << " | " << how << " | `" << fs::path(cal.output).filename().string()
@@ -181,17 +204,15 @@ void WriteReadings(std::ostream& md, const PaperValues& paper, const std::string
         if (std::string(law) != "none")
           predicted += 2, within += Within2x(r.pos.mean, p.pos_mm) + Within2x(r.ori.mean, p.ori_deg);
       }
-    int evidence = 0, held = 0, construction = 0, construction_held = 0;
-    for (const Finding& f : PaperFindings(runs.sim, paper)) {
-      (f.by_construction.empty() ? evidence : construction) += 1;
-      (f.by_construction.empty() ? held : construction_held) += f.holds;
-    }
-    md << " " << within << " of " << predicted << " | " << held << " of " << evidence << " | " << construction_held
-       << " of " << construction << " |\n";
+    const FindingCount n = CountFindings(PaperFindings(runs.sim, paper));
+    md << " " << within << " of " << predicted << " | " << n.evidence_held << " of " << n.evidence << " | "
+       << n.construction_held << " of " << n.construction << " |\n";
   }
   md << "\nThe cells are sim/paper, mean over the seeds; the None cells are fitted, the rest predicted. A free "
         "value is one fitted or chosen on the None rows, and each reading fits the same ones; the ledger below counts the chosen values that are not.\n\n";
 }
+
+}  // namespace
 
 void WriteCalibration(std::ostream& md, const std::string& paper_dir) {
   md << "## Calibration\n\n"
@@ -258,18 +279,13 @@ void WriteKdSweep(std::ostream& md, const PaperValues& paper, PaperRuns& runs, c
 void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& runs, int trials,
                    const std::vector<std::pair<PaperReading, PaperRuns>>& others) {
   const std::vector<Finding> findings = PaperFindings(runs.sim, paper);
-  int held = 0, evidence = 0, held_evidence = 0;
-  for (const Finding& f : findings) {
-    held += f.holds;
-    evidence += f.by_construction.empty();
-    held_evidence += f.holds && f.by_construction.empty();
-  }
+  const FindingCount count = CountFindings(findings);
   md << "## The paper's findings (Sec. 5–6)\n\n"
-     << "**" << held_evidence << " of the " << evidence << " findings that are evidence hold**; "
-     << findings.size() - evidence << " more are findings by construction (marked ◇: they hold by how the law or "
+     << "**" << count.evidence_held << " of the " << count.evidence << " findings that are evidence hold**; "
+     << count.construction << " more are findings by construction (marked ◇: they hold by how the law or "
         "the set-up is written, whatever the simulation does, the reason beside each, and are not counted as "
         "evidence; "
-     << held - held_evidence << " of them held). Every sentence of Sec. 5 and 6 that states a number, "
+     << count.construction_held << " of them held). Every sentence of Sec. 5 and 6 that states a number, "
         "a ratio, an ordering, a shape or a comparison is a finding (`tools/paper/paper_findings.cc`; the sentences "
         "read and left out, and why, in `scenarios/paper/README.md`). Each is tested in `tests/paper/` with the same "
         "band, and one that does not hold fails there, unless it is a deviation argued from evidence (`deviations` in "

@@ -166,19 +166,17 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
       for (const auto& [text, group] : runs.by_kd) {
         KdRun k;
         int n = 0;
+        std::vector<double> halve;  // never: infinite
         for (const SweepRun& r : group) {
           if (!r.ran) continue;
           ++n;
           k.first_mm += r.outcome.metrics.first_pos_mm, k.last_mm += r.outcome.metrics.last_pos_mm;
           k.mean_pos_mm += r.outcome.metrics.mean_pos_mm(), k.mean_ori_deg += r.outcome.metrics.mean_ori_deg();
+          halve.push_back(r.outcome.metrics.t_half_pos_s < 0 ? std::numeric_limits<double>::infinity()
+                                                             : r.outcome.metrics.t_half_pos_s);
         }
         if (n == 0) continue;
         k.first_mm /= n, k.last_mm /= n, k.mean_pos_mm /= n, k.mean_ori_deg /= n;
-        std::vector<double> halve;
-        for (const SweepRun& r : group)
-          if (r.ran)
-            halve.push_back(r.outcome.metrics.t_half_pos_s < 0 ? std::numeric_limits<double>::infinity()
-                                                               : r.outcome.metrics.t_half_pos_s);
         k.halve_s = Quantile(halve, 0.5);
         runs.sim.kd[std::stod(text)] = k;
       }
@@ -212,7 +210,7 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
 }
 
 namespace {
-constexpr double kLongest = 4;  // the human range's runs: at most this many times the paper's, at the person's pace
+constexpr double kLongest = 4;  // a study of people's runs: at most this many times the paper's, at the person's pace
 }  // namespace
 
 SweepSpec PeopleSpec(const std::string& paper_dir, const PaperGroup& g, const Design& design) {
