@@ -36,7 +36,7 @@ knobs:
 chosen:
   - key: control.c_V
     rows: [none, autonomous]
-    value: 0.01
+    value: 0.015
     among: [0.005, 0.01, 0.015, 0.025, 0.035, 0.05, 0.1]
     basis: "the lowest None-row objective of the seven, each refitted on the None rows"
 targets:

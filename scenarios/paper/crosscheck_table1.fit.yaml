@@ -2,17 +2,17 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/crosscheck_table1.yaml -j 2 --write
-objective: 0.9165398058130826
-evaluations: 56
+objective: 0.9363300985487086
+evaluations: 43
 shared:
   loop:
     command_delay_steps: 11
   servo:
     bandwidth_hz: 120
-    integral_corner_hz: 50
+    integral_corner_hz: 49.90431111756756
   hand:
     effort:
-      bias_N: 5.940033483035084
+      bias_N: 7.084918473431669
 experiments:
   translational:
     {}
@@ -21,14 +21,14 @@ experiments:
 parameters:
   - key: servo.integral_corner_hz
     experiment: ""
-    value: 50
+    value: 49.90431111756756
     min: 1
     max: 50
     at_bound: max
-    moves_targets_by: 0.0007120203171979428
+    moves_targets_by: 0.0007817589379454858
   - key: hand.effort.bias_N
     experiment: ""
-    value: 5.940033483035084
+    value: 7.084918473431669
     min: 0
     max: 8
     at_bound: no
@@ -38,18 +38,18 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 3.4172245122252667
-    sim_std: 0.004470877221724773
-    ratio: 0.5291295581160799
+    sim: 3.4296608366545787
+    sim_std: 0.01326047502075973
+    ratio: 0.531055222299492
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.6223176942299453
-    sim_std: 0.0016065335328327938
-    ratio: 2.044407668298112
+    sim: 0.6329006391921381
+    sim_std: 0.004945324444157692
+    ratio: 2.0791742417612946
     completed: true
 checks:
   - experiment: pivot
@@ -57,16 +57,16 @@ checks:
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 2.9980013876582827
-    sim_std: 0.007960484389483836
-    ratio: 0.9440145436294107
+    sim: 5.555634657523021
+    sim_std: 0.04974156604521086
+    ratio: 1.7493654063615534
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.096711644047744
-    sim_std: 0.0214672718953854
-    ratio: 0.8394569580204765
+    sim: 2.612597606024013
+    sim_std: 0.04489973395486965
+    ratio: 1.046001363664176
     completed: true

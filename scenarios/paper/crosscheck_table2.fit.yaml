@@ -2,17 +2,17 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/crosscheck_table2.yaml -j 2 --write
-objective: 1.5389709815434092e-05
-evaluations: 38
+objective: 6.512385168822631e-07
+evaluations: 49
 shared:
   loop:
     command_delay_steps: 11
   servo:
     bandwidth_hz: 120
-    integral_corner_hz: 4.637336337096485
+    integral_corner_hz: 4.614113769512512
   hand:
     effort:
-      bias_N: 5.340590110469503
+      bias_N: 4.241276770425356
 experiments:
   pivot:
     {}
@@ -21,13 +21,13 @@ experiments:
 parameters:
   - key: servo.integral_corner_hz
     experiment: ""
-    value: 4.637336337096485
+    value: 4.614113769512512
     min: 1
     max: 50
     at_bound: no
   - key: hand.effort.bias_N
     experiment: ""
-    value: 5.340590110469503
+    value: 4.241276770425356
     min: 0
     max: 8
     at_bound: no
@@ -37,18 +37,18 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.1683462447835646
-    sim_std: 0.024899058407304723
-    ratio: 0.99765295194394
+    sim: 3.1734638431376316
+    sim_std: 0.02100483857991461
+    ratio: 0.9992643879141103
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.489866145700663
-    sim_std: 0.02140378435473676
-    ratio: 0.9968635727672109
+    sim: 2.496872817285144
+    sim_std: 0.02637523643991774
+    ratio: 0.9996688222305098
     completed: true
 checks:
   - experiment: translational
@@ -56,16 +56,16 @@ checks:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 3.2170581020709155
-    sim_std: 0.004440147942102753
-    ratio: 0.49813540956782315
+    sim: 2.193405647813182
+    sim_std: 0.013328144240511817
+    ratio: 0.3396311120456446
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.6011756736474377
-    sim_std: 0.0015756941948987934
-    ratio: 1.9749529357668782
+    sim: 0.44969968498544377
+    sim_std: 0.006644854702547463
+    ratio: 1.4773314224226142
     completed: true

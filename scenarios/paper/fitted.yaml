@@ -2,17 +2,17 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/calibration.yaml -j 2 --write
-objective: 0.9447543184778376
-evaluations: 25
+objective: 0.9710741960456768
+evaluations: 58
 shared:
   loop:
     command_delay_steps: 11
   servo:
     bandwidth_hz: 120
-    integral_corner_hz: 4.5621336389978335
+    integral_corner_hz: 7.528231515958957
   hand:
     effort:
-      bias_N: 5.489440301792908
+      bias_N: 6.445205279668934
 experiments:
   translational:
     {}
@@ -21,13 +21,13 @@ experiments:
 parameters:
   - key: servo.integral_corner_hz
     experiment: ""
-    value: 4.5621336389978335
+    value: 7.528231515958957
     min: 1
     max: 50
     at_bound: no
   - key: hand.effort.bias_N
     experiment: ""
-    value: 5.489440301792908
+    value: 6.445205279668934
     min: 0
     max: 8
     at_bound: no
@@ -37,36 +37,36 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 3.3137558173674204
-    sim_std: 0.00482487893499941
-    ratio: 0.5131082681501689
+    sim: 3.2238704913938343
+    sim_std: 0.01426243285415466
+    ratio: 0.49919025291781527
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.6170682239390316
-    sim_std: 0.0015606733913666455
-    ratio: 2.0271623651085138
+    sim: 0.6072050840840713
+    sim_std: 0.005415855257039241
+    ratio: 1.9947604601973432
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.1652571542855723
-    sim_std: 0.023734859440519784
-    ratio: 0.996680255143766
+    sim: 3.3134837356571376
+    sim_std: 0.02045769300129765
+    ratio: 1.0433540322618355
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.5295276316182846
-    sim_std: 0.02235145154684359
-    ratio: 1.012742776001235
+    sim: 2.756874518331707
+    sim_std: 0.04215393690882231
+    ratio: 1.1037652713823547
     completed: true
 checks:
   []
@@ -75,7 +75,7 @@ chosen:
     rows:
       - none
       - autonomous
-    value: 0.01
+    value: 0.015
     among:
       - 0.005
       - 0.01

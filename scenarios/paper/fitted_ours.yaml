@@ -2,17 +2,17 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/calibration_ours.yaml -j 2 --write
-objective: 2.4023736476079725
-evaluations: 22
+objective: 2.680919446687444
+evaluations: 20
 shared:
   loop:
     command_delay_steps: 11
   servo:
     bandwidth_hz: 120
-    integral_corner_hz: 6.4006481578668435
+    integral_corner_hz: 5.264984428479813
   hand:
     effort:
-      bias_N: 3.757621588981535
+      bias_N: 4.1934273731094756
 experiments:
   translational:
     {}
@@ -21,13 +21,13 @@ experiments:
 parameters:
   - key: servo.integral_corner_hz
     experiment: ""
-    value: 6.4006481578668435
+    value: 5.264984428479813
     min: 1
     max: 50
     at_bound: no
   - key: hand.effort.bias_N
     experiment: ""
-    value: 3.757621588981535
+    value: 4.1934273731094756
     min: 0
     max: 8
     at_bound: no
@@ -37,36 +37,36 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 2.192564895765275
-    sim_std: 0.0030422623265100703
-    ratio: 0.3395009283957256
+    sim: 2.1487888350754973
+    sim_std: 0.012796077317053874
+    ratio: 0.3327225597032451
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.8653913117079297
-    sim_std: 0.004399262609684555
-    ratio: 2.842941234257325
+    sim: 0.8821925267598536
+    sim_std: 0.013234572433236684
+    ratio: 2.898135764651293
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 2.916716514781551
-    sim_std: 0.03550360601851793
-    ratio: 0.9184194580205147
+    sim: 2.797494403186471
+    sim_std: 0.016523798720137487
+    ratio: 0.8808786457542889
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 3.6137613546534064
-    sim_std: 0.027272389624216412
-    ratio: 1.4468356306415529
+    sim: 4.403841032167767
+    sim_std: 0.04988671654995347
+    ratio: 1.7631585187043148
     completed: true
 checks:
   []
@@ -75,7 +75,7 @@ chosen:
     rows:
       - none
       - autonomous
-    value: 0.01
+    value: 0.015
     among:
       - 0.005
       - 0.01

@@ -4,7 +4,7 @@
 # How the paper was read where it is vague: README.md. Robot, servo and
 # sensor values, and this experiment's hand, come from the fit (fitted.yaml).
 base:
-  duration_s: 51   # the turn (45.2 s, +-10 % per trial), then a hold
+  duration_s: 51   # the slowest trial's turn (45.2 s; speed -10 %: 50.3 s), rounded up
   calibration: {file: fitted.yaml, experiment: pivot}
   robot: {model: pa10.xml, tool: pointer}
   target: {p_mm: [500, 0, 300], rpy_deg: [0, 135, 0]}   # tool z 45 deg from -z_B
@@ -25,6 +25,6 @@ base:
       # 25 deg/s peak: inside the controller's 0.5 rad/s (28.6 deg/s) limit.
       - rotate: {axis: [0, 0, 1], angle_deg: 360, angular_speed_dps: 25}
 scenarios:
-  none:       {control: {mode: none, c_V: 0.01}}       # soft guidance, chosen on the None rows: README.md, "c_V"
+  none:       {control: {mode: none, c_V: 0.015}}       # soft guidance, chosen on the None rows: README.md, "c_V"
   manual:     {control: {mode: manual}}                # hard guidance, as Sec. 5 says
-  autonomous: {control: {mode: autonomous, c_V: 0.01}}
+  autonomous: {control: {mode: autonomous, c_V: 0.015}}

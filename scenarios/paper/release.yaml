@@ -17,6 +17,6 @@ fixture:
 control: {mode: manual, c_U_linear: 0.005, c_U_angular: 0.333, c_V: 0, k_d: 0.3, manual_coupling: coupled, manual_error_units: si}
 hand:
   script:
-    - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.04}
+    - stroke: {direction: [0, 1, 0], amplitude_mm: 150, speed_mps: 0.087}
     - release: {duration_s: 12}
 loop: {stop_after_script_s: 0}   # the run ends as the release does: the hand never takes hold again

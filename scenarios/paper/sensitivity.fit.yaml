@@ -2,7 +2,7 @@
 # `calibration: {file, experiment}`; residuals and checks are what the fit gave (mean over seeds [1, 2, 3]).
 kind: fit
 command: vfsim calibrate scenarios/paper/sensitivity.yaml -j 2 --write
-objective: 0.9447543184778376
+objective: 0.9710741960456768
 evaluations: 1
 shared:
   {}
@@ -19,36 +19,36 @@ residuals:
     name: none
     metric: mean_pos_mm
     target: 6.4582
-    sim: 3.3137558173674204
-    sim_std: 0.00482487893499941
-    ratio: 0.5131082681501689
+    sim: 3.2238704913938343
+    sim_std: 0.01426243285415466
+    ratio: 0.49919025291781527
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: none
     metric: mean_ori_deg
     target: 0.3044
-    sim: 0.6170682239390316
-    sim_std: 0.0015606733913666455
-    ratio: 2.0271623651085138
+    sim: 0.6072050840840713
+    sim_std: 0.005415855257039241
+    ratio: 1.9947604601973432
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_pos_mm
     target: 3.1758
-    sim: 3.1652571542855723
-    sim_std: 0.023734859440519784
-    ratio: 0.996680255143766
+    sim: 3.3134837356571376
+    sim_std: 0.02045769300129765
+    ratio: 1.0433540322618355
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: none
     metric: mean_ori_deg
     target: 2.4977
-    sim: 2.5295276316182846
-    sim_std: 0.02235145154684359
-    ratio: 1.012742776001235
+    sim: 2.756874518331707
+    sim_std: 0.04215393690882231
+    ratio: 1.1037652713823547
     completed: true
 checks:
   - experiment: translational
@@ -56,72 +56,72 @@ checks:
     name: manual
     metric: mean_pos_mm
     target: 0.1006
-    sim: 0.07798080318747252
-    sim_std: 0.0010401483438927399
-    ratio: 0.7751570893386931
+    sim: 0.08717264278198456
+    sim_std: 0.003299409781009431
+    ratio: 0.8665272642344389
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: manual
     metric: mean_ori_deg
     target: 0.3492
-    sim: 0.0015314310454891877
-    sim_std: 6.60526463887458e-05
-    ratio: 0.004385541367380262
+    sim: 0.0018997226134664733
+    sim_std: 6.461531551813938e-05
+    ratio: 0.005440213669720714
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: autonomous
     metric: mean_pos_mm
     target: 0.1012
-    sim: 0.050389821450294345
-    sim_std: 0.0003355110398493419
-    ratio: 0.49792313686061607
+    sim: 0.09095967716260986
+    sim_std: 0.0007534485996329845
+    ratio: 0.898811039156224
     completed: true
   - experiment: translational
     scenario: translational.yaml
     name: autonomous
     metric: mean_ori_deg
     target: 0.0831
-    sim: 0.024250812636925686
-    sim_std: 0.0003483986177185338
-    ratio: 0.2918268668703452
+    sim: 0.04924308245662398
+    sim_std: 0.0014719462580552996
+    ratio: 0.5925762028474607
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: manual
     metric: mean_pos_mm
     target: 3.4864
-    sim: 0.7484761939771596
-    sim_std: 0.04833209888289382
-    ratio: 0.214684543935624
+    sim: 0.6773465650425464
+    sim_std: 0.018259660999001535
+    ratio: 0.1942825163614463
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: manual
     metric: mean_ori_deg
     target: 0.044
-    sim: 0.01375536746132193
-    sim_std: 0.0014666512275526339
-    ratio: 0.3126219877573166
+    sim: 0.021392796825489748
+    sim_std: 0.010377914689368958
+    ratio: 0.48619992785203975
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: autonomous
     metric: mean_pos_mm
     target: 0.435
-    sim: 0.08225180233545999
-    sim_std: 0.0008420928737786319
-    ratio: 0.18908460307002298
+    sim: 0.07897112188687984
+    sim_std: 0.0009269624313390365
+    ratio: 0.18154280893535596
     completed: true
   - experiment: pivot
     scenario: pivot.yaml
     name: autonomous
     metric: mean_ori_deg
     target: 0.0495
-    sim: 0.05370946800990438
-    sim_std: 0.0004671596896647553
-    ratio: 1.085039757775846
+    sim: 0.06863119018123028
+    sim_std: 0.0006217265024712486
+    ratio: 1.3864886905299045
     completed: true
 sensitivity:
   - key: servo.bandwidth_hz
@@ -131,9 +131,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 3.3350268864260215
-    cell_plus: 3.296375294903207
-    elasticity: -0.058091550911083326
+    cell_minus: 3.238270219825866
+    cell_plus: 3.212090887979963
+    elasticity: -0.04045041246861584
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -142,9 +142,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.6219374036015783
-    cell_plus: 0.6130901712284045
-    elasticity: -0.0713977044590632
+    cell_minus: 0.610435940609929
+    cell_plus: 0.604564769641875
+    elasticity: -0.04816123506456381
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -153,9 +153,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 3.5901744628014884
-    cell_plus: 2.8480635373553214
-    elasticity: -1.1539377730326534
+    cell_minus: 3.1806168972028943
+    cell_plus: 3.4403040527136155
+    elasticity: 0.3911118357683324
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -164,9 +164,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 2.5921699790142245
-    cell_plus: 2.477918148983566
-    elasticity: -0.22462972472440917
+    cell_minus: 2.792829425220337
+    cell_plus: 2.727330600228789
+    elasticity: -0.11826282894017066
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -175,9 +175,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.0844907187952952
-    cell_plus: 0.07270144143084813
-    elasticity: -0.748891011665729
+    cell_minus: 0.09178739922982226
+    cell_plus: 0.08365331218125548
+    elasticity: -0.4624193001338181
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -186,9 +186,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.00169870171240763
-    cell_plus: 0.0013950331934994597
-    elasticity: -0.9814390220007939
+    cell_minus: 0.002100464543349742
+    cell_plus: 0.0017361471122250595
+    elasticity: -0.9492675362147233
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -197,9 +197,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.05074742901323625
-    cell_plus: 0.050106027967898564
-    elasticity: -0.06338562388498241
+    cell_minus: 0.09145661451256393
+    cell_plus: 0.09056820657393562
+    elasticity: -0.04864422696808515
     how: central
   - key: servo.bandwidth_hz
     experiment: translational
@@ -208,9 +208,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.024456032274355517
-    cell_plus: 0.02409186653878927
-    elasticity: -0.07476233002597477
+    cell_minus: 0.04948542379429846
+    cell_plus: 0.049062334199368875
+    elasticity: -0.042789213578850314
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -219,9 +219,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.7454183500555082
-    cell_plus: 0.8189451969688747
-    elasticity: 0.4687857504956399
+    cell_minus: 0.5595672372949716
+    cell_plus: 0.5774090179900125
+    elasticity: 0.15641143256222792
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -230,9 +230,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.014099398107943558
-    cell_plus: 0.013786347169246599
-    elasticity: -0.11189148547833917
+    cell_minus: 0.01808567783110637
+    cell_plus: 0.013604886245030432
+    elasticity: -1.4186990950582092
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -241,9 +241,9 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.08910550436627813
-    cell_plus: 0.07672683265446992
-    elasticity: -0.7453486090150357
+    cell_minus: 0.08203712581365946
+    cell_plus: 0.07661332266082542
+    elasticity: -0.3408614883721236
     how: central
   - key: servo.bandwidth_hz
     experiment: pivot
@@ -252,141 +252,141 @@ sensitivity:
     value: 120
     minus: 108
     plus: 132
-    cell_minus: 0.05600006808477743
-    cell_plus: 0.05185304993841575
-    elasticity: -0.38340999949977866
+    cell_minus: 0.06996609677811204
+    cell_plus: 0.06755282455149773
+    elasticity: -0.17491799255928622
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 3.334964738925399
-    cell_plus: 3.2963976924475453
-    elasticity: -0.05796482821856342
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 3.238246326995269
+    cell_plus: 3.212105718418377
+    elasticity: -0.0403906361621502
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.6219312861918947
-    cell_plus: 0.6130942570327013
-    elasticity: -0.07131547840525782
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.6104342805251385
+    cell_plus: 0.6045655993481396
+    elasticity: -0.04814084388430803
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 3.588457153337009
-    cell_plus: 2.8488151039587764
-    elasticity: -1.1502386656818528
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 3.1810079027928677
+    cell_plus: 3.4399831902403553
+    elasticity: 0.3900344666540145
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 2.5919116168402634
-    cell_plus: 2.478097403966151
-    elasticity: -0.22377253159543314
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 2.7927329671294423
+    cell_plus: 2.727389080256168
+    elasticity: -0.11798386267281898
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: manual
     metric: mean_pos_mm
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.0844690641946174
-    cell_plus: 0.07271541475810571
-    elasticity: -0.7466559493400489
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.09177674373298661
+    cell_plus: 0.08365585043810915
+    elasticity: -0.46168955861548633
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: manual
     metric: mean_ori_deg
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.0016953375794761423
-    cell_plus: 0.0013972147683543143
-    elasticity: -0.9637734031399535
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.002098127885261185
+    cell_plus: 0.0017375065983632843
+    elasticity: -0.9398201735925761
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.05074695652112848
-    cell_plus: 0.050106232191733095
-    elasticity: -0.06331891494353456
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.09145615214353368
+    cell_plus: 0.09056886051367412
+    elasticity: -0.04858305207161752
     how: central
   - key: servo.integral_corner_hz
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.02446044358805829
-    cell_plus: 0.024088710748326803
-    elasticity: -0.07631392433766561
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.04949602531536428
+    cell_plus: 0.04905487961163648
+    elasticity: -0.04461391938242778
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: manual
     metric: mean_pos_mm
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.8344483354935516
-    cell_plus: 0.750947636424152
-    elasticity: -0.5254125721290261
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.5909197575966306
+    cell_plus: 0.5784913415238072
+    elasticity: -0.10592804686512805
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: manual
     metric: mean_ori_deg
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.014090227726654825
-    cell_plus: 0.012653429044699613
-    elasticity: -0.5359688351791567
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.017804542340514415
+    cell_plus: 0.013658943619567536
+    elasticity: -1.3208659814674086
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.08899879525042453
-    cell_plus: 0.07679598116226877
-    elasticity: -0.7348881839506383
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.08199758264692646
+    cell_plus: 0.07663942747611399
+    elasticity: -0.33676119687067757
     how: central
   - key: servo.integral_corner_hz
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 4.5621336389978335
-    minus: 4.10592027509805
-    plus: 5.018347002897618
-    cell_minus: 0.05591919468710784
-    cell_plus: 0.051902537179710904
-    elasticity: -0.371454444725268
+    value: 7.528231515958957
+    minus: 6.775408364363062
+    plus: 8.281054667554853
+    cell_minus: 0.06993883530959817
+    cell_plus: 0.06756791851518652
+    elasticity: -0.1718625955112402
     how: central
   - key: servo.velocity_scale_error
     experiment: translational
@@ -395,9 +395,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 3.3137558173674204
-    cell_plus: 3.223177580264877
-    elasticity: -0.027714535010801806
+    cell_minus: 3.2238704913938343
+    cell_plus: 3.158303757685248
+    elasticity: -0.020547555739095193
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -406,9 +406,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.6170682239390315
-    cell_plus: 0.6150992638178207
-    elasticity: -0.003195932073658691
+    cell_minus: 0.6072050840840711
+    cell_plus: 0.6051752840936209
+    elasticity: -0.0033484572008349064
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -417,9 +417,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 3.1652571542855727
-    cell_plus: 6.921641505564124
-    elasticity: 0.7824186516111186
+    cell_minus: 3.313483735657137
+    cell_plus: 5.944162202625786
+    elasticity: 0.5844094714808096
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -428,9 +428,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 2.529527631618285
-    cell_plus: 2.648711664810811
-    elasticity: 0.04604077912236489
+    cell_minus: 2.7568745183317076
+    cell_plus: 2.9077569445414375
+    elasticity: 0.053284357359395636
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -439,9 +439,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.07798080318747252
-    cell_plus: 0.11017742607380869
-    elasticity: 0.34562934725224065
+    cell_minus: 0.08717264278198456
+    cell_plus: 0.11134761740468058
+    elasticity: 0.2447664439937639
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -450,9 +450,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.0015314310454891877
-    cell_plus: 0.002345801740757202
-    elasticity: 0.4264246150683039
+    cell_minus: 0.0018997226134664733
+    cell_plus: 0.002700821881429231
+    elasticity: 0.3518482446171772
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -461,9 +461,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.05038982145029434
-    cell_plus: 0.050449879039446276
-    elasticity: 0.00119114983406858
+    cell_minus: 0.09095967716260984
+    cell_plus: 0.0909846136119372
+    elasticity: 0.00027411082125569316
     how: from 0
   - key: servo.velocity_scale_error
     experiment: translational
@@ -472,9 +472,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.02425081263692569
-    cell_plus: 0.02462425872124731
-    elasticity: 0.015281956291515691
+    cell_minus: 0.04924308245662398
+    cell_plus: 0.04954181112629418
+    elasticity: 0.006048082240955128
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -483,9 +483,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.7484761939771595
-    cell_plus: 1.928604019957537
-    elasticity: 0.946512316085499
+    cell_minus: 0.6773465650425464
+    cell_plus: 1.6572694736962454
+    elasticity: 0.8947435768179328
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -494,9 +494,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.01375536746132193
-    cell_plus: 0.03989407776905829
-    elasticity: 1.0647987772737906
+    cell_minus: 0.02139279682548975
+    cell_plus: 0.050193302871461815
+    elasticity: 0.8528273404362867
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -505,9 +505,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.08225180233545999
-    cell_plus: 0.18644211833138194
-    elasticity: 0.8183355311420121
+    cell_minus: 0.07897112188687984
+    cell_plus: 0.18006252731316263
+    elasticity: 0.8242219246286646
     how: from 0
   - key: servo.velocity_scale_error
     experiment: pivot
@@ -516,9 +516,9 @@ sensitivity:
     value: 0
     minus: 0
     plus: 0.01
-    cell_minus: 0.05370946800990437
-    cell_plus: 0.05780272890036817
-    elasticity: 0.07344668836587614
+    cell_minus: 0.06863119018123028
+    cell_plus: 0.07069259544085967
+    elasticity: 0.029593736555575862
     how: from 0
   - key: loop.command_delay_steps
     experiment: translational
@@ -527,9 +527,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 3.3106989445215347
-    cell_plus: 3.3168645768107337
-    elasticity: 0.010205066096804149
+    cell_minus: 3.2182214902187787
+    cell_plus: 3.229575109499622
+    elasticity: 0.019315921071759935
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -538,9 +538,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.6161186772189761
-    cell_plus: 0.6180167637843416
-    elasticity: 0.016871181927762793
+    cell_minus: 0.6055880236573243
+    cell_plus: 0.6088194368342901
+    elasticity: 0.029189124247497516
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -549,9 +549,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 3.0095486563661122
-    cell_plus: 3.324133885016202
-    elasticity: 0.5452950092574027
+    cell_minus: 3.3730347671227356
+    cell_plus: 3.263674663106484
+    elasticity: -0.18077459540772936
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -560,9 +560,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 2.5035208040870565
-    cell_plus: 2.5555555780918673
-    elasticity: 0.11283133502737343
+    cell_minus: 2.7328661772476566
+    cell_plus: 2.7808288319716845
+    elasticity: 0.09542527136209478
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -571,9 +571,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.07654763273619918
-    cell_plus: 0.07943978616836644
-    elasticity: 0.20341056447271008
+    cell_minus: 0.08380689412603888
+    cell_plus: 0.09069067558771526
+    elasticity: 0.4329673096616577
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -582,9 +582,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.001526194343391885
-    cell_plus: 0.0015364059973091758
-    elasticity: 0.03657626420662728
+    cell_minus: 0.0018900316551110855
+    cell_plus: 0.0019092073700515582
+    elasticity: 0.05536695130820263
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -593,9 +593,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.05032973950506844
-    cell_plus: 0.05045069898679747
-    elasticity: 0.013166060834022955
+    cell_minus: 0.09077555209549998
+    cell_plus: 0.09114489981273387
+    elasticity: 0.022271345993387613
     how: central
   - key: loop.command_delay_steps
     experiment: translational
@@ -604,9 +604,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.02422796162788131
-    cell_plus: 0.024273561411001274
-    elasticity: 0.010313343997943583
+    cell_minus: 0.049179300316494375
+    cell_plus: 0.04930717842378426
+    elasticity: 0.01424333893318366
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -615,9 +615,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.8103832366478888
-    cell_plus: 0.800797664355619
-    elasticity: -0.06526357217637013
+    cell_minus: 0.6103897597152704
+    cell_plus: 0.7005725938091523
+    elasticity: 0.7558090813377537
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -626,9 +626,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.012950434691966897
-    cell_plus: 0.013888730696178036
-    elasticity: 0.38365411488694784
+    cell_minus: 0.014334149400783763
+    cell_plus: 0.018204428984987395
+    elasticity: 1.3109813187270178
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -637,9 +637,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.08153260131670016
-    cell_plus: 0.08305214225359907
-    elasticity: 0.10128080507398417
+    cell_minus: 0.0791271354270396
+    cell_plus: 0.07888238453725975
+    elasticity: -0.016991563706478405
     how: central
   - key: loop.command_delay_steps
     experiment: pivot
@@ -648,9 +648,9 @@ sensitivity:
     value: 11
     minus: 10
     plus: 12
-    cell_minus: 0.053177605642780235
-    cell_plus: 0.054239810568768344
-    elasticity: 0.10847751823576808
+    cell_minus: 0.06812188697654616
+    cell_plus: 0.06914041645653103
+    elasticity: 0.0813995993378481
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -659,9 +659,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 3.3597538843070676
-    cell_plus: 3.2681620132772013
-    elasticity: -0.1377379545895431
+    cell_minus: 3.255933596109628
+    cell_plus: 3.1920110397765833
+    elasticity: -0.09880822614997453
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -670,9 +670,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.6164944748539458
-    cell_plus: 0.6176513936498339
-    elasticity: 0.009342918281712255
+    cell_minus: 0.6068754999634748
+    cell_plus: 0.6075451705026157
+    elasticity: 0.005495891200481545
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -681,9 +681,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 3.1095256862694627
-    cell_plus: 3.2241513475886197
-    elasticity: 0.1803928839431405
+    cell_minus: 3.421019030921357
+    cell_plus: 3.208682698335816
+    elasticity: -0.3193191224936713
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -692,9 +692,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.52483789846782
-    cell_plus: 2.534164945019365
-    elasticity: 0.01837493251574345
+    cell_minus: 2.7480395094978416
+    cell_plus: 2.7656661529011033
+    elasticity: 0.03186203860253258
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -703,9 +703,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.07776724087464774
-    cell_plus: 0.07822177333068724
-    elasticity: 0.02904144055945937
+    cell_minus: 0.08716543396861336
+    cell_plus: 0.08718045762183306
+    elasticity: 0.0008588352744328924
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -714,9 +714,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.0015283183660942635
-    cell_plus: 0.0015491612707368328
-    elasticity: 0.06750185907898587
+    cell_minus: 0.0018851160475068746
+    cell_plus: 0.0019134436424890213
+    elasticity: 0.07432669811027892
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -725,9 +725,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.051098550642607425
-    cell_plus: 0.04968746523248676
-    elasticity: -0.13954922961615088
+    cell_minus: 0.09192808986669682
+    cell_plus: 0.08999681867770487
+    elasticity: -0.10580676866111799
     how: central
   - key: control.deadband.force_N
     experiment: translational
@@ -736,9 +736,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.024134255779206217
-    cell_plus: 0.024369664257213333
-    elasticity: 0.04837207417065153
+    cell_minus: 0.049075719868590044
+    cell_plus: 0.04941156742892538
+    elasticity: 0.03398675850066761
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -747,9 +747,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.7421142961315436
-    cell_plus: 0.7573550393696756
-    elasticity: 0.10130469043841896
+    cell_minus: 0.6674848428648485
+    cell_plus: 0.606416217201279
+    elasticity: -0.47814707125356676
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -758,9 +758,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.014116898718646345
-    cell_plus: 0.012568894573622494
-    elasticity: -0.5787964858849599
+    cell_minus: 0.016773719128007968
+    cell_plus: 0.014036909413011925
+    elasticity: -0.8876387079788657
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -769,9 +769,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.08251385967085545
-    cell_plus: 0.0820020938499567
-    elasticity: -0.031003498209393344
+    cell_minus: 0.07996824549832066
+    cell_plus: 0.07798585572910967
+    elasticity: -0.1250912651058025
     how: central
   - key: control.deadband.force_N
     experiment: pivot
@@ -780,9 +780,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.05370954530557063
-    cell_plus: 0.05370942932828132
-    elasticity: -1.0760637251938218e-05
+    cell_minus: 0.06863123515240092
+    cell_plus: 0.0686312879672592
+    elasticity: 3.834865891465239e-06
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -791,9 +791,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 3.3136513286185925
-    cell_plus: 3.3138632762288522
-    elasticity: 0.0003187306810787758
+    cell_minus: 3.223728734111735
+    cell_plus: 3.224012359863627
+    elasticity: 0.0004384136930613545
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -802,9 +802,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.6217307570224794
-    cell_plus: 0.6124051189299197
-    elasticity: -0.07531298935985789
+    cell_minus: 0.6103995257441569
+    cell_plus: 0.6040096515440235
+    elasticity: -0.05244176685552928
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -813,9 +813,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 3.1726847297642
-    cell_plus: 3.157872162331829
-    elasticity: -0.023320360341114964
+    cell_minus: 3.3064802775703974
+    cell_plus: 3.3204271943596626
+    elasticity: 0.020975580272092342
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -824,9 +824,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 2.5350027182941477
-    cell_plus: 2.5240437830162894
-    elasticity: -0.02158969016905864
+    cell_minus: 2.762256498100417
+    cell_plus: 2.751440224350468
+    elasticity: -0.019551559005950264
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -835,9 +835,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.07797785901086195
-    cell_plus: 0.07798372243241915
-    elasticity: 0.00037469640749130577
+    cell_minus: 0.08717026142093547
+    cell_plus: 0.08717500996247225
+    elasticity: 0.00027145391422550607
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -846,9 +846,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.0015313198859455365
-    cell_plus: 0.0015315411315831385
-    elasticity: 0.0007199352966658667
+    cell_minus: 0.0018996227129522327
+    cell_plus: 0.0018998215176216709
+    elasticity: 0.0005214978794093499
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -857,9 +857,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.05038978942654534
-    cell_plus: 0.05038986927479661
-    elasticity: 7.896571387599375e-06
+    cell_minus: 0.09095929740016946
+    cell_plus: 0.0909601545654667
+    elasticity: 4.696036685158305e-05
     how: central
   - key: control.deadband.torque_Nm
     experiment: translational
@@ -868,9 +868,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.024431694304616364
-    cell_plus: 0.024070037906677597
-    elasticity: -0.07431782517272623
+    cell_minus: 0.049506474508258985
+    cell_plus: 0.04897983351646906
+    elasticity: -0.05329530869225835
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -879,9 +879,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.7342125675191914
-    cell_plus: 0.8114987116083524
-    elasticity: 0.4987485135443786
+    cell_minus: 0.5898260766029727
+    cell_plus: 0.5938091438430882
+    elasticity: 0.033538793655545025
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -890,9 +890,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.013458180182807963
-    cell_plus: 0.015515816487740574
-    elasticity: 0.7089864750005751
+    cell_minus: 0.015446113516929037
+    cell_plus: 0.015088862970578215
+    elasticity: -0.11661144276403636
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -901,9 +901,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.08225744328142037
-    cell_plus: 0.08224505675427128
-    elasticity: -0.0007504523069835988
+    cell_minus: 0.07896265233784507
+    cell_plus: 0.07897824530369706
+    elasticity: 0.0009839661700551962
     how: central
   - key: control.deadband.torque_Nm
     experiment: pivot
@@ -912,9 +912,9 @@ sensitivity:
     value: 0.05
     minus: 0.045000000000000005
     plus: 0.05500000000000001
-    cell_minus: 0.053858291882502796
-    cell_plus: 0.053553443731913085
-    elasticity: -0.02828648844409023
+    cell_minus: 0.06886503519803411
+    cell_plus: 0.0683875991503366
+    elasticity: -0.0346690793561885
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -923,9 +923,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 3.3134350735987597
-    cell_plus: 3.314053135362263
-    elasticity: 0.000929456254226534
+    cell_minus: 3.2233510204541425
+    cell_plus: 3.2243222266753624
+    elasticity: 0.0015012550402447706
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -934,9 +934,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.6170182105482439
-    cell_plus: 0.6171075996399171
-    elasticity: 0.0007218901727501996
+    cell_minus: 0.6071543163500587
+    cell_plus: 0.6072484216097586
+    elasticity: 0.0007723198561356893
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -945,9 +945,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 3.1656676009008957
-    cell_plus: 3.164905220962592
-    elasticity: -0.0012002576772395285
+    cell_minus: 3.313154776554496
+    cell_plus: 3.313707859265085
+    elasticity: 0.0008318176955154933
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -956,9 +956,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 2.5295132630414763
-    cell_plus: 2.5295421252703174
-    elasticity: 5.6859949730106556e-05
+    cell_minus: 2.7568777190566784
+    cell_plus: 2.756876163722944
+    elasticity: -2.811397504036318e-06
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -967,9 +967,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.07799745573850356
-    cell_plus: 0.07796684437487988
-    elasticity: -0.001956156157460242
+    cell_minus: 0.08724333561060645
+    cell_plus: 0.08711678251673723
+    elasticity: -0.0072338871342299115
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -978,9 +978,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.0015330472002341976
-    cell_plus: 0.0015301385332131925
-    elasticity: -0.009463828173287501
+    cell_minus: 0.0019013648674714775
+    cell_plus: 0.001897732954717615
+    elasticity: -0.009527985843715267
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -989,9 +989,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.05038832612457187
-    cell_plus: 0.05039130732800112
-    elasticity: 0.0002948253872594443
+    cell_minus: 0.0909551474311478
+    cell_plus: 0.09096329500175755
+    elasticity: 0.00044637251359432224
     how: central
   - key: sensor.lowpass_hz
     experiment: translational
@@ -1000,9 +1000,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.02425175323404649
-    cell_plus: 0.02424972820144129
-    elasticity: -0.0004161242796643557
+    cell_minus: 0.04925444069338941
+    cell_plus: 0.04923446572628187
+    elasticity: -0.002021365287638565
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -1011,9 +1011,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.7623990071332978
-    cell_plus: 0.7710286651617185
-    elasticity: 0.056089415528610534
+    cell_minus: 0.7098637827556078
+    cell_plus: 0.5766075953106404
+    elasticity: -1.036081218420386
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -1022,9 +1022,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.014073629576275335
-    cell_plus: 0.01305530369990595
-    elasticity: -0.37428653105109966
+    cell_minus: 0.020649128608546074
+    cell_plus: 0.015438900015843448
+    elasticity: -1.4490547319430678
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -1033,9 +1033,9 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.0822657757722508
-    cell_plus: 0.08223768301622164
-    elasticity: -0.0017020227390656193
+    cell_minus: 0.07897224679549368
+    cell_plus: 0.07896871556465064
+    elasticity: -0.00022283190296855206
     how: central
   - key: sensor.lowpass_hz
     experiment: pivot
@@ -1044,141 +1044,141 @@ sensitivity:
     value: 15
     minus: 13.5
     plus: 16.5
-    cell_minus: 0.0537096651611405
-    cell_plus: 0.053709290502997255
-    elasticity: -3.476164263617023e-05
+    cell_minus: 0.06863077314140636
+    cell_plus: 0.0686314260385472
+    elasticity: 4.740671406996872e-05
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 2.9693996684580104
-    cell_plus: 3.660646256517173
-    elasticity: 1.0429021717005282
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 2.900647732383851
+    cell_plus: 3.548201108904122
+    elasticity: 1.0041659379287278
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.5612676470954062
-    cell_plus: 0.6733601371895525
-    elasticity: 0.9073692956230741
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.5558862464412765
+    cell_plus: 0.6589875390988827
+    elasticity: 0.847861440564935
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 3.425016978959933
-    cell_plus: 2.967107482136924
-    elasticity: -0.7151959194436427
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 2.836328594110562
+    cell_plus: 3.858379634426187
+    elasticity: 1.5335415243688777
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 2.4146870192469394
-    cell_plus: 2.6369072852995004
-    elasticity: 0.43871411987476755
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 2.6228590411407726
+    cell_plus: 2.889614554189713
+    elasticity: 0.48267217527929485
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: manual
     metric: mean_pos_mm
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.07912126490173445
-    cell_plus: 0.07681921919126626
-    elasticity: -0.14714064510589542
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.08824265401588248
+    cell_plus: 0.08611027709422582
+    elasticity: -0.12189963794315672
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: manual
     metric: mean_ori_deg
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.001634656486839585
-    cell_plus: 0.0014434590817451586
-    elasticity: -0.6198728171752925
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.0019984753043132816
+    cell_plus: 0.0018097369251712776
+    elasticity: -0.49435744590596
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.04523569699409032
-    cell_plus: 0.055596180965953035
-    elasticity: 1.0276935509130025
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.08189414985299986
+    cell_plus: 0.10008683078161285
+    elasticity: 0.9997003231568234
     how: central
   - key: hand.effort.bias_N
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.02298020994747435
-    cell_plus: 0.025577945321175067
-    elasticity: 0.5336955680505334
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.04721311398906316
+    cell_plus: 0.05136606383662939
+    elasticity: 0.42012125796696254
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: manual
     metric: mean_pos_mm
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.8773701014484544
-    cell_plus: 0.7329077277305512
-    elasticity: -0.8965389814852455
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.6616327801082978
+    cell_plus: 0.6210022133690244
+    elasticity: -0.31582111640751337
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: manual
     metric: mean_ori_deg
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.009732089371856347
-    cell_plus: 0.021424802169165258
-    elasticity: 3.932415845782308
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.011237212905746861
+    cell_plus: 0.024087327736503097
+    elasticity: 3.7995335033398847
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.08085041122568147
-    cell_plus: 0.08399724430498844
-    elasticity: 0.19027850596109586
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.07286086135776731
+    cell_plus: 0.08556875100393596
+    elasticity: 0.8011560639567447
     how: central
   - key: hand.effort.bias_N
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 5.489440301792908
-    minus: 4.940496271613617
-    plus: 6.0383843319722
-    cell_minus: 0.050621582489594585
-    cell_plus: 0.05682279270273514
-    elasticity: 0.5758663873554387
+    value: 6.445205279668934
+    minus: 5.800684751702041
+    plus: 7.089725807635828
+    cell_minus: 0.06308187706124263
+    cell_plus: 0.07420478624031145
+    elasticity: 0.8092618297697024
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1187,9 +1187,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 3.3072317392884663
-    cell_plus: 3.3191769842701935
-    elasticity: 0.017966494599615492
+    cell_minus: 3.210956898695836
+    cell_plus: 3.2354977131153326
+    elasticity: 0.03794164706393135
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1198,9 +1198,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.6153316231331837
-    cell_plus: 0.6185022449574648
-    elasticity: 0.025611484580584168
+    cell_minus: 0.6031679098845151
+    cell_plus: 0.6108904955516081
+    elasticity: 0.06339792619959034
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1209,9 +1209,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 3.102494429832675
-    cell_plus: 3.2222031090319287
-    elasticity: 0.188661718398863
+    cell_minus: 3.41071961232052
+    cell_plus: 3.2356622835615476
+    elasticity: -0.262567822757052
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1220,9 +1220,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 2.559395386098402
-    cell_plus: 2.5012839148363226
-    elasticity: -0.11445062897789259
+    cell_minus: 2.833078254556232
+    cell_plus: 2.68794820522364
+    elasticity: -0.2620496693121283
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1231,9 +1231,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.07710981341714623
-    cell_plus: 0.07881817243667093
-    elasticity: 0.10919895782365022
+    cell_minus: 0.08359363150900274
+    cell_plus: 0.09022819237042314
+    elasticity: 0.38059664360410633
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1242,9 +1242,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.0015014183983065234
-    cell_plus: 0.0015676763100353805
-    elasticity: 0.2151993613692215
+    cell_minus: 0.001837907067860544
+    cell_plus: 0.0019475954202225613
+    elasticity: 0.2888714398118875
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1253,9 +1253,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.0502931610595325
-    cell_plus: 0.05046736676213912
-    elasticity: 0.01723131438667837
+    cell_minus: 0.0906104824154023
+    cell_plus: 0.09126270220811478
+    elasticity: 0.03574153532278703
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: translational
@@ -1264,9 +1264,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.024085616556936335
-    cell_plus: 0.0243848492879294
-    elasticity: 0.06152951046369512
+    cell_minus: 0.04836076483895561
+    cell_plus: 0.050015605498900904
+    elasticity: 0.16766885410206905
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1275,9 +1275,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.7910820743759625
-    cell_plus: 0.7853574380136155
-    elasticity: -0.03619249658338623
+    cell_minus: 0.6148376168260689
+    cell_plus: 0.6556880310103225
+    elasticity: 0.32055960106547715
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1286,9 +1286,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.01347294357204072
-    cell_plus: 0.013186403163505465
-    elasticity: -0.10712704786557446
+    cell_minus: 0.016027099476487824
+    cell_plus: 0.015731304549965956
+    elasticity: -0.09283049147899763
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1297,9 +1297,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.08212098841294169
-    cell_plus: 0.0823706038287554
-    elasticity: 0.015124257811578775
+    cell_minus: 0.07888761484984931
+    cell_plus: 0.07904026026042991
+    elasticity: 0.00963321236439877
     how: central
   - key: hand.impedance.stiffness_N_per_m
     experiment: pivot
@@ -1308,9 +1308,9 @@ sensitivity:
     value: 300
     minus: 270
     plus: 330
-    cell_minus: 0.053578051513766496
-    cell_plus: 0.05382122144119925
-    elasticity: 0.02256603751391951
+    cell_minus: 0.06845177515401235
+    cell_plus: 0.06879314609598715
+    elasticity: 0.02479003863808093
     how: central
   - key: hand.effort.wrist_share
     experiment: translational
@@ -1319,8 +1319,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 3.3137558173674204
-    cell_plus: 3.3137558173674204
+    cell_minus: 3.2238704913938343
+    cell_plus: 3.2238704913938343
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1330,8 +1330,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.6170682239390315
-    cell_plus: 0.6170682239390315
+    cell_minus: 0.6072050840840711
+    cell_plus: 0.6072050840840711
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1341,9 +1341,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 3.2319906246439274
-    cell_plus: 3.0974598136480203
-    elasticity: -0.21186889860003758
+    cell_minus: 3.323846322982272
+    cell_plus: 3.3084883951721493
+    elasticity: -0.02307878822715561
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1352,9 +1352,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 2.539696889341792
-    cell_plus: 2.520363316229334
-    elasticity: -0.038080671165247236
+    cell_minus: 2.7645221637493536
+    cell_plus: 2.750872511995953
+    elasticity: -0.02466561237781588
     how: central
   - key: hand.effort.wrist_share
     experiment: translational
@@ -1363,8 +1363,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.07798080318747252
-    cell_plus: 0.07798080318747252
+    cell_minus: 0.08717264278198456
+    cell_plus: 0.08717264278198456
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1374,8 +1374,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.0015314310454891877
-    cell_plus: 0.0015314310454891877
+    cell_minus: 0.0018997226134664733
+    cell_plus: 0.0018997226134664733
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1385,8 +1385,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.05038982145029434
-    cell_plus: 0.05038982145029434
+    cell_minus: 0.09095967716260984
+    cell_plus: 0.09095967716260984
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1396,8 +1396,8 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.02425081263692569
-    cell_plus: 0.02425081263692569
+    cell_minus: 0.04924308245662398
+    cell_plus: 0.04924308245662398
     elasticity: 0
     how: central
   - key: hand.effort.wrist_share
@@ -1407,9 +1407,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.7926466304706387
-    cell_plus: 0.7926482426733572
-    elasticity: 1.0135744021126613e-05
+    cell_minus: 0.5645060164014803
+    cell_plus: 0.6422337849133157
+    elasticity: 0.6428509484078216
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1418,9 +1418,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.015152865213399648
-    cell_plus: 0.013100969710552697
-    elasticity: -0.7250853721399472
+    cell_minus: 0.017035699032935146
+    cell_plus: 0.014821637917372276
+    elasticity: -0.6937881515256874
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1429,9 +1429,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.08293138507389083
-    cell_plus: 0.08173750048100951
-    elasticity: -0.07226108047850002
+    cell_minus: 0.07983748213275889
+    cell_plus: 0.07835213787719493
+    elasticity: -0.09358536569504536
     how: central
   - key: hand.effort.wrist_share
     experiment: pivot
@@ -1440,9 +1440,9 @@ sensitivity:
     value: 0.8
     minus: 0.7200000000000001
     plus: 0.8800000000000001
-    cell_minus: 0.05404166582439703
-    cell_plus: 0.053451239467512214
-    elasticity: -0.05474397677332849
+    cell_minus: 0.06906345423165071
+    cell_plus: 0.0683191547716125
+    elasticity: -0.05399657746062678
     how: central
   - key: hand.effort.max_lead_mm
     experiment: translational
@@ -1451,9 +1451,9 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 3.3137558173674204
-    cell_plus: 3.3137558173674204
-    elasticity: 0
+    cell_minus: 3.223834933989295
+    cell_plus: 3.223827835617852
+    elasticity: -1.0972420593903329e-05
     how: central
   - key: hand.effort.max_lead_mm
     experiment: translational
@@ -1462,9 +1462,9 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.6170682239390315
-    cell_plus: 0.6170682239390315
-    elasticity: 0
+    cell_minus: 0.6074321988992354
+    cell_plus: 0.6071556522993212
+    elasticity: -0.0022692661650867895
     how: central
   - key: hand.effort.max_lead_mm
     experiment: pivot
@@ -1473,8 +1473,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 3.1652571542855727
-    cell_plus: 3.1652571542855727
+    cell_minus: 3.313483735657137
+    cell_plus: 3.313483735657137
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1484,8 +1484,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 2.529527631618285
-    cell_plus: 2.529527631618285
+    cell_minus: 2.7568745183317076
+    cell_plus: 2.7568745183317076
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1495,9 +1495,9 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.07798080318747252
-    cell_plus: 0.07798080318747252
-    elasticity: 0
+    cell_minus: 0.08705778095912557
+    cell_plus: 0.08715831839931876
+    elasticity: 0.0057515596151546155
     how: central
   - key: hand.effort.max_lead_mm
     experiment: translational
@@ -1506,9 +1506,9 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.0015314310454891877
-    cell_plus: 0.0015314310454891877
-    elasticity: 0
+    cell_minus: 0.0018934638251785027
+    cell_plus: 0.0019004522383801105
+    elasticity: 0.01835850821411667
     how: central
   - key: hand.effort.max_lead_mm
     experiment: translational
@@ -1517,9 +1517,9 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.05038982145029434
-    cell_plus: 0.05038982145029434
-    elasticity: 0
+    cell_minus: 0.09097566870949929
+    cell_plus: 0.09095552403061007
+    elasticity: -0.001103568317854646
     how: central
   - key: hand.effort.max_lead_mm
     experiment: translational
@@ -1528,9 +1528,9 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.02425081263692569
-    cell_plus: 0.02425081263692569
-    elasticity: 0
+    cell_minus: 0.049287782441103024
+    cell_plus: 0.049230843054686495
+    elasticity: -0.00576023931500891
     how: central
   - key: hand.effort.max_lead_mm
     experiment: pivot
@@ -1539,8 +1539,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.7484761939771595
-    cell_plus: 0.7484761939771595
+    cell_minus: 0.6773465650425464
+    cell_plus: 0.6773465650425464
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1550,8 +1550,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.01375536746132193
-    cell_plus: 0.01375536746132193
+    cell_minus: 0.02139279682548975
+    cell_plus: 0.02139279682548975
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1561,8 +1561,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.08225180233545999
-    cell_plus: 0.08225180233545999
+    cell_minus: 0.07897112188687984
+    cell_plus: 0.07897112188687984
     elasticity: 0
     how: central
   - key: hand.effort.max_lead_mm
@@ -1572,8 +1572,8 @@ sensitivity:
     value: 100
     minus: 90
     plus: 110.00000000000001
-    cell_minus: 0.05370946800990437
-    cell_plus: 0.05370946800990437
+    cell_minus: 0.06863119018123028
+    cell_plus: 0.06863119018123028
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1583,9 +1583,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 3.311855394601649
-    cell_plus: 3.3152293924151164
-    elasticity: 0.005074208952341231
+    cell_minus: 3.2212628102192404
+    cell_plus: 3.2262650654984726
+    elasticity: 0.007732479009723868
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1594,9 +1594,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.6167523982561621
-    cell_plus: 0.6173134636817469
-    elasticity: 0.004531283537881466
+    cell_minus: 0.6067528098626007
+    cell_plus: 0.6076175435580459
+    elasticity: 0.00709704140905985
     how: central
   - key: hand.perception.threshold_mm
     experiment: pivot
@@ -1605,9 +1605,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 3.2203632818902066
-    cell_plus: 3.100275539032971
-    elasticity: -0.18938082846440377
+    cell_minus: 3.224995499589671
+    cell_plus: 3.4057006562718755
+    elasticity: 0.27168459402596873
     how: central
   - key: hand.perception.threshold_mm
     experiment: pivot
@@ -1616,9 +1616,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 2.4755678316802032
-    cell_plus: 2.5758632305968625
-    elasticity: 0.19791089267373826
+    cell_minus: 2.685734308932197
+    cell_plus: 2.826194352733607
+    elasticity: 0.25403250164290003
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1627,9 +1627,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.07793552360280002
-    cell_plus: 0.07816254601251794
-    elasticity: 0.014494977408832628
+    cell_minus: 0.08718744129925637
+    cell_plus: 0.08715910628558902
+    elasticity: -0.0016197803206843707
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1638,9 +1638,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.001525535253437209
-    cell_plus: 0.00155058911441998
-    elasticity: 0.08117576990756938
+    cell_minus: 0.0018994348833343822
+    cell_plus: 0.001900068721348162
+    elasticity: 0.0016626370920178458
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1649,9 +1649,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.05039017253136733
-    cell_plus: 0.050389748353275234
-    elasticity: -4.1948869483307096e-05
+    cell_minus: 0.09096877393201915
+    cell_plus: 0.0909517683824992
+    elasticity: -0.0009316546790818732
     how: central
   - key: hand.perception.threshold_mm
     experiment: translational
@@ -1660,9 +1660,9 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.024253400475502427
-    cell_plus: 0.024249838997846402
-    elasticity: -0.0007318220977138172
+    cell_minus: 0.04927675304418861
+    cell_plus: 0.04921007430740341
+    elasticity: -0.0067476931124075355
     how: central
   - key: hand.perception.threshold_mm
     experiment: pivot
@@ -1671,8 +1671,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.7484761939771595
-    cell_plus: 0.7484761939771595
+    cell_minus: 0.6773465650425464
+    cell_plus: 0.6773465650425464
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1682,8 +1682,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.01375536746132193
-    cell_plus: 0.01375536746132193
+    cell_minus: 0.02139279682548975
+    cell_plus: 0.02139279682548975
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1693,8 +1693,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.08225180233545999
-    cell_plus: 0.08225180233545999
+    cell_minus: 0.07897112188687984
+    cell_plus: 0.07897112188687984
     elasticity: 0
     how: central
   - key: hand.perception.threshold_mm
@@ -1704,8 +1704,8 @@ sensitivity:
     value: 10
     minus: 9
     plus: 11
-    cell_minus: 0.05370946800990437
-    cell_plus: 0.05370946800990437
+    cell_minus: 0.06863119018123028
+    cell_plus: 0.06863119018123028
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1715,8 +1715,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 3.3137558173674204
-    cell_plus: 3.3137558173674204
+    cell_minus: 3.2238704913938343
+    cell_plus: 3.2238704913938343
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1726,8 +1726,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.6170682239390315
-    cell_plus: 0.6170682239390315
+    cell_minus: 0.6072050840840711
+    cell_plus: 0.6072050840840711
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1737,9 +1737,9 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 3.155130305813556
-    cell_plus: 3.173092415390417
-    elasticity: 0.028289338474259813
+    cell_minus: 3.325499571541639
+    cell_plus: 3.304081717286104
+    elasticity: -0.03219863119280867
     how: central
   - key: hand.perception.threshold_deg
     experiment: pivot
@@ -1748,9 +1748,9 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 2.515280542636108
-    cell_plus: 2.541624710978427
-    elasticity: 0.05192178863260294
+    cell_minus: 2.734226958213369
+    cell_plus: 2.776578643398691
+    elasticity: 0.07659672387115263
     how: central
   - key: hand.perception.threshold_deg
     experiment: translational
@@ -1759,8 +1759,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.07798080318747252
-    cell_plus: 0.07798080318747252
+    cell_minus: 0.08717264278198456
+    cell_plus: 0.08717264278198456
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1770,8 +1770,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.0015314310454891877
-    cell_plus: 0.0015314310454891877
+    cell_minus: 0.0018997226134664733
+    cell_plus: 0.0018997226134664733
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1781,8 +1781,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.05038982145029434
-    cell_plus: 0.05038982145029434
+    cell_minus: 0.09095967716260984
+    cell_plus: 0.09095967716260984
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1792,8 +1792,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.02425081263692569
-    cell_plus: 0.02425081263692569
+    cell_minus: 0.04924308245662398
+    cell_plus: 0.04924308245662398
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1803,8 +1803,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.7484761939771595
-    cell_plus: 0.7484761939771595
+    cell_minus: 0.6773465650425464
+    cell_plus: 0.6773465650425464
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1814,8 +1814,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.01375536746132193
-    cell_plus: 0.01375536746132193
+    cell_minus: 0.02139279682548975
+    cell_plus: 0.02139279682548975
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1825,8 +1825,8 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.08225180233545999
-    cell_plus: 0.08225180233545999
+    cell_minus: 0.07897112188687984
+    cell_plus: 0.07897112188687984
     elasticity: 0
     how: central
   - key: hand.perception.threshold_deg
@@ -1836,53 +1836,53 @@ sensitivity:
     value: 5
     minus: 4.5
     plus: 5.5
-    cell_minus: 0.05370946800990437
-    cell_plus: 0.05370946800990437
+    cell_minus: 0.06863119018123028
+    cell_plus: 0.06863119018123028
     elasticity: 0
     how: central
   - key: control.c_V
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 0.01
-    minus: 0.009000000000000001
-    plus: 0.011000000000000001
-    cell_minus: 3.008709370361686
-    cell_plus: 3.618317621162855
-    elasticity: 0.919406621144246
+    value: 0.015
+    minus: 0.0135
+    plus: 0.0165
+    cell_minus: 2.928115176041755
+    cell_plus: 3.5189673993245605
+    elasticity: 0.9159716234628462
     how: central
   - key: control.c_V
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 0.01
-    minus: 0.009000000000000001
-    plus: 0.011000000000000001
-    cell_minus: 0.561725668918871
-    cell_plus: 0.6723158315025565
-    elasticity: 0.8955698286359319
+    value: 0.015
+    minus: 0.0135
+    plus: 0.0165
+    cell_minus: 0.5528629756322068
+    cell_plus: 0.6614048632217655
+    elasticity: 0.893284223072805
     how: central
   - key: control.c_V
     experiment: pivot
     name: none
     metric: mean_pos_mm
-    value: 0.01
-    minus: 0.009000000000000001
-    plus: 0.011000000000000001
-    cell_minus: 3.3271911483860404
-    cell_plus: 3.0430966992778643
-    elasticity: -0.44477247081222904
+    value: 0.015
+    minus: 0.0135
+    plus: 0.0165
+    cell_minus: 2.976638302072617
+    cell_plus: 3.6527053615878295
+    elasticity: 1.0199471842828904
     how: central
   - key: control.c_V
     experiment: pivot
     name: none
     metric: mean_ori_deg
-    value: 0.01
-    minus: 0.009000000000000001
-    plus: 0.011000000000000001
-    cell_minus: 2.4505630341192064
-    cell_plus: 2.5931853425641624
-    elasticity: 0.281900523219524
+    value: 0.015
+    minus: 0.0135
+    plus: 0.0165
+    cell_minus: 2.6992459387600984
+    cell_plus: 2.8017335508302845
+    elasticity: 0.18570673086945907
     how: central
   - key: control.c_V
     experiment: translational
@@ -1910,23 +1910,23 @@ sensitivity:
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 0.01
-    minus: 0.009000000000000001
-    plus: 0.011000000000000001
-    cell_minus: 0.04575625753590603
-    cell_plus: 0.055036407930623386
-    elasticity: 0.9202458239960618
+    value: 0.015
+    minus: 0.0135
+    plus: 0.0165
+    cell_minus: 0.0825716314510227
+    cell_plus: 0.09937125308286184
+    elasticity: 0.9228885681451285
     how: central
   - key: control.c_V
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 0.01
-    minus: 0.009000000000000001
-    plus: 0.011000000000000001
-    cell_minus: 0.022035642708141092
-    cell_plus: 0.02647577580052912
-    elasticity: 0.9147769598322144
+    value: 0.015
+    minus: 0.0135
+    plus: 0.0165
+    cell_minus: 0.0446014939706885
+    cell_plus: 0.05390232469101328
+    elasticity: 0.9438660223230008
     how: central
   - key: control.c_V
     experiment: pivot
@@ -1954,23 +1954,23 @@ sensitivity:
     experiment: pivot
     name: autonomous
     metric: mean_pos_mm
-    value: 0.01
-    minus: 0.009000000000000001
-    plus: 0.011000000000000001
-    cell_minus: 0.08117632886019663
-    cell_plus: 0.08357986785262765
-    elasticity: 0.14540731866442563
+    value: 0.015
+    minus: 0.0135
+    plus: 0.0165
+    cell_minus: 0.07366278622535068
+    cell_plus: 0.08463580702629302
+    elasticity: 0.6919779286184886
     how: central
   - key: control.c_V
     experiment: pivot
     name: autonomous
     metric: mean_ori_deg
-    value: 0.01
-    minus: 0.009000000000000001
-    plus: 0.011000000000000001
-    cell_minus: 0.05084718697043226
-    cell_plus: 0.056584331388922694
-    elasticity: 0.5327500123440247
+    value: 0.015
+    minus: 0.0135
+    plus: 0.0165
+    cell_minus: 0.06342914587330291
+    cell_plus: 0.07384200947584574
+    elasticity: 0.7574814723054358
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -1979,9 +1979,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 3.315146383027893
-    cell_plus: 3.31235095027168
-    elasticity: -0.004203833955469134
+    cell_minus: 3.226548432903003
+    cell_plus: 3.2211900462094665
+    elasticity: -0.008282716133863078
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -1990,9 +1990,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.5615946585163453
-    cell_plus: 0.6725302690473421
-    elasticity: 0.8983213931970734
+    cell_minus: 0.5525012042901373
+    cell_plus: 0.6618700463196165
+    elasticity: 0.9000497979908502
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -2001,9 +2001,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 3.0116115352007626
-    cell_plus: 3.295206743319674
-    elasticity: 0.4484639926825772
+    cell_minus: 3.4737603017188152
+    cell_plus: 3.1847187804693746
+    elasticity: -0.4329166115682109
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -2012,9 +2012,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 2.4151014574766667
-    cell_plus: 2.6265135847953665
-    elasticity: 0.418177830152288
+    cell_minus: 2.6437638789281928
+    cell_plus: 2.853982228262885
+    elasticity: 0.38127977974034305
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -2023,9 +2023,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.07798126377401904
-    cell_plus: 0.07797918930658458
-    elasticity: -0.00013256783789463344
+    cell_minus: 0.08718188567526432
+    cell_plus: 0.08716563245426019
+    elasticity: -0.000929115515191116
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -2034,9 +2034,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.00168816292565348
-    cell_plus: 0.0014021660196182862
-    elasticity: -0.925011562590874
+    cell_minus: 0.0020954374720710623
+    cell_plus: 0.0017384765607241623
+    elasticity: -0.9306448978936626
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -2045,9 +2045,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.050390196431603335
-    cell_plus: 0.05038944836049697
-    elasticity: -7.398030157632486e-05
+    cell_minus: 0.09096616697916445
+    cell_plus: 0.09095361087471798
+    elasticity: -0.0006878932425171324
     how: central
   - key: control.c_U_angular
     experiment: translational
@@ -2056,9 +2056,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.022035607154985665
-    cell_plus: 0.026475817838878618
-    elasticity: 0.9147929125493757
+    cell_minus: 0.044600847754278916
+    cell_plus: 0.05390303167814894
+    elasticity: 0.9440035848578487
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -2067,9 +2067,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.7847131534723221
-    cell_plus: 0.8445534539869511
-    elasticity: 0.3662208339417584
+    cell_minus: 0.5906031345440118
+    cell_plus: 0.701549939488256
+    elasticity: 0.8578622279866434
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -2078,9 +2078,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.010099792036581755
-    cell_plus: 0.02262001940132426
-    elasticity: 4.018127775654979
+    cell_minus: 0.010625271656226514
+    cell_plus: 0.024009274173274642
+    elasticity: 4.062401316674472
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -2089,9 +2089,9 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.08213046876995782
-    cell_plus: 0.08234829058770986
-    elasticity: 0.013198903395545452
+    cell_minus: 0.07922392153944392
+    cell_plus: 0.07879377993880426
+    elasticity: -0.027130188994087444
     how: central
   - key: control.c_U_angular
     experiment: pivot
@@ -2100,31 +2100,31 @@ sensitivity:
     value: 0.333
     minus: 0.2997
     plus: 0.36630000000000007
-    cell_minus: 0.050389230346129986
-    cell_plus: 0.0569844481952978
-    elasticity: 0.6129491055475206
+    cell_minus: 0.06280087085755355
+    cell_plus: 0.07439333854222469
+    elasticity: 0.8441564483596806
     how: central
   - key: duration_s
     experiment: translational
     name: none
     metric: mean_pos_mm
-    value: 26
-    minus: 23.400000000000002
-    plus: 28.6
-    cell_minus: 2.9987277680661535
-    cell_plus: 3.6196746210572903
-    elasticity: 0.937835074862486
+    value: 14
+    minus: 12.6
+    plus: 15.400000000000002
+    cell_minus: 2.929336083859951
+    cell_plus: 3.5116250003138014
+    elasticity: 0.9034856243684286
     how: central
   - key: duration_s
     experiment: translational
     name: none
     metric: mean_ori_deg
-    value: 26
-    minus: 23.400000000000002
-    plus: 28.6
-    cell_minus: 0.5626420446032423
-    cell_plus: 0.6703696662348037
-    elasticity: 0.8730007863813196
+    value: 14
+    minus: 12.6
+    plus: 15.400000000000002
+    cell_minus: 0.5587374852102479
+    cell_plus: 0.6552300483817527
+    elasticity: 0.7938709967887749
     how: central
   - key: duration_s
     experiment: pivot
@@ -2133,9 +2133,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 2.7797491603305975
-    cell_plus: 3.4743693052195415
-    elasticity: 1.1115338669423374
+    cell_minus: 3.1879955905916884
+    cell_plus: 3.495935865483222
+    elasticity: 0.45950274153867704
     how: central
   - key: duration_s
     experiment: pivot
@@ -2144,53 +2144,53 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 2.3990694396254963
-    cell_plus: 2.640744386215527
-    elasticity: 0.478295612579546
+    cell_minus: 2.6710020132771004
+    cell_plus: 2.8283023506252327
+    elasticity: 0.2851585655790038
     how: central
   - key: duration_s
     experiment: translational
     name: manual
     metric: mean_pos_mm
-    value: 26
-    minus: 23.400000000000002
-    plus: 28.6
-    cell_minus: 0.07939834761317871
-    cell_plus: 0.07482108832907243
-    elasticity: -0.29589662907094394
+    value: 14
+    minus: 12.6
+    plus: 15.400000000000002
+    cell_minus: 0.08909977474114411
+    cell_plus: 0.08379586476702833
+    elasticity: -0.30584010465263833
     how: central
   - key: duration_s
     experiment: translational
     name: manual
     metric: mean_ori_deg
-    value: 26
-    minus: 23.400000000000002
-    plus: 28.6
-    cell_minus: 0.001628852213309673
-    cell_plus: 0.0014189971648333336
-    elasticity: -0.6873210992519936
+    value: 14
+    minus: 12.6
+    plus: 15.400000000000002
+    cell_minus: 0.002073698084788338
+    cell_plus: 0.0017410648186815373
+    elasticity: -0.8712614292511113
     how: central
   - key: duration_s
     experiment: translational
     name: autonomous
     metric: mean_pos_mm
-    value: 26
-    minus: 23.400000000000002
-    plus: 28.6
-    cell_minus: 0.05090848330213729
-    cell_plus: 0.04989347034218016
-    elasticity: -0.10036062489109521
+    value: 14
+    minus: 12.6
+    plus: 15.400000000000002
+    cell_minus: 0.09207782192402814
+    cell_plus: 0.09006681584371264
+    elasticity: -0.11004255883282374
     how: central
   - key: duration_s
     experiment: translational
     name: autonomous
     metric: mean_ori_deg
-    value: 26
-    minus: 23.400000000000002
-    plus: 28.6
-    cell_minus: 0.024858446317553046
-    cell_plus: 0.02349463839583817
-    elasticity: -0.2811837820481585
+    value: 14
+    minus: 12.6
+    plus: 15.400000000000002
+    cell_minus: 0.05146563863912993
+    cell_plus: 0.04736498772926568
+    elasticity: -0.4137678082174613
     how: central
   - key: duration_s
     experiment: pivot
@@ -2199,9 +2199,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.7657985564144983
-    cell_plus: 0.7454239203327814
-    elasticity: -0.13437974479086326
+    cell_minus: 0.5939055341832756
+    cell_plus: 0.7018372546355508
+    elasticity: 0.8321158822257905
     how: central
   - key: duration_s
     experiment: pivot
@@ -2210,9 +2210,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.01386610674684502
-    cell_plus: 0.013486818325962461
-    elasticity: -0.13821006973749247
+    cell_minus: 0.01651757915435274
+    cell_plus: 0.020281715801415707
+    elasticity: 1.023042070006709
     how: central
   - key: duration_s
     experiment: pivot
@@ -2221,9 +2221,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.08522702087989241
-    cell_plus: 0.0796782129026832
-    elasticity: -0.33548668021945205
+    cell_minus: 0.07898504624656982
+    cell_plus: 0.07935793640038803
+    elasticity: 0.02347085645316458
     how: central
   - key: duration_s
     experiment: pivot
@@ -2232,9 +2232,9 @@ sensitivity:
     value: 51
     minus: 45.9
     plus: 56.1
-    cell_minus: 0.05597952675557435
-    cell_plus: 0.051559015171915856
-    elasticity: -0.4099201070853688
+    cell_minus: 0.0701871349431434
+    cell_plus: 0.0671712214013754
+    elasticity: -0.2188666779214358
     how: central
   - key: hand.pace
     experiment: translational
@@ -2243,9 +2243,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 3.2881789613949657
-    cell_plus: 3.3314155449688054
-    elasticity: 0.06509868247619265
+    cell_minus: 3.218139379805823
+    cell_plus: 3.2260274178707
+    elasticity: 0.012199681188210713
     how: central
   - key: hand.pace
     experiment: translational
@@ -2254,9 +2254,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.6123451638328465
-    cell_plus: 0.6206949225856911
-    elasticity: 0.06749155123929991
+    cell_minus: 0.6072125192384447
+    cell_plus: 0.6068748185784293
+    elasticity: -0.0027722221600951086
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2265,9 +2265,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.5012712673710698
-    cell_plus: 3.8771835200595874
-    elasticity: 2.1842246700068833
+    cell_minus: 3.6473364211280077
+    cell_plus: 3.1552991399920702
+    elasticity: -0.722147532069915
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2276,9 +2276,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 2.450527699489852
-    cell_plus: 2.6028624514359695
-    elasticity: 0.3005341325221255
+    cell_minus: 2.710317703299779
+    cell_plus: 2.8069933208767472
+    elasticity: 0.17465458089649977
     how: central
   - key: hand.pace
     experiment: translational
@@ -2287,9 +2287,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.07453424279405714
-    cell_plus: 0.07979187609886322
-    elasticity: 0.33967611084787264
+    cell_minus: 0.08389716644148952
+    cell_plus: 0.08901392648803759
+    elasticity: 0.29501564685738946
     how: central
   - key: hand.pace
     experiment: translational
@@ -2298,9 +2298,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.0014601214607394247
-    cell_plus: 0.0015849224247339111
-    elasticity: 0.4087085959901183
+    cell_minus: 0.0018663746040912498
+    cell_plus: 0.0019098265750194488
+    elasticity: 0.11468841888658496
     how: central
   - key: hand.pace
     experiment: translational
@@ -2309,9 +2309,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.05016172698533861
-    cell_plus: 0.05054341478635948
-    elasticity: 0.03777502445035311
+    cell_minus: 0.09092815313435705
+    cell_plus: 0.09088431843948057
+    elasticity: -0.002402925827869727
     how: central
   - key: hand.pace
     experiment: translational
@@ -2320,9 +2320,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.023705632184253294
-    cell_plus: 0.024503483518204427
-    elasticity: 0.16495994579824313
+    cell_minus: 0.049241166360917334
+    cell_plus: 0.049172912680496915
+    elasticity: -0.0069121786052804
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2331,9 +2331,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.6844972195364676
-    cell_plus: 0.8819170872937484
-    elasticity: 1.262832437910745
+    cell_minus: 0.5149360214793308
+    cell_plus: 0.6731845145539594
+    elasticity: 1.3354057296877617
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2342,9 +2342,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.02072881154673496
-    cell_plus: 0.008624152918385657
-    elasticity: -4.370134099238124
+    cell_minus: 0.01655292586641467
+    cell_plus: 0.01121953887036891
+    elasticity: -1.9380312330162548
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2353,9 +2353,9 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.07671526450332258
-    cell_plus: 0.08742752981286034
-    elasticity: 0.6513632442391002
+    cell_minus: 0.0761297750621943
+    cell_plus: 0.08240312896238215
+    elasticity: 0.3945965214141317
     how: central
   - key: hand.pace
     experiment: pivot
@@ -2364,7 +2364,7 @@ sensitivity:
     value: 1
     minus: 0.9
     plus: 1.1
-    cell_minus: 0.0522844766926003
-    cell_plus: 0.0535546950772583
-    elasticity: 0.11961863816543898
+    cell_minus: 0.06776035581051776
+    cell_plus: 0.06820357759416044
+    elasticity: 0.032489644191599644
     how: central

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "tests/source_tree.h"
@@ -170,6 +171,32 @@ TEST(Posterior, TwoShardsGatheredAreTheStudyRunAtOnceAndAStaleOneIsSaidSo) {
   std::ostringstream stale;
   WritePosterior(stale, kDir, Paper(), base + "/stale.csv");
   EXPECT_NE(stale.str().find("**Stale:**"), std::string::npos);
+}
+
+// Every number a document quotes of the results comes from the results
+// (issue 32): the hand-written documents of the paper quote no ratio to the
+// paper's cells (two decimals and a ×, as REPORT.md writes them) and no count
+// of cells or findings; REPORT.md is generated, and HISTORY.md is the dated
+// record of fits that no longer stand, exempt by saying so at its top.
+TEST(PaperDocs, QuoteNoResultOfTheReproductionButInTheDatedHistory) {
+  const std::regex ratio(R"([0-9]+\.[0-9]{2,} ?×)"),
+      count(R"(\b[0-9]+ of (the )?[0-9]+ (predicted|findings|cells|None|evidence|people))");
+  for (const char* doc : {"README.md", "DISCUSSION.md"}) {
+    std::ifstream in(kDir + "/" + doc);
+    ASSERT_TRUE(in) << doc;
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      EXPECT_FALSE(std::regex_search(line, ratio)) << doc << ":" << n << " quotes a ratio of the results: " << line;
+      EXPECT_FALSE(std::regex_search(line, count)) << doc << ":" << n << " quotes a count of the results: " << line;
+    }
+  }
+  std::ifstream history(kDir + "/HISTORY.md");
+  std::stringstream text;
+  text << history.rdbuf();
+  EXPECT_NE(text.str().find("A dated record, not results."), std::string::npos) << "HISTORY.md must say what it is";
+  // And the check can fail: REPORT.md's own way of writing a cell is caught.
+  EXPECT_TRUE(std::regex_search(std::string("Table I's None row 0.51× / 2.03×"), ratio));
+  EXPECT_TRUE(std::regex_search(std::string("3 of 8 predicted cells within 2×"), count));
 }
 
 }  // namespace

@@ -130,8 +130,11 @@ TEST(PaperScenarios, StayInsideTheirLimitsAndNoneRings) {
     if (g.table) {
       EXPECT_LE(std::max(r.twist_limited, r.speed_limited), 0.05) << g.dir;
     }
-    EXPECT_EQ(r.ringing, 0) << g.dir << ": " << r.ring_angular_radps << " rad/s, " << r.ring_linear_mps
-                            << " m/s rms above the ring monitor's cut-off";
+    // The k_d sweep's top value rings as written: its own deviation, below.
+    if (g.experiment != "kd") {
+      EXPECT_EQ(r.ringing, 0) << g.dir << ": " << r.ring_angular_radps << " rad/s, " << r.ring_linear_mps
+                              << " m/s rms above the ring monitor's cut-off";
+    }
     EXPECT_EQ(r.faults, 0) << g.dir;
     // Every seed's hand finished its script: a row is the whole motion.
     EXPECT_EQ(r.unfinished, 0) << g.dir;
@@ -327,17 +330,44 @@ TEST(PaperDeviation, TheMillimetreReadingOfEq15TradesFig5ForTableIsManualOrienta
   EXPECT_GE(kd09.pos_mm, kd03.pos_mm) << "a larger k_d would compensate faster: Fig. 5 would then hold in mm";
 }
 
+// The k_d sweep rings at its top value as written, and nowhere else. In the
+// written Eq. 15 (one 6-D D_e) the error term turns the tool as well as moving
+// it, and with a small e_V the projection onto D_e gives the angular block a
+// loop gain of c_U_angular k_d / (1 - k_d) |gamma| per radian of e_r: at
+// k_d = 0.99, 0.333 (rad/s)/(N m) and the stroke's 15 N, about 500 /s, past
+// the 200 Hz loop's bound 2 / T = 400 /s before any delay (at 0.9: 45 /s).
+// Formed per block, the angular D_e has no stroke's force in it and the same
+// run does not ring. So the written coupling is the cause, as for findings
+// 5, 9 and 18; the paper's Fig. 5 ran k_d up to 1 and reports no buzz.
+TEST(PaperDeviation, TheWrittenCouplingRingsAtTheTopOfTheKdSweepAndPerBlockItDoesNot) {
+  for (const auto& [kd, runs] : All().by_kd)
+    for (const SweepRun& r : runs)
+      if (r.ran) {
+        EXPECT_EQ(r.outcome.result.safety.ring.rings, std::stod(kd) > 0.95) << "k_d " << kd << " " << r.point.dir_name;
+      }
+  for (int seed = 1; seed <= 3; ++seed) {
+    const std::vector<std::string> sets = {"control.k_d=0.99", "control.manual_coupling=per_block",
+                                           "seed=" + std::to_string(seed)};
+    const Scenario s = LoadScenario(kDir + "/kd_sweep.yaml", "", sets);
+    const RunOutcome o = RunInMemory(s, *LoadRobot(s));
+    EXPECT_EQ(o.result.status, RunStatus::kCompleted);
+    EXPECT_FALSE(o.result.safety.ring.rings) << "per block, seed " << seed << ": "
+                                             << o.result.safety.ring.hf_rms_angular_radps << " rad/s";
+  }
+}
+
 // What the compensated cells ask for (scenarios/paper/DISCUSSION.md): where a
 // law compensates, the paper's errors are at one level under both laws, the
 // mark of a floor in the measured pose. Noise of 0.05 deg on the wrist joints'
-// readings (its size from Table I's autonomous orientation) puts the other
-// five compensated cells within 2x of the paper's, but the laws act on it:
-// manual compensation turns the noisy e_V into motion in proportion to k_d,
-// so the k_d sweep's orientation error grows with k_d, where without the floor
-// it does not (kd.orientation_not_influenced: 1.02x across the sweep; with
-// the floor about 1.6x, past that finding's 1.5x: DISCUSSION.md). Both halves
-// are the argument for leaving it out of the fit.
-TEST(PaperGap, AFloorOnTheWristsReadingsMeetsTheCompensatedCellsButNotFig5) {
+// readings (its size from Table I's autonomous orientation, a predicted cell:
+// the reason it is not in the model) puts the other five compensated cells
+// within 2x of the paper's. The laws act on it: manual compensation turns the
+// noisy e_V into motion in proportion to k_d, so the k_d sweep's orientation
+// error grows with k_d. With issue 10's strokes (0.04 m/s, 26 s) that growth
+// was about 1.6x, past finding 5's 1.5x; with the strokes at the pivot's share
+// of the twist limit (issue 32) it stays inside that band, so the floor no
+// longer breaks Fig. 5 and is left out on the first ground alone.
+TEST(PaperGap, AFloorOnTheWristsReadingsMeetsTheCompensatedCellsAndLeavesFig5InsideItsBand) {
   const std::string floor = "loop.joint_noise_deg=[0, 0, 0, 0.05, 0.05, 0.05]";
   const std::map<std::string, PaperCell>& t1 = Paper().table1;
   const std::map<std::string, PaperCell>& t2 = Paper().table2;
@@ -360,7 +390,8 @@ TEST(PaperGap, AFloorOnTheWristsReadingsMeetsTheCompensatedCellsButNotFig5) {
   const Mean kd099 = RunOurRow("kd_sweep.yaml", "", {floor, "control.k_d=0.99"});
   std::printf("with the floor, the k_d sweep's mean orientation error: %.4f deg at k_d = 0, %.4f at 0.99\n",
               kd0.ori_deg, kd099.ori_deg);
-  EXPECT_GT(kd099.ori_deg, 1.3 * kd0.ori_deg) << "the floor would then leave Fig. 5's orientation alone";
+  EXPECT_GT(kd099.ori_deg, kd0.ori_deg) << "the laws act on the floor: the orientation error grows with k_d";
+  EXPECT_LT(kd099.ori_deg, 1.5 * kd0.ori_deg) << "the floor breaks finding 5 (kd.orientation_not_influenced)";
 }
 
 }  // namespace

@@ -341,12 +341,14 @@ const std::vector<Definition>& Definitions() {
        "becomes active.",
        "from Sec. 5.1's start, 6 mm above the target (above the threshold), under the threshold combination with "
        "the hand stroking: the latest time over the seeds at which manual compensation has brought the error "
-       "below the threshold and autonomous compensation takes over (s; infinite if a seed never hands over)",
-       0, 23.6, Words("autonomous once below the threshold"),  // 23.6 s: kd_sweep.yaml's strokes
+       "below the threshold and autonomous compensation takes over, as a share of that seed's strokes (infinite "
+       "if a seed never hands over; within the strokes: at most 1)",
+       0, 1, Words("autonomous once below the threshold"),
        [](const Inputs& in) -> Value {
          if (in.sim.handover.empty()) return std::nullopt;
          double latest = 0;
-         for (const HandOver& h : in.sim.handover) latest = std::max(latest, h.t_s < 0 ? kInf : h.t_s);
+         for (const HandOver& h : in.sim.handover)
+           latest = std::max(latest, h.t_s < 0 || h.strokes_s <= 0 ? kInf : h.t_s / h.strokes_s);
          return latest;
        }},
       {"sec6.autonomous_compensates_the_other_kind", "6",
@@ -406,6 +408,10 @@ double TrendCorrelation(const std::vector<double>& a) {
   std::vector<double> t(a.size());
   std::iota(t.begin(), t.end(), 0.0);
   return Correlation(Ranks(a), t);
+}
+
+double RankCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+  return Correlation(Ranks(a), Ranks(b));
 }
 
 std::vector<std::string> PaperFindingIds() {

@@ -36,6 +36,7 @@ struct KdRun {
 // One run of a single-row experiment, per seed.
 struct HandOver {  // Sec. 6's combination from above its threshold
   double t_s = -1;  // when autonomous compensation took over from manual (-1: never)
+  double strokes_s = 0;  // how long that run's hand script (its strokes) lasted
 };
 struct Release {  // manual compensation, the hand letting go
   double start_mm = 0, at_release_mm = 0, end_mm = 0;  // the position error
@@ -79,5 +80,7 @@ std::vector<Finding> PaperFindings(const PaperSim& sim, const PaperValues& paper
 // is constant), and Spearman's rank correlation of a series against time.
 double Correlation(const std::vector<double>& a, const std::vector<double>& b);
 double TrendCorrelation(const std::vector<double>& a);
+// Spearman's rank correlation of two series of one length.
+double RankCorrelation(const std::vector<double>& a, const std::vector<double>& b);
 
 }  // namespace vfsim

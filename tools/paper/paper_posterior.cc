@@ -12,6 +12,7 @@
 
 #include "controller/number_format.h"
 #include "tools/experiment/calibration.h"
+#include "tools/paper/paper_findings.h"
 #include "tools/paper/paper_runs.h"
 #include "tools/scenario/build_info.h"
 #include "tools/scenario/file_kind.h"
@@ -275,6 +276,31 @@ std::vector<Person> ReadPeople(const std::string& path, std::string* inputs, std
   return people;
 }
 
+namespace {
+
+// The drawn values that spread a cell over the kept people (documented
+// ranges) most: the two largest |Spearman rho|, in words.
+std::string WhatSpreads(const std::vector<Person>& people, const std::string& cell) {
+  std::vector<const Person*> kept;
+  for (const Person& p : people)
+    if (p.variant == kVariants[0] && p.kept && p.cells.count(cell)) kept.push_back(&p);
+  if (kept.size() < 4) return "too few kept to say";
+  std::vector<std::pair<double, std::string>> rho;
+  for (const auto& [key, unused] : kept.front()->values) {
+    std::vector<double> x, y;
+    for (const Person* p : kept) x.push_back(p->values.at(key)), y.push_back(p->cells.at(cell));
+    rho.push_back({RankCorrelation(x, y), key});
+  }
+  std::sort(rho.begin(), rho.end(), [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
+  std::string words;
+  for (std::size_t i = 0; i < std::min<std::size_t>(2, rho.size()); ++i)
+    words += (i ? "; " : "") + std::string("`") + rho[i].second + "` ρ " + Fixed(rho[i].first, 2) + " (ρ² " +
+             Fixed(rho[i].first * rho[i].first, 2) + ")";
+  return words;
+}
+
+}  // namespace
+
 void WritePosterior(std::ostream& md, const std::string& paper_dir, const PaperValues& paper,
                     const std::string& people_csv, const std::map<std::string, double>& fit_cells) {
   if (!fs::exists(people_csv) || !fs::exists(paper_dir + "/posterior.yaml")) return;
@@ -316,8 +342,8 @@ void WritePosterior(std::ostream& md, const std::string& paper_dir, const PaperV
   }
   md << "| cell | paper |";
   for (const Column& c : columns) md << " " << c.title << ": 5 % · 50 % · 95 % |";
-  md << "\n|---|---|";
-  for (std::size_t i = 0; i < columns.size(); ++i) md << "---|";
+  md << " why the kept band is that wide |\n|---|---|";
+  for (std::size_t i = 0; i <= columns.size(); ++i) md << "---|";
   md << "\n| people | |";
   for (const Column& c : columns) {
     int kept = 0, all = 0, faulted = 0;
@@ -326,7 +352,7 @@ void WritePosterior(std::ostream& md, const std::string& paper_dir, const PaperV
     md << " " << (c.kept_only ? std::to_string(kept) + " kept of " : std::string()) << all
        << (faulted ? " (" + std::to_string(faulted) + " with a run that faulted)" : std::string()) << " |";
   }
-  md << "\n";
+  md << " |\n";
   int inside = 0, within = 0, predicted = 0, either = 0;
   for (const std::string& cell : PosteriorCells()) {
     if (cell.find("/none/") != std::string::npos) continue;
@@ -349,13 +375,15 @@ void WritePosterior(std::ostream& md, const std::string& paper_dir, const PaperV
                                                                   Significant(hi, 3) + (in ? " ✓" : ""))
          << " |";
     }
-    md << "\n";
+    md << " " << WhatSpreads(people, cell) << " |\n";
   }
   md << "\n**Predicted cells whose conditioned band (documented ranges) holds the paper's value: " << inside << " of "
      << predicted << "**; whose median is within 2×: " << within << " of " << predicted
      << "; within 2× at the fit (the tables) or inside the conditioned band: " << either << " of " << predicted
      << ". ✓: the paper's value inside the band. A band is as wide as the people the None rows let through: a wide one says the predicted cell "
-        "depends on what the None rows do not fix.\n\n";
+        "depends on what the None rows do not fix. Why a band is that wide: the drawn values whose rank correlation "
+        "with the cell over the kept people (documented ranges) is largest, ρ² the share of the cell's rank variance "
+        "each alone would explain.\n\n";
 }
 
 }  // namespace vfsim

@@ -256,8 +256,12 @@ void WriteTables(std::ostream& md, const PaperValues& paper, PaperRuns& runs, co
 void WriteKdSweep(std::ostream& md, const PaperValues& paper, PaperRuns& runs, const FigureFiles& figs) {
   md << "## The k_d sweep (Sec. 5.1, Fig. 5)\n\n"
      << "Manual compensation from 6 mm above the target. Time until the position error first falls to half its "
-        "start (\"never\" if it does not within the run), and the error at the end.\n\n"
-     << "| k_d | time to halve (s) | final error (mm) | mean error (mm) | mean orientation error (deg) |\n|---|---|---|---|---|\n";
+        "start (\"never\" if it does not within the run), and the error at the end; ringing as in the tables "
+        "above. As written, Eq. 15's one 6-D D_e gives the angular block a loop gain of c_U_angular k_d / (1 - k_d) "
+        "|gamma| per radian, past the 200 Hz loop's bound near k_d = 1: that ringing is recorded, and argued with the "
+        "coupling (`scenarios/paper/README.md`, \"The findings not reproduced\").\n\n"
+     << "| k_d | time to halve (s) | final error (mm) | mean error (mm) | mean orientation error (deg) | ringing |\n"
+        "|---|---|---|---|---|---|\n";
   for (const std::string& v : paper.kd_values) {
     const std::vector<SweepRun>& g = runs.by_kd[v];
     std::vector<double> half, last;
@@ -271,7 +275,7 @@ void WriteKdSweep(std::ostream& md, const PaperValues& paper, PaperRuns& runs, c
     md << "| " << v << " | "
        << (half.empty() ? std::string("never") : PlusMinus(Of(half), 2) + (never ? " (" + std::to_string(never) + " never)" : ""))
        << " | " << PlusMinus(Of(last), 3) << " | " << PlusMinus(row.pos, 3) << " | "
-       << PlusMinus(row.ori, 4) << " |\n";
+       << PlusMinus(row.ori, 4) << " | " << RingCell(row) << " |\n";
   }
   md << "\n" << Images(figs, {"figures/fig5_"});
 }

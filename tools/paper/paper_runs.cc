@@ -191,7 +191,11 @@ PaperRuns RunPaperMatrix(const std::string& paper_dir, int trials, int jobs, con
         const std::map<std::string, std::vector<double>> t = ReadTicks(dir + "/" + r.point.dir_name + "/ticks.csv");
         const std::vector<double>& e = t.at("err_pos_mm");
         if (e.empty()) continue;
-        if (g.experiment == "handover") runs.sim.handover.push_back(HandOverOf(t));
+        if (g.experiment == "handover") {
+          HandOver h = HandOverOf(t);
+          h.strokes_s = r.outcome.result.hand_script_length_s;
+          runs.sim.handover.push_back(h);
+        }
         else runs.sim.release.push_back(ReleaseOf(t, e));
       }
     } else {
