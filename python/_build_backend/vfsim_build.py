@@ -6,9 +6,14 @@ repository (the parent of python/) in Release with the Python module on and
 the tests off, builds the module, and the wheel holds vfsim/__init__.py, the
 extension and the models (found by the package through $VFSIM_MODELS).
 
-$VFSIM_PIP_BUILD_DIR: an existing CMake build of the repository to reuse
+$VFSIM_PIP_BUILD_DIR: an existing CMake build of this checkout to reuse
 (tools/test passes its own); otherwise a build folder under the system's
-temporary directory, kept between installs so that rebuilds are incremental.
+temporary directory named by the checkout's path, kept between installs so
+that rebuilds are incremental. A build folder is reused only when its
+CMakeCache.txt was configured from this checkout; one configured from another
+is refused (VFSIM_PIP_BUILD_DIR) or replaced (the temporary one), never used,
+so a wheel holds its own checkout's C++. The build goes through ccache when
+it is installed; `pip install -v ./python` shows its progress.
 """
 import base64
 import hashlib
@@ -46,11 +51,45 @@ def _metadata():
             "Requires-Python: >=3.9\nRequires-Dist: numpy\n" % _version())
 
 
+def build_dir(root=ROOT):
+    """The temporary build folder of the checkout at `root`: one per checkout."""
+    key = hashlib.sha256(os.path.realpath(root).encode()).hexdigest()[:16]
+    return os.path.join(tempfile.gettempdir(), "vfsim-pip-build-" + key)
+
+
+def configured_from(build):
+    """The source folder a CMake build folder was configured from, or None."""
+    try:
+        with open(os.path.join(build, "CMakeCache.txt")) as f:
+            for line in f:
+                if line.startswith("CMAKE_HOME_DIRECTORY:"):
+                    return os.path.realpath(line.split("=", 1)[1].strip())
+    except FileNotFoundError:
+        return None
+    return None
+
+
+def usable_build(build, root=ROOT, given=False):
+    """`build` if it is empty or this checkout's; another checkout's is
+    refused when the user named it, cleared when it is our temporary one."""
+    source = configured_from(build)
+    if source is None or source == os.path.realpath(root):
+        return build
+    if given:
+        raise RuntimeError("vfsim_build: VFSIM_PIP_BUILD_DIR=%s was configured from %s, not from this checkout (%s);"
+                           " name this checkout's build, or unset it" % (build, source, os.path.realpath(root)))
+    print("vfsim_build: %s was configured from %s; building afresh" % (build, source), file=sys.stderr)
+    shutil.rmtree(build)
+    return build
+
+
 def _build_module():
-    build = os.environ.get("VFSIM_PIP_BUILD_DIR") or os.path.join(tempfile.gettempdir(), "vfsim-pip-build")
+    given = os.environ.get("VFSIM_PIP_BUILD_DIR")
+    build = usable_build(given or build_dir(), given=bool(given))
     cmake = shutil.which("cmake")
     if not cmake:
         raise RuntimeError("vfsim_build: cmake is missing (Debian: apt-get install cmake; tools/setup.sh lists the rest)")
+    print("vfsim_build: building the extension in " + build, file=sys.stderr)
     if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
         args = [cmake, "-S", ROOT, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DVFSIM_PYTHON=ON",
                 "-DBUILD_TESTING=OFF", "-DPython3_EXECUTABLE=" + sys.executable]
