@@ -22,6 +22,12 @@ check "bad input writes nothing" test ! -e "$work/bad_out"
 check "bad --set exits 2" test $? -eq 2
 "$vfsim" run --bogus-flag "$short" 2>/dev/null
 check "bad flag exits 2" test $? -eq 2
+"$vfsim" runn "$short" 2> "$work/runn.err"
+check "a misspelled command exits 2" test $? -eq 2
+check "a misspelled command is named, with the commands" grep -q "'runn' is not a command (allowed: run, render" "$work/runn.err"
+"$vfsim" run --set duration_s=0.5 --set seed=2 "$short" -o "$work/set_first" > /dev/null
+check "--set before the scenario takes one value each" test $? -eq 0
+check "--set before the scenario reaches the run" grep -q "^duration_s: 0.5" "$work/set_first/scenario.yaml"
 "$vfsim" run --help | grep -q "Examples:"
 check "run --help has examples" test $? -eq 0
 

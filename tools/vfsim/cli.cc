@@ -3,6 +3,7 @@
 // interruption, 1 cannot render or internal error.
 #include "tools/vfsim/cli.h"
 
+#include <algorithm>
 #include <CLI/CLI.hpp>
 
 #include <sched.h>
@@ -126,7 +127,7 @@ void AddScenarioOptions(CLI::App* cmd, Options* o, const std::string& set_help) 
   // Not CLI::ExistingFile: the loader says what is wrong with the file, in vfsim's words.
   cmd->add_option("scenario", o->file, "scenario YAML file (fields: `vfsim schema --markdown`)")->required();
   cmd->add_option("--name", o->name, "which scenario of a file that holds several");
-  cmd->add_option("--set", o->sets, set_help);
+  cmd->add_option("--set", o->sets, set_help)->allow_extra_args(false);  // one KEY=VALUE each: the scenario may follow
   AddPluginOption(cmd, o);
 }
 
@@ -460,6 +461,17 @@ int Main(int argc, char** argv) {
   CLI::App* reproduce = AddReproduce(&app, &o);
   CLI::App* calibrate = AddCalibrate(&app, &o);
   CLI::App* schema = AddSchema(&app, &o);
+  // A first word that is no command and no flag: name it and the commands,
+  // where CLI11 would only say that a subcommand is required.
+  const std::vector<CLI::App*> commands = app.get_subcommands([](const CLI::App*) { return true; });
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::none_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->get_name() == argv[1]; })) {
+    std::string names;
+    for (const CLI::App* c : commands) names += (names.empty() ? "" : ", ") + c->get_name();
+    std::fprintf(stderr, "vfsim: '%s' is not a command (allowed: %s; `vfsim --help` says what each does)\n", argv[1],
+                 names.c_str());
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
