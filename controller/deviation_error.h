@@ -64,14 +64,16 @@ struct DeviationError {
   double pos_m = 0;           // Eq. (19): |e_Vp| (m)
   double ori_rad = 0;         // Eq. (19): |e_Vr| (rad)
 
-  // What a law that does not report its error leaves in TickOutput: NaN
-  // magnitudes (any error a law assigns, zero included, is a report).
+  // What a law that does not report its error leaves in TickOutput: both
+  // magnitudes -infinity, which no error is. Any other value a law assigns is
+  // a report, zero included, and a NaN is a report the loop counts as a
+  // mismatch (it differs from every measured error), never as "not reported".
   static DeviationError NotReported() {
     DeviationError e;
-    e.pos_m = e.ori_rad = std::numeric_limits<double>::quiet_NaN();
+    e.pos_m = e.ori_rad = -std::numeric_limits<double>::infinity();
     return e;
   }
-  bool reported() const { return !std::isnan(pos_m) || !std::isnan(ori_rad); }
+  bool reported() const { return !(std::isinf(pos_m) && pos_m < 0 && std::isinf(ori_rad) && ori_rad < 0); }
 };
 
 // Eq. (10)-(14), (19). tcp and target poses in B with unit quaternions;

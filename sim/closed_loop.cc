@@ -336,7 +336,7 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   if (const DeviationError& told = rec->control.error; told.reported()) {
     ++safety_.law_error_reported_ticks;
     const double gap_pos = std::abs(told.pos_m - rec->error.pos_m), gap_ori = std::abs(told.ori_rad - rec->error.ori_rad);
-    // A NaN gap (one half reported) counts as beyond.
+    // A NaN (a NaN reported) or infinite gap (one half reported) counts as beyond.
     if (!(gap_pos <= kLawErrorTolerance_m && gap_ori <= kLawErrorTolerance_rad))
       Note(&safety_.law_error_mismatch_ticks, &safety_.first_law_error_mismatch_s, t_run);
     if (!(gap_pos <= safety_.max_law_error_gap_pos_m)) safety_.max_law_error_gap_pos_m = gap_pos;

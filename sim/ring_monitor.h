@@ -8,6 +8,12 @@
 // the loop rang: in more than half of the windows (a sustained oscillation,
 // not the transient of a step in the command). The limits' defaults are 2 %
 // of the controller's twist limits (0.1 m/s, 0.5 rad/s).
+//
+// Chatter is the same content counted window by window, against the command
+// itself: a window chatters when a block's RMS above the cut-off passes its
+// ring limit and more than `chatter_share` of that block's commanded RMS in
+// the window (a buzz a hand on the handle feels, however brief). The worst
+// such window (the largest share) is kept with its time and frequency.
 #pragma once
 
 #include "sim/filters.h"
@@ -19,6 +25,16 @@ struct RingLimits {
   double linear_mps = 0.002;   // RMS above the cut-off beyond this: the loop rang
   double angular_radps = 0.01;
   double window_s = 0.5;
+  double chatter_share = 0.5;  // high-frequency RMS over the command's RMS, in a window, beyond which it chatters
+};
+
+struct ChatterRecord {
+  long windows = 0;              // windows that chattered
+  double t_s = -1;               // the worst one's start (s from the first tick), -1: none
+  double frequency_hz = 0;       // its dominant component's zero-crossing frequency
+  double hf_rms = 0;             // its RMS above the cut-off (m/s or rad/s)
+  double command_rms = 0;        // the command's RMS in it (same unit)
+  bool angular = false;          // which block: linear (m/s) or angular (rad/s)
 };
 
 struct RingRecord {
@@ -29,6 +45,7 @@ struct RingRecord {
   long windows = 0;                // windows of the run (the last may be partial)
   long ringing_windows = 0;        // those in which either block's RMS passed its limit
   bool rings = false;              // in more than half of the windows
+  ChatterRecord chatter;
 };
 
 class RingMonitor {
@@ -46,9 +63,12 @@ class RingMonitor {
   long window_ticks_ = 1;  // ticks per window
   Vec6 sum_sq_ = Vec6::Zero();
   Vec6 window_sum_sq_ = Vec6::Zero();  // this window's so far
+  Vec6 window_command_sq_ = Vec6::Zero();  // the command's own, this window
+  Eigen::Matrix<long, 6, 1> window_crossings_ = Eigen::Matrix<long, 6, 1>::Zero();
   long window_count_ = 0;
   long windows_ = 0, ringing_windows_ = 0;  // the completed windows'
-  void CloseWindow(long* windows, long* ringing) const;
+  ChatterRecord chatter_;                   // the completed windows'
+  void CloseWindow(long* windows, long* ringing, ChatterRecord* chatter) const;
   Vec6 last_ = Vec6::Zero();
   Eigen::Matrix<long, 6, 1> crossings_ = Eigen::Matrix<long, 6, 1>::Zero();
 };

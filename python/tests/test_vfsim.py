@@ -297,6 +297,31 @@ class PythonLawsWithEverything(unittest.TestCase):
                 # The spring brought the tool back (the scenario's own law leaves it 5 mm off).
                 self.assertLess(summary["metrics"]["err_pos_last_mm"], 0.5)
 
+    def test_a_law_that_drifts_while_reporting_no_error_is_flagged_in_every_row(self):
+        class Drifts(vfsim.Controller):
+            """1 mm/s along z, inside the fixture's bound, while saying "no error"."""
+
+            def tick(self, inp):
+                out = vfsim.TickOutput()
+                error = vfsim.DeviationError()  # zero: a report
+                out.error = error
+                out.law = vfsim.ActiveLaw.autonomous
+                out.twist_law = out.twist_cmd = np.array([0, 0, 0.001, 0, 0, 0.0])
+                return out
+        with tempfile.TemporaryDirectory() as d:
+            rows = vfsim.sweep(spring_file(d), os.path.join(d, "sw"), vary={"seed": [1, 2]}, jobs=1,
+                               law=lambda s: Drifts(), law_name="drifts")
+            rows = rows.to_dict("records") if hasattr(rows, "to_dict") else rows
+            self.assertEqual(len(rows), 2)
+            for row in rows:
+                self.assertEqual(row["status"], "completed")
+                self.assertGreater(int(row["law_error_mismatch_ticks"]), 100, row)
+                self.assertIn("chatter_windows", row)
+            merged = subprocess.run([VFSIM, "merge", os.path.join(d, "sw"), "-o", os.path.join(d, "m")],
+                                    capture_output=True, text=True)
+            self.assertEqual(merged.returncode, 0, merged.stderr)
+            self.assertIn("mismatch", merged.stdout)
+
     def test_a_python_law_renders(self):
         with tempfile.TemporaryDirectory() as d:
             s = vfsim.load(spring_file(d))

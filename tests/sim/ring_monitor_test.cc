@@ -80,5 +80,37 @@ TEST(RingMonitor, AStepInTheCommandIsNotARing) {
   EXPECT_LE(r.ringing_windows, 1);
 }
 
+// Chatter: a brief buzz larger than half the command is counted window by
+// window (the run does not ring: it is not sustained), with the worst
+// window's time, block and frequency; the same buzz on a command ten times
+// larger is under the share, and a command's own 2 Hz content is not chatter.
+TEST(RingMonitor, ABriefBuzzLargerThanHalfTheCommandChattersWithItsTimeAndFrequency) {
+  RingMonitor m(RingLimits{}, kRate);
+  for (int k = 0; k < 10 * 200; ++k) {  // 12 mm/s, and 13 mm/s amplitude at 23 Hz from t = 4 to 5 s
+    const double t = k / kRate;
+    m.Add(Twist(0.012 + (t >= 4 && t < 5 ? 0.013 * std::sin(2 * kPi * 23 * t) : 0), 0));
+  }
+  const RingRecord r = m.Record();
+  EXPECT_FALSE(r.rings);
+  EXPECT_EQ(r.chatter.windows, 2);
+  EXPECT_FALSE(r.chatter.angular);
+  EXPECT_GE(r.chatter.t_s, 4.0 - 1e-9);
+  EXPECT_LT(r.chatter.t_s, 5.0);
+  EXPECT_NEAR(r.chatter.frequency_hz, 23, 1.5);
+  EXPECT_GT(r.chatter.hf_rms, 0.5 * r.chatter.command_rms);
+
+  RingMonitor big(RingLimits{}, kRate);
+  for (int k = 0; k < 10 * 200; ++k) {
+    const double t = k / kRate;
+    big.Add(Twist(0.12 + (t >= 4 && t < 5 ? 0.013 * std::sin(2 * kPi * 23 * t) : 0), 0));
+  }
+  EXPECT_EQ(big.Record().chatter.windows, 0);
+  EXPECT_LT(big.Record().chatter.t_s, 0);
+
+  RingMonitor slow(RingLimits{}, kRate);
+  for (int k = 0; k < 10 * 200; ++k) slow.Add(Twist(0.04 * std::sin(2 * kPi * 2 * k / kRate), 0));
+  EXPECT_EQ(slow.Record().chatter.windows, 0);
+}
+
 }  // namespace
 }  // namespace vfsim

@@ -202,12 +202,12 @@ TEST(Faults, AFixtureErrorPastItsBoundIsRecordedAndCanStopTheRun) {
   // summary.json's reader (sweeps, --resume, merge) reads what its writer wrote.
   const SummaryDigest read = ReadSummary(::testing::TempDir() + "/vfsim_fault_bound_stop/out/summary.json");
   EXPECT_EQ(read.status, RunStatus::kFault);
-  EXPECT_EQ(read.fixture_violation_ticks, stop.summary["safety"]["fixture_violation"]["ticks"].get<long>());
-  EXPECT_EQ(read.fixture_violation_ticks, 1);
+  EXPECT_EQ(read.flag("fixture_violation_ticks"), stop.summary["safety"]["fixture_violation"]["ticks"].get<long>());
+  EXPECT_EQ(read.flag("fixture_violation_ticks"), 1);
   EXPECT_EQ(read.max_pos_mm, stop.summary["metrics"]["err_pos_mm"]["max"].get<double>());
   const SummaryDigest ok = ReadSummary(::testing::TempDir() + "/vfsim_fault_bound/out/summary.json");
   EXPECT_EQ(ok.status, RunStatus::kCompleted);
-  EXPECT_EQ(ok.fixture_violation_ticks, ticks);
+  EXPECT_EQ(ok.flag("fixture_violation_ticks"), ticks);
   EXPECT_NEAR(ok.max_pos_mm, 15, 0.01);
 }
 

@@ -144,7 +144,7 @@ TEST(Laws, ACustomLawRunsInTheClosedLoop) {
 // Laws that misbehave, each in one way, for the loop's own checks.
 class Misbehaving final : public Controller {
  public:
-  enum class Way { kLiesAboutItsError, kCommandsOneMetrePerSecond, kNonFiniteTwist, kThrows };
+  enum class Way { kLiesAboutItsError, kReportsNaN, kCommandsOneMetrePerSecond, kNonFiniteTwist, kThrows };
   explicit Misbehaving(Way way) : way_(way) {}
   TickOutput Tick(const TickInput& in) override {
     TickOutput out;
@@ -152,6 +152,7 @@ class Misbehaving final : public Controller {
     const double speed = way_ == Way::kCommandsOneMetrePerSecond ? 1.0 : 0.02;
     out.twist_law_C = out.twist_cmd_C = Stack(R_B_tcp.transpose() * Vec3(0, speed, 0), Vec3::Zero());
     if (way_ == Way::kLiesAboutItsError) out.error = DeviationError{};  // "no error", whatever it does
+    if (way_ == Way::kReportsNaN) out.error.pos_m = out.error.ori_rad = std::nan("");
     if (way_ == Way::kNonFiniteTwist && in.t_s >= 0.5) out.twist_cmd_C[1] = std::nan("");
     if (way_ == Way::kThrows && in.t_s >= 0.5) throw std::runtime_error("out of cheese");
     return out;
@@ -195,6 +196,22 @@ TEST(Laws, ALawThatReportsNoErrorWhileItDriftsIsMeasuredAndFlagged) {
   const std::string note = RunNote(r, LoopConfig{});
   EXPECT_NE(note.find("LAW ERROR MISMATCH"), std::string::npos) << note;
   EXPECT_NE(note.find("FIXTURE BOUND EXCEEDED"), std::string::npos) << note;
+}
+
+// A law that reports a NaN error has reported one, and it differs from every
+// measured error: a mismatch on every tick, never "not reported". A law that
+// leaves the error alone has reported nothing.
+TEST(Laws, ALawThatReportsANaNErrorIsAMismatchNotSilence) {
+  Ticks ticks;
+  const RunResult r = RunMisbehaving(Misbehaving::Way::kReportsNaN, &ticks).result;
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  EXPECT_EQ(r.safety.law_error_reported_ticks, 200);
+  EXPECT_EQ(r.safety.law_error_mismatch_ticks, 200);
+  EXPECT_NE(RunNote(r, LoopConfig{}).find("LAW ERROR MISMATCH"), std::string::npos);
+  Ticks quiet;
+  const RunResult silent = RunMisbehaving(Misbehaving::Way::kCommandsOneMetrePerSecond, &quiet).result;
+  EXPECT_EQ(silent.safety.law_error_reported_ticks, 0);
+  EXPECT_EQ(silent.safety.law_error_mismatch_ticks, 0);
 }
 
 // A law that ignores a boundary goes through it; the summary says which

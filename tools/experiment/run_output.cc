@@ -367,6 +367,13 @@ std::string RunNote(const RunResult& r, const LoopConfig& loop) {
             " Hz, near " + Fixed(sf.ring.frequency_hz, 0) + " Hz, in " + std::to_string(sf.ring.ringing_windows) +
             " of " + std::to_string(sf.ring.windows) + " windows; limit " + Significant(loop.ring.linear_mps * 1e3) +
             " mm/s, " + Significant(loop.ring.angular_radps) + " rad/s)";
+  if (const ChatterRecord& c = sf.ring.chatter; c.windows > 0)
+    note += ", CHATTER (" + std::to_string(c.windows) + " of " + std::to_string(sf.ring.windows) +
+            " windows with more above " + Significant(loop.ring.cutoff_hz) + " Hz than " +
+            Significant(loop.ring.chatter_share) + " of the command; the worst at t = " + Fixed(c.t_s, 1) + " s: " +
+            (c.angular ? Fixed(c.hf_rms, 4) + " rad/s on " + Fixed(c.command_rms, 4) + " rad/s"
+                       : Fixed(c.hf_rms * 1e3, 2) + " mm/s on " + Fixed(c.command_rms * 1e3, 2) + " mm/s") +
+            ", near " + Fixed(c.frequency_hz, 0) + " Hz)";
   return note;
 }
 
@@ -386,6 +393,12 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
   j["scenario"] = s.name;
   j["seed"] = s.seed;
   j["status"] = ToString(result.status);
+  {  // RunFlags: what keeps the run from being clean, each a count (details under "safety")
+    ordered_json flags = ordered_json::object();
+    const std::vector<long> counts = FlagCounts(result);
+    for (std::size_t i = 0; i < counts.size(); ++i) flags[RunFlags()[i].key] = counts[i];
+    j["flags"] = flags;
+  }
   if (result.status == RunStatus::kCompleted) {
     j["fault"] = nullptr;
   } else {
@@ -447,6 +460,13 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                    {"frequency_hz", sf.ring.frequency_hz},
                    {"windows", sf.ring.windows},
                    {"ringing_windows", sf.ring.ringing_windows},
+                   {"chatter", {{"windows", sf.ring.chatter.windows},
+                                {"worst_t_s", sf.ring.chatter.t_s},
+                                {"worst_block", sf.ring.chatter.angular ? "angular" : "linear"},
+                                {"worst_frequency_hz", sf.ring.chatter.frequency_hz},
+                                {"worst_hf_rms", sf.ring.chatter.hf_rms},
+                                {"worst_command_rms", sf.ring.chatter.command_rms},
+                                {"share", s.loop.ring.chatter_share}}},
                    {"cutoff_hz", s.loop.ring.cutoff_hz},
                    {"limit_linear_mps", s.loop.ring.linear_mps},
                    {"limit_angular_radps", s.loop.ring.angular_radps},
@@ -515,6 +535,43 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
   WriteTextFile(path, SummaryJson(s, robot, result, metrics));
 }
 
+const std::vector<RunFlag>& RunFlags() {
+  static const std::vector<RunFlag> flags = {
+      {"fixture_violation_ticks", "bound_exceeded", "fixture bound exceeded",
+       [](const RunResult& r) { return r.safety.fixture_violation_ticks; }},
+      {"law_error_mismatch_ticks", "mismatch", "law error mismatch",
+       [](const RunResult& r) { return r.safety.law_error_mismatch_ticks; }},
+      {"net_limited_ticks", "net_limited", "limited by the safety net",
+       [](const RunResult& r) { return r.safety.net_limited_ticks; }},
+      {"rings", "ringing", "ringing", [](const RunResult& r) { return r.safety.ring.rings ? 1L : 0L; }},
+      {"chatter_windows", "chatter", "chatter", [](const RunResult& r) { return r.safety.ring.chatter.windows; }},
+      {"hand_stalled", "stalled", "hand script stalled",
+       [](const RunResult& r) {
+         return r.status == RunStatus::kCompleted && r.hand_script_stalled() ? 1L : 0L;
+       }},
+  };
+  return flags;
+}
+
+std::vector<long> FlagCounts(const RunResult& result) {
+  std::vector<long> counts;
+  for (const RunFlag& f : RunFlags()) counts.push_back(f.count(result));
+  return counts;
+}
+
+std::string FlagWords(const std::vector<long>& counts) {
+  std::string words;
+  for (std::size_t i = 0; i < counts.size() && i < RunFlags().size(); ++i)
+    if (counts[i] != 0) words += (words.empty() ? "" : ", ") + std::string(RunFlags()[i].words);
+  return words;
+}
+
+long SummaryDigest::flag(const std::string& key) const {
+  for (std::size_t i = 0; i < RunFlags().size(); ++i)
+    if (key == RunFlags()[i].key) return flags.at(i);
+  throw std::out_of_range("no run flag " + key);
+}
+
 SummaryDigest ParseSummary(const std::string& text, const std::string& name) {
   using nlohmann::ordered_json;
   SummaryDigest d;
@@ -524,8 +581,8 @@ SummaryDigest ParseSummary(const std::string& text, const std::string& name) {
     const std::optional<RunStatus> known = ValueIn(kRunStatusNames, status.c_str());
     if (!known) throw InputError(name + ": status \"" + status + "\" is not one vfsim writes");
     d.status = *known;
-    d.fixture_violation_ticks = j.at("safety").at("fixture_violation").at("ticks").get<long>();
-    d.rings = j.at("safety").at("ringing").at("rings").get<bool>();
+    const ordered_json& flags = j.at("flags");
+    for (std::size_t i = 0; i < RunFlags().size(); ++i) d.flags[i] = flags.at(RunFlags()[i].key).get<long>();
     const ordered_json& m = j.at("metrics");
     d.mean_pos_mm = m.at("err_pos_mm").at("mean").get<double>();
     d.max_pos_mm = m.at("err_pos_mm").at("max").get<double>();

@@ -96,12 +96,28 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
 void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& robot,
                   const RunResult& result, const RunMetrics& metrics);
 
+// What keeps a completed run from being a clean one, declared once: each is a
+// count of the run (ticks, windows, or 0/1) written to summary.json's "flags"
+// and read back with it, so that the sweep's progress lines, its table and
+// sweep.csv, `vfsim merge` and the Python DataFrame show every one.
+struct RunFlag {
+  const char* key;     // summary.json's "flags" key and sweep.csv's column
+  const char* column;  // the sweep table's column: the runs flagged
+  const char* words;   // the progress line's words
+  long (*count)(const RunResult&);
+};
+const std::vector<RunFlag>& RunFlags();
+// The run's counts, in RunFlags' order.
+std::vector<long> FlagCounts(const RunResult& result);
+// ", " joined words of the flags that are set ("" for none).
+std::string FlagWords(const std::vector<long>& counts);
+
 // What other commands read back from a summary.json (sweep.csv's columns,
 // --resume, merge): summary.json's one reader, beside its one writer.
 struct SummaryDigest {
   RunStatus status = RunStatus::kCompleted;
-  long fixture_violation_ticks = 0;
-  bool rings = false;
+  std::vector<long> flags = std::vector<long>(RunFlags().size(), 0);  // RunFlags' order
+  long flag(const std::string& key) const;  // by RunFlag::key; throws std::out_of_range for another
   double mean_pos_mm = 0, max_pos_mm = 0, mean_ori_deg = 0, max_ori_deg = 0, t_half_pos_s = -1;
 };
 // InputError naming the file if it cannot be read or is not a summary vfsim

@@ -97,13 +97,29 @@ std::string Label(const fs::path& dir) {
 }
 
 std::vector<Source> ReadSources(const std::vector<std::string>& dirs) {
+  // The flags of the runs a line stands for (RunFlags), from their summaries:
+  // " [law error mismatch: 2 of 3 runs]", "" for clean ones.
+  const auto flag_note = [](const std::vector<fs::path>& runs) {
+    std::vector<int> flagged(RunFlags().size(), 0);
+    for (const fs::path& run : runs) {
+      if (!fs::exists(run / "summary.json")) continue;
+      const SummaryDigest d = ReadSummary((run / "summary.json").string());
+      for (std::size_t i = 0; i < flagged.size(); ++i) flagged[i] += d.flags[i] != 0;
+    }
+    std::string note;
+    for (std::size_t i = 0; i < flagged.size(); ++i)
+      if (flagged[i])
+        note += (note.empty() ? " [" : ", ") + std::string(RunFlags()[i].words) +
+                (runs.size() > 1 ? ": " + std::to_string(flagged[i]) + " of " + std::to_string(runs.size()) : "");
+    return note.empty() ? note : note + "]";
+  };
   std::vector<Source> sources;
   for (const std::string& d : dirs) {
     const fs::path dir(d);
     if (!fs::is_directory(dir)) throw InputError(d + ": no such folder (allowed: run or sweep folders)");
     const fs::path manifest = dir / "sweep.json";
     if (!fs::exists(manifest)) {
-      sources.push_back({Label(dir), {ReadRun(dir)}});
+      sources.push_back({Label(dir) + flag_note({dir}), {ReadRun(dir)}});
       continue;
     }
     // The points in order, grouped by their values: one band each.
@@ -111,6 +127,7 @@ std::vector<Source> ReadSources(const std::vector<std::string>& dirs) {
     const std::vector<SweepPoint> points = ReadSweepPoints(d, &columns);
     std::vector<std::vector<std::string>> order;
     std::map<std::vector<std::string>, Source> groups;
+    std::map<std::vector<std::string>, std::vector<fs::path>> folders;
     for (const SweepPoint& p : points) {
       const std::vector<std::string>& values = p.values;
       const fs::path run = dir / p.dir_name;
@@ -123,11 +140,13 @@ std::vector<Source> ReadSources(const std::vector<std::string>& dirs) {
         order.push_back(values);
       }
       groups[values].runs.push_back(ReadRun(run));
+      folders[values].push_back(run);
     }
     if (order.empty()) throw InputError(d + ": a sweep with no recorded run (allowed: a sweep that ran)");
     for (const auto& key : order) {
       Source& s = groups[key];
-      s.name += " (" + std::to_string(s.runs.size()) + (s.runs.size() == 1 ? " run)" : " seeds, mean +- std)");
+      s.name += " (" + std::to_string(s.runs.size()) + (s.runs.size() == 1 ? " run)" : " seeds, mean +- std)") +
+                flag_note(folders[key]);
       sources.push_back(std::move(s));
     }
   }

@@ -342,17 +342,20 @@ void WriteCsv(const fs::path& path, const std::string& provenance, const std::ve
   csv << "# " << provenance << "\n";
   csv << "run";
   for (const std::string& c : columns) csv << "," << CsvField(c);
-  csv << ",seed,status,fixture_violation_ticks,rings,mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
+  csv << ",seed,status";
+  for (const RunFlag& f : RunFlags()) csv << "," << f.key;
+  csv << ",mean_pos_mm,max_pos_mm,mean_ori_deg,max_ori_deg,t_half_pos_s\n";
   for (const SweepRow& r : rows) {
     csv << r.point.dir_name;
     for (const std::string& v : r.point.values) csv << "," << CsvQuoted(v);
     const SummaryDigest& d = r.summary;
     csv << "," << r.point.seed;
     if (!r.ran) {
-      csv << ",not_run,,,,,,,\n";
+      csv << ",not_run" << std::string(RunFlags().size() + 5, ',') << "\n";
       continue;
     }
-    csv << "," << ToString(d.status) << "," << d.fixture_violation_ticks << "," << (d.rings ? 1 : 0);
+    csv << "," << ToString(d.status);
+    for (long n : d.flags) csv << "," << n;
     for (double v : {d.mean_pos_mm, d.max_pos_mm, d.mean_ori_deg, d.max_ori_deg, d.t_half_pos_s})
       csv << "," << Significant(v);
     csv << "\n";
@@ -384,9 +387,8 @@ class Progress {
     if (r.resumed) return;
     ++ran_;
     const double elapsed = Seconds();
-    const std::string what = std::string(ToString(r.outcome.result.status)) +
-                             (r.outcome.result.safety.fixture_violation_ticks ? " (fixture bound exceeded)" : "") +
-                             (r.outcome.result.safety.ring.rings ? " (ringing)" : "");
+    const std::string flags = FlagWords(FlagCounts(r.outcome.result));
+    const std::string what = std::string(ToString(r.outcome.result.status)) + (flags.empty() ? "" : " (" + flags + ")");
     if (tty_) {
       std::fprintf(stderr, "\r[%zu/%zu] %s, ETA %s %-40s", done_, total_, what.c_str(), Eta(elapsed).c_str(),
                    r.point.dir_name.c_str());
@@ -580,20 +582,24 @@ void PrintSweepTable(const std::vector<std::string>& columns, const std::vector<
     groups[r.point.values].push_back(&r);
   }
   for (const std::string& c : columns) out << c << "  ";
-  out << "runs  faults  bound_exceeded  ringing  mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
+  out << "runs  faults  ";
+  for (const RunFlag& f : RunFlags()) out << f.column << "  ";
+  out << "mean_pos_mm  mean_ori_deg  max_pos_mm  max_ori_deg\n";
   for (const auto& key : order) {
     std::vector<double> pos, ori, maxp, maxo;
-    int faults = 0, exceeded = 0, ringing = 0;
+    int faults = 0;
+    std::vector<int> flagged(RunFlags().size(), 0);  // runs with each flag
     for (const SweepRow* r : groups[key]) {
       const SummaryDigest& d = r->summary;
       pos.push_back(d.mean_pos_mm), ori.push_back(d.mean_ori_deg);
       maxp.push_back(d.max_pos_mm), maxo.push_back(d.max_ori_deg);
       faults += d.status != RunStatus::kCompleted;
-      exceeded += d.fixture_violation_ticks > 0;
-      ringing += d.rings;
+      for (std::size_t i = 0; i < flagged.size(); ++i) flagged[i] += d.flags[i] != 0;
     }
     for (const std::string& v : key) out << v << "  ";
-    out << groups[key].size() << "  " << faults << "  " << exceeded << "  " << ringing << "  " << PlusMinus(Of(pos), 4) << "  "
+    out << groups[key].size() << "  " << faults << "  ";
+    for (int n : flagged) out << n << "  ";
+    out << PlusMinus(Of(pos), 4) << "  "
         << PlusMinus(Of(ori), 5) << "  " << Fixed(Of(maxp).mean, 4) << "  " << Fixed(Of(maxo).mean, 5)
         << "\n";
   }

@@ -42,7 +42,15 @@ std::string RingCell(const PaperRow& r) {
   const RingLimits limits;
   const bool angular = r.ring_angular_radps / limits.angular_radps >= r.ring_linear_mps / limits.linear_mps;
   const std::string rms = angular ? (Fixed(r.ring_angular_radps, 4) + " rad/s") : (Fixed(1e3 * r.ring_linear_mps, 2) + " mm/s");
-  return r.ringing ? "**" + std::to_string(r.ringing) + " seed(s)** (" + rms + ")" : "no (" + rms + ")";
+  std::string cell = r.ringing ? "**" + std::to_string(r.ringing) + " seed(s)** (" + rms + ")" : "no (" + rms + ")";
+  if (const ChatterRecord& c = r.worst_chatter; r.chatter > 0)
+    cell += "; **chatter in " + std::to_string(r.chatter) + " seed(s)** (worst " +
+            (c.angular ? Fixed(c.hf_rms, 3) + " rad/s on " + Fixed(c.command_rms, 3) + " rad/s"
+                       : Fixed(c.hf_rms * 1e3, 1) + " mm/s on " + Fixed(c.command_rms * 1e3, 1) + " mm/s") +
+            " at t = " + Fixed(c.t_s, 1) + " s, near " + Fixed(c.frequency_hz, 0) + " Hz)";
+  else
+    cell += "; no chatter";
+  return cell;
 }
 
 // The table; counts the predicted cells (manual, autonomous) within 2x.
@@ -249,7 +257,10 @@ void WriteTables(std::ostream& md, const PaperValues& paper, PaperRuns& runs, co
         "the controller's twist limits, or a joint's speed limit, held the command back (the paper's runs must stay "
         "under 5 %); the peak hand force and torque are the largest over the seeds. *Ringing*: the seeds whose "
         "commanded twist carried more than 2 % of the twist limit (2 mm/s, 0.01 rad/s) as RMS above 20 Hz in most "
-        "0.5 s windows (`loop.ring`), and the largest such RMS over the seeds; no paper run may ring.\n\n";
+        "0.5 s windows (`loop.ring`), and the largest such RMS over the seeds; no paper run may ring. *Chatter*: the "
+        "seeds with a 0.5 s window whose commanded twist carried, above 20 Hz, more than that limit and more than half "
+        "the command's own RMS in the window (a buzz a hand on the handle feels, however brief), with the worst "
+        "window; no paper run may chatter.\n\n";
   md << Images(figs, {"figures/fig9_", "figures/fig10_", "figures/fig11_"});
 }
 

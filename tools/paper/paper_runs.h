@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/ring_monitor.h"
 #include "tools/experiment/stats.h"
 #include "tools/experiment/sweep.h"
 #include "tools/paper/paper_findings.h"
@@ -52,6 +53,8 @@ struct PaperRow {
   double twist_limited = 0, speed_limited = 0, hand_force_N = 0, hand_torque_Nm = 0;
   int ringing = 0;              // seeds whose loop rang
   double ring_angular_radps = 0, ring_linear_mps = 0;  // the largest high-frequency RMS over the seeds
+  int chatter = 0;              // seeds with a window that chattered (RingRecord::chatter)
+  ChatterRecord worst_chatter;  // the seed's worst window with the largest share
   long fixture_violations = 0;  // ticks past the fixture's bound, over the seeds
   int unfinished = 0;           // seeds whose hand did not finish its script (stalled, or the run too short)
 };

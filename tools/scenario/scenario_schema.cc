@@ -509,6 +509,10 @@ void Serialize(Archive* a, ScenarioFields* s) {
       r->Number("window_s", &c.ring.window_s, 0.01, 3600, "s",
                 "the RMS is taken per window of this length; the loop rang if it passed a limit in more than half "
                 "of them (sustained, not a step's transient)");
+      r->Number("chatter_share", &c.ring.chatter_share, 0.01, 100, "",
+                "a window chatters when a block's RMS above the cut-off passes its limit and this share of the "
+                "block's commanded RMS in the window (a brief buzz); recorded in `safety.ringing.chatter` and "
+                "the run's `flags`, named on the summary line, not a fault");
     });
   });
   a->Child("record", "", [&](Archive* r) {
