@@ -86,11 +86,16 @@ vfsim_cli_test(vfsim_layout layout_test.sh unit 30)
 add_library(vfsim_test_spring_plugin MODULE ${PROJECT_SOURCE_DIR}/examples/custom_law/plugin.cc
             ${PROJECT_SOURCE_DIR}/examples/custom_law/spring_to_path.cc)
 add_library(vfsim_test_other_version_plugin MODULE plugins/other_version.cc)
-foreach(plugin vfsim_test_spring_plugin vfsim_test_other_version_plugin)
+# A decoy of this version's mark ahead of a real one for another; and two marks in the mark's section.
+add_library(vfsim_test_decoy_plugin MODULE plugins/decoy_mark.cc)
+add_library(vfsim_test_two_marks_plugin MODULE plugins/decoy_mark.cc)
+target_compile_definitions(vfsim_test_two_marks_plugin PRIVATE DECOY_TWO_MARKS)
+foreach(plugin vfsim_test_spring_plugin vfsim_test_other_version_plugin vfsim_test_decoy_plugin vfsim_test_two_marks_plugin)
   target_link_libraries(${plugin} PRIVATE vfsim_plugin)
 endforeach()
 add_test(NAME vfsim_plugins COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_test.sh $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR}
-         $<TARGET_FILE:vfsim_test_spring_plugin> $<TARGET_FILE:vfsim_test_other_version_plugin>)
+         $<TARGET_FILE:vfsim_test_spring_plugin> $<TARGET_FILE:vfsim_test_other_version_plugin>
+         $<TARGET_FILE:vfsim_test_decoy_plugin> $<TARGET_FILE:vfsim_test_two_marks_plugin>)
 set_tests_properties(vfsim_plugins PROPERTIES LABELS cli TIMEOUT 300)
 # The generated field table and JSON Schema against the committed ones, and
 # the schema through Debian's python3-jsonschema (Debian's own Python, always).

@@ -3,10 +3,12 @@
 # --plugin runs through run, sweep, render and schema; a scenario file that
 # names a plugin loads it only when the command line allows it; a plugin
 # marked for another version is refused before any of its code runs.
-# Usage: plugin_test.sh BUILD/vfsim SOURCE_DIR SPRING_PLUGIN OTHER_VERSION_PLUGIN
+# Usage: plugin_test.sh BUILD/vfsim SOURCE_DIR SPRING_PLUGIN OTHER_VERSION_PLUGIN DECOY_PLUGIN TWO_MARKS_PLUGIN
 source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 spring=$3
 other=$4
+decoy=$5
+two_marks=$6
 scenario="$src/examples/custom_law/spring.yaml"
 unset VFSIM_PLUGINS
 
@@ -84,6 +86,16 @@ check "schema --plugin lists its parameters" grep -q '| `control.spring_to_path.
 check "a plugin for another version: bad input (exit 2)" test $? -eq 2
 check "saying which versions" grep -q -- "--plugin: .*: built for vfsim 0.0.0-other, this is vfsim .* (allowed: a plugin built against the same vfsim version; rebuild it)" "$work/other.err"
 check "none of its code ran" bash -c "! grep -q 'my code ran' '$work/other.err'"
+# A decoy of this version's mark ahead of the real one (for 0.0.0-decoy): the
+# mark is read from its section only, so the decoy is not read and no code runs.
+"$vfsim" run --plugin "$decoy" "$scenario" -o "$work/decoy" > /dev/null 2> "$work/decoy.err"
+check "a decoy mark: bad input (exit 2)" test $? -eq 2
+check "refused as built for the version of its own mark" grep -q -- "built for vfsim 0.0.0-decoy, this is vfsim" "$work/decoy.err"
+check "none of the decoy's code ran" bash -c "! grep -q 'my code ran' '$work/decoy.err'"
+"$vfsim" run --plugin "$two_marks" "$scenario" -o "$work/two" > /dev/null 2> "$work/two.err"
+check "two marks in the section: bad input (exit 2)" test $? -eq 2
+check "refused as holding more than one mark" grep -q "holds more than one vfsim mark" "$work/two.err"
+check "none of its code ran" bash -c "! grep -q 'my code ran' '$work/two.err'"
 echo "not a library" > "$work/fake.so"
 "$vfsim" run --plugin "$work/fake.so" "$scenario" -o "$work/fake" > /dev/null 2> "$work/fake.err"
 check "a file that is no plugin: bad input naming it" grep -q "fake.so: not a vfsim law plugin" "$work/fake.err"

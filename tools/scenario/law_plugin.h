@@ -26,17 +26,30 @@
 #error "build a law plugin against vfsim's CMake target vfsim::plugin, which defines VFSIM_PLUGIN_BUILT_FOR"
 #endif
 
-// The version it was built for, as bytes in the file: the host reads them
-// before it loads the library, so nothing of a plugin for another version
-// runs, not even its static constructors.
+// The version it was built for, as bytes in the file's own ELF section
+// VFSIM_PLUGIN_SECTION: the host reads that section before it loads the
+// library, so nothing of a plugin for another version runs, not even its
+// static constructors. One mark per library: a library whose section holds
+// two (two VFSIM_LAW_PLUGINs, or a decoy) is refused; the mark's text
+// anywhere else in the file is not read.
 #define VFSIM_PLUGIN_MARK "vfsim law plugin, built for vfsim "
+#define VFSIM_PLUGIN_SECTION ".vfsim_plugin_mark"
+#if defined(__has_attribute)
+#if __has_attribute(retain)
+#define VFSIM_PLUGIN_RETAIN __attribute__((retain))
+#endif
+#endif
+#ifndef VFSIM_PLUGIN_RETAIN
+#define VFSIM_PLUGIN_RETAIN
+#endif
 
 // The one exported function. The host passes its version; the plugin returns
 // null once it has registered its laws, or the version it was built for (and
 // registers nothing) when the two differ. RegisterLaw's errors (a name taken)
 // reach the host as exceptions.
 #define VFSIM_LAW_PLUGIN                                                                                 \
-  __attribute__((used)) static const char vfsim_plugin_mark[] = VFSIM_PLUGIN_MARK VFSIM_PLUGIN_BUILT_FOR; \
+  __attribute__((used, section(VFSIM_PLUGIN_SECTION))) VFSIM_PLUGIN_RETAIN static const char              \
+      vfsim_plugin_mark[] = VFSIM_PLUGIN_MARK VFSIM_PLUGIN_BUILT_FOR;                                    \
   static void VfsimPluginRegisterLaws();                                                                 \
   extern "C" __attribute__((visibility("default"))) const char* vfsim_plugin_register(const char* host) { \
     if (std::strcmp(host, VFSIM_PLUGIN_BUILT_FOR) != 0) return VFSIM_PLUGIN_BUILT_FOR;                   \

@@ -2,6 +2,7 @@
 #include "tools/scenario/law_plugins.h"
 
 #include <dlfcn.h>
+#include <elf.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +10,7 @@
 #include <iterator>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "tools/scenario/law_registry.h"
@@ -58,9 +60,41 @@ bool AllowedLocked(const Plugins& p, const std::string& canonical) {
 
 using RegisterFn = const char* (*)(const char*);
 
-// VFSIM_PLUGIN_MARK of tools/scenario/law_plugin.h (which a host does not
-// include: it needs VFSIM_PLUGIN_BUILT_FOR).
+// VFSIM_PLUGIN_MARK and VFSIM_PLUGIN_SECTION of tools/scenario/law_plugin.h
+// (which a host does not include: it needs VFSIM_PLUGIN_BUILT_FOR).
 constexpr const char* kMark = "vfsim law plugin, built for vfsim ";
+constexpr const char* kMarkSection = ".vfsim_plugin_mark";
+
+// The contents of every section of a 64-bit little-endian ELF file named
+// `name`, read from the bytes alone (nothing loaded); nullopt if the bytes are
+// no such ELF file or its section table lies outside them.
+std::optional<std::vector<std::string>> ElfSections(const std::string& bytes, const std::string& name) {
+  const auto fits = [&](std::uint64_t off, std::uint64_t len) { return off <= bytes.size() && len <= bytes.size() - off; };
+  Elf64_Ehdr eh;
+  if (!fits(0, sizeof eh)) return std::nullopt;
+  std::memcpy(&eh, bytes.data(), sizeof eh);
+  if (std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0 || eh.e_ident[EI_CLASS] != ELFCLASS64 ||
+      eh.e_ident[EI_DATA] != ELFDATA2LSB || eh.e_shentsize != sizeof(Elf64_Shdr) || eh.e_shstrndx >= eh.e_shnum ||
+      !fits(eh.e_shoff, std::uint64_t{eh.e_shnum} * sizeof(Elf64_Shdr)))
+    return std::nullopt;
+  const auto header = [&](std::size_t i) {
+    Elf64_Shdr sh;
+    std::memcpy(&sh, bytes.data() + eh.e_shoff + i * sizeof sh, sizeof sh);
+    return sh;
+  };
+  const Elf64_Shdr names = header(eh.e_shstrndx);
+  if (!fits(names.sh_offset, names.sh_size)) return std::nullopt;
+  std::vector<std::string> found;
+  for (std::size_t i = 0; i < eh.e_shnum; ++i) {
+    const Elf64_Shdr sh = header(i);
+    if (sh.sh_name >= names.sh_size) return std::nullopt;
+    const char* n = bytes.data() + names.sh_offset + sh.sh_name;
+    if (std::strncmp(n, name.c_str(), names.sh_size - sh.sh_name) != 0 || sh.sh_type == SHT_NOBITS) continue;
+    if (!fits(sh.sh_offset, sh.sh_size)) return std::nullopt;
+    found.push_back(bytes.substr(sh.sh_offset, sh.sh_size));
+  }
+  return found;
+}
 
 }  // namespace
 
@@ -94,13 +128,20 @@ void LoadPlugin(const std::string& path, const std::string& where) {
     std::ifstream in(c, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  const std::size_t mark = bytes.find(kMark);
+  // The mark, from its section only: one section, one mark in it.
+  const std::optional<std::vector<std::string>> sections = ElfSections(bytes, kMarkSection);
+  std::string section;
+  for (const std::string& s : sections ? *sections : std::vector<std::string>()) section += s;
+  const std::size_t mark = section.find(kMark);
   if (mark == std::string::npos)
-    throw InputError(where + ": " + path +
-                     ": not a vfsim law plugin (allowed: a library made with VFSIM_LAW_PLUGIN, "
-                     "tools/scenario/law_plugin.h)");
-  const std::size_t from = mark + std::strlen(kMark), end = bytes.find('\0', from);
-  const std::string built_for = bytes.substr(from, std::min<std::size_t>(end, from + 64) - from);
+    throw InputError(where + ": " + path + ": not a vfsim law plugin" +
+                     (sections ? " (no " + std::string(kMarkSection) + " section with its mark)" : " (not an ELF library)") +
+                     " (allowed: a library made with VFSIM_LAW_PLUGIN, tools/scenario/law_plugin.h, of this vfsim)");
+  if (section.find(kMark, mark + 1) != std::string::npos)
+    throw InputError(where + ": " + path + ": holds more than one vfsim mark in its " + kMarkSection +
+                     " section, so what it was built for is not one thing (allowed: one VFSIM_LAW_PLUGIN per library)");
+  const std::size_t from = mark + std::strlen(kMark), end = section.find('\0', from);
+  const std::string built_for = section.substr(from, std::min<std::size_t>(end, from + 64) - from);
   if (built_for != VFSIM_VERSION)
     throw InputError(where + ": " + path + ": built for vfsim " + built_for + ", this is vfsim " + VFSIM_VERSION +
                      " (allowed: a plugin built against the same vfsim version; rebuild it)");
