@@ -20,6 +20,7 @@
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/output_dir.h"
 #include "tools/scenario/law_plugins.h"
+#include "tools/scenario/sha256.h"
 #include "tools/experiment/run_output.h"
 #include "tools/experiment/sweep.h"
 
@@ -94,11 +95,31 @@ std::string LawName(const py::object& law) {
   return py::str(py::type::of(law).attr("__name__"));
 }
 
+// The SHA-256 of the source file that defines a law (its class, or the
+// factory function), "" where Python knows none (a class made at the prompt,
+// a builtin): the run then says "unhashed" and a resumed sweep runs it again.
+// What that file imports is not hashed.
+std::string SourceSha256(py::handle law_or_factory) {
+  try {
+    py::module_ inspect = py::module_::import("inspect");
+    py::handle target = law_or_factory;
+    if (!inspect.attr("isclass")(target).cast<bool>() && !inspect.attr("isfunction")(target).cast<bool>() &&
+        !inspect.attr("ismethod")(target).cast<bool>())
+      target = py::type::of(law_or_factory);
+    const py::object file = inspect.attr("getsourcefile")(target);
+    return file.is_none() ? "" : Sha256File(file.cast<std::string>());
+  } catch (const std::exception&) {  // TypeError (a builtin), OSError, an unreadable file: unhashed
+    PyErr_Clear();
+    return "";
+  }
+}
+
 // A Python law for one run (`law`: a Controller) or for each of a sweep's
 // points (`factory`: called with the point's Scenario, returns a Controller).
 CodeLaw PythonLaw(py::object law_or_factory, bool factory, std::atomic<bool>* interrupt) {
   CodeLaw c;
   c.from = "python";
+  c.code_sha256 = SourceSha256(law_or_factory);
   if (!factory) {
     if (!py::isinstance<Controller>(law_or_factory))
       throw py::type_error("law: a vfsim.Controller (a subclass with tick(self, inp)), not " +
@@ -167,7 +188,7 @@ py::tuple Run(const Scenario& s, py::object law, const std::string& out_dir, boo
   TickArray ticks(s.robot_names.joints);
   RunOutcome out;
   Scenario named = s;
-  if (code) named.law_name = code->name, named.law_from = code->from;
+  if (code) named.law_name = code->name, named.law_from = code->from, named.law_code_sha256 = code->code_sha256;
   {
     py::gil_scoped_release free;  // other Python threads may run; the law's ticks take the GIL
     if (out_dir.empty()) {

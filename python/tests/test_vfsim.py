@@ -317,6 +317,15 @@ class PythonLawsWithEverything(unittest.TestCase):
                 self.assertEqual(row["status"], "completed")
                 self.assertGreater(int(row["law_error_mismatch_ticks"]), 100, row)
                 self.assertIn("chatter_windows", row)
+            import hashlib
+            import json
+            with open(os.path.join(d, "sw", "seed=1", "summary.json")) as f:
+                summary = json.load(f)
+            with open(__file__, "rb") as f:  # the file that defines the factory
+                self.assertEqual(summary["law_code_sha256"], hashlib.sha256(f.read()).hexdigest())
+            with open(os.path.join(d, "sw", "seed=1", "scenario.yaml")) as f:
+                self.assertIn("from python, is not in this file: its source sha256 " + summary["law_code_sha256"],
+                              f.read())
             merged = subprocess.run([VFSIM, "merge", os.path.join(d, "sw"), "-o", os.path.join(d, "m")],
                                     capture_output=True, text=True)
             self.assertEqual(merged.returncode, 0, merged.stderr)

@@ -55,6 +55,33 @@ check "sweep --plugin: exit 0" test $? -eq 0
 check "two points, each completed" test "$(grep -c '"status": "completed"' "$work"/sweep/*/summary.json | grep -c ':1')" -eq 2
 check "each with its cap" grep -q "max_pull_mps: 0.003" "$work/sweep/control.spring_to_path.max_pull_mps=0.003__seed=1/scenario.yaml"
 
+# The plugin's code is part of each run's provenance: its SHA-256 and mark in
+# summary.json and scenario.yaml, and a resumed sweep keeps a point only when
+# the plugin is the same file. A copy, then the copy changed (bytes appended
+# after the ELF file's end: it still loads, and is other code as far as
+# provenance goes).
+cp "$spring" "$work/p.so"
+sum=$(sha256sum "$work/p.so" | cut -d' ' -f1)
+"$vfsim" sweep --plugin "$work/p.so" "$scenario" --vary seed=1,2 -o "$work/prov" > /dev/null 2>&1
+check "summary.json names the plugin's sha256" grep -q "\"sha256\": \"$sum\"" "$work/prov/seed=1/summary.json"
+check "and the version of its mark" grep -q '"built_for": "' "$work/prov/seed=1/summary.json"
+check "scenario.yaml names it too" grep -q "^# control.plugin's code: sha256 $sum, built for vfsim" "$work/prov/seed=1/scenario.yaml"
+"$vfsim" sweep --plugin "$work/p.so" "$scenario" --vary seed=1,2 -o "$work/prov" --resume > /dev/null 2> "$work/prov_same.err"
+check "the same plugin: both points kept" grep -q "resuming: 2 of 2 points completed already" "$work/prov_same.err"
+printf 'other code' >> "$work/p.so"
+"$vfsim" sweep --plugin "$work/p.so" "$scenario" --vary seed=1,2 -o "$work/prov" --resume > /dev/null 2> "$work/prov_changed.err"
+check "a changed plugin: resume exits 0" test $? -eq 0
+check "a changed plugin: no point kept" bash -c "! grep -q 'resuming:' '$work/prov_changed.err'"
+check "the points ran again with the new code" grep -q "\"sha256\": \"$(sha256sum "$work/p.so" | cut -d' ' -f1)\"" "$work/prov/seed=2/summary.json"
+# Shards run with different plugin code are not one sweep: merge refuses, naming both.
+"$vfsim" sweep --plugin "$work/p.so" "$scenario" --vary seed=1,2 --shard 0/2 -o "$work/sh0" > /dev/null 2>&1
+printf 'more' >> "$work/p.so"
+"$vfsim" sweep --plugin "$work/p.so" "$scenario" --vary seed=1,2 --shard 1/2 -o "$work/sh1" > /dev/null 2>&1
+"$vfsim" merge "$work/sh0" "$work/sh1" -o "$work/merged" > /dev/null 2> "$work/merge.err"
+check "merge of shards with different plugin code: bad input (exit 2)" test $? -eq 2
+check "saying so, naming the code" grep -q "the shards' points ran with different code (.*plugin sha256 " "$work/merge.err"
+check "writing nothing" test ! -e "$work/merged"
+
 # A still of the plugin's law, and a calibration of its own parameter: the
 # stiffness that gives a mean error, fitted back from a run made with k = 1.5.
 "$vfsim" render --plugin "$spring" "$scenario" --still "$work/spring.png" --at 2 --size 160x120 > /dev/null 2>&1

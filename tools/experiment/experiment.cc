@@ -58,9 +58,16 @@ ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot, std::uniqu
 std::string ResolvedScenarioText(const Scenario& s) {
   YAML::Emitter e;
   e << s.resolved;
-  return std::string("# Resolved by vfsim " VFSIM_VERSION ": every field, defaults filled.\n"
-                     "# `vfsim run` on this file repeats the run exactly.\n") +
-         e.c_str() + "\n";
+  std::string code;
+  if (!s.plugin_path.empty())
+    code += "# control.plugin's code: sha256 " + s.provenance.plugin_sha256 + ", built for vfsim " +
+            s.provenance.plugin_built_for + "\n";
+  if (!s.law_from.empty())
+    code += "# the law, " + s.law_name + " from " + s.law_from + ", is not in this file: its source " +
+            (s.law_code_sha256.empty() ? std::string("unhashed") : "sha256 " + s.law_code_sha256) + "\n";
+  return std::string("# Resolved by vfsim " VFSIM_VERSION ": every field, defaults filled.\n") +
+         (s.law_from.empty() ? "# `vfsim run` on this file repeats the run exactly.\n" : "") + code + e.c_str() +
+         "\n";
 }
 
 namespace {
@@ -87,7 +94,7 @@ void WriteSummaryAndTiming(const std::string& dir, const Scenario& s, const Robo
 RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also, const CodeLaw* law) {
   Scenario s = given;  // what the summary calls the law
-  if (law) s.law_name = law->name, s.law_from = law->from;
+  if (law) s.law_name = law->name, s.law_from = law->from, s.law_code_sha256 = law->code_sha256;
   fs::create_directories(dir);
   WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
   RunOutcome out;

@@ -28,7 +28,10 @@ ClosedLoop MakeClosedLoop(const Scenario& s, const RobotModel& robot, std::uniqu
 // The scenario's law: control.law, or the paper's.
 std::unique_ptr<Controller> MakeLaw(const Scenario& s);
 
-// scenario.yaml: the resolved scenario, every field, defaults filled.
+// scenario.yaml: the resolved scenario, every field, defaults filled, and in
+// comments the code that is not in it: a law plugin's SHA-256 and mark, a
+// law given in code (its source's SHA-256, or "unhashed"). `sweep --resume`
+// keeps a point only when this text is the same.
 std::string ResolvedScenarioText(const Scenario& s);
 
 // A law given in code in place of the scenario's (a program's, Python's):
@@ -37,6 +40,7 @@ struct CodeLaw {
   std::function<std::unique_ptr<Controller>(const Scenario&)> make;
   std::string name;  // the summary's "law"
   std::string from;  // the summary's "law_from" (e.g. "python"): scenario.yaml alone does not repeat the run
+  std::string code_sha256;  // its source file's SHA-256; empty: unhashed (a resumed sweep runs it again)
 };
 
 // Runs s into dir (created): scenario.yaml (resolved), ticks.csv (if

@@ -514,7 +514,12 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
   j["mode"] = ToString(s.control.mode);
   j["law"] = s.law_name;
   if (!s.law_from.empty()) j["law_from"] = s.law_from;
-  if (!s.plugin_path.empty()) j["law_plugin"] = s.plugin_path;
+  if (!s.plugin_path.empty())
+    j["law_plugin"] = {{"path", s.plugin_path},
+                       {"sha256", s.provenance.plugin_sha256},
+                       {"built_for", s.provenance.plugin_built_for}};
+  if (!s.law_from.empty())
+    j["law_code_sha256"] = s.law_code_sha256.empty() ? ordered_json("unhashed") : ordered_json(s.law_code_sha256);
   if (const TargetMotion& tm = s.loop.target_motion; tm.moving()) {
     // Eq. (19) against where the target was, not where the navigation said.
     const double n = m.ticks ? static_cast<double>(m.ticks) : 1;
@@ -581,6 +586,10 @@ SummaryDigest ParseSummary(const std::string& text, const std::string& name) {
     const std::optional<RunStatus> known = ValueIn(kRunStatusNames, status.c_str());
     if (!known) throw InputError(name + ": status \"" + status + "\" is not one vfsim writes");
     d.status = *known;
+    if (j.contains("law_plugin")) d.code = "plugin sha256 " + j.at("law_plugin").at("sha256").get<std::string>();
+    if (j.contains("law_code_sha256"))
+      d.code = j.value("law_from", std::string("code")) + " " +
+               (j.at("law_code_sha256") == "unhashed" ? "unhashed" : "sha256 " + j.at("law_code_sha256").get<std::string>());
     const ordered_json& flags = j.at("flags");
     for (std::size_t i = 0; i < RunFlags().size(); ++i) d.flags[i] = flags.at(RunFlags()[i].key).get<long>();
     const ordered_json& m = j.at("metrics");

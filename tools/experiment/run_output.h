@@ -118,6 +118,9 @@ struct SummaryDigest {
   RunStatus status = RunStatus::kCompleted;
   std::vector<long> flags = std::vector<long>(RunFlags().size(), 0);  // RunFlags' order
   long flag(const std::string& key) const;  // by RunFlag::key; throws std::out_of_range for another
+  // The code outside the scenario that ran: "plugin sha256 ..." or "python sha256 ..." / "python unhashed"; "" for
+  // the scenario's own law of this vfsim.
+  std::string code;
   double mean_pos_mm = 0, max_pos_mm = 0, mean_ori_deg = 0, max_ori_deg = 0, t_half_pos_s = -1;
 };
 // InputError naming the file if it cannot be read or is not a summary vfsim

@@ -486,8 +486,12 @@ SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& o, const std::st
     std::ifstream in(point / "scenario.yaml");
     std::stringstream text;
     text << in.rdbuf();
+    // The point as this command would run it: with its law from code, if any,
+    // whose source must be hashed to be the same (unhashed: run again).
+    Scenario as_run = r.scenario;
+    if (o.law) as_run.law_name = o.law->name, as_run.law_from = o.law->from, as_run.law_code_sha256 = o.law->code_sha256;
     r.resumed = ReadSummary((point / "summary.json").string()).status == RunStatus::kCompleted &&
-                text.str() == ResolvedScenarioText(r.scenario);
+                text.str() == ResolvedScenarioText(as_run) && !(o.law && o.law->code_sha256.empty());
     kept += r.resumed;
   }
   Progress progress(result.runs.size(), o);
@@ -558,6 +562,18 @@ std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const st
                      " points have no summary.json: " + list +
                      " (allowed: run their shard again with `vfsim sweep ... --resume`, or `--allow-missing` to "
                      "merge them as not_run)");
+  }
+  // One code for every point: shards run with another plugin (or law) are not one sweep.
+  std::map<std::string, std::string> code_of;  // code -> a point that ran with it
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const fs::path from = fs::path(shard_of[i % static_cast<std::size_t>(count)]) / points[i].dir_name / "summary.json";
+    if (fs::exists(from)) code_of.emplace(ReadSummary(from.string()).code, from.parent_path().string());
+  }
+  if (code_of.size() > 1) {
+    std::string list;
+    for (const auto& [code, point] : code_of) list += (list.empty() ? "" : "; ") + point + ": " + (code.empty() ? "the scenario's law" : code);
+    throw InputError("the shards' points ran with different code (" + list +
+                     ") (allowed: shards run with the same plugin or law; run the odd shard again with --resume)");
   }
   PrepareOutputDir(out_dir, "-o", existing);
   const fs::path out(out_dir);

@@ -25,6 +25,7 @@ namespace {
 struct Plugins {
   std::mutex mutex;
   std::vector<std::string> allowed, loaded;
+  std::vector<std::string> built_for;  // loaded's marks, in its order
 };
 
 Plugins& State() {
@@ -165,12 +166,24 @@ void LoadPlugin(const std::string& path, const std::string& where) {
   } catch (const std::exception& e) {
     // Its laws may be half registered: the library stays loaded.
     p.loaded.push_back(c);
+    p.built_for.resize(p.loaded.size());
     throw InputError(where + ": " + path + ": its registration failed: " + e.what());
   }
   if (refused)  // its mark and its code disagree: it registered nothing
     throw InputError(where + ": " + path + ": built for vfsim " + std::string(refused) + ", this is vfsim " +
                      VFSIM_VERSION + " (allowed: a plugin built against the same vfsim version; rebuild it)");
   p.loaded.push_back(c);
+  p.built_for.resize(p.loaded.size());
+  p.built_for.back() = built_for;
+}
+
+std::string LoadedPluginBuiltFor(const std::string& path) {
+  Plugins& p = State();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  const std::string c = Canonical(path);
+  for (std::size_t i = 0; i < p.loaded.size(); ++i)
+    if (p.loaded[i] == c) return i < p.built_for.size() ? p.built_for[i] : "";
+  return "";
 }
 
 std::vector<std::string> LoadedPlugins() {

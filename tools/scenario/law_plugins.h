@@ -26,5 +26,7 @@ bool PluginAllowed(const std::string& path);
 void LoadPlugin(const std::string& path, const std::string& where);
 // The plugins loaded, canonical paths, in the order loaded.
 std::vector<std::string> LoadedPlugins();
+// The vfsim version a loaded plugin's mark names ("" if `path` is not loaded).
+std::string LoadedPluginBuiltFor(const std::string& path);
 
 }  // namespace vfsim

@@ -475,6 +475,8 @@ Scenario LoadScenario(const std::string& file, const std::string& name,
   if (const RegisteredLaw* law = FindLaw(s.law_name); law && !law->plugin.empty()) {
     s.plugin_path = law->plugin;
     s.resolved["control"]["plugin"] = law->plugin;
+    s.provenance.plugin_sha256 = Sha256File(law->plugin);
+    s.provenance.plugin_built_for = LoadedPluginBuiltFor(law->plugin);
   }
   s.provenance.scenario_sha256 = file_sha256;
   s.provenance.model_sha256 = Sha256File(s.model_path);

@@ -28,6 +28,8 @@ namespace vfsim {
 // MJCF and of its tool's (empty: no tool). In every summary.json.
 struct Provenance {
   std::string scenario_sha256, model_sha256, tool_sha256;
+  // The law plugin's file and the vfsim version its mark names (empty: no plugin).
+  std::string plugin_sha256, plugin_built_for;
 };
 
 struct Scenario {
@@ -56,6 +58,7 @@ struct Scenario {
   std::string law_name = "paper";
   std::string plugin_path;  // the plugin of the law (absolute; empty: none), loaded by LoadScenario
   std::string law_from;     // a law given in code in its place: where from ("python"); empty: the scenario's
+  std::string law_code_sha256;  // that law's source file's SHA-256; empty with law_from: unhashed
   std::shared_ptr<const LawDefinition> law;
   std::optional<HandSpec> hand;
   LoopConfig loop;
