@@ -44,15 +44,22 @@ def main():
     sock, to = open_socket(a.address)
     sock.settimeout(0.0)
     # Wait for vfsim to listen and answer: the first messages may go unheard.
-    seq, state, start = 0, None, time.monotonic()
+    # vfsim answers a message it drops too ("vfsim/1 dropped SEQ REASON"):
+    # giving up, say what it answered.
+    seq, state, dropped, start = 0, None, None, time.monotonic()
     while state is None:
         if time.monotonic() - start > a.wait:
-            sys.exit("no answer from vfsim at " + a.address)
+            sys.exit("vfsim at %s answered only: %s" % (a.address, dropped.strip()) if dropped
+                     else "no answer from vfsim at " + a.address)
         seq += 1
         try:
             sock.sendto(("vfsim/1 wrench %d 0 0 0 0 0 0\n" % seq).encode(), to)
             time.sleep(0.05)
-            state = sock.recv(1024).decode()
+            reply = sock.recv(1024).decode()
+            if reply.startswith("vfsim/1 state "):
+                state = reply
+            else:
+                dropped = reply
         except (BlockingIOError, ConnectionRefusedError, FileNotFoundError):
             time.sleep(0.05)  # vfsim not listening yet
     t0 = time.monotonic()
@@ -62,7 +69,11 @@ def main():
         sock.sendto(("vfsim/1 wrench %d %.6f %.6f 0 0 0 0\n" % (seq, a.across * f, f)).encode(), to)
         try:
             while True:
-                state = sock.recv(1024).decode()
+                reply = sock.recv(1024).decode()
+                if reply.startswith("vfsim/1 state "):
+                    state = reply
+                else:
+                    dropped = reply
         except BlockingIOError:
             pass
         time.sleep(1.0 / a.rate)

@@ -506,8 +506,9 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
   }
   if (stream) {
     const StreamServer::Counts c = stream->counts();
-    std::printf("stream: %ld messages taken; dropped %ld oversized, %ld malformed, %ld out of range, %ld stale; "
-                "%ld dead-man stops\n", c.taken, c.oversized, c.malformed, c.out_of_range, c.stale, c.dead_man);
+    std::printf("stream: %ld messages taken in %ld stream(s); dropped %ld oversized, %ld malformed, %ld out of range, "
+                "%ld stale, %ld too far ahead; %ld dead-man stops\n",
+                c.taken, c.streams, c.oversized, c.malformed, c.out_of_range, c.stale, c.ahead, c.dead_man);
   }
   return out.result.status == RunStatus::kFault ? 3 : 0;
 }

@@ -22,11 +22,13 @@
 namespace vfsim {
 namespace {
 
-// The next space-separated token of s from *pos.
+bool Separator(char c) { return c == ' ' || c == '\t'; }
+
+// The next token of s from *pos, separated by spaces or tabs.
 std::string_view Token(std::string_view s, std::size_t* pos) {
-  while (*pos < s.size() && s[*pos] == ' ') ++*pos;
+  while (*pos < s.size() && Separator(s[*pos])) ++*pos;
   const std::size_t start = *pos;
-  while (*pos < s.size() && s[*pos] != ' ') ++*pos;
+  while (*pos < s.size() && !Separator(s[*pos])) ++*pos;
   return s.substr(start, *pos - start);
 }
 
@@ -42,11 +44,45 @@ bool Number(std::string_view t, double* v) {
 
 }  // namespace
 
+const char* StreamDropName(StreamDrop d) {
+  switch (d) {
+    case StreamDrop::kNone: return "none";
+    case StreamDrop::kOversized: return "oversized";
+    case StreamDrop::kMalformed: return "malformed";
+    case StreamDrop::kOutOfRange: return "out_of_range";
+    case StreamDrop::kStale: return "stale";
+    case StreamDrop::kAhead: return "ahead";
+  }
+  return "?";
+}
+
+bool SequenceGate::NewStream(const std::string& source, std::chrono::steady_clock::time_point now) const {
+  return !have_ || source != source_ ||
+         std::chrono::duration<double>(now - last_taken_).count() > kStreamDeadManS;
+}
+
+StreamDrop SequenceGate::Check(std::uint64_t seq, const std::string& source,
+                               std::chrono::steady_clock::time_point now) const {
+  if (NewStream(source, now)) return StreamDrop::kNone;
+  if (seq <= last_) return StreamDrop::kStale;
+  if (seq - last_ > kMaxStreamSeqAhead) return StreamDrop::kAhead;
+  return StreamDrop::kNone;
+}
+
+void SequenceGate::Take(std::uint64_t seq, const std::string& source, std::chrono::steady_clock::time_point now) {
+  streams_ += NewStream(source, now);
+  have_ = true;
+  last_ = seq;
+  source_ = source;
+  last_taken_ = now;
+}
+
 StreamDrop ParseWrenchMessage(std::string_view d, double max_force_N, double max_torque_Nm, WrenchMessage* out) {
   if (d.size() > kMaxStreamMessage) return StreamDrop::kOversized;
   if (!d.empty() && d.back() == '\n') d.remove_suffix(1);
+  if (!d.empty() && d.back() == '\r') d.remove_suffix(1);  // a CRLF line
   for (char c : d)
-    if (c < ' ' || c > '~') return StreamDrop::kMalformed;  // printable ASCII only
+    if ((c < ' ' && c != '\t') || c > '~') return StreamDrop::kMalformed;  // printable ASCII and tabs only
   std::size_t pos = 0;
   if (Token(d, &pos) != "vfsim/1" || Token(d, &pos) != "wrench") return StreamDrop::kMalformed;
   const std::string_view seq = Token(d, &pos);
@@ -155,29 +191,39 @@ void StreamServer::Listen() {
     if (n < 0) continue;
     const std::size_t size = static_cast<std::size_t>(n);
     WrenchMessage m;
-    const StreamDrop drop = size > buf.size() ? StreamDrop::kOversized
-                                               : ParseWrenchMessage(std::string_view(buf.data(), size), max_force_N_,
-                                                                    max_torque_Nm_, &m);
+    m.seq = 0;
+    StreamDrop drop = size > buf.size() ? StreamDrop::kOversized
+                                         : ParseWrenchMessage(std::string_view(buf.data(), size), max_force_N_,
+                                                              max_torque_Nm_, &m);
+    const bool seq_read = drop == StreamDrop::kNone;  // a dropped message's SEQ is echoed only if it was read
+    // The sender's address: a restarted sender (a new socket) is a new stream.
+    const std::string source(reinterpret_cast<const char*>(&from), std::min<std::size_t>(from_len, sizeof from));
     std::string reply;
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      const auto now = std::chrono::steady_clock::now();
+      if (drop == StreamDrop::kNone) drop = gate_.Check(m.seq, source, now);
       switch (drop) {
         case StreamDrop::kOversized: ++counts_.oversized; break;
         case StreamDrop::kMalformed: ++counts_.malformed; break;
         case StreamDrop::kOutOfRange: ++counts_.out_of_range; break;
+        case StreamDrop::kStale: ++counts_.stale; break;
+        case StreamDrop::kAhead: ++counts_.ahead; break;
         case StreamDrop::kNone:
-          if (have_ && m.seq <= last_seq_) {
-            ++counts_.stale;
-            break;
-          }
           ++counts_.taken;
+          gate_.Take(m.seq, source, now);
+          counts_.streams = gate_.streams();
           have_ = true;
-          last_seq_ = m.seq;
           latest_ = m.wrench_B;
-          last_taken_ = std::chrono::steady_clock::now();
+          last_taken_ = now;
           reply = FormatStateMessage(m.seq, state_t_, state_sensed_, state_tcp_);
           break;
       }
+      // A message dropped is answered too, saying why: a sender can tell a
+      // deaf vfsim from one that refuses what it sends.
+      if (drop != StreamDrop::kNone)
+        reply = std::string("vfsim/1 dropped ") + (seq_read ? std::to_string(m.seq) : std::string("-")) + " " +
+                StreamDropName(drop) + "\n";
     }
     if (!reply.empty() && from_len > 0)
       ::sendto(fd_, reply.data(), reply.size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), from_len);

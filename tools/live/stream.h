@@ -1,13 +1,19 @@
 // The stream device of `vfsim live`: any program (a haptic device's driver,
 // a script) sends the hand's wrench as datagrams on a local socket and gets
 // the sensed wrench and the TCP pose back. Version 1, ASCII, one message per
-// datagram, fields separated by spaces, at most kMaxStreamMessage bytes:
+// datagram, fields separated by spaces or tabs, at most kMaxStreamMessage
+// bytes, ended by nothing, "\n" or "\r\n":
 //
 //   to vfsim:   vfsim/1 wrench SEQ FX FY FZ TX TY TZ
 //   from vfsim: vfsim/1 state SEQ T FX FY FZ TX TY TZ PX PY PZ QW QX QY QZ
+//          or:  vfsim/1 dropped SEQ REASON   (REASON: StreamDropName; SEQ "-" if unread)
 //
 // SEQ: the sender's message count (a whole number, increasing; vfsim
-// echoes the last it took). The wrench: N and N m at the grip, base frame.
+// echoes the last it took). The order is kept per stream (SequenceGate): a
+// message no newer than the last taken is stale, one more than
+// kMaxStreamSeqAhead ahead of it is refused (not adopted), and a new stream
+// starts, taking any SEQ, when a message comes from another address (a
+// restarted sender) or after the dead-man timeout. The wrench: N and N m at the grip, base frame.
 // The state: run time T (s), the sensed wrench (the F/T sensor, tool frame
 // at the TCP, as the controller reads it) and the TCP's position (m) and
 // orientation (a unit quaternion), base frame. A message that is too long,
@@ -31,7 +37,28 @@ namespace vfsim {
 inline constexpr std::size_t kMaxStreamMessage = 512;
 inline constexpr double kStreamDeadManS = 0.2;
 
-enum class StreamDrop { kNone, kOversized, kMalformed, kOutOfRange };
+inline constexpr std::uint64_t kMaxStreamSeqAhead = 10000;  // 20 s of messages at 500 per second
+
+enum class StreamDrop { kNone, kOversized, kMalformed, kOutOfRange, kStale, kAhead };
+// "oversized", "malformed", "out_of_range", "stale", "ahead" (the reply's REASON).
+const char* StreamDropName(StreamDrop d);
+
+// The order of the messages taken: which SEQ it takes from which sender.
+class SequenceGate {
+ public:
+  // kNone (taken) or kStale / kAhead. `source`: the sender's address bytes.
+  StreamDrop Check(std::uint64_t seq, const std::string& source, std::chrono::steady_clock::time_point now) const;
+  void Take(std::uint64_t seq, const std::string& source, std::chrono::steady_clock::time_point now);
+  long streams() const { return streams_; }  // streams started (the first, a new sender, after silence)
+
+ private:
+  bool NewStream(const std::string& source, std::chrono::steady_clock::time_point now) const;
+  bool have_ = false;
+  std::uint64_t last_ = 0;
+  std::string source_;
+  std::chrono::steady_clock::time_point last_taken_{};
+  long streams_ = 0;
+};
 
 struct WrenchMessage {
   std::uint64_t seq = 0;
@@ -72,7 +99,8 @@ class StreamServer {
   void Publish(double t_s, const Vec6& sensed, const Pose& tcp_B);
 
   struct Counts {
-    long taken = 0, oversized = 0, malformed = 0, out_of_range = 0, stale = 0, dead_man = 0;
+    long taken = 0, oversized = 0, malformed = 0, out_of_range = 0, stale = 0, ahead = 0, dead_man = 0;
+    long streams = 0;  // streams started: the first sender, a restarted one, one after silence
   };
   Counts counts() const;
   // When the latest message was taken (the dead-man switch counts from it).
@@ -88,7 +116,7 @@ class StreamServer {
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;
   Vec6 latest_ = Vec6::Zero();
-  std::uint64_t last_seq_ = 0;
+  SequenceGate gate_;
   bool have_ = false;
   std::chrono::steady_clock::time_point last_taken_{};
   mutable bool dead_ = true;
