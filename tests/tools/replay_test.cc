@@ -61,7 +61,7 @@ TEST(Replay, ARecordedInputRepeatsTheRunByteForByte) {
   } stopper;
   stopper.stop = &stop;
   const RunOutcome live = RunWithInput(s, *robot, &hand, dir + "/live", &stop, &stopper);
-  EXPECT_EQ(live.result.status, RunStatus::kInterrupted);
+  EXPECT_EQ(live.result.status, RunStatus::kCompleted) << "the user's end of a live run is its own end";
   EXPECT_EQ(live.result.ticks, 600);
   EXPECT_GT(live.metrics.max_travel_mm, 20);  // it moved along the line
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir + "/live/summary.json"));
@@ -84,6 +84,32 @@ TEST(Replay, ARecordedInputRepeatsTheRunByteForByte) {
 
 // The person switches the law's mode mid-run (the window's keys): the
 // switch is recorded with the input, and the replay switches at the same step.
+// A live run ended by its user (the stop flag alone) completed; one stopped by
+// a signal (the interrupt flag set as well) was interrupted: the summary says
+// which, and `vfsim live` exits 0 or 3 by it.
+TEST(Replay, AUsersEndOfALiveRunIsCompletedAndASignalsIsInterrupted) {
+  const std::string dir = TestDir();
+  const Scenario s = LoadScenario(WriteTestFile("line.yaml", kLine), "", {});
+  const auto robot = LoadRobot(s);
+  for (const bool signal : {false, true}) {
+    Spring hand;
+    std::atomic<bool> stop{false}, interrupt{signal};
+    struct StopAfter : TickSink {
+      std::atomic<bool>* stop;
+      void OnTick(const TickRecord& r) override {
+        if (r.tick + 1 >= 100) *stop = true;
+      }
+    } stopper;
+    stopper.stop = &stop;
+    const std::string out = dir + (signal ? "/signal" : "/esc");
+    const RunOutcome o = RunWithInput(s, *robot, &hand, out, &stop, &stopper, &interrupt);
+    EXPECT_EQ(o.result.status, signal ? RunStatus::kInterrupted : RunStatus::kCompleted);
+    EXPECT_EQ(o.result.ticks, 100);
+    const nlohmann::json summary = nlohmann::json::parse(std::ifstream(out + "/summary.json"));
+    EXPECT_EQ(summary["status"], signal ? "interrupted" : "completed");
+  }
+}
+
 TEST(Replay, AModeSwitchIsRecordedAndReplayedAtItsStep) {
   const std::string dir = TestDir();
   const Scenario s = LoadScenario(WriteTestFile("line.yaml", kLine), "", {});

@@ -111,7 +111,7 @@ RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std
 }
 
 RunOutcome RunWithInput(const Scenario& given, const RobotModel& robot, HandInput* input, const std::string& dir,
-                        const std::atomic<bool>* stop, TickSink* also) {
+                        const std::atomic<bool>* stop, TickSink* also, const std::atomic<bool>* interrupt) {
   Scenario s = given;
   const bool record = !dir.empty();  // empty: nothing written
   if (record) fs::create_directories(dir);
@@ -127,6 +127,9 @@ RunOutcome RunWithInput(const Scenario& given, const RobotModel& robot, HandInpu
     log.Close();
     recorder.Close();
   }
+  // Ended by its user (not a signal): the run's own end, every row kept.
+  if (out.result.status == RunStatus::kInterrupted && !(interrupt && *interrupt))
+    out.result.status = RunStatus::kCompleted;
   // As long as it lasted: the run's steps over the physics rate, which a
   // replay turns back into the same number of steps.
   s.duration_s = static_cast<double>(out.result.steps) * robot.m()->opt.timestep;

@@ -56,9 +56,12 @@ RunOutcome RunScenario(const Scenario& s, const RobotModel& robot, const std::st
 // or s.duration_s: into dir as RunScenario, plus the input as it acted,
 // step by step, in dir/input.csv. The scenario.yaml written says the
 // duration the run lasted, so that it with `hand.replay: {file: input.csv}`
-// repeats ticks.csv byte for byte (README, "Be the hand").
+// repeats ticks.csv byte for byte (README, "Be the hand"). `stop` is the
+// run's normal end (the user's Esc): the run then completed; only when
+// `interrupt` (may be null: none) is set too was it interrupted (Ctrl-C).
 RunOutcome RunWithInput(const Scenario& s, const RobotModel& robot, HandInput* input, const std::string& dir,
-                        const std::atomic<bool>* stop, TickSink* also = nullptr);
+                        const std::atomic<bool>* stop, TickSink* also = nullptr,
+                        const std::atomic<bool>* interrupt = nullptr);
 
 // Runs s with nothing written: the result and the metrics, every tick to
 // `also` (may be null), with `law` in place of the scenario's (null: its own).

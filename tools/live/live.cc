@@ -469,7 +469,7 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
     for (int take = 1;;) {  // a run, and another from the start after each Backspace or R
       const bool recording = shared.recording;
       try {
-        out = RunWithInput(run, robot, &device, recording ? dir : "", &shared.stop, &sink);
+        out = RunWithInput(run, robot, &device, recording ? dir : "", &shared.stop, &sink, o.interrupt);
       } catch (...) {
         failed = std::current_exception();
         break;
@@ -510,7 +510,9 @@ int RunLive(const Scenario& scenario, const LiveOptions& o) {
                 "%ld stale, %ld too far ahead; %ld dead-man stops\n",
                 c.taken, c.streams, c.oversized, c.malformed, c.out_of_range, c.stale, c.ahead, c.dead_man);
   }
-  return out.result.status == RunStatus::kFault ? 3 : 0;
+  // Esc, Q or the window closed end a session as it should end (exit 0); a
+  // fault or Ctrl-C / SIGTERM (an interruption) is 3, as for every command.
+  return out.result.status == RunStatus::kCompleted ? 0 : 3;
 }
 
 }  // namespace vfsim
