@@ -129,7 +129,23 @@ YAML::Node LoadYaml(const std::string& text, const std::string& source, bool wit
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(at(e.mark) + "nesting too deep (allowed: a scenario's maps and lists)");
   } catch (const YAML::Exception& e) {
-    throw InputError(at(e.mark) + (with_lines ? "YAML syntax error: " : "the value is not valid YAML: ") + e.msg);
+    // A tab where YAML wants spaces: the commonest cause, and yaml-cpp's
+    // message does not say it. The first tab in a line's indentation, up to
+    // the error's line, is named with its line and column.
+    std::string tab;
+    std::size_t line_start = 0;
+    for (int line = 1; line_start <= text.size() && line <= e.mark.line + 1 && tab.empty(); ++line) {
+      const std::size_t end = std::min(text.find('\n', line_start), text.size());
+      for (std::size_t i = line_start; i < end && (text[i] == ' ' || text[i] == '\t'); ++i)
+        if (text[i] == '\t') {
+          tab = "; a tab in the indentation at line " + std::to_string(line) + ", column " +
+                std::to_string(i - line_start + 1) + " (YAML indents with spaces only)";
+          break;
+        }
+      line_start = end + 1;
+    }
+    throw InputError(at(e.mark) + (with_lines ? "YAML syntax error: " : "the value is not valid YAML: ") + e.msg +
+                     (with_lines ? ", column " + std::to_string(e.mark.column + 1) : std::string()) + tab);
   }
 }
 
@@ -245,9 +261,45 @@ std::string ScenarioReader::Located(const std::string& key) const {
   return Where(first, first.node);
 }
 
+namespace {
+
+// Levenshtein's distance, for a misspelled key.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
 void ScenarioReader::Fail(const std::string& key, const std::string& what,
                           const std::string& allowed) const {
-  throw InputError(Located(key) + Path(key) + ": " + what + " (allowed: " + allowed + ")");
+  // A key that is missing while one spelled like it is there: name that one,
+  // which Finish would call unknown had the read got so far.
+  std::string near;
+  if (what == "missing")
+    for (const Layer& l : layers_) {
+      if (!l.node.IsMap()) continue;
+      for (auto it = l.node.begin(); it != l.node.end(); ++it) {
+        if (!it->first.IsScalar()) continue;
+        const std::string k = it->first.as<std::string>();
+        if (k != key && !known_.count(k) && EditDistance(k, key) <= std::max<std::size_t>(2, key.size() / 4)) {
+          near = "; '" + k + "' is not a key here: did you mean '" + key + "'?";
+          break;
+        }
+      }
+      if (!near.empty()) break;
+    }
+  throw InputError(Located(key) + Path(key) + ": " + what + near + " (allowed: " + allowed + ")");
 }
 
 std::string ScenarioReader::WhereIs(const std::string& key) const {
