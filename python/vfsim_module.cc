@@ -67,13 +67,26 @@ class Borrowed : public Controller {
   }
   // Ctrl-C in Python's law is the user's, not the law's fault: the run ends
   // interrupted (the loop polls `interrupt`) and the caller raises it again.
-  // Any other Python error is the law's: the loop records its first line.
+  // Any other Python error is the law's: the loop records its type and its
+  // whole message (a TypeError's says what was expected on its later lines),
+  // the lines joined, without the traceback.
   TickOutput Tick(const TickInput& in) override {
     py::gil_scoped_acquire gil;
     try {
       return law_->Tick(in);
     } catch (py::error_already_set& e) {
-      if (!e.matches(PyExc_KeyboardInterrupt)) throw std::runtime_error(e.what());
+      if (!e.matches(PyExc_KeyboardInterrupt)) {
+        std::string message = std::string(py::str(e.type().attr("__name__"))) + ": " + std::string(py::str(e.value()));
+        std::string joined;
+        for (std::size_t start = 0; start <= message.size();) {
+          const std::size_t end = std::min(message.find('\n', start), message.size());
+          std::string line = message.substr(start, end - start);
+          while (!line.empty() && line.front() == ' ') line.erase(0, 1);
+          if (!line.empty()) joined += (joined.empty() ? "" : " | ") + line;
+          start = end + 1;
+        }
+        throw std::runtime_error(joined.substr(0, 2000));
+      }
       interrupt_->store(true);
       return TickOutput{};
     }

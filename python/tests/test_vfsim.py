@@ -199,6 +199,20 @@ class PythonLaws(unittest.TestCase):
         self.assertEqual(len(r.ticks["t"]), 21)
         self.assertEqual(r.ticks["t"][-1], t_fault)
 
+    def test_a_laws_type_error_keeps_what_was_expected(self):
+        class WrongCall(vfsim.Controller):
+            def tick(self, inp):
+                out = vfsim.TickOutput()
+                out.twist_cmd = "fast"  # not a 6-vector: pybind11 says what it takes on its later lines
+                return out
+        r = vfsim.run(short(), law=WrongCall())
+        self.assertEqual(r.status, "fault")
+        detail = r.summary["fault"]["detail"]
+        self.assertIn("TypeError: ", detail)
+        self.assertIn("The following argument types are supported", detail)
+        self.assertIn("1. (self: vfsim._vfsim.TickOutput, arg0: numpy.ndarray[numpy.float64[6, 1]])", detail)
+        self.assertIn("Invoked with", detail)
+
     def test_a_tick_that_returns_no_tick_output_is_named_as_the_laws(self):
         class ReturnsNone(vfsim.Controller):
             def tick(self, inp):
