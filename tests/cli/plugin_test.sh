@@ -21,6 +21,8 @@ check "naming the key and the laws there are" grep -q "spring.yaml:11: control.l
 "$vfsim" run --plugin "$spring" "$scenario" -o "$work/run" > "$work/run.out" 2>&1
 check "run --plugin: completed (exit 0)" test $? -eq 0
 check "the summary names the law" grep -q '"law": "spring_to_path"' "$work/run/summary.json"
+check "and claims no mode of the paper's law for it" grep -q '"mode": null' "$work/run/summary.json"
+check "nor the paper's k_d and k_V, which it does not read" bash -c "! grep -q '\"k_d\"\\|\"k_V\"' '$work/run/summary.json'"
 first=$(awk -F, 'NR==2 {print $0}' "$work/run/ticks.csv" | head -1)
 col=$(head -1 "$work/run/ticks.csv" | tr ',' '\n' | grep -n '^err_pos_mm$' | cut -d: -f1)
 e0=$(awk -F, -v c="$col" 'NR==2 {print $c}' "$work/run/ticks.csv")

@@ -507,11 +507,14 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
   }
   j["fixture"] = {{"D_base", rows}};
   const auto vec = [](const Vec6& v) { return std::vector<double>(v.data(), v.data() + 6); };
-  j["gains"] = {{"c_U", vec(s.control.gains.c_U)},
-                {"c_V", vec(s.control.gains.c_V)},
-                {"k_d", s.control.k_d},
-                {"k_V", s.control.k_V_per_s}};
-  j["mode"] = ToString(s.control.mode);
+  // The paper's law reads the mode, k_d and k_V; another law (a plugin's, one
+  // in Python) only what it chooses to, so the summary claims for it only the
+  // scenario's admittance (which laws are given), and no mode: the one it ran
+  // each tick is ticks.csv's `mode` column.
+  const bool paper_law = s.law_name == "paper" && s.law_from.empty();
+  j["gains"] = {{"c_U", vec(s.control.gains.c_U)}, {"c_V", vec(s.control.gains.c_V)}};
+  if (paper_law) j["gains"]["k_d"] = s.control.k_d, j["gains"]["k_V"] = s.control.k_V_per_s;
+  j["mode"] = paper_law ? ordered_json(ToString(s.control.mode)) : ordered_json(nullptr);
   j["law"] = s.law_name;
   if (!s.law_from.empty()) j["law_from"] = s.law_from;
   if (!s.plugin_path.empty())
