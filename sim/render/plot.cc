@@ -114,6 +114,14 @@ int XAxis(double lo, double hi, float range[2], char* fmt) {
   return static_cast<int>(n) + 1;
 }
 
+std::vector<FigureLine> PanelLines(const Panel& panel) {
+  std::vector<FigureLine> lines = FigureLines(panel.series);
+  if (panel.from_zero)  // a band's lower edge below 0 means nothing for a magnitude
+    for (FigureLine& l : lines)
+      for (auto& p : l.points) p.second = std::max(0.0, p.second);
+  return lines;
+}
+
 std::vector<FigureLine> FigureLines(const std::vector<Series>& series) {
   // mjr_figure draws line 0 last, on top: the list is top first, so the last
   // series lies over the first (a dashed line over a solid one) and the bands
@@ -243,7 +251,7 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
     std::snprintf(fig->title, sizeof fig->title, "%s", panel.title.c_str());
     std::snprintf(fig->xlabel, sizeof fig->xlabel, "%s", panel.xlabel.c_str());
     double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-    const std::vector<FigureLine> lines = FigureLines(panel.series);
+    const std::vector<FigureLine> lines = PanelLines(panel);
     for (std::size_t l = 0; l < lines.size(); ++l) {
       const auto& pts = lines[l].points;
       fig->linepnt[l] = static_cast<int>(pts.size());
@@ -255,6 +263,7 @@ const std::vector<std::uint8_t>& DrawPlot(OffscreenRenderer* r, const std::strin
       }
       std::memcpy(fig->linergb[l], lines[l].rgb, sizeof lines[l].rgb);
     }
+    if (panel.from_zero) ymin = 0;
     if (!(xmax > xmin)) xmin -= 0.5, xmax += 0.5;
     if (!(ymax > ymin)) ymin -= 1e-3, ymax += 1e-3;
     fig->gridsize[0] = XAxis(xmin, xmax, fig->range[0], fig->xformat);

@@ -30,6 +30,7 @@ struct Panel {
   std::string ylabel;  // beside the y axis, with its unit
   std::vector<Series> series;
   bool legend = true;  // the first panel's series make the figure's legend
+  bool from_zero = false;  // a magnitude: the y axis starts at 0 (a band's lower edge is cut there)
 };
 
 // A series as (x, y) points, at most MuJoCo's 1000 a line: longer ones keep
@@ -51,6 +52,8 @@ struct FigureLine {
   std::vector<std::pair<double, double>> points;
 };
 std::vector<FigureLine> FigureLines(const std::vector<Series>& series);
+// A panel's lines as drawn: a magnitude's (Panel::from_zero) cut at 0.
+std::vector<FigureLine> PanelLines(const Panel& panel);
 
 // A panel's x range: the data's own [lo, hi] when a round step divides it
 // within 2 % into 4 to 17 intervals (the grid then falls on round values);

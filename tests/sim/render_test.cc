@@ -238,6 +238,26 @@ TEST(PlotTest, StyledSeriesShareTheLineBudgetAndNoneIsDropped) {
   EXPECT_GT(lines.back().rgb[0], series[0].rgb[0]);  // the band, a lighter tint, at the bottom
 }
 
+// A magnitude's band (mean - std) may dip below 0; its panel is drawn from 0,
+// the band's edge cut there (an |e| axis from -5 mm says nothing).
+TEST(PlotTest, AMagnitudesPanelIsDrawnFromZero) {
+  Series s;
+  s.x = {0, 1, 2};
+  s.y = {1, 0.2, 3};
+  s.lo = {0.5, -2, 2};
+  s.hi = {1.5, 2.4, 4};
+  Panel p{"error", "", "|e| (mm)", {s}};
+  const auto lowest = [](const std::vector<FigureLine>& lines) {
+    double lo = 1e9;
+    for (const FigureLine& l : lines)
+      for (const auto& pt : l.points) lo = std::min(lo, pt.second);
+    return lo;
+  };
+  EXPECT_EQ(lowest(PanelLines(p)), -2);  // a signed quantity keeps it
+  p.from_zero = true;
+  EXPECT_EQ(lowest(PanelLines(p)), 0);
+}
+
 TEST(PlotTest, XAxesEndWhereTheDataEnd) {
   float range[2];
   char fmt[20];

@@ -31,6 +31,7 @@ struct Source {
 struct Quantity {
   std::string title, ylabel;
   std::vector<double> (*of)(const Ticks&);
+  bool magnitude = false;  // never negative: its axis starts at 0
 };
 
 std::vector<double> Column(const Ticks& t, const std::string& c) { return t.at(c); }
@@ -63,11 +64,11 @@ const std::map<std::string, std::vector<Quantity>>& Kinds() {
         {"about y (tool frame)", "e_Vr,y (deg)", [](const Ticks& t) { return Degrees(t, "ev_ry"); }},
         {"about z (tool frame)", "e_Vr,z (deg)", [](const Ticks& t) { return Degrees(t, "ev_rz"); }}}},
       {"error",
-       {{"position", "|e_Vp| (mm)", [](const Ticks& t) { return Column(t, "err_pos_mm"); }},
-        {"orientation", "|e_Vr| (deg)", [](const Ticks& t) { return Column(t, "err_ori_deg"); }}}},
+       {{"position", "|e_Vp| (mm)", [](const Ticks& t) { return Column(t, "err_pos_mm"); }, true},
+        {"orientation", "|e_Vr| (deg)", [](const Ticks& t) { return Column(t, "err_ori_deg"); }, true}}},
       {"force",
-       {{"the hand's force on the handle", "|f| (N)", [](const Ticks& t) { return Norm(t, "hand_f"); }},
-        {"the hand's torque on the handle", "|tau| (N m)", [](const Ticks& t) { return Norm(t, "hand_t"); }}}},
+       {{"the hand's force on the handle", "|f| (N)", [](const Ticks& t) { return Norm(t, "hand_f"); }, true},
+        {"the hand's torque on the handle", "|tau| (N m)", [](const Ticks& t) { return Norm(t, "hand_t"); }, true}}},
       {"mode",
        {{"the law at each tick: 0 none, 1 manual, 2 autonomous", "mode",
          [](const Ticks& t) { return Column(t, "mode"); }}}},
@@ -211,6 +212,7 @@ int PlotRuns(const PlotRequest& req) {
   std::vector<Panel> panels;
   for (const Quantity& q : kind->second) {
     Panel p{q.title, "", q.ylabel, {}};
+    p.from_zero = q.magnitude;
     for (std::size_t i = 0; i < sources.size(); ++i) p.series.push_back(Make(sources[i], q, static_cast<int>(i)));
     panels.push_back(p);
   }

@@ -95,6 +95,7 @@ void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std
   // Fig. 5: the k_d sweep.
   {
     Panel p{"Manual compensation from 6 mm off the line, first seed", "time (s)", "position error |e_Vp| (mm)", {}};
+    p.from_zero = true;
     int i = 0;
     for (const std::string& v : ReadPaperValues(PaperValuesPath()).kd_values) {
       const auto t = ReadTicks(FirstRun(results_dir + "/kd_sweep", "control.k_d=" + v + "__"));
@@ -135,6 +136,7 @@ void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std
   }
   {
     std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
+    for (Panel& p : panels) p.from_zero = true;
     for (int l = 1; l < 3; ++l) {
       panels[0].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_pos_mm"), l));
       panels[1].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_ori_deg"), l));
@@ -143,6 +145,7 @@ void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std
   }
   {
     std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
+    for (Panel& p : panels) p.from_zero = true;
     for (int l = 0; l < 3; ++l) {
       panels[0].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_pos_mm"), l));
       panels[1].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_ori_deg"), l));
