@@ -3,6 +3,8 @@
 // speed and position limits), and numerical inverse kinematics from a seed.
 #pragma once
 
+#include <vector>
+
 #include "sim/robot_model.h"
 
 namespace vfsim {
@@ -28,6 +30,8 @@ Transform ForwardKinematics(const RobotModel& robot, const VecJ& q, mjData* scra
 // Positions, velocities and forces of d's state (mj_forward), e.g. before
 // drawing a state that was never stepped.
 void ComputeState(const RobotModel& robot, mjData* d);
+// Every body's origin (the world's excepted) at joint positions q, base frame.
+std::vector<Vec3> BodyOrigins(const RobotModel& robot, const VecJ& q);
 
 struct DlsConfig {
   // qdot = J^T (J J^T + lambda^2 I)^-1 x. Damping fades in as the smallest singular value drops below the

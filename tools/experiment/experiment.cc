@@ -237,6 +237,9 @@ std::vector<Vec3> WorkspacePoints(const Scenario& s, const RobotModel& robot) {
   DataPtr d = robot.MakeData();
   const Transform start = ForwardKinematics(robot, s.q0, d.get());
   std::vector<Vec3> points{s.target.p, start.p};
+  // The arm at its start, every link, so that a compact arm's links frame
+  // the picture instead of filling it (the Panda's did, hiding the TCP trace).
+  for (const Vec3& p : BodyOrigins(robot, s.q0)) points.push_back(p);
   if (s.hand) {
     Vec3 at = start.p;  // a stroke goes out and back: its far end
     for (const HandSegment& seg : s.hand->script)
