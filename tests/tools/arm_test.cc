@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/kinematics.h"
+#include "sim/render/camera_view.h"
 #include "tests/source_tree.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/run_output.h"
@@ -88,6 +90,26 @@ TEST(PandaScenarios, RemoteCentreHoldsThePointerTipWhileTheToolTilts) {
 
 // Per-joint lists follow the arm: the PA10's six-angle default seed is not
 // taken for seven joints, and a list of the wrong length names its key.
+// The default `workspace` camera frames the whole arm at its start with the
+// task: every link's origin falls inside the picture, not only the TCP's
+// surroundings (on the Panda the links filled the frame).
+TEST(PandaScenarios, TheWorkspaceCameraHasTheWholeArmInThePicture) {
+  for (const char* name : {"path", "plane", "remote_centre"}) {
+    const Scenario s = LoadScenario(vfsim::testing::SourceTree() + "/scenarios/examples/panda/" + name + ".yaml", "", {});
+    const auto robot = LoadRobot(s);
+    const double fovy = 45, aspect = 16.0 / 9;
+    const FreeView v = FrameWorkspace(WorkspacePoints(s, *robot), fovy, aspect, 138, -23);
+    const std::vector<Vec3> links = BodyOrigins(*robot, s.q0);
+    ASSERT_GE(links.size(), 8u) << name;
+    for (const Vec3& p : links) {
+      double x = 0, y = 0;
+      ASSERT_TRUE(ProjectToPicture(v, fovy, aspect, p, &x, &y)) << name;
+      EXPECT_LE(std::abs(x), 1.0) << name << " " << p.transpose();
+      EXPECT_LE(std::abs(y), 1.0) << name << " " << p.transpose();
+    }
+  }
+}
+
 TEST(PandaScenarios, PerJointListsHaveTheArmsLength) {
   const std::string arm =
       "robot:\n  model: panda.xml\n  names: {joints: joint1 joint2 joint3 joint4 joint5 joint6 joint7,\n"
