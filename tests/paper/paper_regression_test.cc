@@ -356,6 +356,33 @@ TEST(PaperDeviation, TheWrittenCouplingRingsAtTheTopOfTheKdSweepAndPerBlockItDoe
   }
 }
 
+// Why manual compensation chatters (issue 33, not yet mended; the chatter is
+// recorded in every run's summary and REPORT.md's tables): at each reversal
+// of the stroke (or of the pivot's turn) the force along the preferred
+// direction passes through zero, Eq. 15's D_e swings through e_V within a
+// tick or two, and Eq. 16's rank-one P_Ue then passes the whole part of the
+// wrench along e_V, the forearm's weight resting on the handle, for those
+// ticks: a kick of c_U times that weight. Without the weight on the handle
+// the same runs do not chatter. A diagnosis, both halves held.
+TEST(PaperGap, ManualCompensationKicksAtEachReversalWithTheForearmsWeightAlongTheError) {
+  for (const char* weight : {"", "hand.effort.bias_N=0"}) {
+    int chattered = 0;
+    for (int seed = 1; seed <= 3; ++seed) {
+      std::vector<std::string> sets = {"control.k_d=0.5", "seed=" + std::to_string(seed)};
+      if (*weight) sets.push_back(weight);
+      const Scenario s = LoadScenario(kDir + "/kd_sweep.yaml", "", sets);
+      const RunOutcome o = RunInMemory(s, *LoadRobot(s));
+      ASSERT_EQ(o.result.status, RunStatus::kCompleted);
+      chattered += o.result.safety.ring.chatter.windows > 0;
+    }
+    if (*weight) {
+      EXPECT_EQ(chattered, 0) << "without the forearm's weight on the handle";
+    } else {
+      EXPECT_GE(chattered, 2) << "with the fitted weight, as the reproduction records";
+    }
+  }
+}
+
 // What the compensated cells ask for (scenarios/paper/DISCUSSION.md): where a
 // law compensates, the paper's errors are at one level under both laws, the
 // mark of a floor in the measured pose. Noise of 0.05 deg on the wrist joints'
