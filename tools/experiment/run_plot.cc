@@ -104,7 +104,12 @@ std::vector<Source> ReadSources(const std::vector<std::string>& dirs) {
     std::vector<int> flagged(RunFlags().size(), 0);
     for (const fs::path& run : runs) {
       if (!fs::exists(run / "summary.json")) continue;
-      const SummaryDigest d = ReadSummary((run / "summary.json").string());
+      SummaryDigest d;
+      try {
+        d = ReadSummary((run / "summary.json").string());
+      } catch (const InputError&) {
+        continue;  // an older vfsim's summary, without flags: the line is drawn, unflagged
+      }
       for (std::size_t i = 0; i < flagged.size(); ++i) flagged[i] += d.flags[i] != 0;
     }
     std::string note;
