@@ -1,8 +1,8 @@
-# Resolved by vfsim 0.2.0: every field, defaults filled.
+# Resolved by vfsim 0.3.0: every field, defaults filled.
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: kd_sweep
-duration_s: 26
+duration_s: 14
 seed: 5
 robot:
   model: pa10.xml
@@ -57,12 +57,12 @@ hand:
     - stroke:
         direction: [0, 1, 0]
         amplitude_mm: 150
-        speed_mps: 0.04
+        speed_mps: 0.087
         count: 1
     - stroke:
         direction: [0, 1, 0]
         amplitude_mm: -150
-        speed_mps: 0.04
+        speed_mps: 0.087
         count: 1
   impedance:
     stiffness_N_per_m: 300
@@ -83,7 +83,7 @@ hand:
     max_lead_mm: 100
     max_lead_deg: 20
     wrist_share: 0.8
-    bias_N: 5.489440301792908
+    bias_N: 6.445205279668934
     bias_direction: [-0, -0, -1]
   perception:
     threshold_mm: 10
@@ -104,7 +104,7 @@ sensor:
   gravity_compensation: true
 servo:
   bandwidth_hz: 120
-  integral_corner_hz: 4.5621336389978335
+  integral_corner_hz: 7.528231515958957
   velocity_scale_error: 0
   velocity_offset_fraction: 0
 loop:
@@ -119,6 +119,7 @@ loop:
     linear_mps: 0.002
     angular_radps: 0.01
     window_s: 0.5
+    chatter_share: 0.5
 record:
   ticks: true
   format: csv

@@ -1,4 +1,4 @@
-# Resolved by vfsim 0.2.0: every field, defaults filled.
+# Resolved by vfsim 0.3.0: every field, defaults filled.
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: manual
@@ -78,7 +78,7 @@ hand:
     max_lead_mm: 100
     max_lead_deg: 20
     wrist_share: 0.8
-    bias_N: 5.489440301792908
+    bias_N: 6.445205279668934
     bias_direction: [-0, -0, -1]
   perception:
     threshold_mm: 10
@@ -99,7 +99,7 @@ sensor:
   gravity_compensation: true
 servo:
   bandwidth_hz: 120
-  integral_corner_hz: 4.5621336389978335
+  integral_corner_hz: 7.528231515958957
   velocity_scale_error: 0
   velocity_offset_fraction: 0
 loop:
@@ -114,6 +114,7 @@ loop:
     linear_mps: 0.002
     angular_radps: 0.01
     window_s: 0.5
+    chatter_share: 0.5
 record:
   ticks: true
   format: csv

@@ -1,8 +1,8 @@
-# Resolved by vfsim 0.2.0: every field, defaults filled.
+# Resolved by vfsim 0.3.0: every field, defaults filled.
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: kd_sweep
-duration_s: 26
+duration_s: 14
 seed: 1
 robot:
   model: pa10.xml
@@ -57,12 +57,12 @@ hand:
     - stroke:
         direction: [0, 1, 0]
         amplitude_mm: 150
-        speed_mps: 0.04
+        speed_mps: 0.087
         count: 1
     - stroke:
         direction: [0, 1, 0]
         amplitude_mm: -150
-        speed_mps: 0.04
+        speed_mps: 0.087
         count: 1
   impedance:
     stiffness_N_per_m: 300
@@ -83,7 +83,7 @@ hand:
     max_lead_mm: 100
     max_lead_deg: 20
     wrist_share: 0.8
-    bias_N: 3.757621588981535
+    bias_N: 4.1934273731094756
     bias_direction: [-0, -0, -1]
   perception:
     threshold_mm: 10
@@ -104,7 +104,7 @@ sensor:
   gravity_compensation: true
 servo:
   bandwidth_hz: 120
-  integral_corner_hz: 6.4006481578668435
+  integral_corner_hz: 5.264984428479813
   velocity_scale_error: 0
   velocity_offset_fraction: 0
 loop:
@@ -119,6 +119,7 @@ loop:
     linear_mps: 0.002
     angular_radps: 0.01
     window_s: 0.5
+    chatter_share: 0.5
 record:
   ticks: true
   format: csv
