@@ -8,7 +8,7 @@ project(vfsim_custom_law LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(vfsim 0.2 REQUIRED)
+find_package(vfsim 0.3 REQUIRED)
 
 # The law alone needs only the controller interface and the fixtures.
 add_library(spring_to_path spring_to_path.cc)
