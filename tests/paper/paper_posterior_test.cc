@@ -8,7 +8,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
+#include <cstring>
 #include <sstream>
 
 #include "tests/source_tree.h"
@@ -178,25 +179,57 @@ TEST(Posterior, TwoShardsGatheredAreTheStudyRunAtOnceAndAStaleOneIsSaidSo) {
 // paper's cells (two decimals and a ×, as REPORT.md writes them) and no count
 // of cells or findings; REPORT.md is generated, and HISTORY.md is the dated
 // record of fits that no longer stand, exempt by saying so at its top.
+// The two ways REPORT.md writes a result, found by hand (std::regex under
+// GCC 12's -O1 sanitizer build trips -Wmaybe-uninitialized inside <regex>):
+// a ratio with two or more decimals and a "×" ("0.51×"), and a count of
+// cells, findings or people ("3 of 8 predicted").
+bool QuotesARatio(const std::string& line) {
+  const std::string times = "×";
+  for (std::size_t at = line.find(times); at != std::string::npos; at = line.find(times, at + 1)) {
+    std::size_t i = at;
+    if (i > 0 && line[i - 1] == ' ') --i;
+    std::size_t decimals = 0;
+    while (i > 0 && std::isdigit(static_cast<unsigned char>(line[i - 1]))) --i, ++decimals;
+    if (decimals >= 2 && i > 1 && line[i - 1] == '.' && std::isdigit(static_cast<unsigned char>(line[i - 2]))) return true;
+  }
+  return false;
+}
+bool QuotesACount(const std::string& line) {
+  for (std::size_t at = line.find(" of "); at != std::string::npos; at = line.find(" of ", at + 1)) {
+    if (at == 0 || !std::isdigit(static_cast<unsigned char>(line[at - 1]))) continue;
+    std::size_t i = at + 4;
+    if (line.compare(i, 4, "the ") == 0) i += 4;
+    const std::size_t digits = i;
+    while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
+    if (i == digits || i >= line.size() || line[i] != ' ') continue;
+    for (const char* what : {"predicted", "findings", "cells", "None", "evidence", "people"})
+      if (line.compare(i + 1, std::strlen(what), what) == 0) return true;
+  }
+  return false;
+}
+
 TEST(PaperDocs, QuoteNoResultOfTheReproductionButInTheDatedHistory) {
-  const std::regex ratio(R"([0-9]+\.[0-9]{2,} ?×)"),
-      count(R"(\b[0-9]+ of (the )?[0-9]+ (predicted|findings|cells|None|evidence|people))");
   for (const char* doc : {"README.md", "DISCUSSION.md"}) {
     std::ifstream in(kDir + "/" + doc);
     ASSERT_TRUE(in) << doc;
     std::string line;
     for (int n = 1; std::getline(in, line); ++n) {
-      EXPECT_FALSE(std::regex_search(line, ratio)) << doc << ":" << n << " quotes a ratio of the results: " << line;
-      EXPECT_FALSE(std::regex_search(line, count)) << doc << ":" << n << " quotes a count of the results: " << line;
+      EXPECT_FALSE(QuotesARatio(line)) << doc << ":" << n << " quotes a ratio of the results: " << line;
+      EXPECT_FALSE(QuotesACount(line)) << doc << ":" << n << " quotes a count of the results: " << line;
     }
   }
   std::ifstream history(kDir + "/HISTORY.md");
   std::stringstream text;
   text << history.rdbuf();
   EXPECT_NE(text.str().find("A dated record, not results."), std::string::npos) << "HISTORY.md must say what it is";
-  // And the check can fail: REPORT.md's own way of writing a cell is caught.
-  EXPECT_TRUE(std::regex_search(std::string("Table I's None row 0.51× / 2.03×"), ratio));
-  EXPECT_TRUE(std::regex_search(std::string("3 of 8 predicted cells within 2×"), count));
+  // And the check can fail: REPORT.md's own ways of writing a cell are caught,
+  // a unit factor or a threshold is not.
+  EXPECT_TRUE(QuotesARatio("Table I's None row 0.51× / 2.03×"));
+  EXPECT_TRUE(QuotesARatio("a floor about 1.62 ×"));
+  EXPECT_FALSE(QuotesARatio("the error term weighs 1000× more, within 1.5× across k_d"));
+  EXPECT_TRUE(QuotesACount("**3 of 8 predicted cells within 2×**"));
+  EXPECT_TRUE(QuotesACount("13 of the 24 findings that are evidence hold"));
+  EXPECT_FALSE(QuotesACount("one of the three laws"));
 }
 
 }  // namespace
