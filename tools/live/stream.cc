@@ -56,9 +56,12 @@ const char* StreamDropName(StreamDrop d) {
   return "?";
 }
 
+bool SequenceGate::Live(std::chrono::steady_clock::time_point now) const {
+  return have_ && std::chrono::duration<double>(now - last_taken_).count() <= kStreamDeadManS;
+}
+
 bool SequenceGate::NewStream(const std::string& source, std::chrono::steady_clock::time_point now) const {
-  return !have_ || source != source_ ||
-         std::chrono::duration<double>(now - last_taken_).count() > kStreamDeadManS;
+  return !Live(now) || source != source_;
 }
 
 StreamDrop SequenceGate::Check(std::uint64_t seq, const std::string& source,
@@ -213,9 +216,7 @@ void StreamServer::Listen() {
           ++counts_.taken;
           gate_.Take(m.seq, source, now);
           counts_.streams = gate_.streams();
-          have_ = true;
           latest_ = m.wrench_B;
-          last_taken_ = now;
           reply = FormatStateMessage(m.seq, state_t_, state_sensed_, state_tcp_);
           break;
       }
@@ -232,8 +233,8 @@ void StreamServer::Listen() {
 
 Vec6 StreamServer::Latest(std::chrono::steady_clock::time_point now) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  const bool live = have_ && std::chrono::duration<double>(now - last_taken_).count() <= kStreamDeadManS;
-  if (!live && !dead_ && have_) ++counts_.dead_man;  // each time the sender fell silent
+  const bool live = gate_.Live(now);
+  if (!live && !dead_ && gate_.any()) ++counts_.dead_man;  // each time the sender fell silent
   dead_ = !live;
   return live ? latest_ : Vec6::Zero();
 }
@@ -245,7 +246,7 @@ void StreamServer::Publish(double t_s, const Vec6& sensed, const Pose& tcp_B) {
 
 std::chrono::steady_clock::time_point StreamServer::last_taken() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return last_taken_;
+  return gate_.last_taken();
 }
 
 StreamServer::Counts StreamServer::counts() const {

@@ -50,6 +50,10 @@ class SequenceGate {
   StreamDrop Check(std::uint64_t seq, const std::string& source, std::chrono::steady_clock::time_point now) const;
   void Take(std::uint64_t seq, const std::string& source, std::chrono::steady_clock::time_point now);
   long streams() const { return streams_; }  // streams started (the first, a new sender, after silence)
+  // A message taken within kStreamDeadManS of `now` (the dead-man switch's test too).
+  bool Live(std::chrono::steady_clock::time_point now) const;
+  bool any() const { return have_; }  // a message taken yet
+  std::chrono::steady_clock::time_point last_taken() const { return last_taken_; }
 
  private:
   bool NewStream(const std::string& source, std::chrono::steady_clock::time_point now) const;
@@ -116,9 +120,7 @@ class StreamServer {
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;
   Vec6 latest_ = Vec6::Zero();
-  SequenceGate gate_;
-  bool have_ = false;
-  std::chrono::steady_clock::time_point last_taken_{};
+  SequenceGate gate_;  // also when the latest was taken (the dead-man switch)
   mutable bool dead_ = true;
   mutable Counts counts_;
   double state_t_ = 0;
