@@ -200,8 +200,7 @@ py::tuple Run(const Scenario& s, py::object law, const std::string& out_dir, boo
   const std::shared_ptr<const RobotModel> robot = LoadRobot(s);
   TickArray ticks(s.robot_names.joints);
   RunOutcome out;
-  Scenario named = s;
-  if (code) named.law_name = code->name, named.law_from = code->from, named.law_code_sha256 = code->code_sha256;
+  const Scenario named = WithLaw(s, code ? &*code : nullptr);
   {
     py::gil_scoped_release free;  // other Python threads may run; the law's ticks take the GIL
     if (out_dir.empty()) {

@@ -143,9 +143,7 @@ Transform ForwardKinematics(const RobotModel& robot, const VecJ& q, mjData* scra
 
 void ComputeState(const RobotModel& robot, mjData* d) { mj_forward(robot.m(), d); }
 
-std::vector<Vec3> BodyOrigins(const RobotModel& robot, const VecJ& q) {
-  DataPtr d = robot.MakeData();
-  ForwardKinematics(robot, q, d.get());
+std::vector<Vec3> BodyOrigins(const RobotModel& robot, const mjData* d) {
   std::vector<Vec3> origins;
   for (int b = 1; b < robot.m()->nbody; ++b) origins.emplace_back(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
   return origins;

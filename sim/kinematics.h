@@ -30,8 +30,9 @@ Transform ForwardKinematics(const RobotModel& robot, const VecJ& q, mjData* scra
 // Positions, velocities and forces of d's state (mj_forward), e.g. before
 // drawing a state that was never stepped.
 void ComputeState(const RobotModel& robot, mjData* d);
-// Every body's origin (the world's excepted) at joint positions q, base frame.
-std::vector<Vec3> BodyOrigins(const RobotModel& robot, const VecJ& q);
+// Every body's origin (the world's excepted), base frame, from d's
+// kinematics (after ForwardKinematics or ComputeState).
+std::vector<Vec3> BodyOrigins(const RobotModel& robot, const mjData* d);
 
 struct DlsConfig {
   // qdot = J^T (J J^T + lambda^2 I)^-1 x. Damping fades in as the smallest singular value drops below the

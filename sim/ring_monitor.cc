@@ -24,8 +24,7 @@ void RingMonitor::CloseWindow(long* windows, long* ringing, ChatterRecord* chatt
   for (int b = 0; b < 2; ++b) {
     if (hf[b] <= limit[b] || hf[b] <= limits_.chatter_share * command[b]) continue;
     chatters = true;
-    const double share = hf[b] / command[b];
-    if (chatter->t_s >= 0 && share <= chatter->hf_rms / chatter->command_rms) continue;
+    if (chatter->t_s >= 0 && hf[b] / command[b] <= chatter->share()) continue;
     int k = 3 * b;
     for (int i = 3 * b; i < 3 * b + 3; ++i)
       if (window_sum_sq_[i] > window_sum_sq_[k]) k = i;

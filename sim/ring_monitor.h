@@ -35,6 +35,7 @@ struct ChatterRecord {
   double hf_rms = 0;             // its RMS above the cut-off (m/s or rad/s)
   double command_rms = 0;        // the command's RMS in it (same unit)
   bool angular = false;          // which block: linear (m/s) or angular (rad/s)
+  double share() const { return hf_rms / command_rms; }  // the worst window's, what "worst" ranks by
 };
 
 struct RingRecord {

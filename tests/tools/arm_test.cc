@@ -99,7 +99,9 @@ TEST(PandaScenarios, TheWorkspaceCameraHasTheWholeArmInThePicture) {
     const auto robot = LoadRobot(s);
     const double fovy = 45, aspect = 16.0 / 9;
     const FreeView v = FrameWorkspace(WorkspacePoints(s, *robot), fovy, aspect, 138, -23);
-    const std::vector<Vec3> links = BodyOrigins(*robot, s.q0);
+    DataPtr d = robot->MakeData();
+    ForwardKinematics(*robot, s.q0, d.get());
+    const std::vector<Vec3> links = BodyOrigins(*robot, d.get());
     ASSERT_GE(links.size(), 8u) << name;
     for (const Vec3& p : links) {
       double x = 0, y = 0;

@@ -91,10 +91,14 @@ void WriteSummaryAndTiming(const std::string& dir, const Scenario& s, const Robo
 
 }  // namespace
 
+Scenario WithLaw(Scenario s, const CodeLaw* law) {
+  if (law) s.law_name = law->name, s.law_from = law->from, s.law_code_sha256 = law->code_sha256;
+  return s;
+}
+
 RunOutcome RunScenario(const Scenario& given, const RobotModel& robot, const std::string& dir,
                        const std::atomic<bool>* stop, TickSink* also, const CodeLaw* law) {
-  Scenario s = given;  // what the summary calls the law
-  if (law) s.law_name = law->name, s.law_from = law->from, s.law_code_sha256 = law->code_sha256;
+  const Scenario s = WithLaw(given, law);  // what the summary calls the law
   fs::create_directories(dir);
   WriteTextFile(dir + "/scenario.yaml", ResolvedScenarioText(s));
   RunOutcome out;
@@ -239,7 +243,7 @@ std::vector<Vec3> WorkspacePoints(const Scenario& s, const RobotModel& robot) {
   std::vector<Vec3> points{s.target.p, start.p};
   // The arm at its start, every link, so that a compact arm's links frame
   // the picture instead of filling it (the Panda's did, hiding the TCP trace).
-  for (const Vec3& p : BodyOrigins(robot, s.q0)) points.push_back(p);
+  for (const Vec3& p : BodyOrigins(robot, d.get())) points.push_back(p);
   if (s.hand) {
     Vec3 at = start.p;  // a stroke goes out and back: its far end
     for (const HandSegment& seg : s.hand->script)

@@ -43,6 +43,10 @@ struct CodeLaw {
   std::string code_sha256;  // its source file's SHA-256; empty: unhashed (a resumed sweep runs it again)
 };
 
+// s as run with `law` in place of its own (null: s as it is): what its
+// summary and scenario.yaml call the law and where its code came from.
+Scenario WithLaw(Scenario s, const CodeLaw* law);
+
 // Runs s into dir (created): scenario.yaml (resolved), ticks.csv (if
 // record.ticks), summary.json; and timing.json with the wall time, kept apart
 // so that the other files are byte-identical for the same scenario and seed.

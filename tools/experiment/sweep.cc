@@ -488,10 +488,8 @@ SweepResult RunSweep(const SweepSpec& spec, const SweepOptions& o, const std::st
     text << in.rdbuf();
     // The point as this command would run it: with its law from code, if any,
     // whose source must be hashed to be the same (unhashed: run again).
-    Scenario as_run = r.scenario;
-    if (o.law) as_run.law_name = o.law->name, as_run.law_from = o.law->from, as_run.law_code_sha256 = o.law->code_sha256;
     r.resumed = ReadSummary((point / "summary.json").string()).status == RunStatus::kCompleted &&
-                text.str() == ResolvedScenarioText(as_run) && !(o.law && o.law->code_sha256.empty());
+                text.str() == ResolvedScenarioText(WithLaw(r.scenario, o.law)) && !(o.law && o.law->code_sha256.empty());
     kept += r.resumed;
   }
   Progress progress(result.runs.size(), o);
@@ -548,11 +546,19 @@ std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const st
     if (fs::exists(out_dir) && fs::equivalent(d, out_dir))
       throw InputError("-o " + out_dir + ": is one of the shards (allowed: a new folder)");
   const std::vector<SweepPoint> points = PointsOf(*sweep, fs::path(dirs.front()) / "sweep.json", columns);
-  // Every point's summary, or the merge says which are missing before writing anything.
+  // Every point's row from its shard, read once, before anything is written:
+  // the merge says which summaries are missing, and refuses points run with
+  // other code than the rest.
+  std::vector<SweepRow> rows;
+  std::vector<fs::path> from;  // each point's folder in its shard
   std::vector<std::string> missing;
+  std::map<std::string, std::string> code_of;  // code -> a point that ran with it
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const fs::path from = fs::path(shard_of[i % static_cast<std::size_t>(count)]) / points[i].dir_name;
-    if (!fs::exists(from / "summary.json")) missing.push_back(from.string());
+    const fs::path shard = shard_of[i % static_cast<std::size_t>(count)];
+    rows.push_back(ReadRow(shard, points[i]));
+    from.push_back(shard / points[i].dir_name);
+    if (!rows.back().ran) missing.push_back(from.back().string());
+    else code_of.emplace(rows.back().summary.code, from.back().string());
   }
   if (!missing.empty() && !allow_missing) {
     std::string list;
@@ -564,11 +570,6 @@ std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const st
                      "merge them as not_run)");
   }
   // One code for every point: shards run with another plugin (or law) are not one sweep.
-  std::map<std::string, std::string> code_of;  // code -> a point that ran with it
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const fs::path from = fs::path(shard_of[i % static_cast<std::size_t>(count)]) / points[i].dir_name / "summary.json";
-    if (fs::exists(from)) code_of.emplace(ReadSummary(from.string()).code, from.parent_path().string());
-  }
   if (code_of.size() > 1) {
     std::string list;
     for (const auto& [code, point] : code_of) list += (list.empty() ? "" : "; ") + point + ": " + (code.empty() ? "the scenario's law" : code);
@@ -577,13 +578,8 @@ std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& dirs, const st
   }
   PrepareOutputDir(out_dir, "-o", existing);
   const fs::path out(out_dir);
-  std::vector<SweepRow> rows;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const SweepPoint& p = points[i];
-    const fs::path from = fs::path(shard_of[i % static_cast<std::size_t>(count)]) / p.dir_name;
-    if (fs::exists(from)) fs::copy(from, out / p.dir_name, fs::copy_options::recursive);
-    rows.push_back(ReadRow(out, p));
-  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (fs::exists(from[i])) fs::copy(from[i], out / points[i].dir_name, fs::copy_options::recursive);
   WriteJson(out / "sweep.json", *sweep);
   WriteCsv(out / "sweep.csv", (*sweep)["provenance"].get<std::string>(), *columns, rows);
   return rows;

@@ -79,8 +79,7 @@ PaperRow Summarise(const std::vector<SweepRun>& runs) {
     r.ring_linear_mps = std::max(r.ring_linear_mps, res.safety.ring.hf_rms_linear_mps);
     if (const ChatterRecord& c = res.safety.ring.chatter; c.windows > 0) {
       ++r.chatter;
-      if (r.worst_chatter.t_s < 0 || c.hf_rms / c.command_rms > r.worst_chatter.hf_rms / r.worst_chatter.command_rms)
-        r.worst_chatter = c;
+      if (r.worst_chatter.t_s < 0 || c.share() > r.worst_chatter.share()) r.worst_chatter = c;
     }
     r.fixture_violations += res.safety.fixture_violation_ticks;
     r.unfinished += !res.hand_script_finished();
