@@ -102,6 +102,11 @@ set_tests_properties(vfsim_plugins PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME vfsim_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.py
          $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(vfsim_schema PROPERTIES LABELS cli TIMEOUT 120)
+# Every README's relative links resolve; the Quickstart's scripts and every
+# `build/vfsim` line of a README parse (vfsim --dry-run).
+add_test(NAME vfsim_readmes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_test.py
+         $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(vfsim_readmes PROPERTIES LABELS cli TIMEOUT 120)
 
 if(VFSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

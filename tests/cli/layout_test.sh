@@ -29,7 +29,7 @@ check() {  # check WHAT PATTERN DIR...
 # The layers, bottom to top; each may include only its own folder and the
 # layers below it. tests/, python/ and examples/ stand on top of all. The
 # folders come from the tree: one that is in no layer fails until it is put
-# in one, and tools/README.md's diagram names every layer.
+# in one, and the diagrams of tools/README.md and README.md name every layer.
 layers=(controller sim sim/render tools/scenario tools/experiment tools/paper tools/live tools/vfsim)
 mapfile -t folders < <(cd "$root" && find . -path ./.git -prune -o -path './build*' -prune -o \
   \( -name '*.cc' -o -name '*.h' \) -print | xargs -n1 dirname | sort -u | sed 's|^\./||')
@@ -40,7 +40,9 @@ for dir in "${folders[@]}"; do
   echo "FAIL: $dir/ holds code and is in no layer (layout_test.sh, tools/README.md)"; fail=1
 done
 for dir in "${layers[@]}"; do
-  grep -qE "^$dir/ " "$root/tools/README.md" || { echo "FAIL: tools/README.md's diagram has no row for $dir/"; fail=1; }
+  for readme in tools/README.md README.md; do  # the program's diagram, and the front page's map
+    grep -qE "^$dir/ " "$root/$readme" || { echo "FAIL: $readme's diagram has no row for $dir/"; fail=1; }
+  done
 done
 check "controller/ includes no MuJoCo, sim/ or tools/ header" '#include [<"](mujoco|sim/|tools/)' "$root/controller"
 # Only sim/ and sim/render/ call MuJoCo: every other folder of the tree,

@@ -452,6 +452,10 @@ int Main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("vfsim ") + VFSIM_VERSION + " (commit " + vfsim::GitCommit() + ")");
   app.footer("Exit codes: 0 success, 2 bad input, 3 a run stopped on a fault or was interrupted, 1 cannot render (no OSMesa or ffmpeg) or an internal error.");
   Options o;
+  bool dry_run = false;
+  app.add_flag("--dry-run", dry_run,
+               "parse the command line and stop: nothing is read, loaded or written (the README's commands are "
+               "checked so)");
   CLI::App* run = AddRun(&app, &o);
   CLI::App* render = AddRender(&app, &o);
   CLI::App* live = AddLive(&app, &o);
@@ -481,6 +485,12 @@ int Main(int argc, char** argv) {
   if (*render && o.render.still_path.empty() && o.render.video_path.empty()) {
     std::fprintf(stderr, "vfsim render: one of --still PNG or --video MP4 is required\n");
     return kBadInput;
+  }
+  if (dry_run) {
+    const std::vector<CLI::App*> chosen = app.get_subcommands();
+    std::printf("vfsim %s: the command line parses (--dry-run: nothing read or written)\n",
+                chosen.empty() ? "" : chosen.front()->get_name().c_str());
+    return kOk;
   }
   // A video's ffmpeg that dies must not kill vfsim with SIGPIPE: the write fails instead.
   std::signal(SIGPIPE, SIG_IGN);
