@@ -56,10 +56,26 @@ endif()
 # cmake --install: the libraries, their headers (include/vfsim/...), the
 # vfsim program, the models and a CMake package (find_package(vfsim)).
 include(CMakePackageConfigHelpers)
-install(TARGETS vfsim_controller vfsim_sim vfsim_render vfsim_scenario vfsim_experiment vfsim_calibration vfsim_paper vfsim_tools
-                vfsim_plugin vfsim_stream vfsim_live vfsim_cli
-        EXPORT vfsimTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The package's components, each its own export set, so that a consumer
+# finds only what it asks for (cmake/vfsimConfig.cmake.in): a law plugin
+# needs Eigen alone, `live` alone pulls GLFW and SDL2.
+set(VFSIM_EXPORT_SETS
+  "Controller:vfsim_controller vfsim_plugin"
+  "Stream:vfsim_stream"
+  "Run:vfsim_sim vfsim_render vfsim_scenario vfsim_experiment"
+  "Calibration:vfsim_calibration vfsim_paper vfsim_tools"
+  "Live:vfsim_live"
+  "Cli:vfsim_cli")
+set(VFSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vfsim)
+foreach(entry ${VFSIM_EXPORT_SETS})
+  string(REPLACE ":" ";" parts "${entry}")
+  list(GET parts 0 set_name)
+  list(GET parts 1 set_targets)
+  separate_arguments(set_targets)
+  install(TARGETS ${set_targets} EXPORT vfsim${set_name}Targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT vfsim${set_name}Targets NAMESPACE vfsim:: DESTINATION ${VFSIM_CMAKE_DIR})
+endforeach()
 install(TARGETS vfsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(dir controller sim sim/render tools/scenario tools/experiment tools/paper tools/live tools/vfsim)
   file(GLOB headers ${dir}/*.h)
@@ -67,8 +83,6 @@ foreach(dir controller sim sim/render tools/scenario tools/experiment tools/pape
 endforeach()
 set(VFSIM_INSTALL_MODELS ${CMAKE_INSTALL_DATADIR}/vfsim/models)
 install(DIRECTORY models/ DESTINATION ${VFSIM_INSTALL_MODELS})
-set(VFSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vfsim)
-install(EXPORT vfsimTargets NAMESPACE vfsim:: DESTINATION ${VFSIM_CMAKE_DIR})
 configure_package_config_file(cmake/vfsimConfig.cmake.in ${PROJECT_BINARY_DIR}/vfsimConfig.cmake
                               INSTALL_DESTINATION ${VFSIM_CMAKE_DIR} PATH_VARS VFSIM_INSTALL_MODELS)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/vfsimConfigVersion.cmake COMPATIBILITY SameMinorVersion)

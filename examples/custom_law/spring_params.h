@@ -4,7 +4,7 @@
 #pragma once
 
 #include "spring_to_path.h"
-#include "tools/scenario/schema.h"
+#include "tools/scenario/archive.h"
 
 inline void Serialize(vfsim::Archive* a, SpringParams* p) {
   a->Number("stiffness_per_s", &p->stiffness_per_s, 0, 100, "1/s", "the spring: pull = k e_V");

@@ -16,7 +16,7 @@
 #include "controller/admittance_controller.h"
 #include "controller/controller.h"
 #include "controller/virtual_fixture.h"
-#include "tools/scenario/schema.h"
+#include "tools/scenario/archive.h"
 
 namespace vfsim {
 
