@@ -1,6 +1,8 @@
 # MuJoCo plumbing: the only library that includes mujoco.h.
 add_library(vfsim_sim
   closed_loop.cc
+  hand_input.cc
+  target_motion.cc
   command_delay.cc
   filters.cc
   ring_monitor.cc

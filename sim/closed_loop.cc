@@ -48,28 +48,6 @@ void Note(long* count, double* first, double t) {
   if (++*count == 1) *first = t;
 }
 
-// LoopConfig::hand_replay, step by step; zero after its end.
-class ReplayedInput final : public HandInput {
- public:
-  explicit ReplayedInput(std::shared_ptr<const RecordedInput> rows) : rows_(std::move(rows)) {}
-  Vec6 Wrench(long step, double, const Transform&, const Vec6&) override {
-    return In(step) ? rows_->wrench_B[static_cast<std::size_t>(step)] : Vec6::Zero();
-  }
-  // The recorded mode at the first step and wherever it changed (the same
-  // mode again changes nothing, so step 0 repeats the live run's start).
-  std::optional<CompensationMode> RequestedMode(long step) override {
-    if (!In(step)) return std::nullopt;
-    const auto& m = rows_->mode;
-    const std::size_t n = static_cast<std::size_t>(step);
-    if (n == 0 || m[n] != m[n - 1]) return m[n];
-    return std::nullopt;
-  }
-
- private:
-  bool In(long step) const { return step >= 0 && static_cast<std::size_t>(step) < rows_->wrench_B.size(); }
-  std::shared_ptr<const RecordedInput> rows_;
-};
-
 bool WholeHz(double rate) { return std::isfinite(rate) && rate >= 1 && std::abs(rate - std::lround(rate)) < 1e-6 * rate; }
 
 // mj_step2, with or without its acceleration-stage sensors (mj_sensorAcc,
@@ -126,7 +104,6 @@ void Step1(const mjModel* m, mjData* d, bool camlight) {
 
 bool Usable(const LoopConfig& c, const mjModel* m) {
   const double physics = 1.0 / m->opt.timestep;
-  const TargetMotion& tm = c.target_motion;
   return WholeHz(physics) && WholeHz(c.control_rate_hz) && c.control_rate_hz <= physics + 0.5 &&
          IsNonNegative(c.settle_s) && IsNonNegative(c.fault_stop_s) && std::isfinite(c.stop_after_script_s) && IsPositive(c.servo.bandwidth_hz) &&
          IsNonNegative(c.servo.integral_corner_hz) && c.servo.velocity_scale_error >= 0 &&
@@ -135,9 +112,7 @@ bool Usable(const LoopConfig& c, const mjModel* m) {
          (c.joint_noise_rad.size() == 0 || (c.joint_noise_rad.allFinite() && c.joint_noise_rad.minCoeff() >= 0)) &&
          IsPositive(c.ring.cutoff_hz) && c.ring.cutoff_hz < c.control_rate_hz / 2 && IsPositive(c.ring.linear_mps) &&
          IsPositive(c.ring.angular_radps) && IsPositive(c.ring.window_s) && c.command_delay_steps >= 0 &&
-         c.command_delay_steps <= std::lround(physics) && tm.amplitude_m.allFinite() && IsPositive(tm.period_s) &&
-         IsNonNegative(tm.nav_rate_hz) && IsNonNegative(tm.nav_latency_s) && IsNonNegative(tm.nav_noise_m) &&
-         c.inject.target_jump_m.allFinite();
+         c.command_delay_steps <= std::lround(physics) && Usable(c.target_motion) && c.inject.target_jump_m.allFinite();
 }
 
 ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
@@ -147,8 +122,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
       config_(config),
       controller_(std::move(controller)),
       fixture_(std::move(fixture)),
-      target_B_(target_B),
-      nav_rng_(SubSeed(seed, 4)),
+      target_(config.target_motion, target_B, SubSeed(seed, 4)),
       joint_noise_rng_(SubSeed(seed, 6)),
       d_(robot.MakeData()),
       servo_(ServoGainsFromModel(robot, q0, config.servo, d_.get()), robot.tau_max(),
@@ -177,7 +151,7 @@ ClosedLoop::ClosedLoop(const RobotModel& robot, const LoopConfig& config,
   safety_.boundaries.resize(fixture_.boundaries().size());
   qdot_cmd_.setZero(robot.joints());
   if (config_.hand_replay) {
-    replay_ = std::make_unique<ReplayedInput>(config_.hand_replay);
+    replay_ = ReplayedInput(config_.hand_replay);
     input_ = replay_.get();
   }
   mjModel* m = const_cast<mjModel*>(robot.m());  // mj_resetData takes const
@@ -214,7 +188,7 @@ void ClosedLoop::ApplyHand(double t_run) {
     const double cap_f = config_.input_max_force_N, cap_tau = config_.input_max_torque_Nm;
     if (f > cap_f * (1 + 1e-12) || tau > cap_tau * (1 + 1e-12)) {
       hand_wrench_B_ *= std::min(f > cap_f ? cap_f / f : 1.0, tau > cap_tau ? cap_tau / tau : 1.0);
-      Note(&safety_.input_capped_steps, &safety_.first_input_capped_s, t_run);
+      safety_.input_capped.Note(t_run);
     }
     input_->Applied(run_step_, hand_wrench_B_);
   } else {
@@ -269,7 +243,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
   }
   if (tick)
     if (const FaultKind f = Tick(t_run, tick, detail); f != FaultKind::kNone) return f;
-  if (tick && config_.stop_on_violation && safety_.fixture_violation_ticks > 0) {
+  if (tick && config_.stop_on_violation && safety_.fixture_violation.count > 0) {
     qdot_cmd_.setZero();
     *detail = "the deviation error passed the fixture's bound (" + Fixed(tick->control.error.pos_m * 1e3, 3) + " mm, " +
               Fixed(tick->control.error.ori_rad * 180 / kPi, 3) + " deg)";
@@ -290,15 +264,15 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
 FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   const FaultInjection& inj = config_.inject;
   if (inj.target_jump_at_s >= 0 && t_run >= inj.target_jump_at_s && safety_.target_jump_s < 0) {
-    target_B_.p_B += inj.target_jump_m;
+    target_.Shift(inj.target_jump_m);
     safety_.target_jump_s = t_run;
   }
   // mj_step1 has just computed the kinematics and Jacobian data of this state.
   const Transform T_tcp = MeasuredTcp();
   rec->t_s = t_run;
   rec->tcp_B = ToPose(T_tcp);
-  rec->target_true_B = TrueTarget(t_run);
-  rec->target_B = MeasuredTarget(t_run);
+  rec->target_true_B = target_.True(t_run);
+  rec->target_B = target_.Measured(t_run);
   // A law must not throw (controller.h); one that does is the law's fault,
   // stopped and recorded like any other, not the end of the run's log.
   bool law_threw = false;
@@ -338,7 +312,7 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
     const double gap_pos = std::abs(told.pos_m - rec->error.pos_m), gap_ori = std::abs(told.ori_rad - rec->error.ori_rad);
     // A NaN (a NaN reported) or infinite gap (one half reported) counts as beyond.
     if (!(gap_pos <= kLawErrorTolerance_m && gap_ori <= kLawErrorTolerance_rad))
-      Note(&safety_.law_error_mismatch_ticks, &safety_.first_law_error_mismatch_s, t_run);
+      safety_.law_error_mismatch.Note(t_run);
     if (!(gap_pos <= safety_.max_law_error_gap_pos_m)) safety_.max_law_error_gap_pos_m = gap_pos;
     if (!(gap_ori <= safety_.max_law_error_gap_ori_rad)) safety_.max_law_error_gap_ori_rad = gap_ori;
   }
@@ -370,7 +344,7 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   // compensation first), then the joints' speed limits.
   const Vec6 twist_C =
       SafetyNet(rec->control.twist_cmd_C, rec->control.compensation_C, config_.twist_limits, &rec->net_limited);
-  if (rec->net_limited) Note(&safety_.net_limited_ticks, &safety_.first_net_limited_s, t_run);
+  if (rec->net_limited) safety_.net_limited.Note(t_run);
   rec->twist_cmd_B = Rotate6(T_tcp.R, twist_C);
   const MatJ J = TcpJacobian(robot_, d_.get());
   JointCommandReport report;
@@ -382,17 +356,17 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   safety_.max_tcp_speed_mps = std::max(safety_.max_tcp_speed_mps, measured.head<3>().norm());
   safety_.max_tcp_angular_radps = std::max(safety_.max_tcp_angular_radps, measured.tail<3>().norm());
   const bool twist_limited = rec->control.saturated || rec->net_limited;
-  if (twist_limited) Note(&safety_.twist_limited_ticks, &safety_.first_twist_limited_s, t_run);
-  if (report.speed_limited) Note(&safety_.speed_limited_ticks, &safety_.first_speed_limited_s, t_run);
+  if (twist_limited) safety_.twist_limited.Note(t_run);
+  if (report.speed_limited) safety_.speed_limited.Note(t_run);
   safety_.limited_ticks += twist_limited || report.speed_limited;
   if (report.at_joint_limit) {
-    if (safety_.joint_limit_ticks == 0) safety_.first_limit_joint = report.limiting_joint;
-    Note(&safety_.joint_limit_ticks, &safety_.first_joint_limit_s, t_run);
+    if (safety_.joint_limit.count == 0) safety_.first_limit_joint = report.limiting_joint;
+    safety_.joint_limit.Note(t_run);
   }
-  if (report.damped) Note(&safety_.near_singular_ticks, &safety_.first_near_singular_s, t_run);
+  if (report.damped) safety_.near_singular.Note(t_run);
   const DeviationError& e = rec->error;
   if (e.pos_m > config_.bound_pos_m || e.ori_rad > config_.bound_ori_rad) {
-    Note(&safety_.fixture_violation_ticks, &safety_.first_fixture_violation_s, t_run);
+    safety_.fixture_violation.Note(t_run);
     safety_.peak_violation_pos_m = std::max(safety_.peak_violation_pos_m, e.pos_m);
     safety_.peak_violation_ori_rad = std::max(safety_.peak_violation_ori_rad, e.ori_rad);
   }
@@ -406,50 +380,6 @@ Transform ClosedLoop::MeasuredTcp() {
   VecJ q = JointPositions(robot_, d_.get());
   for (int j = 0; j < q.size(); ++j) q[j] += config_.joint_noise_rad[j] * unit(joint_noise_rng_);
   return ForwardKinematics(robot_, q, measured_.get());
-}
-
-Pose ClosedLoop::TrueTarget(double t) const {
-  const TargetMotion& m = config_.target_motion;
-  if (!m.moving() || t < 0) return target_B_;
-  Pose p = target_B_;
-  if (!m.track.empty()) {
-    const auto& tr = m.track;
-    const auto after = std::upper_bound(tr.begin(), tr.end(), t, [](double v, const auto& row) { return v < row.first; });
-    if (after == tr.begin()) return p.p_B += tr.front().second, p;
-    if (after == tr.end()) return p.p_B += tr.back().second, p;
-    const auto& a = *(after - 1);
-    const double u = (t - a.first) / (after->first - a.first);
-    p.p_B += (1 - u) * a.second + u * after->second;
-    return p;
-  }
-  p.p_B += m.amplitude_m * std::sin(2 * kPi * t / m.period_s);
-  return p;
-}
-
-Pose ClosedLoop::MeasuredTarget(double t) {
-  const TargetMotion& m = config_.target_motion;
-  if (!m.measured()) return TrueTarget(t);
-  // The newest sample delivered by t: taken at t_k <= t - latency, t_k = k /
-  // rate, or a track's row k.
-  const double seen = t - m.nav_latency_s;
-  long k;
-  double t_k;
-  if (!m.track.empty()) {
-    const auto& tr = m.track;
-    k = static_cast<long>(std::upper_bound(tr.begin(), tr.end(), seen, [](double v, const auto& row) { return v < row.first; }) -
-                          tr.begin()) - 1;
-    t_k = k < 0 ? tr.front().first : tr[static_cast<std::size_t>(k)].first;
-  } else {
-    k = static_cast<long>(std::floor(seen * m.nav_rate_hz + 1e-9));
-    t_k = std::max(0.0, k / m.nav_rate_hz);
-  }
-  if (k != nav_sample_) {
-    nav_sample_ = k;
-    nav_target_B_ = TrueTarget(t_k);
-    std::normal_distribution<double> noise(0.0, 1.0);
-    for (int i = 0; i < 3; ++i) nav_target_B_.p_B[i] += m.nav_noise_m * noise(nav_rng_);
-  }
-  return nav_target_B_;
 }
 
 RunResult ClosedLoop::Run(double duration_s, TickSink* sink, const std::atomic<bool>* stop) {

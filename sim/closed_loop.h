@@ -22,10 +22,14 @@
 #include "controller/controller.h"
 #include "sim/command_delay.h"
 #include "sim/hand_agent.h"
+#include "sim/hand_input.h"
 #include "sim/kinematics.h"
 #include "sim/ring_monitor.h"
 #include "sim/robot_model.h"
+#include "sim/run_record.h"
+#include "sim/safety_record.h"
 #include "sim/sensor_chain.h"
+#include "sim/target_motion.h"
 #include "sim/velocity_servo.h"
 
 namespace vfsim {
@@ -37,86 +41,6 @@ struct FaultInjection {
   double qvel_nan_at_s = -1;         // the simulation state goes bad (MuJoCo's warning)
   double target_jump_at_s = -1;      // the target moves by target_jump_m, once
   Vec3 target_jump_m = Vec3::Zero();
-};
-
-// What held the arm back during a run, each with its first time (-1: never).
-// None of these stops a run: they are how it stays safe while going on.
-struct SafetyRecord {
-  // An input from outside the loop (a replay or a live device): the steps
-  // its wrench was cut to the effort caps, and the first.
-  long input_capped_steps = 0;
-  double first_input_capped_s = -1;
-  long twist_limited_ticks = 0;   // the controller's twist limits scaled the command
-  double first_twist_limited_s = -1;
-  long speed_limited_ticks = 0;   // a joint's speed limit scaled it
-  long limited_ticks = 0;         // either of the two
-  double first_speed_limited_s = -1;
-  long joint_limit_ticks = 0;     // a joint approaching a position limit scaled it
-  double first_joint_limit_s = -1;
-  int first_limit_joint = -1;     // which joint, then
-  long near_singular_ticks = 0;   // the Jacobian's sigma_min below the DLS threshold
-  double first_near_singular_s = -1;
-  double min_sigma = -1;          // the smallest sigma_min seen
-  double target_jump_s = -1;      // when an injected target jump happened
-  long fixture_violation_ticks = 0;  // |e_Vp| or |e_Vr| beyond the fixture's bound
-  double first_fixture_violation_s = -1;
-  double peak_violation_pos_m = 0, peak_violation_ori_rad = 0;  // the largest errors while beyond it
-  double max_tcp_speed_mps = 0;   // the measured TCP speed (J qdot), largest at a tick
-  double max_tcp_angular_radps = 0;
-  RingRecord ring;                // the commanded twist above the hand's band: did the loop ring?
-  // The law's own error against the loop's measurement, on ticks where the
-  // law reported one: ticks beyond the tolerance, the first, the largest gap.
-  long law_error_reported_ticks = 0;
-  long law_error_mismatch_ticks = 0;
-  double first_law_error_mismatch_s = -1;
-  double max_law_error_gap_pos_m = 0, max_law_error_gap_ori_rad = 0;
-  // The safety net limited the law's twist (beyond the limits it commanded).
-  long net_limited_ticks = 0;
-  double first_net_limited_s = -1;
-  // Per boundary of the fixture, in order: ticks at or past it, the first,
-  // the deepest it was passed and the closest the TCP came (m; negative
-  // past it).
-  struct BoundaryContact {
-    long ticks = 0;
-    double first_t_s = -1;
-    double deepest_m = 0;
-    double closest_m = std::numeric_limits<double>::infinity();
-  };
-  std::vector<BoundaryContact> boundaries;
-};
-
-// A law's reported error counts as differing from the measured one beyond
-// these (m, rad): far above the rounding of the same computation, far below
-// any error a table reports.
-inline constexpr double kLawErrorTolerance_m = 1e-6, kLawErrorTolerance_rad = 1e-6;
-
-// A target that moves, as a patient breathes, and what the controller sees
-// of it: a navigation system's measurement (its rate, latency and noise).
-struct TargetMotion {
-  // True motion: p(t) = p_0 + amplitude_m sin(2 pi t / period_s).
-  Vec3 amplitude_m = Vec3::Zero();
-  double period_s = 4;
-  // Measurement: samples of the true pose at nav_rate_hz (0: the true pose
-  // every tick), each delivered nav_latency_s after it was taken, with white
-  // noise of nav_noise_m per axis (drawn from the seed).
-  double nav_rate_hz = 0;
-  double nav_latency_s = 0;
-  double nav_noise_m = 0;
-  // Or a recorded track, as a navigation system delivers it: timestamped
-  // offsets of the target from its pose (s, m, base frame), strictly
-  // increasing in time. The rows are the measurements (their own rate): each
-  // reaches the controller nav_latency_s after its time, with the noise; the
-  // true target is the track interpolated linearly, held at its ends.
-  std::vector<std::pair<double, Vec3>> track;
-  bool moving() const { return amplitude_m.squaredNorm() > 0 || !track.empty(); }
-  bool measured() const { return nav_rate_hz > 0 || !track.empty(); }
-};
-
-// A recorded hand, per physics step of the run proper: the wrench at the
-// grip (N, N m, base frame) and the law's mode the person had chosen.
-struct RecordedInput {
-  std::vector<Vec6> wrench_B;
-  std::vector<CompensationMode> mode;
 };
 
 struct LoopConfig {
@@ -161,23 +85,6 @@ struct LoopConfig {
   double input_max_torque_Nm = HandEffort{}.max_torque_Nm;
 };
 
-// The hand's wrench from outside the loop, in place of the scripted hand: a
-// live device (`vfsim live`) or a recording. Asked on every physics step of
-// the run proper, n = 0, 1, ... at t_run = n dt; the wrench (N, N m; base
-// frame, at the grip) acts beyond the sensor as the scripted hand's does,
-// held to LoopConfig's input caps (the steps it cut are counted).
-class HandInput {
- public:
-  virtual ~HandInput() = default;
-  virtual Vec6 Wrench(long step, double t_run, const Transform& T_grip_B, const Vec6& twist_grip_B) = 0;
-  // The law's mode the person asks for from this step on (a key; its
-  // replay), passed to Controller::SetMode; nullopt: no change. Asked just
-  // before Wrench, every step.
-  virtual std::optional<CompensationMode> RequestedMode(long /*step*/) { return std::nullopt; }
-  // What then acted on the handle at that step, after the caps (to record).
-  virtual void Applied(long /*step*/, const Vec6& /*wrench_B*/) {}
-};
-
 // What the loop can run: whole-Hz physics and control rates, the control
 // rate up to the physics rate, a command delay of at most a second, the
 // ring monitor's cut-off below half the control rate, times, rates and
@@ -192,83 +99,6 @@ struct HandSpec {
   HandImperfections imperfections;
   HandEffort effort;
   HandPerception perception;
-};
-
-// One controller tick, as the run saw it.
-struct TickRecord {
-  long tick = 0;
-  double t_s = 0;                   // run time of the tick (s)
-  TickOutput control;               // what the law returned (its twists in C, its own error if any)
-  Pose tcp_B, target_B;             // target_B: the target as the controller saw it
-  Pose target_true_B;               // where it was (differs with a measured, moving target)
-  DeviationError error;             // measured by the loop: the fixture's error against target_B
-  DeviationError error_true;        // measured by the loop: against the true target
-  Vec6 twist_cmd_B = Vec6::Zero();  // the commanded twist in the base frame (after the safety net)
-  bool net_limited = false;         // the safety net limited the law's twist
-  VecJ q, qdot, qdot_cmd;  // one per joint
-  Vec6 hand_wrench_B = Vec6::Zero();  // the hand's wrench at the grip, base frame
-  Pose hand_intended_B;             // where the hand means the grip to be
-};
-
-class TickSink {
- public:
-  virtual ~TickSink() = default;
-  virtual void OnTick(const TickRecord& record) = 0;
-  // Called with the inputs of every physics step, settle and tare included,
-  // just before mj_step2 (ctrl and xfrc_applied set). For benchmarks that
-  // replay the same physics; empty by default.
-  virtual void OnStepInputs(const mjData* /*d*/) {}
-  // Called on every step of the run proper, right after mj_step1: d's
-  // positions and kinematics are the state at run time t_run. Read only, for
-  // renderers that sample the motion at their own rate; empty by default.
-  virtual void OnState(double /*t_run*/, const mjData* /*d*/) {}
-};
-
-enum class RunStatus { kCompleted, kFault, kInterrupted };
-enum class FaultKind { kNone, kNonFiniteSensor, kSensorOverload, kSimulationUnstable, kController,
-                       kFixtureViolation, kFixtureDegenerate };
-inline constexpr EnumName<RunStatus> kRunStatusNames[] = {
-    {RunStatus::kCompleted, "completed"}, {RunStatus::kFault, "fault"}, {RunStatus::kInterrupted, "interrupted"}};
-inline constexpr EnumName<FaultKind> kFaultKindNames[] = {{FaultKind::kNone, "none"},
-                                                          {FaultKind::kNonFiniteSensor, "non_finite_sensor"},
-                                                          {FaultKind::kSensorOverload, "sensor_overload"},
-                                                          {FaultKind::kSimulationUnstable, "simulation_unstable"},
-                                                          {FaultKind::kController, "law_fault"},
-                                                          {FaultKind::kFixtureViolation, "fixture_violation"},
-                                                          {FaultKind::kFixtureDegenerate, "fixture_degenerate"}};
-inline const char* ToString(RunStatus status) { return NameIn(kRunStatusNames, status); }
-inline const char* ToString(FaultKind fault) { return NameIn(kFaultKindNames, fault); }
-
-struct RunResult {
-  RunStatus status = RunStatus::kCompleted;
-  FaultKind fault = FaultKind::kNone;
-  std::string fault_detail;
-  double fault_time_s = -1;
-  long steps = 0;       // physics steps of the run proper (after settle and tare)
-  long ticks = 0;
-  double sim_time_s = 0;
-  double wall_time_s = 0;
-  SafetyRecord safety;
-  // After a fault the servo holds a zero velocity for fault_stop_s with the
-  // hand let go (not after an unstable state, which cannot be stepped): how
-  // the arm stopped. Negative: no stop phase ran.
-  // How far the hand's script's clock got, and its length (-1: no hand): the
-  // clock runs slower than the run's while the hand waits for the tool.
-  double hand_script_s = -1, hand_script_length_s = -1;
-  // Whether the hand's script finished; if not, whether its clock stalled
-  // (waited more than kScriptStallS in all, the fixture holding the tool)
-  // and whether the run was shorter than the script anyway.
-  bool hand_script_finished() const { return hand_script_s < 0 || hand_script_s >= hand_script_length_s - 1e-9; }
-  bool hand_script_stalled() const {
-    return !hand_script_finished() && hand_script_s < sim_time_s - kScriptStallS;
-  }
-  bool duration_shorter_than_script() const { return hand_script_length_s > sim_time_s + 1e-9; }
-  static constexpr double kScriptStallS = 0.1;
-  double stop_max_joint_speed_radps = -1;
-  double stop_final_joint_speed_radps = -1;
-  // Who held the handle: "script" (the hand agent), "replay" (a recording),
-  // "input" (SetHandInput's: a live device) or "none".
-  const char* hand_source = "none";
 };
 
 // Splits one scenario seed into independent streams for each random source.
@@ -309,9 +139,6 @@ class ClosedLoop {
   // The controller tick: fills *rec and the held joint-velocity command.
   // A fault of the law or of the fixture (the command is then zero), or kNone.
   FaultKind Tick(double t_run, TickRecord* rec, std::string* detail);
-  // The true target at t_run, and the one the navigation system reports then.
-  Pose TrueTarget(double t_run) const;
-  Pose MeasuredTarget(double t_run);
   // The TCP as the controller measures it (LoopConfig::joint_noise_rad).
   Transform MeasuredTcp();
   void ApplyHand(double t_run);
@@ -321,12 +148,9 @@ class ClosedLoop {
   LoopConfig config_;
   std::unique_ptr<Controller> controller_;
   VirtualFixture fixture_;        // what every error is measured against
-  Pose target_B_;                 // the target at rest (the motion's centre)
-  std::mt19937_64 nav_rng_;       // the navigation system's noise
+  TargetTracker target_;         // the target, true and as the navigation system reports it
   std::mt19937_64 joint_noise_rng_;  // LoopConfig::joint_noise_rad
   DataPtr measured_;                 // the measured joints' kinematics (with joint noise)
-  long nav_sample_ = std::numeric_limits<long>::min();  // the index of the measurement held (none yet)
-  Pose nav_target_B_;             // and its value
   DataPtr d_;
   VelocityServo servo_;
   CommandDelay delay_;

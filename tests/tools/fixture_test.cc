@@ -123,7 +123,7 @@ TEST(RemoteCentre, TheTipStaysOnThePivotWithinTheServosLagWhileTheHandTurnsTheTo
   double worst = 0;
   for (const TickRecord& k : t.all) worst = std::max(worst, k.control.error.pos_m);
   EXPECT_LT(worst, lag_m) << "lever " << lever_m << " m";
-  EXPECT_EQ(r.safety.fixture_violation_ticks, 0);
+  EXPECT_EQ(r.safety.fixture_violation.count, 0);
 }
 
 // The same case with the raw sensor: the wrist sensor feels the tool's inertia
@@ -145,7 +145,7 @@ TEST(RemoteCentre, WithoutTheSensorFilterTheAdmittanceLoopIsStableOnlyBelowItsIn
   const RunResult held = RunExample("remote_centre", &low, {"sensor.lowpass_hz=0", "control.c_U_angular=0.1"});
   ASSERT_EQ(held.status, RunStatus::kCompleted) << held.fault_detail;
   EXPECT_LT(worst_of(low), 1e-3);  // the filtered case's lag bound is ~1.1 mm
-  EXPECT_EQ(held.safety.fixture_violation_ticks, 0);
+  EXPECT_EQ(held.safety.fixture_violation.count, 0);
   EXPECT_FALSE(held.safety.ring.rings);
 
   Ticks high;

@@ -138,7 +138,7 @@ TEST(Laws, ACustomLawRunsInTheClosedLoop) {
   const TickRecord& last = ticks.all.back();
   EXPECT_NEAR(last.error.pos_m, (last.tcp_B.p_B - last.target_B.p_B).norm(), 1e-12);
   EXPECT_EQ(r.safety.law_error_reported_ticks, 400);
-  EXPECT_EQ(r.safety.law_error_mismatch_ticks, 0);
+  EXPECT_EQ(r.safety.law_error_mismatch.count, 0);
 }
 
 // Laws that misbehave, each in one way, for the loop's own checks.
@@ -187,12 +187,12 @@ TEST(Laws, ALawThatReportsNoErrorWhileItDriftsIsMeasuredAndFlagged) {
   EXPECT_GT(last.error.pos_m, 0.015);  // ~20 mm after 1 s, less the servo's lag
   EXPECT_EQ(r.safety.law_error_reported_ticks, 200);
   // Every tick but the first few (the arm still at the target within 1 um).
-  EXPECT_GT(r.safety.law_error_mismatch_ticks, 190);
-  EXPECT_LT(r.safety.first_law_error_mismatch_s, 0.05);
+  EXPECT_GT(r.safety.law_error_mismatch.count, 190);
+  EXPECT_LT(r.safety.law_error_mismatch.first_s, 0.05);
   EXPECT_GT(r.safety.max_law_error_gap_pos_m, 0.015);
   // The run's numbers are the measured ones; 5 mm is passed after ~0.25 s.
   EXPECT_GT(out.metrics.mean_pos_mm(), 5.0);
-  EXPECT_GT(r.safety.fixture_violation_ticks, 100);
+  EXPECT_GT(r.safety.fixture_violation.count, 100);
   const std::string note = RunNote(r, LoopConfig{});
   EXPECT_NE(note.find("LAW ERROR MISMATCH"), std::string::npos) << note;
   EXPECT_NE(note.find("FIXTURE BOUND EXCEEDED"), std::string::npos) << note;
@@ -206,12 +206,12 @@ TEST(Laws, ALawThatReportsANaNErrorIsAMismatchNotSilence) {
   const RunResult r = RunMisbehaving(Misbehaving::Way::kReportsNaN, &ticks).result;
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
   EXPECT_EQ(r.safety.law_error_reported_ticks, 200);
-  EXPECT_EQ(r.safety.law_error_mismatch_ticks, 200);
+  EXPECT_EQ(r.safety.law_error_mismatch.count, 200);
   EXPECT_NE(RunNote(r, LoopConfig{}).find("LAW ERROR MISMATCH"), std::string::npos);
   Ticks quiet;
   const RunResult silent = RunMisbehaving(Misbehaving::Way::kCommandsOneMetrePerSecond, &quiet).result;
   EXPECT_EQ(silent.safety.law_error_reported_ticks, 0);
-  EXPECT_EQ(silent.safety.law_error_mismatch_ticks, 0);
+  EXPECT_EQ(silent.safety.law_error_mismatch.count, 0);
 }
 
 // A law that ignores a boundary goes through it; the summary says which
@@ -311,8 +311,8 @@ TEST(Laws, TheSafetyNetHoldsALawThatCommandsOneMetrePerSecond) {
   Ticks ticks;
   const RunResult r = RunMisbehaving(Misbehaving::Way::kCommandsOneMetrePerSecond, &ticks).result;
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
-  EXPECT_EQ(r.safety.net_limited_ticks, 200);
-  EXPECT_EQ(r.safety.first_net_limited_s, 0.0);
+  EXPECT_EQ(r.safety.net_limited.count, 200);
+  EXPECT_EQ(r.safety.net_limited.first_s, 0.0);
   const Scenario s = LoadScenario(WriteTestFile("defaults.yaml", "{}\n"), "", {});
   const double limit = s.control.limits.linear_mps;
   for (const TickRecord& t : ticks.all) {

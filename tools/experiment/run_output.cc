@@ -339,20 +339,20 @@ std::map<std::string, std::vector<double>> ReadTicks(const std::string& path) {
 std::string RunNote(const RunResult& r, const LoopConfig& loop) {
   const SafetyRecord& sf = r.safety;
   std::string note;
-  if (sf.fixture_violation_ticks > 0)
-    note += ", FIXTURE BOUND EXCEEDED (from t = " + Fixed(sf.first_fixture_violation_s, 3) + " s, " +
-            std::to_string(sf.fixture_violation_ticks) + " ticks, peak " + Fixed(sf.peak_violation_pos_m * 1e3, 3) +
+  if (sf.fixture_violation.count > 0)
+    note += ", FIXTURE BOUND EXCEEDED (from t = " + Fixed(sf.fixture_violation.first_s, 3) + " s, " +
+            std::to_string(sf.fixture_violation.count) + " ticks, peak " + Fixed(sf.peak_violation_pos_m * 1e3, 3) +
             " mm / " + Fixed(sf.peak_violation_ori_rad * 180 / kPi, 3) + " deg; bound " +
             Significant(loop.bound_pos_m * 1e3) + " mm / " + Significant(loop.bound_ori_rad * 180 / kPi) + " deg)";
-  if (sf.law_error_mismatch_ticks > 0)
+  if (sf.law_error_mismatch.count > 0)
     note += ", LAW ERROR MISMATCH (the law's own error differs from the measured one on " +
-            std::to_string(sf.law_error_mismatch_ticks) + " of " + std::to_string(sf.law_error_reported_ticks) +
-            " ticks, from t = " + Fixed(sf.first_law_error_mismatch_s, 3) + " s, by up to " +
+            std::to_string(sf.law_error_mismatch.count) + " of " + std::to_string(sf.law_error_reported_ticks) +
+            " ticks, from t = " + Fixed(sf.law_error_mismatch.first_s, 3) + " s, by up to " +
             Fixed(sf.max_law_error_gap_pos_m * 1e3, 3) + " mm / " + Fixed(sf.max_law_error_gap_ori_rad * 180 / kPi, 3) +
             " deg)";
-  if (sf.net_limited_ticks > 0)
+  if (sf.net_limited.count > 0)
     note += ", LIMITED BY THE SAFETY NET (the law commanded beyond the twist limits on " +
-            std::to_string(sf.net_limited_ticks) + " ticks, from t = " + Fixed(sf.first_net_limited_s, 3) + " s)";
+            std::to_string(sf.net_limited.count) + " ticks, from t = " + Fixed(sf.net_limited.first_s, 3) + " s)";
   if (r.status == RunStatus::kCompleted && !r.hand_script_finished()) {
     if (r.hand_script_stalled())
       note += ", HAND SCRIPT STALLED at " + Fixed(r.hand_script_s, 1) + " of " + Fixed(r.hand_script_length_s, 1) +
@@ -440,16 +440,16 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                         {"closest_mm", std::isfinite(c.closest_m) ? ordered_json(c.closest_m * 1e3) : ordered_json(nullptr)}});
   }
   j["safety"] = {
-      {"twist_limited", event(sf.twist_limited_ticks, sf.first_twist_limited_s)},
-      {"joint_speed_limited", event(sf.speed_limited_ticks, sf.first_speed_limited_s)},
+      {"twist_limited", event(sf.twist_limited.count, sf.twist_limited.first_s)},
+      {"joint_speed_limited", event(sf.speed_limited.count, sf.speed_limited.first_s)},
       {"limited_ticks", sf.limited_ticks},
-      {"joint_limit", event(sf.joint_limit_ticks, sf.first_joint_limit_s)},
+      {"joint_limit", event(sf.joint_limit.count, sf.joint_limit.first_s)},
       {"joint_limit_first_joint", sf.first_limit_joint < 0 ? ordered_json(nullptr)
                                                            : ordered_json(robot.names().joints[sf.first_limit_joint])},
-      {"near_singular", event(sf.near_singular_ticks, sf.first_near_singular_s)},
+      {"near_singular", event(sf.near_singular.count, sf.near_singular.first_s)},
       {"min_jacobian_sigma", sf.min_sigma},
-      {"fixture_violation", {{"ticks", sf.fixture_violation_ticks},
-                             {"first_t_s", sf.first_fixture_violation_s},
+      {"fixture_violation", {{"ticks", sf.fixture_violation.count},
+                             {"first_t_s", sf.fixture_violation.first_s},
                              {"peak_pos_mm", sf.peak_violation_pos_m * 1e3},
                              {"peak_ori_deg", sf.peak_violation_ori_rad * 180 / kPi},
                              {"bound_pos_mm", s.loop.bound_pos_m * 1e3},
@@ -477,13 +477,13 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
       // What the simulator measured against what the law said (the errors
       // above are the measured ones), and where the safety net stepped in.
       {"law_error", {{"reported_ticks", sf.law_error_reported_ticks},
-                     {"mismatch_ticks", sf.law_error_mismatch_ticks},
-                     {"first_mismatch_t_s", sf.first_law_error_mismatch_s},
+                     {"mismatch_ticks", sf.law_error_mismatch.count},
+                     {"first_mismatch_t_s", sf.law_error_mismatch.first_s},
                      {"max_gap_pos_mm", sf.max_law_error_gap_pos_m * 1e3},
                      {"max_gap_ori_deg", sf.max_law_error_gap_ori_rad * 180 / kPi},
                      {"tolerance_pos_mm", kLawErrorTolerance_m * 1e3},
                      {"tolerance_ori_deg", kLawErrorTolerance_rad * 180 / kPi}}},
-      {"safety_net_limited", event(sf.net_limited_ticks, sf.first_net_limited_s)},
+      {"safety_net_limited", event(sf.net_limited.count, sf.net_limited.first_s)},
       {"boundaries", contacts}};
   if (result.hand_script_length_s >= 0)
     j["hand_script"] = {{"progress_s", result.hand_script_s},
@@ -494,7 +494,7 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
   if (std::string(result.hand_source) == "replay" || std::string(result.hand_source) == "input") {  // not the script: said, with its caps
     j["hand_input"] = {{"source", result.hand_source},
                        {"recorded_steps", s.loop.hand_replay ? static_cast<long>(s.loop.hand_replay->wrench_B.size()) : -1},
-                       {"capped", {{"steps", sf.input_capped_steps}, {"first_t_s", sf.first_input_capped_s}}},
+                       {"capped", {{"steps", sf.input_capped.count}, {"first_t_s", sf.input_capped.first_s}}},
                        {"max_force_N", s.loop.input_max_force_N},
                        {"max_torque_Nm", s.loop.input_max_torque_Nm}};
   }
@@ -546,11 +546,11 @@ void WriteSummary(const std::string& path, const Scenario& s, const RobotModel& 
 const std::vector<RunFlag>& RunFlags() {
   static const std::vector<RunFlag> flags = {
       {"fixture_violation_ticks", "bound_exceeded", "fixture bound exceeded",
-       [](const RunResult& r) { return r.safety.fixture_violation_ticks; }},
+       [](const RunResult& r) { return r.safety.fixture_violation.count; }},
       {"law_error_mismatch_ticks", "mismatch", "law error mismatch",
-       [](const RunResult& r) { return r.safety.law_error_mismatch_ticks; }},
+       [](const RunResult& r) { return r.safety.law_error_mismatch.count; }},
       {"net_limited_ticks", "net_limited", "limited by the safety net",
-       [](const RunResult& r) { return r.safety.net_limited_ticks; }},
+       [](const RunResult& r) { return r.safety.net_limited.count; }},
       {"rings", "ringing", "ringing", [](const RunResult& r) { return r.safety.ring.rings ? 1L : 0L; }},
       {"chatter_windows", "chatter", "chatter", [](const RunResult& r) { return r.safety.ring.chatter.windows; }},
       {"hand_stalled", "stalled", "hand script stalled",

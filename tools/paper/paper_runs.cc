@@ -70,8 +70,8 @@ PaperRow Summarise(const std::vector<SweepRun>& runs) {
     ori.push_back(run.outcome.metrics.mean_ori_deg());
     r.faults += res.status != RunStatus::kCompleted;
     const double ticks = static_cast<double>(std::max(1L, res.ticks));
-    r.twist_limited = std::max(r.twist_limited, res.safety.twist_limited_ticks / ticks);
-    r.speed_limited = std::max(r.speed_limited, res.safety.speed_limited_ticks / ticks);
+    r.twist_limited = std::max(r.twist_limited, res.safety.twist_limited.count / ticks);
+    r.speed_limited = std::max(r.speed_limited, res.safety.speed_limited.count / ticks);
     r.hand_force_N = std::max(r.hand_force_N, run.outcome.metrics.max_hand_force_N);
     r.hand_torque_Nm = std::max(r.hand_torque_Nm, run.outcome.metrics.max_hand_torque_Nm);
     r.ringing += res.safety.ring.rings;
@@ -81,7 +81,7 @@ PaperRow Summarise(const std::vector<SweepRun>& runs) {
       ++r.chatter;
       if (r.worst_chatter.t_s < 0 || c.share() > r.worst_chatter.share()) r.worst_chatter = c;
     }
-    r.fixture_violations += res.safety.fixture_violation_ticks;
+    r.fixture_violations += res.safety.fixture_violation.count;
     r.unfinished += !res.hand_script_finished();
   }
   r.pos = Of(pos);
