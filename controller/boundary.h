@@ -9,7 +9,7 @@
 
 #include "controller/enum_names.h"
 #include "controller/spatial.h"
-#include "controller/virtual_fixture.h"
+#include "controller/unit_frame.h"
 
 namespace vfsim {
 

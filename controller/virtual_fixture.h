@@ -9,6 +9,7 @@
 
 #include "controller/enum_names.h"
 #include "controller/spatial.h"
+#include "controller/unit_frame.h"
 
 namespace vfsim {
 
@@ -16,11 +17,6 @@ enum class UnitKind { kLinear, kAngular };
 class Path;
 class Boundary;
 
-// The frame a unit's direction is given in. Every tick it is rotated into the
-// control frame C: u_C = R_B_tcp^T R_B_F u_F. A base or target unit stays fixed
-// in space while the tool turns (the paper's R_TAR^T l); a TCP unit turns with
-// the tool (the paper's R_TCP alternative).
-enum class UnitFrame { kBase, kTarget, kTcp };
 
 // Eq. (13)'s angle. The paper writes the error quaternion as
 // [cos phi, e' sin phi] and takes e_r = phi e', which is half the rotation's
@@ -40,11 +36,8 @@ enum class ErrorAngle { kFull, kHalf };
 enum class OrientationError { kNearest, kProjected };
 
 inline constexpr EnumName<UnitKind> kUnitKindNames[] = {{UnitKind::kLinear, "linear"}, {UnitKind::kAngular, "angular"}};
-inline constexpr EnumName<UnitFrame> kUnitFrameNames[] = {
-    {UnitFrame::kBase, "base"}, {UnitFrame::kTarget, "target"}, {UnitFrame::kTcp, "tcp"}};
 inline constexpr EnumName<ErrorAngle> kErrorAngleNames[] = {{ErrorAngle::kFull, "full"}, {ErrorAngle::kHalf, "half"}};
 inline const char* ToString(UnitKind kind) { return NameIn(kUnitKindNames, kind); }
-inline const char* ToString(UnitFrame frame) { return NameIn(kUnitFrameNames, frame); }
 inline constexpr EnumName<OrientationError> kOrientationErrorNames[] = {{OrientationError::kNearest, "nearest"},
                                                                        {OrientationError::kProjected, "projected"}};
 inline const char* ToString(ErrorAngle angle) { return NameIn(kErrorAngleNames, angle); }

@@ -63,6 +63,30 @@ for ((i = 0; i < ${#layers[@]}; ++i)); do
   if [[ $dir == sim ]]; then where=("$root"/sim/*.h "$root"/sim/*.cc); else where=("$root/$dir"); fi
   check "$dir/ includes nothing of the layers above it (${above[*]})" "$pattern" "${where[@]}"
 done
+# No two files of a layer include each other (a header or source of each
+# naming the other's header): a pair that does is one idea split in two, or
+# two ideas tangled. Edges are file stem -> file stem within the folder.
+include_edges() {  # include_edges DIR: "a b" for each file a.{h,cc} including DIR/b.h
+  local dir=$1 f s
+  for f in "$root/$dir"/*.h "$root/$dir"/*.cc; do
+    [[ -f $f ]] || continue
+    s=$(basename "${f%.*}")
+    grep -oE "#include \"$dir/[A-Za-z0-9_]+\.h\"" "$f" | sed -E 's|.*/([A-Za-z0-9_]+)\.h"|\1|' |
+      while read -r t; do [[ $t != "$s" ]] && echo "$s $t"; done
+  done | sort -u
+}
+for dir in "${layers[@]}"; do
+  report "$dir/: no two files include each other" \
+    "$(include_edges "$dir" | awk '{ e[$1 " " $2] = 1 } END { for (k in e) { split(k, p, " "); if ((p[2] " " p[1]) in e && p[1] < p[2]) print p[1] " <-> " p[2] } }')"
+done
+# The pair check would find one: two scratch files that include each other.
+pair_root=$(mktemp -d)
+mkdir -p "$pair_root/x"
+echo '#include "x/b.h"' > "$pair_root/x/a.cc"; echo '#include "x/a.h"' > "$pair_root/x/b.h"
+if [[ -z $(root=$pair_root include_edges x | awk '{ e[$1 " " $2] = 1 } END { for (k in e) { split(k, p, " "); if ((p[2] " " p[1]) in e) print k } }') ]]; then
+  echo "FAIL: the include-pair check finds nothing even in a pair made to include each other"; fail=1
+fi
+rm -rf "$pair_root"
 # The check would find an upward include if there were one: paper's own includes experiment/.
 if ! grep -rqE '#include "tools/experiment/' "$root/tools/paper"; then
   echo "FAIL: the include pattern finds nothing even in tools/paper"; fail=1

@@ -25,7 +25,6 @@
 #include "sim/render/plot.h"
 #include "tools/scenario/build_info.h"
 #include "tools/experiment/experiment.h"
-#include "tools/paper/paper_report.h"
 
 namespace vfsim {
 

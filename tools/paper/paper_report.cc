@@ -28,7 +28,6 @@ namespace vfsim {
 
 namespace fs = std::filesystem;
 
-std::string PaperValuesPath() { return SourceDir() + "/scenarios/paper/paper_values.yaml"; }
 
 namespace {
 

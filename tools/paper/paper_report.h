@@ -33,7 +33,4 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
 // and the cross-checks beside it, values and residuals.
 void WriteCalibration(std::ostream& md, const std::string& paper_dir);
 
-// The paper's values (scenarios/paper/paper_values.yaml).
-std::string PaperValuesPath();
-
 }  // namespace vfsim

@@ -3,6 +3,7 @@
 
 #include "tools/scenario/file_kind.h"
 #include "tools/scenario/scenario_reader.h"
+#include "tools/scenario/build_info.h"
 
 namespace vfsim {
 
@@ -87,5 +88,7 @@ PaperValues ReadPaperValues(const std::string& path) {
   r.Finish();
   return p;
 }
+
+std::string PaperValuesPath() { return SourceDir() + "/scenarios/paper/paper_values.yaml"; }
 
 }  // namespace vfsim

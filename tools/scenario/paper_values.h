@@ -34,4 +34,7 @@ struct PaperValues {
 // a number; the file must say `kind: paper_values`.
 PaperValues ReadPaperValues(const std::string& path);
 
+// The checkout's copy: scenarios/paper/paper_values.yaml.
+std::string PaperValuesPath();
+
 }  // namespace vfsim
