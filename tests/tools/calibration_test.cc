@@ -84,9 +84,24 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
       {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 200, max: 30}\n" + std::string(kTarget),
        "bad.yaml:4: knobs[0].max: not above min"},
       {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwith_hz, min: 30, max: 200}\n" + std::string(kTarget),
-       "servo.bandwith_hz: unknown key"},
+       "bad.yaml:4: knobs[0].key: 'servo.bandwith_hz' is not a number of the scenario format"},
       {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 0.01, max: 200}\n" + std::string(kTarget),
-       "servo.bandwidth_hz: 0.01 is out of range"},
+       "bad.yaml:4: knobs[0].min: 0.01 is outside servo.bandwidth_hz's bounds (allowed: 0.1 .. 500 Hz)"},
+      // The file's own keys through the schema: an unknown one, at any depth, with its line.
+      {"kind: calibration\nprotocl: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n" + std::string(kTarget),
+       "bad.yaml:2: protocl: unknown key"},
+      {"kind: calibration\nprotocol: free\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, strat: 40}\n" +
+           std::string(kTarget),
+       "bad.yaml:4: knobs[0].strat: unknown key"},
+      {"kind: calibration\nprotocol: free\nbudget: {evaluations: 10, xtoll: 0.1}\n" + std::string(kTarget),
+       "bad.yaml:3: budget.xtoll: unknown key"},
+      // A fixed value within its field's bounds, a reading naming a field of the format.
+      {"kind: calibration\nfixed:\n  - {key: loop.command_delay_steps, value: -1, basis: why}\n"
+       "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n" + std::string(kTarget),
+       "bad.yaml:3: fixed[0].value: -1 is outside loop.command_delay_steps's bounds"},
+      {"kind: calibration\nreading:\n  - {key: control.manual_copling, value: per_block, basis: why}\n"
+       "knobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200}\n" + std::string(kTarget),
+       "bad.yaml:3: reading[0].key: 'control.manual_copling' is not a field of the scenario format"},
       {"kind: calibration\nknobs:\n  - {key: control.c_V, min: 0, max: 0.2}\n" + std::string(kTarget),
        "bad.yaml:3: knobs[0].key: 'control.c_V' is not a robot, sensor or hand parameter"},
       {"kind: calibration\nknobs:\n  - {key: servo.bandwidth_hz, min: 30, max: 200, shared: false}\n" + std::string(kTarget),
@@ -144,6 +159,39 @@ TEST(Calibrate, RefusesBadFilesNamingFileLineKeyAndTheAllowedValues) {
 // on a tilting stroke: half the orientation error), and a fit whose values are
 // all shared still names each experiment its targets come from, so that the
 // scenarios can read it through `calibration: {file, experiment}`.
+// The committed calibration files load through the declaration: every key
+// known, every fixed and chosen value within its scenario field's bounds, and
+// each names its knobs and targets.
+TEST(Calibrate, EveryCommittedCalibrationFileLoads) {
+  const std::string dir = vfsim::testing::SourceTree() + "/scenarios/paper/";
+  for (const char* name : {"calibration.yaml", "calibration_ours.yaml", "crosscheck_table1.yaml",
+                           "crosscheck_table2.yaml", "sensitivity.yaml"}) {
+    SCOPED_TRACE(name);
+    const Calibration c = LoadCalibration(dir + name);
+    EXPECT_FALSE(c.targets.empty());
+    EXPECT_FALSE(c.knobs.empty() && c.sensitivity.empty());
+  }
+  const Calibration paper = LoadCalibration(dir + "calibration.yaml");
+  ASSERT_EQ(paper.knobs.size(), 2u);
+  EXPECT_EQ(paper.knobs[0].key, "servo.integral_corner_hz");
+  EXPECT_EQ(paper.seeds, (std::vector<std::uint64_t>{1, 2, 3}));
+  ASSERT_EQ(paper.chosen.size(), 1u);
+  EXPECT_EQ(paper.chosen[0].rows, (std::vector<std::string>{"none", "autonomous"}));
+  EXPECT_EQ(paper.chosen[0].among.size(), 7u);
+}
+
+// The calibration file's documentation comes from the declaration it is
+// read through: every top-level key LoadCalibration reads is a row.
+TEST(Calibrate, TheFilesDocumentationHasEveryKeyItReads) {
+  const FieldDoc doc = CalibrationSchema();
+  for (const char* key : {"kind", "protocol", "algorithm", "budget.evaluations", "budget.xtol", "output", "seeds",
+                          "reading", "fixed", "knobs", "chosen", "sensitivity", "paper_values", "targets", "checks"})
+    EXPECT_NE(FieldAt(doc, key), nullptr) << key;
+  const std::string md = SchemaMarkdown(doc);
+  EXPECT_NE(md.find("| `knobs[i].min` |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `targets[i].paper` |"), std::string::npos) << md;
+}
+
 TEST(Calibrate, AReadingAppliesToEveryRunAndASharedFitNamesItsExperiments) {
   WriteTestFile("tilt.yaml",
                                              "duration_s: 3\n"

@@ -24,6 +24,8 @@ set_target_properties(vfsim_experiment PROPERTIES EXPORT_NAME experiment)
 # tree links vfsim_experiment without it).
 add_library(vfsim_calibration
   calibration.cc
+  calibration_file.cc
+  file_formats.cc
   sensitivity.cc
 )
 target_compile_definitions(vfsim_calibration PRIVATE VFSIM_VERSION="${PROJECT_VERSION}")

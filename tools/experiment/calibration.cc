@@ -31,336 +31,6 @@ namespace vfsim {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// The documented human ranges of the hand's parameters, as the scenario
-// schema declares them: under the paper protocol a hand knob's bounds must
-// lie inside them.
-const std::vector<HumanRangeDoc>& HumanRangesOfTheHand() {
-  static const std::vector<HumanRangeDoc> ranges = HumanRanges(ScenarioSchema());
-  return ranges;
-}
-
-bool StartsWith(const std::string& s, const std::string& head) { return s.rfind(head, 0) == 0; }
-
-
-double Apply(const CalibrationKnob& k, double v) { return k.integer ? std::round(v) : v; }
-
-// The --set assignments of one point for one experiment, and its seed.
-std::vector<std::string> Sets(const Calibration& c, const std::vector<FitParameter>& params,
-                              const std::vector<double>& x, const std::string& experiment, std::uint64_t seed) {
-  std::vector<std::string> sets;
-  for (const CalibrationReading& g : c.reading) sets.push_back(g.key + "=" + g.value);
-  for (const CalibrationFixed& f : c.fixed) sets.push_back(f.key + "=" + ShortestDecimal(f.value));
-  for (std::size_t i = 0; i < params.size(); ++i) {
-    const FitParameter& p = params[i];
-    if (!p.experiment.empty() && p.experiment != experiment) continue;
-    const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(p.knob)];
-    sets.push_back(k.key + "=" + ShortestDecimal(Apply(k, x[i])));
-  }
-  sets.push_back("seed=" + std::to_string(seed));
-  return sets;
-}
-
-double Metric(const RunMetrics& m, const std::string& metric) {
-  return metric == "mean_pos_mm" ? m.mean_pos_mm() : m.mean_ori_deg();
-}
-
-// `paper`: the calibration's paper_values file, read from paper_path ("": none given).
-CalibrationTarget ReadTarget(ScenarioReader r, const std::string& cal_file, const std::optional<PaperValues>& paper,
-                             const std::string& paper_path) {
-  CalibrationTarget t;
-  const std::string scenario = r.Text("scenario", "");
-  if (scenario.empty()) r.Fail("scenario", "missing", "a scenario file, relative to the calibration file");
-  t.scenario = PathBeside(cal_file, scenario);
-  std::error_code ec;
-  if (!fs::is_regular_file(t.scenario, ec)) r.Fail("scenario", "no such file " + t.scenario, "a scenario file");
-  t.name = r.Text("name", "");
-  t.experiment = r.Text("experiment", fs::path(t.scenario).stem().string());
-  t.metric = r.Choice("metric", "mean_pos_mm", {"mean_pos_mm", "mean_ori_deg"});
-  const bool has_value = r.Has("value"), has_paper = r.Has("paper");
-  if (has_value == has_paper) r.Fail(has_value ? "paper" : "value", "give the target as value or as paper, one of them",
-                                     "value: a number, or paper: a key of scenarios/paper/paper_values.yaml such as table1.none.pos_mm");
-  if (has_value) {
-    t.value = r.Number("value", 1, 1e-9, 1e9, "the metric's unit");
-  } else {
-    const std::string key = r.Text("paper", "");
-    if (paper_path.empty())
-      r.Fail("paper", "a paper key needs the file of the paper's values",
-             "paper_values: FILE at the top of the calibration file, e.g. paper_values.yaml");
-    const std::optional<double> v = paper->Value(key);
-    if (!v) r.Fail("paper", "'" + key + "' is not a number in " + paper_path, "e.g. table1.none.pos_mm, table2.none.ori_deg");
-    t.value = *v;
-  }
-  t.weight = r.Number("weight", 1, 0, 1e6, "");
-  r.Finish();
-  return t;
-}
-
-// Where a key lies among the paper protocol's kinds of parameter.
-enum class KnobKind { kRobot, kHand, kOther };
-KnobKind KindOf(const std::string& key) {
-  for (const char* head : {"servo.", "sensor.", "loop.", "robot."})
-    if (StartsWith(key, head)) return KnobKind::kRobot;
-  if (StartsWith(key, "hand.")) return KnobKind::kHand;
-  return KnobKind::kOther;
-}
-
-}  // namespace
-
-std::string FitParameter::Label(const Calibration& c) const {
-  const std::string& key = c.knobs[static_cast<std::size_t>(knob)].key;
-  return experiment.empty() ? key : key + "@" + experiment;
-}
-
-std::vector<FitParameter> Parameters(const Calibration& c) {
-  std::vector<std::string> experiments;
-  for (const CalibrationTarget& t : c.targets)
-    if (std::find(experiments.begin(), experiments.end(), t.experiment) == experiments.end())
-      experiments.push_back(t.experiment);
-  std::vector<FitParameter> params;
-  for (std::size_t k = 0; k < c.knobs.size(); ++k) {
-    if (c.knobs[k].shared) {
-      params.push_back({static_cast<int>(k), ""});
-    } else {
-      for (const std::string& e : experiments) params.push_back({static_cast<int>(k), e});
-    }
-  }
-  return params;
-}
-
-Calibration LoadCalibration(const std::string& file) {
-  const YAML::Node root = ReadYamlFile(file, "calibration file");
-  if (!root.IsMap()) throw InputError(file + ":1: (top level): expected a map (allowed: protocol, knobs, targets, ...)");
-  RequireKind(root, file, FileKind::kCalibration);
-  Calibration c;
-  c.file = file;
-  YAML::Node resolved(YAML::NodeType::Map);
-  ScenarioReader r({Layer{root, file}}, "", resolved);
-  r.Skip("kind");
-  c.protocol = r.Choice("protocol", "paper", {"paper", "free"});
-  c.algorithm = r.Choice("algorithm", "bobyqa", {"bobyqa", "neldermead"});
-  ScenarioReader b = r.Child("budget");
-  c.max_evaluations = static_cast<int>(b.Integer("evaluations", 60, 1, 100000));
-  c.xtol = b.Number("xtol", 1e-3, 1e-8, 0.5, "fraction of each knob's range");
-  b.Finish();
-  const std::string output = r.Text("output", "");
-  if (!output.empty())
-    c.output = PathBeside(file, output);
-  r.Skip("seeds");  // a list of any length: read here
-  {
-    const YAML::Node seeds = root["seeds"];
-    if (seeds.IsDefined()) {
-      if (!seeds.IsSequence() || seeds.size() == 0 || seeds.size() > 1000)
-        r.Fail("seeds", "expected a list of 1 to 1000 seeds", "e.g. [1, 2, 3]");
-      c.seeds.clear();
-      for (const YAML::Node& s : seeds) {
-        std::uint64_t v = 0;
-        bool ok = s.IsScalar() && !s.as<std::string>().empty() && s.as<std::string>()[0] != '-';
-        try {
-          if (ok) v = s.as<std::uint64_t>();
-        } catch (const YAML::Exception&) {
-          ok = false;
-        }
-        if (!ok || v > (1ull << 53))
-          r.Fail("seeds", "not a whole number 0 .. 2^53: " + (s.IsScalar() ? s.as<std::string>() : std::string("a map or list")),
-                 "whole numbers 0 .. 2^53, e.g. [1, 2, 3]");
-        c.seeds.push_back(v);
-      }
-    }
-  }
-  for (ScenarioReader& g : r.List("reading")) {
-    CalibrationReading v;
-    v.key = g.Text("key", "");
-    if (v.key.empty()) g.Fail("key", "missing", "a scenario key, e.g. control.manual_coupling");
-    v.value = g.Text("value", "");
-    if (v.value.empty()) g.Fail("value", "missing", "the key's value as --set takes it, e.g. per_block");
-    v.basis = g.Text("basis", "");
-    if (v.basis.empty()) g.Fail("basis", "missing", "why the equation is read so");
-    if (c.protocol == "paper" && !StartsWith(v.key, "fixture.") && !StartsWith(v.key, "control.manual_"))
-      g.Fail("key", "'" + v.key + "': under the paper protocol a reading says how an equation is read, not a value",
-             "fixture.*, control.manual_*");
-    g.Finish();
-    c.reading.push_back(v);
-  }
-  for (ScenarioReader& f : r.List("fixed")) {
-    CalibrationFixed v;
-    v.key = f.Text("key", "");
-    if (v.key.empty()) f.Fail("key", "missing", "a scenario key, e.g. loop.command_delay_steps");
-    v.value = f.Number("value", 0, -1e9, 1e9, "the key's unit");
-    v.basis = f.Text("basis", "");
-    if (v.basis.empty()) f.Fail("basis", "missing", "where the value comes from (a published figure)");
-    if (c.protocol == "paper" && KindOf(v.key) != KnobKind::kRobot)
-      f.Fail("key", "'" + v.key + "': only robot, servo, sensor and loop values are fixed for every experiment",
-             "servo.*, sensor.*, loop.*, robot.*");
-    f.Finish();
-    c.fixed.push_back(v);
-  }
-  for (ScenarioReader& k : r.List("knobs")) {
-    CalibrationKnob knob;
-    knob.key = k.Text("key", "");
-    if (knob.key.empty()) k.Fail("key", "missing", "a scenario key, e.g. servo.bandwidth_hz");
-    knob.lo = k.Number("min", 0, -1e9, 1e9, "the key's unit");
-    knob.hi = k.Number("max", 1, -1e9, 1e9, "the key's unit");
-    if (!(knob.hi > knob.lo)) k.Fail("max", "not above min", "max > min");
-    knob.start = k.Number("start", (knob.lo + knob.hi) / 2, knob.lo, knob.hi, "within min .. max");
-    knob.shared = k.Bool("shared", true);
-    knob.integer = k.Bool("integer", false);
-    const KnobKind kind = KindOf(knob.key);
-    if (c.protocol == "paper") {
-      if (kind == KnobKind::kOther)
-        k.Fail("key", "'" + knob.key + "' is not a robot, sensor or hand parameter; under the paper protocol "
-                      "controller settings and the experiments follow the paper's text",
-               "servo.*, sensor.*, loop.*, robot.*, hand.* (or protocol: free)");
-      if (kind == KnobKind::kRobot && !knob.shared)
-        k.Fail("shared", "a robot or sensor parameter must be shared by every experiment under the paper protocol",
-               "true");
-      if (kind == KnobKind::kHand) {
-        const HumanRangeDoc* range = nullptr;
-        for (const HumanRangeDoc& h : HumanRangesOfTheHand())
-          if (knob.key == h.key) range = &h;
-        if (!range) {
-          std::string keys;
-          for (const HumanRangeDoc& h : HumanRangesOfTheHand()) keys += (keys.empty() ? "" : ", ") + h.key;
-          k.Fail("key", "'" + knob.key + "' has no documented human range", keys);
-        }
-        if (knob.lo < range->lo || knob.hi > range->hi)
-          k.Fail("min", "bounds " + ShortestDecimal(knob.lo) + " .. " + ShortestDecimal(knob.hi) + " leave the documented human range",
-                 "within " + ShortestDecimal(range->lo) + " .. " + ShortestDecimal(range->hi) + " (sim/README.md)");
-      }
-    }
-    for (const CalibrationKnob& other : c.knobs)
-      if (other.key == knob.key) k.Fail("key", "'" + knob.key + "' is declared twice", "each key once");
-    for (const CalibrationFixed& f : c.fixed)
-      if (f.key == knob.key) k.Fail("key", "'" + knob.key + "' is fixed and fitted both", "each key once");
-    k.Finish();
-    c.knobs.push_back(knob);
-  }
-  for (ScenarioReader& k : r.List("chosen")) {
-    ChosenValue v;
-    v.key = k.Text("key", "");
-    if (v.key.empty()) k.Fail("key", "missing", "a scenario key, e.g. control.c_V");
-    v.value = k.Number("value", 0, -1e9, 1e9, "the key's unit");
-    v.basis = k.Text("basis", "");
-    if (v.basis.empty()) k.Fail("basis", "missing", "how it was chosen");
-    k.Skip("rows");
-    k.Skip("among");
-    const YAML::Node node = root["chosen"][c.chosen.size()];
-    try {
-      for (const YAML::Node& n : node["rows"]) v.rows.push_back(n.as<std::string>());
-      for (const YAML::Node& n : node["among"]) v.among.push_back(n.as<double>());
-    } catch (const YAML::Exception&) {
-      k.Fail("among", "expected rows: a list of variant names and among: a list of numbers", "e.g. rows: [none], among: [0, 0.05]");
-    }
-    if (v.rows.empty()) k.Fail("rows", "missing", "the variants that use the value, e.g. [none, autonomous]");
-    k.Finish();
-    c.chosen.push_back(v);
-  }
-  for (ScenarioReader& k : r.List("sensitivity")) {
-    SensitivityKnob knob;
-    knob.key = k.Text("key", "");
-    if (knob.key.empty()) k.Fail("key", "missing", "a scenario key, e.g. servo.bandwidth_hz");
-    knob.step = k.Number("step", 0.1, 1e-4, 0.9, "a fraction of the cell's value");
-    knob.step_abs = k.Number("step_abs", 0, 0, 1e9, "the key's unit; 0: none");
-    knob.integer = k.Bool("integer", false);
-    for (const SensitivityKnob& other : c.sensitivity)
-      if (other.key == knob.key) k.Fail("key", "'" + knob.key + "' is listed twice", "each key once");
-    k.Finish();
-    c.sensitivity.push_back(knob);
-  }
-  if (c.knobs.empty() && c.sensitivity.empty())
-    r.Fail("knobs", "none declared", "a list of {key, min, max, start, shared} (or a sensitivity block alone)");
-  std::optional<PaperValues> paper;  // where targets' `paper:` keys are looked up
-  std::string paper_path = r.Text("paper_values", "");
-  if (!paper_path.empty()) {
-    paper_path = PathBeside(file, paper_path);
-    std::error_code ec;
-    if (!fs::is_regular_file(paper_path, ec))
-      r.Fail("paper_values", "no such file " + paper_path, "a YAML file of the paper's values, relative to this file");
-    paper = ReadPaperValues(paper_path);
-  }
-  for (ScenarioReader& t : r.List("targets")) c.targets.push_back(ReadTarget(t, file, paper, paper_path));
-  for (ScenarioReader& t : r.List("checks")) c.checks.push_back(ReadTarget(t, file, paper, paper_path));
-  if (c.targets.empty()) r.Fail("targets", "none declared", "a list of {scenario, name, metric, value or paper, weight}");
-  r.Finish();
-
-  // Every target's scenario must load with every knob at its bounds and start
-  // (the scenario's own checks name the key and its allowed values), and,
-  // under the paper protocol, run without compensation.
-  const std::vector<FitParameter> params = Parameters(c);
-  const auto where = [&](const char* list, std::size_t i) {
-    const YAML::Node n = root[list][i];
-    return file + ":" + std::to_string(n.Mark().line + 1) + ": " + list + "[" + std::to_string(i) + "]: ";
-  };
-  const auto check = [&](const std::vector<CalibrationTarget>& list, const char* name) {
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const CalibrationTarget& t = list[i];
-      for (const double corner : {0.0, 1.0, -1.0}) {
-        std::vector<double> x;
-        for (const FitParameter& p : params) {
-          const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(p.knob)];
-          x.push_back(corner < 0 ? k.start : k.lo + corner * (k.hi - k.lo));
-        }
-        Scenario s;
-        try {
-          s = LoadScenario(t.scenario, t.name, Sets(c, params, x, t.experiment, c.seeds[0]));
-        } catch (const InputError& e) {
-          throw InputError(where(name, i) + "its scenario does not load with the knobs at " +
-                           (corner < 0 ? std::string("their start") : corner == 0 ? "their minimum" : "their maximum") +
-                           ": " + e.what());
-        }
-        if (c.protocol == "paper" && s.control.mode != CompensationMode::kNone && name == std::string("targets"))
-          throw InputError(where(name, i) + t.scenario + " " + t.name + ": control.mode is " + ToString(s.control.mode) +
-                           "; the paper protocol fits only on the rows without compensation (allowed: a variant with "
-                           "control.mode none; predicted rows may be checks)");
-      }
-    }
-  };
-  check(c.targets, "targets");
-  check(c.checks, "checks");
-  std::vector<double> start;
-  for (const FitParameter& p : params) start.push_back(c.knobs[static_cast<std::size_t>(p.knob)].start);
-  // A chosen value is what the scenarios of its rows use.
-  for (std::size_t i = 0; i < c.chosen.size(); ++i) {
-    const ChosenValue& v = c.chosen[i];
-    for (const auto* list : {&c.targets, &c.checks})
-      for (const CalibrationTarget& t : *list) {
-        if (std::find(v.rows.begin(), v.rows.end(), t.name) == v.rows.end()) continue;
-        const double used = ScenarioValue(t.scenario, t.name, Sets(c, params, start, t.experiment, c.seeds[0]), v.key);
-        if (used != v.value)
-          throw InputError(where("chosen", i) + t.scenario + " " + t.name + " uses " + v.key + " = " + ShortestDecimal(used) +
-                           ", not the chosen " + ShortestDecimal(v.value) + " (allowed: the value its scenarios use)");
-      }
-  }
-  // Every sensitivity key is a number of every cell's scenario, and the
-  // values it will be run at load.
-  for (std::size_t k = 0; k < c.sensitivity.size(); ++k) {
-    const SensitivityKnob& knob = c.sensitivity[k];
-    std::vector<const CalibrationTarget*> cells;
-    for (const auto* list : {&c.targets, &c.checks})
-      for (const CalibrationTarget& t : *list) cells.push_back(&t);
-    for (const CalibrationTarget* t : cells) {
-      const std::vector<std::string> sets = Sets(c, params, start, t->experiment, c.seeds[0]);
-      try {
-        const double v = ScenarioValue(t->scenario, t->name, sets, knob.key);
-        std::vector<double> values;
-        if (knob.integer) values = {v - 1, v + 1};
-        else if (v != 0) values = {v * (1 - knob.step), v * (1 + knob.step)};
-        else if (knob.step_abs > 0) values = {knob.step_abs};
-        for (const double w : values) {
-          if (knob.integer && w < 0) continue;
-          std::vector<std::string> at = sets;
-          at.push_back(knob.key + "=" + ShortestDecimal(w));
-          LoadScenario(t->scenario, t->name, at);
-        }
-      } catch (const InputError& e) {
-        throw InputError(where("sensitivity", k) + t->scenario + " " + t->name + ": " + e.what());
-      }
-    }
-  }
-  return c;
-}
-
 std::string AtBound(const CalibrationKnob& k, double v) {
   const double margin = 0.02 * (k.hi - k.lo);
   return v <= k.lo + margin ? "min" : v >= k.hi - margin ? "max" : "";
@@ -416,7 +86,7 @@ Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& param
   if (with_checks) add(c.checks);
   ParallelFor(runs.size(), jobs, stop, [&](std::size_t i) {
     Run& run = runs[i];
-    const Scenario s = LoadScenario(run.t->scenario, run.t->name, Sets(c, params, x, run.t->experiment, run.seed));
+    const Scenario s = LoadScenario(run.t->scenario, run.t->name, PointSets(c, params, x, run.t->experiment, run.seed));
     const std::shared_ptr<const RobotModel> robot = robots->For(s);
     const RunOutcome o = RunInMemory(s, *robot, stop);
     run.metrics = o.metrics;
@@ -428,7 +98,7 @@ Evaluation Evaluate(const Calibration& c, const std::vector<FitParameter>& param
       std::vector<double> v;
       for (std::uint64_t seed : c.seeds) {
         const Run& run = runs[run_of.at(key_of(t, seed))];
-        v.push_back(Metric(run.metrics, t.metric));
+        v.push_back(TargetMetric(run.metrics, t.metric));
         r.completed = r.completed && run.completed;
       }
       for (double a : v) r.sim += a / static_cast<double>(v.size());
@@ -471,7 +141,7 @@ std::vector<double> ProbeBounds(const Calibration& c, const std::vector<FitParam
     std::vector<double> x = values;
     const double step = 0.1 * (k.hi - k.lo);
     const double inward = at_bound[i] == "min" ? 1 : -1;
-    x[i] = Apply(k, values[i] + inward * step);
+    x[i] = Applied(k, values[i] + inward * step);
     if (x[i] == values[i]) x[i] = values[i] + inward;  // an integer knob's range under 5: one whole step
     out[i] = LargestChange(at_values, Evaluate(c, params, x, false, jobs, robots, stop).targets);
   }
@@ -535,7 +205,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
     std::vector<double> x(n);
     for (std::size_t i = 0; i < n; ++i) {
       const CalibrationKnob& k = c.knobs[static_cast<std::size_t>(params[i].knob)];
-      x[i] = Apply(k, k.lo + std::clamp(u[i], 0.0, 1.0) * (k.hi - k.lo));
+      x[i] = Applied(k, k.lo + std::clamp(u[i], 0.0, 1.0) * (k.hi - k.lo));
     }
     return x;
   };
@@ -622,7 +292,7 @@ CalibrationResult RunCalibration(const Calibration& c, int jobs, const std::stri
   }
   if (!c.sensitivity.empty()) {
     res.sensitivity = MeasureSensitivity(
-        c, [&](const std::string& experiment, std::uint64_t seed) { return Sets(c, params, res.values, experiment, seed); },
+        c, [&](const std::string& experiment, std::uint64_t seed) { return PointSets(c, params, res.values, experiment, seed); },
         jobs, stop, log);
     if (stop && stop->load()) {
       res.stop_reason = "interrupted";

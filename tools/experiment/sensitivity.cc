@@ -17,27 +17,7 @@
 
 namespace vfsim {
 
-double ScenarioValue(const std::string& scenario, const std::string& name, const std::vector<std::string>& sets,
-                     const std::string& key) {
-  const Scenario s = LoadScenario(scenario, name, sets);
-  YAML::Node n = s.resolved;
-  std::stringstream parts(key);
-  for (std::string part; std::getline(parts, part, '.');) {
-    if (!n.IsMap() || !n[part]) throw InputError(key + ": not a key of " + scenario + " (allowed: a number key of the scenario)");
-    n.reset(n[part]);
-  }
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    throw InputError(key + ": not a number in " + scenario + " (allowed: a number key of the scenario)");
-  }
-}
-
 namespace {
-
-double Metric(const RunMetrics& m, const std::string& metric) {
-  return metric == "mean_pos_mm" ? m.mean_pos_mm() : m.mean_ori_deg();
-}
 
 // One run of the study: a cell group's scenario at a knob's value and a seed.
 struct Job {
@@ -110,7 +90,7 @@ std::vector<SensitivityCell> MeasureSensitivity(const Calibration& c, const FitS
         for (std::uint64_t seed : c.seeds) {
           const Job& j = runs[run_of.at(run_key(i, k, v, seed))];
           *ok = *ok && j.completed;
-          sum += Metric(j.metrics, sc.cell.metric);
+          sum += TargetMetric(j.metrics, sc.cell.metric);
         }
         return sum / static_cast<double>(c.seeds.size());
       };

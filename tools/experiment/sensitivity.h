@@ -13,19 +13,25 @@
 #include <vector>
 
 #include "sim/robot_model.h"
-#include "tools/experiment/calibration.h"
+#include "tools/experiment/calibration_file.h"
 #include "tools/scenario/fit_file.h"
 
 namespace vfsim {
 
+// One cell's response to one sensitivity value.
+struct SensitivityCell {
+  std::string key;
+  CalibrationTarget cell;      // its experiment, scenario, name and metric
+  double value = 0;            // the cell's own value of the key (its scenario's, after the fit)
+  double minus = 0, plus = 0;  // the values run (minus == value for a one-sided step)
+  double cell_minus = 0, cell_plus = 0;  // the cell's means over the seeds there
+  double elasticity = 0;       // d ln(cell) / d ln(value); for a one-sided step from 0, ln(plus run / 0 run)
+  std::string how;             // "central", "from 0" (one-sided, absolute step), or why not measured
+};
+
 // The --set assignments that put a run of `experiment` with `seed` at the
 // fit (the fixed values, the fitted ones, the seed).
 using FitSets = std::function<std::vector<std::string>(const std::string& experiment, std::uint64_t seed)>;
-
-// The cell's own value of a dotted key in its resolved scenario. InputError
-// naming the key if it is not a number there.
-double ScenarioValue(const std::string& scenario, const std::string& name, const std::vector<std::string>& sets,
-                     const std::string& key);
 
 // Every cell of c (targets, then checks) against every sensitivity knob;
 // runs 2 x cells' scenarios x seeds per knob, `jobs` at a time.

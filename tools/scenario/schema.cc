@@ -325,7 +325,9 @@ std::string Code(const std::string& s) { return "`" + s + "`"; }
 
 std::string Bounds(const FieldDoc& f) {
   switch (f.kind) {
-    case FieldDoc::Kind::kNumber: return ShortestDecimal(f.lo) + " .. " + ShortestDecimal(f.hi);
+    case FieldDoc::Kind::kNumber:  // unbounded: a value whose bounds are another field's (a calibration's knob)
+      if (std::isinf(f.lo) && std::isinf(f.hi)) return "any finite number";
+      return ShortestDecimal(f.lo) + " .. " + ShortestDecimal(f.hi);
     case FieldDoc::Kind::kInteger: return "whole, " + ShortestDecimal(f.lo) + " .. " + ShortestDecimal(f.hi);
     case FieldDoc::Kind::kNumbers:
       return (f.per_joint ? std::string("one per joint") : std::to_string(f.size) + " values") + ", each " +
@@ -421,7 +423,10 @@ json Schema(const FieldDoc& f) {
   json s;
   switch (f.kind) {
     case FieldDoc::Kind::kNumber:
-      s = {{"type", "number"}, {"minimum", f.lo}, {"maximum", f.hi}, {"default", std::strtod(f.default_text.c_str(), nullptr)}};
+      s = {{"type", "number"}};
+      if (std::isfinite(f.lo)) s["minimum"] = f.lo;
+      if (std::isfinite(f.hi)) s["maximum"] = f.hi;
+      s["default"] = std::strtod(f.default_text.c_str(), nullptr);
       break;
     case FieldDoc::Kind::kInteger:
       s = {{"type", "integer"}, {"minimum", static_cast<long>(f.lo)}, {"maximum", static_cast<long>(f.hi)},

@@ -19,6 +19,7 @@
 #include "tools/scenario/build_info.h"
 #include "tools/scenario/law_plugins.h"
 #include "tools/experiment/calibration.h"
+#include "tools/experiment/file_formats.h"
 #include "tools/experiment/experiment.h"
 #include "tools/experiment/sweep.h"
 #include "tools/live/live.h"
@@ -76,6 +77,7 @@ struct Options {
   bool write_fit = false;
   int calibrate_jobs = Cores();
   bool schema_markdown = false, schema_json = false, schema_ticks = false;
+  std::string schema_kind = "scenario";
   bool tty = false;
   std::vector<std::string> plugins;
   std::vector<double> look_at;
@@ -292,6 +294,10 @@ CLI::App* AddSchema(CLI::App* app, Options* o) {
   CLI::Option* js = schema->add_flag("--json", o->schema_json,
                                      "a JSON Schema (draft 2020-12) for editors: scenarios/vfsim.schema.json");
   CLI::Option* ticks = schema->add_flag("--ticks", o->schema_ticks, "the columns of ticks.csv, as scenarios/README.md's table");
+  schema->add_option("--kind", o->schema_kind,
+                     "which file's format: scenario, or one of vfsim's own files (their `kind:`): calibration")
+      ->check(CLI::IsMember(vfsim::SchemaKinds()))
+      ->capture_default_str();
   md->excludes(js);
   ticks->excludes(md)->excludes(js);
   AddPluginOption(schema, o);
@@ -299,6 +305,7 @@ CLI::App* AddSchema(CLI::App* app, Options* o) {
       "Examples:\n"
       "  vfsim schema --markdown\n"
       "  vfsim schema --ticks\n"
+      "  vfsim schema --kind calibration --markdown   # the calibration file's fields\n"
       "  vfsim schema --json > scenarios/vfsim.schema.json   # the committed copy; tests compare them");
   return schema;
 }
@@ -437,7 +444,12 @@ int Schema(const Options& o) {
     std::cout << vfsim::TickColumnsMarkdown();
     return kOk;
   }
-  const vfsim::FieldDoc root = vfsim::ScenarioSchema();
+  if (o.schema_kind != "scenario" && o.schema_json) {
+    std::fprintf(stderr, "vfsim schema: --json is the scenario format's, for editors (allowed: --kind %s --markdown)\n",
+                 o.schema_kind.c_str());
+    return kBadInput;
+  }
+  const vfsim::FieldDoc root = vfsim::FormatSchema(o.schema_kind);
   std::cout << (o.schema_json ? vfsim::SchemaJson(root) : vfsim::SchemaMarkdown(root));
   return kOk;
 }

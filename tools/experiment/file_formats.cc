@@ -1,0 +1,22 @@
+// The formats' declarations, by name.
+#include "tools/experiment/file_formats.h"
+
+#include "tools/experiment/calibration_file.h"
+#include "tools/scenario/scenario_schema.h"
+
+namespace vfsim {
+
+const std::vector<std::string>& SchemaKinds() {
+  static const std::vector<std::string> kinds = {"scenario", "calibration"};
+  return kinds;
+}
+
+FieldDoc FormatSchema(const std::string& kind) {
+  if (kind == "scenario") return ScenarioSchema();
+  if (kind == "calibration") return CalibrationSchema();
+  std::string allowed;
+  for (const std::string& k : SchemaKinds()) allowed += (allowed.empty() ? "" : ", ") + k;
+  throw InputError("--kind " + kind + ": no such format (allowed: " + allowed + ")");
+}
+
+}  // namespace vfsim
