@@ -3,6 +3,7 @@
 
 #include "controller/boundary.h"
 #include "controller/path.h"
+#include "controller/units.h"
 
 #include "controller/parameter_check.h"
 
@@ -151,7 +152,7 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
     case ActiveLaw::kManual: {
       Vec6 e_V = out.error.e_V_C;  // in Eq. (15)'s units
       if (config_.manual_error_units != ManualErrorUnits::kSi) e_V.head<3>() *= 1000;
-      if (config_.manual_error_units == ManualErrorUnits::kMmDeg) e_V.tail<3>() *= 180 / kPi;
+      if (config_.manual_error_units == ManualErrorUnits::kMmDeg) e_V.tail<3>() *= kDegPerRad;
       const ManualCompensationStep step =  // Eq. (16)
           config_.manual_coupling == ManualCoupling::kCoupled
               ? ManualCompensation(P, config_.gains, config_.k_d, gamma, e_V, config_.deadband,

@@ -7,6 +7,7 @@
 
 #include "controller/enum_names.h"
 #include "controller/spatial.h"
+#include "controller/units.h"
 
 namespace vfsim {
 
@@ -18,11 +19,11 @@ inline const char* ToString(ActiveLaw law) { return NameIn(kActiveLawNames, law)
 struct SupervisorThresholds {
   // Manual takes over when |e_Vp| > pos_manual_m OR |e_Vr| > ori_manual_rad.
   double pos_manual_m = 2e-3;
-  double ori_manual_rad = 2 * kPi / 180;
+  double ori_manual_rad = DegToRad(2);
   // Autonomous resumes only when |e_Vp| < pos_autonomous_m AND
   // |e_Vr| < ori_autonomous_rad. Each must be below its manual threshold.
   double pos_autonomous_m = 1e-3;
-  double ori_autonomous_rad = 1 * kPi / 180;
+  double ori_autonomous_rad = DegToRad(1);
 };
 
 

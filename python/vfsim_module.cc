@@ -273,10 +273,8 @@ PYBIND11_MODULE(_vfsim, m) {
       .def_readwrite("wrench", &TickInput::wrench_C, "gamma at the TCP in C: [f (N); tau (N m)]")
       .def_readwrite("t", &TickInput::t_s);
 
-  py::enum_<ActiveLaw>(m, "ActiveLaw")
-      .value("none", ActiveLaw::kNone)
-      .value("manual", ActiveLaw::kManual)
-      .value("autonomous", ActiveLaw::kAutonomous);
+  py::enum_<ActiveLaw> active_law(m, "ActiveLaw");  // its names from the controller's one table
+  for (const EnumName<ActiveLaw>& e : kActiveLawNames) active_law.value(e.name, e.value);
 
   py::class_<TickOutput>(m, "TickOutput", "What a law returns: twists in C (m/s, rad/s)")
       .def(py::init<>())

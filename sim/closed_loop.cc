@@ -2,6 +2,7 @@
 #include "sim/closed_loop.h"
 
 #include "controller/number_format.h"
+#include "controller/units.h"
 
 #include "controller/parameter_check.h"
 
@@ -246,7 +247,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
   if (tick && config_.stop_on_violation && safety_.fixture_violation.count > 0) {
     qdot_cmd_.setZero();
     *detail = "the deviation error passed the fixture's bound (" + Fixed(tick->control.error.pos_m * 1e3, 3) + " mm, " +
-              Fixed(tick->control.error.ori_rad * 180 / kPi, 3) + " deg)";
+              Fixed(RadToDeg(tick->control.error.ori_rad), 3) + " deg)";
     return FaultKind::kFixtureViolation;
   }
   const VecJ tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));

@@ -20,6 +20,7 @@
 #include "controller/admittance_controller.h"
 #include "controller/boundary.h"
 #include "controller/controller.h"
+#include "controller/units.h"
 #include "sim/command_delay.h"
 #include "sim/hand_agent.h"
 #include "sim/hand_input.h"
@@ -64,7 +65,7 @@ struct LoopConfig {
   // The fixture's deviation bound: a tick whose |e_Vp| or |e_Vr| passes it is
   // a violation, counted in the safety record; with stop_on_violation, a
   // fault that stops the run.
-  double bound_pos_m = 0.010, bound_ori_rad = 10 * kPi / 180;
+  double bound_pos_m = 0.010, bound_ori_rad = DegToRad(10);
   bool stop_on_violation = false;
   // The safety net's twist limits (the scenario's control.limits), applied
   // after every law.

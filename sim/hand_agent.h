@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "controller/enum_names.h"
+#include "controller/units.h"
 #include "sim/robot_model.h"
 
 namespace vfsim {
@@ -48,7 +49,7 @@ struct HandSegment {
   Vec3 axis_B = Vec3::UnitZ();
   Vec3 pivot_B = Vec3::Zero();
   double angle_rad = 2 * kPi;
-  double angular_speed_radps = 30 * kPi / 180;
+  double angular_speed_radps = DegToRad(30);
   // kPush: this wrench at the grip (base frame) on top of the impedance.
   Vec6 wrench_B = Vec6::Zero();
 };
@@ -80,7 +81,7 @@ struct HandEffort {
   // script's clock runs at full rate while the intended grip leads the actual
   // one by less than half of these, slows linearly beyond, and stops at them.
   double max_lead_m = 0.1;
-  double max_lead_rad = 20 * kPi / 180;
+  double max_lead_rad = DegToRad(20);
   // The share of a turn's moment about its axis that the wrist makes as a
   // couple about that axis, rather than by pulling the grip around (0: all
   // by the lever, whose pull also tips a tilted tool about the pivot).
@@ -99,7 +100,7 @@ struct HandEffort {
 // anchored in space across the motion too. Basis: sim/README.md.
 struct HandPerception {
   double threshold_m = 0.010;                // position of the grip
-  double threshold_rad = 5 * kPi / 180;      // orientation of the grip
+  double threshold_rad = DegToRad(5);      // orientation of the grip
 };
 
 // What a segment must be for the agent to follow it: a duration, speed and

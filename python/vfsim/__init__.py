@@ -102,7 +102,8 @@ def run(scenario, law=None, out=None, force=False):
     return Run(*_vfsim.run(scenario, law, "" if out is None else str(out), force))
 
 
-_MODES = {"none": 0.0, "manual": 1.0, "autonomous": 2.0}  # ActiveLaw's values, as ticks.npy writes them
+# ActiveLaw's values by name, as ticks.npy writes the mode column (the names from the C++ table).
+_MODES = {name: float(int(law)) for name, law in ActiveLaw.__members__.items()}
 
 
 def read_ticks(run_dir):

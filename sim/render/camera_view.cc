@@ -4,13 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controller/units.h"
+
 namespace vfsim {
 
 namespace {
 
 // MuJoCo's free camera: it looks along forward from lookat - distance * forward.
 Vec3 Forward(double azimuth_deg, double elevation_deg) {
-  const double az = azimuth_deg * kPi / 180, el = elevation_deg * kPi / 180;
+  const double az = DegToRad(azimuth_deg), el = DegToRad(elevation_deg);
   return Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
 }
 

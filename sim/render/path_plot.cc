@@ -3,6 +3,7 @@
 #include "sim/render/path_plot.h"
 
 #include "controller/number_format.h"
+#include "controller/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -55,7 +56,7 @@ const std::vector<std::uint8_t>& DrawPathPlot(OffscreenRenderer* r, const mjData
     if (g) g->emission = 1, g->specular = 0, g->shininess = 0;
   };
   {  // white behind everything: a wide sheet across the view, beyond the box
-    const double az = cam.azimuth * kPi / 180, el = cam.elevation * kPi / 180;
+    const double az = DegToRad(cam.azimuth), el = DegToRad(cam.elevation);
     const Vec3 forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
     const Vec3 z = forward, x = z.unitOrthogonal(), y = z.cross(x);
     Mat3 R;

@@ -1,6 +1,7 @@
 #include "sim/render/run_renderer.h"
 
 #include "controller/number_format.h"
+#include "controller/units.h"
 
 #include "controller/boundary.h"
 #include "controller/path.h"
@@ -139,7 +140,7 @@ void SceneDecor::Text(const TickRecord& rec, const std::string& title, std::stri
                       std::string* values, std::string* caption) {
   *labels = "t\nlaw\n|e_Vp|\n|e_Vr|\nhand force";
   *values = Fixed(rec.t_s < 0 ? 0.0 : rec.t_s, 3) + " s\n" + ToString(rec.control.law) + "\n" +
-            Fixed(rec.error.pos_m * 1e3, 4) + " mm\n" + Fixed(rec.error.ori_rad * 180 / kPi, 4) +
+            Fixed(rec.error.pos_m * 1e3, 4) + " mm\n" + Fixed(RadToDeg(rec.error.ori_rad), 4) +
             " deg\n" + Fixed(rec.hand_wrench_B.head<3>().norm(), 2) + " N";
   *caption = "vfsim" + (title.empty() ? std::string() : "  " + title);
 }

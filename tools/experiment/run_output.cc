@@ -1,6 +1,9 @@
 // ticks.csv and summary.json.
 #include "tools/experiment/run_output.h"
 
+#include "controller/compensation_supervisor.h"
+#include "controller/units.h"
+
 #include <array>
 #include <cmath>
 #include <cerrno>
@@ -29,7 +32,7 @@ namespace fs = std::filesystem;
 
 void RunMetrics::Add(const TickRecord& r) {
   const double pos_mm = r.error.pos_m * 1e3;
-  const double ori_deg = r.error.ori_rad * 180 / kPi;
+  const double ori_deg = RadToDeg(r.error.ori_rad);
   if (ticks == 0) first_pos_mm = pos_mm, first_tcp_B = r.tcp_B.p_B;
   max_travel_mm = std::max(max_travel_mm, (r.tcp_B.p_B - first_tcp_B).norm() * 1e3);
   if (t_half_pos_s < 0 && ticks > 0 && first_pos_mm > 0 && pos_mm <= 0.5 * first_pos_mm) t_half_pos_s = r.t_s;
@@ -41,7 +44,7 @@ void RunMetrics::Add(const TickRecord& r) {
   max_ori_deg = std::max(max_ori_deg, ori_deg);
   max_hand_force_N = std::max(max_hand_force_N, r.hand_wrench_B.head<3>().norm());
   max_hand_torque_Nm = std::max(max_hand_torque_Nm, r.hand_wrench_B.tail<3>().norm());
-  const double true_pos_mm = r.error_true.pos_m * 1e3, true_ori_deg = r.error_true.ori_rad * 180 / kPi;
+  const double true_pos_mm = r.error_true.pos_m * 1e3, true_ori_deg = RadToDeg(r.error_true.ori_rad);
   sum_true_pos_mm += true_pos_mm;
   sum_true_ori_deg += true_ori_deg;
   max_true_pos_mm = std::max(max_true_pos_mm, true_pos_mm);
@@ -234,9 +237,9 @@ TickLog::TickLog(const std::string& path, const std::vector<std::string>& joints
   static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "ticks.npy is written as '<f8', the machine's doubles");
   const bool npy = EndsWithNpy(path);
   if (npy) {  // the columns' names beside it, as ticks.csv's header says them
-    nlohmann::ordered_json side = {{"format", "vfsim ticks.npy v1"},
-                                   {"columns", layout_.names()},
-                                   {"mode", {{"none", 0}, {"manual", 1}, {"autonomous", 2}}}};
+    nlohmann::ordered_json modes = nlohmann::ordered_json::object();  // the mode column's values, by ActiveLaw's names
+    for (const EnumName<ActiveLaw>& e : kActiveLawNames) modes[e.name] = static_cast<int>(e.value);
+    nlohmann::ordered_json side = {{"format", "vfsim ticks.npy v1"}, {"columns", layout_.names()}, {"mode", modes}};
     WriteTextFile(path + ".json", side.dump(2) + "\n");
   }
   writer_ = std::make_unique<Writer>(path, layout_, npy);
@@ -342,13 +345,13 @@ std::string RunNote(const RunResult& r, const LoopConfig& loop) {
   if (sf.fixture_violation.count > 0)
     note += ", FIXTURE BOUND EXCEEDED (from t = " + Fixed(sf.fixture_violation.first_s, 3) + " s, " +
             std::to_string(sf.fixture_violation.count) + " ticks, peak " + Fixed(sf.peak_violation_pos_m * 1e3, 3) +
-            " mm / " + Fixed(sf.peak_violation_ori_rad * 180 / kPi, 3) + " deg; bound " +
-            Significant(loop.bound_pos_m * 1e3) + " mm / " + Significant(loop.bound_ori_rad * 180 / kPi) + " deg)";
+            " mm / " + Fixed(RadToDeg(sf.peak_violation_ori_rad), 3) + " deg; bound " +
+            Significant(loop.bound_pos_m * 1e3) + " mm / " + Significant(RadToDeg(loop.bound_ori_rad)) + " deg)";
   if (sf.law_error_mismatch.count > 0)
     note += ", LAW ERROR MISMATCH (the law's own error differs from the measured one on " +
             std::to_string(sf.law_error_mismatch.count) + " of " + std::to_string(sf.law_error_reported_ticks) +
             " ticks, from t = " + Fixed(sf.law_error_mismatch.first_s, 3) + " s, by up to " +
-            Fixed(sf.max_law_error_gap_pos_m * 1e3, 3) + " mm / " + Fixed(sf.max_law_error_gap_ori_rad * 180 / kPi, 3) +
+            Fixed(sf.max_law_error_gap_pos_m * 1e3, 3) + " mm / " + Fixed(RadToDeg(sf.max_law_error_gap_ori_rad), 3) +
             " deg)";
   if (sf.net_limited.count > 0)
     note += ", LIMITED BY THE SAFETY NET (the law commanded beyond the twist limits on " +
@@ -451,9 +454,9 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
       {"fixture_violation", {{"ticks", sf.fixture_violation.count},
                              {"first_t_s", sf.fixture_violation.first_s},
                              {"peak_pos_mm", sf.peak_violation_pos_m * 1e3},
-                             {"peak_ori_deg", sf.peak_violation_ori_rad * 180 / kPi},
+                             {"peak_ori_deg", RadToDeg(sf.peak_violation_ori_rad)},
                              {"bound_pos_mm", s.loop.bound_pos_m * 1e3},
-                             {"bound_ori_deg", s.loop.bound_ori_rad * 180 / kPi}}},
+                             {"bound_ori_deg", RadToDeg(s.loop.bound_ori_rad)}}},
       {"ringing", {{"rings", sf.ring.rings},
                    {"hf_rms_linear_mps", sf.ring.hf_rms_linear_mps},
                    {"hf_rms_angular_radps", sf.ring.hf_rms_angular_radps},
@@ -480,9 +483,9 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                      {"mismatch_ticks", sf.law_error_mismatch.count},
                      {"first_mismatch_t_s", sf.law_error_mismatch.first_s},
                      {"max_gap_pos_mm", sf.max_law_error_gap_pos_m * 1e3},
-                     {"max_gap_ori_deg", sf.max_law_error_gap_ori_rad * 180 / kPi},
+                     {"max_gap_ori_deg", RadToDeg(sf.max_law_error_gap_ori_rad)},
                      {"tolerance_pos_mm", kLawErrorTolerance_m * 1e3},
-                     {"tolerance_ori_deg", kLawErrorTolerance_rad * 180 / kPi}}},
+                     {"tolerance_ori_deg", RadToDeg(kLawErrorTolerance_rad)}}},
       {"safety_net_limited", event(sf.net_limited.count, sf.net_limited.first_s)},
       {"boundaries", contacts}};
   if (result.hand_script_length_s >= 0)

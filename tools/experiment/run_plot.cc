@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 
+#include "controller/units.h"
 #include "sim/render/plot.h"
 #include "sim/robot_model.h"
 #include "tools/experiment/run_output.h"
@@ -43,7 +44,7 @@ std::vector<double> Offset(const Ticks& t, char axis) {
 }
 std::vector<double> Degrees(const Ticks& t, const std::string& c) {
   std::vector<double> v = t.at(c);
-  for (double& x : v) x *= 180 / kPi;
+  for (double& x : v) x *= kDegPerRad;
   return v;
 }
 std::vector<double> Norm(const Ticks& t, const std::string& prefix) {

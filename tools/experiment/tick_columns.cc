@@ -4,6 +4,8 @@
 #include <cctype>
 #include <sstream>
 
+#include "controller/units.h"
+
 namespace vfsim {
 
 namespace {
@@ -53,7 +55,7 @@ const std::vector<TickColumnGroup>& TickColumnGroups() {
       {{"err_pos_mm", "err_ori_deg"}, "err_pos_mm, err_ori_deg", "mm, deg", "Eq. 19, measured",
        [](const TickRecord& r, double* o) {
          o[0] = r.error.pos_m * 1e3;
-         o[1] = r.error.ori_rad * 180 / kPi;
+         o[1] = RadToDeg(r.error.ori_rad);
        }},
       {{"xc_vx", "xc_vy", "xc_vz", "xc_wx", "xc_wy", "xc_wz"}, "xc_v*, xc_w*", "m/s, rad/s",
        "the commanded twist, after saturation and the safety net", [](const TickRecord& r, double* o) {

@@ -1,6 +1,7 @@
 // The paper's figures: the runs' data into sim/'s plots (mjr_figure, so the
 // figures need nothing that the renders do not already need) and, for
 // Fig. 10, its 3-D path plot.
+#include "controller/units.h"
 #include "tools/scenario/paper_values.h"
 #include "tools/paper/paper_figures.h"
 
@@ -33,7 +34,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kLaws[] = {"none", "manual", "autonomous"};
-constexpr double kRadToDeg = 180 / kPi;
 
 // The first seed's ticks.csv of a row: results/<experiment>/<law>/seed=N/.
 std::string FirstRun(const std::string& dir, const std::string& prefix = "seed=") {
@@ -136,7 +136,7 @@ void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std
     const char* axes[3] = {"ev_rx", "ev_ry", "ev_rz"};
     for (int a = 0; a < 3; ++a)
       for (int l = 0; l < 3; ++l)
-        panels[a].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at(axes[a]), l, kRadToDeg));
+        panels[a].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at(axes[a]), l, kDegPerRad));
     figure("fig7_translational_orientation.png",
            "Fig. 7  TCP orientation error vs time, translational VF", panels);
   }

@@ -8,11 +8,12 @@
 
 #include <sstream>
 
+#include "controller/units.h"
+
 namespace vfsim {
 
 namespace {
 
-constexpr double kDeg = kPi / 180;
 
 void Serialize(Archive* a, PoseFields* p) {
   Vec3Field(a, "p_mm", &p->p_m, -3000, 3000, "mm", "position in the base frame", Conv::kMm);
@@ -242,13 +243,13 @@ void SerializeControl(Archive* c, ScenarioFields* s) {
 }  // namespace
 
 PoseFields ScenarioFields::PaperTarget() {
-  return {Vec3(0.621, 0, 0.548), Vec3(-90 * kDeg, 0, -90 * kDeg)};
+  return {Vec3(0.621, 0, 0.548), Vec3(-90 * kRadPerDeg, 0, -90 * kRadPerDeg)};
 }
 
 Eigen::VectorXd ScenarioFields::PaperIkSeed() {
   Eigen::VectorXd q(6);
   q << 0, 15, 100, 0, -25, -90;
-  return q * kDeg;
+  return q * kRadPerDeg;
 }
 
 void Serialize(Archive* a, ControllerConfig* c) {

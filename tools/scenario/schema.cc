@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "controller/units.h"
 #include "sim/robot_model.h"
 
 #include <cmath>
@@ -16,7 +17,6 @@ namespace vfsim {
 
 namespace {
 
-constexpr double kDegToRad = kPi / 180;
 
 Eigen::VectorXd FileValues(const Eigen::VectorXd& v, Conv conv) {
   Eigen::VectorXd f(v.size());
@@ -35,7 +35,7 @@ Eigen::VectorXd ToStructs(const Eigen::VectorXd& f, Conv conv) {
 double ToStruct(double file_value, Conv conv) {
   switch (conv) {
     case Conv::kMm: return file_value / 1000;
-    case Conv::kDeg: return file_value * kDegToRad;
+    case Conv::kDeg: return file_value * kRadPerDeg;
     case Conv::kNone: break;
   }
   return file_value;
@@ -43,7 +43,7 @@ double ToStruct(double file_value, Conv conv) {
 
 double FileValue(double v, Conv conv) {
   if (conv == Conv::kNone) return v;
-  const double f = conv == Conv::kMm ? v * 1000 : v / kDegToRad;
+  const double f = conv == Conv::kMm ? v * 1000 : v / kRadPerDeg;
   return std::strtod(Significant(f, 12).c_str(), nullptr);
 }
 
