@@ -1,6 +1,6 @@
 // Refusing a bad parameter with one structured error for every library: the
-// scenario key it concerns, what is wrong and what is allowed, so that the
-// scenario loader can point at the file and line that set it. what() reads
+// field it concerns, what is wrong and what is allowed, so that the scenario
+// loader can point at the file and line that set it. what() reads
 // "key: what (allowed: ...)" for callers that only print it.
 #pragma once
 
@@ -12,7 +12,11 @@ namespace vfsim {
 
 class ParameterError : public std::invalid_argument {
  public:
-  // `key`: the scenario's dotted key ("control.k_d", "fixture.units[1].direction").
+  // `key`: the field of what the library was given, in its own names
+  // ("units[1].direction" of a fixture's units, "waypoints[2]" of a PathSpec),
+  // or a key its caller handed it (a boundary's); the caller maps it to its
+  // input's key (the scenario loader to the file's). A law names its scenario
+  // key (tools/scenario/law_registry.h).
   ParameterError(std::string key, std::string what, std::string allowed);
   const std::string& key() const { return key_; }
   const std::string& problem() const { return problem_; }

@@ -18,7 +18,8 @@ Vec3 CatmullRom(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, 
   return 0.5 * ((2 * p1) + (-p0 + p2) * u + (2 * p0 - 5 * p1 + 4 * p2 - p3) * u2 + (-p0 + 3 * p1 - 3 * p2 + p3) * u3);
 }
 
-std::string WaypointKey(std::size_t i) { return "fixture.path.waypoints[" + std::to_string(i) + "].p_mm"; }
+// PathSpec's field of waypoint i, as ParameterError names it (the caller maps it to its input's key).
+std::string WaypointKey(std::size_t i) { return "waypoints[" + std::to_string(i) + "]"; }
 
 }  // namespace
 
@@ -26,7 +27,7 @@ Path::Path(const PathSpec& spec) : frame_(spec.frame) {
   VFSIM_DEMAND(spec.frame != UnitFrame::kTcp && IsNonNegative(spec.corner_blend_m),
                "a base or target frame, a corner blend >= 0");
   if (spec.waypoints_m.size() < 2)
-    throw ParameterError("fixture.path.waypoints", std::to_string(spec.waypoints_m.size()) + " waypoints",
+    throw ParameterError("waypoints", std::to_string(spec.waypoints_m.size()) + " waypoints",
                          "at least 2");
   for (std::size_t i = 0; i < spec.waypoints_m.size(); ++i) {
     if (!spec.waypoints_m[i].allFinite()) throw ParameterError(WaypointKey(i), "not finite", "finite numbers");

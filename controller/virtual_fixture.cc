@@ -47,8 +47,8 @@ std::string UnitLabel(const VirtualUnit& unit, std::size_t index) {
   return os.str();
 }
 
-// The scenario key of unit i's direction.
-std::string DirectionKey(std::size_t index) { return "fixture.units[" + std::to_string(index) + "].direction"; }
+// The field of unit i's direction, as ParameterError names it (the caller maps it to its input's key).
+std::string DirectionKey(std::size_t index) { return "units[" + std::to_string(index) + "].direction"; }
 
 }  // namespace
 
@@ -94,7 +94,7 @@ VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units, const Quat
   if (!path) return;
   for (std::size_t i = 0; i < units.size(); ++i)
     if (units[i].kind == UnitKind::kLinear)
-      throw ParameterError(DirectionKey(i), UnitLabel(units[i], i) + ": a linear unit beside fixture.path",
+      throw ParameterError(DirectionKey(i), UnitLabel(units[i], i) + ": a linear unit beside a path",
                            "angular units only: the path gives the linear one");
   path_ = std::move(path);
 }

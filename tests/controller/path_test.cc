@@ -120,26 +120,26 @@ std::string KeyOf(const PathSpec& p) {
   return "";
 }
 
-TEST(Path, DegeneratePathsAreRefusedNamingTheKey) {
+TEST(Path, DegeneratePathsAreRefusedNamingTheField) {
   PathSpec p = L();
   p.waypoints_m.resize(1);
-  EXPECT_EQ(KeyOf(p), "fixture.path.waypoints");
+  EXPECT_EQ(KeyOf(p), "waypoints");  // PathSpec's field: the loader maps it to fixture.path.waypoints
   p = L();
   p.waypoints_m.insert(p.waypoints_m.begin() + 2, Vec3(0.1, 0, 0));
-  EXPECT_EQ(KeyOf(p), "fixture.path.waypoints[2].p_mm");
+  EXPECT_EQ(KeyOf(p), "waypoints[2]");
   p = L();
   p.frame = UnitFrame::kTcp;  // not a frame the schema offers a path
   EXPECT_THROW(Path{p}, InvariantError);
   p = L();
   p.waypoints_m[1].x() = NAN;
-  EXPECT_EQ(KeyOf(p), "fixture.path.waypoints[1].p_mm");
+  EXPECT_EQ(KeyOf(p), "waypoints[1]");
   // A linear unit beside a path: the path gives the linear unit.
   try {
     VirtualFixture({{UnitKind::kLinear, UnitFrame::kBase, Vec3(0, 1, 0), "l1"}}, Quat::Identity(),
                    std::make_shared<Path>(L()));
     ADD_FAILURE() << "a linear unit beside a path accepted";
   } catch (const ParameterError& e) {
-    EXPECT_EQ(e.key(), "fixture.units[0].direction");
+    EXPECT_EQ(e.key(), "units[0].direction");
   }
 }
 

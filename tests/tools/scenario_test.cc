@@ -169,6 +169,18 @@ TEST(Scenario, RefusesWhatOnlyTheModelCanTell) {
   EXPECT_EQ(msg.rfind(fixture + ":4: fixture.units[1].direction: linear unit 1 'again'", 0), 0u) << msg;
   EXPECT_EQ(msg.find("(allowed:"), msg.rfind("(allowed:")) << "one allowed clause: " << msg;
   EXPECT_NE(msg.find("linearly dependent"), std::string::npos);
+  // The path library names its own field (waypoints[2]); the loader names the file's key and line.
+  const std::string path = WriteTestFile("path.yaml",
+                                         "fixture:\n  path:\n    waypoints:\n"
+                                         "      - {p_mm: [621, -50, 548]}\n"
+                                         "      - {p_mm: [621, 50, 548]}\n"
+                                         "      - {p_mm: [621, 50, 548]}\n");
+  const std::string repeated = ScenarioRefusal(path);
+  EXPECT_EQ(repeated.rfind(path + ":6: fixture.path.waypoints[2].p_mm: the same point as the waypoint before it", 0), 0u)
+      << repeated;
+  const std::string one = WriteTestFile("one.yaml", "fixture:\n  path:\n    waypoints:\n      - {p_mm: [621, -50, 548]}\n");
+  EXPECT_NE(ScenarioRefusal(one).find(":4: fixture.path.waypoints: 1 waypoints (allowed: at least 2)"), std::string::npos)
+      << ScenarioRefusal(one);
   const std::string band = WriteTestFile("band.yaml", "control: {thresholds: {pos_manual_mm: 1, pos_autonomous_mm: 2}}\n");
   EXPECT_NE(ScenarioRefusal(band).find("control.thresholds.pos_autonomous_mm"), std::string::npos) << ScenarioRefusal(band);
 }

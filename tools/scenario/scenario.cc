@@ -193,6 +193,17 @@ std::shared_ptr<const RecordedInput> ReadInputCsv(const std::string& path, doubl
   r.Fail(e.key(), e.problem(), e.allowed());
 }
 
+// The fixture library's field (controller/: a unit's "units[1].direction", a
+// PathSpec's "waypoints" or "waypoints[2]") as the scenario's key; a
+// boundary's key is the one the loader handed it.
+[[noreturn]] void RefuseFixture(const ScenarioReader& r, const ParameterError& e) {
+  const std::string& f = e.key();
+  std::string key = f;
+  if (f.rfind("waypoints", 0) == 0) key = "fixture.path." + f + (f.find('[') != std::string::npos ? ".p_mm" : "");
+  else if (f.rfind("units[", 0) == 0) key = "fixture." + f;
+  r.Fail(key, e.problem(), e.allowed());
+}
+
 // "a non-zero 3-vector" for a key that holds one.
 void RequireNonZero(const ScenarioReader& r, const std::string& key, const Vec3& v, const char* what) {
   if (!(v.norm() > 1e-9)) r.Fail(key, "zero length", std::string("a non-zero 3-vector") + what);
@@ -355,6 +366,10 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     for (std::size_t i = 0; i < f.boundaries.size(); ++i)
       boundaries.emplace_back(f.boundaries[i], "fixture.boundaries[" + std::to_string(i) + "]");
     if (!boundaries.empty()) s.fixture.SetBoundaries(std::move(boundaries));
+  } catch (const ParameterError& e) {
+    RefuseFixture(r, e);
+  }
+  try {
     s.fixture.set_error_angle(f.error_angle);
     s.fixture.set_orientation_error(f.orientation_error);
     {  // the TCP where the arm starts: forward kinematics at q0
