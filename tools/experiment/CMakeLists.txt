@@ -8,11 +8,15 @@ find_package(NLopt REQUIRED)
 add_library(vfsim_experiment
   experiment.cc
   output_dir.cc
-  run_output.cc
+  run_metrics.cc
+  summary.cc
+  tick_log.cc
   input_log.cc
   tick_columns.cc
   run_plot.cc
   sweep.cc
+  sweep_design.cc
+  sweep_folder.cc
 )
 target_compile_definitions(vfsim_experiment PRIVATE VFSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vfsim_experiment PUBLIC vfsim_scenario vfsim_render nlohmann_json::nlohmann_json Threads::Threads
