@@ -1,6 +1,7 @@
 // Scenario loading: defaults, variants, --set, and the refusal of bad input
 // with file:line: key: what (allowed: ...).
 #include "tools/scenario/fit_file.h"
+#include "tools/scenario/schema.h"
 #include "tools/scenario/paper_values.h"
 #include "tools/scenario/scenario.h"
 
@@ -8,6 +9,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <sstream>
 #include <iterator>
 
@@ -340,6 +343,52 @@ TEST(FitFile, EachCommittedFitReadsBackAndWritesTheSameText) {
   const FitFile f = ReadFit(vfsim::testing::SourceTree() + "/scenarios/paper/fitted.yaml");
   EXPECT_FALSE(f.chosen.empty());
   EXPECT_FALSE(f.parameters.empty());
+}
+
+// FitYaml writes only the keys ReadFit's declaration has, and every one of
+// them: its written keys walked against the declaration (lists through their
+// element, the value trees and lists of scalars as the leaves they are).
+void ExpectDeclared(const YAML::Node& n, const FieldDoc& doc, const std::string& path, std::set<std::string>* seen) {
+  if (doc.kind == FieldDoc::Kind::kExternal || !n.IsMap()) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const FieldDoc* f = nullptr;
+    for (const FieldDoc& c : doc.children)
+      if (c.key == key) f = &c;
+    ASSERT_NE(f, nullptr) << "FitYaml writes " << path + key << ", which the fit's declaration does not have";
+    seen->insert(path + key);
+    if (f->kind == FieldDoc::Kind::kList) {
+      const YAML::Node list = it->second;  // held: iterating the temporary dangles (GCC 12 says so)
+      for (std::size_t i = 0; i < list.size(); ++i) ExpectDeclared(list[i], f->children[0], path + key + "[i].", seen);
+    } else {
+      ExpectDeclared(it->second, *f, path + key + ".", seen);
+    }
+  }
+}
+
+TEST(FitFile, ItsWriterWritesEveryDeclaredKeyAndNoOther) {
+  const FieldDoc doc = FitSchema();
+  std::set<std::string> seen;
+  for (const char* name : {"fitted.yaml", "sensitivity.fit.yaml"}) {
+    const FitFile fit = ReadFit(vfsim::testing::SourceTree() + "/scenarios/paper/" + name);
+    ExpectDeclared(YAML::Load(FitYaml(fit)), doc, "", &seen);
+  }
+  // No committed fit has a value at its bound: one made so writes the probe's key too.
+  FitFile at_bound = ReadFit(vfsim::testing::SourceTree() + "/scenarios/paper/fitted.yaml");
+  ASSERT_FALSE(at_bound.parameters.empty());
+  at_bound.parameters[0].at_bound = "min";
+  at_bound.parameters[0].moves_targets_by = 0.5;
+  ExpectDeclared(YAML::Load(FitYaml(at_bound)), doc, "", &seen);
+  std::vector<std::string> declared;
+  const std::function<void(const FieldDoc&, const std::string&)> walk = [&](const FieldDoc& d, const std::string& path) {
+    for (const FieldDoc& c : d.children) {
+      declared.push_back(path + c.key);
+      if (c.kind == FieldDoc::Kind::kList) walk(c.children[0], path + c.key + "[i].");
+      else if (c.kind == FieldDoc::Kind::kMap) walk(c, path + c.key + ".");
+    }
+  };
+  walk(doc, "");
+  for (const std::string& key : declared) EXPECT_TRUE(seen.count(key)) << key << " is declared but no committed fit writes it";
 }
 
 // A file that is not a fit vfsim wrote is refused with its line and key.

@@ -148,21 +148,6 @@ void DeclareKnob(Archive* a, const Calibration& c, CalibrationKnob* k, const Rea
     if (f.key == k->key) a->Fail("key", "'" + k->key + "' is fixed and fitted both", "each key once");
 }
 
-// A list of the archive: each element declared into a fresh T appended to
-// *list (and, documenting, into a scratch one).
-template <typename T, typename Body>
-void ListOf(Archive* a, const char* key, const char* doc, std::vector<T>* list, Body body) {
-  a->List(key, doc, [&](Archive* e, int i) {
-    if (i < 0) {
-      T scratch;
-      body(e, &scratch, i);
-      return;
-    }
-    list->emplace_back();
-    body(e, &list->back(), i);
-  });
-}
-
 std::uint64_t ReadSeed(Archive* a, const YAML::Node& s) {
   std::uint64_t v = 0;
   bool ok = s.IsScalar() && !s.as<std::string>().empty() && s.as<std::string>()[0] != '-';

@@ -2,18 +2,22 @@
 #include "tools/experiment/file_formats.h"
 
 #include "tools/experiment/calibration_file.h"
+#include "tools/scenario/fit_file.h"
+#include "tools/scenario/paper_values.h"
 #include "tools/scenario/scenario_schema.h"
 
 namespace vfsim {
 
 const std::vector<std::string>& SchemaKinds() {
-  static const std::vector<std::string> kinds = {"scenario", "calibration"};
+  static const std::vector<std::string> kinds = {"scenario", "calibration", "fit", "paper_values"};
   return kinds;
 }
 
 FieldDoc FormatSchema(const std::string& kind) {
   if (kind == "scenario") return ScenarioSchema();
   if (kind == "calibration") return CalibrationSchema();
+  if (kind == "fit") return FitSchema();
+  if (kind == "paper_values") return PaperValuesSchema();
   std::string allowed;
   for (const std::string& k : SchemaKinds()) allowed += (allowed.empty() ? "" : ", ") + k;
   throw InputError("--kind " + kind + ": no such format (allowed: " + allowed + ")");

@@ -79,6 +79,11 @@ class Archive {
   // documentation records it.
   virtual void HumanRange(const char* /*key*/, double /*lo*/, double /*hi*/, const char* /*basis*/) {}
 
+  // The field just declared as `key` must be given (vfsim's own files write
+  // every key): reading refuses it as missing, naming `allowed`; the
+  // documentation marks it required.
+  virtual void Required(const char* /*key*/, const char* /*allowed*/) {}
+
   // Reading only: is the key written anywhere; refuse it with the key named.
   virtual bool reading() const = 0;
   virtual bool Has(const char* key) const = 0;
@@ -115,6 +120,21 @@ void EnumField(Archive* a, const char* key, E* v, const EnumName<E> (&table)[N],
   for (const EnumName<E>& e : table)
     if (only.size() == 0 || std::find(only.begin(), only.end(), e.value) != only.end()) names.push_back({e.name, e.value});
   EnumField(a, key, v, names, doc);
+}
+
+// A list of structs: reading, each element declared into a new T appended to
+// *list; documenting, into a scratch one.
+template <typename T, typename Body>
+void ListOf(Archive* a, const char* key, const char* doc, std::vector<T>* list, Body body) {
+  a->List(key, doc, [&](Archive* e, int i) {
+    if (i < 0) {
+      T scratch;
+      body(e, &scratch, i);
+      return;
+    }
+    list->emplace_back();
+    body(e, &list->back(), i);
+  });
 }
 
 }  // namespace vfsim

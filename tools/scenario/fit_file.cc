@@ -9,6 +9,7 @@
 
 #include "tools/scenario/file_kind.h"
 #include "tools/scenario/scenario_reader.h"
+#include "tools/scenario/schema.h"
 #include "tools/scenario/text_file.h"
 
 namespace vfsim {
@@ -37,23 +38,30 @@ YAML::Node RowsNode(const std::vector<FitFile::Row>& list) {
   return seq;
 }
 
-// Reading: every key required, nothing else allowed.
+// The fit's fields, declared once: ReadFit reads through them (every key
+// required, nothing else allowed) and `vfsim schema --kind fit` documents
+// them. FitYaml writes the same keys (a test holds the two together).
+void Text(Archive* a, const char* key, std::string* v, const char* doc) {
+  a->Text(key, v, doc, "(required)");
+  a->Required(key, "text");
+}
+void Number(Archive* a, const char* key, double* v, const char* unit, const char* doc) {
+  constexpr double kAny = std::numeric_limits<double>::infinity();
+  a->Number(key, v, -kAny, kAny, unit, doc);
+  a->Required(key, "a number");
+}
 
-
-FitFile::Row ReadRow(ScenarioReader r) {
-  FitFile::Row row;
-  row.experiment = RequiredText(r, "experiment");
-  row.scenario = RequiredText(r, "scenario");
-  row.name = RequiredText(r, "name");
-  row.metric = RequiredText(r, "metric");
-  row.target = RequiredNumber(r, "target");
-  row.sim = RequiredNumber(r, "sim");
-  row.sim_std = RequiredNumber(r, "sim_std");
-  row.ratio = RequiredNumber(r, "ratio");
-  RequireKey(r, "completed", "true or false");
-  row.completed = r.Bool("completed", true);
-  r.Finish();
-  return row;
+void DeclareRow(Archive* a, FitFile::Row* row) {
+  Text(a, "experiment", &row->experiment, "the fit's experiment of the row");
+  Text(a, "scenario", &row->scenario, "the scenario file's name");
+  Text(a, "name", &row->name, "its variant");
+  Text(a, "metric", &row->metric, "mean_pos_mm or mean_ori_deg");
+  Number(a, "target", &row->target, "the metric's unit", "the paper's value (or the calibration file's)");
+  Number(a, "sim", &row->sim, "the metric's unit", "the simulation's mean over the seeds at the fit");
+  Number(a, "sim_std", &row->sim_std, "the metric's unit", "their standard deviation");
+  Number(a, "ratio", &row->ratio, "", "sim / target");
+  a->Bool("completed", &row->completed, "every seed's run completed");
+  a->Required("completed", "true or false");
 }
 
 // A list of scalars at node[key] (any length), each read as T.
@@ -178,72 +186,106 @@ void WriteFit(const std::string& path, const FitFile& fit) {
   fs::rename(tmp, path);
 }
 
+namespace {
+
+// What reading needs beyond the archive (null when documenting): the file's
+// root and layer, for the value trees and the lists of scalars.
+struct ReadContext {
+  const YAML::Node& root;
+  const Layer& layer;
+};
+
+ScenarioReader& ReaderOf(Archive* a) { return dynamic_cast<ReadArchive&>(*a).reader(); }
+
+void DeclareFit(Archive* a, FitFile* fit, const ReadContext* ctx) {
+  std::string kind = ToString(FileKind::kFit);
+  a->Choice("kind", &kind, {kind}, "what the file is (required)");
+  Text(a, "command", &fit->command, "the command that wrote it, e.g. vfsim calibrate scenarios/paper/calibration.yaml --write");
+  Number(a, "objective", &fit->objective, "", "the weighted sum of squared log ratios at the fit");
+  a->Integer("evaluations", &fit->evaluations, 0, 1L << 40, "", "the optimiser's evaluations");
+  a->Required("evaluations", "a whole number");
+  a->External("shared", "the values every experiment's scenarios read: a map of scenario keys (fixed and fitted)",
+              R"({"type": ["object", "null"]})");
+  a->Required("shared", "a map of scenario keys");
+  a->External("experiments", "each experiment's own values over `shared`: experiment -> a map of scenario keys",
+              R"({"type": ["object", "null"], "additionalProperties": {"type": ["object", "null"]}})");
+  a->Required("experiments", "a map of experiments");
+  if (ctx) {
+    ScenarioReader& r = ReaderOf(a);
+    fit->shared = ValueTree(r, ctx->root, "shared");
+    fit->experiments = ValueTree(r, ctx->root, "experiments");
+    for (auto it = fit->experiments.begin(); it != fit->experiments.end(); ++it)
+      if (!it->second.IsMap() && !it->second.IsNull())
+        throw InputError(Where(ctx->layer, it->second) + "experiments." + it->first.as<std::string>() +
+                         ": expected a map (allowed: a map of scenario keys)");
+  }
+  ListOf(a, "parameters", "each fitted value against its range", &fit->parameters,
+         [&](Archive* e, FitFile::Parameter* q, int) {
+           Text(e, "key", &q->key, "the scenario key fitted");
+           e->Text("experiment", &q->experiment, "its experiment; empty when shared by all", "(required)");
+           e->Required("experiment", "text");
+           Number(e, "value", &q->value, "the key's unit", "the fitted value");
+           Number(e, "min", &q->min, "the key's unit", "the knob's lower bound");
+           Number(e, "max", &q->max, "the key's unit", "its upper bound");
+           e->Choice("at_bound", &q->at_bound, {"no", "min", "max"}, "within 2 % of its range of a bound");
+           e->Required("at_bound", "no, min, max");
+           e->Number("moves_targets_by", &q->moves_targets_by, 0, 1e9, "",
+                     "at a bound: the largest |ln| change of a target with the value a tenth of its range inward "
+                     "(below 0.01 the rows do not identify it); absent where not probed");
+         });
+  ListOf(a, "residuals", "the targets at the fit", &fit->residuals, [&](Archive* e, FitFile::Row* row, int) { DeclareRow(e, row); });
+  ListOf(a, "checks", "the cross-checks at the fit", &fit->checks, [&](Archive* e, FitFile::Row* row, int) { DeclareRow(e, row); });
+  ListOf(a, "sensitivity", "each cell's response to each sensitivity value (absent: none measured)", &fit->sensitivity,
+         [&](Archive* e, FitFile::Sensitivity* c, int) {
+           Text(e, "key", &c->key, "the scenario key stepped");
+           Text(e, "experiment", &c->experiment, "the cell's experiment");
+           Text(e, "name", &c->name, "the cell's variant");
+           Text(e, "metric", &c->metric, "the cell's metric");
+           Number(e, "value", &c->value, "the key's unit", "the cell's own value of the key");
+           Number(e, "minus", &c->minus, "the key's unit", "the value run below it");
+           Number(e, "plus", &c->plus, "the key's unit", "the value run above it");
+           Number(e, "cell_minus", &c->cell_minus, "the metric's unit", "the cell's mean there");
+           Number(e, "cell_plus", &c->cell_plus, "the metric's unit", "and there");
+           Number(e, "elasticity", &c->elasticity, "", "d ln(cell) / d ln(value)");
+           Text(e, "how", &c->how, "central, from 0, or why not measured");
+         });
+  ListOf(a, "chosen", "the controller values chosen among candidates (absent: none)", &fit->chosen,
+         [&](Archive* e, FitFile::Chosen* c, int i) {
+           Text(e, "key", &c->key, "the scenario key");
+           e->External("rows", "the variants that use it", R"({"type": "array", "items": {"type": "string"}})");
+           e->Required("rows", "a list of variant names");
+           Number(e, "value", &c->value, "the key's unit", "the value chosen");
+           e->External("among", "the candidates", R"({"type": "array", "items": {"type": "number"}})");
+           e->Required("among", "a list of numbers");
+           Text(e, "basis", &c->basis, "how it was chosen");
+           if (!ctx) return;
+           const YAML::Node node = ctx->root["chosen"][static_cast<std::size_t>(i)];
+           c->rows = Scalars<std::string>(ReaderOf(e), ctx->layer, node, "rows", "a list of variant names");
+           c->among = Scalars<double>(ReaderOf(e), ctx->layer, node, "among", "a list of numbers");
+         });
+}
+
+}  // namespace
+
 FitFile ReadFit(const std::string& path) {
-  OwnFile file(path, "fit file", FileKind::kFit);
-  const YAML::Node& root = file.root;
-  const Layer& layer = file.layer;
-  ScenarioReader& r = file.reader;
+  const YAML::Node root = ReadYamlFile(path, "fit file");
+  RequireKind(root, path, FileKind::kFit);
+  const Layer layer{root, path};
   FitFile fit;
-  fit.command = RequiredText(r, "command");
-  fit.objective = RequiredNumber(r, "objective");
-  RequireKey(r, "evaluations", "a whole number");
-  fit.evaluations = r.Integer("evaluations", 0, 0, 1L << 40);
-  r.Skip("shared");
-  r.Skip("experiments");
-  fit.shared = ValueTree(r, root, "shared");
-  fit.experiments = ValueTree(r, root, "experiments");
-  for (auto it = fit.experiments.begin(); it != fit.experiments.end(); ++it)
-    if (!it->second.IsMap() && !it->second.IsNull())
-      throw InputError(Where(layer, it->second) + "experiments." + it->first.as<std::string>() +
-                       ": expected a map (allowed: a map of scenario keys)");
-  for (ScenarioReader& p : r.List("parameters")) {
-    FitFile::Parameter q;
-    q.key = RequiredText(p, "key");
-    q.experiment = RequiredText(p, "experiment");
-    q.value = RequiredNumber(p, "value");
-    q.min = RequiredNumber(p, "min");
-    q.max = RequiredNumber(p, "max");
-    RequireKey(p, "at_bound", "no, min, max");
-    q.at_bound = p.Choice("at_bound", "no", {"no", "min", "max"});
-    if (p.Has("moves_targets_by")) q.moves_targets_by = p.Number("moves_targets_by", 0, 0, 1e9, "");
-    p.Finish();
-    fit.parameters.push_back(q);
-  }
-  for (ScenarioReader& row : r.List("residuals")) fit.residuals.push_back(ReadRow(row));
-  for (ScenarioReader& row : r.List("checks")) fit.checks.push_back(ReadRow(row));
-  for (ScenarioReader& s : r.List("sensitivity")) {
-    FitFile::Sensitivity c;
-    c.key = RequiredText(s, "key");
-    c.experiment = RequiredText(s, "experiment");
-    c.name = RequiredText(s, "name");
-    c.metric = RequiredText(s, "metric");
-    c.value = RequiredNumber(s, "value");
-    c.minus = RequiredNumber(s, "minus");
-    c.plus = RequiredNumber(s, "plus");
-    c.cell_minus = RequiredNumber(s, "cell_minus");
-    c.cell_plus = RequiredNumber(s, "cell_plus");
-    c.elasticity = RequiredNumber(s, "elasticity");
-    c.how = RequiredText(s, "how");
-    s.Finish();
-    fit.sensitivity.push_back(c);
-  }
-  const YAML::Node chosen = root["chosen"];
-  std::size_t i = 0;
-  for (ScenarioReader& v : r.List("chosen")) {
-    FitFile::Chosen c;
-    c.key = RequiredText(v, "key");
-    c.value = RequiredNumber(v, "value");
-    c.basis = RequiredText(v, "basis");
-    v.Skip("rows");
-    v.Skip("among");
-    c.rows = Scalars<std::string>(v, layer, chosen[i], "rows", "a list of variant names");
-    c.among = Scalars<double>(v, layer, chosen[i], "among", "a list of numbers");
-    v.Finish();
-    fit.chosen.push_back(c);
-    ++i;
-  }
-  r.Finish();
+  ReadArchive a(ScenarioReader({layer}, "", YAML::Node(YAML::NodeType::Map)));
+  const ReadContext ctx{root, layer};
+  DeclareFit(&a, &fit, &ctx);
+  a.Finish();
   return fit;
+}
+
+FieldDoc FitSchema() {
+  FieldDoc root;
+  root.kind = FieldDoc::Kind::kMap;
+  DocArchive a(&root);
+  FitFile fit;
+  DeclareFit(&a, &fit, nullptr);
+  return root;
 }
 
 }  // namespace vfsim

@@ -78,4 +78,9 @@ void WriteFit(const std::string& path, const FitFile& fit);
 // missing, a value of the wrong type.
 FitFile ReadFit(const std::string& path);
 
+// The file's fields, for the documentation (`vfsim schema --kind fit`): the
+// declaration ReadFit reads through.
+struct FieldDoc;
+FieldDoc FitSchema();
+
 }  // namespace vfsim

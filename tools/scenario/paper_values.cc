@@ -3,6 +3,7 @@
 
 #include "tools/scenario/file_kind.h"
 #include "tools/scenario/scenario_reader.h"
+#include "tools/scenario/schema.h"
 #include "tools/scenario/build_info.h"
 
 namespace vfsim {
@@ -11,18 +12,71 @@ namespace {
 
 const char* const kLaws[] = {"none", "manual", "autonomous"};
 
-std::map<std::string, PaperCell> ReadTable(ScenarioReader& r, const std::string& key) {
-  RequireKey(r, key, "a map of none, manual, autonomous");
-  ScenarioReader t = r.Child(key);
-  std::map<std::string, PaperCell> table;
-  for (const char* law : kLaws) {
-    RequireKey(t, law, "{pos_mm, ori_deg}");
-    ScenarioReader c = t.Child(law);
-    table[law] = {RequiredNumber(c, "pos_mm"), RequiredNumber(c, "ori_deg")};
-    c.Finish();
+// What reading needs beyond the archive (null when documenting): the file's
+// root and layer, for the two lists of any length it reads itself.
+struct ReadContext {
+  const YAML::Node& root;
+  const Layer& layer;
+};
+
+void DeclareTable(Archive* a, const char* key, const char* doc, std::map<std::string, PaperCell>* table) {
+  a->Required(key, "a map of none, manual, autonomous");
+  a->Child(key, doc, [&](Archive* t) {
+    for (const char* law : kLaws) {
+      PaperCell& cell = (*table)[law];
+      t->Required(law, "{pos_mm, ori_deg}");
+      t->Child(law, "", [&](Archive* c) {
+        c->Number("pos_mm", &cell.pos_mm, 0, 1e6, "mm", "the mean position error, Eq. (19)");
+        c->Required("pos_mm", "a number");
+        c->Number("ori_deg", &cell.ori_deg, 0, 360, "deg", "the mean orientation error, Eq. (19)");
+        c->Required("ori_deg", "a number");
+      });
+    }
+  });
+}
+
+// The file's fields, declared once: read through ReadArchive, documented by
+// `vfsim schema --kind paper_values`.
+void DeclarePaperValues(Archive* a, PaperValues* p, const ReadContext* ctx) {
+  std::string kind = ToString(FileKind::kPaperValues);
+  a->Choice("kind", &kind, {kind}, "what the file is (required)");
+  DeclareTable(a, "table1", "Table I: the translational fixture, by law (none, manual, autonomous)", &p->table1);
+  DeclareTable(a, "table2", "Table II: the pivot rotation, by law", &p->table2);
+  a->External("kd_values", "Fig. 5's values of k_d, as written (the sweep's values and the report's rows), 0 .. 1",
+              R"({"type": "array", "items": {"type": "number", "minimum": 0, "maximum": 1}, "minItems": 1})");
+  a->Required("kd_values", "a list of numbers");
+  if (ctx) {
+    const YAML::Node kd = ctx->root["kd_values"];
+    if (!kd.IsSequence() || kd.size() == 0)
+      throw InputError(Where(ctx->layer, kd) + "kd_values: expected a list of numbers (allowed: e.g. [0, 0.5, 0.9])");
+    for (const YAML::Node& v : kd) {
+      double x = 0;
+      if (!v.IsScalar() || !YAML::convert<double>::decode(v, x))
+        throw InputError(Where(ctx->layer, v) + "kd_values: '" + (v.IsScalar() ? v.Scalar() : "?") +
+                         "' is not a number (allowed: numbers 0 .. 1)");
+      p->kd_values.push_back(v.Scalar());
+    }
   }
-  t.Finish();
-  return table;
+  a->Required("gains", "{k_d, k_V}");
+  a->Child("gains", "Sec. 5's gains", [&](Archive* g) {
+    g->Number("k_d", &p->k_d, 0, 1, "", "manual compensation's gain (Eq. 15)");
+    g->Required("k_d", "a number");
+    g->Number("k_V", &p->k_V, 0, 1e6, "1/s", "autonomous compensation's gain (Eq. 18)");
+    g->Required("k_V", "a number");
+  });
+  a->External("deviations", "the findings argued not to be reproducible: finding id -> the argument (text)",
+              R"({"type": "object", "additionalProperties": {"type": "string"}})");
+  if (ctx) {
+    if (const YAML::Node d = ctx->root["deviations"]) {
+      if (!d.IsMap()) throw InputError(Where(ctx->layer, d) + "deviations: expected a map (allowed: finding id: argument)");
+      for (auto it = d.begin(); it != d.end(); ++it) {
+        if (!it->second.IsScalar())
+          throw InputError(Where(ctx->layer, it->second) + "deviations." + it->first.as<std::string>() +
+                           ": expected the argument as text");
+        p->deviations[it->first.as<std::string>()] = it->second.Scalar();
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -47,46 +101,25 @@ std::optional<double> PaperValues::Value(const std::string& dotted) const {
 }
 
 PaperValues ReadPaperValues(const std::string& path) {
-  OwnFile file(path, "paper values file", FileKind::kPaperValues);
-  const YAML::Node& root = file.root;
-  const Layer& layer = file.layer;
-  ScenarioReader& r = file.reader;
+  const YAML::Node root = ReadYamlFile(path, "paper values file");
+  RequireKind(root, path, FileKind::kPaperValues);
+  const Layer layer{root, path};
   PaperValues p;
   p.path = path;
-  p.table1 = ReadTable(r, "table1");
-  p.table2 = ReadTable(r, "table2");
-  // k_d values: numbers, kept as the file writes them.
-  RequireKey(r, "kd_values", "a list of numbers");
-  r.Skip("kd_values");
-  const YAML::Node kd = root["kd_values"];
-  if (!kd.IsSequence() || kd.size() == 0)
-    throw InputError(Where(layer, kd) + "kd_values: expected a list of numbers (allowed: e.g. [0, 0.5, 0.9])");
-  for (const YAML::Node& v : kd) {
-    double x = 0;
-    if (!v.IsScalar() || !YAML::convert<double>::decode(v, x))
-      throw InputError(Where(layer, v) + "kd_values: '" + (v.IsScalar() ? v.Scalar() : "?") +
-                       "' is not a number (allowed: numbers 0 .. 1)");
-    p.kd_values.push_back(v.Scalar());
-  }
-  {
-    RequireKey(r, "gains", "{k_d, k_V}");
-    ScenarioReader g = r.Child("gains");
-    p.k_d = RequiredNumber(g, "k_d");
-    p.k_V = RequiredNumber(g, "k_V");
-    g.Finish();
-  }
-  r.Skip("deviations");
-  if (const YAML::Node d = root["deviations"]) {
-    if (!d.IsMap()) throw InputError(Where(layer, d) + "deviations: expected a map (allowed: finding id: argument)");
-    for (auto it = d.begin(); it != d.end(); ++it) {
-      if (!it->second.IsScalar())
-        throw InputError(Where(layer, it->second) + "deviations." + it->first.as<std::string>() +
-                         ": expected the argument as text");
-      p.deviations[it->first.as<std::string>()] = it->second.Scalar();
-    }
-  }
-  r.Finish();
+  ReadArchive a(ScenarioReader({layer}, "", YAML::Node(YAML::NodeType::Map)));
+  const ReadContext ctx{root, layer};
+  DeclarePaperValues(&a, &p, &ctx);
+  a.Finish();
   return p;
+}
+
+FieldDoc PaperValuesSchema() {
+  FieldDoc root;
+  root.kind = FieldDoc::Kind::kMap;
+  DocArchive a(&root);
+  PaperValues p;
+  DeclarePaperValues(&a, &p, nullptr);
+  return root;
 }
 
 std::string PaperValuesPath() { return SourceDir() + "/scenarios/paper/paper_values.yaml"; }

@@ -34,6 +34,11 @@ struct PaperValues {
 // a number; the file must say `kind: paper_values`.
 PaperValues ReadPaperValues(const std::string& path);
 
+// The file's fields, for the documentation (`vfsim schema --kind
+// paper_values`): the declaration ReadPaperValues reads through.
+struct FieldDoc;
+FieldDoc PaperValuesSchema();
+
 // The checkout's copy: scenarios/paper/paper_values.yaml.
 std::string PaperValuesPath();
 

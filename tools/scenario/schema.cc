@@ -154,6 +154,8 @@ FieldDoc& DocArchive::Add(FieldDoc::Kind kind, const char* key, const char* doc,
   f.key = key;
   f.doc = doc;
   f.unit = unit;
+  f.required = !required_next_.empty() && required_next_ == key;
+  required_next_.clear();
   node_->children.push_back(std::move(f));
   return node_->children.back();
 }
@@ -306,6 +308,15 @@ void DocArchive::OneOf(const std::vector<Alternative>& alternatives) {
     DocArchive holder(&f);
     holder.Child(alt.key, alt.doc, alt.body);
   }
+}
+
+void DocArchive::Required(const char* key, const char*) {
+  for (auto it = node_->children.rbegin(); it != node_->children.rend(); ++it)
+    if (it->key == key) {
+      it->required = true;
+      return;
+    }
+  required_next_ = key;  // said before the field is declared (a map checked before its body)
 }
 
 void DocArchive::External(const char* key, const char* doc, const char* shape) {

@@ -40,6 +40,9 @@ class ReadArchive final : public Archive {
   void List(const char* key, const char* doc, const std::function<void(Archive*, int)>& element) override;
   void OneOf(const std::vector<Alternative>& alternatives) override;
   void External(const char* key, const char* doc, const char* shape) override;
+  void Required(const char* key, const char* allowed) override {
+    if (!r_.Has(key)) r_.Fail(key, "missing", allowed);
+  }
   bool reading() const override { return true; }
   bool Has(const char* key) const override { return r_.Has(key); }
   [[noreturn]] void Fail(const std::string& key, const std::string& what, const std::string& allowed) const override {
@@ -109,6 +112,7 @@ class DocArchive final : public Archive {
   void OneOf(const std::vector<Alternative>& alternatives) override;
   void External(const char* key, const char* doc, const char* shape) override;
   void HumanRange(const char* key, double lo, double hi, const char* basis) override;
+  void Required(const char* key, const char* allowed) override;
   bool reading() const override { return false; }
   bool Has(const char*) const override { return false; }
   [[noreturn]] void Fail(const std::string& key, const std::string& what, const std::string& allowed) const override;
@@ -116,6 +120,7 @@ class DocArchive final : public Archive {
  private:
   FieldDoc& Add(FieldDoc::Kind kind, const char* key, const char* doc, const char* unit = "");
   FieldDoc* node_;
+  std::string required_next_;  // Required said of a field not yet declared
 };
 
 // The generated documentation: the field table of scenarios/README.md.
