@@ -49,23 +49,20 @@ Vec6 SafetyNet(const Vec6& twist, const Vec6& compensation, const TwistLimits& l
 // Manual compensation as one 6-D D_e (Eq. 15 as written) or per block (what
 // the paper's results show; see ManualCompensationPerBlock).
 enum class ManualCoupling { kCoupled, kPerBlock };
-inline constexpr EnumName<ManualCoupling> kManualCouplingNames[] = {{ManualCoupling::kCoupled, "coupled"},
-                                                                     {ManualCoupling::kPerBlock, "per_block"}};
-inline const char* ToString(ManualCoupling coupling) { return NameIn(kManualCouplingNames, coupling); }
+VFSIM_ENUM_NAMES(ManualCoupling, kManualCouplingNames,
+    {ManualCoupling::kCoupled, "coupled"}, {ManualCoupling::kPerBlock, "per_block"})
 
 // How Eq. (16)'s P_Ue is formed from D_e: as written, or banded
 // (ManualCompensation).
-inline constexpr EnumName<ManualProjection> kManualProjectionNames[] = {{ManualProjection::kExact, "exact"},
-                                                                         {ManualProjection::kBanded, "banded"}};
-inline const char* ToString(ManualProjection projection) { return NameIn(kManualProjectionNames, projection); }
+VFSIM_ENUM_NAMES(ManualProjection, kManualProjectionNames,
+    {ManualProjection::kExact, "exact"}, {ManualProjection::kBanded, "banded"})
 
 // The units of e_V inside Eq. (15): SI (m, rad), or what a controller working
 // in millimetres (and degrees) would feed it. Only the error term's weight in
 // D_e changes: 1000 x for mm, 180/pi x for degrees.
 enum class ManualErrorUnits { kSi, kMmRad, kMmDeg };
-inline constexpr EnumName<ManualErrorUnits> kManualErrorUnitsNames[] = {
-    {ManualErrorUnits::kSi, "si"}, {ManualErrorUnits::kMmRad, "mm_rad"}, {ManualErrorUnits::kMmDeg, "mm_deg"}};
-inline const char* ToString(ManualErrorUnits units) { return NameIn(kManualErrorUnitsNames, units); }
+VFSIM_ENUM_NAMES(ManualErrorUnits, kManualErrorUnitsNames,
+    {ManualErrorUnits::kSi, "si"}, {ManualErrorUnits::kMmRad, "mm_rad"}, {ManualErrorUnits::kMmDeg, "mm_deg"})
 
 struct ControllerConfig {
   CompensationMode mode = CompensationMode::kNone;

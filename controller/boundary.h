@@ -15,12 +15,11 @@ namespace vfsim {
 
 enum class BoundaryShape { kHalfSpace, kSphere, kCylinder };
 enum class BoundarySide { kKeepOut, kKeepIn };
-inline constexpr EnumName<BoundaryShape> kBoundaryShapeNames[] = {
-    {BoundaryShape::kHalfSpace, "half_space"}, {BoundaryShape::kSphere, "sphere"}, {BoundaryShape::kCylinder, "cylinder"}};
-inline constexpr EnumName<BoundarySide> kBoundarySideNames[] = {{BoundarySide::kKeepOut, "keep_out"},
-                                                                 {BoundarySide::kKeepIn, "keep_in"}};
-inline const char* ToString(BoundaryShape shape) { return NameIn(kBoundaryShapeNames, shape); }
-inline const char* ToString(BoundarySide side) { return NameIn(kBoundarySideNames, side); }
+VFSIM_ENUM_NAMES(BoundaryShape, kBoundaryShapeNames,
+    {BoundaryShape::kHalfSpace, "half_space"}, {BoundaryShape::kSphere, "sphere"},
+    {BoundaryShape::kCylinder, "cylinder"})
+VFSIM_ENUM_NAMES(BoundarySide, kBoundarySideNames,
+    {BoundarySide::kKeepOut, "keep_out"}, {BoundarySide::kKeepIn, "keep_in"})
 
 struct BoundarySpec {
   BoundaryShape shape = BoundaryShape::kHalfSpace;

@@ -12,9 +12,8 @@
 namespace vfsim {
 
 enum class ActiveLaw { kNone, kManual, kAutonomous };
-inline constexpr EnumName<ActiveLaw> kActiveLawNames[] = {
-    {ActiveLaw::kNone, "none"}, {ActiveLaw::kManual, "manual"}, {ActiveLaw::kAutonomous, "autonomous"}};
-inline const char* ToString(ActiveLaw law) { return NameIn(kActiveLawNames, law); }
+VFSIM_ENUM_NAMES(ActiveLaw, kActiveLawNames,
+    {ActiveLaw::kNone, "none"}, {ActiveLaw::kManual, "manual"}, {ActiveLaw::kAutonomous, "autonomous"})
 
 struct SupervisorThresholds {
   // Manual takes over when |e_Vp| > pos_manual_m OR |e_Vr| > ori_manual_rad.

@@ -30,12 +30,9 @@ enum class CompensationMode {
   kAutonomous,  // Eq. (18)
   kCombined,    // Sec. 6: manual above a threshold, autonomous below
 };
-inline constexpr EnumName<CompensationMode> kCompensationModeNames[] = {
-    {CompensationMode::kNone, "none"},
-    {CompensationMode::kManual, "manual"},
-    {CompensationMode::kAutonomous, "autonomous"},
-    {CompensationMode::kCombined, "combined"}};
-inline const char* ToString(CompensationMode mode) { return NameIn(kCompensationModeNames, mode); }
+VFSIM_ENUM_NAMES(CompensationMode, kCompensationModeNames,
+    {CompensationMode::kNone, "none"}, {CompensationMode::kManual, "manual"},
+    {CompensationMode::kAutonomous, "autonomous"}, {CompensationMode::kCombined, "combined"})
 
 
 // Faults of one tick, as bits. Any fault gives a zero commanded twist.

@@ -32,3 +32,12 @@ std::optional<E> ValueIn(const EnumName<E> (&table)[N], const char* name) {
 }
 
 }  // namespace vfsim
+
+// An enum's table of names and its ToString, declared together:
+//   enum class Side { kOut, kIn };
+//   VFSIM_ENUM_NAMES(Side, kSideNames, {Side::kOut, "keep_out"}, {Side::kIn, "keep_in"})
+// (inside namespace vfsim). The table serves ToString, the schema's choices
+// and every reader of a written name.
+#define VFSIM_ENUM_NAMES(Enum, table, ...)                            \
+  inline constexpr EnumName<Enum> table[] = {__VA_ARGS__};            \
+  inline const char* ToString(Enum v) { return NameIn(table, v); }

@@ -11,8 +11,7 @@ namespace vfsim {
 // in space while the tool turns (the paper's R_TAR^T l); a TCP unit turns with
 // the tool (the paper's R_TCP alternative).
 enum class UnitFrame { kBase, kTarget, kTcp };
-inline constexpr EnumName<UnitFrame> kUnitFrameNames[] = {
-    {UnitFrame::kBase, "base"}, {UnitFrame::kTarget, "target"}, {UnitFrame::kTcp, "tcp"}};
-inline const char* ToString(UnitFrame frame) { return NameIn(kUnitFrameNames, frame); }
+VFSIM_ENUM_NAMES(UnitFrame, kUnitFrameNames,
+    {UnitFrame::kBase, "base"}, {UnitFrame::kTarget, "target"}, {UnitFrame::kTcp, "tcp"})
 
 }  // namespace vfsim

@@ -35,13 +35,10 @@ enum class ErrorAngle { kFull, kHalf };
 // (controller/deviation_error.h). Both equal with no angular unit.
 enum class OrientationError { kNearest, kProjected };
 
-inline constexpr EnumName<UnitKind> kUnitKindNames[] = {{UnitKind::kLinear, "linear"}, {UnitKind::kAngular, "angular"}};
-inline constexpr EnumName<ErrorAngle> kErrorAngleNames[] = {{ErrorAngle::kFull, "full"}, {ErrorAngle::kHalf, "half"}};
-inline const char* ToString(UnitKind kind) { return NameIn(kUnitKindNames, kind); }
-inline constexpr EnumName<OrientationError> kOrientationErrorNames[] = {{OrientationError::kNearest, "nearest"},
-                                                                       {OrientationError::kProjected, "projected"}};
-inline const char* ToString(ErrorAngle angle) { return NameIn(kErrorAngleNames, angle); }
-inline const char* ToString(OrientationError e) { return NameIn(kOrientationErrorNames, e); }
+VFSIM_ENUM_NAMES(UnitKind, kUnitKindNames, {UnitKind::kLinear, "linear"}, {UnitKind::kAngular, "angular"})
+VFSIM_ENUM_NAMES(ErrorAngle, kErrorAngleNames, {ErrorAngle::kFull, "full"}, {ErrorAngle::kHalf, "half"})
+VFSIM_ENUM_NAMES(OrientationError, kOrientationErrorNames,
+    {OrientationError::kNearest, "nearest"}, {OrientationError::kProjected, "projected"})
 
 // One virtual unit (Sec. 3): a linear unit l allows translation along its
 // direction, an angular unit a allows rotation about its axis.

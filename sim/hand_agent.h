@@ -26,12 +26,9 @@
 namespace vfsim {
 
 enum class HandMotion { kHold, kStroke, kRotate, kPush, kRelease };
-inline constexpr EnumName<HandMotion> kHandMotionNames[] = {{HandMotion::kHold, "hold"},
-                                                            {HandMotion::kStroke, "stroke"},
-                                                            {HandMotion::kRotate, "rotate"},
-                                                            {HandMotion::kPush, "push"},
-                                                            {HandMotion::kRelease, "release"}};
-inline const char* ToString(HandMotion motion) { return NameIn(kHandMotionNames, motion); }
+VFSIM_ENUM_NAMES(HandMotion, kHandMotionNames,
+    {HandMotion::kHold, "hold"}, {HandMotion::kStroke, "stroke"}, {HandMotion::kRotate, "rotate"},
+    {HandMotion::kPush, "push"}, {HandMotion::kRelease, "release"})
 
 struct HandSegment {
   HandMotion motion = HandMotion::kHold;

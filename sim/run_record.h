@@ -47,17 +47,13 @@ class TickSink {
 enum class RunStatus { kCompleted, kFault, kInterrupted };
 enum class FaultKind { kNone, kNonFiniteSensor, kSensorOverload, kSimulationUnstable, kController,
                        kFixtureViolation, kFixtureDegenerate };
-inline constexpr EnumName<RunStatus> kRunStatusNames[] = {
-    {RunStatus::kCompleted, "completed"}, {RunStatus::kFault, "fault"}, {RunStatus::kInterrupted, "interrupted"}};
-inline constexpr EnumName<FaultKind> kFaultKindNames[] = {{FaultKind::kNone, "none"},
-                                                          {FaultKind::kNonFiniteSensor, "non_finite_sensor"},
-                                                          {FaultKind::kSensorOverload, "sensor_overload"},
-                                                          {FaultKind::kSimulationUnstable, "simulation_unstable"},
-                                                          {FaultKind::kController, "law_fault"},
-                                                          {FaultKind::kFixtureViolation, "fixture_violation"},
-                                                          {FaultKind::kFixtureDegenerate, "fixture_degenerate"}};
-inline const char* ToString(RunStatus status) { return NameIn(kRunStatusNames, status); }
-inline const char* ToString(FaultKind fault) { return NameIn(kFaultKindNames, fault); }
+VFSIM_ENUM_NAMES(RunStatus, kRunStatusNames,
+    {RunStatus::kCompleted, "completed"}, {RunStatus::kFault, "fault"}, {RunStatus::kInterrupted, "interrupted"})
+VFSIM_ENUM_NAMES(FaultKind, kFaultKindNames,
+    {FaultKind::kNone, "none"}, {FaultKind::kNonFiniteSensor, "non_finite_sensor"},
+    {FaultKind::kSensorOverload, "sensor_overload"}, {FaultKind::kSimulationUnstable, "simulation_unstable"},
+    {FaultKind::kController, "law_fault"}, {FaultKind::kFixtureViolation, "fixture_violation"},
+    {FaultKind::kFixtureDegenerate, "fixture_degenerate"})
 
 struct RunResult {
   RunStatus status = RunStatus::kCompleted;

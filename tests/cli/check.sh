@@ -12,3 +12,11 @@ check() {
   local what=$1; shift
   if "$@"; then echo "ok   $what"; passes=$((passes + 1)); else echo "FAIL $what"; fails=$((fails + 1)); fi
 }
+
+# short_scenario DURATION_S AMPLITUDE_MM: writes $short ($work/short.yaml), a
+# short autonomous run of one stroke along the default fixture.
+short_scenario() {
+  short="$work/short.yaml"
+  printf 'duration_s: %s\ncontrol: {mode: autonomous}\nhand:\n  script:\n    - stroke: {amplitude_mm: %s, speed_mps: 0.04}\n' \
+    "$1" "$2" > "$short"
+}

@@ -3,14 +3,7 @@
 # input, faults and Ctrl-C keep every row, same seed gives the same bytes.
 # Usage: cli_test.sh BUILD/vfsim SOURCE_DIR
 source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
-short="$work/short.yaml"
-cat > "$short" <<'YAML'
-duration_s: 1.5
-control: {mode: autonomous}
-hand:
-  script:
-    - stroke: {amplitude_mm: 40, speed_mps: 0.04}
-YAML
+short_scenario 1.5 40
 
 # Bad input: exit 2, a file:line message, no output folder.
 printf 'duration_s: 1\ncontrol: {mode: sideways}\n' > "$work/bad.yaml"

@@ -4,14 +4,7 @@
 # ffmpeg a clear message and exit 1, and pictures that do not change the run.
 # Usage: render_test.sh BUILD/vfsim SOURCE_DIR
 source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
-short="$work/short.yaml"
-cat > "$short" <<'YAML'
-duration_s: 2
-control: {mode: autonomous}
-hand:
-  script:
-    - stroke: {amplitude_mm: 40, speed_mps: 0.04}
-YAML
+short_scenario 2 40
 frames() { ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$1"; }
 size() { ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0:s=x "$1"; }
 

@@ -5,14 +5,7 @@
 # the provenance of every result. Also the command line's small frictions.
 # Usage: sweep_test.sh BUILD/vfsim SOURCE_DIR
 source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
-short="$work/short.yaml"
-cat > "$short" <<'YAML'
-duration_s: 0.5
-control: {mode: autonomous}
-hand:
-  script:
-    - stroke: {amplitude_mm: 20, speed_mps: 0.04}
-YAML
+short_scenario 0.5 20
 rows() { grep -v '^#' "$1" | tail -n +2; }  # sweep.csv without its provenance line and header
 col() { grep -v '^#' "$1" | tail -n +2 | cut -d, -f"$2" | tr -d '"' | tr '\n' ' '; }
 

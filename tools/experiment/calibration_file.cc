@@ -410,12 +410,7 @@ double TargetMetric(const RunMetrics& m, const std::string& metric) {
 }
 
 FieldDoc CalibrationSchema() {
-  FieldDoc root;
-  root.kind = FieldDoc::Kind::kMap;
-  DocArchive a(&root);
-  Calibration c;
-  DeclareCalibration(&a, &c, nullptr);
-  return root;
+  return DocumentOf<Calibration>([](Archive* a, Calibration* c) { DeclareCalibration(a, c, nullptr); });
 }
 
 Calibration LoadCalibration(const std::string& file) {

@@ -140,24 +140,18 @@ void PlotFigures(const std::string& results_dir, const std::string& fig_dir, std
     figure("fig7_translational_orientation.png",
            "Fig. 7  TCP orientation error vs time, translational VF", panels);
   }
-  {
+  // |e_Vp| and |e_Vr| of the laws from `first` on (Figs. 8 and 11).
+  const auto error_figure = [&](const auto& runs, int first, const char* file, const char* title) {
     std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
     for (Panel& p : panels) p.from_zero = true;
-    for (int l = 1; l < 3; ++l) {
-      panels[0].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_pos_mm"), l));
-      panels[1].series.push_back(Make(kLaws[l], tr[kLaws[l]].at("t"), tr[kLaws[l]].at("err_ori_deg"), l));
+    for (int l = first; l < 3; ++l) {
+      panels[0].series.push_back(Make(kLaws[l], runs.at(kLaws[l]).at("t"), runs.at(kLaws[l]).at("err_pos_mm"), l));
+      panels[1].series.push_back(Make(kLaws[l], runs.at(kLaws[l]).at("t"), runs.at(kLaws[l]).at("err_ori_deg"), l));
     }
-    figure("fig8_translational_error.png", "Fig. 8  Deviation error, manual vs autonomous compensation", panels);
-  }
-  {
-    std::vector<Panel> panels{{"position", "", "|e_Vp| (mm)", {}}, {"orientation", "time (s)", "|e_Vr| (deg)", {}}};
-    for (Panel& p : panels) p.from_zero = true;
-    for (int l = 0; l < 3; ++l) {
-      panels[0].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_pos_mm"), l));
-      panels[1].series.push_back(Make(kLaws[l], pv[kLaws[l]].at("t"), pv[kLaws[l]].at("err_ori_deg"), l));
-    }
-    figure("fig11_pivot_error.png", "Fig. 11  Deviation error during the 360 deg pivot", panels);
-  }
+    figure(file, title, panels);
+  };
+  error_figure(tr, 1, "fig8_translational_error.png", "Fig. 8  Deviation error, manual vs autonomous compensation");
+  error_figure(pv, 0, "fig11_pivot_error.png", "Fig. 11  Deviation error during the 360 deg pivot");
   PivotPath(&r, d.get(), {pv["none"], pv["manual"], pv["autonomous"]}, fig_dir + "/fig10_pivot_path.png");
   files->figures.emplace_back("Fig. 10  Tool-tip path about the pivot (3-D)", "figures/fig10_pivot_path.png");
   log << "  figures/fig10_pivot_path.png\n";

@@ -89,8 +89,7 @@ Ledger ReadLedger(const std::string& path) {
   OwnFile file(path, "ledger", FileKind::kLedger);
   Ledger l;
   l.path = path;
-  ScenarioReader& r = file.reader;
-  r.Skip("kind");
+  ScenarioReader& r = file.reader;  // OwnFile has taken `kind:`
   std::set<std::string> seen;
   for (ScenarioReader& e : r.List("values")) {
     // Every key read before any is required, so that a misspelled key is

@@ -88,8 +88,7 @@ PosteriorStudy ReadPosteriorStudy(const std::string& path) {
   OwnFile file(path, "posterior study", FileKind::kPosterior);
   PosteriorStudy s;
   s.path = path;
-  ScenarioReader& r = file.reader;
-  r.Skip("kind");
+  ScenarioReader& r = file.reader;  // OwnFile has taken `kind:`
   s.draws = static_cast<int>(r.Integer("draws", 256, 16, 100000));
   s.seed = static_cast<std::uint64_t>(r.Integer("seed", 1, 0, 1L << 53));
   {

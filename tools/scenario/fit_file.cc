@@ -268,24 +268,15 @@ void DeclareFit(Archive* a, FitFile* fit, const ReadContext* ctx) {
 }  // namespace
 
 FitFile ReadFit(const std::string& path) {
-  const YAML::Node root = ReadYamlFile(path, "fit file");
-  RequireKind(root, path, FileKind::kFit);
-  const Layer layer{root, path};
-  FitFile fit;
-  ReadArchive a(ScenarioReader({layer}, "", YAML::Node(YAML::NodeType::Map)));
-  const ReadContext ctx{root, layer};
-  DeclareFit(&a, &fit, &ctx);
-  a.Finish();
-  return fit;
+  return ReadThrough<FitFile>(path, "fit file", FileKind::kFit,
+                              [](Archive* a, FitFile* fit, const YAML::Node& root, const Layer& layer) {
+                                const ReadContext ctx{root, layer};
+                                DeclareFit(a, fit, &ctx);
+                              });
 }
 
 FieldDoc FitSchema() {
-  FieldDoc root;
-  root.kind = FieldDoc::Kind::kMap;
-  DocArchive a(&root);
-  FitFile fit;
-  DeclareFit(&a, &fit, nullptr);
-  return root;
+  return DocumentOf<FitFile>([](Archive* a, FitFile* fit) { DeclareFit(a, fit, nullptr); });
 }
 
 }  // namespace vfsim

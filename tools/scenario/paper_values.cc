@@ -101,25 +101,16 @@ std::optional<double> PaperValues::Value(const std::string& dotted) const {
 }
 
 PaperValues ReadPaperValues(const std::string& path) {
-  const YAML::Node root = ReadYamlFile(path, "paper values file");
-  RequireKind(root, path, FileKind::kPaperValues);
-  const Layer layer{root, path};
-  PaperValues p;
-  p.path = path;
-  ReadArchive a(ScenarioReader({layer}, "", YAML::Node(YAML::NodeType::Map)));
-  const ReadContext ctx{root, layer};
-  DeclarePaperValues(&a, &p, &ctx);
-  a.Finish();
-  return p;
+  return ReadThrough<PaperValues>(path, "paper values file", FileKind::kPaperValues,
+                                  [&](Archive* a, PaperValues* p, const YAML::Node& root, const Layer& layer) {
+                                    p->path = path;
+                                    const ReadContext ctx{root, layer};
+                                    DeclarePaperValues(a, p, &ctx);
+                                  });
 }
 
 FieldDoc PaperValuesSchema() {
-  FieldDoc root;
-  root.kind = FieldDoc::Kind::kMap;
-  DocArchive a(&root);
-  PaperValues p;
-  DeclarePaperValues(&a, &p, nullptr);
-  return root;
+  return DocumentOf<PaperValues>([](Archive* a, PaperValues* p) { DeclarePaperValues(a, p, nullptr); });
 }
 
 std::string PaperValuesPath() { return SourceDir() + "/scenarios/paper/paper_values.yaml"; }

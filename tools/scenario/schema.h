@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tools/scenario/archive.h"
+#include "tools/scenario/file_kind.h"
 #include "tools/scenario/scenario_reader.h"
 
 namespace vfsim {
@@ -122,6 +123,33 @@ class DocArchive final : public Archive {
   FieldDoc* node_;
   std::string required_next_;  // Required said of a field not yet declared
 };
+
+// A file format's documentation from its declaration: `declare(archive, T*)`
+// run over a scratch T by a DocArchive.
+template <typename T, typename Declare>
+FieldDoc DocumentOf(Declare declare) {
+  FieldDoc root;
+  root.kind = FieldDoc::Kind::kMap;
+  DocArchive a(&root);
+  T scratch;
+  declare(&a, &scratch);
+  return root;
+}
+
+// One of vfsim's own files read through its declaration: the file read and
+// checked (ReadYamlFile, `what` naming it), its `kind:` required, then
+// `declare(archive, T*, root, layer)` and every key left unread refused.
+template <typename T, typename Declare>
+T ReadThrough(const std::string& path, const char* what, FileKind kind, Declare declare) {
+  const YAML::Node root = ReadYamlFile(path, what);
+  RequireKind(root, path, kind);
+  const Layer layer{root, path};
+  T out;
+  ReadArchive a(ScenarioReader({layer}, "", YAML::Node(YAML::NodeType::Map)));
+  declare(&a, &out, root, layer);
+  a.Finish();
+  return out;
+}
 
 // The generated documentation: the field table of scenarios/README.md.
 std::string SchemaMarkdown(const FieldDoc& root);
