@@ -4,6 +4,10 @@
 // 'fault'.
 #include <gtest/gtest.h>
 
+#include "tests/source_tree.h"
+
+#include "tools/scenario/schema.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -223,12 +227,77 @@ TEST(Summary, ASummaryVfsimDidNotWriteIsRefusedNamingTheFile) {
     ParseSummary(unknown, "a.json");
     ADD_FAILURE() << "an unknown status was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("a.json: status \"finished\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a.json:1: status: 'finished' is not one of the choices (allowed: completed"),
+              std::string::npos)
+        << e.what();
+  }
+  // Read through its declaration: a key it lacks is refused with its line, as in a scenario.
+  std::string extra = o.summary.dump(2);
+  extra.replace(0, 1, "{\n  \"surprise\": 1,");
+  try {
+    ParseSummary(extra, "c.json");
+    ADD_FAILURE() << "an unknown key was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("c.json:2: surprise: unknown key"), std::string::npos) << e.what();
+  }
+  std::string nested = o.summary.dump(2);
+  nested.replace(nested.find("\"err_pos_first_mm\""), 18, "\"err_pos_frist_mm\"");
+  try {
+    ParseSummary(nested, "d.json");
+    ADD_FAILURE() << "a misspelt nested key was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("metrics.err_pos_frist_mm: unknown key"), std::string::npos) << e.what();
   }
   std::string missing = text;
   missing.replace(missing.find("\"metrics\""), 9, "\"metricz\"");
   EXPECT_THROW(ParseSummary(missing, "b.json"), InputError);
   EXPECT_THROW(ReadSummary(::testing::TempDir() + "/no such folder/summary.json"), InputError);
+}
+
+// What SummaryJson writes is what summary.json's declaration has: every key
+// of every committed result's summary, and of runs that write its optional
+// parts (a fault with its stop, boundaries, a moving target), is declared
+// (lists through their element; a value the declaration gives as a shape is
+// a leaf).
+void ExpectDeclared(const nlohmann::json& j, const FieldDoc& doc, const std::string& path, const std::string& file) {
+  if (doc.kind == FieldDoc::Kind::kExternal || !j.is_object()) return;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const FieldDoc* f = nullptr;
+    for (const FieldDoc& c : doc.children)
+      if (c.key == it.key()) f = &c;
+    ASSERT_NE(f, nullptr) << file << " has " << path + it.key() << ", which summary.json's declaration lacks";
+    if (f->kind == FieldDoc::Kind::kList) {
+      for (const nlohmann::json& e : it.value()) ExpectDeclared(e, f->children[0], path + it.key() + "[i].", file);
+    } else {
+      ExpectDeclared(it.value(), *f, path + it.key() + ".", file);
+    }
+  }
+}
+
+TEST(Summary, WhatTheWriterWritesIsDeclaredAndReadsBack) {
+  const FieldDoc doc = SummarySchema();
+  int read = 0;
+  for (const auto& e : fs::recursive_directory_iterator(vfsim::testing::SourceTree() + "/results")) {
+    if (e.path().filename() != "summary.json") continue;
+    std::ifstream in(e.path());
+    ExpectDeclared(nlohmann::json::parse(in), doc, "", e.path().string());
+    EXPECT_NO_THROW(ReadSummary(e.path().string())) << e.path();
+    ++read;
+  }
+  EXPECT_GT(read, 90) << "the committed results' summaries were not found";
+  const Outcome fault = RunFault("declared_fault", std::string(kShort) + "faults: {sensor_nan_at_s: 1.2}\n");
+  ASSERT_TRUE(fault.summary["fault"].contains("stop"));
+  ExpectDeclared(fault.summary, doc, "", "a fault's summary");
+  for (const char* example : {"boundary.yaml", "moving_pivot.yaml"}) {
+    const std::string dir = ::testing::TempDir() + "/vfsim_declared_" + example;
+    fs::remove_all(dir);
+    const Scenario s = LoadScenario(vfsim::testing::SourceTree() + "/scenarios/examples/" + example, "", {"duration_s=1"});
+    const auto robot = LoadRobot(s);
+    RunScenario(s, *robot, dir, nullptr);
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+    ExpectDeclared(j, doc, "", example);
+    EXPECT_NO_THROW(ReadSummary(dir + "/summary.json")) << example;
+  }
 }
 
 // Compensation keeps priority under the limits. A remote centre (three

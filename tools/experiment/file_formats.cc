@@ -2,6 +2,7 @@
 #include "tools/experiment/file_formats.h"
 
 #include "tools/experiment/calibration_file.h"
+#include "tools/experiment/summary.h"
 #include "tools/scenario/fit_file.h"
 #include "tools/scenario/paper_values.h"
 #include "tools/scenario/scenario_schema.h"
@@ -9,7 +10,7 @@
 namespace vfsim {
 
 const std::vector<std::string>& SchemaKinds() {
-  static const std::vector<std::string> kinds = {"scenario", "calibration", "fit", "paper_values"};
+  static const std::vector<std::string> kinds = {"scenario", "calibration", "fit", "paper_values", "summary"};
   return kinds;
 }
 
@@ -18,6 +19,7 @@ FieldDoc FormatSchema(const std::string& kind) {
   if (kind == "calibration") return CalibrationSchema();
   if (kind == "fit") return FitSchema();
   if (kind == "paper_values") return PaperValuesSchema();
+  if (kind == "summary") return SummarySchema();
   std::string allowed;
   for (const std::string& k : SchemaKinds()) allowed += (allowed.empty() ? "" : ", ") + k;
   throw InputError("--kind " + kind + ": no such format (allowed: " + allowed + ")");

@@ -4,6 +4,7 @@
 #include "controller/units.h"
 
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 
 #include "tools/scenario/build_info.h"
 #include "tools/scenario/scenario_reader.h"
+#include "tools/scenario/schema.h"
 #include "tools/scenario/text_file.h"
 
 namespace vfsim {
@@ -264,31 +266,271 @@ long SummaryDigest::flag(const std::string& key) const {
   throw std::out_of_range("no run flag " + key);
 }
 
-SummaryDigest ParseSummary(const std::string& text, const std::string& name) {
-  using nlohmann::ordered_json;
-  SummaryDigest d;
-  try {
-    const ordered_json j = ordered_json::parse(text);
-    const std::string status = j.at("status").get<std::string>();
-    const std::optional<RunStatus> known = ValueIn(kRunStatusNames, status.c_str());
-    if (!known) throw InputError(name + ": status \"" + status + "\" is not one vfsim writes");
-    d.status = *known;
-    if (j.contains("law_plugin")) d.code = "plugin sha256 " + j.at("law_plugin").at("sha256").get<std::string>();
-    if (j.contains("law_code_sha256"))
-      d.code = j.value("law_from", std::string("code")) + " " +
-               (j.at("law_code_sha256") == "unhashed" ? "unhashed" : "sha256 " + j.at("law_code_sha256").get<std::string>());
-    const ordered_json& flags = j.at("flags");
-    for (std::size_t i = 0; i < RunFlags().size(); ++i) d.flags[i] = flags.at(RunFlags()[i].key).get<long>();
-    const ordered_json& m = j.at("metrics");
-    d.mean_pos_mm = m.at("err_pos_mm").at("mean").get<double>();
-    d.max_pos_mm = m.at("err_pos_mm").at("max").get<double>();
-    d.mean_ori_deg = m.at("err_ori_deg").at("mean").get<double>();
-    d.max_ori_deg = m.at("err_ori_deg").at("max").get<double>();
-    d.t_half_pos_s = m.at("t_half_pos_s").get<double>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(name + ": not a summary.json vfsim wrote (" + e.what() + ")");
+namespace {
+
+constexpr double kAnyNumber = std::numeric_limits<double>::infinity();
+constexpr long kMaxCount = 1L << 53;
+
+// summary.json's fields, declared once: ParseSummary reads through them (the
+// digest's own fields checked and kept, every other one known by name, any
+// key the declaration lacks refused with file:line) and `vfsim schema --kind
+// summary` documents them. SummaryJson writes them; a test walks what it
+// writes against this declaration. A leaf the digest does not keep is
+// documented with its type and unit and read as present (its value is the
+// writer's: null where a number is not finite).
+struct Summary {
+  Archive* a;
+  SummaryDigest* d;
+
+  void Num(const char* key, const char* unit, const char* doc) const {
+    if (a->reading()) return a->External(key, doc, "");
+    double v = 0;
+    a->Number(key, &v, -kAnyNumber, kAnyNumber, unit, doc);
+    a->Required(key, "");  // documentation: always written
   }
+  // A number written only for some runs (the paper's law's gains).
+  void SomeNum(const char* key, const char* unit, const char* doc) const {
+    if (a->reading()) return a->External(key, doc, "");
+    double v = 0;
+    a->Number(key, &v, -kAnyNumber, kAnyNumber, unit, doc);
+  }
+  void Count(const char* key, const char* doc) const {
+    if (a->reading()) return a->External(key, doc, "");
+    long v = 0;
+    a->Integer(key, &v, -1, kMaxCount, "", doc);
+    a->Required(key, "");  // documentation: always written
+  }
+  void Flag(const char* key, const char* doc) const {
+    if (a->reading()) return a->External(key, doc, "");
+    bool v = false;
+    a->Bool(key, &v, doc);
+    a->Required(key, "");  // documentation: always written
+  }
+  void Str(const char* key, const char* doc) const {
+    if (a->reading()) return a->External(key, doc, "");
+    std::string v;
+    a->Text(key, &v, doc);
+    a->Required(key, "");  // documentation: always written
+  }
+  // A value that may be null, or is a list: documented by its JSON shape.
+  void Shape(const char* key, const char* doc, const char* shape) const { a->External(key, doc, shape); }
+  template <typename Body>
+  void Map(const char* key, const char* doc, Body body) const {
+    a->Child(key, doc, [&](Archive* c) { body(Summary{c, d}); });
+  }
+  template <typename Body>
+  void Optional(const char* key, const char* doc, const char* when, Body body) const {
+    a->OptionalChild(key, doc, when, [&](Archive* c) { body(Summary{c, d}); });
+  }
+  void Event(const char* key, const char* doc) const {
+    Map(key, doc, [](const Summary& e) {
+      e.Count("ticks", "how many ticks");
+      e.Num("first_t_s", "s", "the first, run time (-1: never)");
+    });
+  }
+  // Mean and max of an error, kept in the digest when `mean`/`max` are given.
+  void Error(const char* key, const char* unit, const char* doc, double* mean, double* max) const {
+    Map(key, doc, [&](const Summary& e) {
+      if (mean) {
+        e.a->Number("mean", mean, -kAnyNumber, kAnyNumber, unit, "over the run's ticks, Eq. (19)");
+        e.a->Required("mean", "a number");
+        e.a->Number("max", max, -kAnyNumber, kAnyNumber, unit, "the largest at a tick");
+        e.a->Required("max", "a number");
+      } else {
+        e.Num("mean", unit, "over the run's ticks, Eq. (19)");
+        e.Num("max", unit, "the largest at a tick");
+      }
+    });
+  }
+};
+
+void DeclareSummary(const Summary& s) {
+  Archive* a = s.a;
+  SummaryDigest* d = s.d;
+  s.Str("vfsim_version", "the vfsim that wrote it");
+  s.Map("provenance", "the code and the files that made the run", [](const Summary& p) {
+    p.Str("git_commit", "the commit vfsim was built from (-dirty: with changes)");
+    p.Str("scenario_sha256", "the scenario file's SHA-256");
+    p.Shape("model", "the model file's name (null: none)", R"({"type": ["string", "null"]})");
+    p.Str("model_sha256", "its SHA-256");
+    p.Shape("tool", "the tool file's name (null: none)", R"({"type": ["string", "null"]})");
+    p.Shape("tool_sha256", "its SHA-256 (null: none)", R"({"type": ["string", "null"]})");
+  });
+  s.Str("scenario", "the scenario's name");
+  s.Count("seed", "the run's seed");
+  std::string status = ToString(d->status);
+  std::vector<std::string> statuses;
+  for (const EnumName<RunStatus>& e : kRunStatusNames) statuses.push_back(e.name);
+  a->Choice("status", &status, statuses, "how the run ended");
+  a->Required("status", "completed, fault or interrupted");
+  if (a->reading()) d->status = *ValueIn(kRunStatusNames, status.c_str());
+  a->Child("flags", "what keeps a completed run from being clean, each a count (details under `safety`)", [&](Archive* f) {
+    for (std::size_t i = 0; i < RunFlags().size(); ++i) {
+      f->Integer(RunFlags()[i].key, &d->flags[i], 0, kMaxCount, "", RunFlags()[i].words);
+      f->Required(RunFlags()[i].key, "a whole number");
+    }
+  });
+  s.Shape("fault", "null, or what stopped the run: {kind, detail, t_s, stop: {hold_s, max_joint_speed_radps, "
+                   "final_joint_speed_radps}}",
+          R"({"type": ["object", "null"]})");
+  s.Flag("interrupted", "Ctrl-C or SIGTERM ended it");
+  s.Num("duration_s", "s", "the scenario's duration");
+  s.Count("command_delay_steps", "physics steps between a command and the servo");
+  s.Num("sim_time_s", "s", "the run time simulated");
+  s.Count("ticks", "controller ticks");
+  s.Count("steps", "physics steps of the run proper");
+  s.Map("metrics", "Eq. (19) over the run, as in Tables I-II", [&](const Summary& m) {
+    m.Error("err_pos_mm", "mm", "|e_Vp|", &d->mean_pos_mm, &d->max_pos_mm);
+    m.Error("err_ori_deg", "deg", "|e_Vr|", &d->mean_ori_deg, &d->max_ori_deg);
+    m.Num("err_pos_first_mm", "mm", "|e_Vp| at the first tick");
+    m.Num("err_pos_last_mm", "mm", "at the last");
+    m.a->Number("t_half_pos_s", &d->t_half_pos_s, -kAnyNumber, kAnyNumber, "s",
+                "when |e_Vp| first fell to half the first (-1: never)");
+    m.a->Required("t_half_pos_s", "a number");
+    m.Num("hand_force_max_N", "N", "the largest force the hand put on the handle");
+    m.Num("hand_torque_max_Nm", "N m", "the largest torque");
+    m.Num("tcp_travel_max_mm", "mm", "the farthest the TCP got from its first tick");
+    m.Num("hand_script_s", "s", "how far the hand's script's clock got (-1: no hand)");
+    m.Num("hand_script_length_s", "s", "the script's length (-1: no hand)");
+  });
+  s.Map("safety", "what held the arm back; none of it stopped the run", [](const Summary& f) {
+    f.Event("twist_limited", "the controller's twist limits scaled the command");
+    f.Event("joint_speed_limited", "a joint's speed limit scaled it");
+    f.Count("limited_ticks", "either of the two");
+    f.Event("joint_limit", "a joint approaching a position limit scaled it");
+    f.Shape("joint_limit_first_joint", "which joint, the first time (null: none)", R"({"type": ["string", "null"]})");
+    f.Event("near_singular", "the Jacobian's sigma_min below the DLS threshold");
+    f.Num("min_jacobian_sigma", "", "the smallest sigma_min seen");
+    f.Map("fixture_violation", "|e_Vp| or |e_Vr| beyond the fixture's bound", [](const Summary& v) {
+      v.Count("ticks", "how many ticks");
+      v.Num("first_t_s", "s", "the first (-1: never)");
+      v.Num("peak_pos_mm", "mm", "the largest |e_Vp| while beyond it");
+      v.Num("peak_ori_deg", "deg", "the largest |e_Vr| while beyond it");
+      v.Num("bound_pos_mm", "mm", "the bound (fixture.bound)");
+      v.Num("bound_ori_deg", "deg", "the bound");
+    });
+    f.Map("ringing", "the commanded twist above the hand's band (loop.ring)", [](const Summary& r) {
+      r.Flag("rings", "the loop rang");
+      r.Num("hf_rms_linear_mps", "m/s", "the high-passed linear command's rms, worst window");
+      r.Num("hf_rms_angular_radps", "rad/s", "the angular one's");
+      r.Num("frequency_hz", "Hz", "where it rang");
+      r.Count("windows", "windows measured");
+      r.Count("ringing_windows", "windows above the limits");
+      r.Map("chatter", "the command reversing tick by tick", [](const Summary& c) {
+        c.Count("windows", "windows that chattered");
+        c.Num("worst_t_s", "s", "the worst's run time");
+        c.Str("worst_block", "linear or angular");
+        c.Num("worst_frequency_hz", "Hz", "its frequency");
+        c.Num("worst_hf_rms", "m/s or rad/s", "its high-passed rms");
+        c.Num("worst_command_rms", "m/s or rad/s", "the command's rms there");
+        c.Num("share", "", "the share of the command above which a window chatters");
+      });
+      r.Num("cutoff_hz", "Hz", "the high-pass");
+      r.Num("limit_linear_mps", "m/s", "the linear limit");
+      r.Num("limit_angular_radps", "rad/s", "the angular limit");
+      r.Num("window_s", "s", "the window");
+    });
+    f.Num("target_jump_t_s", "s", "an injected target jump (-1: none)");
+    f.Num("max_tcp_speed_mps", "m/s", "the largest measured TCP speed");
+    f.Num("max_tcp_angular_speed_radps", "rad/s", "the largest angular one");
+    f.Map("law_error", "the law's own error against the simulator's measurement", [](const Summary& l) {
+      l.Count("reported_ticks", "ticks the law reported one");
+      l.Count("mismatch_ticks", "ticks beyond the tolerance");
+      l.Num("first_mismatch_t_s", "s", "the first (-1: never)");
+      l.Num("max_gap_pos_mm", "mm", "the largest gap");
+      l.Num("max_gap_ori_deg", "deg", "the largest angular gap");
+      l.Num("tolerance_pos_mm", "mm", "the tolerance");
+      l.Num("tolerance_ori_deg", "deg", "the tolerance");
+    });
+    f.Event("safety_net_limited", "the safety net limited the law's twist");
+    f.a->List("boundaries", "per boundary of the fixture, in order", [&](Archive* e, int) {
+      const Summary b{e, f.d};
+      b.Str("shape", "half_space, sphere or cylinder");
+      b.Str("side", "keep_out or keep_in");
+      b.Count("contact_ticks", "ticks at or past it");
+      b.Num("first_contact_t_s", "s", "the first (-1: never)");
+      b.Num("deepest_mm", "mm", "the deepest it was passed");
+      b.Shape("closest_mm", "the closest the TCP came, negative past it (null: never near)",
+              R"({"type": ["number", "null"]})");
+    });
+  });
+  s.Optional("hand_script", "the scripted hand's clock", "absent without a hand", [](const Summary& h) {
+    h.Num("progress_s", "s", "how far its clock got");
+    h.Num("length_s", "s", "the script's length");
+    h.Flag("finished", "the script ran to its end");
+    h.Flag("stalled", "its clock waited more than 0.1 s in all (the fixture holding the tool)");
+    h.Flag("duration_shorter_than_script", "the run was shorter than the script");
+  });
+  s.Optional("hand_input", "an input from outside the loop, and its caps", "absent for the scripted hand",
+             [](const Summary& h) {
+               h.Str("source", "replay (a recording) or input (a live device)");
+               h.Count("recorded_steps", "the recording's steps (-1: live)");
+               h.Map("capped", "steps whose wrench was cut to the effort caps", [](const Summary& c) {
+                 c.Count("steps", "how many");
+                 c.Num("first_t_s", "s", "the first (-1: never)");
+               });
+               h.Num("max_force_N", "N", "the force cap");
+               h.Num("max_torque_Nm", "N m", "the torque cap");
+             });
+  s.Map("fixture", "", [](const Summary& f) {
+    f.Shape("D_base", "D (Eq. 2) in the base frame at t = 0, the TCP on its start pose: 6 rows",
+            R"({"type": "array", "items": {"type": "array", "items": {"type": "number"}}})");
+  });
+  s.Map("gains", "the scenario's admittance, and the paper's law's compensation gains", [](const Summary& g) {
+    g.Shape("c_U", "Eq. 6-7's c_U, 6 values (linear first)", R"({"type": "array", "items": {"type": "number"}})");
+    g.Shape("c_V", "c_V, 6 values", R"({"type": "array", "items": {"type": "number"}})");
+    g.SomeNum("k_d", "", "Eq. 15's k_d (the paper's law only; absent for another)");
+    g.SomeNum("k_V", "1/s", "Eq. 18's k_V (the paper's law only; absent for another)");
+  });
+  s.Shape("mode", "the paper's law's mode (null: another law; its mode per tick is ticks.csv's)",
+          R"({"type": ["string", "null"]})");
+  s.Str("law", "control.law");
+  std::string law_from;
+  a->Text("law_from", &law_from, "where a law given in code came from (python)", "absent for a scenario's law");
+  std::string plugin_sha;
+  a->OptionalChild("law_plugin", "the plugin the law came from", "absent without one", [&](Archive* p) {
+    const Summary q{p, d};
+    q.Str("path", "its path");
+    p->Text("sha256", &plugin_sha, "its SHA-256", "(required)");
+    p->Required("sha256", "text");
+    q.Str("built_for", "the vfsim version it was built for");
+  });
+  std::string code_sha;
+  a->Text("law_code_sha256", &code_sha, "the law's code's SHA-256, or unhashed (a law given in code)",
+          "absent for a scenario's law");
+  if (a->reading()) {
+    if (!plugin_sha.empty()) d->code = "plugin sha256 " + plugin_sha;
+    if (a->Has("law_code_sha256"))
+      d->code = (law_from.empty() ? std::string("code") : law_from) + " " +
+                (code_sha == "unhashed" ? std::string("unhashed") : "sha256 " + code_sha);
+  }
+  s.Optional("tracking", "Eq. (19) against where a moving target was, not where the navigation said",
+             "absent for a target at rest", [](const Summary& k) {
+               k.Error("err_pos_mm", "mm", "|e_Vp| against the true target", nullptr, nullptr);
+               k.Error("err_ori_deg", "deg", "|e_Vr| against it", nullptr, nullptr);
+               k.Num("amplitude_mm", "mm", "the motion's amplitude");
+               k.Num("period_s", "s", "its period");
+               k.Num("nav_rate_hz", "Hz", "the navigation's rate (0: the true pose every tick)");
+               k.Num("nav_latency_s", "s", "its latency");
+               k.Num("nav_noise_mm", "mm", "its noise per axis");
+               k.Count("track_rows", "a recorded track's rows (0: none)");
+             });
+}
+
+}  // namespace
+
+SummaryDigest ParseSummary(const std::string& text, const std::string& name) {
+  SummaryDigest d;
+  const Layer layer{LoadYaml(text, name, /*with_lines=*/true), name};  // JSON is YAML: lines for the messages
+  if (!layer.node.IsMap()) throw InputError(name + ": not a summary.json vfsim wrote (allowed: a JSON object)");
+  ReadArchive a(ScenarioReader({layer}, "", YAML::Node(YAML::NodeType::Map)));
+  DeclareSummary(Summary{&a, &d});
+  a.Finish();
   return d;
+}
+
+FieldDoc SummarySchema() {
+  return DocumentOf<SummaryDigest>([](Archive* a, SummaryDigest* d) { DeclareSummary(Summary{a, d}); });
 }
 
 SummaryDigest ReadSummary(const std::string& path) {

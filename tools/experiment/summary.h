@@ -55,7 +55,13 @@ struct SummaryDigest {
 // InputError naming the file if it cannot be read or is not a summary vfsim
 // wrote (a key missing, a status it does not know).
 SummaryDigest ReadSummary(const std::string& path);
-// The same from the text SummaryJson wrote; `name` is the file named in errors.
+// The same from the text SummaryJson wrote; `name` is the file named in
+// errors (file:line: key: ..., an unknown key refused as in a scenario).
 SummaryDigest ParseSummary(const std::string& text, const std::string& name);
+
+// summary.json's fields, for the documentation (`vfsim schema --kind
+// summary`): the declaration ParseSummary reads through.
+struct FieldDoc;
+FieldDoc SummarySchema();
 
 }  // namespace vfsim
