@@ -27,9 +27,17 @@ del sys.argv[1:3]
 
 
 class Yaml12Loader(yaml.SafeLoader):
-    """YAML 1.2's floats, as vfsim (yaml-cpp) and editors read them: PyYAML's
-    1.1 resolver takes `1e-05` for a string."""
+    """YAML 1.2's floats and booleans, as vfsim (yaml-cpp) and editors read
+    them: PyYAML's 1.1 resolver takes `1e-05` for a string and `no` for false
+    (a fit's `at_bound: no` is the text no)."""
 
+
+# 1.2's booleans are true and false only: drop 1.1's (yes, no, on, off, ...).
+Yaml12Loader.yaml_implicit_resolvers = {
+    first: [(tag, rx) for tag, rx in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+Yaml12Loader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+                                   list("tTfF"))
 
 Yaml12Loader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
@@ -83,6 +91,58 @@ class GeneratedDocs(unittest.TestCase):
             cells = [c.strip() for c in line.strip("|").split(" | ")]
             self.assertEqual(len(cells), 5, line)
             self.assertTrue(cells[4], "no meaning for " + cells[0])
+
+
+OWN_KINDS = ("calibration", "fit", "paper_values", "summary")
+
+
+class OwnFilesJsonSchemas(unittest.TestCase):
+    """vfsim's own files' JSON Schemas (scenarios/<kind>.schema.json), generated
+    from the declarations their readers read through, and every committed file
+    of each kind valid under its schema."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.validators = {}
+        for kind in OWN_KINDS:
+            schema = json.loads((ROOT / "scenarios" / f"{kind}.schema.json").read_text())
+            jsonschema.Draft202012Validator.check_schema(schema)
+            cls.validators[kind] = jsonschema.Draft202012Validator(schema)
+
+    def errors(self, kind, doc):
+        return sorted(e.message for e in self.validators[kind].iter_errors(doc))
+
+    def test_committed_schemas_are_the_generated_ones(self):
+        for kind in OWN_KINDS:
+            self.assertEqual((ROOT / "scenarios" / f"{kind}.schema.json").read_text(),
+                             schema_output("--kind", kind, "--json"),
+                             f"regenerate: vfsim schema --kind {kind} --json > scenarios/{kind}.schema.json")
+
+    def test_every_committed_file_of_each_kind_validates(self):
+        seen = {k: 0 for k in OWN_KINDS}
+        for p in scenario_files():
+            kind = kind_of(p)
+            if kind in self.validators:
+                with self.subTest(file=str(p.relative_to(ROOT))):
+                    self.assertEqual(self.errors(kind, load(p)), [])
+                seen[kind] += 1
+        for p in sorted((ROOT / "results").rglob("summary.json")):
+            with self.subTest(file=str(p.relative_to(ROOT))):
+                self.assertEqual(self.errors("summary", json.loads(p.read_text())), [])
+            seen["summary"] += 1
+        self.assertGreaterEqual(seen["calibration"], 4)
+        self.assertGreaterEqual(seen["fit"], 3)
+        self.assertEqual(seen["paper_values"], 1)
+        self.assertGreater(seen["summary"], 90)
+
+    def test_the_schemas_refuse_what_the_readers_refuse(self):
+        values = load(ROOT / "scenarios" / "paper" / "paper_values.yaml")
+        self.assertNotEqual(self.errors("paper_values", {**values, "table3": {}}), [], "an unknown key")
+        del values["gains"]
+        self.assertNotEqual(self.errors("paper_values", values), [], "a required key missing")
+        summary = json.loads(next((ROOT / "results").rglob("summary.json")).read_text())
+        self.assertNotEqual(self.errors("summary", {**summary, "status": "finished"}), [], "a status vfsim does not write")
+        self.assertNotEqual(self.errors("summary", {**summary, "surprise": 1}), [], "an unknown key")
 
 
 class JsonSchema(unittest.TestCase):

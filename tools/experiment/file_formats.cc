@@ -25,4 +25,12 @@ FieldDoc FormatSchema(const std::string& kind) {
   throw InputError("--kind " + kind + ": no such format (allowed: " + allowed + ")");
 }
 
+std::string FormatWhat(const std::string& kind) {
+  if (kind == "calibration") return "A vfsim calibration file, read by `vfsim calibrate`";
+  if (kind == "fit") return "A fit, written by `vfsim calibrate` and read by a scenario's `calibration:`";
+  if (kind == "paper_values") return "A paper's published values, read by the report and a calibration file's `paper_values:`";
+  if (kind == "summary") return "A run's summary.json, written by every run";
+  return "A vfsim scenario file";
+}
+
 }  // namespace vfsim

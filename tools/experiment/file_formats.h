@@ -14,5 +14,7 @@ namespace vfsim {
 const std::vector<std::string>& SchemaKinds();
 // The declaration of one of them; InputError for another name.
 FieldDoc FormatSchema(const std::string& kind);
+// What a file of that kind is, in a sentence (its JSON Schema's description).
+std::string FormatWhat(const std::string& kind);
 
 }  // namespace vfsim

@@ -156,5 +156,8 @@ std::string SchemaMarkdown(const FieldDoc& root);
 // A JSON Schema (draft 2020-12) of a scenario file: one scenario, or a base
 // with named scenarios.
 std::string SchemaJson(const FieldDoc& root);
+// A JSON Schema of one of vfsim's own files (`kind` names it, `what` says
+// what it is): its fields as they are declared.
+std::string FormatSchemaJson(const FieldDoc& root, const std::string& kind, const std::string& what);
 
 }  // namespace vfsim

@@ -295,7 +295,7 @@ CLI::App* AddSchema(CLI::App* app, Options* o) {
                                      "a JSON Schema (draft 2020-12) for editors: scenarios/vfsim.schema.json");
   CLI::Option* ticks = schema->add_flag("--ticks", o->schema_ticks, "the columns of ticks.csv, as scenarios/README.md's table");
   schema->add_option("--kind", o->schema_kind,
-                     "which file's format: scenario, or one of vfsim's own files (their `kind:`): calibration")
+                     "which file's format: scenario, or one of vfsim's own files: calibration, fit, paper_values, summary")
       ->check(CLI::IsMember(vfsim::SchemaKinds()))
       ->capture_default_str();
   md->excludes(js);
@@ -306,7 +306,8 @@ CLI::App* AddSchema(CLI::App* app, Options* o) {
       "  vfsim schema --markdown\n"
       "  vfsim schema --ticks\n"
       "  vfsim schema --kind calibration --markdown   # the calibration file's fields\n"
-      "  vfsim schema --json > scenarios/vfsim.schema.json   # the committed copy; tests compare them");
+      "  vfsim schema --json > scenarios/vfsim.schema.json   # the committed copy; tests compare them\n"
+      "  /usr/bin/python3 tools/update_docs.py               # every committed table and schema at once");
   return schema;
 }
 
@@ -444,13 +445,10 @@ int Schema(const Options& o) {
     std::cout << vfsim::TickColumnsMarkdown();
     return kOk;
   }
-  if (o.schema_kind != "scenario" && o.schema_json) {
-    std::fprintf(stderr, "vfsim schema: --json is the scenario format's, for editors (allowed: --kind %s --markdown)\n",
-                 o.schema_kind.c_str());
-    return kBadInput;
-  }
   const vfsim::FieldDoc root = vfsim::FormatSchema(o.schema_kind);
-  std::cout << (o.schema_json ? vfsim::SchemaJson(root) : vfsim::SchemaMarkdown(root));
+  if (!o.schema_json) std::cout << vfsim::SchemaMarkdown(root);
+  else if (o.schema_kind == "scenario") std::cout << vfsim::SchemaJson(root);
+  else std::cout << vfsim::FormatSchemaJson(root, o.schema_kind, vfsim::FormatWhat(o.schema_kind));
   return kOk;
 }
 
