@@ -44,11 +44,6 @@ VecJ ReferenceOffset(double fraction, const VecJ& rated_radps, std::uint64_t see
   return offset;
 }
 
-// Counts an event and keeps the time of its first.
-void Note(long* count, double* first, double t) {
-  if (++*count == 1) *first = t;
-}
-
 bool WholeHz(double rate) { return std::isfinite(rate) && rate >= 1 && std::abs(rate - std::lround(rate)) < 1e-6 * rate; }
 
 // mj_step2, with or without its acceleration-stage sensors (mj_sensorAcc,
@@ -336,7 +331,7 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
     SafetyRecord::BoundaryContact& c = safety_.boundaries[i];
     c.closest_m = std::min(c.closest_m, d);
     if (d <= 0) {
-      Note(&c.ticks, &c.first_t_s, t_run);
+      c.contact.Note(t_run);
       c.deepest_m = std::max(c.deepest_m, -d);
     }
   }

@@ -43,12 +43,11 @@ struct SafetyRecord {
   double max_law_error_gap_pos_m = 0, max_law_error_gap_ori_rad = 0;
   // Ticks the safety net limited the law's twist (beyond the limits it commanded).
   SafetyEvent net_limited;
-  // Per boundary of the fixture, in order: ticks at or past it, the first,
-  // the deepest it was passed and the closest the TCP came (m; negative
-  // past it).
+  // Per boundary of the fixture, in order: the ticks at or past it (and the
+  // first), the deepest it was passed and the closest the TCP came (m;
+  // negative past it).
   struct BoundaryContact {
-    long ticks = 0;
-    double first_t_s = -1;
+    SafetyEvent contact;
     double deepest_m = 0;
     double closest_m = std::numeric_limits<double>::infinity();
   };

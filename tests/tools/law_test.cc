@@ -226,11 +226,11 @@ TEST(Laws, TheSummaryRecordsEachBoundarysContacts) {
   const SafetyRecord& sf = out.result.safety;
   ASSERT_EQ(sf.boundaries.size(), 2u);
   const double moved = ticks.all.back().tcp_B.p_B.y() - ticks.all.front().tcp_B.p_B.y();
-  EXPECT_GT(sf.boundaries[0].ticks, 100);
-  EXPECT_NEAR(sf.boundaries[0].first_t_s, 0.25, 0.05);  // 5 mm at 20 mm/s, plus the servo's lag
+  EXPECT_GT(sf.boundaries[0].contact.count, 100);
+  EXPECT_NEAR(sf.boundaries[0].contact.first_s, 0.25, 0.05);  // 5 mm at 20 mm/s, plus the servo's lag
   EXPECT_NEAR(sf.boundaries[0].deepest_m, moved - 0.005, 1e-4);
-  EXPECT_EQ(sf.boundaries[1].ticks, 0);  // never left the 100 mm ball
-  EXPECT_EQ(sf.boundaries[1].first_t_s, -1);
+  EXPECT_EQ(sf.boundaries[1].contact.count, 0);  // never left the 100 mm ball
+  EXPECT_EQ(sf.boundaries[1].contact.first_s, -1);
   EXPECT_NEAR(sf.boundaries[1].closest_m, 0.1 - moved, 1e-4);
   const Scenario s = LoadScenario(
       WriteTestFile("misbehaving.yaml", "duration_s: 1\nhand: {enabled: false}\n" + boundaries), "", {});
@@ -238,7 +238,7 @@ TEST(Laws, TheSummaryRecordsEachBoundarysContacts) {
   const nlohmann::json& wall = j["safety"]["boundaries"][0];
   EXPECT_EQ(wall["shape"], "half_space");
   EXPECT_EQ(wall["side"], "keep_out");
-  EXPECT_EQ(wall["contact_ticks"], sf.boundaries[0].ticks);
+  EXPECT_EQ(wall["contact_ticks"], sf.boundaries[0].contact.count);
   EXPECT_NEAR(wall["deepest_mm"].get<double>(), (moved - 0.005) * 1e3, 0.1);
 }
 

@@ -120,8 +120,8 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
     const BoundarySpec& b = s.fixture.boundaries()[i].spec();
     contacts.push_back({{"shape", ToString(b.shape)},
                         {"side", ToString(b.side)},
-                        {"contact_ticks", c.ticks},
-                        {"first_contact_t_s", c.first_t_s},
+                        {"contact_ticks", c.contact.count},
+                        {"first_contact_t_s", c.contact.first_s},
                         {"deepest_mm", c.deepest_m * 1e3},
                         {"closest_mm", std::isfinite(c.closest_m) ? ordered_json(c.closest_m * 1e3) : ordered_json(nullptr)}});
   }
@@ -282,35 +282,26 @@ struct Summary {
   Archive* a;
   SummaryDigest* d;
 
-  void Num(const char* key, const char* unit, const char* doc) const {
+  // A leaf the digest does not keep, of the type `declare` declares it as
+  // (documenting); reading, known by name. `always`: written by every run.
+  template <typename T, typename Declare>
+  void Leaf(const char* key, const char* doc, bool always, Declare declare) const {
     if (a->reading()) return a->External(key, doc, "");
-    double v = 0;
-    a->Number(key, &v, -kAnyNumber, kAnyNumber, unit, doc);
-    a->Required(key, "");  // documentation: always written
+    T v{};
+    declare(&v);
+    if (always) a->Required(key, "");
   }
-  // A number written only for some runs (the paper's law's gains).
-  void SomeNum(const char* key, const char* unit, const char* doc) const {
-    if (a->reading()) return a->External(key, doc, "");
-    double v = 0;
-    a->Number(key, &v, -kAnyNumber, kAnyNumber, unit, doc);
+  void Num(const char* key, const char* unit, const char* doc, bool always = true) const {
+    Leaf<double>(key, doc, always, [&](double* v) { a->Number(key, v, -kAnyNumber, kAnyNumber, unit, doc); });
   }
   void Count(const char* key, const char* doc) const {
-    if (a->reading()) return a->External(key, doc, "");
-    long v = 0;
-    a->Integer(key, &v, -1, kMaxCount, "", doc);
-    a->Required(key, "");  // documentation: always written
+    Leaf<long>(key, doc, true, [&](long* v) { a->Integer(key, v, -1, kMaxCount, "", doc); });
   }
   void Flag(const char* key, const char* doc) const {
-    if (a->reading()) return a->External(key, doc, "");
-    bool v = false;
-    a->Bool(key, &v, doc);
-    a->Required(key, "");  // documentation: always written
+    Leaf<bool>(key, doc, true, [&](bool* v) { a->Bool(key, v, doc); });
   }
   void Str(const char* key, const char* doc) const {
-    if (a->reading()) return a->External(key, doc, "");
-    std::string v;
-    a->Text(key, &v, doc);
-    a->Required(key, "");  // documentation: always written
+    Leaf<std::string>(key, doc, true, [&](std::string* v) { a->Text(key, v, doc); });
   }
   // A value that may be null, or is a list: documented by its JSON shape.
   void Shape(const char* key, const char* doc, const char* shape) const { a->External(key, doc, shape); }
@@ -332,10 +323,8 @@ struct Summary {
   void Error(const char* key, const char* unit, const char* doc, double* mean, double* max) const {
     Map(key, doc, [&](const Summary& e) {
       if (mean) {
-        e.a->Number("mean", mean, -kAnyNumber, kAnyNumber, unit, "over the run's ticks, Eq. (19)");
-        e.a->Required("mean", "a number");
-        e.a->Number("max", max, -kAnyNumber, kAnyNumber, unit, "the largest at a tick");
-        e.a->Required("max", "a number");
+        RequiredNumber(e.a, "mean", mean, -kAnyNumber, kAnyNumber, unit, "over the run's ticks, Eq. (19)");
+        RequiredNumber(e.a, "max", max, -kAnyNumber, kAnyNumber, unit, "the largest at a tick");
       } else {
         e.Num("mean", unit, "over the run's ticks, Eq. (19)");
         e.Num("max", unit, "the largest at a tick");
@@ -384,9 +373,8 @@ void DeclareSummary(const Summary& s) {
     m.Error("err_ori_deg", "deg", "|e_Vr|", &d->mean_ori_deg, &d->max_ori_deg);
     m.Num("err_pos_first_mm", "mm", "|e_Vp| at the first tick");
     m.Num("err_pos_last_mm", "mm", "at the last");
-    m.a->Number("t_half_pos_s", &d->t_half_pos_s, -kAnyNumber, kAnyNumber, "s",
-                "when |e_Vp| first fell to half the first (-1: never)");
-    m.a->Required("t_half_pos_s", "a number");
+    RequiredNumber(m.a, "t_half_pos_s", &d->t_half_pos_s, -kAnyNumber, kAnyNumber, "s",
+                   "when |e_Vp| first fell to half the first (-1: never)");
     m.Num("hand_force_max_N", "N", "the largest force the hand put on the handle");
     m.Num("hand_torque_max_Nm", "N m", "the largest torque");
     m.Num("tcp_travel_max_mm", "mm", "the farthest the TCP got from its first tick");
@@ -479,8 +467,8 @@ void DeclareSummary(const Summary& s) {
   s.Map("gains", "the scenario's admittance, and the paper's law's compensation gains", [](const Summary& g) {
     g.Shape("c_U", "Eq. 6-7's c_U, 6 values (linear first)", R"({"type": "array", "items": {"type": "number"}})");
     g.Shape("c_V", "c_V, 6 values", R"({"type": "array", "items": {"type": "number"}})");
-    g.SomeNum("k_d", "", "Eq. 15's k_d (the paper's law only; absent for another)");
-    g.SomeNum("k_V", "1/s", "Eq. 18's k_V (the paper's law only; absent for another)");
+    g.Num("k_d", "", "Eq. 15's k_d (the paper's law only; absent for another)", /*always=*/false);
+    g.Num("k_V", "1/s", "Eq. 18's k_V (the paper's law only; absent for another)", /*always=*/false);
   });
   s.Shape("mode", "the paper's law's mode (null: another law; its mode per tick is ticks.csv's)",
           R"({"type": ["string", "null"]})");

@@ -122,6 +122,18 @@ void EnumField(Archive* a, const char* key, E* v, const EnumName<E> (&table)[N],
   EnumField(a, key, v, names, doc);
 }
 
+// Fields that must be given (vfsim's own files write every key): declared,
+// then Required (reading refuses them missing; the documentation says so).
+inline void RequiredNumber(Archive* a, const char* key, double* v, double lo, double hi, const char* unit,
+                           const char* doc) {
+  a->Number(key, v, lo, hi, unit, doc);
+  a->Required(key, "a number");
+}
+inline void RequiredText(Archive* a, const char* key, std::string* v, const char* doc) {
+  a->Text(key, v, doc, "(required)");
+  a->Required(key, "text");
+}
+
 // A list of structs: reading, each element declared into a new T appended to
 // *list; documenting, into a scratch one.
 template <typename T, typename Body>

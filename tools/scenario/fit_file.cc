@@ -41,14 +41,10 @@ YAML::Node RowsNode(const std::vector<FitFile::Row>& list) {
 // The fit's fields, declared once: ReadFit reads through them (every key
 // required, nothing else allowed) and `vfsim schema --kind fit` documents
 // them. FitYaml writes the same keys (a test holds the two together).
-void Text(Archive* a, const char* key, std::string* v, const char* doc) {
-  a->Text(key, v, doc, "(required)");
-  a->Required(key, "text");
-}
+constexpr double kAny = std::numeric_limits<double>::infinity();
+void Text(Archive* a, const char* key, std::string* v, const char* doc) { RequiredText(a, key, v, doc); }
 void Number(Archive* a, const char* key, double* v, const char* unit, const char* doc) {
-  constexpr double kAny = std::numeric_limits<double>::infinity();
-  a->Number(key, v, -kAny, kAny, unit, doc);
-  a->Required(key, "a number");
+  RequiredNumber(a, key, v, -kAny, kAny, unit, doc);
 }
 
 void DeclareRow(Archive* a, FitFile::Row* row) {
@@ -188,16 +184,10 @@ void WriteFit(const std::string& path, const FitFile& fit) {
 
 namespace {
 
-// What reading needs beyond the archive (null when documenting): the file's
-// root and layer, for the value trees and the lists of scalars.
-struct ReadContext {
-  const YAML::Node& root;
-  const Layer& layer;
-};
-
 ScenarioReader& ReaderOf(Archive* a) { return dynamic_cast<ReadArchive&>(*a).reader(); }
 
-void DeclareFit(Archive* a, FitFile* fit, const ReadContext* ctx) {
+// `ctx`: the file read, for the value trees and the lists of scalars (null: documenting).
+void DeclareFit(Archive* a, FitFile* fit, const OwnFileSource* ctx) {
   std::string kind = ToString(FileKind::kFit);
   a->Choice("kind", &kind, {kind}, "what the file is (required)");
   Text(a, "command", &fit->command, "the command that wrote it, e.g. vfsim calibrate scenarios/paper/calibration.yaml --write");
@@ -222,8 +212,7 @@ void DeclareFit(Archive* a, FitFile* fit, const ReadContext* ctx) {
   ListOf(a, "parameters", "each fitted value against its range", &fit->parameters,
          [&](Archive* e, FitFile::Parameter* q, int) {
            Text(e, "key", &q->key, "the scenario key fitted");
-           e->Text("experiment", &q->experiment, "its experiment; empty when shared by all", "(required)");
-           e->Required("experiment", "text");
+           RequiredText(e, "experiment", &q->experiment, "its experiment; empty when shared by all");
            Number(e, "value", &q->value, "the key's unit", "the fitted value");
            Number(e, "min", &q->min, "the key's unit", "the knob's lower bound");
            Number(e, "max", &q->max, "the key's unit", "its upper bound");
@@ -268,11 +257,7 @@ void DeclareFit(Archive* a, FitFile* fit, const ReadContext* ctx) {
 }  // namespace
 
 FitFile ReadFit(const std::string& path) {
-  return ReadThrough<FitFile>(path, "fit file", FileKind::kFit,
-                              [](Archive* a, FitFile* fit, const YAML::Node& root, const Layer& layer) {
-                                const ReadContext ctx{root, layer};
-                                DeclareFit(a, fit, &ctx);
-                              });
+  return ReadThrough<FitFile>(path, "fit file", FileKind::kFit, DeclareFit);
 }
 
 FieldDoc FitSchema() {

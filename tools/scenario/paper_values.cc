@@ -12,13 +12,6 @@ namespace {
 
 const char* const kLaws[] = {"none", "manual", "autonomous"};
 
-// What reading needs beyond the archive (null when documenting): the file's
-// root and layer, for the two lists of any length it reads itself.
-struct ReadContext {
-  const YAML::Node& root;
-  const Layer& layer;
-};
-
 void DeclareTable(Archive* a, const char* key, const char* doc, std::map<std::string, PaperCell>* table) {
   a->Required(key, "a map of none, manual, autonomous");
   a->Child(key, doc, [&](Archive* t) {
@@ -26,10 +19,8 @@ void DeclareTable(Archive* a, const char* key, const char* doc, std::map<std::st
       PaperCell& cell = (*table)[law];
       t->Required(law, "{pos_mm, ori_deg}");
       t->Child(law, "", [&](Archive* c) {
-        c->Number("pos_mm", &cell.pos_mm, 0, 1e6, "mm", "the mean position error, Eq. (19)");
-        c->Required("pos_mm", "a number");
-        c->Number("ori_deg", &cell.ori_deg, 0, 360, "deg", "the mean orientation error, Eq. (19)");
-        c->Required("ori_deg", "a number");
+        RequiredNumber(c, "pos_mm", &cell.pos_mm, 0, 1e6, "mm", "the mean position error, Eq. (19)");
+        RequiredNumber(c, "ori_deg", &cell.ori_deg, 0, 360, "deg", "the mean orientation error, Eq. (19)");
       });
     }
   });
@@ -37,7 +28,8 @@ void DeclareTable(Archive* a, const char* key, const char* doc, std::map<std::st
 
 // The file's fields, declared once: read through ReadArchive, documented by
 // `vfsim schema --kind paper_values`.
-void DeclarePaperValues(Archive* a, PaperValues* p, const ReadContext* ctx) {
+// `ctx`: the file read, for the two lists of any length read here (null: documenting).
+void DeclarePaperValues(Archive* a, PaperValues* p, const OwnFileSource* ctx) {
   std::string kind = ToString(FileKind::kPaperValues);
   a->Choice("kind", &kind, {kind}, "what the file is (required)");
   DeclareTable(a, "table1", "Table I: the translational fixture, by law (none, manual, autonomous)", &p->table1);
@@ -59,10 +51,8 @@ void DeclarePaperValues(Archive* a, PaperValues* p, const ReadContext* ctx) {
   }
   a->Required("gains", "{k_d, k_V}");
   a->Child("gains", "Sec. 5's gains", [&](Archive* g) {
-    g->Number("k_d", &p->k_d, 0, 1, "", "manual compensation's gain (Eq. 15)");
-    g->Required("k_d", "a number");
-    g->Number("k_V", &p->k_V, 0, 1e6, "1/s", "autonomous compensation's gain (Eq. 18)");
-    g->Required("k_V", "a number");
+    RequiredNumber(g, "k_d", &p->k_d, 0, 1, "", "manual compensation's gain (Eq. 15)");
+    RequiredNumber(g, "k_V", &p->k_V, 0, 1e6, "1/s", "autonomous compensation's gain (Eq. 18)");
   });
   a->External("deviations", "the findings argued not to be reproducible: finding id -> the argument (text)",
               R"({"type": "object", "additionalProperties": {"type": "string"}})");
@@ -101,12 +91,9 @@ std::optional<double> PaperValues::Value(const std::string& dotted) const {
 }
 
 PaperValues ReadPaperValues(const std::string& path) {
-  return ReadThrough<PaperValues>(path, "paper values file", FileKind::kPaperValues,
-                                  [&](Archive* a, PaperValues* p, const YAML::Node& root, const Layer& layer) {
-                                    p->path = path;
-                                    const ReadContext ctx{root, layer};
-                                    DeclarePaperValues(a, p, &ctx);
-                                  });
+  PaperValues p = ReadThrough<PaperValues>(path, "paper values file", FileKind::kPaperValues, DeclarePaperValues);
+  p.path = path;
+  return p;
 }
 
 FieldDoc PaperValuesSchema() {

@@ -27,12 +27,6 @@ std::string RequiredText(ScenarioReader& r, const std::string& key) {
   return r.Text(key, "");
 }
 
-double RequiredNumber(ScenarioReader& r, const std::string& key) {
-  RequireKey(r, key, "a number");
-  constexpr double kAny = std::numeric_limits<double>::max();
-  return r.Number(key, 0, -kAny, kAny, "");
-}
-
 std::string Where(const Layer& layer, const YAML::Node& node) {
   if (layer.from_set) return layer.source + ": ";
   std::ostringstream os;

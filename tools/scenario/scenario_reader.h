@@ -121,11 +121,11 @@ class ScenarioReader {
 // "file:line: " for a node of a layer (or "--set k=v: ").
 std::string Where(const Layer& layer, const YAML::Node& node);
 
-// For vfsim's own files (fits, the paper's values), where every key must be
-// given: missing is refused naming the key and what it must be.
+// For keys of vfsim's own files read by hand (the ledger, the posterior
+// study, a fit's value trees), where a key must be given: missing is refused
+// naming the key and what it must be. Declared fields use Archive::Required.
 void RequireKey(const ScenarioReader& r, const std::string& key, const char* allowed);
 std::string RequiredText(ScenarioReader& r, const std::string& key);
-double RequiredNumber(ScenarioReader& r, const std::string& key);  // any finite number
 
 // The node at a dotted key ("a.b.c") of a map, or an undefined node; looks
 // without creating entries and without writing through.

@@ -136,17 +136,26 @@ FieldDoc DocumentOf(Declare declare) {
   return root;
 }
 
+// What a declaration reads beyond the archive (its lists of any length, its
+// value trees), from the file ReadThrough opened: its root, and its layer for
+// file:line. A declaration is given null when it documents.
+struct OwnFileSource {
+  const YAML::Node& root;
+  const Layer& layer;
+};
+
 // One of vfsim's own files read through its declaration: the file read and
 // checked (ReadYamlFile, `what` naming it), its `kind:` required, then
-// `declare(archive, T*, root, layer)` and every key left unread refused.
+// `declare(archive, T*, const OwnFileSource*)` and every key left unread refused.
 template <typename T, typename Declare>
 T ReadThrough(const std::string& path, const char* what, FileKind kind, Declare declare) {
   const YAML::Node root = ReadYamlFile(path, what);
   RequireKind(root, path, kind);
   const Layer layer{root, path};
+  const OwnFileSource source{root, layer};
   T out;
   ReadArchive a(ScenarioReader({layer}, "", YAML::Node(YAML::NodeType::Map)));
-  declare(&a, &out, root, layer);
+  declare(&a, &out, &source);
   a.Finish();
   return out;
 }
