@@ -294,8 +294,7 @@ CLI::App* AddSchema(CLI::App* app, Options* o) {
   CLI::Option* js = schema->add_flag("--json", o->schema_json,
                                      "a JSON Schema (draft 2020-12) for editors: scenarios/vfsim.schema.json");
   CLI::Option* ticks = schema->add_flag("--ticks", o->schema_ticks, "the columns of ticks.csv, as scenarios/README.md's table");
-  schema->add_option("--kind", o->schema_kind,
-                     "which file's format: scenario, or one of vfsim's own files: calibration, fit, paper_values, summary")
+  schema->add_option("--kind", o->schema_kind, "which file's format: a scenario's, or one of vfsim's own files'")
       ->check(CLI::IsMember(vfsim::SchemaKinds()))
       ->capture_default_str();
   md->excludes(js);
