@@ -170,18 +170,7 @@ TickOutput AdmittanceController::Tick(const TickInput& in) {
       break;
   }
   if (out.law != ActiveLaw::kAutonomous) hand = out.twist_law_C;
-  // Boundaries: the linear motion toward each falls to zero at it; past it
-  // the compensation part pulls back (and keeps its priority under the limits).
-  if (!fixture_.boundaries().empty()) {
-    const Mat3 R_B_tcp = tcp.q_B.toRotationMatrix();
-    Vec3 v_hand = R_B_tcp * hand.head<3>(), v_comp = R_B_tcp * compensation.head<3>();
-    for (const Boundary& b : fixture_.boundaries()) {
-      v_hand = b.Limit(v_hand, tcp.p_B, target, 0);
-      v_comp = b.Limit(v_comp, tcp.p_B, target, config_.k_V_per_s);
-    }
-    hand.head<3>() = R_B_tcp.transpose() * v_hand;
-    compensation.head<3>() = R_B_tcp.transpose() * v_comp;
-  }
+  // The fixture's boundaries are the loop's, under every law (sim/closed_loop.h).
   if (!out.twist_law_C.allFinite()) {
     out.faults |= kFaultNonFiniteOutput;
     return out;

@@ -13,6 +13,10 @@ Boundary::Boundary(const BoundarySpec& spec, const std::string& key) : spec_(spe
   VFSIM_DEMAND(spec.frame != UnitFrame::kTcp && spec.point_m.allFinite() && IsPositive(spec.influence_m) &&
                    (spec.shape == BoundaryShape::kHalfSpace || IsPositive(spec.radius_m)),
                "a base or target frame, a finite point, radius and influence > 0");
+  VFSIM_DEMAND(std::isfinite(spec.clearance_m) && spec.clearance_m >= 0, "a clearance >= 0");
+  if (spec.shape == BoundaryShape::kMesh && !spec.region)
+    throw ParameterError(key + ".geom", spec.geom.empty() ? "not given" : "'" + spec.geom + "' not built",
+                         "the model's mesh geom whose mesh is the region");
   if (spec.shape == BoundaryShape::kHalfSpace) {
     if (!(spec.normal.allFinite() && spec.normal.norm() > 1e-9))
       throw ParameterError(key + ".normal", "zero length", "a non-zero 3-vector");
@@ -55,20 +59,23 @@ BoundaryDistance Boundary::At(const Vec3& p_B, const Pose& target) const {
       n = len > 1e-12 ? Vec3(-radial / len) : spec_.axis.unitOrthogonal();
       break;
     }
+    case BoundaryShape::kMesh:
+      g = spec_.region->SignedDistance(p, &n);
+      break;
   }
   BoundaryDistance out;
+  // The tool's ball: its surface, not the TCP, keeps the distance.
   if (spec_.side == BoundarySide::kKeepOut) {
-    out.d_m = -g;  // allowed outside the region
+    out.d_m = -g - spec_.clearance_m;  // allowed outside the region
     out.toward_B = R * n;
   } else {
-    out.d_m = g;  // allowed inside it
+    out.d_m = g - spec_.clearance_m;  // allowed inside it
     out.toward_B = -(R * n);
   }
   return out;
 }
 
-Vec3 Boundary::Limit(const Vec3& v_B, const Vec3& p_B, const Pose& target, double k_V_per_s) const {
-  const BoundaryDistance b = At(p_B, target);
+Vec3 Boundary::Limit(const Vec3& v_B, const BoundaryDistance& b, double k_V_per_s) const {
   const double toward = v_B.dot(b.toward_B);
   if (b.d_m < 0)  // past it: away from it at k_V * depth at least
     return v_B + (std::min(toward, -k_V_per_s * -b.d_m) - toward) * b.toward_B;

@@ -1,11 +1,16 @@
-// Boundary (forbidden-region) fixtures: a half-space, a sphere or an infinite
-// cylinder, as a region the TCP must keep out of or stay in, fixed in the base
-// frame or moving with the target. Near the boundary the admittance toward it
+// Boundary (forbidden-region) fixtures: a half-space, a sphere, an infinite
+// cylinder or a closed triangle mesh (anatomy: sim/mesh_region.h), as a region
+// the TCP (a ball of the tool's clearance about it) must keep out of or stay
+// in, fixed in the base frame or moving with the target. The loop enforces
+// them under every law (sim/closed_loop.h), as it does the twist limits. Near the boundary the admittance toward it
 // falls linearly to zero over `influence_m`, so a hand pushing into a wall
 // slows the tool to a stop at it (the paper's "defining boundaries along
 // preferred directions" through c_U); past it (servo lag), the motion toward
 // it is replaced by a pull back at the compensation's rate, k_V times the depth.
 #pragma once
+
+#include <memory>
+#include <string>
 
 #include "controller/enum_names.h"
 #include "controller/spatial.h"
@@ -13,13 +18,23 @@
 
 namespace vfsim {
 
-enum class BoundaryShape { kHalfSpace, kSphere, kCylinder };
+enum class BoundaryShape { kHalfSpace, kSphere, kCylinder, kMesh };
 enum class BoundarySide { kKeepOut, kKeepIn };
 VFSIM_ENUM_NAMES(BoundaryShape, kBoundaryShapeNames,
     {BoundaryShape::kHalfSpace, "half_space"}, {BoundaryShape::kSphere, "sphere"},
-    {BoundaryShape::kCylinder, "cylinder"})
+    {BoundaryShape::kCylinder, "cylinder"}, {BoundaryShape::kMesh, "mesh"})
 VFSIM_ENUM_NAMES(BoundarySide, kBoundarySideNames,
     {BoundarySide::kKeepOut, "keep_out"}, {BoundarySide::kKeepIn, "keep_in"})
+
+// A region whose signed distance the controller cannot compute itself (a
+// mesh's, from a distance library: sim/mesh_region.h), in the boundary's frame.
+class RegionDistance {
+ public:
+  virtual ~RegionDistance() = default;
+  // At p: g, the signed distance to the region's surface, positive inside,
+  // and *n, its unit gradient (pointing into the region). No allocation.
+  virtual double SignedDistance(const Vec3& p, Vec3* n) const = 0;
+};
 
 struct BoundarySpec {
   BoundaryShape shape = BoundaryShape::kHalfSpace;
@@ -33,6 +48,16 @@ struct BoundarySpec {
   Vec3 axis = Vec3::UnitZ();    // cylinder, any length
   double radius_m = 0.05;       // sphere, cylinder
   double influence_m = 0.01;    // the admittance toward the boundary falls to zero over this
+  // The tool's radius about the TCP (a drill bit's): the boundary is held
+  // this far from the TCP, every distance reported from the ball's surface.
+  double clearance_m = 0;
+  // mesh: the model's geom (a mesh geom on a body welded to the world) whose
+  // mesh, as placed, is the region; the scenario loader builds `region`.
+  std::string geom;
+  std::shared_ptr<const RegionDistance> region;
+  // false: the region is only watched (contacts recorded, the motion not
+  // limited): how near a law comes to it on its own.
+  bool enforce = true;
 };
 
 struct BoundaryDistance {
@@ -47,10 +72,11 @@ class Boundary {
   Boundary(const BoundarySpec& spec, const std::string& key);
 
   BoundaryDistance At(const Vec3& p_B, const Pose& target) const;
-  // The linear velocity v_B (base frame) of a TCP at p_B, limited: its part
-  // toward the boundary scaled by clamp(d / influence, 0, 1), or, past the
-  // boundary, replaced by k_V * depth away from it. No allocation.
-  Vec3 Limit(const Vec3& v_B, const Vec3& p_B, const Pose& target, double k_V_per_s) const;
+  // The linear velocity v_B (base frame) of a TCP at distance b from the
+  // boundary (At's), limited: its part toward the boundary scaled by
+  // clamp(d / influence, 0, 1), or, past the boundary, replaced by
+  // k_V * depth away from it. No allocation.
+  Vec3 Limit(const Vec3& v_B, const BoundaryDistance& b, double k_V_per_s) const;
   const BoundarySpec& spec() const { return spec_; }
 
  private:

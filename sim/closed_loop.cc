@@ -108,6 +108,7 @@ bool Usable(const LoopConfig& c, const mjModel* m) {
          (c.joint_noise_rad.size() == 0 || (c.joint_noise_rad.allFinite() && c.joint_noise_rad.minCoeff() >= 0)) &&
          IsPositive(c.ring.cutoff_hz) && c.ring.cutoff_hz < c.control_rate_hz / 2 && IsPositive(c.ring.linear_mps) &&
          IsPositive(c.ring.angular_radps) && IsPositive(c.ring.window_s) && c.command_delay_steps >= 0 &&
+         std::isfinite(c.boundary_pullback_per_s) && c.boundary_pullback_per_s >= 0 &&
          c.command_delay_steps <= std::lround(physics) && Usable(c.target_motion) && c.inject.target_jump_m.allFinite();
 }
 
@@ -220,6 +221,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
     const VecJ tau = servo_.Update(delay_.Push(qdot_cmd_), JointVelocities(robot_, d_.get()));
     for (int j = 0; j < robot_.joints(); ++j) d_->ctrl[robot_.actuator(j)] = tau[j];
     Step2(m, d_.get(), sense_next);
+    ReadTissue();
     return WarningCount() != warnings ? FaultKind::kSimulationUnstable : FaultKind::kNone;
   }
   // The tare averages every step; a run reads the sensor at its ticks (every
@@ -250,6 +252,7 @@ FaultKind ClosedLoop::Step(Phase phase, double t_run, TickRecord* tick, bool sen
   if (phase == Phase::kRun && (hand_ || input_)) ApplyHand(t_run);
   if (sink_) sink_->OnStepInputs(d_.get());
   Step2(m, d_.get(), sense_next);
+  ReadTissue();
   if (WarningCount() != warnings) {
     *detail = "MuJoCo reported a bad state in mj_step2 (qacc)";
     return FaultKind::kSimulationUnstable;
@@ -274,7 +277,10 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   bool law_threw = false;
   std::string threw;
   try {
-    rec->control = controller_->Tick({rec->tcp_B, rec->target_B, sensor_.Wrench_C(), t_run});
+    Vec6 wrench_C = sensor_.Wrench_C();
+    if (config_.tissue_seen == TissueSeen::kHandOnly)  // the oracle: the true contact taken out
+      wrench_C -= Rotate6(T_tcp.R.transpose(), tissue_.wrench_B);
+    rec->control = controller_->Tick({rec->tcp_B, rec->target_B, wrench_C, t_run});
   } catch (const std::exception& e) {
     rec->control = TickOutput{};
     law_threw = true;
@@ -284,6 +290,13 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   rec->q = JointPositions(robot_, d_.get());
   rec->qdot = JointVelocities(robot_, d_.get());
   rec->hand_wrench_B = hand_wrench_B_;
+  rec->tissue_wrench_B = tissue_.wrench_B;
+  rec->tissue_depth_m = tissue_.depth_m;
+  if (tissue_.contacts > 0) {
+    safety_.tissue_contact.Note(t_run);
+    safety_.max_tissue_force_N = std::max(safety_.max_tissue_force_N, tissue_.wrench_B.head<3>().norm());
+    safety_.max_tissue_depth_m = std::max(safety_.max_tissue_depth_m, tissue_.depth_m);
+  }
   if (hand_) rec->hand_intended_B = ToPose(hand_->IntendedNow());
   const auto stop = [&](FaultKind fault, const std::string& why) {
     qdot_cmd_.setZero();
@@ -326,20 +339,33 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   if (!rec->control.twist_cmd_C.allFinite() || !rec->control.compensation_C.allFinite())
     return stop(FaultKind::kController, "non-finite twist at t = " + Fixed(t_run, 3) + " s");
 
-  for (std::size_t i = 0; i < fixture_.boundaries().size(); ++i) {
-    const double d = fixture_.boundaries()[i].At(tcp.p_B, rec->target_B).d_m;
-    SafetyRecord::BoundaryContact& c = safety_.boundaries[i];
-    c.closest_m = std::min(c.closest_m, d);
-    if (d <= 0) {
-      c.contact.Note(t_run);
-      c.deepest_m = std::max(c.deepest_m, -d);
+  // The fixture's boundaries, under every law: near one the linear motion
+  // toward it falls to zero at it, and past it the compensation pulls back
+  // (keeping its priority under the limits). Each is measured once a tick.
+  Vec6 law_twist_C = rec->control.twist_cmd_C, compensation_C = rec->control.compensation_C;
+  if (!fixture_.boundaries().empty()) {
+    Vec3 v_comp = T_tcp.R * compensation_C.head<3>();
+    Vec3 v_hand = T_tcp.R * law_twist_C.head<3>() - v_comp;
+    for (std::size_t i = 0; i < fixture_.boundaries().size(); ++i) {
+      const Boundary& b = fixture_.boundaries()[i];
+      const BoundaryDistance at = b.At(tcp.p_B, rec->target_B);
+      SafetyRecord::BoundaryContact& c = safety_.boundaries[i];
+      c.closest_m = std::min(c.closest_m, at.d_m);
+      if (at.d_m <= 0) {
+        c.contact.Note(t_run);
+        c.deepest_m = std::max(c.deepest_m, -at.d_m);
+      }
+      if (!b.spec().enforce) continue;
+      v_hand = b.Limit(v_hand, at, 0);
+      v_comp = b.Limit(v_comp, at, config_.boundary_pullback_per_s);
     }
+    compensation_C.head<3>() = T_tcp.R.transpose() * v_comp;
+    law_twist_C.head<3>() = T_tcp.R.transpose() * (v_hand + v_comp);
   }
 
   // One safety net under every law: the scenario's twist limits (the law's
   // compensation first), then the joints' speed limits.
-  const Vec6 twist_C =
-      SafetyNet(rec->control.twist_cmd_C, rec->control.compensation_C, config_.twist_limits, &rec->net_limited);
+  const Vec6 twist_C = SafetyNet(law_twist_C, compensation_C, config_.twist_limits, &rec->net_limited);
   if (rec->net_limited) safety_.net_limited.Note(t_run);
   rec->twist_cmd_B = Rotate6(T_tcp.R, twist_C);
   const MatJ J = TcpJacobian(robot_, d_.get());
@@ -368,6 +394,11 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
   }
   if (safety_.min_sigma < 0 || report.sigma_min < safety_.min_sigma) safety_.min_sigma = report.sigma_min;
   return FaultKind::kNone;
+}
+
+void ClosedLoop::ReadTissue() {
+  if (robot_.tissue_geoms().empty()) return;
+  tissue_ = TissueContactNow(robot_.m(), d_.get(), robot_.tissue_geoms(), TcpTransform(robot_, d_.get()).p);
 }
 
 Transform ClosedLoop::MeasuredTcp() {

@@ -27,6 +27,7 @@
 #include "sim/kinematics.h"
 #include "sim/ring_monitor.h"
 #include "sim/robot_model.h"
+#include "sim/tissue.h"
 #include "sim/run_record.h"
 #include "sim/safety_record.h"
 #include "sim/sensor_chain.h"
@@ -70,6 +71,12 @@ struct LoopConfig {
   // The safety net's twist limits (the scenario's control.limits), applied
   // after every law.
   TwistLimits twist_limits;
+  // Past one of the fixture's boundaries the loop pulls the TCP back at this
+  // rate times the depth (1/s): the scenario's k_V, the compensation's rate.
+  double boundary_pullback_per_s = 5.0;
+  // While the tool touches tissue (the model's tissue geoms): what the law is
+  // given, the sensor's sum or the hand's wrench alone (sim/tissue.h).
+  TissueSeen tissue_seen = TissueSeen::kSum;
   // What counts as the loop ringing (RingMonitor): recorded, not a fault.
   RingLimits ring;
   ServoConfig servo;
@@ -142,6 +149,7 @@ class ClosedLoop {
   FaultKind Tick(double t_run, TickRecord* rec, std::string* detail);
   // The TCP as the controller measures it (LoopConfig::joint_noise_rad).
   Transform MeasuredTcp();
+  void ReadTissue();  // tissue_, after a step's mj_step2
   void ApplyHand(double t_run);
   long WarningCount() const;
 
@@ -164,6 +172,7 @@ class ClosedLoop {
   std::uint64_t seed_;
   VecJ qdot_cmd_;  // zero, one per joint, from the constructor on
   Vec6 hand_wrench_B_ = Vec6::Zero();
+  TissueContact tissue_;  // the tissue's contact on the tool at the end of the last step
   SafetyRecord safety_;
   RingMonitor ring_;
   TickSink* sink_ = nullptr;

@@ -52,6 +52,10 @@ struct SafetyRecord {
     double closest_m = std::numeric_limits<double>::infinity();
   };
   std::vector<BoundaryContact> boundaries;
+  // The tool on tissue (the model's tissue geoms): ticks in contact (and the
+  // first), the largest contact force (N) and the deepest the tool went (m).
+  SafetyEvent tissue_contact;
+  double max_tissue_force_N = 0, max_tissue_depth_m = 0;
 };
 
 // A law's reported error counts as differing from the measured one beyond

@@ -55,17 +55,17 @@ TEST(Boundary, TheMotionTowardItFallsToZeroAtItAndTurnsBackPastIt) {
   const Boundary wall(Wall(BoundarySide::kKeepOut), "b");  // influence 10 mm
   const Vec3 v(0.02, 0, 0.04);                             // along the wall and toward it
   // Half the influence away: the part toward it halved, the rest kept.
-  EXPECT_LT((wall.Limit(v, Vec3(0, 0, 0.095), kOrigin, 5) - Vec3(0.02, 0, 0.02)).norm(), 1e-12);
+  EXPECT_LT((wall.Limit(v, wall.At(Vec3(0, 0, 0.095), kOrigin), 5) - Vec3(0.02, 0, 0.02)).norm(), 1e-12);
   // Farther than the influence: untouched; moving away: untouched.
-  EXPECT_LT((wall.Limit(v, Vec3(0, 0, 0.05), kOrigin, 5) - v).norm(), 1e-15);
-  EXPECT_LT((wall.Limit(-v, Vec3(0, 0, 0.099), kOrigin, 5) + v).norm(), 1e-15);
+  EXPECT_LT((wall.Limit(v, wall.At(Vec3(0, 0, 0.05), kOrigin), 5) - v).norm(), 1e-15);
+  EXPECT_LT((wall.Limit(-v, wall.At(Vec3(0, 0, 0.099), kOrigin), 5) + v).norm(), 1e-15);
   // At it: nothing toward it.
-  EXPECT_LT((wall.Limit(v, Vec3(0, 0, 0.1), kOrigin, 5) - Vec3(0.02, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((wall.Limit(v, wall.At(Vec3(0, 0, 0.1), kOrigin), 5) - Vec3(0.02, 0, 0)).norm(), 1e-12);
   // 2 mm past it: back out at k_V x depth = 5 x 0.002 = 0.01 m/s; with k_V 0, only still.
-  EXPECT_LT((wall.Limit(v, Vec3(0, 0, 0.102), kOrigin, 5) - Vec3(0.02, 0, -0.01)).norm(), 1e-12);
-  EXPECT_LT((wall.Limit(v, Vec3(0, 0, 0.102), kOrigin, 0) - Vec3(0.02, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((wall.Limit(v, wall.At(Vec3(0, 0, 0.102), kOrigin), 5) - Vec3(0.02, 0, -0.01)).norm(), 1e-12);
+  EXPECT_LT((wall.Limit(v, wall.At(Vec3(0, 0, 0.102), kOrigin), 0) - Vec3(0.02, 0, 0)).norm(), 1e-12);
   // Already leaving faster than that: untouched.
-  EXPECT_LT((wall.Limit(Vec3(0, 0, -0.05), Vec3(0, 0, 0.102), kOrigin, 5) - Vec3(0, 0, -0.05)).norm(), 1e-15);
+  EXPECT_LT((wall.Limit(Vec3(0, 0, -0.05), wall.At(Vec3(0, 0, 0.102), kOrigin), 5) - Vec3(0, 0, -0.05)).norm(), 1e-15);
 }
 
 TEST(Boundary, ABoundaryInTheTargetFrameMovesWithTheTarget) {

@@ -214,13 +214,14 @@ TEST(Laws, ALawThatReportsANaNErrorIsAMismatchNotSilence) {
   EXPECT_EQ(silent.safety.law_error_mismatch.count, 0);
 }
 
-// A law that ignores a boundary goes through it; the summary says which
-// boundary, when, and how deep: 20 mm/s from y = 0 past a wall at y = 5 mm.
+// A boundary only watched (enforce: false) lets a law that ignores it go
+// through; the summary says which boundary, when, and how deep: 20 mm/s from
+// y = 0 past a wall at y = 5 mm.
 TEST(Laws, TheSummaryRecordsEachBoundarysContacts) {
   Ticks ticks;
   const std::string boundaries =
       "fixture:\n  boundaries:\n"
-      "    - {shape: half_space, side: keep_out, point_mm: [0, 5, 0], normal: [0, 1, 0]}\n"
+      "    - {shape: half_space, side: keep_out, point_mm: [0, 5, 0], normal: [0, 1, 0], enforce: false}\n"
       "    - {shape: sphere, side: keep_in, point_mm: [621, 0, 548], radius_mm: 100}\n";
   const RunOutcome out = RunMisbehaving(Misbehaving::Way::kLiesAboutItsError, &ticks, boundaries);
   const SafetyRecord& sf = out.result.safety;
@@ -240,6 +241,23 @@ TEST(Laws, TheSummaryRecordsEachBoundarysContacts) {
   EXPECT_EQ(wall["side"], "keep_out");
   EXPECT_EQ(wall["contact_ticks"], sf.boundaries[0].contact.count);
   EXPECT_NEAR(wall["deepest_mm"].get<double>(), (moved - 0.005) * 1e3, 0.1);
+}
+
+// The same law, the wall enforced: the loop holds every law to the fixture's
+// boundaries, so the law that commands 20 mm/s into it is stopped at it, past
+// it by no more than the servo's lag at the influence's last millimetre.
+TEST(Laws, TheLoopHoldsALawThatIgnoresABoundaryOutOfIt) {
+  Ticks ticks;
+  const RunOutcome out = RunMisbehaving(
+      Misbehaving::Way::kLiesAboutItsError, &ticks,
+      "fixture:\n  boundaries:\n"
+      "    - {shape: half_space, side: keep_out, point_mm: [0, 5, 0], normal: [0, 1, 0], influence_mm: 2}\n");
+  const SafetyRecord& sf = out.result.safety;
+  ASSERT_EQ(sf.boundaries.size(), 1u);
+  const double moved = ticks.all.back().tcp_B.p_B.y() - ticks.all.front().tcp_B.p_B.y();
+  EXPECT_GT(moved, 0.004);  // it went to the wall...
+  EXPECT_LT(sf.boundaries[0].deepest_m, 2e-4);  // ...and not through it (the watched run: 15 mm)
+  EXPECT_LT(moved, 0.0052);
 }
 
 // A hand whose stroke the fixture blocks waits for the tool: its script's

@@ -22,6 +22,7 @@
 #include "controller/parameter_check.h"
 #include "controller/path.h"
 #include "sim/kinematics.h"
+#include "sim/mesh_region.h"
 #include "tools/scenario/scenario_schema.h"
 
 namespace vfsim {
@@ -204,6 +205,20 @@ std::shared_ptr<const RecordedInput> ReadInputCsv(const std::string& path, doubl
   r.Fail(key, e.problem(), e.allowed());
 }
 
+// A mesh boundary's region: its geom's mesh as the model places it, in the
+// base frame, or (frame target) in the target's frame where the target
+// starts, so it moves with the target from there.
+std::shared_ptr<const RegionDistance> MeshRegionOf(const BoundarySpec& b, const RobotModel& robot,
+                                                   const Transform& target, const ScenarioReader& r,
+                                                   const std::string& key) {
+  if (b.geom.empty()) r.Fail(key + ".geom", "not given", "the name of a mesh geom of the model (shape: mesh)");
+  try {
+    return MeshRegion::FromGeom(robot.m(), b.geom, b.frame == UnitFrame::kTarget ? target.Inverse() : Transform{});
+  } catch (const ModelError& e) {
+    r.Fail(key + ".geom", e.what(), "a closed mesh geom fixed in the world of " + robot.path());
+  }
+}
+
 // "a non-zero 3-vector" for a key that holds one.
 void RequireNonZero(const ScenarioReader& r, const std::string& key, const Vec3& v, const char* what) {
   if (!(v.norm() > 1e-9)) r.Fail(key, "zero length", std::string("a non-zero 3-vector") + what);
@@ -336,10 +351,14 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   s.model_path = ResolvedPath(f.model, ModelsDir());
   s.tool_path = ResolveTool(f.tool, r);
   s.robot_names = f.robot_names;
+  s.tissue = f.tissue;
   if (f.ee_tcp) s.ee_tcp = ToTransform(*f.ee_tcp);
   std::shared_ptr<const RobotModel> robot;
   try {
     robot = LoadRobot(s);
+  } catch (const TissueError& e) {
+    r.Fail("tissue.geoms[" + std::to_string(e.index) + "].geom", e.what(),
+           "a geom of the model that touches the tool (contype/conaffinity), not the tool's own");
   } catch (const ModelError& e) {
     r.Fail("robot.model", e.what(), "an MJCF arm with the elements robot.names names; see models/README.md");
   }
@@ -349,6 +368,7 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
   s.control = f.control;
   s.loop = f.loop;
   s.loop.twist_limits = s.control.limits;  // the safety net holds every law to the scenario's limits
+  s.loop.boundary_pullback_per_s = s.control.k_V_per_s;  // and to its boundaries
   if (!f.track_csv.empty()) {
     const fs::path path = PathBeside(file, f.track_csv);
     s.loop.target_motion.track = ReadTrack(path.string(), r);
@@ -363,8 +383,14 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     s.fixture = f.path ? VirtualFixture(f.units, Quat(s.target.R), std::make_shared<Path>(*f.path))
                        : VirtualFixture(f.units, Quat(s.target.R));
     std::vector<Boundary> boundaries;
-    for (std::size_t i = 0; i < f.boundaries.size(); ++i)
-      boundaries.emplace_back(f.boundaries[i], "fixture.boundaries[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < f.boundaries.size(); ++i) {
+      const std::string key = "fixture.boundaries[" + std::to_string(i) + "]";
+      BoundarySpec b = f.boundaries[i];
+      if (b.shape == BoundaryShape::kMesh) b.region = MeshRegionOf(b, *robot, s.target, r, key);
+      else if (!b.geom.empty())
+        r.Fail(key + ".geom", std::string("given for shape ") + ToString(b.shape), "shape: mesh with a geom, or no geom");
+      boundaries.emplace_back(b, key);
+    }
     if (!boundaries.empty()) s.fixture.SetBoundaries(std::move(boundaries));
   } catch (const ParameterError& e) {
     RefuseFixture(r, e);
@@ -525,6 +551,7 @@ std::shared_ptr<const RobotModel> LoadRobot(const Scenario& s) {
   if (s.robot) return s.robot;
   auto robot = std::make_shared<RobotModel>(s.model_path, s.tool_path, s.robot_names);
   if (s.ee_tcp) robot->SetEeTcp(*s.ee_tcp);
+  if (!s.tissue.empty()) robot->SetTissue(s.tissue);
   return robot;
 }
 
