@@ -39,6 +39,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(mujoco 2.2 REQUIRED)
+find_package(fcl 0.7 REQUIRED)  # sim/mesh_region: distances to anatomy's meshes
 include(GNUInstallDirs)
 
 add_subdirectory(controller)

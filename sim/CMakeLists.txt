@@ -8,12 +8,14 @@ add_library(vfsim_sim
   ring_monitor.cc
   hand_agent.cc
   kinematics.cc
+  mesh_region.cc
   robot_model.cc
   sensor_chain.cc
+  tissue.cc
   velocity_servo.cc
 )
 target_include_directories(vfsim_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)
-target_link_libraries(vfsim_sim PUBLIC vfsim_controller mujoco::mujoco PRIVATE $<BUILD_INTERFACE:vfsim_warnings>)
+target_link_libraries(vfsim_sim PUBLIC vfsim_controller mujoco::mujoco PRIVATE fcl $<BUILD_INTERFACE:vfsim_warnings>)
 set_target_properties(vfsim_sim PROPERTIES EXPORT_NAME sim)
 
 add_subdirectory(render)

@@ -1,6 +1,7 @@
 // Loading and checking the PA10-6C model.
 #include "sim/robot_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -203,6 +204,35 @@ DataPtr RobotModel::MakeData() const {
   DataPtr d(mj_makeData(model_.get()));
   if (!d) throw std::bad_alloc();
   return d;
+}
+
+double RobotModel::tool_invweight() const { return model_->body_invweight0[2 * model_->site_bodyid[tcp_site_]]; }
+
+void RobotModel::SetTissue(const std::vector<TissueSpec>& tissue) {
+  mjModel* m = model_.get();
+  int priority = 0;
+  for (int g = 0; g < m->ngeom; ++g) priority = std::max(priority, m->geom_priority[g]);
+  tissue_geoms_.clear();
+  for (std::size_t i = 0; i < tissue.size(); ++i) {
+    const int index = static_cast<int>(i);
+    const int g = mj_name2id(m, mjOBJ_GEOM, tissue[i].geom.c_str());
+    if (g < 0) throw TissueError(index, path_ + ": the model has no geom named '" + tissue[i].geom + "'");
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0)
+      throw TissueError(index, path_ + ": geom '" + tissue[i].geom +
+                                   "' touches nothing (contype and conaffinity 0): give it the tool's class");
+    if (m->body_weldid[m->geom_bodyid[g]] == m->body_weldid[m->site_bodyid[tcp_site_]])
+      throw TissueError(index, path_ + ": geom '" + tissue[i].geom + "' is part of the tool");
+    const std::array<double, 2> ref = TissueSolref(tissue[i], tool_invweight());
+    m->geom_solref[mjNREF * g] = ref[0];
+    m->geom_solref[mjNREF * g + 1] = ref[1];
+    const double imp[mjNIMP] = {kTissueImpedance, kTissueImpedance, 0.001, 0.5, 2};
+    for (int k = 0; k < mjNIMP; ++k) m->geom_solimp[mjNIMP * g + k] = imp[k];
+    m->geom_condim[g] = 1;
+    m->geom_priority[g] = priority + 1;
+    m->geom_margin[g] = 0;
+    m->geom_gap[g] = 0;
+    tissue_geoms_.push_back(g);
+  }
 }
 
 }  // namespace vfsim

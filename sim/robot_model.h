@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "controller/spatial.h"
+#include "sim/tissue.h"
 
 namespace vfsim {
 
@@ -110,6 +111,16 @@ class RobotModel {
   double tool_mass_kg() const { return tool_mass_kg_; }
   const Vec3& tool_com_ft() const { return tool_com_ft_; }
 
+  // Tissue (sim/tissue.h): each geom's contact with the tool set from its
+  // stiffness and damping (solref, solimp, condim 1, a priority above every
+  // other geom's, so its values are the contact's). Throws TissueError naming
+  // the entry for a geom the model lacks or one that touches nothing.
+  void SetTissue(const std::vector<TissueSpec>& tissue);
+  const std::vector<int>& tissue_geoms() const { return tissue_geoms_; }
+  // The contact's inverse inertia the stiffness is set against: the tool
+  // body's (the TCP site's) body_invweight0.
+  double tool_invweight() const;
+
   const std::string& path() const { return path_; }
   // The model file's own disable flags: m() adds mjDSBL_CONTACT when no two
   // geoms can collide (nothing to find, the same physics, a cheaper step).
@@ -141,6 +152,14 @@ class RobotModel {
   int shipped_disableflags_ = 0;
   bool camlight_static_ = false;
   Vec3 tool_com_ft_ = Vec3::Zero();
+  std::vector<int> tissue_geoms_;
+};
+
+// A tissue entry the model cannot take: `index` is its place in the list.
+class TissueError : public ModelError {
+ public:
+  TissueError(int index, const std::string& what) : ModelError(what), index(index) {}
+  int index;
 };
 
 // The pose of a site in the base (world) frame, from mjData after kinematics.

@@ -27,6 +27,10 @@ struct TickRecord {
   bool net_limited = false;         // the safety net limited the law's twist
   VecJ q, qdot, qdot_cmd;  // one per joint
   Vec6 hand_wrench_B = Vec6::Zero();  // the hand's wrench at the grip, base frame
+  // The tissue's contact on the tool (sim/tissue.h), base frame, the torque
+  // about the TCP, and its depth (m): zero without tissue or contact.
+  Vec6 tissue_wrench_B = Vec6::Zero();
+  double tissue_depth_m = 0;
   Pose hand_intended_B;             // where the hand means the grip to be
 };
 

@@ -47,6 +47,7 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/enum_names_test.cc
   sim/hand_agent_test.cc
   sim/kinematics_test.cc
+  sim/mesh_region_test.cc
   sim/panda_test.cc
   sim/robot_model_test.cc
   sim/ring_monitor_test.cc
@@ -54,7 +55,7 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/velocity_servo_test.cc
 )
 vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc tools/law_test.cc tools/sweep_test.cc
-  tools/fixture_test.cc)
+  tools/fixture_test.cc tools/anatomy_test.cc)
 # One process for the whole suite: its runs are computed once and shared by
 # every finding's test (discovered one by one, each would redo them all).
 add_executable(vfsim_paper_tests paper/paper_regression_test.cc)
@@ -78,6 +79,7 @@ vfsim_cli_test(vfsim_cli cli_test.sh cli 300)
 vfsim_cli_test(vfsim_bad_inputs bad_input_test.sh cli 600)
 vfsim_cli_test(vfsim_sweep_cli sweep_test.sh cli 300)
 vfsim_cli_test(vfsim_render_cli render_test.sh render 300)
+vfsim_cli_test(vfsim_anatomy_meshes anatomy_meshes_test.sh cli 120)
 vfsim_cli_test(vfsim_live_cli live_test.sh render 300)
 vfsim_cli_test(vfsim_layout layout_test.sh unit 30)
 

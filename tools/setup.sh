@@ -10,6 +10,7 @@ VFSIM_PACKAGES=(
   libgtest-dev          # tests/
   libbenchmark-dev      # tests/bench/
   libmujoco-dev         # sim/: MuJoCo 2.2.2
+  libfcl-dev            # sim/mesh_region: distances to anatomy's meshes (FCL 0.7)
   libqhull-dev          # named by libmujoco-dev's CMake config, not pulled in by it
   libgl-dev libglx-dev libopengl-dev  # its find_dependency(OpenGL), likewise
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev  # tools/: scenarios, CLI, summaries

@@ -111,8 +111,11 @@ void SceneDecor::Add(mjvScene* r, const VirtualFixture& fixture, const TickRecor
   // Every boundary, translucent, where it stands now: a plane as a square
   // about the target's foot on it, a ball, a cylinder about the target's foot
   // on its axis (the region is infinite; kBoundaryHalfSize of it is drawn).
+  // A mesh is its model's geom, which the scene draws (where the model puts
+  // it: a mesh that moves with the target is drawn where it started).
   for (const Boundary& b : fixture.boundaries()) {
     const BoundarySpec& s = b.spec();
+    if (s.shape == BoundaryShape::kMesh) continue;
     const bool moves = s.frame == UnitFrame::kTarget;
     const Vec3 point = moves ? Vec3(p_tar + R_tar * s.point_m) : s.point_m;
     const float* rgba = s.side == BoundarySide::kKeepOut ? kKeepOutRgba : kKeepInRgba;

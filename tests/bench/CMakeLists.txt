@@ -23,3 +23,7 @@ if(EXISTS ${VFSIM_MUJOCO_SAMPLES}/record.cc)
 else()
   message(STATUS "libmujoco-samples not installed: no vfsim_render_bench")
 endif()
+
+# A mesh boundary's query against a tick of the drill-guide run.
+add_executable(vfsim_mesh_bench mesh_bench.cc)
+target_link_libraries(vfsim_mesh_bench PRIVATE vfsim_tools vfsim_source_tree vfsim_warnings)

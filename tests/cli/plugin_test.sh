@@ -131,5 +131,20 @@ check "a file that is no plugin: bad input naming it" grep -q "fake.so: not a vf
 "$vfsim" run --plugin "$work/missing.so" "$scenario" -o "$work/missing" > /dev/null 2> "$work/missing.err"
 check "a missing plugin: bad input" grep -q "missing.so: no such file" "$work/missing.err"
 
+# A mesh boundary holds a plugin law too: the loop enforces it under every
+# law. The drill guide with its plan 4 mm from the canal's surface (inside the
+# bit's 2 mm) and soft guidance: the spring law, pushed at the 20 N cap, stays
+# out of the canal; watched only, it goes in.
+drill="$src/scenarios/examples/anatomy/drill_guide.yaml"
+near=(--set control.law=spring_to_path --set 'target.p_mm=[500, -8, 320]' --set control.c_V=0.3)
+"$vfsim" run --plugin "$spring" "$drill" --name none "${near[@]}" -o "$work/drill" > /dev/null 2>&1
+check "the spring law on the drill guide: completed" test $? -eq 0
+deepest() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['safety']['boundaries'][0]['deepest_mm'])" "$1"; }
+check "held out of the canal (past it by < 0.3 mm)" /usr/bin/python3 -c "import sys; sys.exit(not $(deepest "$work/drill/summary.json") < 0.3)"
+"$vfsim" run --plugin "$spring" "$drill" --name none "${near[@]}" \
+  --set 'fixture.boundaries=[{shape: mesh, geom: canal, side: keep_out, clearance_mm: 2, influence_mm: 3, enforce: false}]' \
+  -o "$work/drill_watched" > /dev/null 2>&1
+check "watched only, the same run goes into it (> 1 mm)" /usr/bin/python3 -c "import sys; sys.exit(not $(deepest "$work/drill_watched/summary.json") > 1)"
+
 echo "$passes passed, $fails failed"
 exit $((fails > 0))

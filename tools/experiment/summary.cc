@@ -170,7 +170,12 @@ std::string SummaryJson(const Scenario& s, const RobotModel& robot, const RunRes
                      {"tolerance_pos_mm", kLawErrorTolerance_m * 1e3},
                      {"tolerance_ori_deg", RadToDeg(kLawErrorTolerance_rad)}}},
       {"safety_net_limited", event(sf.net_limited.count, sf.net_limited.first_s)},
-      {"boundaries", contacts}};
+      {"boundaries", contacts},
+      {"tissue", {{"contact_ticks", sf.tissue_contact.count},
+                  {"first_contact_t_s", sf.tissue_contact.first_s},
+                  {"max_force_N", sf.max_tissue_force_N},
+                  {"max_depth_mm", sf.max_tissue_depth_m * 1e3},
+                  {"law_sees", ToString(s.loop.tissue_seen)}}}};
   if (result.hand_script_length_s >= 0)
     j["hand_script"] = {{"progress_s", result.hand_script_s},
                         {"length_s", result.hand_script_length_s},
@@ -433,13 +438,21 @@ void DeclareSummary(const Summary& s) {
     f.Event("safety_net_limited", "the safety net limited the law's twist");
     f.a->List("boundaries", "per boundary of the fixture, in order", [&](Archive* e, int) {
       const Summary b{e, f.d};
-      b.Str("shape", "half_space, sphere or cylinder");
+      b.Str("shape", "half_space, sphere, cylinder or mesh");
       b.Str("side", "keep_out or keep_in");
       b.Count("contact_ticks", "ticks at or past it");
       b.Num("first_contact_t_s", "s", "the first (-1: never)");
       b.Num("deepest_mm", "mm", "the deepest it was passed");
-      b.Shape("closest_mm", "the closest the TCP came, negative past it (null: never near)",
+      b.Shape("closest_mm", "the closest the tool (its clearance ball about the TCP) came, negative past it (null: never near)",
               R"({"type": ["number", "null"]})");
+    });
+    f.a->Child("tissue", "the tool on the scene's tissue geoms (none: all zero)", [&](Archive* e) {
+      const Summary t{e, f.d};
+      t.Count("contact_ticks", "ticks in contact");
+      t.Num("first_contact_t_s", "s", "the first (-1: never)");
+      t.Num("max_force_N", "N", "the largest contact force on the tool");
+      t.Num("max_depth_mm", "mm", "the deepest the tool went into it");
+      t.Str("law_sees", "what the law was given: sum (the sensor's reading) or hand_only (the contact taken out)");
     });
   });
   s.Optional("hand_script", "the scripted hand's clock", "absent without a hand", [](const Summary& h) {

@@ -75,6 +75,14 @@ const std::vector<TickColumnGroup>& TickColumnGroups() {
        }},
       {Named("hand_p_", kXyz), "hand_p_*", "m", "where the hand means the grip to be",
        [](const TickRecord& r, double* o) { Put(&o, r.hand_intended_B.p_B); }},
+      {{"tissue_fx", "tissue_fy", "tissue_fz", "tissue_tx", "tissue_ty", "tissue_tz"}, "tissue_f*, tissue_t*",
+       "N, N·m", "the tissue's contact wrench on the tool, the torque about the TCP (0: no tissue touched); the "
+       "sensor reads it and the hand's together", [](const TickRecord& r, double* o) {
+         Put(&o, Vec3(r.tissue_wrench_B.head<3>()));
+         Put(&o, Vec3(r.tissue_wrench_B.tail<3>()));
+       }},
+      {{"tissue_depth_mm"}, "tissue_depth_mm", "mm", "the tool's deepest contact into tissue",
+       [](const TickRecord& r, double* o) { *o = r.tissue_depth_m * 1e3; }},
   };
   return groups;
 }

@@ -42,6 +42,7 @@ struct Scenario {
   std::string tool_path;     // resolved; empty: the socket left empty
   std::optional<Transform> ee_tcp;  // Eq. (9), if stated
   RobotNames robot_names;    // robot.names: what the model's elements are called
+  std::vector<TissueSpec> tissue;  // tissue.geoms: set on the model as it loads
 
   Transform target;          // T_B_tar
   VecJ q0;  // one per joint: the start, solved by IK if given as a TCP pose

@@ -106,7 +106,8 @@ void Serialize(Archive* a, PathSpec* p) {
 
 void Serialize(Archive* a, BoundarySpec* b) {
   EnumField(a, "shape", &b->shape, kBoundaryShapeNames,
-            "the region: the half-space (x - point) . normal > 0, the ball, or the infinite cylinder about axis");
+            "the region: the half-space (x - point) . normal > 0, the ball, the infinite cylinder about axis, or "
+            "the solid a closed mesh geom of the model bounds (geom)");
   EnumField(a, "side", &b->side, kBoundarySideNames,
             "keep_out forbids the region, keep_in allows only it");
   EnumField(a, "frame", &b->frame, kUnitFrameNames,
@@ -119,6 +120,15 @@ void Serialize(Archive* a, BoundarySpec* b) {
   a->Number("radius_mm", &b->radius_m, 0.001, 3000, "mm", "sphere, cylinder: the radius", Conv::kMm);
   a->Number("influence_mm", &b->influence_m, 0.001, 1000, "mm",
             "the admittance toward the boundary falls linearly to zero over this distance from it", Conv::kMm);
+  a->Text("geom", &b->geom,
+          "mesh: the model's mesh geom (fixed in the world) whose closed mesh, where the geom is, bounds the "
+          "region; frame target: it moves with the target from where the target starts (models/anatomy/)");
+  a->Number("clearance_mm", &b->clearance_m, 0, 100, "mm",
+            "the tool's radius about the TCP (a drill bit's): its surface, not the TCP, keeps out of (or in) the "
+            "region, and every distance reported is from it", Conv::kMm);
+  a->Bool("enforce", &b->enforce,
+          "false: the region is only watched (contacts recorded, the motion not limited): how near a law comes "
+          "to it on its own");
 }
 
 void Serialize(Archive* a, TargetMotion* m) {
@@ -468,6 +478,23 @@ void Serialize(Archive* a, ScenarioFields* s) {
       if (r->reading() && s->hand_replay_csv.empty()) r->Fail("file", "missing", "a path to an input.csv");
     });
     Serialize(h, &s->hand, &s->pivot_given);
+  });
+  a->Child("tissue", "what the tool can touch: the scene's tissue geoms and their contact (sim/README.md, "
+           "\"Tissue\")", [&](Archive* t) {
+    EnumField(t, "law_sees", &s->loop.tissue_seen, kTissueSeenNames,
+              "while touching: the law is given the sensor's reading, the hand and the tissue summed (a real "
+              "robot's), or hand_only, the true contact wrench taken out (an oracle no sensor is)");
+    t->List("geoms", "the scene's geoms the tool touches as tissue, each contact a spring and damper at rest",
+            [&](Archive* e, int index) {
+              TissueSpec g;
+              e->Text("geom", &g.geom, "the model's geom, collidable with the tool's (contype/conaffinity)");
+              e->Required("geom", "a geom name of the model");
+              e->Number("stiffness_N_per_m", &g.stiffness_N_per_m, 1, 1e7, "N/m",
+                        "the contact's spring: from a published modulus for the tool's tip (the example's: "
+                        "scenarios/examples/anatomy/README.md)");
+              e->Number("damping_Ns_per_m", &g.damping_Ns_per_m, 0, 1e5, "N s/m", "the contact's damper");
+              if (index >= 0) s->tissue.push_back(g);
+            });
   });
   a->Child("sensor", "", [&](Archive* c) { Serialize(c, &s->loop.sensor); });
   a->Child("servo", "", [&](Archive* c) { Serialize(c, &s->loop.servo); });

@@ -39,6 +39,7 @@ struct ScenarioFields {
   std::vector<VirtualUnit> units;
   std::optional<PathSpec> path;             // fixture.path
   std::vector<BoundarySpec> boundaries;     // fixture.boundaries
+  std::vector<TissueSpec> tissue;           // tissue.geoms
   ErrorAngle error_angle = ErrorAngle::kFull;  // fixture.error_angle
   OrientationError orientation_error = OrientationError::kNearest;  // fixture.orientation_error
   std::string law = "paper";                // control.law

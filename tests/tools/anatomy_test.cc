@@ -1,0 +1,118 @@
+// Anatomy in the closed loop (scenarios/examples/anatomy/): a mesh forbidden
+// region holds the tool out under a push at the hand's effort cap, whatever
+// the law; tissue's contact force is the spring its stiffness says, logged
+// apart from the hand's wrench, and the sensor reads their sum.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/source_tree.h"
+#include "tools/experiment/experiment.h"
+
+namespace vfsim {
+namespace {
+
+struct Ticks : TickSink {
+  std::vector<TickRecord> all;
+  void OnTick(const TickRecord& r) override { all.push_back(r); }
+};
+
+RunResult RunAnatomy(const std::string& file, const std::string& name, Ticks* ticks,
+                     const std::vector<std::string>& sets = {}) {
+  const Scenario s =
+      LoadScenario(vfsim::testing::SourceTree() + "/scenarios/examples/anatomy/" + file + ".yaml", name, sets);
+  ClosedLoop loop = MakeClosedLoop(s, *LoadRobot(s));
+  return loop.Run(s.duration_s, ticks);
+}
+
+const char* const kNearPlan = "target.p_mm=[500, -8, 320]";
+
+double MaxHandForce(const Ticks& t) {
+  double f = 0;
+  for (const TickRecord& k : t.all) f = std::max(f, k.hand_wrench_B.head<3>().norm());
+  return f;
+}
+
+// The drill guide with a plan too near the canal (the axis at y = -8 mm, the
+// canal's surface at -6: inside the bit's 2 mm) and softer guidance (c_V
+// 0.3): the push, the compensation or both take every law to the canal, and
+// each is held out of it, the bit's surface past the mesh by at most the
+// servo's lag. Watched only, the same run goes into the canal: the boundary
+// did the holding. The script's push is the cap's (19.7 of 20 N); the hand's
+// own impedance, pulling back toward where it meant to be, takes 2-4 N off it.
+TEST(MeshBoundary, TheCanalHoldsTheBitOutUnderEveryPaperLawAtTheEffortCap) {
+  for (const char* mode : {"none", "manual", "autonomous"}) {
+    Ticks t;
+    const RunResult r = RunAnatomy("drill_guide", mode, &t, {kNearPlan, "control.c_V=0.3"});
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << mode << ": " << r.fault_detail;
+    ASSERT_EQ(r.safety.boundaries.size(), 1u);
+    const SafetyRecord::BoundaryContact& c = r.safety.boundaries[0];
+    EXPECT_GT(MaxHandForce(t), 15) << mode << ": the push near the 20 N cap";
+    EXPECT_LT(c.closest_m, 0.001) << mode << ": the bit came to the canal's margin";
+    EXPECT_LT(c.deepest_m, 0.0003) << mode;
+    // Down the axis meanwhile: 10 mm into the bone at least.
+    double lowest = 1;
+    for (const TickRecord& k : t.all) lowest = std::min(lowest, k.tcp_B.p_B.z());
+    EXPECT_LT(lowest, 0.300 - 0.010) << mode;
+  }
+  Ticks watched;
+  const RunResult w = RunAnatomy("drill_guide", "none", &watched,
+                                 {kNearPlan, "control.c_V=0.3", "fixture.boundaries=[{shape: mesh, geom: canal, side: keep_out, "
+                                                     "clearance_mm: 2, influence_mm: 3, enforce: false}]"});
+  ASSERT_EQ(w.status, RunStatus::kCompleted) << w.fault_detail;
+  EXPECT_GT(w.safety.boundaries[0].deepest_m, 0.001);  // the bit 1 mm and more into the canal
+  EXPECT_GT(w.safety.boundaries[0].contact.count, 100);
+}
+
+// A probe on tissue of a known stiffness: at rest the contact force is that
+// stiffness times the indentation, the indentation computed from the probe's
+// pose and the block's top alone (the ball of R 10 mm whose centre is the
+// TCP, the top at z = 300 mm: models/anatomy/liver.xml, models/tools/probe.xml).
+TEST(Tissue, AtRestTheContactForceIsTheStiffnessTimesTheIndentation) {
+  for (const double K : {116.0, 4400.0}) {
+    Ticks t;
+    const std::string stiffness =
+        "tissue.geoms=[{geom: tissue, stiffness_N_per_m: " + std::to_string(K) + ", damping_Ns_per_m: 1}]";
+    const RunResult r = RunAnatomy("tissue", "autonomous", &t, {stiffness});
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+    const TickRecord& end = t.all.back();
+    const double indentation = 0.300 - (end.tcp_B.p_B.z() - 0.010);
+    ASSERT_GT(indentation, 0.001) << K;  // the compensation pressed the ball in
+    EXPECT_NEAR(end.tissue_wrench_B[2], K * indentation, 0.01 * K * indentation) << K;
+    EXPECT_NEAR(end.tissue_depth_m, indentation, 2e-5) << K;
+    // Frictionless: the force is along the block's normal.
+    EXPECT_LT(end.tissue_wrench_B.head<2>().norm(), 1e-6 * K) << K;
+    EXPECT_NEAR(r.safety.max_tissue_depth_m, indentation, 0.0005) << K;
+    EXPECT_GT(r.safety.tissue_contact.count, 1000) << K;
+  }
+}
+
+// The sensor reads the hand and the tissue together: the wrench fed to the
+// law is their sum (less the dead-band's 1 N of magnitude); told to take the
+// true contact out (law_sees: hand_only), it is the hand's alone. On the stiff
+// tissue, where the contact is ~20 N and the hand's stroke ~1 N; on ticks
+// at rest (the TCP slower than 1 mm/s), so that the tool's inertia and the
+// sensor chain's filter add nothing.
+TEST(Tissue, TheSensorReadsTheSumAndTheOracleTheHandAlone) {
+  for (const char* name : {"autonomous_stiff", "autonomous_stiff_oracle"}) {
+    Ticks t;
+    const RunResult r = RunAnatomy("tissue", name, &t);
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+    const bool oracle = std::string(name).find("oracle") != std::string::npos;
+    int checked = 0;
+    for (std::size_t i = t.all.size() / 2; i < t.all.size(); ++i) {
+      const TickRecord& k = t.all[i];
+      if ((k.tcp_B.p_B - t.all[i - 1].tcp_B.p_B).norm() > 0.001 / 200) continue;
+      const Vec3 seen = k.hand_wrench_B.head<3>() + (oracle ? Vec3::Zero() : Vec3(k.tissue_wrench_B.head<3>()));
+      const Vec3 expected = seen.norm() > 1 ? Vec3(seen * (1 - 1 / seen.norm())) : Vec3::Zero();
+      const Vec3 gamma_B = k.tcp_B.q_B.toRotationMatrix() * k.control.gamma_C.head<3>();
+      ASSERT_LT((gamma_B - expected).norm(), 0.3) << name << " at t " << k.t_s;
+      ++checked;
+    }
+    EXPECT_GT(checked, 200);
+    EXPECT_GT(t.all.back().tissue_wrench_B[2], 15) << name;  // and the contact is there, ~20 N
+  }
+}
+
+}  // namespace
+}  // namespace vfsim
