@@ -84,6 +84,10 @@ hand:
   perception:
     threshold_mm: 10
     threshold_deg: 5
+tissue:
+  law_sees: sum
+  geoms:
+    []
 sensor:
   force_noise_N: 0.125
   torque_noise_Nm: 0.0026595744680851063
