@@ -64,6 +64,24 @@ TEST(MeshBoundary, TheCanalHoldsTheBitOutUnderEveryPaperLawAtTheEffortCap) {
   EXPECT_GT(w.safety.boundaries[0].contact.count, 100);
 }
 
+// A mesh kept in (resection.yaml: the ellipsoid as the planned volume): the
+// hand pushes the drill's tip out along the long axis and then across, and
+// the tip reaches the volume's wall and never leaves it. The bit's surface
+// may pass the wall by a little: on a convex region kept in, a slide along
+// the wall steps outward at every tick, and the pull-back takes it in again.
+TEST(MeshBoundary, AResectionVolumeKeptInHoldsTheTipInsideIt) {
+  Ticks t;
+  const RunResult r = RunAnatomy("resection", "", &t);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+  const SafetyRecord::BoundaryContact& c = r.safety.boundaries[0];
+  EXPECT_GT(c.contact.count, 100);  // at the wall
+  EXPECT_LT(c.deepest_m, 0.001);    // the bit's surface past it by < 1 mm: the tip (2 mm in) inside
+  double farthest = 0;
+  for (const TickRecord& k : t.all) farthest = std::max(farthest, (k.tcp_B.p_B - Vec3(0.55, -0.09, 0.30)).norm());
+  EXPECT_GT(farthest, 0.030);  // along the long axis, out toward its 40 mm
+  EXPECT_LT(farthest, 0.040);
+}
+
 // A probe on tissue of a known stiffness: at rest the contact force is that
 // stiffness times the indentation, the indentation computed from the probe's
 // pose and the block's top alone (the ball of R 10 mm whose centre is the
