@@ -55,7 +55,7 @@ vfsim_gtest(vfsim_sim_tests LABEL unit LIBS vfsim_sim SOURCES
   sim/velocity_servo_test.cc
 )
 vfsim_gtest(vfsim_tools_tests LABEL unit LIBS vfsim_tools SOURCES tools/scenario_test.cc tools/law_test.cc tools/sweep_test.cc
-  tools/fixture_test.cc tools/anatomy_test.cc)
+  tools/fixture_test.cc tools/anatomy_test.cc tools/study_test.cc)
 # One process for the whole suite: its runs are computed once and shared by
 # every finding's test (discovered one by one, each would redo them all).
 add_executable(vfsim_paper_tests paper/paper_regression_test.cc)
@@ -120,3 +120,6 @@ if(TARGET vfsim_python)
   set_tests_properties(vfsim_python PROPERTIES LABELS cli TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VFSIM=$<TARGET_FILE:vfsim>;VFSIM_SOURCE=${PROJECT_SOURCE_DIR};VFSIM_TEST_PLUGIN=$<TARGET_FILE:vfsim_test_spring_plugin>")
 endif()
+add_test(NAME vfsim_study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_test.py
+         $<TARGET_FILE:vfsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(vfsim_study PROPERTIES LABELS cli TIMEOUT 600)

@@ -23,6 +23,7 @@ VFSIM_PACKAGES=(
   parallel              # tools/cluster/: the GNU parallel recipe, run for real by the tests (3 local shards)
   pybind11-dev python3-dev python3-numpy  # python/: the vfsim module for /usr/bin/python3, ticks as NumPy arrays
   python3-pandas        # python/: ticks as a DataFrame (optional for users; the tests cover it with and without)
+  python3-statsmodels python3-scipy  # vfsim study analyze/power: tools/study_analyze.py (mixed models, tests)
   libglfw3-dev          # tools/live/: vfsim live's window
   libsdl2-dev           # tools/live/: its gamepad device (SDL2 game controllers; the tests use its virtual joystick)
   libspnav-dev          # tools/live/: its SpaceMouse device (through spacenavd; the tests stand in for the daemon)

@@ -17,6 +17,7 @@ add_library(vfsim_experiment
   sweep.cc
   sweep_design.cc
   sweep_folder.cc
+  study.cc
 )
 target_compile_definitions(vfsim_experiment PRIVATE VFSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vfsim_experiment PUBLIC vfsim_scenario vfsim_render nlohmann_json::nlohmann_json Threads::Threads

@@ -350,6 +350,32 @@ void WriteFindings(std::ostream& md, const PaperValues& paper, const PaperRuns& 
 
 // The committed sensitivity study (scenarios/paper/sensitivity.fit.yaml):
 // the table, and its heat map among the figures.
+// The worked user study (examples/study/, vfsim study): its analysis and its
+// power table, as `vfsim study` wrote them into out_dir/study/ (absent: none).
+void WriteStudy(std::ostream& md, const std::string& out_dir) {
+  const std::string power = out_dir + "/study/power/power.md";
+  if (!fs::exists(power) || !fs::exists(out_dir + "/study/run/analysis.md")) return;
+  md << "## A user study of the paper's comparison\n\n"
+        "The paper compares its laws on one trial of one person. `examples/study/compensation.yaml` runs the "
+        "comparison as a study: simulated participants, each a scripted hand drawn from the documented human "
+        "ranges, both tasks under none, manual and autonomous compensation in a balanced Latin-square order "
+        "([analysis](study/run/analysis.md)). The power table asks what it would have taken to show Table I's "
+        "differences with more than one person: the share of repeated simulated studies whose Holm-corrected "
+        "paired tests find each difference, per number of participants "
+        "([power](study/power/power.md), `examples/study/power_translational.yaml`). What it does not say: the "
+        "simulated people vary only as the hand model's ranges let them, each drawn uniformly within its range; "
+        "a real population's spread, and a person's change from trial to trial, are not in it. It is a planning "
+        "estimate for a study to book, not a finding of the paper's.\n\n";
+  std::ifstream in(power);
+  bool table = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| task", 0) == 0) table = true;
+    if (table && line.rfind("|", 0) != 0) break;
+    if (table) md << line << "\n";
+  }
+  md << "\n";
+}
+
 void WriteSensitivity(std::ostream& md, const std::string& paper_dir, const std::string& out_dir, bool figures,
                       std::ostream& log) {
   const std::string path = paper_dir + "/sensitivity.fit.yaml";
@@ -480,6 +506,7 @@ bool ReproducePaper(const std::string& out_dir, int trials, int jobs, bool progr
   WriteCalibration(md, paper_dir);
   WriteLedger(md, paper_dir);
   WriteSensitivity(md, paper_dir, out_dir, figures && render_error.empty(), log);
+  WriteStudy(md, out_dir);
   if (!figs.videos.empty()) {
     md << "## Videos\n\nRendered offscreen (OSMesa), 854x480 at 30 fps of simulated time, shadowed, the scenarios' first "
           "seed:\n\n";

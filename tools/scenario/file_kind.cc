@@ -8,7 +8,7 @@ namespace vfsim {
 namespace {
 
 constexpr FileKind kKinds[] = {FileKind::kScenario, FileKind::kCalibration, FileKind::kFit, FileKind::kPaperValues,
-                               FileKind::kLedger, FileKind::kPosterior};
+                               FileKind::kLedger, FileKind::kPosterior, FileKind::kStudy};
 
 // What reads a file of this kind.
 const char* ReadBy(FileKind kind) {
@@ -19,6 +19,7 @@ const char* ReadBy(FileKind kind) {
     case FileKind::kPaperValues: return "a calibration file's `paper_values:`";
     case FileKind::kLedger: return "`vfsim reproduce` (REPORT.md's ledger)";
     case FileKind::kPosterior: return "`vfsim reproduce --posterior`";
+    case FileKind::kStudy: return "`vfsim study run` (and power)";
   }
   return "?";
 }
@@ -33,6 +34,7 @@ const char* ToString(FileKind kind) {
     case FileKind::kPaperValues: return "paper_values";
     case FileKind::kLedger: return "ledger";
     case FileKind::kPosterior: return "posterior";
+    case FileKind::kStudy: return "study";
   }
   return "?";
 }

@@ -2,8 +2,8 @@
 // (a scenario may leave it out): scenarios, calibration files (vfsim
 // calibrate), the fits they write (read by scenarios' `calibration:`) and a
 // paper's published values (read by calibration files' `paper_values:` and
-// the report), and the ledger of what the paper's scenarios rest on, and the study of its
-// prediction bands. A command handed another command's file says which command
+// the report), and the ledger of what the paper's scenarios rest on, the study of its
+// prediction bands, and user studies (vfsim study). A command handed another command's file says which command
 // reads it, instead of refusing its keys one by one.
 #pragma once
 
@@ -15,7 +15,7 @@
 
 namespace vfsim {
 
-enum class FileKind { kScenario, kCalibration, kFit, kPaperValues, kLedger, kPosterior };
+enum class FileKind { kScenario, kCalibration, kFit, kPaperValues, kLedger, kPosterior, kStudy };
 const char* ToString(FileKind kind);  // as `kind:` writes it
 
 // Refuses (InputError naming the file, the line, the kind and what reads it)

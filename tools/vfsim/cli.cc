@@ -21,6 +21,7 @@
 #include "tools/experiment/calibration.h"
 #include "tools/experiment/file_formats.h"
 #include "tools/experiment/experiment.h"
+#include "tools/experiment/study.h"
 #include "tools/experiment/sweep.h"
 #include "tools/live/live.h"
 #include "tools/experiment/tick_columns.h"
@@ -83,6 +84,11 @@ struct Options {
   std::vector<double> look_at;
   std::optional<double> distance, azimuth, elevation;
   vfsim::LiveOptions live;
+  std::string study_file, study_dir;
+  std::vector<int> study_sizes;
+  int study_repeats = 20;
+  double study_alpha = 0.05;
+  bool redo_faulted = false, no_plots = false;
 };
 
 // The free camera's options, into the request.
@@ -214,6 +220,55 @@ CLI::App* AddSweep(CLI::App* app, Options* o) {
       "  vfsim sweep scenarios/examples/path.yaml --sample 20 --bounds control.c_U_linear=0.001:0.01 -o out/lhs\n"
       "  vfsim sweep scenarios/paper/kd_sweep.yaml --vary control.k_d=0,0.5 --shard 0/2 -o out/kd.0  # then merge");
   return sweep;
+}
+
+CLI::App* AddStudy(CLI::App* app, Options* o) {
+  CLI::App* study = app->add_subcommand("study", "A user study of virtual-fixture laws: run it, analyse it, and how many people it needs");
+  study->require_subcommand(1);
+  CLI::App* run = study->add_subcommand("run", "Run a study's trials (simulated participants: the scripted hand, in parallel; resumable)");
+  run->add_option("study", o->study_file, "study YAML file (fields: `vfsim schema --kind study --markdown`)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("-o,--output", o->study_dir, "the study's folder: new, or the same study's to resume it")->required();
+  run->add_option("-j,--jobs", o->jobs, "parallel trials (default: the cores)")->check(CLI::Range(1, 256))->capture_default_str();
+  run->add_flag("--redo-faulted", o->redo_faulted, "run again the trials that faulted (otherwise kept, as recorded)");
+  AddPluginOption(run, o);
+  CLI::App* analyze = study->add_subcommand("analyze", "The study's table, statistics and plots (statsmodels, scipy)");
+  analyze->add_option("dir", o->study_dir, "a folder `vfsim study run` wrote")->required();
+  analyze->add_option("--alpha", o->study_alpha, "the tests' level")->check(CLI::Range(0.0001, 0.5))->capture_default_str();
+  analyze->add_flag("--no-plots", o->no_plots, "the table and the statistics only");
+  CLI::App* power = study->add_subcommand("power", "The share of repeated simulated studies that find each difference, per number of participants");
+  power->add_option("study", o->study_file, "study YAML file")->required()->check(CLI::ExistingFile);
+  power->add_option("--participants", o->study_sizes, "numbers of participants, e.g. 4,8,12")
+      ->required()
+      ->delimiter(',')
+      ->check(CLI::Range(3, 1000));
+  power->add_option("--repeats", o->study_repeats, "simulated studies per number")->check(CLI::Range(1, 10000))->capture_default_str();
+  power->add_option("--alpha", o->study_alpha, "the tests' level")->check(CLI::Range(0.0001, 0.5))->capture_default_str();
+  power->add_option("-o,--output", o->study_dir, "folder of the repeats and the power table (resumable)")->required();
+  power->add_option("-j,--jobs", o->jobs, "parallel trials (default: the cores)")->check(CLI::Range(1, 256))->capture_default_str();
+  AddPluginOption(power, o);
+  study->footer(
+      "Examples:\n"
+      "  vfsim study run examples/study/compensation.yaml -o out/study\n"
+      "  vfsim study analyze out/study\n"
+      "  vfsim study power examples/study/compensation.yaml --participants 4,8,12 --repeats 20 -o out/power");
+  return study;
+}
+
+int Study(const Options& o, CLI::App* study) {
+  vfsim::StudyRunOptions options;
+  options.jobs = o.jobs;
+  options.redo_faulted = o.redo_faulted;
+  options.stop = &g_stop;
+  if (study->got_subcommand("analyze")) return vfsim::AnalyzeStudy(o.study_dir, o.study_alpha, !o.no_plots) == 0 ? kOk : kInternal;
+  const vfsim::StudyFile s = vfsim::ReadStudy(o.study_file);
+  if (study->got_subcommand("power")) {
+    vfsim::StudyPower(s, o.study_sizes, o.study_repeats, o.study_alpha, options, o.study_dir);
+    return g_stop ? kFault : kOk;
+  }
+  const vfsim::StudyRunReport r = vfsim::RunStudy(s, options, o.study_dir);
+  return r.interrupted || r.faulted ? kFault : kOk;
 }
 
 CLI::App* AddMerge(CLI::App* app, Options* o) {
@@ -474,6 +529,7 @@ int Main(int argc, char** argv) {
   CLI::App* reproduce = AddReproduce(&app, &o);
   CLI::App* calibrate = AddCalibrate(&app, &o);
   CLI::App* schema = AddSchema(&app, &o);
+  CLI::App* study = AddStudy(&app, &o);
   // A first word that is no command and no flag: name it and the commands,
   // where CLI11 would only say that a subcommand is required.
   const std::vector<CLI::App*> commands = app.get_subcommands([](const CLI::App*) { return true; });
@@ -519,6 +575,7 @@ int Main(int argc, char** argv) {
     if (*plot) return Plot(o);
     if (*calibrate) return Calibrate(o);
     if (*schema) return Schema(o);
+    if (*study) return Study(o, study);
     if (*reproduce)
       return vfsim::ReproducePaper(o.reproduce_dir, o.reproduce_trials, o.jobs, o.tty, &g_stop, std::cout,
                                    !o.no_figures, {o.posterior, o.resume, vfsim::ParseShard(o.shard)})
