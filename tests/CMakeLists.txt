@@ -81,6 +81,7 @@ vfsim_cli_test(vfsim_sweep_cli sweep_test.sh cli 300)
 vfsim_cli_test(vfsim_render_cli render_test.sh render 300)
 vfsim_cli_test(vfsim_anatomy_meshes anatomy_meshes_test.sh cli 120)
 vfsim_cli_test(vfsim_live_cli live_test.sh render 300)
+vfsim_cli_test(vfsim_study_live study_live_test.sh render 300)
 vfsim_cli_test(vfsim_layout layout_test.sh unit 30)
 
 # Law plugins built as a user builds one (vfsim_plugin only: headers, no

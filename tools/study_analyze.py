@@ -171,8 +171,9 @@ def main():
                 lines.append("Mixed model: LR = %s on %d df, p = %s (participant sd %s, residual sd %s%s)%s" %
                              (fmt(lm["lr"]), lm["df"], fmt(lm["p"]), fmt(lm["participant_sd"]),
                               fmt(lm["residual_sd"]), "" if lm["converged"] else "; NOT CONVERGED",
-                              (" Its warnings: " + "; ".join(lm["warnings"]) + ": a participant sd at 0 means the "
-                               "participants differ less than the trials, and the model's fit is at that boundary.")
+                              (". statsmodels warned: " + "; ".join(w.rstrip(".") for w in lm["warnings"]) +
+                               " (in this model or its null and order models): its p is then less sure; the "
+                               "ANOVA and the paired tests do not rest on it.")
                               if lm["warnings"] else "."))
             o = m.get("order")
             if o:

@@ -128,6 +128,16 @@ def read_ticks(run_dir):
     return {c: a[:, i] for i, c in enumerate(columns)}
 
 
+def read_study(study_dir):
+    """A study folder's trials (vfsim study run) as a pandas DataFrame, one row
+    per trial: participant, condition, task, trial, block, position, practice,
+    status and each metric, from its trials.csv (`vfsim study analyze` writes
+    it afresh from the trials' summaries)."""
+    import pandas as pd
+
+    return pd.read_csv(os.path.join(str(study_dir), "trials.csv"))
+
+
 def render(scenario, law=None, video=None, still=None, at=-1, size="1280x720", fps=30, camera="workspace"):
     """`vfsim render`, with a Python law if given: video= an .mp4 of the run,
     still= a .png at run time at (s; -1: the end), or both. Returns the run's

@@ -309,10 +309,7 @@ std::vector<StudyTrial> PlanStudy(const StudyFile& study) {
   return plan;
 }
 
-StudyRunReport RunStudy(const StudyFile& study, const StudyRunOptions& o, const std::string& dir) {
-  if (!study.ids.empty())
-    throw InputError(study.path + ": participants.ids: real participants' trials run in `vfsim live`, which this "
-                     "build's `vfsim study run` does not drive yet (allowed: participants: {simulated: N})");
+std::vector<StudyTrial> PrepareStudy(const StudyFile& study, const std::string& dir) {
   const std::vector<StudyTrial> plan = PlanStudy(study);
   const json manifest = PlanJson(study, plan);
   fs::create_directories(dir);
@@ -330,6 +327,29 @@ StudyRunReport RunStudy(const StudyFile& study, const StudyRunOptions& o, const 
   } else {
     std::ofstream(manifest_path) << manifest.dump(1) << "\n";
   }
+  return plan;
+}
+
+bool TrialDone(const std::string& folder, const std::string& resolved, bool redo_faulted, bool* faulted) {
+  const fs::path f(folder);
+  *faulted = false;
+  if (!fs::exists(f / "summary.json") || !fs::exists(f / "scenario.yaml")) return false;
+  if (!resolved.empty()) {
+    std::ifstream in(f / "scenario.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    if (text.str() != resolved) return false;
+  }
+  const SummaryDigest d = ReadSummary((f / "summary.json").string());
+  *faulted = d.status == RunStatus::kFault;
+  return d.status == RunStatus::kCompleted || (*faulted && !redo_faulted);
+}
+
+StudyRunReport RunStudy(const StudyFile& study, const StudyRunOptions& o, const std::string& dir) {
+  if (!study.ids.empty())
+    throw InputError(study.path + ": participants.ids: real participants' trials run in `vfsim live`: "
+                     "`vfsim study run` does that (allowed here: participants: {simulated: N})");
+  const std::vector<StudyTrial> plan = PrepareStudy(study, dir);
   StudyRunReport report;
   report.total = static_cast<int>(plan.size());
   std::map<std::string, const StudyFile::Task*> tasks;
@@ -342,19 +362,13 @@ StudyRunReport RunStudy(const StudyFile& study, const StudyRunOptions& o, const 
     const StudyFile::Task& task = *tasks.at(t.task);
     const Scenario s = LoadScenario(task.file, task.variant, t.sets);
     const fs::path folder = fs::path(dir) / t.folder;
-    if (fs::exists(folder / "summary.json") && fs::exists(folder / "scenario.yaml")) {
-      std::ifstream in(folder / "scenario.yaml");
-      std::stringstream text;
-      text << in.rdbuf();
-      const SummaryDigest d = ReadSummary((folder / "summary.json").string());
-      const bool same = text.str() == ResolvedScenarioText(s);
-      if (same && (d.status == RunStatus::kCompleted || (d.status == RunStatus::kFault && !o.redo_faulted))) {
-        std::lock_guard<std::mutex> lock(mutex);
-        ++report.kept;
-        report.faulted += d.status == RunStatus::kFault;
-        ++done;
-        return;
-      }
+    bool faulted = false;
+    if (TrialDone(folder.string(), ResolvedScenarioText(s), o.redo_faulted, &faulted)) {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++report.kept;
+      report.faulted += faulted;
+      ++done;
+      return;
     }
     fs::remove_all(folder);  // a trial in progress when the study stopped, or one to redo
     fs::create_directories(folder.parent_path());

@@ -83,6 +83,14 @@ struct StudyRunReport {
   int total = 0, ran = 0, kept = 0, faulted = 0;
   bool interrupted = false;
 };
+// The study's folder made ready: study.json written, or checked to be this
+// study's plan (InputError otherwise); returns the plan.
+std::vector<StudyTrial> PrepareStudy(const StudyFile& study, const std::string& dir);
+// Whether a trial's folder holds it finished: a summary that says completed
+// (or faulted, unless redo_faulted), and, with `resolved` not empty, beside
+// that resolved scenario. `faulted` says which.
+bool TrialDone(const std::string& folder, const std::string& resolved, bool redo_faulted, bool* faulted);
+
 // Runs the plan into dir: study.json (the plan; a folder holding another
 // study's plan is refused), then each trial's run folder. A trial whose
 // summary says completed (or faulted, unless redo_faulted) beside the same

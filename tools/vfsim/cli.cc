@@ -12,6 +12,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <iostream>
 #include <optional>
 #include <thread>
@@ -232,6 +234,10 @@ CLI::App* AddStudy(CLI::App* app, Options* o) {
   run->add_option("-o,--output", o->study_dir, "the study's folder: new, or the same study's to resume it")->required();
   run->add_option("-j,--jobs", o->jobs, "parallel trials (default: the cores)")->check(CLI::Range(1, 256))->capture_default_str();
   run->add_flag("--redo-faulted", o->redo_faulted, "run again the trials that faulted (otherwise kept, as recorded)");
+  run->add_option("--device", o->live.device, "real participants: each trial a `vfsim live` session with this device "
+                  "(mouse, stream, gamepad, spacemouse)")->capture_default_str();
+  run->add_option("--stream", o->live.stream, "real participants, --device stream: its address")->capture_default_str();
+  run->add_option("--size", o->size, "real participants: the window's size WxH (default 1280x720)");
   AddPluginOption(run, o);
   CLI::App* analyze = study->add_subcommand("analyze", "The study's table, statistics and plots (statsmodels, scipy)");
   analyze->add_option("dir", o->study_dir, "a folder `vfsim study run` wrote")->required();
@@ -256,6 +262,68 @@ CLI::App* AddStudy(CLI::App* app, Options* o) {
   return study;
 }
 
+// A study of real participants: each trial of the plan, in each
+// participant's order, a `vfsim live` session into its folder, one after the
+// other. Before each, the trial and the participant's order are printed; on a
+// terminal the session waits for Enter (the participant ready). A session ends
+// at the task's duration (or Esc); Ctrl-C stops the study, and the trial in
+// progress is removed: the same command resumes at it.
+int StudyLive(const Options& o, const vfsim::StudyFile& study) {
+  namespace fs = std::filesystem;
+  const std::vector<vfsim::StudyTrial> plan = vfsim::PrepareStudy(study, o.study_dir);
+  std::map<std::string, const vfsim::StudyFile::Task*> tasks;
+  for (const vfsim::StudyFile::Task& t : study.tasks) tasks[t.name] = &t;
+  std::map<std::string, std::string> orders;  // participant -> its conditions, in order
+  for (const vfsim::StudyTrial& t : plan) {
+    std::string& order = orders[t.participant];
+    if (order.find(t.condition) == std::string::npos) order += (order.empty() ? "" : ", ") + t.condition;
+  }
+  vfsim::LiveOptions live = o.live;
+  vfsim::ParseSize(o.size, "--size", &live.width, &live.height);
+  live.interrupt = &g_stop;
+  int kept = 0, ran = 0, faults = 0;
+  for (std::size_t i = 0; i < plan.size() && !g_stop; ++i) {
+    const vfsim::StudyTrial& t = plan[i];
+    const fs::path folder = fs::path(o.study_dir) / t.folder;
+    bool faulted = false;
+    if (vfsim::TrialDone(folder.string(), "", o.redo_faulted, &faulted)) {  // its scenario says how long it lasted
+      ++kept;
+      faults += faulted;
+      continue;
+    }
+    std::printf("vfsim study: trial %zu of %zu: participant %s (order: %s), block %d, condition %s, task %s, %s %d\n",
+                i + 1, plan.size(), t.participant.c_str(), orders[t.participant].c_str(), t.block, t.condition.c_str(),
+                t.task.c_str(), t.practice ? "practice" : "trial", t.practice ? -t.trial : t.trial);
+    std::fflush(stdout);
+    if (o.tty && isatty(fileno(stdin))) {
+      std::printf("  press Enter when the participant is ready\n");
+      std::string line;
+      std::getline(std::cin, line);
+    }
+    fs::remove_all(folder);
+    fs::create_directories(folder.parent_path());
+    const vfsim::StudyFile::Task& task = *tasks.at(t.task);
+    const vfsim::Scenario s = vfsim::LoadScenario(task.file, task.variant, t.sets);
+    live.record_dir = folder.string();
+    live.duration_s = s.duration_s;
+    (void)vfsim::RunLive(s, live);
+    // Ctrl-C during the session: its summary says interrupted, and the trial
+    // is lost; one that came as the session ended leaves it finished.
+    if (!vfsim::TrialDone(folder.string(), "", o.redo_faulted, &faulted)) {
+      fs::remove_all(folder);
+      if (g_stop) break;
+      ++faults;  // a session that wrote no usable summary
+      continue;
+    }
+    ++ran;
+    faults += faulted;
+  }
+  std::ofstream(fs::path(o.study_dir) / "trials.csv") << vfsim::StudyTable(o.study_dir);
+  std::printf("vfsim study %s: %zu trials, %d run, %d kept from before, %d faulted%s\n", study.name.c_str(),
+              plan.size(), ran, kept, faults, g_stop ? ", interrupted (run the same command to resume)" : "");
+  return g_stop || faults ? kFault : kOk;
+}
+
 int Study(const Options& o, CLI::App* study) {
   vfsim::StudyRunOptions options;
   options.jobs = o.jobs;
@@ -267,6 +335,7 @@ int Study(const Options& o, CLI::App* study) {
     vfsim::StudyPower(s, o.study_sizes, o.study_repeats, o.study_alpha, options, o.study_dir);
     return g_stop ? kFault : kOk;
   }
+  if (!s.ids.empty()) return StudyLive(o, s);
   const vfsim::StudyRunReport r = vfsim::RunStudy(s, options, o.study_dir);
   return r.interrupted || r.faulted ? kFault : kOk;
 }

@@ -1,0 +1,131 @@
+# Resolved by vfsim 0.3.0: every field, defaults filled.
+# `vfsim run` on this file repeats the run exactly.
+kind: scenario
+name: none
+duration_s: 51
+seed: 6027850284804753
+robot:
+  model: pa10.xml
+  tool: pointer
+target:
+  p_mm: [500, 0, 300]
+  rpy_deg: [0, 135, 0]
+start:
+  ik_seed_deg: [0, -28, 137, 180, -26, 180]
+  tcp:
+    p_mm: [500, 0, 300]
+    rpy_deg: [0, 135, 0]
+fixture:
+  units:
+    - kind: angular
+      frame: base
+      direction: [0, 0, 1]
+      name: a1
+  boundaries:
+    []
+  error_angle: half
+  orientation_error: projected
+  bound:
+    pos_mm: 10
+    ori_deg: 10
+  stop_on_violation: false
+control:
+  law: paper
+  mode: none
+  c_U_linear: 0.005
+  c_U_angular: 0.333
+  c_V: 0.015
+  k_d: 0.9
+  manual_coupling: coupled
+  manual_projection: exact
+  manual_error_units: si
+  k_V: 5
+  deadband:
+    force_N: 1
+    torque_Nm: 0.05
+  thresholds:
+    pos_manual_mm: 2
+    pos_autonomous_mm: 1
+    ori_manual_deg: 2
+    ori_autonomous_deg: 1
+  limits:
+    linear_mps: 0.1
+    angular_radps: 0.5
+hand:
+  enabled: true
+  pace: 0.921063031555
+  script:
+    - rotate:
+        axis: [0, 0, 1]
+        angle_deg: 360
+        angular_speed_dps: 25
+        count: 1
+  impedance:
+    stiffness_N_per_m: 519.774306279
+    damping_Ns_per_m: 23.0597168223
+    rot_stiffness_Nm_per_rad: 4.5405676991
+    rot_damping_Nms_per_rad: 0.307501119292
+  imperfections:
+    off_axis_force_N: 1.41651583444
+    off_axis_torque_Nm: 0.160236395624
+    drift_hz: [0.1, 0.5]
+    tremor_hz: [8, 12]
+    tremor_force_N: 0.272223090719
+    tremor_torque_Nm: 0.0401310077166
+    variation: 0.1
+  effort:
+    max_force_N: 20.9409848081
+    max_torque_Nm: 1.20265665425
+    max_lead_mm: 74.9366965145
+    max_lead_deg: 44.5814329124
+    wrist_share: 0.765928279906
+    bias_N: 7.91801055276
+    bias_direction: [-0, -0, -1]
+  perception:
+    threshold_mm: 4.28753635031
+    threshold_deg: 4.76980813513
+tissue:
+  law_sees: sum
+  geoms:
+    []
+sensor:
+  force_noise_N: 0.125
+  torque_noise_Nm: 0.0026595744680851063
+  force_offset_N: 2
+  torque_offset_Nm: 0.05
+  force_resolution_N: 0.125
+  torque_resolution_Nm: 0.0026595744680851063
+  force_range_N: 290
+  torque_range_Nm: 10
+  tare_s: 0.2
+  mean_over_tick: true
+  lowpass_hz: 15
+  lowpass_order: 2
+  gravity_compensation: true
+servo:
+  bandwidth_hz: 120
+  integral_corner_hz: 7.528231515958957
+  velocity_scale_error: 0
+  velocity_offset_fraction: 0
+loop:
+  control_rate_hz: 200
+  settle_s: 0.1
+  stop_after_script_s: -1
+  fault_stop_s: 0.5
+  command_delay_steps: 11
+  null_space_gain_per_s: 1
+  ring:
+    cutoff_hz: 20
+    linear_mps: 0.002
+    angular_radps: 0.01
+    window_s: 0.5
+    chatter_share: 0.5
+record:
+  ticks: false
+  format: csv
+faults:
+  sensor_nan_at_s: -1
+  qvel_nan_at_s: -1
+  sensor_saturate_at_s: -1
+  target_jump_at_s: -1
+  target_jump_mm: [0, 0, 0]
