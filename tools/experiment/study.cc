@@ -549,7 +549,7 @@ int AnalyzeStudy(const std::string& dir, double alpha, bool plots) {
         people.push_back(s);
       }
       const std::string png = (fs::path(dir) / ("study_" + task.at("task").get<std::string>() + "_" + metric + ".png")).string();
-      PlotMetric(&r, png, "vfsim study: " + task.at("task").get<std::string>() + ", " + metric, metric, conditions,
+      PlotMetric(&r, png, "study: " + task.at("task").get<std::string>() + ", " + metric, metric, conditions,
                  people, means);
     }
   }
@@ -643,14 +643,16 @@ void StudyPower(const StudyFile& base, const std::vector<int>& sizes, int repeat
       s.x.push_back(n);
       s.y.push_back(counted[key][n] ? double(by.count(n) ? by.at(n) : 0) / counted[key][n] : 0);
     }
-    curves[f[0] + "_" + f[1]].push_back(s);
+    curves[f[0] + "," + f[1]].push_back(s);
   }
   for (const auto& [name, series] : curves) {
-    Panel p{"share of repeats finding the difference (alpha " + std::to_string(alpha).substr(0, 4) + ", Holm)",
+    const std::string task = name.substr(0, name.find(',')), metric = name.substr(name.find(',') + 1);
+    Panel p{"share of repeats finding the difference (alpha " + std::to_string(alpha).substr(0, 4) +
+                ", Holm); simulated people: a planning estimate",
             "participants", "power", series};
     p.from_zero = true;
-    WritePng((fs::path(dir) / ("power_" + name + ".png")).string(), r.width(), r.height(),
-             DrawPlot(&r, "vfsim study power: " + name + " (simulated participants: a planning estimate)", {p}));
+    WritePng((fs::path(dir) / ("power_" + task + "_" + metric + ".png")).string(), r.width(), r.height(),
+             DrawPlot(&r, "study power: " + task + ", " + metric, {p}));
   }
   std::fputs(md.str().c_str(), stdout);
 }
