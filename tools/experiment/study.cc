@@ -341,6 +341,10 @@ bool TrialDone(const std::string& folder, const std::string& resolved, bool redo
     if (text.str() != resolved) return false;
   }
   const SummaryDigest d = ReadSummary((f / "summary.json").string());
+  std::ifstream in(f / "summary.json");
+  const json j = json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("provenance") || j["provenance"].value("git_commit", "") != GitCommit())
+    return false;
   *faulted = d.status == RunStatus::kFault;
   return d.status == RunStatus::kCompleted || (*faulted && !redo_faulted);
 }

@@ -86,9 +86,11 @@ struct StudyRunReport {
 // The study's folder made ready: study.json written, or checked to be this
 // study's plan (InputError otherwise); returns the plan.
 std::vector<StudyTrial> PrepareStudy(const StudyFile& study, const std::string& dir);
-// Whether a trial's folder holds it finished: a summary that says completed
-// (or faulted, unless redo_faulted), and, with `resolved` not empty, beside
-// that resolved scenario. `faulted` says which.
+// Whether a trial's folder holds it finished by this build: a summary that
+// says completed (or faulted, unless redo_faulted) and names this build's
+// commit (a trial of other code is run again: a cache is reused only when it
+// is its own), and, with `resolved` not empty, beside that resolved scenario.
+// `faulted` says which.
 bool TrialDone(const std::string& folder, const std::string& resolved, bool redo_faulted, bool* faulted);
 
 // Runs the plan into dir: study.json (the plan; a folder holding another
