@@ -473,17 +473,27 @@ json ReadJson(const fs::path& path) {
   return json::parse(in);
 }
 
+// Two panels: each participant's mean per condition (a line each), and the
+// conditions' means joined, each with its 95 % interval as a vertical bar.
 void PlotMetric(OffscreenRenderer* r, const std::string& png, const std::string& title, const std::string& ylabel,
                 const std::vector<std::string>& conditions, const std::vector<Series>& people, const Series& means) {
+  std::string names;
+  for (const std::string& c : conditions) names += (names.empty() ? "" : ", ") + c;
   Panel each{"each participant's mean, per condition", "", ylabel, people};
   each.legend = false;
-  Panel mean{"the conditions' means and 95 % intervals", "condition (1 .. " + std::to_string(conditions.size()) + ": " +
-                 [&] {
-                   std::string s;
-                   for (const std::string& c : conditions) s += (s.empty() ? "" : ", ") + c;
-                   return s;
-                 }() + ")",
-             ylabel, {means}};
+  std::vector<Series> bars{means};
+  bars[0].lo.clear(), bars[0].hi.clear();
+  for (std::size_t i = 0; i < means.x.size(); ++i) {
+    Series bar;
+    bar.name = "95 % interval";
+    std::copy(means.rgb, means.rgb + 3, bar.rgb);
+    bar.x = {means.x[i], means.x[i]};
+    bar.y = {means.lo[i], means.hi[i]};
+    bars.push_back(bar);
+  }
+  Panel mean{"the conditions' means, each with its 95 % interval", "condition (1 .. " +
+                 std::to_string(conditions.size()) + ": " + names + ")", ylabel, bars};
+  mean.legend = false;
   WritePng(png, r->width(), r->height(), DrawPlot(r, title, {each, mean}));
 }
 
