@@ -80,16 +80,22 @@ rows = list(csv.DictReader(open(os.path.join(out, "trials.csv"))))
 check("a tidy row per trial", len(rows) == 12 and {r["condition"] for r in rows} == {"soft", "hard"}, len(rows))
 
 # The tidy table from Python: a DataFrame whose every number is its trial's summary.json's.
-sys.path.insert(0, os.path.join(os.path.dirname(vfsim), "python"))
-import vfsim as vf  # noqa: E402
+# (A build without the Python package, the sanitizer pass's, skips it: the Release pass has it.)
+module = os.path.join(os.path.dirname(vfsim), "python")
+if os.path.isdir(os.path.join(module, "vfsim")):
+    sys.path.insert(0, module)
+    import vfsim as vf  # noqa: E402
 
-frame = vf.read_study(out)
-plan = {t["participant"] + "/" + t["condition"] + "/" + str(t["trial"]): t["folder"]
-        for t in json.load(open(os.path.join(out, "study.json")))["trials"]}
-agree = all(abs(row["metrics.err_pos_mm.mean"] - json.load(open(os.path.join(
-    out, plan["%s/%s/%d" % (row["participant"], row["condition"], row["trial"])], "summary.json")))
-    ["metrics"]["err_pos_mm"]["mean"]) < 1e-9 for _, row in frame.iterrows())
-check("vfsim.read_study: a DataFrame of every trial, each number its summary's", len(frame) == 12 and agree, len(frame))
+    frame = vf.read_study(out)
+    plan = {t["participant"] + "/" + t["condition"] + "/" + str(t["trial"]): t["folder"]
+            for t in json.load(open(os.path.join(out, "study.json")))["trials"]}
+    agree = all(abs(row["metrics.err_pos_mm.mean"] - json.load(open(os.path.join(
+        out, plan["%s/%s/%d" % (row["participant"], row["condition"], row["trial"])], "summary.json")))
+        ["metrics"]["err_pos_mm"]["mean"]) < 1e-9 for _, row in frame.iterrows())
+    check("vfsim.read_study: a DataFrame of every trial, each number its summary's", len(frame) == 12 and agree,
+          len(frame))
+else:
+    print("skip vfsim.read_study: this build has no Python package (%s)" % module)
 
 same = study("same", [("soft", "control.c_V: 0.015"), ("soft_again", "control.c_V: 0.015")], n=4)
 out = os.path.join(work, "power")
