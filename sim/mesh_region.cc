@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cmath>
 #include <map>
+#include <tuple>
+#include <utility>
 
 namespace vfsim {
 
@@ -21,6 +23,10 @@ struct MeshRegion::Fcl {
   // query's, so the hierarchy's walk prunes nearly every branch at once. Any
   // triangle is a valid bound, so threads sharing a region race harmlessly.
   mutable std::atomic<int> hint{0};
+  // Whether SignedDistance's walk fits its stack: the hierarchy no deeper
+  // than kMaxDepth (else FCL's own query answers).
+  static constexpr int kMaxDepth = 128;
+  bool walk = false;
 };
 
 namespace {
@@ -118,6 +124,16 @@ MeshRegion::MeshRegion(const std::vector<Vec3>& vertices, const std::vector<std:
   fcl_->mesh->addSubModel(points, tris);
   fcl_->mesh->endModel();
   fcl_->request.enable_nearest_points = false;
+  int depth = 0;
+  std::vector<std::pair<int, int>> open{{0, 1}};  // (node, its depth)
+  while (!open.empty()) {
+    const auto [node, at] = open.back();
+    open.pop_back();
+    depth = std::max(depth, at);
+    const fcl::BVNode<fcl::OBBRSSd>& bv = fcl_->mesh->getBV(node);
+    if (!bv.isLeaf()) open.push_back({bv.leftChild(), at + 1}), open.push_back({bv.rightChild(), at + 1});
+  }
+  fcl_->walk = depth < Fcl::kMaxDepth;
 }
 
 MeshRegion::~MeshRegion() = default;
@@ -152,41 +168,91 @@ std::shared_ptr<const MeshRegion> MeshRegion::FromGeom(const mjModel* m, const s
 }
 
 namespace {
-struct Nearest {
-  int face = -1;
-  int feature = 0;
-  Vec3 point = Vec3::Zero();
-};
+
+// A lower bound on the distance from p to anything inside the rectangle-swept
+// sphere: to the rectangle [0, l0] x [0, l1] at To along axis 0 and 1, less
+// the radius (FCL's RSS, math/bv/RSS.h).
+double LowerBound(const fcl::RSSd& rss, const Vec3& p) {
+  const Vec3 q = rss.axis.transpose() * (p - rss.To);
+  const double x = q.x() - std::clamp(q.x(), 0.0, rss.l[0]), y = q.y() - std::clamp(q.y(), 0.0, rss.l[1]);
+  return std::max(0.0, std::sqrt(x * x + y * y + q.z() * q.z()) - rss.r);
+}
+
 }  // namespace
 
-double MeshRegion::SignedDistance(const Vec3& p, Vec3* n) const {
-  // The hint's distance, a bound the walk must beat (by a hair, so that a
-  // triangle as near is not taken for a nearer one).
-  Nearest near;
-  near.face = fcl_->hint.load(std::memory_order_relaxed);
-  const auto& hinted = faces_[near.face];
-  near.point = ClosestOnTriangle(p, vertices_[hinted[0]], vertices_[hinted[1]], vertices_[hinted[2]], &near.feature);
-  fcl::DistanceResultd result((p - near.point).norm() * (1 + 1e-12) + 1e-15);
-  fcl::Transform3d at = fcl::Transform3d::Identity();
-  at.translation() = p;
-  fcl::distance(fcl_->mesh.get(), fcl::Transform3d::Identity(), &fcl_->point, at, &fcl_->solver, fcl_->request,
-                result);
-  if (result.b1 >= 0 && result.b1 != near.face) {  // the mesh's triangle nearer than the hint's
-    near.face = static_cast<int>(result.b1);
-    fcl_->hint.store(near.face, std::memory_order_relaxed);
-  }
-  const auto& t = faces_[near.face];
-  near.point = ClosestOnTriangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], &near.feature);
-  const Vec3& pseudo = near.feature == 0   ? face_normal_[near.face]
-                       : near.feature <= 3 ? edge_normal_[near.face][near.feature - 1]
-                                           : vertex_normal_[t[near.feature - 4]];
-  const Vec3 r = p - near.point;
+double MeshRegion::Signed(const Vec3& p, int face, Vec3* n) const {
+  const auto& t = faces_[face];
+  int feature = 0;
+  const Vec3 near = ClosestOnTriangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], &feature);
+  const Vec3& pseudo = feature == 0   ? face_normal_[face]
+                       : feature <= 3 ? edge_normal_[face][feature - 1]
+                                      : vertex_normal_[t[feature - 4]];
+  const Vec3 r = p - near;
   const double dist = r.norm();
   const bool inside = r.dot(pseudo) < 0;
   // The gradient of g (positive inside) points into the region.
   if (dist > 1e-12) *n = inside ? Vec3(r / dist) : Vec3(-r / dist);
   else *n = -pseudo;
   return inside ? dist : -dist;
+}
+
+double MeshRegion::SignedDistance(const Vec3& p, Vec3* n) const {
+  if (!fcl_->walk) return SignedDistanceFcl(p, n);
+  const fcl::BVHModel<fcl::OBBRSSd>& bvh = *fcl_->mesh;
+  const auto distance = [&](int face) {
+    const auto& t = faces_[face];
+    int feature = 0;
+    return (p - ClosestOnTriangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], &feature)).norm();
+  };
+  int best = fcl_->hint.load(std::memory_order_relaxed);
+  double best_d = distance(best);
+  // Depth first, the nearer child first and the farther kept with its bound:
+  // the stack holds at most one node per level (Fcl::walk says it fits).
+  std::array<std::pair<int, double>, Fcl::kMaxDepth> stack;
+  int top = 0;
+  int node = 0;
+  double bound = LowerBound(bvh.getBV(0).bv.rss, p);
+  for (;;) {
+    if (bound < best_d) {
+      const fcl::BVNode<fcl::OBBRSSd>& bv = bvh.getBV(node);
+      if (bv.isLeaf()) {
+        const int face = bv.primitiveId();
+        const double d = distance(face);
+        if (d < best_d) best_d = d, best = face;
+      } else {
+        const int a = bv.leftChild(), b = bv.rightChild();
+        const double da = LowerBound(bvh.getBV(a).bv.rss, p), db = LowerBound(bvh.getBV(b).bv.rss, p);
+        const bool a_first = da <= db;
+        stack[top++] = a_first ? std::pair{b, db} : std::pair{a, da};
+        node = a_first ? a : b;
+        bound = a_first ? da : db;
+        continue;
+      }
+    }
+    if (top == 0) break;
+    std::tie(node, bound) = stack[--top];
+  }
+  fcl_->hint.store(best, std::memory_order_relaxed);
+  return Signed(p, best, n);
+}
+
+double MeshRegion::SignedDistanceFcl(const Vec3& p, Vec3* n) const {
+  // The hint's distance, a bound the walk must beat (by a hair, so that a
+  // triangle as near is not taken for a nearer one).
+  int face = fcl_->hint.load(std::memory_order_relaxed);
+  const auto& hinted = faces_[face];
+  int feature = 0;
+  const Vec3 near = ClosestOnTriangle(p, vertices_[hinted[0]], vertices_[hinted[1]], vertices_[hinted[2]], &feature);
+  fcl::DistanceResultd result((p - near).norm() * (1 + 1e-12) + 1e-15);
+  fcl::Transform3d at = fcl::Transform3d::Identity();
+  at.translation() = p;
+  fcl::distance(fcl_->mesh.get(), fcl::Transform3d::Identity(), &fcl_->point, at, &fcl_->solver, fcl_->request,
+                result);
+  if (result.b1 >= 0 && result.b1 != face) {  // the mesh's triangle nearer than the hint's
+    face = static_cast<int>(result.b1);
+    fcl_->hint.store(face, std::memory_order_relaxed);
+  }
+  return Signed(p, face, n);
 }
 
 Vec3 MeshRegion::Closest(const Vec3& p) const {

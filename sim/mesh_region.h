@@ -1,9 +1,15 @@
 // A closed triangle mesh as a boundary's region (controller/boundary.h's
 // RegionDistance), from a mesh geom of the MuJoCo model: the vertices are
 // MuJoCo's own (mesh_vert, as its compiler read the STL or OBJ), placed where
-// the geom is. Distances come from FCL: a bounding-volume hierarchy (OBBRSS)
-// built once, and at each query the nearest triangle. FCL gives no sign for a
-// point inside a mesh, so the sign is the nearest feature's angle-weighted
+// the geom is. FCL builds a bounding-volume hierarchy (OBBRSS) once; a query
+// walks it for the nearest triangle, nearer child first, a branch pruned when
+// the point's distance to its rectangle-swept sphere is no less than the
+// nearest triangle's so far (the last query's nearest is the first bound).
+// The walk is exact: FCL's own distance() over the same hierarchy
+// (SignedDistanceFcl) is its reference in the tests and the baseline of the
+// benchmark, and costs ~3 µs more per query in the traversal's set-up and its
+// general sphere-against-box tests. FCL gives no sign for a point inside a
+// mesh, so the sign is the nearest feature's angle-weighted
 // pseudonormal (Baerentzen & Aanaes, IEEE TVCG 11(3), 2005): exact for a
 // closed, consistently oriented mesh, which is checked at load.
 #pragma once
@@ -38,6 +44,9 @@ class MeshRegion : public RegionDistance {
                                                      const Transform& T_frame_B = {});
 
   double SignedDistance(const Vec3& p, Vec3* n) const override;
+  // The same, the nearest triangle found by FCL's fcl::distance() instead of
+  // the walk (the reference).
+  double SignedDistanceFcl(const Vec3& p, Vec3* n) const;
   // The nearest point of the surface to p (SignedDistance's, without the sign).
   Vec3 Closest(const Vec3& p) const;
   int triangles() const { return static_cast<int>(faces_.size()); }
@@ -45,6 +54,9 @@ class MeshRegion : public RegionDistance {
 
  private:
   struct Fcl;  // FCL's types stay out of this header
+  // The signed distance from p to triangle `face` (the nearest), its
+  // gradient into *n.
+  double Signed(const Vec3& p, int face, Vec3* n) const;
   std::vector<Vec3> vertices_;
   std::vector<std::array<int, 3>> faces_;
   std::vector<Vec3> face_normal_, vertex_normal_;

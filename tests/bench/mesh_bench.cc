@@ -4,8 +4,10 @@
 // a tool near a boundary does (random jumps over the whole mesh beside them),
 // against a tick of the drill-guide run (its
 // canal mesh of 672 triangles, everything else of the loop included),
-// measured in the same process: the share a query adds to a run. Prints
-// figures (the median of 7 repeats); the target is under 10 % at 100 k.
+// measured in the same process: the share a query adds to a run. The query
+// is the region's walk over FCL's hierarchy; FCL's own distance() over the
+// same hierarchy beside it, the baseline. Prints figures (the median of 7
+// repeats); the target is under 10 % at 100 k.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -50,7 +52,7 @@ double Median(std::vector<double> v) {
 // Seconds per query, the median of 7 repeats of 20 000 queries along a
 // tool's path: a random walk of 0.5 mm steps (0.1 m/s at 200 Hz) that stays
 // within 5 mm of the surface.
-double QueryCost(const vfsim::MeshRegion& mesh, bool jumps) {
+double QueryCost(const vfsim::MeshRegion& mesh, bool jumps, bool fcl) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<vfsim::Vec3> points;
@@ -67,7 +69,7 @@ double QueryCost(const vfsim::MeshRegion& mesh, bool jumps) {
     const auto t0 = Clock::now();
     for (const vfsim::Vec3& p : points) {
       vfsim::Vec3 n;
-      sink += mesh.SignedDistance(p, &n);
+      sink += fcl ? mesh.SignedDistanceFcl(p, &n) : mesh.SignedDistance(p, &n);
     }
     times.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / points.size());
   }
@@ -96,10 +98,13 @@ int main() {
     const auto t0 = Clock::now();
     const vfsim::MeshRegion mesh = Sphere(n);
     const double build = std::chrono::duration<double>(Clock::now() - t0).count();
-    const double q = QueryCost(mesh, false), jump = QueryCost(mesh, true);
-    std::printf("mesh of %6d triangles: built in %6.1f ms, %5.2f us per query along a path: %.1f %% of a tick "
-                "(%5.2f us, %.1f %% at random points)\n",
-                mesh.triangles(), build * 1e3, q * 1e6, 100 * q / per_tick, jump * 1e6, 100 * jump / per_tick);
+    std::printf("mesh of %6d triangles, built in %6.1f ms:\n", mesh.triangles(), build * 1e3);
+    for (const bool fcl : {false, true}) {
+      const double q = QueryCost(mesh, false, fcl), jump = QueryCost(mesh, true, fcl);
+      std::printf("  %-16s %5.2f us per query along a path: %4.1f %% of a tick (%5.2f us, %4.1f %% at random points)\n",
+                  fcl ? "fcl::distance()" : "the walk", q * 1e6, 100 * q / per_tick, jump * 1e6,
+                  100 * jump / per_tick);
+    }
   }
   return 0;
 }

@@ -192,6 +192,68 @@ TEST(MeshRegion, TheBoneBlockAndTheCanalAreTheirBoxAndCylinder) {
   EXPECT_NEAR(canal.in_base->SignedDistance(Vec3(0.52, -0.012, 0.28), &n), 0.006, error);
 }
 
+// The distance from p to triangle (a, b, c), written apart from the region's
+// own: the plane's if p projects inside, else the nearest edge's.
+double TriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto segment = [&](const Vec3& u, const Vec3& v) {
+    const double t = std::clamp((p - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
+    return (p - (u + t * (v - u))).norm();
+  };
+  const Vec3 n = (b - a).cross(c - a).normalized();
+  const Vec3 q = p - (p - a).dot(n) * n;
+  const bool in = (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
+                  (a - c).cross(q - c).dot(n) >= 0;
+  if (in) return std::abs((p - a).dot(n));
+  return std::min({segment(a, b), segment(b, c), segment(c, a)});
+}
+
+// The walk over FCL's hierarchy is exact: on a bumpy closed surface of 20 k
+// triangles (not convex, so the nearest triangle is often far down another
+// branch than the last one), at points along a path near it and at points
+// anywhere, its distance is every triangle's least, tried one by one, and
+// its signed distance and gradient are FCL's own query's.
+TEST(MeshRegion, TheWalkFindsTheNearestTriangleAsFclAndEveryTriangleDo) {
+  const int stacks = 70, slices = 140;
+  const double pi = std::acos(-1.0);
+  const auto radius = [&](double th, double ph) { return 0.03 * (1 + 0.3 * std::sin(5 * th) * std::cos(4 * ph)); };
+  std::vector<Vec3> v{{0, 0, radius(0, 0)}, {0, 0, -radius(pi, 0)}};
+  for (int i = 1; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const double th = pi * i / stacks, ph = 2 * pi * j / slices, r = radius(th, ph);
+      v.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
+    }
+  const auto at = [&](int i, int j) { return i == 0 ? 0 : i == stacks ? 1 : 2 + (i - 1) * slices + j % slices; };
+  std::vector<std::array<int, 3>> f;
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if (i == 0) f.push_back({a, b, c});
+      else if (i == stacks - 1) f.push_back({a, b, d});
+      else f.push_back({a, b, c}), f.push_back({a, c, d});
+    }
+  const MeshRegion mesh(v, f, "bumpy");
+  ASSERT_EQ(mesh.triangles(), 2 * slices * (stacks - 1));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Vec3 p(0.035, 0, 0);
+  int inside = 0;
+  for (int k = 0; k < 600; ++k) {
+    if (k % 2) p = 0.05 * Vec3(u(rng), u(rng), u(rng));                      // anywhere
+    else p = 0.033 * Vec3(u(rng), u(rng), u(rng)).normalized() + 0.002 * Vec3(u(rng), u(rng), u(rng));
+    double least = 1e9;
+    for (const auto& t : f) least = std::min(least, TriangleDistance(p, v[t[0]], v[t[1]], v[t[2]]));
+    Vec3 n, n_fcl;
+    const double g = mesh.SignedDistance(p, &n), g_fcl = mesh.SignedDistanceFcl(p, &n_fcl);
+    EXPECT_NEAR(std::abs(g), least, 1e-12) << "at " << p.transpose();
+    EXPECT_NEAR(g, g_fcl, 1e-12) << "at " << p.transpose();
+    EXPECT_LT((n - n_fcl).norm(), 1e-9) << "at " << p.transpose();
+    inside += g > 0;
+  }
+  // Both sides were asked about.
+  EXPECT_GT(inside, 100);
+  EXPECT_LT(inside, 500);
+}
+
 // A mesh the sign cannot be read from is refused at load, by name.
 TEST(MeshRegion, AnOpenOrInsideOutMeshIsRefused) {
   const std::vector<Vec3> v{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
