@@ -1,6 +1,6 @@
 // vfsim study: the order's balance, the study file's refusals (file:line),
 // and a study interrupted mid-run that resumes to what an uninterrupted one
-// wrote, losing no finished trial.
+// wrote, losing no finished trial and keeping none another build ran.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -136,6 +136,19 @@ TEST(Study, AnInterruptedStudyResumesWithoutLosingAFinishedTrial) {
   const StudyRunReport second = RunStudy(study, quiet, cut);
   EXPECT_EQ(second.kept, first.ran);
   EXPECT_EQ(second.ran, 12 - first.ran);
+  EXPECT_EQ(ReadText(fs::path(cut) / "trials.csv"), ReadText(fs::path(whole) / "trials.csv"));
+  // A trial another build ran is not this build's to keep: it runs again.
+  fs::path one;
+  for (const auto& e : fs::recursive_directory_iterator(cut))
+    if (e.path().filename() == "summary.json") one = e.path();
+  std::string text = ReadText(one);
+  const std::size_t at = text.find("\"git_commit\": \"");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 15, "another-build-");
+  std::ofstream(one) << text;
+  const StudyRunReport third = RunStudy(study, quiet, cut);
+  EXPECT_EQ(third.kept, 11);
+  EXPECT_EQ(third.ran, 1);
   EXPECT_EQ(ReadText(fs::path(cut) / "trials.csv"), ReadText(fs::path(whole) / "trials.csv"));
   // Another study's plan in the folder is refused, not mixed in.
   StudyFile other = study;

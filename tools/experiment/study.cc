@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <random>
 #include <set>
 #include <sstream>
@@ -23,16 +25,12 @@
 #include "tools/scenario/scenario_schema.h"
 #include "sim/render/offscreen_renderer.h"
 #include "sim/render/plot.h"
-#include <cstdlib>
-#include <mutex>
 
 namespace vfsim {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-ScenarioReader& ReaderOf(Archive* a) { return dynamic_cast<ReadArchive&>(*a).reader(); }
 
 // A name that is a folder: letters, digits, _ and -.
 bool FolderName(const std::string& s) {
@@ -124,7 +122,6 @@ void DeclareStudy(Archive* a, StudyFile* s, const OwnFileSource* ctx) {
   // The values a declaration cannot give, read from the file itself.
   const Layer& layer = ctx->layer;
   const YAML::Node& root = ctx->root;
-  (void)ReaderOf(a);
   s->path = layer.source;
   if (s->name.empty()) s->name = fs::path(layer.source).stem().string();
   std::set<std::string> seen;
@@ -341,10 +338,7 @@ bool TrialDone(const std::string& folder, const std::string& resolved, bool redo
     if (text.str() != resolved) return false;
   }
   const SummaryDigest d = ReadSummary((f / "summary.json").string());
-  std::ifstream in(f / "summary.json");
-  const json j = json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("provenance") || j["provenance"].value("git_commit", "") != GitCommit())
-    return false;
+  if (d.git_commit != GitCommit()) return false;
   *faulted = d.status == RunStatus::kFault;
   return d.status == RunStatus::kCompleted || (*faulted && !redo_faulted);
 }
@@ -505,15 +499,21 @@ int AnalyzeStudy(const std::string& dir, double alpha, bool plots) {
   const int status = RunAnalysis(dir, alpha, false);
   if (status != 0 || !plots) return status;
   const json analysis = ReadJson(fs::path(dir) / "analysis.json");
-  // Each participant's means, from the table (the plot's first panel).
-  std::map<std::string, std::map<std::string, std::map<std::string, std::vector<double>>>> per;  // task/metric/participant
-  std::stringstream in(table);
-  std::string line;
-  std::getline(in, line);
+  // The table's rows, split once: the completed trials that are not practice
+  // (the columns StudyTable writes first: participant, condition, task, trial,
+  // block, position, practice, status, then the metrics).
+  std::vector<std::vector<std::string>> rows;
   std::vector<std::string> header;
   {
-    std::stringstream h(line);
-    for (std::string f; std::getline(h, f, ',');) header.push_back(f);
+    std::stringstream in(table);
+    bool first = true;
+    for (std::string line; std::getline(in, line); first = false) {
+      std::vector<std::string> f;
+      std::stringstream l(line);
+      for (std::string v; std::getline(l, v, ',');) f.push_back(v);
+      if (first) header = std::move(f);
+      else if (f.size() >= 8 && f[6] == "0" && f[7] == "completed") rows.push_back(std::move(f));
+    }
   }
   const RobotModel model(ModelsDir() + "/pa10.xml");
   OffscreenRenderer r(model.m(), 1200, 860, RenderLook{false, false, 0, 150});
@@ -534,16 +534,9 @@ int AnalyzeStudy(const std::string& dir, double alpha, bool plots) {
       }
       // The participants' means per condition, from the table.
       std::map<std::string, std::map<std::string, std::pair<double, int>>> sums;
-      const auto col = std::find(header.begin(), header.end(), metric) - header.begin();
-      std::stringstream rows(table);
-      std::getline(rows, line);
-      while (std::getline(rows, line)) {
-        std::vector<std::string> f;
-        std::stringstream l(line);
-        for (std::string v; std::getline(l, v, ',');) f.push_back(v);
-        if (f.size() <= static_cast<std::size_t>(col) || f[2] != task.at("task").get<std::string>() || f[6] != "0" ||
-            f[7] != "completed" || f[col].empty())
-          continue;
+      const auto col = static_cast<std::size_t>(std::find(header.begin(), header.end(), metric) - header.begin());
+      for (const std::vector<std::string>& f : rows) {
+        if (f.size() <= col || f[2] != task.at("task").get<std::string>() || f[col].empty()) continue;
         auto& s = sums[f[0]][f[1]];
         s.first += std::stod(f[col]);
         ++s.second;

@@ -50,7 +50,7 @@ FieldDoc StudySchema();
 // One trial of the plan, and where its run folder lies (under the study's).
 struct StudyTrial {
   std::string participant, condition, task;
-  int trial = 0;         // 1, 2, ... within (participant, condition, task); practice: 0, -1, ...
+  int trial = 0;         // 1, 2, ... within (participant, condition, task); practice: -1, -2, ...
   bool practice = false;
   int block = 0;         // the condition's place in this participant's order, 1 ..
   int position = 0;      // the trial's place in this participant's sequence, 1 ..

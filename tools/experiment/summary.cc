@@ -343,7 +343,8 @@ void DeclareSummary(const Summary& s) {
   SummaryDigest* d = s.d;
   s.Str("vfsim_version", "the vfsim that wrote it");
   s.Map("provenance", "the code and the files that made the run", [](const Summary& p) {
-    p.Str("git_commit", "the commit vfsim was built from (-dirty: with changes)");
+    p.a->Text("git_commit", &p.d->git_commit, "the commit vfsim was built from (-dirty: with changes)");
+    p.a->Required("git_commit", "");
     p.Str("scenario_sha256", "the scenario file's SHA-256");
     p.Shape("model", "the model file's name (null: none)", R"({"type": ["string", "null"]})");
     p.Str("model_sha256", "its SHA-256");

@@ -50,6 +50,7 @@ struct SummaryDigest {
   // The code outside the scenario that ran: "plugin sha256 ..." or "python sha256 ..." / "python unhashed"; "" for
   // the scenario's own law of this vfsim.
   std::string code;
+  std::string git_commit;  // provenance.git_commit: the build that ran it
   double mean_pos_mm = 0, max_pos_mm = 0, mean_ori_deg = 0, max_ori_deg = 0, t_half_pos_s = -1;
 };
 // InputError naming the file if it cannot be read or is not a summary vfsim
