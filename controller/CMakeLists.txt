@@ -7,6 +7,7 @@ add_library(vfsim_controller
   deviation_error.cc
   parameter_check.cc
   path.cc
+  surface.cc
   virtual_fixture.cc
 )
 target_include_directories(vfsim_controller PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vfsim>)

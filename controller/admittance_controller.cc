@@ -3,6 +3,7 @@
 
 #include "controller/boundary.h"
 #include "controller/path.h"
+#include "controller/surface.h"
 #include "controller/units.h"
 
 #include "controller/parameter_check.h"
@@ -74,15 +75,31 @@ bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose&
   if (!fixture.Projections(tcp.q_B, target.q_B, P)) return false;
   std::array<Vec3, VirtualFixture::kMaxUnitsPerKind> axes_C;
   const int k = fixture.FixtureAxes_C(tcp.q_B, target.q_B, &axes_C);
-  if (const Path* path = fixture.path()) {
+  const Path* path = fixture.path();
+  const Surface* surface = fixture.surface();
+  if (path || surface) {
     // The path's closest point is the local centre, its tangent the one
     // linear unit: P_U's linear block t t^T in C, the error to that point.
-    const PathPoint c = path->Closest(tcp.p_B, target);
-    const Vec3 t_C = tcp.q_B.toRotationMatrix().transpose() * c.tangent_B;
-    const Mat3 P_lin = t_C * t_C.transpose();
+    // A surface's likewise, its tangent plane the two: I - n n^T.
+    const Mat3 R_C_B = tcp.q_B.toRotationMatrix().transpose();
+    Mat3 P_lin;
+    Vec3 centre_B;
+    bool beyond_end = false;
+    if (path) {
+      const PathPoint c = path->Closest(tcp.p_B, target);
+      const Vec3 t_C = R_C_B * c.tangent_B;
+      P_lin = t_C * t_C.transpose();
+      centre_B = c.point_B;
+      beyond_end = c.beyond_end;
+    } else {
+      const SurfacePoint c = surface->Closest(tcp.p_B, target);
+      const Vec3 n_C = R_C_B * c.normal_B;
+      P_lin = Mat3::Identity() - n_C * n_C.transpose();
+      centre_B = c.point_B;
+    }
     P->P_U.topLeftCorner<3, 3>() = P_lin;
     P->P_V.topLeftCorner<3, 3>() = Mat3::Identity() - P_lin;
-    *error = ComputeDeviationError(tcp, Pose{c.point_B, target.q_B}, axes_C, k, *P);
+    *error = ComputeDeviationError(tcp, Pose{centre_B, target.q_B}, axes_C, k, *P);
     if (fixture.orientation_error() == OrientationError::kProjected) {  // the angular block as written
       ProjectionPair P_T;
       if (!fixture.Projections(target.q_B, target.q_B, &P_T)) return false;
@@ -91,7 +108,7 @@ bool EvaluateFixture(const VirtualFixture& fixture, const Pose& tcp, const Pose&
       error->e_V_C.tail<3>() = as_written.e_V_C.tail<3>();
       error->ori_rad = as_written.ori_rad;
     }
-    if (c.beyond_end) {  // past an end: the whole way back to it
+    if (beyond_end) {  // past an end: the whole way back to it
       error->e_V_C.head<3>() = error->e_C.head<3>();
       error->pos_m = error->e_C.head<3>().norm();
     }

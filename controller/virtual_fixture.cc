@@ -3,6 +3,7 @@
 
 #include "controller/boundary.h"
 #include "controller/parameter_check.h"
+#include "controller/surface.h"
 
 #include <sstream>
 #include <stdexcept>
@@ -50,6 +51,15 @@ std::string UnitLabel(const VirtualUnit& unit, std::size_t index) {
 // The field of unit i's direction, as ParameterError names it (the caller maps it to its input's key).
 std::string DirectionKey(std::size_t index) { return "units[" + std::to_string(index) + "].direction"; }
 
+// A path or a surface gives the linear units: throws ParameterError naming
+// the first linear unit beside it.
+void RefuseLinearUnits(const std::vector<VirtualUnit>& units, const std::string& beside, const std::string& why) {
+  for (std::size_t i = 0; i < units.size(); ++i)
+    if (units[i].kind == UnitKind::kLinear)
+      throw ParameterError(DirectionKey(i), UnitLabel(units[i], i) + ": a linear unit beside " + beside,
+                           "angular units only: " + why);
+}
+
 }  // namespace
 
 VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units,
@@ -92,11 +102,16 @@ VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units, const Quat
                                std::shared_ptr<const Path> path)
     : VirtualFixture(units, q_B_tar_nominal) {
   if (!path) return;
-  for (std::size_t i = 0; i < units.size(); ++i)
-    if (units[i].kind == UnitKind::kLinear)
-      throw ParameterError(DirectionKey(i), UnitLabel(units[i], i) + ": a linear unit beside a path",
-                           "angular units only: the path gives the linear one");
+  RefuseLinearUnits(units, "a path", "the path gives the linear one");
   path_ = std::move(path);
+}
+
+VirtualFixture::VirtualFixture(const std::vector<VirtualUnit>& units, const Quat& q_B_tar_nominal,
+                               std::shared_ptr<const Surface> surface)
+    : VirtualFixture(units, q_B_tar_nominal) {
+  if (!surface) return;
+  RefuseLinearUnits(units, "a surface", "the surface gives the two linear ones");
+  surface_ = std::move(surface);
 }
 
 void VirtualFixture::SetBoundaries(std::vector<Boundary> boundaries) {

@@ -15,6 +15,7 @@ namespace vfsim {
 
 enum class UnitKind { kLinear, kAngular };
 class Path;
+class Surface;
 class Boundary;
 
 
@@ -77,9 +78,16 @@ class VirtualFixture {
   // its tangent at the TCP's closest point; `units` may only be angular
   // (throws ParameterError naming the first linear one).
   VirtualFixture(const std::vector<VirtualUnit>& units, const Quat& q_B_tar_nominal, std::shared_ptr<const Path> path);
+  // A surface fixture (controller/surface.h): the surface gives the two
+  // linear units, its tangent plane at the TCP's closest point; `units` may
+  // only be angular (as for a path).
+  VirtualFixture(const std::vector<VirtualUnit>& units, const Quat& q_B_tar_nominal,
+                 std::shared_ptr<const Surface> surface);
 
   // The path, if this is a path fixture (else null).
   const Path* path() const { return path_.get(); }
+  // The surface, if this is a surface fixture (else null).
+  const Surface* surface() const { return surface_.get(); }
   // Boundary fixtures (controller/boundary.h) on top of the units or path:
   // set once, before the fixture is used.
   void SetBoundaries(std::vector<Boundary> boundaries);
@@ -125,6 +133,7 @@ class VirtualFixture {
   std::array<std::array<Unit, kMaxUnitsPerKind>, 2> unit_;  // [kind][i]
   std::array<int, 2> num_ = {0, 0};                         // [kind]
   std::shared_ptr<const Path> path_;                        // shared: a fixture is copied per run
+  std::shared_ptr<const Surface> surface_;                  // likewise
   std::shared_ptr<const std::vector<Boundary>> boundaries_; // likewise; null: none
   ErrorAngle error_angle_ = ErrorAngle::kFull;
   OrientationError orientation_error_ = OrientationError::kNearest;

@@ -38,6 +38,7 @@ vfsim_gtest(vfsim_controller_tests LABEL unit LIBS vfsim_controller SOURCES
   controller/boundary_test.cc
   controller/number_format_test.cc
   controller/path_test.cc
+  controller/surface_test.cc
   controller/virtual_fixture_test.cc
 )
 # Its own program: it replaces the global operator new to count allocations.
