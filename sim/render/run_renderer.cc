@@ -5,6 +5,7 @@
 
 #include "controller/boundary.h"
 #include "controller/path.h"
+#include "controller/surface.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,7 @@ namespace {
 
 constexpr float kTargetAxisLength = 0.08f;   // m
 constexpr float kFixtureHalfLength = 0.25f;  // m, an allowed line or axis either side of the target
+constexpr float kSurfacePatchHalfSize = 0.02f;  // m, a surface fixture's tangent plane either side of its point
 constexpr float kForceScale = 0.015f;        // m of arrow per N of hand force
 constexpr double kTraceStep = 2e-3;          // m: a new trace point once the TCP moved this far
 
@@ -59,6 +61,7 @@ std::vector<SceneDecor::KeyEntry> SceneDecor::Key(const VirtualFixture& fixture)
   std::vector<KeyEntry> key{{"target x", kAxisRgba[0]}, {"target y", kAxisRgba[1]}, {"target z", kAxisRgba[2]}};
   const int p = fixture.num_linear(), k = fixture.num_angular();
   if (fixture.path()) key.push_back({"the path", kLineRgba});
+  else if (fixture.surface()) key.push_back({"the surface's tangent plane", kLineRgba});
   else if (p == 0) key.push_back({"the fixture's point", kLineRgba});
   else if (p == 1) key.push_back({"the allowed line", kLineRgba});
   else if (p == 2) key.push_back({"the allowed plane", kLineRgba});
@@ -91,6 +94,10 @@ void SceneDecor::Add(mjvScene* r, const VirtualFixture& fixture, const TickRecor
     for (std::size_t i = 1; i < v.size(); ++i)
       Connector(r, mjGEOM_CAPSULE, 0.0015, moves ? Vec3(p_tar + R_tar * v[i - 1]) : v[i - 1],
                 moves ? Vec3(p_tar + R_tar * v[i]) : v[i], kLineRgba);
+  } else if (const Surface* surface = fixture.surface()) {  // the tangent plane at the closest point
+    const SurfacePoint c = surface->Closest(rec.tcp_B.p_B, rec.target_B);
+    Shape(r, mjGEOM_BOX, Vec3(kSurfacePatchHalfSize, kSurfacePatchHalfSize, 0.0005), c.point_B,
+          FrameWithZ(c.normal_B), kPlaneRgba);
   } else if (p == 0) {  // the point is fixed: a small sphere at the target
     Shape(r, mjGEOM_SPHERE, Vec3::Constant(0.006), p_tar, Mat3::Identity(), kPlaneRgba);
   } else if (p == 1) {  // an allowed line

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "tests/source_tree.h"
 #include "tools/experiment/experiment.h"
@@ -80,6 +83,52 @@ TEST(MeshBoundary, AResectionVolumeKeptInHoldsTheTipInsideIt) {
   for (const TickRecord& k : t.all) farthest = std::max(farthest, (k.tcp_B.p_B - Vec3(0.55, -0.09, 0.30)).norm());
   EXPECT_GT(farthest, 0.030);  // along the long axis, out toward its 40 mm
   EXPECT_LT(farthest, 0.040);
+}
+
+// A probe guided over the sphere of organs.xml (surface.yaml: R 30 mm about
+// (550, 80, 300) mm, the ball of R 10 mm on it, so the TCP on the sphere of
+// R 40 mm): the hand sweeps it across the top and presses and pulls, and the
+// fixture lets the sweep through while it keeps the TCP on that sphere,
+// computed from the TCP alone against the analytic sphere (not the mesh the
+// fixture used: its tessellation is within 0.25 mm of it,
+// tests/sim/mesh_region_test.cc). With compensation it stays on it within the
+// tessellation and the servo's lag; without, the push moves it off further.
+TEST(MeshSurface, AProbeGuidedOverASphereStaysOnItWhileTheSweepGoesThrough) {
+  const Vec3 centre(0.55, 0.08, 0.30);
+  std::map<std::string, double> off;
+  for (const char* mode : {"none", "manual", "autonomous"}) {
+    Ticks t;
+    const RunResult r = RunAnatomy("surface", mode, &t);
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << mode << ": " << r.fault_detail;
+    double lo = 1, hi = -1, worst = 0;
+    for (const TickRecord& k : t.all) {
+      lo = std::min(lo, k.tcp_B.p_B.y()), hi = std::max(hi, k.tcp_B.p_B.y());
+      worst = std::max(worst, std::abs((k.tcp_B.p_B - centre).norm() - 0.040));
+    }
+    EXPECT_GT(hi - lo, 0.040) << mode << ": the sweep along the surface got through";
+    off[mode] = worst;
+  }
+  EXPECT_LT(off["manual"], 0.0005);
+  EXPECT_LT(off["autonomous"], 0.0005);
+  EXPECT_GT(off["none"], 2 * off["autonomous"]);
+}
+
+// A surface is checked at load, with the key: a geom that is not a closed
+// mesh, a path beside it, a linear unit beside it.
+TEST(MeshSurface, ABadSurfaceIsRefusedAtLoadNamingTheKey) {
+  const std::string file = vfsim::testing::SourceTree() + "/scenarios/examples/anatomy/surface.yaml";
+  const auto refused = [&](const std::vector<std::string>& sets, const std::string& expected) {
+    try {
+      LoadScenario(file, "none", sets);
+      ADD_FAILURE() << "accepted: " << sets.back();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused({"fixture.surface.geom=organ_nope"}, "fixture.surface.geom");
+  refused({"fixture.surface.geom=floor"}, "fixture.surface.geom");
+  refused({"fixture.path={waypoints: [{p_mm: [550, 80, 340]}, {p_mm: [560, 80, 340]}]}"}, "fixture.surface");
+  refused({"fixture.units=[{kind: linear, direction: [1, 0, 0]}]"}, "fixture.units[0].direction");
 }
 
 // A probe on tissue of a known stiffness: at rest the contact force is that

@@ -205,15 +205,16 @@ std::shared_ptr<const RecordedInput> ReadInputCsv(const std::string& path, doubl
   r.Fail(key, e.problem(), e.allowed());
 }
 
-// A mesh boundary's region: its geom's mesh as the model places it, in the
-// base frame, or (frame target) in the target's frame where the target
-// starts, so it moves with the target from there.
-std::shared_ptr<const RegionDistance> MeshRegionOf(const BoundarySpec& b, const RobotModel& robot,
+// The region of mesh geom `geom` (a boundary's or a surface's, at `key`): its
+// mesh as the model places it, in the base frame, or (frame target) in the
+// target's frame where the target starts, so it moves with the target from
+// there.
+std::shared_ptr<const RegionDistance> MeshRegionOf(const std::string& geom, UnitFrame frame, const RobotModel& robot,
                                                    const Transform& target, const ScenarioReader& r,
                                                    const std::string& key) {
-  if (b.geom.empty()) r.Fail(key + ".geom", "not given", "the name of a mesh geom of the model (shape: mesh)");
+  if (geom.empty()) r.Fail(key + ".geom", "not given", "the name of a mesh geom of the model (shape: mesh)");
   try {
-    return MeshRegion::FromGeom(robot.m(), b.geom, b.frame == UnitFrame::kTarget ? target.Inverse() : Transform{});
+    return MeshRegion::FromGeom(robot.m(), geom, frame == UnitFrame::kTarget ? target.Inverse() : Transform{});
   } catch (const ModelError& e) {
     r.Fail(key + ".geom", e.what(), "a closed mesh geom fixed in the world of " + robot.path());
   }
@@ -380,13 +381,20 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
     if (!f.pivot_given[i]) f.hand.script[i].pivot_B = start_tcp.p;
   try {
     // The error names the first unit that breaks the fixture.
-    s.fixture = f.path ? VirtualFixture(f.units, Quat(s.target.R), std::make_shared<Path>(*f.path))
-                       : VirtualFixture(f.units, Quat(s.target.R));
+    if (f.path) {
+      s.fixture = VirtualFixture(f.units, Quat(s.target.R), std::make_shared<Path>(*f.path));
+    } else if (f.surface) {
+      SurfaceSpec surface = *f.surface;
+      surface.region = MeshRegionOf(surface.geom, surface.frame, *robot, s.target, r, "fixture.surface");
+      s.fixture = VirtualFixture(f.units, Quat(s.target.R), std::make_shared<Surface>(surface));
+    } else {
+      s.fixture = VirtualFixture(f.units, Quat(s.target.R));
+    }
     std::vector<Boundary> boundaries;
     for (std::size_t i = 0; i < f.boundaries.size(); ++i) {
       const std::string key = "fixture.boundaries[" + std::to_string(i) + "]";
       BoundarySpec b = f.boundaries[i];
-      if (b.shape == BoundaryShape::kMesh) b.region = MeshRegionOf(b, *robot, s.target, r, key);
+      if (b.shape == BoundaryShape::kMesh) b.region = MeshRegionOf(b.geom, b.frame, *robot, s.target, r, key);
       else if (!b.geom.empty())
         r.Fail(key + ".geom", std::string("given for shape ") + ToString(b.shape), "shape: mesh with a geom, or no geom");
       boundaries.emplace_back(b, key);
@@ -404,6 +412,11 @@ Scenario Resolve(const std::string& file, const std::vector<Layer>& layers, cons
       const VirtualFixture::DMatrix D_C = s.fixture.D_C(Quat(T.R), Quat(s.target.R));
       if (const Path* path = s.fixture.path())
         s.fixture_D_start_B.push_back(Stack(path->Closest(T.p, ToPose(s.target)).tangent_B, Vec3::Zero()));
+      if (const Surface* surface = s.fixture.surface()) {  // the tangent plane's two directions
+        const Vec3 n = surface->Closest(T.p, ToPose(s.target)).normal_B, t = n.unitOrthogonal();
+        s.fixture_D_start_B.push_back(Stack(t, Vec3::Zero()));
+        s.fixture_D_start_B.push_back(Stack(n.cross(t), Vec3::Zero()));
+      }
       for (int c = 0; c < D_C.cols(); ++c) s.fixture_D_start_B.push_back(Rotate6(T.R, D_C.col(c)));
     }
     s.law_name = f.law;

@@ -131,6 +131,16 @@ void Serialize(Archive* a, BoundarySpec* b) {
           "to it on its own");
 }
 
+void Serialize(Archive* a, SurfaceSpec* f) {
+  RequiredText(a, "geom", &f->geom,
+               "the model's mesh geom (fixed in the world) whose closed mesh, where the geom is, is the surface; "
+               "frame target: it moves with the target from where the target starts (models/anatomy/)");
+  EnumField(a, "frame", &f->frame, kUnitFrameNames, "base (the surface stays put), or target (it moves with it)",
+            {UnitFrame::kBase, UnitFrame::kTarget});
+  a->Number("offset_mm", &f->offset_m, 0, 100, "mm",
+            "the TCP is guided this far outside the surface (a probe's or a burr's radius)", Conv::kMm);
+}
+
 void Serialize(Archive* a, TargetMotion* m) {
   Vec3Field(a, "amplitude_mm", &m->amplitude_m, -500, 500, "mm", "p(t) = p_0 + amplitude sin(2 pi t / period)",
             Conv::kMm);
@@ -444,6 +454,14 @@ void Serialize(Archive* a, ScenarioFields* s) {
                          "distance to its closest point; units beside it may only be angular",
                          "none: the units alone", [&](Archive* p) { Serialize(p, &path); }))
       s->path = path;
+    SurfaceSpec surface;
+    if (f->OptionalChild("surface", "a surface fixture: guidance over a closed mesh's surface at an offset, its "
+                         "tangent plane the two linear units, the error the distance to its closest point along the "
+                         "normal; units beside it may only be angular",
+                         "none", [&](Archive* p) { Serialize(p, &surface); })) {
+      if (s->path) f->Fail("surface", "given beside a path", "one of path and surface");
+      s->surface = surface;
+    }
     f->List("boundaries", "boundary fixtures: regions to keep out of or in, the admittance toward each falling to "
             "zero at it", [&](Archive* e, int index) {
               BoundarySpec b;

@@ -11,6 +11,7 @@
 #include "controller/admittance_controller.h"
 #include "controller/boundary.h"
 #include "controller/path.h"
+#include "controller/surface.h"
 #include "sim/closed_loop.h"
 #include "tools/scenario/law_registry.h"
 #include "tools/scenario/schema.h"
@@ -38,6 +39,7 @@ struct ScenarioFields {
   std::optional<PoseFields> start_tcp;
   std::vector<VirtualUnit> units;
   std::optional<PathSpec> path;             // fixture.path
+  std::optional<SurfaceSpec> surface;       // fixture.surface
   std::vector<BoundarySpec> boundaries;     // fixture.boundaries
   std::vector<TissueSpec> tissue;           // tissue.geoms
   ErrorAngle error_angle = ErrorAngle::kFull;  // fixture.error_angle
