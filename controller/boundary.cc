@@ -14,6 +14,7 @@ Boundary::Boundary(const BoundarySpec& spec, const std::string& key) : spec_(spe
                    (spec.shape == BoundaryShape::kHalfSpace || IsPositive(spec.radius_m)),
                "a base or target frame, a finite point, radius and influence > 0");
   VFSIM_DEMAND(std::isfinite(spec.clearance_m) && spec.clearance_m >= 0, "a clearance >= 0");
+  VFSIM_DEMAND(std::isfinite(spec.shaft_m) && spec.shaft_m >= 0, "a shaft >= 0");
   if (spec.shape == BoundaryShape::kMesh && !spec.region)
     throw ParameterError(key + ".geom", spec.geom.empty() ? "not given" : "'" + spec.geom + "' not built",
                          "the model's mesh geom whose mesh is the region");
@@ -73,6 +74,25 @@ BoundaryDistance Boundary::At(const Vec3& p_B, const Pose& target) const {
     out.toward_B = -(R * n);
   }
   return out;
+}
+
+int Boundary::Near(const Vec3& p_B, const Vec3& shaft_B, const Pose& target, double need_m, ToolPoints* out) const {
+  (*out)[0] = ToolPoint{Vec3::Zero(), At(p_B, target)};
+  if (!(spec_.shaft_m > 0)) return 1;
+  const int segments = std::clamp(static_cast<int>(std::ceil(spec_.shaft_m / std::max(spec_.clearance_m, 5e-4))), 1,
+                                  kMaxShaftPoints);
+  const double step = spec_.shaft_m / segments, need = std::max(need_m, spec_.influence_m);
+  int n = 1;
+  double last_t = 0, last_d = (*out)[0].at.d_m;
+  for (int k = 1; k <= segments; ++k) {
+    const double t = k * step;
+    if (last_d - (t - last_t) > need) continue;
+    const Vec3 r = t * shaft_B;
+    (*out)[n++] = ToolPoint{r, At(p_B + r, target)};
+    last_t = t;
+    last_d = (*out)[n - 1].at.d_m;
+  }
+  return n;
 }
 
 Vec3 Boundary::Limit(const Vec3& v_B, const BoundaryDistance& b, double k_V_per_s) const {

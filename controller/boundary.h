@@ -1,7 +1,8 @@
 // Boundary (forbidden-region) fixtures: a half-space, a sphere, an infinite
 // cylinder or a closed triangle mesh (anatomy: sim/mesh_region.h), as a region
 // the TCP (a ball of the tool's clearance about it) must keep out of or stay
-// in, fixed in the base frame or moving with the target. The loop enforces
+// in, fixed in the base frame or moving with the target; with a shaft, balls
+// of the clearance along the tool's axis as well. The loop enforces
 // them under every law (sim/closed_loop.h), as it does the twist limits. Near the boundary the admittance toward it
 // falls linearly to zero over `influence_m`, so a hand pushing into a wall
 // slows the tool to a stop at it (the paper's "defining boundaries along
@@ -9,6 +10,7 @@
 // it is replaced by a pull back at the compensation's rate, k_V times the depth.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -51,6 +53,10 @@ struct BoundarySpec {
   // The tool's radius about the TCP (a drill bit's): the boundary is held
   // this far from the TCP, every distance reported from the ball's surface.
   double clearance_m = 0;
+  // The tool's shaft held too: the segment this long from the TCP back along
+  // the tool's axis (the TCP frame's -z: a bit from its tip toward the
+  // chuck), as balls of the clearance along it. 0: the tip alone.
+  double shaft_m = 0;
   // mesh: the model's geom (a mesh geom on a body welded to the world) whose
   // mesh, as placed, is the region; the scenario loader builds `region`.
   std::string geom;
@@ -65,13 +71,32 @@ struct BoundaryDistance {
   Vec3 toward_B = Vec3::UnitX();     // unit direction towards the boundary (into the forbidden side), base frame
 };
 
+// One of the tool's points a tick looks at: its offset from the TCP (base
+// frame) and its distance from a boundary.
+struct ToolPoint {
+  Vec3 r_B = Vec3::Zero();
+  BoundaryDistance at;
+};
+
 class Boundary {
  public:
+  // A shaft's points: spaced by the clearance (0.5 mm at the least), at most
+  // this many along it.
+  static constexpr int kMaxShaftPoints = 64;
+  using ToolPoints = std::array<ToolPoint, kMaxShaftPoints + 1>;
+
   // Throws ParameterError naming `key` (its scenario key, e.g.
   // "fixture.boundaries[0]") plus the field for a degenerate boundary.
   Boundary(const BoundarySpec& spec, const std::string& key);
 
   BoundaryDistance At(const Vec3& p_B, const Pose& target) const;
+  // The tool's points that may be within `need_m` of the boundary (or its
+  // influence, if more): the TCP at p_B first, then, with a shaft, points
+  // along it from p_B toward shaft_B (a unit vector, base frame). A point is
+  // skipped where the distance of the last one looked at, less the way
+  // between them, is more than that: the distance is 1-Lipschitz, so no
+  // skipped point is nearer. Returns how many were looked at. No allocation.
+  int Near(const Vec3& p_B, const Vec3& shaft_B, const Pose& target, double need_m, ToolPoints* out) const;
   // The linear velocity v_B (base frame) of a TCP at distance b from the
   // boundary (At's), limited: its part toward the boundary scaled by
   // clamp(d / influence, 0, 1), or, past the boundary, replaced by

@@ -341,26 +341,52 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
 
   // The fixture's boundaries, under every law: near one the linear motion
   // toward it falls to zero at it, and past it the compensation pulls back
-  // (keeping its priority under the limits). Each is measured once a tick.
+  // (keeping its priority under the limits). Each is measured once a tick, at
+  // the TCP and, with a shaft, along the tool's axis. A shaft point moves
+  // with the TCP and the turn (v + w x r); what the limit takes from it is
+  // the twist's least change, a turn of 1 rad/s counted as 1 mm/s
+  // (kShaftTurnLength): nearly all of it a turn about the tip wherever the
+  // point has a lever arm, so the tip keeps to its guidance and the shaft
+  // stops turning into the region.
   Vec6 law_twist_C = rec->control.twist_cmd_C, compensation_C = rec->control.compensation_C;
   if (!fixture_.boundaries().empty()) {
+    constexpr double kShaftTurnLength = 1e-3;  // m
     Vec3 v_comp = T_tcp.R * compensation_C.head<3>();
     Vec3 v_hand = T_tcp.R * law_twist_C.head<3>() - v_comp;
+    Vec3 w_B = T_tcp.R * law_twist_C.tail<3>();
+    bool turned = false;  // w_B changed (else the law's turn is kept bit for bit)
+    const Vec3 shaft_B = -T_tcp.R.col(2);
+    Boundary::ToolPoints points;
     for (std::size_t i = 0; i < fixture_.boundaries().size(); ++i) {
       const Boundary& b = fixture_.boundaries()[i];
-      const BoundaryDistance at = b.At(tcp.p_B, rec->target_B);
       SafetyRecord::BoundaryContact& c = safety_.boundaries[i];
-      c.closest_m = std::min(c.closest_m, at.d_m);
-      if (at.d_m <= 0) {
+      // Looked at: any point that may be within the influence or nearer than the record.
+      const int n = b.Near(tcp.p_B, shaft_B, rec->target_B, c.closest_m, &points);
+      double nearest = points[0].at.d_m;
+      for (int k = 1; k < n; ++k) nearest = std::min(nearest, points[k].at.d_m);
+      c.closest_m = std::min(c.closest_m, nearest);
+      if (nearest <= 0) {
         c.contact.Note(t_run);
-        c.deepest_m = std::max(c.deepest_m, -at.d_m);
+        c.deepest_m = std::max(c.deepest_m, -nearest);
       }
       if (!b.spec().enforce) continue;
-      v_hand = b.Limit(v_hand, at, 0);
-      v_comp = b.Limit(v_comp, at, config_.boundary_pullback_per_s);
+      v_hand = b.Limit(v_hand, points[0].at, 0);
+      v_comp = b.Limit(v_comp, points[0].at, config_.boundary_pullback_per_s);
+      for (int k = 1; k < n; ++k) {
+        const ToolPoint& q = points[k];
+        const Vec3 v = v_hand + v_comp + w_B.cross(q.r_B);
+        const double change = (b.Limit(v, q.at, config_.boundary_pullback_per_s) - v).dot(q.at.toward_B);
+        if (change == 0) continue;
+        const Vec3 lever = q.r_B.cross(q.at.toward_B);
+        const double share = 1 / (1 + lever.squaredNorm() / (kShaftTurnLength * kShaftTurnLength));
+        v_hand += share * change * q.at.toward_B;
+        w_B += share * change / (kShaftTurnLength * kShaftTurnLength) * lever;
+        turned = true;
+      }
     }
     compensation_C.head<3>() = T_tcp.R.transpose() * v_comp;
     law_twist_C.head<3>() = T_tcp.R.transpose() * (v_hand + v_comp);
+    if (turned) law_twist_C.tail<3>() = T_tcp.R.transpose() * w_B;
   }
 
   // One safety net under every law: the scenario's twist limits (the law's

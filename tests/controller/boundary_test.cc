@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "controller/parameter_check.h"
 
 namespace vfsim {
@@ -85,6 +88,46 @@ std::string KeyOf(const BoundarySpec& b) {
     return e.key();
   }
   return "";
+}
+
+// A shaft's points: from the TCP back along the shaft, spaced by the
+// clearance. Those Near skips could not have been within `need` (or the
+// influence), so the nearest of the points it looks at is every point's
+// nearest whenever that is within; far from the boundary it looks at few.
+TEST(Boundary, AShaftsPointsSkippedAreNoNearerThanAskedFor) {
+  BoundarySpec spec;  // a ball of R 20 mm at the origin, kept out of
+  spec.shape = BoundaryShape::kSphere;
+  spec.radius_m = 0.02;
+  spec.clearance_m = 0.002;
+  spec.influence_m = 0.003;
+  spec.shaft_m = 0.1;
+  const Boundary b(spec, "b");
+  Boundary::ToolPoints points;
+  int far_looked = 0, calls = 0;
+  for (double y = -0.06; y <= 0.06; y += 0.004)
+    for (const double tilt : {0.0, 0.3, 0.8}) {
+      // The tip 30 mm to the side, at height y, the shaft tilted toward the ball.
+      const Vec3 tip(0.03, y, 0), shaft = Vec3(-std::sin(tilt), 0, std::cos(tilt));
+      double every = 1;
+      for (int k = 0; k <= 50; ++k) every = std::min(every, b.At(tip + k * 0.002 * shaft, kOrigin).d_m);
+      for (const double need : {0.0, 0.005, 0.05}) {
+        const int n = b.Near(tip, shaft, kOrigin, need, &points);
+        ASSERT_GE(n, 1);
+        EXPECT_EQ(points[0].r_B, Vec3::Zero());
+        double nearest = 1;
+        for (int k = 0; k < n; ++k) {
+          EXPECT_NEAR(points[k].at.d_m, b.At(tip + points[k].r_B, kOrigin).d_m, 1e-15);
+          nearest = std::min(nearest, points[k].at.d_m);
+        }
+        if (every <= std::max(need, spec.influence_m)) EXPECT_NEAR(nearest, every, 1e-15) << y << " " << tilt;
+        else EXPECT_GT(nearest, std::max(need, spec.influence_m));
+        if (need == 0 && every > 0.02) far_looked += n, ++calls;
+      }
+    }
+  ASSERT_GT(calls, 0);
+  EXPECT_LT(far_looked, 10 * calls);  // of 51 points along the shaft
+  spec.shaft_m = 0;
+  EXPECT_EQ(Boundary(spec, "b").Near(Vec3(0.03, 0, 0), Vec3::UnitZ(), kOrigin, 1, &points), 1);
 }
 
 TEST(Boundary, DegenerateBoundariesAreRefusedNamingTheKey) {

@@ -85,6 +85,41 @@ TEST(MeshBoundary, AResectionVolumeKeptInHoldsTheTipInsideIt) {
   EXPECT_LT(farthest, 0.040);
 }
 
+// The drill guide with a wall beside the entry (a half-space, y < -14 mm: a
+// retractor's blade, say) that the tip never reaches but the shaft would:
+// the push toward the canal tilts the bit, and with the tip alone held its
+// shaft goes through the wall, while the summary, looking at the tip, sees
+// nothing. With `shaft_mm: 120` (the bit's length) the whole bit is held
+// out, by the loop turning it less: the shaft's clearance is computed here
+// from the TCP's pose against the analytic plane at 121 points, and the
+// summary's record is that clearance.
+TEST(MeshBoundary, AHeldShaftKeepsTheWholeBitOutOfAWallItsTipNeverReaches) {
+  const auto run = [](const char* shaft, double* clearance, double* record) {
+    Ticks t;
+    const RunResult r = RunAnatomy(
+        "drill_guide", "none", &t,
+        {std::string("fixture.boundaries=[{shape: mesh, geom: canal, side: keep_out, clearance_mm: 2, influence_mm: 3}, "
+                     "{shape: half_space, point_mm: [0, -14, 0], normal: [0, -1, 0], clearance_mm: 2, "
+                     "influence_mm: 3, shaft_mm: ") + shaft + "}]"});
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+    *clearance = 1;
+    for (const TickRecord& k : t.all) {
+      const Vec3 up = -k.tcp_B.q_B.toRotationMatrix().col(2);
+      for (int i = 0; i <= 120; ++i)
+        *clearance = std::min(*clearance, (k.tcp_B.p_B + i * 0.001 * up).y() + 0.014 - 0.002);
+    }
+    *record = r.safety.boundaries[1].closest_m;
+    EXPECT_LT(r.safety.boundaries[0].deepest_m, 0.0003);  // the canal held meanwhile
+  };
+  double clearance = 0, record = 0;
+  run("0", &clearance, &record);
+  EXPECT_LT(clearance, -0.005);  // the shaft 5 mm and more into the wall
+  EXPECT_GT(record, 0.001);      // the tip's ball clear of it
+  run("120", &clearance, &record);
+  EXPECT_GT(clearance, -0.0003);  // held out, within the servo's lag
+  EXPECT_NEAR(record, clearance, 1e-4);
+}
+
 // A probe guided over the sphere of organs.xml (surface.yaml: R 30 mm about
 // (550, 80, 300) mm, the ball of R 10 mm on it, so the TCP on the sphere of
 // R 40 mm): the hand sweeps it across the top and presses and pulls, and the

@@ -444,7 +444,8 @@ void DeclareSummary(const Summary& s) {
       b.Count("contact_ticks", "ticks at or past it");
       b.Num("first_contact_t_s", "s", "the first (-1: never)");
       b.Num("deepest_mm", "mm", "the deepest it was passed");
-      b.Shape("closest_mm", "the closest the tool (its clearance ball about the TCP) came, negative past it (null: never near)",
+      b.Shape("closest_mm", "the closest the tool (its clearance ball about the TCP, and along its shaft when one is held) came, "
+              "negative past it (null: never near)",
               R"({"type": ["number", "null"]})");
     });
     f.a->Child("tissue", "the tool on the scene's tissue geoms (none: all zero)", [&](Archive* e) {

@@ -126,6 +126,10 @@ void Serialize(Archive* a, BoundarySpec* b) {
   a->Number("clearance_mm", &b->clearance_m, 0, 100, "mm",
             "the tool's radius about the TCP (a drill bit's): its surface, not the TCP, keeps out of (or in) the "
             "region, and every distance reported is from it", Conv::kMm);
+  a->Number("shaft_mm", &b->shaft_m, 0, 1000, "mm",
+            "the tool's shaft held too: the segment this long from the TCP back along the tool's axis (the TCP "
+            "frame's -z), as balls of the clearance spaced by it (0.5 mm at the least, 64 at the most); 0: the "
+            "tip alone", Conv::kMm);
   a->Bool("enforce", &b->enforce,
           "false: the region is only watched (contacts recorded, the motion not limited): how near a law comes "
           "to it on its own");
