@@ -1,7 +1,7 @@
 # vfsim: a simulation testbed for cooperative surgical robots guided by virtual
 # fixtures (Castillo-Cruces & Wahrburg, Robotica 2009). Debian 12 packages only.
 cmake_minimum_required(VERSION 3.18)
-project(vfsim VERSION 0.3.0 LANGUAGES CXX)
+project(vfsim VERSION 0.4.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
