@@ -120,6 +120,47 @@ TEST(MeshBoundary, AHeldShaftKeepsTheWholeBitOutOfAWallItsTipNeverReaches) {
   EXPECT_NEAR(record, clearance, 1e-4);
 }
 
+// A tracked patient: the bone and its canal move with the target (3 mm
+// across, 2 mm up, every 3 s; `frame: target` on the mesh boundary, the
+// existing moving-fixture machinery), and the bit pushed toward the canal is
+// held out of the canal where it is at each tick. Its clearance is computed
+// here from the TCP against the analytic canal (R 6 mm about the line along
+// x through y = -12, z = 280 mm, models/anatomy/spine.xml) carried by the
+// target's displacement, and the summary's record is that clearance (within
+// the mesh's 0.013 mm). The limit knows where the region is, not how fast it
+// moves: a canal coming at the bit is held only by the pull-back, k_V times
+// the depth, so the bit goes in by at most the canal's speed over k_V
+// (7.6 mm/s at the most, over 5/s: 1.5 mm). Held in the base frame instead,
+// the mesh stays where it started and the moving canal is entered deeper.
+TEST(MeshBoundary, ACanalThatMovesWithThePatientIsHeldOutWhereItIs) {
+  const auto run = [](const char* frame, double* least, double* record) {
+    Ticks t;
+    const RunResult r = RunAnatomy(
+        "drill_guide", "none", &t,
+        {kNearPlan, "control.c_V=0.3", "target.motion={amplitude_mm: [0, 3, 2], period_s: 3}",
+         std::string("fixture.boundaries=[{shape: mesh, geom: canal, side: keep_out, clearance_mm: 2, "
+                     "influence_mm: 3, frame: ") + frame + "}]"});
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << r.fault_detail;
+    ASSERT_FALSE(t.all.empty());
+    *least = 1;
+    const Vec3 start = t.all.front().target_B.p_B;
+    for (const TickRecord& k : t.all) {
+      const Vec3 q = k.tcp_B.p_B - (k.target_B.p_B - start);  // the TCP where the canal started
+      *least = std::min(*least, std::hypot(q.y() + 0.012, q.z() - 0.280) - 0.006 - 0.002);
+    }
+    *record = r.safety.boundaries[0].closest_m;
+  };
+  const double speed = 2 * std::acos(-1.0) / 3 * std::hypot(0.003, 0.002), k_V = 5;
+  double least = 0, record = 0;
+  run("target", &least, &record);
+  EXPECT_LT(least, 0);  // the canal came at the bit faster than the pull-back
+  EXPECT_GT(least, -speed / k_V);
+  EXPECT_NEAR(record, least, 5e-5);
+  double held = least;
+  run("base", &least, &record);
+  EXPECT_LT(least, held - 0.001);
+}
+
 // A probe guided over the sphere of organs.xml (surface.yaml: R 30 mm about
 // (550, 80, 300) mm, the ball of R 10 mm on it, so the TCP on the sphere of
 // R 40 mm): the hand sweeps it across the top and presses and pulls, and the
