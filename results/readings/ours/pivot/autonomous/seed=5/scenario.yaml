@@ -1,4 +1,4 @@
-# Resolved by vfsim 0.3.0: every field, defaults filled.
+# Resolved by vfsim 0.4.0: every field, defaults filled.
 # `vfsim run` on this file repeats the run exactly.
 kind: scenario
 name: autonomous
