@@ -13,13 +13,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # component and Eigen, nothing else (no MuJoCo, yaml-cpp or GL).
 option(SPRING_PLUGIN_ONLY "build only the law plugin (vfsim's plugin component: Eigen alone)" OFF)
 if(SPRING_PLUGIN_ONLY)
-  find_package(vfsim 0.3 REQUIRED COMPONENTS plugin)
+  find_package(vfsim 0.4 REQUIRED COMPONENTS plugin)
   add_library(spring_to_path_plugin MODULE plugin.cc spring_to_path.cc)
   target_link_libraries(spring_to_path_plugin PRIVATE vfsim::plugin)
   return()
 endif()
 
-find_package(vfsim 0.3 REQUIRED)
+find_package(vfsim 0.4 REQUIRED)
 
 # The law alone needs only the controller interface and the fixtures.
 add_library(spring_to_path spring_to_path.cc)
