@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sim/mesh_region.h"
+#include "tests/sim/uv_sphere.h"
 #include "tests/source_tree.h"
 #include "tools/experiment/experiment.h"
 
@@ -24,24 +25,9 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 vfsim::MeshRegion Sphere(int triangles) {
-  const int stacks = std::max(3, static_cast<int>(std::lround(std::sqrt(triangles / 4.0)))), slices = 2 * stacks;
-  const double R = 0.03, pi = std::acos(-1.0);
-  std::vector<vfsim::Vec3> v{{0, 0, R}, {0, 0, -R}};
-  for (int i = 1; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      const double th = pi * i / stacks, ph = 2 * pi * j / slices;
-      v.emplace_back(R * std::sin(th) * std::cos(ph), R * std::sin(th) * std::sin(ph), R * std::cos(th));
-    }
-  const auto at = [&](int i, int j) { return i == 0 ? 0 : i == stacks ? 1 : 2 + (i - 1) * slices + j % slices; };
-  std::vector<std::array<int, 3>> f;
-  for (int i = 0; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-      if (i == 0) f.push_back({a, b, c});
-      else if (i == stacks - 1) f.push_back({a, b, d});
-      else f.push_back({a, b, c}), f.push_back({a, c, d});
-    }
-  return vfsim::MeshRegion(v, f, "sphere");
+  const int stacks = std::max(3, static_cast<int>(std::lround(std::sqrt(triangles / 4.0))));
+  const vfsim::testing::TriangleMesh m = vfsim::testing::UvSphere(stacks, 2 * stacks, [](double, double) { return 0.03; });
+  return vfsim::MeshRegion(m.vertices, m.faces, "sphere");
 }
 
 double Median(std::vector<double> v) {

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "tests/sim/sim_test_support.h"
+#include "tests/sim/uv_sphere.h"
 
 namespace vfsim {
 namespace {
@@ -214,23 +215,10 @@ double TriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3&
 // its signed distance and gradient are FCL's own query's.
 TEST(MeshRegion, TheWalkFindsTheNearestTriangleAsFclAndEveryTriangleDo) {
   const int stacks = 70, slices = 140;
-  const double pi = std::acos(-1.0);
-  const auto radius = [&](double th, double ph) { return 0.03 * (1 + 0.3 * std::sin(5 * th) * std::cos(4 * ph)); };
-  std::vector<Vec3> v{{0, 0, radius(0, 0)}, {0, 0, -radius(pi, 0)}};
-  for (int i = 1; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      const double th = pi * i / stacks, ph = 2 * pi * j / slices, r = radius(th, ph);
-      v.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
-    }
-  const auto at = [&](int i, int j) { return i == 0 ? 0 : i == stacks ? 1 : 2 + (i - 1) * slices + j % slices; };
-  std::vector<std::array<int, 3>> f;
-  for (int i = 0; i < stacks; ++i)
-    for (int j = 0; j < slices; ++j) {
-      const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-      if (i == 0) f.push_back({a, b, c});
-      else if (i == stacks - 1) f.push_back({a, b, d});
-      else f.push_back({a, b, c}), f.push_back({a, c, d});
-    }
+  const testing::TriangleMesh bumpy = testing::UvSphere(
+      stacks, slices, [](double th, double ph) { return 0.03 * (1 + 0.3 * std::sin(5 * th) * std::cos(4 * ph)); });
+  const std::vector<Vec3>& v = bumpy.vertices;
+  const std::vector<std::array<int, 3>>& f = bumpy.faces;
   const MeshRegion mesh(v, f, "bumpy");
   ASSERT_EQ(mesh.triangles(), 2 * slices * (stacks - 1));
   std::mt19937 rng(11);
