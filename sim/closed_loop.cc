@@ -356,7 +356,7 @@ FaultKind ClosedLoop::Tick(double t_run, TickRecord* rec, std::string* detail) {
     Vec3 w_B = T_tcp.R * law_twist_C.tail<3>();
     bool turned = false;  // w_B changed (else the law's turn is kept bit for bit)
     const Vec3 shaft_B = -T_tcp.R.col(2);
-    Boundary::ToolPoints points;
+    Boundary::ToolPoints& points = tool_points_;
     for (std::size_t i = 0; i < fixture_.boundaries().size(); ++i) {
       const Boundary& b = fixture_.boundaries()[i];
       SafetyRecord::BoundaryContact& c = safety_.boundaries[i];

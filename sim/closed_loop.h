@@ -174,6 +174,7 @@ class ClosedLoop {
   Vec6 hand_wrench_B_ = Vec6::Zero();
   TissueContact tissue_;  // the tissue's contact on the tool at the end of the last step
   SafetyRecord safety_;
+  Boundary::ToolPoints tool_points_;  // a tick's points near each boundary: a buffer, made once
   RingMonitor ring_;
   TickSink* sink_ = nullptr;
   long steps_per_s_ = 0;  // 1 / timestep, an integer (checked)
